@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages mdesc needs, by name, only when missing.
+# Usage: scripts/deps.sh [build|test|live]   (each level includes the previous ones)
+set -euo pipefail
+level=${1:-build}
+pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev)
+if [[ $level == test || $level == live ]]; then
+  pkgs+=(libgtest-dev libgmock-dev googletest libbenchmark-dev ccache python3)
+fi
+if [[ -n ${MDESC_EXTRA_PACKAGES:-} ]]; then
+  read -r -a extra <<<"$MDESC_EXTRA_PACKAGES"
+  pkgs+=("${extra[@]}")
+fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "mdesc: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+fi

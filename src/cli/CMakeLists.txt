@@ -1,0 +1,14 @@
+# The thin CLI. Subcommand sources are listed here; each is setup_<cmd> + run_<cmd>.
+add_library(mdesc_cli_impl STATIC
+  app.cpp
+  common.cpp
+)
+target_include_directories(mdesc_cli_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mdesc_cli_impl PRIVATE MDESC_VERSION="${PROJECT_VERSION}")
+get_property(_mdesc_modules GLOBAL PROPERTY MDESC_MODULES)
+target_link_libraries(mdesc_cli_impl PUBLIC ${_mdesc_modules} CLI11::CLI11 fmt::fmt
+                      nlohmann_json::nlohmann_json PRIVATE mdesc_warnings)
+
+add_executable(mdesc main.cpp)
+target_link_libraries(mdesc PRIVATE mdesc_cli_impl mdesc_warnings)
+install(TARGETS mdesc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,15 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <memory>
+
+#include "common.hpp"
+
+namespace mdesc::cli {
+
+/// Builds the whole command line: the root app and every subcommand.
+std::unique_ptr<CLI::App> make_app(RunState& state);
+
+// One per subcommand (src/cli/<cmd>.cpp).
+void setup_help(CLI::App& app, RunState& state);
+
+}  // namespace mdesc::cli

@@ -1,0 +1,37 @@
+#pragma once
+// What every subcommand shares: output streams, colour, and the exit-code contract.
+
+#include <iosfwd>
+#include <string>
+
+namespace mdesc::cli {
+
+/// Exit codes (cli.md). Stable: scripts depend on them.
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitFindings = 1,   ///< lint errors, eval below --min-accuracy
+  kExitInput = 2,      ///< usage or input error
+  kExitInterrupted = 130,
+};
+
+enum class ColorMode { kAuto, kAlways, kNever };
+
+/// Streams and environment for one run; tests pass string streams.
+struct Io {
+  std::ostream& out;
+  std::ostream& err;
+  bool out_is_tty = false;
+  bool err_is_tty = false;
+  bool no_color_env = false;   ///< NO_COLOR set or TERM=dumb
+};
+
+/// Colour decision of cli.md: only on a TTY, never with NO_COLOR / TERM=dumb, forced by always.
+bool use_color(ColorMode mode, bool is_tty, const Io& io);
+
+/// Result slot a subcommand's callback writes its exit code into.
+struct RunState {
+  Io io;
+  int exit_code = kExitOk;
+};
+
+}  // namespace mdesc::cli

@@ -1,0 +1,101 @@
+#include "mdesc/diag/diagnostic.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace mdesc::diag {
+namespace {
+
+constexpr DiagInfo kTable[] = {
+#define MDESC_DIAG(num, name, sev, group, summary) \
+  {DiagId::name, #name, Severity::k##sev, #group, summary},
+#include "mdesc/diag/diagnostics.def"
+#undef MDESC_DIAG
+};
+
+// "UnbalancedOpen" -> "unbalanced-open"
+std::string kebab(std::string_view camel) {
+  std::string out;
+  for (char c : camel) {
+    if (std::isupper(static_cast<unsigned char>(c))) {
+      if (!out.empty()) out += '-';
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+bool iequals(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+}  // namespace
+
+std::span<const DiagInfo> all_diagnostics() { return kTable; }
+
+const DiagInfo& info(DiagId id) {
+  for (const auto& d : kTable)
+    if (d.id == id) return d;
+  throw std::logic_error("mdesc: diagnostic id missing from diagnostics.def");
+}
+
+std::string code_string(DiagId id) { return fmt::format("MD{:04d}", static_cast<int>(id)); }
+
+std::optional<DiagId> find_diagnostic(std::string_view s) {
+  for (const auto& d : kTable)
+    if (iequals(s, code_string(d.id)) || iequals(s, d.name) || iequals(s, kebab(d.name)))
+      return d.id;
+  return std::nullopt;
+}
+
+DiagnosticEngine::DiagnosticEngine(DiagOptions options) : options_(std::move(options)) {}
+
+bool DiagnosticEngine::matches(const std::vector<std::string>& list, DiagId id) const {
+  const DiagInfo& d = info(id);
+  for (const auto& s : list) {
+    if (iequals(s, "all") || iequals(s, d.group)) return true;
+    if (auto f = find_diagnostic(s); f && *f == id) return true;
+  }
+  return false;
+}
+
+Diagnostic& DiagnosticEngine::report(DiagId id, source::SourceRange range, std::string message) {
+  const DiagInfo& d = info(id);
+  Severity sev = d.default_severity;
+  if (sev == Severity::kWarning && matches(options_.disabled, id)) {
+    scratch_ = Diagnostic{id, sev, range, std::move(message), {}, {}, {}};
+    return scratch_;
+  }
+  if (sev == Severity::kWarning && (options_.warnings_as_errors || matches(options_.errors, id)))
+    sev = Severity::kError;
+  if (sev == Severity::kError && options_.error_limit && errors_ >= options_.error_limit) {
+    ++dropped_;
+    scratch_ = Diagnostic{id, sev, range, std::move(message), {}, {}, {}};
+    return scratch_;
+  }
+  if (sev == Severity::kError) ++errors_;
+  if (sev == Severity::kWarning) ++warnings_;
+  kept_.push_back(Diagnostic{id, sev, range, std::move(message), {}, {}, {}});
+  return kept_.back();
+}
+
+bool DiagnosticEngine::should_stop() const {
+  return options_.error_limit && errors_ >= options_.error_limit;
+}
+
+void DiagnosticEngine::sort_by_location() {
+  std::stable_sort(kept_.begin(), kept_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    if (a.range.file != b.range.file) return a.range.file < b.range.file;
+    return a.range.begin < b.range.begin;
+  });
+}
+
+}  // namespace mdesc::diag

@@ -1,0 +1,25 @@
+# One test binary (style.md); each tests/<module>/tests.cmake adds its sources.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(mdesc_tests)
+target_include_directories(mdesc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+get_property(_mdesc_modules GLOBAL PROPERTY MDESC_MODULES)
+target_link_libraries(mdesc_tests PRIVATE ${_mdesc_modules} mdesc_cli_impl GTest::gtest_main
+                      GTest::gmock mdesc_warnings)
+# Tests find the repository, the built binary and (optionally) the shared corpus.
+target_compile_definitions(mdesc_tests PRIVATE
+  MDESC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MDESC_BINARY="$<TARGET_FILE:mdesc>")
+add_dependencies(mdesc_tests mdesc)
+
+file(GLOB _mdesc_test_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake)
+list(SORT _mdesc_test_parts)
+foreach(part IN LISTS _mdesc_test_parts)
+  include(${part})
+endforeach()
+
+gtest_discover_tests(mdesc_tests
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  PROPERTIES ENVIRONMENT "NO_COLOR=1;TERM=dumb"
+  DISCOVERY_TIMEOUT 60)

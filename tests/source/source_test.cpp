@@ -1,0 +1,38 @@
+#include "mdesc/source/source.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mdesc::source {
+namespace {
+
+TEST(SourceManager, LineColumnIsOneBasedAndCountsBytes) {
+  SourceManager sm;
+  FileId f = sm.add_buffer("a.pddl", "ab\ncd\r\nef");
+  EXPECT_EQ(sm.line_col({f, 0}).line, 1u);
+  EXPECT_EQ(sm.line_col({f, 0}).column, 1u);
+  EXPECT_EQ(sm.line_col({f, 4}).line, 2u);
+  EXPECT_EQ(sm.line_col({f, 4}).column, 2u);
+  EXPECT_EQ(sm.line_col({f, 8}).line, 3u);
+  EXPECT_EQ(sm.line_text(f, 2), "cd");  // CRLF stripped
+  EXPECT_EQ(sm.line_text(f, 3), "ef");
+  EXPECT_EQ(sm.line_text(f, 4), "");
+}
+
+TEST(SourceManager, ReadFileReportsMissingAndDirectories) {
+  SourceManager sm;
+  auto missing = sm.read_file("/nonexistent/mdesc/file.pddl");
+  EXPECT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error, ReadError::kNotFound);
+  auto dir = sm.read_file("/tmp");
+  EXPECT_EQ(dir.error, ReadError::kIsDirectory);
+}
+
+TEST(SourceRange, JoinCoversBoth) {
+  SourceRange a{1, 5, 7}, b{1, 2, 3};
+  auto j = join(a, b);
+  EXPECT_EQ(j.begin, 2u);
+  EXPECT_EQ(j.end, 7u);
+}
+
+}  // namespace
+}  // namespace mdesc::source
