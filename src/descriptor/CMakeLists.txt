@@ -1,0 +1,1 @@
+mdesc_add_module(descriptor SOURCES registry.cpp)
