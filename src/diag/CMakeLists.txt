@@ -1,1 +1,1 @@
-mdesc_add_module(diag SOURCES diagnostic.cpp DEPS mdesc::source PUBLIC_DEPS fmt::fmt)
+mdesc_add_module(diag SOURCES diagnostic.cpp suggest.cpp DEPS mdesc::source PUBLIC_DEPS fmt::fmt)

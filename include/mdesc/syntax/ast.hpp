@@ -58,6 +58,8 @@ enum class FormulaKind : std::uint8_t {
   kCompare,           ///< numeric (< <= > >= = on numeric expressions); `head` is the operator
   kAssign,            ///< effect: increase/decrease/assign/scale-up/scale-down; `head` is the op
   kEmpty,             ///< `()` where an empty formula or effect is allowed
+  kTimed,             ///< durative: (at start F) (at end F) (over all F); `head` says which
+  kPreference,        ///< PDDL3 (preference NAME F); children[0] is F
 };
 
 /// A precondition, goal, effect or derived-predicate body.

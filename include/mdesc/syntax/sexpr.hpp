@@ -1,0 +1,53 @@
+#pragma once
+// Tokens and s-expressions with exact byte ranges. The reader is iterative (explicit stack)
+// and stores nodes in a flat arena, so neither reading nor destroying a 200k-deep input
+// recurses.
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/source/source.hpp"
+
+namespace mdesc::syntax {
+
+/// One node: a list or an atom (symbol, ?variable, :keyword or number: all kept as text).
+struct SNode {
+  enum class Kind : std::uint8_t { kList, kAtom };
+  Kind kind = Kind::kAtom;
+  bool closed = true;            ///< list: its ')' was found
+  std::uint32_t begin = 0;       ///< byte range in the file
+  std::uint32_t end = 0;
+  std::uint32_t first_child = kNone;
+  std::uint32_t next_sibling = kNone;
+  std::uint32_t child_count = 0;
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+};
+
+/// The forms of one file.
+struct SExprFile {
+  source::FileId file = source::kNoFile;
+  std::string_view text;              ///< the whole file
+  std::vector<SNode> nodes;           ///< arena
+  std::vector<std::uint32_t> roots;   ///< top-level forms in order
+  std::uint32_t max_depth = 0;
+
+  const SNode& node(std::uint32_t i) const { return nodes[i]; }
+  std::string_view text_of(const SNode& n) const { return text.substr(n.begin, n.end - n.begin); }
+  source::SourceRange range_of(const SNode& n) const { return {file, n.begin, n.end}; }
+  /// Children of a list as indices.
+  std::vector<std::uint32_t> children(const SNode& n) const {
+    std::vector<std::uint32_t> out;
+    out.reserve(n.child_count);
+    for (auto c = n.first_child; c != SNode::kNone; c = nodes[c].next_sibling) out.push_back(c);
+    return out;
+  }
+};
+
+/// Reads every top-level form of a file, reporting unbalanced parentheses and bytes that
+/// cannot be part of PDDL. Comments (`;` to end of line) are skipped.
+SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
+                      diag::DiagnosticEngine& diags);
+
+}  // namespace mdesc::syntax

@@ -1,0 +1,929 @@
+// PDDL parser: s-expressions (sexpr.hpp) -> AST (ast.hpp).
+//
+// Recovery: every element that cannot be understood is reported and skipped, and parsing
+// goes on with the next element, so one pass finds every syntax problem of a file. The
+// paper's dialect is recognised where it appears and repaired in the AST, with a fix-it.
+
+#include "mdesc/syntax/parser.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "mdesc/syntax/sexpr.hpp"
+#include "mdesc/diag/suggest.hpp"
+
+namespace mdesc::syntax {
+namespace {
+
+using diag::closest_match;
+using diag::DiagId;
+using source::SourceRange;
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+constexpr std::array kRequirements = {
+    ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
+    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
+    ":conditional-effects", ":fluents", ":numeric-fluents", ":object-fluents", ":adl",
+    ":durative-actions", ":duration-inequalities", ":continuous-effects", ":derived-predicates",
+    ":timed-initial-literals", ":preferences", ":constraints", ":action-costs",
+    ":motion-descriptors", ":domain-axioms", ":action-expansions", ":foreach-expansions",
+    ":dag-expansions", ":subgoals-through-axioms", ":safety-constraints", ":expression-evaluation",
+    ":open-world", ":true-negation", ":ucpop", ":non-deterministic", ":probabilistic-effects",
+    ":rewards", ":mdp", ":time", ":numbers"};
+
+constexpr std::array kDomainSections = {":requirements", ":types",     ":constants",
+                                        ":predicates",   ":functions", ":attributes",
+                                        ":derived",      ":action",    ":durative-action",
+                                        ":constraints",  ":axiom"};
+constexpr std::array kProblemSections = {":domain", ":requirements", ":objects", ":init",
+                                         ":goal",   ":metric",       ":constraints"};
+constexpr std::array kActionKeys = {":parameters", ":precondition", ":effect", ":motion",
+                                    ":vars",       ":duration",     ":condition"};
+
+template <std::size_t N>
+bool contains(const std::array<const char*, N>& a, std::string_view s) {
+  return std::find_if(a.begin(), a.end(), [&](const char* x) { return s == x; }) != a.end();
+}
+template <std::size_t N>
+std::vector<std::string_view> as_views(const std::array<const char*, N>& a) {
+  return {a.begin(), a.end()};
+}
+
+class Parser {
+ public:
+  Parser(const SExprFile& sx, diag::DiagnosticEngine& diags) : sx_(sx), diags_(diags) {}
+
+  ParsedFile parse() {
+    ParsedFile out;
+    if (sx_.roots.empty()) {
+      if (!diags_.has_errors())
+        diags_.report(DiagId::EmptyInput, {sx_.file, 0, 0},
+                      "the file is empty: expected (define (domain NAME) ...) or "
+                      "(define (problem NAME) ...)");
+      return out;
+    }
+    const SNode& root = sx_.node(sx_.roots[0]);
+    for (std::size_t r = 1; r < sx_.roots.size(); ++r) {
+      const SNode& extra = sx_.node(sx_.roots[r]);
+      diags_.report(DiagId::TrailingInput, range(extra),
+                    "text after the end of the definition")
+          .note("a file holds one (define ...); check for an extra ')' earlier", range(root));
+      break;
+    }
+    if (root.kind != SNode::Kind::kList) {
+      report_expected_define(root);
+      return out;
+    }
+    auto kids = sx_.children(root);
+    if (kids.empty() || !is_atom(kids[0]) || key(kids[0]) != "define") {
+      report_expected_define(root);
+      return out;
+    }
+    if (kids.size() < 2 || !is_list(kids[1])) {
+      report_expected_define(kids.size() < 2 ? root : sx_.node(kids[1]));
+      return out;
+    }
+    auto head = sx_.children(sx_.node(kids[1]));
+    if (head.empty() || !is_atom(head[0]) ||
+        (key(head[0]) != "domain" && key(head[0]) != "problem")) {
+      report_expected_define(sx_.node(kids[1]));
+      return out;
+    }
+    Name name;
+    if (head.size() >= 2 && is_atom(head[1])) {
+      name = make_name(head[1]);
+    } else {
+      diags_.report(DiagId::MalformedSection, range(kids[1]),
+                    fmt::format("the {} needs a name: ({} NAME)", text(head[0]), text(head[0])));
+    }
+    for (std::size_t k = 2; k < head.size(); ++k)
+      diags_.report(DiagId::UnexpectedToken, range(head[k]),
+                    fmt::format("unexpected '{}' after the {} name", text(head[k]), text(head[0])));
+    std::vector<std::uint32_t> sections(kids.begin() + 2, kids.end());
+    if (key(head[0]) == "domain") {
+      out.domain = std::make_unique<Domain>();
+      out.domain->name = std::move(name);
+      out.domain->range = range(root);
+      out.domain->file = sx_.file;
+      parse_domain(*out.domain, sections);
+    } else {
+      out.problem = std::make_unique<Problem>();
+      out.problem->name = std::move(name);
+      out.problem->range = range(root);
+      out.problem->file = sx_.file;
+      parse_problem(*out.problem, sections);
+    }
+    return out;
+  }
+
+ private:
+  // ---- small helpers ------------------------------------------------------
+  const SNode& node(std::uint32_t i) const { return sx_.node(i); }
+  bool is_atom(std::uint32_t i) const { return node(i).kind == SNode::Kind::kAtom; }
+  bool is_list(std::uint32_t i) const { return node(i).kind == SNode::Kind::kList; }
+  std::string_view text(std::uint32_t i) const { return sx_.text_of(node(i)); }
+  std::string key(std::uint32_t i) const { return lower(text(i)); }
+  SourceRange range(std::uint32_t i) const { return sx_.range_of(node(i)); }
+  SourceRange range(const SNode& n) const { return sx_.range_of(n); }
+  std::vector<std::uint32_t> kids(std::uint32_t i) const { return sx_.children(node(i)); }
+  Name make_name(std::uint32_t i) const {
+    return Name{std::string(text(i)), key(i), range(i)};
+  }
+  bool is_keyword(std::uint32_t i) const { return is_atom(i) && text(i).front() == ':'; }
+  bool is_variable(std::uint32_t i) const { return is_atom(i) && text(i).front() == '?'; }
+
+  static bool parse_number(std::string_view s, double& out) {
+    if (s.empty()) return false;
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    if (*b == '+') ++b;
+    auto [p, ec] = std::from_chars(b, e, out);
+    return ec == std::errc() && p == e;
+  }
+  static bool looks_numeric(std::string_view s) {
+    if (s.empty()) return false;
+    std::size_t k = (s[0] == '-' || s[0] == '+') ? 1 : 0;
+    return k < s.size() && (std::isdigit(static_cast<unsigned char>(s[k])) || s[k] == '.');
+  }
+
+  void report_expected_define(const SNode& at) {
+    // An unclosed file already has its diagnostic; its shape is a consequence.
+    if (!sx_.roots.empty() && !node(sx_.roots[0]).closed) return;
+    diags_.report(DiagId::ExpectedDefine, range(at),
+                  "expected (define (domain NAME) ...) or (define (problem NAME) ...)");
+  }
+
+  // Depth guard: formulas nested deeper than kMaxNesting are reported once and skipped.
+  struct DepthGuard {
+    int& depth;
+    explicit DepthGuard(int& d) : depth(d) { ++depth; }
+    ~DepthGuard() { --depth; }
+  };
+  bool too_deep(std::uint32_t at) {
+    if (depth_ <= kMaxNesting) return false;
+    if (!reported_depth_) {
+      reported_depth_ = true;
+      diags_.report(DiagId::NestingTooDeep, {sx_.file, node(at).begin, node(at).begin + 1},
+                    fmt::format("formulas nested more than {} levels deep", kMaxNesting))
+          .note("mdesc skips what is inside; no real domain nests this deep");
+    }
+    return true;
+  }
+
+  // ---- typed lists --------------------------------------------------------
+  // `a b - t c - (either u v) d` ; `want_variables` for parameter lists.
+  std::vector<TypedName> parse_typed_list(const std::vector<std::uint32_t>& items, std::size_t from,
+                                          bool want_variables, std::string_view what) {
+    std::vector<TypedName> out;
+    std::size_t pending = 0;  // entries of `out` still waiting for a type
+    for (std::size_t k = from; k < items.size(); ++k) {
+      std::uint32_t it = items[k];
+      if (is_atom(it) && text(it) == "-") {
+        if (k + 1 >= items.size()) {
+          diags_.report(DiagId::MissingTypeAfterDash, range(it),
+                        fmt::format("'-' must be followed by a type in {}", what));
+          break;
+        }
+        std::uint32_t ty = items[++k];
+        std::vector<Name> types;
+        if (is_atom(ty) && !is_variable(ty) && !is_keyword(ty) && text(ty) != "-") {
+          types.push_back(make_name(ty));
+        } else if (is_list(ty)) {
+          auto e = kids(ty);
+          if (!e.empty() && is_atom(e[0]) && key(e[0]) == "either") {
+            for (std::size_t j = 1; j < e.size(); ++j) {
+              if (is_atom(e[j]) && !is_variable(e[j]))
+                types.push_back(make_name(e[j]));
+              else
+                diags_.report(DiagId::ExpectedName, range(e[j]), "expected a type name in (either ...)");
+            }
+            if (e.size() == 1)
+              diags_.report(DiagId::MalformedSection, range(ty), "(either) needs at least one type");
+          } else {
+            diags_.report(DiagId::ExpectedName, range(ty),
+                          "expected a type name or (either TYPE...) after '-'");
+          }
+        } else {
+          diags_.report(DiagId::MissingTypeAfterDash, range(ty),
+                        fmt::format("'-' must be followed by a type, not '{}'", text(ty)));
+          continue;
+        }
+        if (pending == 0)
+          diags_.report(DiagId::UnexpectedToken, range(it),
+                        fmt::format("'- {}' has no names before it in {}", text(ty), what));
+        for (std::size_t j = out.size() - pending; j < out.size(); ++j) {
+          out[j].types = types;
+          out[j].type_range = range(ty);
+        }
+        pending = 0;
+        continue;
+      }
+      if (is_list(it)) {
+        diags_.report(DiagId::UnexpectedToken, range(it),
+                      fmt::format("unexpected list in {}; expected {}", what,
+                                  want_variables ? "?variables" : "names"));
+        continue;
+      }
+      if (want_variables && !is_variable(it)) {
+        diags_.report(DiagId::ExpectedName, range(it),
+                      fmt::format("expected a ?variable in {}, got '{}'", what, text(it)))
+            .fixit({sx_.file, node(it).begin, node(it).begin}, "?");
+        // Keep it as a variable so references to ?name resolve; the fix-it adds the '?'.
+        TypedName tn;
+        tn.name = Name{"?" + std::string(text(it)), "?" + key(it), range(it)};
+        out.push_back(std::move(tn));
+        ++pending;
+        continue;
+      }
+      if (!want_variables && (is_variable(it) || is_keyword(it))) {
+        diags_.report(DiagId::ExpectedName, range(it),
+                      fmt::format("expected a name in {}, got '{}'", what, text(it)));
+        continue;
+      }
+      TypedName tn;
+      tn.name = make_name(it);
+      out.push_back(std::move(tn));
+      ++pending;
+    }
+    return out;
+  }
+
+  // ---- sections -----------------------------------------------------------
+  // Reports a duplicate of a once-only section; returns true when `sec` is a duplicate.
+  bool check_duplicate(std::vector<Section>& seen, const Name& kw, std::uint32_t sec) {
+    for (const auto& s : seen) {
+      if (s.keyword.key == kw.key) {
+        diags_.report(DiagId::DuplicateSection, kw.range,
+                      fmt::format("duplicate '{}' section", kw.text))
+            .label(s.keyword.range, "first defined here")
+            .note("merge the two into one section");
+        return true;
+      }
+    }
+    seen.push_back(Section{kw, range(sec)});
+    return false;
+  }
+
+  std::vector<Name> parse_requirements(const std::vector<std::uint32_t>& items) {
+    std::vector<Name> out;
+    for (std::size_t k = 1; k < items.size(); ++k) {
+      std::uint32_t it = items[k];
+      if (!is_atom(it)) {
+        diags_.report(DiagId::UnexpectedToken, range(it), "expected a requirement flag like :typing");
+        continue;
+      }
+      std::string kk = key(it);
+      if (!kk.empty() && kk[0] != ':' && contains(kRequirements, ":" + kk)) {
+        diags_.report(DiagId::UnknownRequirement, range(it),
+                      fmt::format("requirement '{}' must start with ':'", text(it)))
+            .fixit({sx_.file, node(it).begin, node(it).begin}, ":");
+        out.push_back(Name{":" + std::string(text(it)), ":" + kk, range(it)});
+        continue;
+      }
+      if (!contains(kRequirements, kk)) {
+        auto& d = diags_.report(DiagId::UnknownRequirement, range(it),
+                                fmt::format("unknown requirement '{}'", text(it)));
+        if (auto s = closest_match(kk, as_views(kRequirements))) {
+          d.message += fmt::format("; did you mean '{}'?", *s);
+          d.fixit(range(it), std::string(*s));
+        }
+        continue;
+      }
+      out.push_back(make_name(it));
+    }
+    return out;
+  }
+
+  void parse_domain(Domain& dom, const std::vector<std::uint32_t>& sections) {
+    for (std::uint32_t sec : sections) {
+      if (!is_list(sec) || node(sec).child_count == 0 || !is_keyword(kids(sec)[0])) {
+        diags_.report(DiagId::MalformedSection, range(sec),
+                      is_list(sec) ? "expected a section like (:predicates ...)"
+                                   : fmt::format("unexpected '{}' in the domain; sections are "
+                                                 "lists like (:action ...)",
+                                                 text(sec)));
+        continue;
+      }
+      auto items = kids(sec);
+      Name kw = make_name(items[0]);
+      const bool repeatable = kw.key == ":action" || kw.key == ":durative-action" ||
+                              kw.key == ":derived" || kw.key == ":axiom";
+      if (!contains(kDomainSections, kw.key)) {
+        auto& d = diags_.report(DiagId::UnknownSection, kw.range,
+                                fmt::format("unknown domain section '{}'", kw.text));
+        if (auto s = closest_match(kw.key, as_views(kDomainSections))) {
+          d.message += fmt::format("; did you mean '{}'?", *s);
+          d.fixit(kw.range, std::string(*s));
+        }
+        if (contains(kProblemSections, kw.key))
+          d.note(fmt::format("'{}' belongs in a problem file", kw.text));
+        continue;
+      }
+      if (!repeatable && check_duplicate(dom.sections, kw, sec)) continue;
+      if (repeatable) dom.sections.push_back(Section{kw, range(sec)});
+
+      if (kw.key == ":requirements") {
+        dom.requirements = parse_requirements(items);
+        dom.requirements_range = range(sec);
+      } else if (kw.key == ":types") {
+        dom.types = parse_typed_list(items, 1, false, "(:types ...)");
+      } else if (kw.key == ":constants") {
+        dom.constants = parse_typed_list(items, 1, false, "(:constants ...)");
+      } else if (kw.key == ":predicates") {
+        for (std::size_t k = 1; k < items.size(); ++k)
+          if (auto p = parse_predicate_decl(items[k], "(:predicates ...)")) dom.predicates.push_back(std::move(*p));
+      } else if (kw.key == ":functions") {
+        parse_functions(dom, items);
+      } else if (kw.key == ":attributes") {
+        parse_attributes(dom, items);
+      } else if (kw.key == ":derived" || kw.key == ":axiom") {
+        parse_derived(dom, sec, items);
+      } else if (kw.key == ":action" || kw.key == ":durative-action") {
+        parse_action(dom, sec, items, kw.key == ":durative-action");
+      }
+      // :constraints is accepted and ignored (PDDL3 trajectory constraints).
+    }
+  }
+
+  std::optional<PredicateDecl> parse_predicate_decl(std::uint32_t it, std::string_view what) {
+    if (!is_list(it) || node(it).child_count == 0 || !is_atom(kids(it)[0]) ||
+        is_variable(kids(it)[0])) {
+      diags_.report(DiagId::MalformedSection, range(it),
+                    fmt::format("expected (NAME ?param - type ...) in {}", what));
+      return std::nullopt;
+    }
+    auto e = kids(it);
+    PredicateDecl p;
+    p.name = make_name(e[0]);
+    p.params = parse_typed_list(e, 1, true, fmt::format("the parameters of '{}'", p.name.text));
+    p.range = range(it);
+    return p;
+  }
+
+  void parse_functions(Domain& dom, const std::vector<std::uint32_t>& items) {
+    for (std::size_t k = 1; k < items.size(); ++k) {
+      std::uint32_t it = items[k];
+      if (is_atom(it) && text(it) == "-") {
+        if (k + 1 < items.size() && is_atom(items[k + 1])) {
+          Name ty = make_name(items[++k]);
+          for (auto f = dom.functions.rbegin(); f != dom.functions.rend() && !f->type; ++f) f->type = ty;
+        } else {
+          diags_.report(DiagId::MissingTypeAfterDash, range(it), "'-' must be followed by a type");
+        }
+        continue;
+      }
+      auto p = parse_predicate_decl(it, "(:functions ...)");
+      if (!p) continue;
+      FunctionDecl f;
+      f.name = std::move(p->name);
+      f.params = std::move(p->params);
+      f.range = p->range;
+      dom.functions.push_back(std::move(f));
+    }
+  }
+
+  void parse_attributes(Domain& dom, const std::vector<std::uint32_t>& items) {
+    std::size_t first_untyped = dom.attributes.size();
+    for (std::size_t k = 1; k < items.size(); ++k) {
+      std::uint32_t it = items[k];
+      if (is_atom(it) && text(it) == "-") {
+        if (k + 1 < items.size() && is_atom(items[k + 1]) && !is_variable(items[k + 1])) {
+          Name kind = make_name(items[++k]);
+          if (first_untyped == dom.attributes.size())
+            diags_.report(DiagId::UnexpectedToken, range(it), "'- KIND' with no attribute before it");
+          for (std::size_t j = first_untyped; j < dom.attributes.size(); ++j) {
+            dom.attributes[j].kind = kind;
+            dom.attributes[j].range = source::join(dom.attributes[j].range, kind.range);
+          }
+          first_untyped = dom.attributes.size();
+        } else {
+          diags_.report(DiagId::MissingTypeAfterDash, range(it),
+                        "'-' must be followed by an attribute kind: point, line, plane or frame");
+        }
+        continue;
+      }
+      auto p = parse_predicate_decl(it, "(:attributes ...)");
+      if (!p) continue;
+      AttributeDecl a;
+      a.name = std::move(p->name);
+      a.params = std::move(p->params);
+      a.range = p->range;
+      dom.attributes.push_back(std::move(a));
+    }
+    // Attributes left without "- KIND" keep an empty kind; sema reports them.
+  }
+
+  void parse_derived(Domain& dom, std::uint32_t sec, const std::vector<std::uint32_t>& items) {
+    if (items.size() < 3) {
+      diags_.report(DiagId::MalformedSection, range(sec), "expected (:derived (PRED ?x ...) FORMULA)");
+      return;
+    }
+    auto head = parse_predicate_decl(items[1], "(:derived ...)");
+    if (!head) return;
+    DerivedDecl d;
+    d.head = std::move(*head);
+    std::size_t next = 2;
+    d.body = parse_formula_value(items, next);
+    for (; next < items.size(); ++next)
+      diags_.report(DiagId::UnexpectedToken, range(items[next]),
+                    "unexpected extra formula in (:derived ...); combine them with (and ...)");
+    d.range = range(sec);
+    dom.derived.push_back(std::move(d));
+  }
+
+  // The value after an action keyword: normally one element, but the paper writes
+  // `not(p)` as two (the symbol `not` and a list): take both and repair.
+  std::unique_ptr<Formula> parse_formula_value(const std::vector<std::uint32_t>& items,
+                                               std::size_t& k) {
+    std::uint32_t it = items[k];
+    if (is_atom(it) && key(it) == "not" && k + 1 < items.size() && is_list(items[k + 1])) {
+      k += 2;
+      return prefix_not(it, items[k - 1]);
+    }
+    ++k;
+    return parse_formula(it);
+  }
+
+  void parse_action(Domain& dom, std::uint32_t sec, const std::vector<std::uint32_t>& items,
+                    bool durative) {
+    Action act;
+    act.durative = durative;
+    act.range = range(sec);
+    std::size_t k = 1;
+    if (k < items.size() && is_atom(items[k]) && !is_keyword(items[k]) && !is_variable(items[k])) {
+      act.name = make_name(items[k]);
+      act.name_range = range(items[k]);
+      ++k;
+    } else {
+      diags_.report(DiagId::MalformedSection, range(items[0]),
+                    fmt::format("'{}' needs a name: ({} NAME :parameters ...)", text(items[0]),
+                                text(items[0])));
+    }
+    std::vector<Name> seen;
+    while (k < items.size()) {
+      std::uint32_t it = items[k];
+      if (!is_keyword(it)) {
+        diags_.report(DiagId::UnexpectedToken, range(it),
+                      fmt::format("expected an action keyword (:parameters, :precondition, "
+                                  ":effect, :motion), got '{}'",
+                                  is_list(it) ? "(...)" : text(it)))
+            .note("a missing ')' earlier can also cause this");
+        ++k;
+        continue;
+      }
+      Name kw = make_name(it);
+      ++k;
+      if (!contains(kActionKeys, kw.key)) {
+        auto& d = diags_.report(DiagId::UnknownSection, kw.range,
+                                fmt::format("unknown action keyword '{}'", kw.text));
+        if (auto s = closest_match(kw.key, as_views(kActionKeys))) {
+          d.message += fmt::format("; did you mean '{}'?", *s);
+          d.fixit(kw.range, std::string(*s));
+        }
+        if (contains(kDomainSections, kw.key))
+          d.note(fmt::format("'{}' is a domain section: is a ')' missing before it?", kw.text));
+        if (k < items.size() && !is_keyword(items[k])) ++k;
+        continue;
+      }
+      bool dup = false;
+      for (const auto& s : seen)
+        if (s.key == kw.key) {
+          diags_.report(DiagId::DuplicateSection, kw.range,
+                        fmt::format("'{}' given twice in action '{}'", kw.text, act.name.text))
+              .label(s.range, "first given here");
+          dup = true;
+        }
+      seen.push_back(kw);
+      if (k >= items.size() || is_keyword(items[k])) {
+        diags_.report(DiagId::MissingValue, kw.range, fmt::format("'{}' has no value", kw.text));
+        continue;
+      }
+      if (kw.key == ":parameters" || kw.key == ":vars") {
+        std::uint32_t v = items[k++];
+        if (!is_list(v)) {
+          diags_.report(DiagId::ExpectedList, range(v), "expected (?param - type ...) after :parameters");
+          continue;
+        }
+        if (!dup) {
+          act.params = parse_typed_list(kids(v), 0, true, "the parameters");
+          act.params_range = range(v);
+        }
+      } else if (kw.key == ":precondition" || kw.key == ":condition") {
+        auto f = parse_formula_value(items, k);
+        if (!dup) act.precondition = std::move(f);
+      } else if (kw.key == ":effect") {
+        auto f = parse_formula_value(items, k);
+        if (!dup) act.effect = std::move(f);
+      } else if (kw.key == ":duration") {
+        ++k;  // (= ?duration X): parsed as a value, not evaluated
+      } else if (kw.key == ":motion") {
+        Motion m = parse_motion(items, k);
+        m.keyword = kw.range;
+        if (!dup) act.motion = std::move(m);
+      }
+    }
+    dom.actions.push_back(std::move(act));
+  }
+
+  // ---- formulas -----------------------------------------------------------
+  std::unique_ptr<Formula> make(FormulaKind kind, std::uint32_t at) {
+    auto f = std::make_unique<Formula>();
+    f->kind = kind;
+    f->range = range(at);
+    return f;
+  }
+
+  // `not(p ...)` / `not (p ...)`: two elements that mean (not (p ...)).
+  std::unique_ptr<Formula> prefix_not(std::uint32_t not_atom, std::uint32_t list) {
+    const SNode& a = node(not_atom);
+    const SNode& l = node(list);
+    auto& d = diags_.report(DiagId::PrefixNot, {sx_.file, a.begin, l.end},
+                            fmt::format("write '(not {})' instead of 'not{}'", text(list),
+                                        std::string_view(sx_.text).substr(a.end, l.end - a.end)));
+    d.note("in PDDL every operator goes inside the parentheses: (not (p ?x))");
+    // Two insertions, so that fix-its inside the list (nested terms) stay independent.
+    d.fixit({sx_.file, a.begin, a.begin}, "(");
+    if (l.begin == a.end) d.fixit({sx_.file, a.end, a.end}, " ");
+    d.fixit({sx_.file, l.end, l.end}, ")");
+    auto f = std::make_unique<Formula>();
+    f->kind = FormulaKind::kNot;
+    f->head = make_name(not_atom);
+    f->range = {sx_.file, a.begin, l.end};
+    f->recovered = true;
+    f->children.push_back(parse_formula(list));
+    return f;
+  }
+
+  // Parses the children of an n-ary connective (and/or or a bare list) from index `from`.
+  void parse_children(Formula& f, const std::vector<std::uint32_t>& e, std::size_t from) {
+    for (std::size_t k = from; k < e.size();) {
+      if (is_atom(e[k]) && key(e[k]) == "not" && k + 1 < e.size() && is_list(e[k + 1])) {
+        f.children.push_back(prefix_not(e[k], e[k + 1]));
+        k += 2;
+        continue;
+      }
+      if (is_atom(e[k])) {
+        diags_.report(DiagId::UnexpectedToken, range(e[k]),
+                      fmt::format("expected a formula in parentheses, got '{}'", text(e[k])))
+            .note(is_keyword(e[k]) ? "a missing ')' before this keyword can also cause this"
+                                   : "atoms are written (predicate arg ...)");
+        ++k;
+        continue;
+      }
+      f.children.push_back(parse_formula(e[k]));
+      ++k;
+    }
+  }
+
+  std::vector<TypedName> parse_quantified_vars(std::uint32_t it, std::string_view what) {
+    if (!is_list(it)) {
+      diags_.report(DiagId::ExpectedList, range(it), fmt::format("expected (?x - type ...) after {}", what));
+      return {};
+    }
+    return parse_typed_list(kids(it), 0, true, fmt::format("the variables of {}", what));
+  }
+
+  Term parse_term(std::uint32_t it, bool numeric) {
+    Term t;
+    t.range = range(it);
+    if (is_atom(it)) {
+      std::string_view s = text(it);
+      if (numeric && looks_numeric(s)) {
+        t.kind = Term::Kind::kNumber;
+        if (!parse_number(s, t.number) || !std::isfinite(t.number))
+          diags_.report(DiagId::BadNumber, range(it), fmt::format("'{}' is not a valid number", s));
+        t.name = make_name(it);
+        return t;
+      }
+      t.kind = is_variable(it) ? Term::Kind::kVariable : Term::Kind::kName;
+      t.name = make_name(it);
+      return t;
+    }
+    auto e = kids(it);
+    if (numeric) {
+      // (f args) or an arithmetic expression (+ a b).
+      t.kind = Term::Kind::kFunction;
+      if (e.empty() || !is_atom(e[0])) {
+        diags_.report(DiagId::ExpectedName, range(it), "expected (FUNCTION ARG...) or an arithmetic expression");
+        return t;
+      }
+      DepthGuard g(depth_);
+      if (too_deep(it)) return t;
+      t.name = make_name(e[0]);
+      std::string op = key(e[0]);
+      bool arith = op == "+" || op == "-" || op == "*" || op == "/";
+      for (std::size_t k = 1; k < e.size(); ++k) t.args.push_back(parse_term(e[k], arith));
+      return t;
+    }
+    // A list where an object belongs: the paper writes (free (manip)), (on (?s ?t)).
+    t.kind = Term::Kind::kNested;
+    bool all_atoms = !e.empty();
+    for (auto c : e) all_atoms = all_atoms && is_atom(c);
+    auto& d = diags_.report(DiagId::NestedTerm, range(it),
+                            fmt::format("'{}' is a list, but arguments are ?variables or object names",
+                                        text(it)));
+    if (all_atoms) {
+      std::string inner;
+      for (auto c : e) inner += (inner.empty() ? "" : " ") + std::string(text(c));
+      d.message += fmt::format("; write '{}'", inner);
+      d.fixit(range(it), inner);
+      for (auto c : e) t.args.push_back(parse_term(c, false));
+    } else {
+      d.note("remove the inner parentheses");
+    }
+    return t;
+  }
+
+  std::unique_ptr<Formula> parse_formula(std::uint32_t it) {
+    DepthGuard g(depth_);
+    if (too_deep(it)) return make(FormulaKind::kEmpty, it);
+    if (is_atom(it)) {
+      diags_.report(DiagId::UnexpectedToken, range(it),
+                    fmt::format("expected a formula in parentheses, got '{}'", text(it)));
+      auto f = make(FormulaKind::kEmpty, it);
+      f->recovered = true;
+      return f;
+    }
+    auto e = kids(it);
+    if (e.empty()) return make(FormulaKind::kEmpty, it);
+    if (is_list(e[0]) && (node(e[0]).child_count == 0 || is_list(kids(e[0])[0]))) {
+      // `((( ...` is not the paper's dialect but stray parentheses: one diagnostic for the
+      // whole thing, without descending (that would repeat it at every level).
+      diags_.report(DiagId::UnexpectedToken, {sx_.file, node(it).begin, node(e[0]).begin + 1},
+                    "too many parentheses: a formula starts with a predicate or an operator")
+          .note("remove the extra '('");
+      auto f = make(FormulaKind::kEmpty, it);
+      f->recovered = true;
+      return f;
+    }
+    if (is_list(e[0])) {
+      // Bare list ((a) (b)): the paper's conjunction without `and`.
+      diags_.report(DiagId::BareList, {sx_.file, node(it).begin, node(it).begin + 1},
+                    "a list of formulas needs 'and': write (and (...) (...))")
+          .fixit({sx_.file, node(it).begin + 1, node(it).begin + 1}, "and ");
+      auto f = make(FormulaKind::kAnd, it);
+      f->recovered = true;
+      parse_children(*f, e, 0);
+      return f;
+    }
+    std::string head = key(e[0]);
+    Name head_name = make_name(e[0]);
+    if (is_variable(e[0])) {
+      diags_.report(DiagId::ExpectedName, range(e[0]),
+                    fmt::format("'{}' is a variable; a formula starts with a predicate or an "
+                                "operator like and/not",
+                                text(e[0])));
+      return make(FormulaKind::kEmpty, it);
+    }
+    auto f = make(FormulaKind::kAtom, it);
+    f->head = head_name;
+    auto expect_count = [&](std::size_t n, std::string_view shape) {
+      if (e.size() - 1 != n)
+        diags_.report(DiagId::MalformedSection, range(it),
+                      fmt::format("'{}' takes {} argument{}: {}", text(e[0]), n, n == 1 ? "" : "s", shape));
+    };
+    if (head == "and" || head == "or") {
+      f->kind = head == "and" ? FormulaKind::kAnd : FormulaKind::kOr;
+      parse_children(*f, e, 1);
+    } else if (head == "not") {
+      f->kind = FormulaKind::kNot;
+      expect_count(1, "(not FORMULA)");
+      if (e.size() >= 2) {
+        if (is_atom(e[1]) && key(e[1]) == "not" && e.size() >= 3 && is_list(e[2]))
+          f->children.push_back(prefix_not(e[1], e[2]));
+        else
+          f->children.push_back(parse_formula(e[1]));
+      }
+    } else if (head == "imply") {
+      f->kind = FormulaKind::kImply;
+      expect_count(2, "(imply CONDITION CONSEQUENCE)");
+      for (std::size_t k = 1; k < e.size() && k <= 2; ++k) f->children.push_back(parse_formula(e[k]));
+    } else if (head == "exists" || head == "forall") {
+      f->kind = head == "exists" ? FormulaKind::kExists : FormulaKind::kForall;
+      expect_count(2, fmt::format("({} (?x - type) FORMULA)", head));
+      if (e.size() >= 2) f->vars = parse_quantified_vars(e[1], head);
+      if (e.size() >= 3) f->children.push_back(parse_formula(e[2]));
+    } else if (head == "when") {
+      f->kind = FormulaKind::kWhen;
+      expect_count(2, "(when CONDITION EFFECT)");
+      for (std::size_t k = 1; k < e.size() && k <= 2; ++k) f->children.push_back(parse_formula(e[k]));
+    } else if (head == "at" && e.size() >= 2 && is_atom(e[1]) &&
+               (key(e[1]) == "start" || key(e[1]) == "end") && e.size() == 3 && is_list(e[2])) {
+      f->kind = FormulaKind::kTimed;
+      f->head.text = fmt::format("at {}", text(e[1]));
+      f->head.key = "at " + key(e[1]);
+      f->children.push_back(parse_formula(e[2]));
+    } else if (head == "over" && e.size() == 3 && is_atom(e[1]) && key(e[1]) == "all") {
+      f->kind = FormulaKind::kTimed;
+      f->head.text = "over all";
+      f->head.key = "over all";
+      f->children.push_back(parse_formula(e[2]));
+    } else if (head == "preference") {
+      f->kind = FormulaKind::kPreference;
+      if (e.size() >= 2) f->children.push_back(parse_formula(e.back()));
+    } else if (head == "<" || head == "<=" || head == ">" || head == ">=" ||
+               (head == "=" && (e.size() == 3 && (is_list(e[1]) || is_list(e[2]) ||
+                                                   looks_numeric(text(e[1])) ||
+                                                   looks_numeric(text(e[2])))))) {
+      f->kind = FormulaKind::kCompare;
+      expect_count(2, fmt::format("({} EXPRESSION EXPRESSION)", head));
+      for (std::size_t k = 1; k < e.size(); ++k) f->args.push_back(parse_term(e[k], true));
+    } else if (head == "=") {
+      f->kind = FormulaKind::kEquals;
+      expect_count(2, "(= TERM TERM)");
+      for (std::size_t k = 1; k < e.size(); ++k) f->args.push_back(parse_term(e[k], false));
+    } else if (head == "increase" || head == "decrease" || head == "assign" ||
+               head == "scale-up" || head == "scale-down") {
+      f->kind = FormulaKind::kAssign;
+      expect_count(2, fmt::format("({} (FUNCTION ...) EXPRESSION)", head));
+      for (std::size_t k = 1; k < e.size(); ++k) f->args.push_back(parse_term(e[k], true));
+    } else if (is_keyword(e[0])) {
+      diags_.report(DiagId::UnknownFormula, range(e[0]),
+                    fmt::format("'{}' cannot start a formula; is a ')' missing before it?", text(e[0])));
+      f->kind = FormulaKind::kEmpty;
+    } else {
+      f->kind = FormulaKind::kAtom;
+      for (std::size_t k = 1; k < e.size(); ++k) {
+        if (is_keyword(e[k])) {
+          diags_.report(DiagId::UnexpectedToken, range(e[k]),
+                        fmt::format("unexpected '{}' inside ({} ...); is a ')' missing before it?",
+                                    text(e[k]), text(e[0])));
+          break;
+        }
+        f->args.push_back(parse_term(e[k], false));
+      }
+    }
+    return f;
+  }
+
+  // ---- motion -------------------------------------------------------------
+  Motion parse_motion(const std::vector<std::uint32_t>& items, std::size_t& k) {
+    Motion m;
+    std::uint32_t it = items[k++];
+    m.range = range(it);
+    if (!is_list(it)) {
+      diags_.report(DiagId::ExpectedList, range(it),
+                    "expected a descriptor call like (direction-of ?o axis) after :motion");
+      return m;
+    }
+    auto e = kids(it);
+    if (e.empty()) return m;  // empty :motion: sema reports it
+    if (is_list(e[0])) {
+      diags_.report(DiagId::BareList, {sx_.file, node(it).begin, node(it).begin + 1},
+                    "several descriptor calls need 'and': write (and (...) (...))")
+          .fixit({sx_.file, node(it).begin + 1, node(it).begin + 1}, "and ");
+      for (auto c : e) parse_motion_call(c, m);
+      return m;
+    }
+    if (is_atom(e[0]) && key(e[0]) == "and") {
+      for (std::size_t j = 1; j < e.size(); ++j) parse_motion_call(e[j], m);
+      return m;
+    }
+    parse_motion_call(it, m);
+    return m;
+  }
+
+  void parse_motion_call(std::uint32_t it, Motion& m) {
+    if (!is_list(it)) {
+      diags_.report(DiagId::UnexpectedToken, range(it),
+                    fmt::format("expected a descriptor call in parentheses, got '{}'", text(it)));
+      return;
+    }
+    auto e = kids(it);
+    if (e.empty() || !is_atom(e[0]) || is_variable(e[0])) {
+      diags_.report(DiagId::ExpectedName, range(it),
+                    "expected (DESCRIPTOR ?object attribute), e.g. (direction-of ?o axis)");
+      return;
+    }
+    if (text(e[0]) == "*") {
+      // (* WEIGHT CALL)
+      double w = 0;
+      if (e.size() != 3 || !is_atom(e[1]) || !parse_number(text(e[1]), w) || !std::isfinite(w) ||
+          w < 0 || !is_list(e[2])) {
+        diags_.report(DiagId::MalformedSection, range(it),
+                      "a weighted call is written (* WEIGHT (DESCRIPTOR ...)) with a "
+                      "non-negative number");
+        if (e.size() == 3 && is_list(e[2])) parse_motion_call(e[2], m);
+        return;
+      }
+      std::size_t before = m.calls.size();
+      parse_motion_call(e[2], m);
+      if (m.calls.size() > before) {
+        m.calls.back().weight = w;
+        m.calls.back().has_weight = true;
+        m.calls.back().weight_range = range(it);
+      }
+      return;
+    }
+    MotionCall call;
+    call.descriptor = make_name(e[0]);
+    call.range = range(it);
+    for (std::size_t j = 1; j < e.size(); ++j) {
+      MotionArg a;
+      a.range = range(e[j]);
+      if (is_list(e[j])) {
+        diags_.report(DiagId::NestedTerm, range(e[j]),
+                      "descriptor arguments are a ?parameter, an attribute name or a number, "
+                      "not a list");
+        continue;
+      }
+      a.name = make_name(e[j]);
+      if (is_variable(e[j])) {
+        a.kind = MotionArg::Kind::kVariable;
+      } else if (looks_numeric(text(e[j]))) {
+        a.kind = MotionArg::Kind::kNumber;
+        if (!parse_number(text(e[j]), a.number) || !std::isfinite(a.number))
+          diags_.report(DiagId::BadNumber, range(e[j]), fmt::format("'{}' is not a valid number", text(e[j])));
+      } else {
+        a.kind = MotionArg::Kind::kName;
+      }
+      call.args.push_back(std::move(a));
+    }
+    m.calls.push_back(std::move(call));
+  }
+
+  // ---- problems -----------------------------------------------------------
+  void parse_problem(Problem& prob, const std::vector<std::uint32_t>& sections) {
+    for (std::uint32_t sec : sections) {
+      if (!is_list(sec) || node(sec).child_count == 0 || !is_keyword(kids(sec)[0])) {
+        diags_.report(DiagId::MalformedSection, range(sec),
+                      is_list(sec) ? "expected a section like (:init ...)"
+                                   : fmt::format("unexpected '{}' in the problem", text(sec)));
+        continue;
+      }
+      auto items = kids(sec);
+      Name kw = make_name(items[0]);
+      if (!contains(kProblemSections, kw.key)) {
+        auto& d = diags_.report(DiagId::UnknownSection, kw.range,
+                                fmt::format("unknown problem section '{}'", kw.text));
+        if (auto s = closest_match(kw.key, as_views(kProblemSections))) {
+          d.message += fmt::format("; did you mean '{}'?", *s);
+          d.fixit(kw.range, std::string(*s));
+        }
+        if (contains(kDomainSections, kw.key))
+          d.note(fmt::format("'{}' belongs in a domain file", kw.text));
+        continue;
+      }
+      if (check_duplicate(prob.sections, kw, sec)) continue;
+      if (kw.key == ":domain") {
+        if (items.size() == 2 && is_atom(items[1]))
+          prob.domain_name = make_name(items[1]);
+        else
+          diags_.report(DiagId::MalformedSection, range(sec), "expected (:domain NAME)");
+      } else if (kw.key == ":requirements") {
+        prob.requirements = parse_requirements(items);
+      } else if (kw.key == ":objects") {
+        prob.objects = parse_typed_list(items, 1, false, "(:objects ...)");
+      } else if (kw.key == ":init") {
+        for (std::size_t k = 1; k < items.size(); ++k) {
+          if (is_atom(items[k])) {
+            diags_.report(DiagId::UnexpectedToken, range(items[k]),
+                          fmt::format("expected a fact like (on a b) in :init, got '{}'", text(items[k])));
+            continue;
+          }
+          InitFact fact;
+          fact.range = range(items[k]);
+          fact.fact = parse_formula(items[k]);
+          prob.init.push_back(std::move(fact));
+        }
+      } else if (kw.key == ":goal") {
+        if (items.size() >= 2) {
+          std::size_t k = 1;
+          prob.goal = parse_formula_value(items, k);
+          for (; k < items.size(); ++k)
+            diags_.report(DiagId::UnexpectedToken, range(items[k]),
+                          "unexpected extra goal; combine goals with (and ...)");
+        }
+      } else if (kw.key == ":metric") {
+        prob.metric = range(sec);
+      }
+    }
+  }
+
+  const SExprFile& sx_;
+  diag::DiagnosticEngine& diags_;
+  int depth_ = 0;
+  bool reported_depth_ = false;
+};
+
+}  // namespace
+
+ParsedFile parse_file(const source::SourceManager& sm, source::FileId file,
+                      diag::DiagnosticEngine& diags) {
+  SExprFile sx = read_sexprs(sm, file, diags);
+  Parser p(sx, diags);
+  return p.parse();
+}
+
+}  // namespace mdesc::syntax
