@@ -1,0 +1,80 @@
+#pragma once
+// Recognizers (descriptors.md, "From descriptors to a recognized action"): turn each sample's
+// per-action motion costs into a belief over the feasible actions. They see only numbers, not
+// geometry or PDDL: the engine (engine.hpp) computes the costs and keeps the feasible set.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace mdesc::recognize {
+
+enum class RecognizerKind : std::uint8_t { kArgmax, kBayes, kMaxent };
+
+/// "argmax", "bayes", "maxent".
+std::string_view recognizer_name(RecognizerKind k);
+std::optional<RecognizerKind> parse_recognizer(std::string_view s);
+
+/// Every tunable of the recognizers, with the documented defaults (docs/recognition.md).
+struct RecognizerParams {
+  double beta = 8.0;        ///< bayes/argmax: evidence weight per unit cost (1)
+  double tau = 0.5;         ///< bayes: belief decay time constant (s); g = exp(-dt/tau)
+  double maxent_beta = 40;  ///< maxent: rationality per metre of detour (1/m)
+  double maxent_tau = 0;    ///< maxent: decay toward uniform (s); 0 = no decay (the baseline's)
+  double max_probability = 0.99;  ///< maxent: cap on any goal's probability (ada_assistance_policy)
+  double threshold = 0.5;   ///< intention needs at least this probability (bayes, maxent)
+  double lambda = 0.0;      ///< proximity term weight added to C_t (1)
+  double d0 = 0.1;          ///< proximity term scale (m)
+};
+
+/// What one sample says about one feasible action.
+struct ActionEvidence {
+  /// Combined motion cost C_t(a) in [0, 1 + lambda] (descriptor costs plus the proximity
+  /// term); nullopt when no call was defined in this sample or the action has no :motion.
+  std::optional<double> cost;
+  /// maxent: the goal point g_W (m): closest point of the first direction-of target.
+  std::optional<Eigen::Vector3d> goal_W;
+};
+
+/// One sample as the recognizers see it.
+struct SampleEvidence {
+  double dt = 0.01;                               ///< s since the previous sample (>= 0)
+  Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();  ///< end-effector position (m)
+  Eigen::Vector3d i_W = Eigen::Vector3d::Zero();   ///< commanded step v dt (m)
+  bool linear_idle = true;
+  std::span<const ActionEvidence> actions;         ///< one per feasible action, engine order
+};
+
+/// A belief over the current feasible set; probabilities sum to 1.
+class Recognizer {
+ public:
+  virtual ~Recognizer() = default;
+  /// Restarts uniform over `n` feasible actions (after a commit or a gap).
+  virtual void reset(std::size_t n) = 0;
+  /// Folds one sample into the belief. `e.actions.size()` must equal the reset size.
+  virtual void update(const SampleEvidence& e) = 0;
+  /// P(a) per feasible action, in engine order.
+  std::span<const double> probabilities() const { return p_; }
+  /// The intention: the most probable action if it passes the recognizer's rule.
+  virtual std::optional<std::size_t> intention() const;
+  RecognizerKind kind() const { return kind_; }
+
+ protected:
+  Recognizer(RecognizerKind kind, const RecognizerParams& params) : kind_(kind), params_(params) {}
+  /// Index of the largest probability (lowest index on ties: deterministic).
+  std::optional<std::size_t> top() const;
+  RecognizerKind kind_;
+  RecognizerParams params_;
+  std::vector<double> p_;
+};
+
+std::unique_ptr<Recognizer> make_recognizer(RecognizerKind kind, const RecognizerParams& params);
+
+/// In place: x -= logsumexp(x), then p = exp(x). Robust to -inf entries and to all-equal input.
+void normalize_log(std::span<double> log_belief, std::span<double> p);
+
+}  // namespace mdesc::recognize
