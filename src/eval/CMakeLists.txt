@@ -1,0 +1,1 @@
+mdesc_add_module(eval SOURCES metrics.cpp)
