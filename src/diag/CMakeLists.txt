@@ -1,1 +1,5 @@
-mdesc_add_module(diag SOURCES diagnostic.cpp suggest.cpp DEPS mdesc::source PUBLIC_DEPS fmt::fmt)
+mdesc_add_module(diag
+  SOURCES diagnostic.cpp fixit.cpp render_json.cpp render_sarif.cpp render_text.cpp render_util.cpp
+          suggest.cpp
+  DEPS mdesc::source nlohmann_json::nlohmann_json
+  PUBLIC_DEPS fmt::fmt)

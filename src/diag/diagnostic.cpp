@@ -49,6 +49,8 @@ const DiagInfo& info(DiagId id) {
 
 std::string code_string(DiagId id) { return fmt::format("MD{:04d}", static_cast<int>(id)); }
 
+std::string flag_name(DiagId id) { return kebab(info(id).name); }
+
 std::optional<DiagId> find_diagnostic(std::string_view s) {
   for (const auto& d : kTable)
     if (iequals(s, code_string(d.id)) || iequals(s, d.name) || iequals(s, kebab(d.name)))

@@ -1,1 +1,1 @@
-target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/diagnostic_test.cpp)
+target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/diagnostic_test.cpp ${CMAKE_CURRENT_LIST_DIR}/render_test.cpp)

@@ -37,6 +37,8 @@ std::span<const DiagInfo> all_diagnostics();
 const DiagInfo& info(DiagId id);
 /// "MD0001".
 std::string code_string(DiagId id);
+/// "unbalanced-open": the name as written after -W and in the man page.
+std::string flag_name(DiagId id);
 /// Looks a kind up by "MD0001", "UnbalancedOpen" or "unbalanced-open"; nullopt if unknown.
 std::optional<DiagId> find_diagnostic(std::string_view code_or_name);
 
