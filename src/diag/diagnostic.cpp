@@ -41,6 +41,15 @@ bool iequals(std::string_view a, std::string_view b) {
 
 std::span<const DiagInfo> all_diagnostics() { return kTable; }
 
+std::string_view severity_name(Severity severity) {
+  switch (severity) {
+    case Severity::kError: return "error";
+    case Severity::kWarning: return "warning";
+    case Severity::kNote: return "note";
+  }
+  return "error";
+}
+
 const DiagInfo& info(DiagId id) {
   for (const auto& d : kTable)
     if (d.id == id) return d;

@@ -36,7 +36,7 @@ Json diagnostic_json(const source::SourceManager& sm, const Diagnostic& d) {
   j["code"] = code_string(d.id);
   j["name"] = flag_name(d.id);
   j["group"] = kind.group;
-  j["severity"] = detail::severity_name(d.severity);
+  j["severity"] = severity_name(d.severity);
   j["message"] = d.message;
   put_range(j, sm, d.range);
   j["labels"] = Json::array();

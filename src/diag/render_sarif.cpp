@@ -20,7 +20,7 @@ constexpr std::string_view kSchema =
 constexpr std::string_view kStdinName = "<stdin>";
 
 /// SARIF's result levels for our severities happen to be spelled the same.
-std::string_view level(Severity s) { return detail::severity_name(s); }
+std::string_view level(Severity s) { return severity_name(s); }
 
 /// A relative path stays a relative URI reference; an absolute one becomes file://.
 /// Bytes outside the unreserved set and '/' are percent-encoded (RFC 3986).

@@ -237,7 +237,7 @@ class TextRenderer {
   void header(source::SourceRange r, Severity severity, std::string_view message,
               std::string_view code) {
     if (r.valid()) out_ += paint(kBold, location(r)) + ' ';
-    out_ += paint(severity_style(severity), fmt::format("{}:", detail::severity_name(severity)));
+    out_ += paint(severity_style(severity), fmt::format("{}:", severity_name(severity)));
     out_ += ' ';
     out_ += severity == Severity::kNote ? std::string(message) : paint(kBold, message);
     if (!code.empty()) out_ += fmt::format(" [{}]", code);

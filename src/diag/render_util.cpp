@@ -26,15 +26,6 @@ std::uint32_t last_line(const source::SourceManager& sm, source::SourceRange ran
   return sm.line_col({range.file, at}).line;
 }
 
-std::string_view severity_name(Severity severity) {
-  switch (severity) {
-    case Severity::kError: return "error";
-    case Severity::kWarning: return "warning";
-    case Severity::kNote: return "note";
-  }
-  return "error";
-}
-
 CodePoint decode_utf8(std::string_view text, std::size_t at) {
   auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
   unsigned char b0 = byte(at);

@@ -26,8 +26,6 @@ Position position(const source::SourceManager& sm, source::FileId file, std::uin
 /// ends on that newline's line), else the line of `begin`.
 std::uint32_t last_line(const source::SourceManager& sm, source::SourceRange range);
 
-std::string_view severity_name(Severity severity);
-
 /// One decoded UTF-8 sequence: `length` is 0 for a byte that does not start a valid
 /// sequence (stray continuation, overlong form, surrogate, beyond U+10FFFF, truncated).
 struct CodePoint {

@@ -15,6 +15,8 @@
 namespace mdesc::diag {
 
 enum class Severity : std::uint8_t { kNote, kWarning, kError };
+/// "note", "warning", "error".
+std::string_view severity_name(Severity severity);
 
 /// Every diagnostic kind, numbered as in diagnostics.def (MD0001 ...).
 enum class DiagId : std::uint16_t {

@@ -1,0 +1,6 @@
+; CRLF line endings are fine.
+; expect-no-diagnostics
+(define (domain d)
+  (:requirements :strips)
+  (:predicates (p))
+  (:action a :parameters () :precondition (p) :effect (not (p))))
