@@ -1,0 +1,19 @@
+#pragma once
+// Private factories of the live module's inputs and arms (factory.cpp picks among them).
+#include <memory>
+#include <string>
+
+#include "mdesc/live/arm.hpp"
+#include "mdesc/live/input.hpp"
+
+namespace mdesc::live::detail {
+
+std::unique_ptr<Input> make_ndjson_input(int fd, std::string name);
+std::unique_ptr<Input> make_replay_input(const std::string& path, std::string& error);
+/// Only in builds with libspnav (MDESC_HAVE_SPACENAV).
+std::unique_ptr<Input> make_spacenav_input(const SpacenavOptions& options, std::string& error);
+/// Only in builds with ROS (MDESC_HAVE_ROS).
+std::unique_ptr<Input> make_ros_input(const RosInputOptions& options, std::string& error);
+std::unique_ptr<Arm> make_ros_arm(const RosArmOptions& options, std::string& error);
+
+}  // namespace mdesc::live::detail

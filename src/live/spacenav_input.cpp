@@ -1,0 +1,114 @@
+// The SpaceMouse through spacenavd and libspnav (live.md). spacenavd sends an event only when a
+// value changes, so the last deflection is latched and the connection itself is the proof of
+// life; a hang-up of the daemon's socket makes the input kLost at once.
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <poll.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include "backends.hpp"
+// Last: spnav.h pulls in Xlib.h, whose macros (Success, None, Status) break Eigen's headers.
+#include <spnav.h>
+
+namespace mdesc::live::detail {
+namespace {
+
+// libspnav keeps its one connection in globals: one input per process.
+std::atomic<bool> g_spnav_in_use{false};
+
+std::string socket_description() {
+  if (const char* env = std::getenv("SPNAV_SOCKET")) return env;
+  return "spacenavd's socket";
+}
+
+class SpacenavInput final : public Input {
+ public:
+  explicit SpacenavInput(const SpacenavOptions& o) : options_(o), where_(socket_description()) {}
+
+  ~SpacenavInput() override {
+    close_connection();
+    g_spnav_in_use.store(false);
+  }
+
+  std::string describe() const override { return fmt::format("spacenav ({})", where_); }
+
+  void poll(Clock::time_point now, InputPoll& out) override {
+    if (out.state != InputState::kActive) return;
+    if (!open_) {
+      lose(out, "not connected to spacenavd");
+      return;
+    }
+    spnav_event ev{};
+    int drained = 0;
+    while (drained < options_.max_events_per_poll && spnav_poll_event(&ev) != 0) {
+      ++drained;
+      if (ev.type == SPNAV_EVENT_MOTION) {
+        const std::array<int, 6> d{ev.motion.x,  ev.motion.y,  ev.motion.z,
+                                   ev.motion.rx, ev.motion.ry, ev.motion.rz};
+        out.command = map_spacenav_motion(d, options_);
+        out.has_command = true;
+        if (!out.command.all_finite()) out.invalid = true;
+      } else if (ev.type == SPNAV_EVENT_BUTTON && ev.button.press) {
+        const int b = ev.button.bnum;
+        if (b >= 0 && static_cast<std::size_t>(b) < options_.buttons.size() &&
+            options_.buttons[static_cast<std::size_t>(b)]) {
+          out.events.push_back(*options_.buttons[static_cast<std::size_t>(b)]);
+        }
+      }
+    }
+    // libspnav reports "no event" both when idle and at end of stream; only the socket tells
+    // them apart. POLLRDHUP is set once the daemon closed its end (killed or stopped).
+    pollfd p{spnav_fd(), POLLIN | POLLRDHUP, 0};
+    if (::poll(&p, 1, 0) > 0 && (p.revents & (POLLRDHUP | POLLHUP | POLLERR | POLLNVAL))) {
+      lose(out, "spacenavd closed the connection");
+      return;
+    }
+    out.last_heard = now;
+  }
+
+  bool connect(std::string& error) {
+    if (spnav_open() == -1) {
+      error = fmt::format("cannot connect to spacenavd ({}); is the daemon running?", where_);
+      return false;
+    }
+    open_ = true;
+    spnav_client_name("mdesc live");
+    // The daemon's socket must not leak into processes started later.
+    fcntl(spnav_fd(), F_SETFD, FD_CLOEXEC);
+    return true;
+  }
+
+ private:
+  void lose(InputPoll& out, std::string why) {
+    out.state = InputState::kLost;
+    out.detail = std::move(why);
+    out.has_command = false;
+    out.command = Twist::zero();
+    close_connection();
+  }
+
+  void close_connection() {
+    if (open_) spnav_close();
+    open_ = false;
+  }
+
+  SpacenavOptions options_;
+  std::string where_;
+  bool open_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Input> make_spacenav_input(const SpacenavOptions& options, std::string& error) {
+  if (g_spnav_in_use.exchange(true)) {
+    error = "only one spacenav input can be open in a process (libspnav has one connection)";
+    return nullptr;
+  }
+  auto in = std::make_unique<SpacenavInput>(options);
+  if (!in->connect(error)) return nullptr;  // the destructor releases the slot
+  return in;
+}
+
+}  // namespace mdesc::live::detail
