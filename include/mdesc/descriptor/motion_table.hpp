@@ -1,0 +1,185 @@
+#pragma once
+// The compiled form of the grounded actions' :motion sections, for scoring every feasible
+// action every sample (descriptors.md, "From descriptors to a recognized action").
+//
+//   GeometryStore   attribute values by (object, attribute), each with its precomputed kernel
+//                   values; a trace "objects" line updates one entry and re-prepares only it.
+//   GroundedCall    one call of one grounded action: descriptor, weight, geometry entry, number.
+//   MotionTable     the actions' calls, with identical calls shared, and cost_actions(), which
+//                   costs a feasible set for one sample into a caller's array, allocating nothing.
+//
+// Example:
+// ```
+// GeometryStore geo;
+// GeometryId axis = geo.add("sponge1", "axis", LineAttr{{.5, .2, 0}, {.5, .2, .04}});
+// MotionTable table;
+// GroundedCall calls[] = {{DescriptorId::kDirectionOf, 1.0, axis},
+//                         {DescriptorId::kPerpendicularTo, 1.0, axis}};
+// ActionIndex pick = table.add_action(calls);
+// CostScratch scratch;
+// std::vector<ActionCost> out(1);
+// table.cost_actions(geo, sample, CostOptions{}, std::span(&pick, 1), out, scratch);
+// ```
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "mdesc/descriptor/cost.hpp"
+#include "mdesc/descriptor/geometry.hpp"
+
+namespace mdesc::descriptor {
+
+/// Index of an (object, attribute) entry of a GeometryStore; stable for the store's life.
+using GeometryId = std::uint32_t;
+/// Index of an action in a MotionTable (the order of add_action calls).
+using ActionIndex = std::uint32_t;
+
+class GeometryStore {
+ public:
+  /// Adds (or, if the pair exists, replaces) the value of object.attribute; returns its id.
+  /// The value must be validated (parse_attribute_json) first.
+  GeometryId add(std::string_view object, std::string_view attribute, const AttributeValue& v);
+  std::optional<GeometryId> find(std::string_view object, std::string_view attribute) const;
+
+  /// Replaces one entry's value from now on and re-prepares only it. The kind must stay the
+  /// same (compiled calls were checked against it): returns false, store unchanged, otherwise.
+  bool update(GeometryId id, const AttributeValue& v);
+
+  /// Sets the reachability model and recomputes every entry's gate.
+  void set_reachability(const ReachabilityModel& m);
+  const ReachabilityModel& reachability() const { return reach_; }
+
+  std::size_t size() const { return entries_.size(); }
+  const AttributeValue& value(GeometryId id) const { return entries_[id].value; }
+  const PreparedGeometry& prepared(GeometryId id) const { return prepared_[id]; }
+  /// All prepared entries, indexed by GeometryId (for batch loops).
+  const PreparedGeometry* prepared_data() const { return prepared_.data(); }
+  AttributeKind kind(GeometryId id) const { return prepared_[id].kind; }
+  /// reachable X for this entry, under the current model (false for lines and planes).
+  bool gate_open(GeometryId id) const { return gate_open_[id] != 0; }
+  const std::string& object_name(GeometryId id) const { return entries_[id].object; }
+  const std::string& attribute_name(GeometryId id) const { return entries_[id].attribute; }
+  /// Incremented by every add/update/set_reachability: lets callers notice changes.
+  std::uint64_t version() const { return version_; }
+
+ private:
+  struct Entry {
+    std::string object, attribute;
+    AttributeValue value;
+  };
+  static std::string key(std::string_view object, std::string_view attribute);
+  void refresh(GeometryId id);
+
+  // What the cost loop reads is kept apart from names and source values, densely packed.
+  std::vector<Entry> entries_;
+  std::vector<PreparedGeometry> prepared_;
+  std::vector<std::uint8_t> gate_open_;
+  std::unordered_map<std::string, GeometryId> index_;
+  ReachabilityModel reach_;
+  std::uint64_t version_ = 0;
+};
+
+/// One descriptor call of one grounded action: `(* weight (id ?obj attr [number]))`.
+struct GroundedCall {
+  DescriptorId id = DescriptorId::kDirectionOf;
+  double weight = 1.0;      ///< w_k >= 0 (descriptors.md; default 1)
+  GeometryId geometry = 0;  ///< the attribute value in the GeometryStore
+  double number = 0.0;      ///< angle-between's degrees; 0 for the others
+};
+
+/// Why a grounded call cannot be compiled, or nullopt if it can: geometry id out of range,
+/// a kind the descriptor does not accept, a negative or non-finite weight or number.
+std::optional<std::string> check_call(const GeometryStore& geo, const GroundedCall& call);
+
+/// Recognizer-level options of the combined cost.
+struct CostOptions {
+  MotionThresholds thresholds;
+  /// Proximity term C += lambda * d / (d + d0), d = distance (m) from p to the action's first
+  /// direction-of target; lambda = 0 turns it off.
+  double lambda = 0.0;
+  double d0 = 0.1;  ///< m
+};
+
+/// How an action fared in one sample.
+enum class Evidence : std::uint8_t {
+  kCost,      ///< `cost` is C_t(a) = sum w_k c_k / sum w_k over the defined calls (+ proximity)
+  kNone,      ///< no call was defined in this sample (or no :motion): no motion evidence
+  kExcluded,  ///< a reachable gate is closed: cost 1 and the action is out
+};
+
+struct ActionCost {
+  double cost = 0.0;  ///< in [0, 1 + lambda]; 1 when excluded, 0 when no evidence
+  Evidence evidence = Evidence::kNone;
+};
+
+/// Per-sample working memory of cost_actions; reuse one per thread. It grows (allocates)
+/// only when the table has grown since its last use.
+class CostScratch {
+ public:
+  CostScratch() = default;
+
+ private:
+  friend class MotionTable;
+  std::vector<double> value_, distance_;
+  std::vector<std::uint32_t> stamp_, todo_;
+  std::vector<std::uint8_t> defined_;
+  std::uint32_t generation_ = 0;
+};
+
+class MotionTable {
+ public:
+  /// Adds one grounded action's calls (in :motion order; gates included) and returns its
+  /// index. Calls must pass check_call against the store used later (std::invalid_argument
+  /// otherwise: a broken invariant, the caller validates first).
+  ActionIndex add_action(std::span<const GroundedCall> calls, const GeometryStore& geo);
+
+  std::size_t action_count() const { return actions_.size(); }
+  /// Number of distinct calls (identical calls of different actions are costed once).
+  std::size_t distinct_calls() const { return slots_.size(); }
+  std::span<const GroundedCall> calls(ActionIndex a) const;
+  /// The geometry of the action's first direction-of call: the proximity target and
+  /// maxent's goal (its closest point to p). nullopt when the action has none.
+  std::optional<GeometryId> first_direction_target(ActionIndex a) const;
+
+  /// Costs the actions `actions` for one sample into out[k] (out.size() >= actions.size()).
+  /// Reads the current geometry of `geo`, so object updates apply at once.
+  void cost_actions(const GeometryStore& geo, const PreparedSample& sample, const CostOptions& opt,
+                    std::span<const ActionIndex> actions, std::span<ActionCost> out,
+                    CostScratch& scratch) const;
+
+  /// Convenience: prepares the sample with opt.thresholds, then as above.
+  void cost_actions(const GeometryStore& geo, const MotionSample& sample, const CostOptions& opt,
+                    std::span<const ActionIndex> actions, std::span<ActionCost> out,
+                    CostScratch& scratch) const;
+
+ private:
+  struct Slot {  // a distinct (descriptor, geometry, number)
+    DescriptorId id;
+    GeometryId geometry;
+    double number;
+  };
+  struct ActionCalls {
+    std::uint32_t begin = 0, count = 0;  // range in calls_ / compiled_
+    std::int32_t direction_slot = -1;    // first direction-of call's slot
+    std::int32_t direction_call = -1;    // ... and its index in calls_
+  };
+  std::uint32_t intern(const GroundedCall& c);
+
+  std::vector<Slot> slots_;
+  std::unordered_map<std::string, std::uint32_t> slot_index_;
+  struct CompiledCall {
+    std::uint32_t slot;
+    bool gate;
+    double weight;
+  };
+  std::vector<GroundedCall> calls_;     // as given, for calls()
+  std::vector<CompiledCall> compiled_;  // parallel to calls_, what the hot loop reads
+  std::vector<ActionCalls> actions_;
+};
+
+}  // namespace mdesc::descriptor
