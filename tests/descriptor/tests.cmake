@@ -1,5 +1,4 @@
 target_sources(mdesc_tests PRIVATE
-  ${CMAKE_CURRENT_LIST_DIR}/../support/alloc_counter.cpp
   ${CMAKE_CURRENT_LIST_DIR}/geometry_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/attribute_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cost_test.cpp
