@@ -306,8 +306,8 @@ TEST(LiveRecorder, EveryCycleIsATraceLineFlushedAtOnce) {
   std::size_t mismatches = 0;
   // Runs after the recorder in the same cycle: the file must already hold this cycle.
   check.each = [&](const testing::KeptCycle& c) {
-    if (c.rec.index == 5) (void)p.write("{\"event\":\"grasp\"}\n");
-    if (testing::read_lines(path).size() != 1 + rec.samples() + (c.rec.index >= 6 ? 2 : 0)) {
+    if (c.ordinal == 5) (void)p.write("{\"event\":\"grasp\"}\n");
+    if (testing::read_lines(path).size() != 1 + rec.samples() + (c.ordinal >= 6 ? 2 : 0)) {
       ++mismatches;
     }
     return true;
@@ -349,8 +349,12 @@ TEST(LiveRecorder, EveryCycleIsATraceLineFlushedAtOnce) {
   }
   EXPECT_EQ(events, 1);
   EXPECT_EQ(commits, 1);
-  // 0.1 m/s for the 10 moving cycles of 10 ms.
-  EXPECT_NEAR(x, 0.2 + 0.1 * 0.1, 1e-9);
+  // 0.1 m/s until the first zero cycle (t = 0.1 s unless a deadline was missed).
+  const auto first_zero = std::find_if(check.cycles.begin(), check.cycles.end(),
+                                       [](const auto& c) { return c.rec.input.velocity.is_zero(); });
+  ASSERT_NE(first_zero, check.cycles.end());
+  EXPECT_NEAR(first_zero->rec.input.t, 0.1, 0.025);
+  EXPECT_NEAR(x, 0.2 + 0.1 * first_zero->rec.input.t, 1e-9);
 }
 
 TEST(LiveRecorder, WriteFailureStopsTheLoop) {

@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "mdesc/live/loop.hpp"
 
 namespace mdesc::live::testing {
@@ -42,6 +44,7 @@ class MovingEngine : public IntentionEngine {
 /// A copy of a CycleRecord that outlives the cycle (events and notices copied).
 struct KeptCycle {
   CycleRecord rec;
+  std::size_t ordinal = 0;  ///< position among the kept cycles (indices skip missed deadlines)
   std::vector<OperatorEvent> events;
   std::vector<std::string> notices;
   Clock::time_point when;
@@ -51,13 +54,22 @@ struct KeptCycle {
 class KeepingSink : public CycleSink {
  public:
   bool on_cycle(const CycleRecord& c) override {
-    KeptCycle k{c, {c.input.events.begin(), c.input.events.end()},
+    KeptCycle k{c, cycles.size(), {c.input.events.begin(), c.input.events.end()},
                 {c.notices.begin(), c.notices.end()}, Clock::now()};
     k.rec.input.events = {};
     k.rec.notices = {};
     cycles.push_back(std::move(k));
     if (each) return each(cycles.back());
     return true;
+  }
+  /// The first cycle that no safety rule zeroed (a late cycle on a loaded machine may be).
+  const KeptCycle& first_without_fault() const {
+    static const KeptCycle kNone{};
+    for (const auto& c : cycles) {
+      if (!c.rec.faults.any()) return c;
+    }
+    ADD_FAILURE() << "every cycle had a fault";
+    return kNone;
   }
   std::vector<KeptCycle> cycles;
   std::function<bool(const KeptCycle&)> each;

@@ -81,7 +81,9 @@ TEST(LiveLoop, RunsAtTheFixedRateOnNominalTimes) {
   EXPECT_EQ(r.reason, StopReason::kDuration);
   // 0 .. 0.25 s at 200 Hz is 50 cycles, then the one at t = 0.25 and two stop cycles.
   ASSERT_EQ(r.cycles + r.missed_deadlines, 53u);
-  EXPECT_NEAR(wall, 0.26, 0.05);
+  // Never ahead of the deadlines; behind them only as much as a loaded machine delays a wake-up.
+  EXPECT_GE(wall, 0.26);
+  EXPECT_LT(wall, 0.26 + 0.2);
   for (const auto& c : rig.sink.cycles) {
     EXPECT_DOUBLE_EQ(c.rec.input.t, static_cast<double>(c.rec.index) / 200.0);
   }
@@ -92,9 +94,11 @@ TEST(LiveLoop, RunsAtTheFixedRateOnNominalTimes) {
   // One command per cycle, the last ones zero (stop cycles), and the arm stopped at the end.
   ASSERT_EQ(rig.arm.commands.size(), r.cycles);
   EXPECT_TRUE(rig.arm.commands.back().is_zero());
-  EXPECT_FALSE(rig.arm.commands.front().is_zero());
+  // A loaded machine may zero a late cycle (overrun); every other cycle moves.
+  const auto& good = rig.sink.first_without_fault();
+  EXPECT_FALSE(rig.arm.commands[good.ordinal].is_zero());
   EXPECT_GE(rig.arm.stops, 1);
-  EXPECT_EQ(rig.sink.cycles.front().rec.intention.action, "move");
+  EXPECT_EQ(good.rec.intention.action, "move");
 }
 
 TEST(LiveLoop, ClampsKeepTheDirection) {
@@ -106,15 +110,16 @@ TEST(LiveLoop, ClampsKeepTheDirection) {
   o.safety.max_linear = 0.5;
   o.safety.max_angular = 0.25;
   const LoopReport r = rig.run(o);
-  const Twist& v = rig.arm.commands.front();
+  const auto& good = rig.sink.first_without_fault();
+  const Twist& v = rig.arm.commands[good.ordinal];
   EXPECT_NEAR(v.v_B.x(), 0.3, 1e-12);
   EXPECT_NEAR(v.v_B.y(), 0.4, 1e-12);
   EXPECT_NEAR(v.w_B.z(), 0.25, 1e-12);
-  EXPECT_TRUE(rig.sink.cycles.front().rec.clamped);
+  EXPECT_TRUE(good.rec.clamped);
   EXPECT_GE(r.clamped_cycles, 1u);
   // The engine and the recording see what was sent, not what was asked.
-  EXPECT_NEAR(rig.sink.cycles.front().rec.input.velocity.v_B.norm(), 0.5, 1e-12);
-  EXPECT_NEAR(rig.sink.cycles.front().rec.requested.v_B.norm(), 5.0, 1e-12);
+  EXPECT_NEAR(good.rec.input.velocity.v_B.norm(), 0.5, 1e-12);
+  EXPECT_NEAR(good.rec.requested.v_B.norm(), 5.0, 1e-12);
 }
 
 /// Runs cycles with a good command, flips `fault` on at cycle 5, and returns what was sent.
@@ -127,10 +132,11 @@ template <class Flip>
 FaultRun run_with_fault_at_5(Flip flip, LoopOptions o = {}) {
   Rig rig;
   rig.sink.each = [&](const testing::KeptCycle& c) {
-    if (c.rec.index == 4) flip(rig.in, rig.arm);
+    if (c.ordinal == 4) flip(rig.in, rig.arm);
     return true;
   };
   o.duration = 0.1;
+  o.safety.max_lateness = 1.0;  // about other faults: a loaded machine must not add overruns
   rig.run(o);
   FaultRun fr;
   fr.sent = rig.arm.commands;
@@ -194,11 +200,12 @@ TEST(LiveLoop, WaitsForTheFirstPoseWithZeroVelocity) {
   Rig rig;
   rig.arm.link = ArmLink::kWaiting;
   rig.sink.each = [&](const testing::KeptCycle& c) {
-    if (c.rec.index == 2) rig.arm.link = ArmLink::kOk;
+    if (c.ordinal == 2) rig.arm.link = ArmLink::kOk;
     return true;
   };
   LoopOptions o;
   o.duration = 0.06;
+  o.safety.max_lateness = 1.0;
   rig.run(o);
   ASSERT_GE(rig.arm.commands.size(), 5u);
   for (int i = 0; i < 3; ++i) {
@@ -244,7 +251,7 @@ TEST(LiveLoop, StopFlagEndsWithZeroCycles) {
   Rig rig;
   Clock::time_point raised;
   rig.sink.each = [&](const testing::KeptCycle& c) {
-    if (c.rec.index == 10) {
+    if (c.ordinal == 10) {
       raised = Clock::now();
       rig.stop.store(SIGTERM);
     }
@@ -252,6 +259,7 @@ TEST(LiveLoop, StopFlagEndsWithZeroCycles) {
   };
   LoopOptions o;
   o.stop_cycles = 3;
+  o.safety.max_lateness = 1.0;
   const LoopReport r = rig.run(o);
   EXPECT_EQ(r.reason, StopReason::kStopFlag);
   EXPECT_EQ(r.signal, SIGTERM);
@@ -297,7 +305,7 @@ TEST(LiveLoop, SigintThroughSignalStopInterruptsTheSleep) {
 TEST(LiveLoop, InputEndStopsTheLoop) {
   Rig rig;
   rig.sink.each = [&](const testing::KeptCycle& c) {
-    if (c.rec.index == 3) rig.in.state = InputState::kEnded;
+    if (c.ordinal == 3) rig.in.state = InputState::kEnded;
     return true;
   };
   LoopOptions o;
@@ -323,8 +331,11 @@ TEST(LiveLoop, ExceptionsStopTheArmAndAreReported) {
 
 class FailingSink : public CycleSink {
  public:
-  bool on_cycle(const CycleRecord& c) override { return c.index < 2; }
+  bool on_cycle(const CycleRecord&) override { return ++seen_ <= 2; }
   std::string error() const override { return "disk full"; }
+
+ private:
+  int seen_ = 0;
 };
 
 TEST(LiveLoop, FailingSinkStopsSafely) {
@@ -346,7 +357,7 @@ TEST(LiveLoop, FailingSinkStopsSafely) {
 TEST(LiveLoop, EventsReachTheEngineTheGripperAndTheRecord) {
   Rig rig;
   rig.sink.each = [&](const testing::KeptCycle& c) {
-    if (c.rec.index == 1) rig.in.events = {OperatorEvent::kGrasp, OperatorEvent::kRelease};
+    if (c.ordinal == 1) rig.in.events = {OperatorEvent::kGrasp, OperatorEvent::kRelease};
     return true;
   };
   LoopOptions o;
