@@ -1,0 +1,146 @@
+#pragma once
+// Declaration tables of one domain: types (with `either` and the implicit `object`),
+// constants, predicates, functions, attributes and actions, keyed by lower-case name.
+// Built once per domain; every later stage can ask "is a cup a graspable?" or "which
+// attributes does a sponge have?" without walking the AST again.
+//
+// The tables point into the AST (names, declarations): the Domain must outlive them.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "mdesc/descriptor/registry.hpp"
+#include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/syntax/ast.hpp"
+
+namespace mdesc::sema {
+
+using source::SourceRange;
+using TypeId = std::uint32_t;
+/// The implicit root type every type descends from.
+inline constexpr TypeId kObjectType = 0;
+/// Stands for a type that could not be resolved (already diagnosed): it is compatible with
+/// everything, so that one unknown type does not cascade into mismatch errors.
+inline constexpr TypeId kUnresolvedType = 0xffffffffu;
+
+/// The alternatives of a typed name: one type, or several for `(either a b)`.
+using TypeSet = std::vector<TypeId>;
+
+struct TypeInfo {
+  std::string_view name;          ///< lower-case
+  const syntax::Name* decl = nullptr;  ///< first declaration; null for `object`
+  std::vector<TypeId> parents;    ///< direct parents (several with `either`); `object` has none
+  bool unresolved_ancestry = false;  ///< a parent was unknown or part of a cycle
+};
+
+struct ConstantInfo {
+  const syntax::TypedName* decl = nullptr;
+  TypeSet types;
+};
+
+/// A predicate or function signature.
+struct SignatureInfo {
+  const syntax::Name* name = nullptr;
+  std::span<const syntax::TypedName> params;
+  std::vector<TypeSet> param_types;
+  SourceRange range;  ///< the whole declaration
+  bool derived = false;
+};
+
+struct AttributeInfo {
+  const syntax::AttributeDecl* decl = nullptr;
+  TypeSet types;                              ///< the type(s) of its one parameter
+  std::optional<descriptor::AttributeKind> kind;  ///< nullopt when the kind was not valid
+};
+
+/// Tables of one domain. Build with `DomainTables::build`.
+class DomainTables {
+ public:
+  /// Builds the tables. With `diags`, also reports the declaration checks (duplicates, unknown
+  /// parent types, type cycles, unknown types in declarations, attribute kinds); pass null to
+  /// build silently (e.g. when a problem is checked against an already checked domain).
+  static DomainTables build(const syntax::Domain& domain, diag::DiagnosticEngine* diags);
+
+  const syntax::Domain& domain() const { return *domain_; }
+
+  // ---- types
+  std::optional<TypeId> find_type(std::string_view key) const;
+  const TypeInfo& type(TypeId id) const { return types_[id]; }
+  std::size_t type_count() const { return types_.size(); }
+  /// Name for messages; "?" for kUnresolvedType.
+  std::string_view type_name(TypeId id) const;
+  /// True when `sub` is `super` or descends from it. Unresolved types are subtypes of everything.
+  bool is_subtype(TypeId sub, TypeId super) const;
+  /// True when a value of one of `actual` may be one of `expected`: some pair is related by
+  /// subtyping in either direction. False only when the two can never overlap.
+  bool compatible(const TypeSet& actual, const TypeSet& expected) const;
+  /// True when every alternative of `actual` is a subtype of some alternative of `expected`.
+  bool subsumed(const TypeSet& actual, const TypeSet& expected) const;
+  /// Resolves the written types of a typed name (empty: `object`); unknown names become
+  /// kUnresolvedType. Does not report.
+  TypeSet resolve(const syntax::TypedName& typed) const;
+  /// "sponge" or "(either cup bottle)".
+  std::string describe(const TypeSet& types) const;
+
+  // ---- constants, predicates, functions
+  const ConstantInfo* find_constant(std::string_view key) const;
+  const SignatureInfo* find_predicate(std::string_view key) const;
+  const SignatureInfo* find_function(std::string_view key) const;
+  std::span<const SignatureInfo> predicates() const { return predicates_; }
+  std::size_t predicate_index(const SignatureInfo* p) const {
+    return static_cast<std::size_t>(p - predicates_.data());
+  }
+  std::span<const ConstantInfo> constants() const { return constants_; }
+
+  // ---- attributes
+  /// The declaration of attribute `key` that applies to a value of type `type` (declared for
+  /// it or a supertype); null if none.
+  const AttributeInfo* find_attribute(std::string_view key, TypeId type) const;
+  /// Every declaration named `key` (possibly for several unrelated types).
+  std::span<const AttributeInfo* const> attributes_named(std::string_view key) const;
+  /// Every attribute available on `type`, in declaration order.
+  std::vector<const AttributeInfo*> attributes_of(TypeId type) const;
+  std::span<const AttributeInfo> attributes() const { return attributes_; }
+  std::size_t attribute_index(const AttributeInfo* a) const {
+    return static_cast<std::size_t>(a - attributes_.data());
+  }
+
+  // ---- actions
+  const syntax::Action* find_action(std::string_view key) const;
+
+  /// Lower-case names of a table, in declaration order, for did-you-mean.
+  std::vector<std::string_view> type_names() const;
+  std::vector<std::string_view> constant_names() const;
+  std::vector<std::string_view> predicate_names() const;
+  std::vector<std::string_view> function_names() const;
+  std::vector<std::string_view> attribute_names() const;
+
+ private:
+  class Builder;
+  bool is_subtype_slow(TypeId sub, TypeId super) const;
+
+  const syntax::Domain* domain_ = nullptr;
+  std::vector<TypeInfo> types_;
+  std::unordered_map<std::string_view, TypeId> type_index_;
+  // Pre/post numbers of a depth-first walk over the first-parent tree: `sub` descends from
+  // `super` along first parents iff pre[super] <= pre[sub] && post[sub] <= post[super]. Types
+  // with a second parent somewhere up their chain fall back to a walk.
+  std::vector<std::uint32_t> pre_, post_;
+  std::vector<char> multi_parent_chain_;
+
+  std::vector<ConstantInfo> constants_;
+  std::unordered_map<std::string_view, std::uint32_t> constant_index_;
+  std::vector<SignatureInfo> predicates_;
+  std::unordered_map<std::string_view, std::uint32_t> predicate_index_;
+  std::vector<SignatureInfo> functions_;
+  std::unordered_map<std::string_view, std::uint32_t> function_index_;
+  std::vector<AttributeInfo> attributes_;
+  std::unordered_map<std::string_view, std::vector<const AttributeInfo*>> attribute_index_;
+  std::unordered_map<std::string_view, const syntax::Action*> action_index_;
+};
+
+}  // namespace mdesc::sema

@@ -1,0 +1,123 @@
+#pragma once
+// The semantic checker shared by check_domain and check_problem: scopes, formula and term
+// checks, requirement bookkeeping, motion calls and hygiene. Internal to the sema module.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "mdesc/descriptor/registry.hpp"
+#include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/sema/check.hpp"
+#include "mdesc/sema/tables.hpp"
+#include "requirements.hpp"
+
+namespace mdesc::sema {
+
+/// Where a formula stands; decides which constructs are allowed and which requirement each
+/// construct needs.
+enum class Place : std::uint8_t { kPrecondition, kEffect, kGoal, kDerivedBody };
+
+/// A name in scope: an action parameter, a quantified variable, a derived predicate's variable.
+struct Binding {
+  std::string_view key;
+  const syntax::TypedName* decl = nullptr;
+  TypeSet types;
+  int param = -1;  ///< index of the action parameter; -1 for other variables
+};
+
+/// A motion-descriptor call, from `:motion` or written as a geometric precondition.
+struct CallArg {
+  syntax::MotionArg::Kind kind = syntax::MotionArg::Kind::kName;
+  const syntax::Name* name = nullptr;
+  double number = 0;
+  SourceRange range;
+};
+struct CallView {
+  const syntax::Name* descriptor = nullptr;
+  std::vector<CallArg> args;
+  SourceRange range;
+};
+
+class Checker {
+ public:
+  Checker(const source::SourceManager& sm, const DomainTables& tables,
+          diag::DiagnosticEngine& diags, const CheckOptions& options);
+
+  /// Every check of a domain (the tables have already reported the declaration checks).
+  void check_domain();
+  /// Every check of a problem against the domain of the tables.
+  void check_problem(const syntax::Problem& problem);
+
+ private:
+  // ---- scopes and context
+  struct ActionContext {
+    const syntax::Action* action = nullptr;
+    std::vector<TypeSet> param_types;
+    std::vector<char> used;
+  };
+  void push_variables(std::span<const syntax::TypedName> vars, std::string_view owner);
+  const Binding* lookup(std::string_view key) const;
+  /// "action 'pick'", "derived predicate 'above'", "the goal".
+  std::string owner() const;
+  void note_scope(diag::Diagnostic& d) const;
+
+  // ---- formulas (formula.cpp)
+  void check_formula(const syntax::Formula& f, Place place);
+  void check_atom(const syntax::Formula& f, Place place);
+  void check_atom_arguments(const syntax::Formula& f, const SignatureInfo& sig,
+                            std::string_view what);
+  /// The types a term can have; nullopt when unknown (already diagnosed or not an object).
+  std::optional<TypeSet> check_term(const syntax::Term& t);
+  void check_numeric(const syntax::Term& t);
+  void check_function_term(const syntax::Term& t);
+  void mark_nested_uses(const syntax::Term& t);
+  void not_allowed(const syntax::Formula& f, std::string_view what, Place place);
+  void need(Feature f, SourceRange where);
+  void flush_requirements(bool domain_fixits);
+
+  // ---- motion (motion.cpp)
+  void check_motion(const syntax::Motion& motion);
+  void check_call(const CallView& call);
+  /// `(reachable ?c top)` as a condition: checked like the same call in :motion.
+  void check_geometric_precondition(const syntax::Formula& f);
+  /// Types of action parameter `index` for the attribute check: declared ones, plus those
+  /// inferred from unary type predicates of the precondition (`(sponge ?s)`); nullopt when
+  /// nothing is known (the check is deferred to --world).
+  std::optional<TypeSet> parameter_types_for_attributes(int index) const;
+  void infer_parameter_types(const syntax::Formula* precondition);
+  void check_attribute_argument(const descriptor::DescriptorInfo& d, const CallArg& object,
+                                const Binding* object_binding, const CallArg& attribute);
+
+  // ---- hygiene (hygiene.cpp)
+  void check_action_hygiene(const syntax::Action& a);
+  void check_unused_declarations();
+
+  // ---- problem (problem.cpp)
+  void check_init_fact(const syntax::Formula& f);
+
+  const source::SourceManager& sm_;
+  const DomainTables& t_;
+  const syntax::Domain& d_;
+  diag::DiagnosticEngine& diags_;
+  CheckOptions options_;
+  Requirements requirements_;
+
+  std::vector<Binding> scope_;
+  ActionContext action_;
+  std::vector<std::vector<TypeId>> inferred_;  // per action parameter
+  const syntax::DerivedDecl* derived_ = nullptr;
+  const syntax::Problem* problem_ = nullptr;
+  std::unordered_map<std::string_view, TypeSet> objects_;  // problem objects
+
+  std::vector<char> predicate_used_;
+  std::vector<char> attribute_used_;
+  // First use of each feature whose requirement is missing, in the order met.
+  std::array<SourceRange, static_cast<std::size_t>(Feature::kCount)> missing_{};
+  std::vector<Feature> missing_order_;
+};
+
+}  // namespace mdesc::sema

@@ -1,0 +1,520 @@
+#include "mdesc/sema/tables.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <string>
+
+#include "suggest.hpp"
+#include "typed_list.hpp"
+
+namespace mdesc::sema {
+
+using diag::DiagId;
+using syntax::TypedName;
+
+// ---------------------------------------------------------------------------------------
+// Typed lists
+
+void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
+                         diag::DiagnosticEngine& diags) {
+  const auto names = tables.type_names();
+  auto& d = diags.report(DiagId::UndeclaredType, name.range,
+                         fmt::format("unknown type '{}'{}", name.text,
+                                     did_you_mean(name.key, names)));
+  if (tables.type_count() == 1) d.note("the domain declares no types; declare them in (:types ...)");
+}
+
+std::vector<TypeSet> resolve_typed_list(const DomainTables& tables,
+                                        std::span<const TypedName> list,
+                                        diag::DiagnosticEngine* diags, DiagId duplicate_id,
+                                        const ListContext& context) {
+  std::vector<TypeSet> out;
+  out.reserve(list.size());
+  std::uint32_t last_reported_begin = 0xffffffffu;
+  // Short lists (parameters) are searched linearly; long ones (constants, objects) hashed.
+  std::unordered_map<std::string_view, const TypedName*> seen;
+  const bool hashed = list.size() > 16;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const TypedName& entry = list[i];
+    TypeSet types = tables.resolve(entry);
+    if (diags) {
+      for (std::size_t k = 0; k < types.size(); ++k) {
+        if (types[k] != kUnresolvedType) continue;
+        const syntax::Name& t = entry.types[k];
+        if (t.range.begin == last_reported_begin) continue;  // `a b - t`: report `t` once
+        last_reported_begin = t.range.begin;
+        report_unknown_type(tables, t, *diags);
+      }
+      const TypedName* first = nullptr;
+      if (hashed) {
+        auto [it, inserted] = seen.emplace(entry.name.key, &entry);
+        if (!inserted) first = it->second;
+      } else {
+        for (std::size_t j = 0; j < i && !first; ++j)
+          if (list[j].name.key == entry.name.key) first = &list[j];
+      }
+      if (first) {
+        auto& d = diags->report(
+            duplicate_id, entry.name.range,
+            context.owner.empty()
+                ? fmt::format("{} '{}' is declared twice", context.what, entry.name.text)
+                : fmt::format("{} '{}' is declared twice in {}", context.what, entry.name.text,
+                              context.owner));
+        d.note("first declared here", first->name.range);
+      }
+    }
+    out.push_back(std::move(types));
+  }
+  return out;
+}
+
+std::string list_names(std::span<const TypedName> list) {
+  if (list.empty()) return "none";
+  std::string s;
+  for (const auto& p : list) {
+    if (!s.empty()) s += ' ';
+    s += p.name.text;
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------
+// Queries
+
+std::optional<TypeId> DomainTables::find_type(std::string_view key) const {
+  auto it = type_index_.find(key);
+  if (it == type_index_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string_view DomainTables::type_name(TypeId id) const {
+  return id == kUnresolvedType ? std::string_view("?") : types_[id].name;
+}
+
+bool DomainTables::is_subtype(TypeId sub, TypeId super) const {
+  if (sub == kUnresolvedType || super == kUnresolvedType) return true;
+  if (sub == super || super == kObjectType) return true;
+  if (types_[sub].unresolved_ancestry) return true;
+  if (pre_[super] <= pre_[sub] && post_[sub] <= post_[super]) return true;
+  return multi_parent_chain_[sub] && is_subtype_slow(sub, super);
+}
+
+bool DomainTables::is_subtype_slow(TypeId sub, TypeId super) const {
+  // Upward walk over every parent; the graph is acyclic (cycles were cut when building).
+  std::vector<TypeId> stack{sub};
+  std::vector<TypeId> visited;
+  while (!stack.empty()) {
+    TypeId t = stack.back();
+    stack.pop_back();
+    if (t == super) return true;
+    if (std::find(visited.begin(), visited.end(), t) != visited.end()) continue;
+    visited.push_back(t);
+    for (TypeId p : types_[t].parents) stack.push_back(p);
+  }
+  return false;
+}
+
+bool DomainTables::compatible(const TypeSet& actual, const TypeSet& expected) const {
+  for (TypeId a : actual)
+    for (TypeId e : expected)
+      if (is_subtype(a, e) || is_subtype(e, a)) return true;
+  return actual.empty() || expected.empty();
+}
+
+bool DomainTables::subsumed(const TypeSet& actual, const TypeSet& expected) const {
+  for (TypeId a : actual) {
+    bool ok = false;
+    for (TypeId e : expected) ok = ok || is_subtype(a, e);
+    if (!ok) return false;
+  }
+  return true;
+}
+
+TypeSet DomainTables::resolve(const TypedName& typed) const {
+  if (typed.types.empty()) return {kObjectType};
+  TypeSet out;
+  out.reserve(typed.types.size());
+  for (const auto& t : typed.types) {
+    auto id = find_type(t.key);
+    out.push_back(id ? *id : kUnresolvedType);
+  }
+  return out;
+}
+
+std::string DomainTables::describe(const TypeSet& types) const {
+  if (types.size() == 1) return std::string(type_name(types[0]));
+  std::string s = "(either";
+  for (TypeId t : types) {
+    s += ' ';
+    s += type_name(t);
+  }
+  return s + ")";
+}
+
+const ConstantInfo* DomainTables::find_constant(std::string_view key) const {
+  auto it = constant_index_.find(key);
+  return it == constant_index_.end() ? nullptr : &constants_[it->second];
+}
+
+const SignatureInfo* DomainTables::find_predicate(std::string_view key) const {
+  auto it = predicate_index_.find(key);
+  return it == predicate_index_.end() ? nullptr : &predicates_[it->second];
+}
+
+const SignatureInfo* DomainTables::find_function(std::string_view key) const {
+  auto it = function_index_.find(key);
+  return it == function_index_.end() ? nullptr : &functions_[it->second];
+}
+
+std::span<const AttributeInfo* const> DomainTables::attributes_named(std::string_view key) const {
+  auto it = attribute_index_.find(key);
+  if (it == attribute_index_.end()) return {};
+  return it->second;
+}
+
+const AttributeInfo* DomainTables::find_attribute(std::string_view key, TypeId type) const {
+  for (const AttributeInfo* a : attributes_named(key))
+    for (TypeId t : a->types)
+      if (t != kUnresolvedType && is_subtype(type, t)) return a;
+  return nullptr;
+}
+
+std::vector<const AttributeInfo*> DomainTables::attributes_of(TypeId type) const {
+  std::vector<const AttributeInfo*> out;
+  for (const auto& a : attributes_)
+    for (TypeId t : a.types)
+      if (t != kUnresolvedType && is_subtype(type, t)) {
+        out.push_back(&a);
+        break;
+      }
+  return out;
+}
+
+const syntax::Action* DomainTables::find_action(std::string_view key) const {
+  auto it = action_index_.find(key);
+  return it == action_index_.end() ? nullptr : it->second;
+}
+
+std::vector<std::string_view> DomainTables::type_names() const {
+  std::vector<std::string_view> v;
+  for (const auto& t : types_) v.push_back(t.name);
+  return v;
+}
+std::vector<std::string_view> DomainTables::constant_names() const {
+  std::vector<std::string_view> v;
+  for (const auto& c : constants_) v.push_back(c.decl->name.key);
+  return v;
+}
+std::vector<std::string_view> DomainTables::predicate_names() const {
+  std::vector<std::string_view> v;
+  for (const auto& p : predicates_) v.push_back(p.name->key);
+  return v;
+}
+std::vector<std::string_view> DomainTables::function_names() const {
+  std::vector<std::string_view> v;
+  for (const auto& f : functions_) v.push_back(f.name->key);
+  return v;
+}
+std::vector<std::string_view> DomainTables::attribute_names() const {
+  std::vector<std::string_view> v;
+  for (const auto& a : attributes_) v.push_back(a.decl->name.key);
+  return v;
+}
+
+// ---------------------------------------------------------------------------------------
+// Building
+
+class DomainTables::Builder {
+ public:
+  Builder(DomainTables& t, const syntax::Domain& d, diag::DiagnosticEngine* diags)
+      : t_(t), d_(d), diags_(diags) {}
+
+  void run() {
+    t_.domain_ = &d_;
+    declare_types();
+    resolve_parents();
+    cut_cycles();
+    number_tree();
+    declare_constants();
+    declare_signatures(d_.predicates, t_.predicates_, t_.predicate_index_, DiagId::DuplicatePredicate,
+                       "predicate");
+    declare_functions();
+    declare_attributes();
+    for (const auto& dd : d_.derived)
+      if (auto it = t_.predicate_index_.find(dd.head.name.key); it != t_.predicate_index_.end())
+        t_.predicates_[it->second].derived = true;
+    for (const auto& a : d_.actions) {
+      auto [it, inserted] = t_.action_index_.emplace(a.name.key, &a);
+      if (!inserted && diags_)
+        diags_
+            ->report(DiagId::DuplicateAction, a.name.range,
+                     fmt::format("action '{}' is declared twice", a.name.text))
+            .note("first declared here", it->second->name.range);
+    }
+  }
+
+ private:
+  void declare_types() {
+    t_.types_.push_back(TypeInfo{"object", nullptr, {}, false});
+    t_.type_index_.emplace("object", kObjectType);
+    for (const auto& entry : d_.types) {
+      if (entry.name.key == "object") continue;  // the implicit root, sometimes listed
+      auto [it, inserted] =
+          t_.type_index_.emplace(entry.name.key, static_cast<TypeId>(t_.types_.size()));
+      if (inserted) {
+        t_.types_.push_back(TypeInfo{entry.name.key, &entry.name, {}, false});
+        first_entry_.push_back(&entry);
+      } else if (diags_) {
+        diags_
+            ->report(DiagId::DuplicateType, entry.name.range,
+                     fmt::format("type '{}' is declared twice", entry.name.text))
+            .note("first declared here", t_.types_[it->second].decl->range);
+      }
+    }
+  }
+
+  void resolve_parents() {
+    const auto names = t_.type_names();
+    std::uint32_t last_reported = 0xffffffffu;
+    for (std::size_t i = 0; i < first_entry_.size(); ++i) {
+      const TypedName& entry = *first_entry_[i];
+      TypeInfo& info = t_.types_[i + 1];
+      for (const auto& p : entry.types) {
+        auto id = t_.find_type(p.key);
+        if (!id) {
+          info.unresolved_ancestry = true;
+          if (diags_ && p.range.begin != last_reported) {
+            last_reported = p.range.begin;
+            diags_->report(DiagId::UnknownParentType, p.range,
+                           fmt::format("unknown parent type '{}' of '{}'{}", p.text,
+                                       entry.name.text, did_you_mean(p.key, names)));
+          }
+          continue;
+        }
+        if (std::find(info.parents.begin(), info.parents.end(), *id) == info.parents.end())
+          info.parents.push_back(*id);
+      }
+      if (info.parents.empty()) info.parents.push_back(kObjectType);
+    }
+  }
+
+  // Iterative depth-first search over parent edges; a back edge closes a cycle, which is
+  // reported once and cut so that every later walk terminates.
+  void cut_cycles() {
+    const std::size_t n = t_.types_.size();
+    std::vector<std::uint8_t> state(n, 0);  // 0 new, 1 on stack, 2 done
+    struct Frame {
+      TypeId type;
+      std::size_t next;
+    };
+    std::vector<Frame> stack;
+    for (TypeId root = 1; root < n; ++root) {
+      if (state[root]) continue;
+      stack.push_back({root, 0});
+      state[root] = 1;
+      while (!stack.empty()) {
+        Frame& f = stack.back();
+        auto& parents = t_.types_[f.type].parents;
+        if (f.next == parents.size()) {
+          state[f.type] = 2;
+          stack.pop_back();
+          continue;
+        }
+        const TypeId p = parents[f.next];
+        if (state[p] == 1) {
+          report_cycle(stack, p);
+          TypeInfo& child = t_.types_[f.type];
+          child.parents.erase(child.parents.begin() + static_cast<std::ptrdiff_t>(f.next));
+          if (child.parents.empty()) child.parents.push_back(kObjectType);
+          // Every type on the cycle has an ancestry that cannot be trusted.
+          for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
+            t_.types_[it->type].unresolved_ancestry = true;
+            if (it->type == p) break;
+          }
+          continue;
+        }
+        ++f.next;
+        if (state[p] == 0) {
+          state[p] = 1;
+          stack.push_back({p, 0});
+        }
+      }
+    }
+  }
+
+  template <class Frame>
+  void report_cycle(const std::vector<Frame>& stack, TypeId closes_at) {
+    if (!diags_) return;
+    // The path from `closes_at` down the stack to the current type, then back to the start.
+    std::size_t start = stack.size();
+    while (start > 0 && stack[start - 1].type != closes_at) --start;
+    if (start > 0) --start;
+    std::string path;
+    for (std::size_t i = start; i < stack.size(); ++i) {
+      path += t_.types_[stack[i].type].name;
+      path += " - ";
+    }
+    path += t_.types_[closes_at].name;
+    const TypeInfo& last = t_.types_[stack.back().type];
+    auto& d = diags_->report(
+        DiagId::TypeCycle, last.decl->range,
+        fmt::format("type '{}' is its own ancestor: {}", last.decl->text, path));
+    d.note("each type must descend from 'object' without coming back to itself");
+  }
+
+  void number_tree() {
+    const std::size_t n = t_.types_.size();
+    std::vector<std::vector<TypeId>> children(n);
+    for (TypeId i = 1; i < n; ++i) children[t_.types_[i].parents.front()].push_back(i);
+    t_.pre_.assign(n, 0);
+    t_.post_.assign(n, 0);
+    t_.multi_parent_chain_.assign(n, 0);
+    std::uint32_t counter = 0;
+    std::vector<std::pair<TypeId, std::size_t>> stack{{kObjectType, 0}};
+    t_.pre_[kObjectType] = counter++;
+    while (!stack.empty()) {
+      auto& [type, next] = stack.back();
+      if (next == children[type].size()) {
+        t_.post_[type] = counter++;
+        stack.pop_back();
+        continue;
+      }
+      const TypeId child = children[type][next++];
+      t_.pre_[child] = counter++;
+      t_.multi_parent_chain_[child] =
+          static_cast<char>(t_.multi_parent_chain_[type] || t_.types_[child].parents.size() > 1);
+      stack.emplace_back(child, 0);
+    }
+  }
+
+  void declare_constants() {
+    auto types = resolve_typed_list(t_, d_.constants, diags_, DiagId::DuplicateConstant,
+                                    {"constant", ""});
+    for (std::size_t i = 0; i < d_.constants.size(); ++i) {
+      auto [it, inserted] = t_.constant_index_.emplace(d_.constants[i].name.key,
+                                                       static_cast<std::uint32_t>(t_.constants_.size()));
+      if (inserted) t_.constants_.push_back(ConstantInfo{&d_.constants[i], std::move(types[i])});
+    }
+  }
+
+  template <class Decl>
+  void declare_signatures(const std::vector<Decl>& decls, std::vector<SignatureInfo>& table,
+                          std::unordered_map<std::string_view, std::uint32_t>& index,
+                          DiagId duplicate_id, std::string_view what) {
+    for (const auto& decl : decls) {
+      const std::string owner = fmt::format("{} '{}'", what, decl.name.text);
+      SignatureInfo info;
+      info.name = &decl.name;
+      info.params = decl.params;
+      info.param_types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameter,
+                                            {"parameter", owner});
+      info.range = decl.range;
+      auto [it, inserted] = index.emplace(decl.name.key, static_cast<std::uint32_t>(table.size()));
+      if (inserted) {
+        table.push_back(std::move(info));
+      } else if (diags_) {
+        diags_
+            ->report(duplicate_id, decl.name.range,
+                     fmt::format("{} '{}' is declared twice", what, decl.name.text))
+            .note(fmt::format("first declared here with {}", count_params(table[it->second])),
+                  table[it->second].name->range);
+      }
+    }
+  }
+
+  static std::string count_params(const SignatureInfo& s) {
+    return s.params.size() == 1 ? std::string("1 parameter")
+                                : fmt::format("{} parameters", s.params.size());
+  }
+
+  void declare_functions() {
+    declare_signatures(d_.functions, t_.functions_, t_.function_index_, DiagId::DuplicateFunction,
+                       "function");
+    if (!diags_) return;
+    for (const auto& f : d_.functions) {
+      if (!f.type || f.type->key == "number") continue;
+      if (!t_.find_type(f.type->key)) report_unknown_type(t_, *f.type, *diags_);
+    }
+  }
+
+  void declare_attributes() {
+    std::vector<std::string_view> kinds;
+    for (auto k : descriptor::all_kinds()) kinds.push_back(descriptor::kind_name(k));
+    t_.attributes_.reserve(d_.attributes.size());
+    for (const auto& decl : d_.attributes) {
+      AttributeInfo info;
+      info.decl = &decl;
+      const std::string owner = fmt::format("attribute '{}'", decl.name.text);
+      auto types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameter,
+                                      {"parameter", owner});
+      if (decl.params.size() == 1) {
+        info.types = std::move(types[0]);
+      } else {
+        info.types = {kUnresolvedType};
+        if (diags_)
+          diags_
+              ->report(DiagId::MalformedAttribute, decl.range,
+                       fmt::format("attribute '{}' has {} parameters; an attribute belongs to "
+                                   "exactly one object",
+                                   decl.name.text, decl.params.size()))
+              .note("write it as (NAME ?x - TYPE) - KIND, e.g. (axis ?o - graspable) - line");
+      }
+      descriptor::AttributeKind kind{};
+      if (descriptor::parse_kind(decl.kind.key, kind)) {
+        info.kind = kind;
+      } else if (diags_) {
+        const SourceRange where = decl.kind.range.valid() ? decl.kind.range : decl.range;
+        auto& d = diags_->report(
+            DiagId::UnknownAttributeKind, where,
+            decl.kind.text.empty()
+                ? fmt::format("attribute '{}' has no kind", decl.name.text)
+                : fmt::format("unknown attribute kind '{}'{}", decl.kind.text,
+                              did_you_mean(decl.kind.key, kinds)));
+        d.note("the kinds are point, line, plane and frame: (NAME ?x - TYPE) - KIND");
+      }
+      t_.attributes_.push_back(std::move(info));
+    }
+    // Index after the vector is complete so that the pointers stay valid.
+    for (const auto& a : t_.attributes_) {
+      auto& same_name = t_.attribute_index_[a.decl->name.key];
+      if (diags_) {
+        for (const AttributeInfo* earlier : same_name) {
+          if (!overlap(earlier->types, a.types)) continue;
+          diags_
+              ->report(DiagId::DuplicateAttribute, a.decl->name.range,
+                       fmt::format("attribute '{}' is declared twice for {}", a.decl->name.text,
+                                   t_.describe(a.types)))
+              .note(fmt::format("first declared here for {}", t_.describe(earlier->types)),
+                    earlier->decl->name.range);
+          break;
+        }
+      }
+      same_name.push_back(&a);
+    }
+  }
+
+  // Two declarations clash when one type is the other or descends from it: a value of the
+  // subtype would have two attributes of that name.
+  bool overlap(const TypeSet& a, const TypeSet& b) const {
+    for (TypeId x : a)
+      for (TypeId y : b) {
+        if (x == kUnresolvedType || y == kUnresolvedType) continue;
+        if (t_.types_[x].unresolved_ancestry || t_.types_[y].unresolved_ancestry) continue;
+        if (t_.is_subtype(x, y) || t_.is_subtype(y, x)) return true;
+      }
+    return false;
+  }
+
+  DomainTables& t_;
+  const syntax::Domain& d_;
+  diag::DiagnosticEngine* diags_;
+  std::vector<const TypedName*> first_entry_;  // per declared type (index = TypeId - 1)
+};
+
+DomainTables DomainTables::build(const syntax::Domain& domain, diag::DiagnosticEngine* diags) {
+  DomainTables tables;
+  Builder(tables, domain, diags).run();
+  return tables;
+}
+
+}  // namespace mdesc::sema

@@ -1,0 +1,36 @@
+#pragma once
+// Shared by the table builder and the checker: resolving typed lists (`?a ?b - t`) with the
+// diagnostics every such list can earn (unknown type, duplicate name).
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/sema/tables.hpp"
+
+namespace mdesc::sema {
+
+/// What a typed list declares, for messages: e.g. {"parameter", "action 'pick'"}.
+struct ListContext {
+  std::string_view what;   ///< "parameter", "constant", "object", "variable"
+  std::string_view owner;  ///< "action 'pick'", "predicate 'on'", "" (the domain)
+};
+
+/// Resolves every entry's types. With `diags`: an unknown type is reported once per written
+/// occurrence (in `a b - t` the one `t` serves both names), a repeated name as `duplicate_id`
+/// with a note at the first one.
+std::vector<TypeSet> resolve_typed_list(const DomainTables& tables,
+                                        std::span<const syntax::TypedName> list,
+                                        diag::DiagnosticEngine* diags, diag::DiagId duplicate_id,
+                                        const ListContext& context);
+
+/// Reports `name` as an unknown type (with did-you-mean over the domain's types).
+void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
+                         diag::DiagnosticEngine& diags);
+
+/// "?o ?s ?m" (as written), or "none" for an empty list.
+std::string list_names(std::span<const syntax::TypedName> list);
+
+}  // namespace mdesc::sema
