@@ -109,6 +109,10 @@ void Checker::check_formula(const Formula& f, Place place) {
       need(Feature::kNumericFluents, f.head.range.valid() ? f.head.range : f.range);
       for (const Term& t : f.args) check_numeric(t);
       return;
+    case FormulaKind::kTimed:       // (at start F), (over all F): F as if untimed
+    case FormulaKind::kPreference:  // PDDL3 (preference NAME F)
+      for (const auto& c : f.children) check_formula(*c, place);
+      return;
     case FormulaKind::kAssign: {
       if (condition) return not_allowed(f, fmt::format("'{}' (a numeric effect)", f.head.text), place);
       // (increase (total-cost) N) is all that :action-costs allows.

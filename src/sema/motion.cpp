@@ -189,6 +189,11 @@ void Checker::check_call(const CallView& call) {
     }
   }
 
+  // A list argument was reported by the parser and dropped from `args`: counting would
+  // repeat that diagnostic as a missing argument.
+  const std::string_view written = sm_.text(call.range);
+  const bool dropped_list = written.find('(', 1) != std::string_view::npos;
+  if (args.size() < arity && dropped_list) return;
   if (args.size() < arity) {
     const SourceRange where = args.empty() ? call.range : args.back().range;
     if (args.size() >= 2) {
