@@ -119,8 +119,12 @@ void Checker::check_formula(const Formula& f, Place place) {
       const bool cost = f.head.key == "increase" && !f.args.empty() &&
                         f.args[0].kind == Term::Kind::kFunction &&
                         f.args[0].name.key == "total-cost" && f.args[0].args.empty();
-      need(cost ? Feature::kActionCosts : Feature::kNumericFluents,
-           f.head.range.valid() ? f.head.range : f.range);
+      // An undeclared target is its own diagnostic; which requirement it needs is moot.
+      const bool known_target = !f.args.empty() && f.args[0].kind == Term::Kind::kFunction &&
+                                t_.find_function(f.args[0].name.key);
+      if (known_target)
+        need(cost ? Feature::kActionCosts : Feature::kNumericFluents,
+             f.head.range.valid() ? f.head.range : f.range);
       for (const Term& t : f.args) check_numeric(t);
       return;
     }
@@ -233,7 +237,7 @@ std::optional<TypeSet> Checker::check_term(const Term& t) {
             : derived_ ? fmt::format("'{}' is not a variable of derived predicate '{}'",
                                      t.name.text, derived_->head.name.text)
                        : fmt::format("'{}' is not bound by a quantifier", t.name.text);
-        if (!wildcard) message += did_you_mean(t.name.key, names);
+        if (!wildcard) message += did_you_mean_variable(t.name.key, names);
         auto& d = diags_.report(DiagId::UndeclaredVariable, t.range, std::move(message));
         note_scope(d);
         if (wildcard)

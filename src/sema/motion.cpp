@@ -149,6 +149,11 @@ void Checker::check_call(const CallView& call) {
       if (!all.empty()) all += ", ";
       all += info.name;
     }
+    // Its arguments still name parameters: they are not unused.
+    for (const CallArg& a : call.args)
+      if (a.kind == MotionArg::Kind::kVariable)
+        if (const Binding* b = lookup(a.name->key); b && b->param >= 0)
+          action_.used[static_cast<std::size_t>(b->param)] = 1;
     diags_
         .report(DiagId::UnknownDescriptor, name.range,
                 fmt::format("unknown motion descriptor '{}'{}", name.text,
@@ -172,7 +177,7 @@ void Checker::check_call(const CallView& call) {
         auto& diag = diags_.report(
             DiagId::UndeclaredVariable, a.range,
             fmt::format("'{}' is not a parameter of action '{}'{}", a.name->text,
-                        action_.action->name.text, did_you_mean(a.name->key, names)));
+                        action_.action->name.text, did_you_mean_variable(a.name->key, names)));
         note_scope(diag);
       } else {
         action_.used[static_cast<std::size_t>(object->param)] = 1;

@@ -263,37 +263,51 @@ class DomainTables::Builder {
           t_.type_index_.emplace(entry.name.key, static_cast<TypeId>(t_.types_.size()));
       if (inserted) {
         t_.types_.push_back(TypeInfo{entry.name.key, &entry.name, {}, false});
-        first_entry_.push_back(&entry);
-      } else if (diags_) {
-        diags_
-            ->report(DiagId::DuplicateType, entry.name.range,
-                     fmt::format("type '{}' is declared twice", entry.name.text))
-            .note("first declared here", t_.types_[it->second].decl->range);
+        entries_.emplace_back();
       }
+      entries_[it->second - 1].push_back(&entry);
     }
   }
 
+  // A type declared again with another parent gains that parent (`area - object` and later
+  // `area crate - surface`, as in IPC storage): that is how PDDL writes multiple inheritance,
+  // and what planners do with it. Only a repeat that adds nothing is reported, as a warning.
   void resolve_parents() {
     const auto names = t_.type_names();
     std::uint32_t last_reported = 0xffffffffu;
-    for (std::size_t i = 0; i < first_entry_.size(); ++i) {
-      const TypedName& entry = *first_entry_[i];
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
       TypeInfo& info = t_.types_[i + 1];
-      for (const auto& p : entry.types) {
-        auto id = t_.find_type(p.key);
-        if (!id) {
-          info.unresolved_ancestry = true;
-          if (diags_ && p.range.begin != last_reported) {
-            last_reported = p.range.begin;
-            diags_->report(DiagId::UnknownParentType, p.range,
-                           fmt::format("unknown parent type '{}' of '{}'{}", p.text,
-                                       entry.name.text, did_you_mean(p.key, names)));
+      for (std::size_t e = 0; e < entries_[i].size(); ++e) {
+        const TypedName& entry = *entries_[i][e];
+        bool adds = e == 0;
+        for (const auto& p : entry.types) {
+          auto id = t_.find_type(p.key);
+          if (!id) {
+            info.unresolved_ancestry = true;
+            adds = true;
+            if (diags_ && p.range.begin != last_reported) {
+              last_reported = p.range.begin;
+              diags_->report(DiagId::UnknownParentType, p.range,
+                             fmt::format("unknown parent type '{}' of '{}'{}", p.text,
+                                         entry.name.text, did_you_mean(p.key, names)));
+            }
+            continue;
           }
-          continue;
+          if (std::find(info.parents.begin(), info.parents.end(), *id) == info.parents.end()) {
+            info.parents.push_back(*id);
+            adds = true;
+          }
         }
-        if (std::find(info.parents.begin(), info.parents.end(), *id) == info.parents.end())
-          info.parents.push_back(*id);
+        if (!adds && diags_)
+          diags_
+              ->report(DiagId::DuplicateType, entry.name.range,
+                       fmt::format("type '{}' is declared again with nothing new", entry.name.text))
+              .note("first declared here", entries_[i][0]->name.range);
       }
+      // `object` is everyone's ancestor: as an explicit parent next to others it only slows
+      // subtype tests down.
+      if (info.parents.size() > 1)
+        std::erase(info.parents, kObjectType);
       if (info.parents.empty()) info.parents.push_back(kObjectType);
     }
   }
@@ -406,7 +420,7 @@ class DomainTables::Builder {
       SignatureInfo info;
       info.name = &decl.name;
       info.params = decl.params;
-      info.param_types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameter,
+      info.param_types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameterName,
                                             {"parameter", owner});
       info.range = decl.range;
       auto [it, inserted] = index.emplace(decl.name.key, static_cast<std::uint32_t>(table.size()));
@@ -445,7 +459,7 @@ class DomainTables::Builder {
       AttributeInfo info;
       info.decl = &decl;
       const std::string owner = fmt::format("attribute '{}'", decl.name.text);
-      auto types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameter,
+      auto types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameterName,
                                       {"parameter", owner});
       if (decl.params.size() == 1) {
         info.types = std::move(types[0]);
@@ -508,7 +522,7 @@ class DomainTables::Builder {
   DomainTables& t_;
   const syntax::Domain& d_;
   diag::DiagnosticEngine* diags_;
-  std::vector<const TypedName*> first_entry_;  // per declared type (index = TypeId - 1)
+  std::vector<std::vector<const TypedName*>> entries_;  // per type (index = TypeId - 1)
 };
 
 DomainTables DomainTables::build(const syntax::Domain& domain, diag::DiagnosticEngine* diags) {

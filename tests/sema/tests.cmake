@@ -1,0 +1,1 @@
+target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/check_test.cpp ${CMAKE_CURRENT_LIST_DIR}/files_test.cpp)
