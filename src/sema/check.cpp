@@ -21,9 +21,9 @@ Checker::Checker(const source::SourceManager& sm, const DomainTables& tables,
 // ---------------------------------------------------------------------------------------
 // Scopes
 
-void Checker::push_variables(std::span<const syntax::TypedName> vars, std::string_view owner) {
-  auto types = resolve_typed_list(t_, vars, &diags_, DiagId::DuplicateParameter,
-                                  {"variable", owner});
+void Checker::push_variables(std::span<const syntax::TypedName> vars, std::string_view owner,
+                             std::string_view what) {
+  auto types = resolve_typed_list(t_, vars, &diags_, DiagId::DuplicateParameter, {what, owner});
   for (std::size_t i = 0; i < vars.size(); ++i)
     scope_.push_back(Binding{vars[i].name.key, &vars[i], std::move(types[i]), -1});
 }
@@ -140,7 +140,7 @@ void Checker::check_domain() {
     derived_ = &dd;
     const std::string who = owner();
     scope_.clear();
-    push_variables(dd.head.params, who);
+    push_variables(dd.head.params, who, "parameter");
     typed_use(dd.head.params);
     if (const SignatureInfo* sig = t_.find_predicate(dd.head.name.key)) {
       predicate_used_[t_.predicate_index(sig)] = 1;
@@ -150,8 +150,8 @@ void Checker::check_domain() {
                     fmt::format("derived predicate '{}' has {} parameters here but {} in "
                                 ":predicates",
                                 dd.head.name.text, dd.head.params.size(), sig->params.size()))
-            .note(fmt::format("'{}' is declared here with {} parameters", sig->name->text,
-                              sig->params.size()),
+            .note(fmt::format("'{}' is declared here with {}", sig->name->text,
+                              plural(sig->params.size(), "parameter")),
                   sig->name->range);
     } else {
       const auto names = t_.predicate_names();
@@ -170,7 +170,7 @@ void Checker::check_domain() {
     action_ = ActionContext{&a, {}, std::vector<char>(a.params.size(), 0)};
     const std::string who = owner();
     scope_.clear();
-    push_variables(a.params, who);
+    push_variables(a.params, who, "parameter");
     typed_use(a.params);
     for (std::size_t i = 0; i < a.params.size(); ++i) {
       scope_[i].param = static_cast<int>(i);

@@ -42,6 +42,9 @@ struct CallView {
   SourceRange range;
 };
 
+/// "1 parameter", "2 parameters".
+std::string plural(std::size_t n, std::string_view word);
+
 class Checker {
  public:
   Checker(const source::SourceManager& sm, const DomainTables& tables,
@@ -59,7 +62,9 @@ class Checker {
     std::vector<TypeSet> param_types;
     std::vector<char> used;
   };
-  void push_variables(std::span<const syntax::TypedName> vars, std::string_view owner);
+  /// Brings `vars` into scope; `what` names them in messages ("parameter", "variable").
+  void push_variables(std::span<const syntax::TypedName> vars, std::string_view owner,
+                      std::string_view what);
   const Binding* lookup(std::string_view key) const;
   /// "action 'pick'", "derived predicate 'above'", "the goal".
   std::string owner() const;
@@ -75,6 +80,9 @@ class Checker {
   void check_numeric(const syntax::Term& t);
   void check_function_term(const syntax::Term& t);
   void mark_nested_uses(const syntax::Term& t);
+  /// Marks the predicates and parameters `f` refers to as used, without checking anything:
+  /// for constructs already reported as misplaced, so that they cause no "unused" warnings.
+  void mark_uses(const syntax::Formula& f);
   void not_allowed(const syntax::Formula& f, std::string_view what, Place place);
   void need(Feature f, SourceRange where);
   void flush_requirements(bool domain_fixits);

@@ -31,15 +31,30 @@ bool is_arithmetic(std::string_view op) {
   return op == "+" || op == "-" || op == "*" || op == "/";
 }
 
-std::string count(std::size_t n, std::string_view what) {
-  return n == 1 ? fmt::format("1 {}", what) : fmt::format("{} {}s", n, what);
+bool looks_numeric(std::string_view s) {
+  std::size_t i = (!s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
+  if (i < s.size() && s[i] == '.') ++i;
+  return i < s.size() && s[i] >= '0' && s[i] <= '9';
 }
 
 }  // namespace
 
+std::string plural(std::size_t n, std::string_view word) {
+  return n == 1 ? fmt::format("1 {}", word) : fmt::format("{} {}s", n, word);
+}
+
+void Checker::mark_uses(const Formula& f) {
+  if (f.kind == FormulaKind::kAtom)
+    if (const SignatureInfo* sig = t_.find_predicate(f.head.key))
+      predicate_used_[t_.predicate_index(sig)] = 1;
+  for (const Term& t : f.args) mark_nested_uses(t);
+  for (const auto& c : f.children) mark_uses(*c);
+}
+
 void Checker::not_allowed(const Formula& f, std::string_view what, Place place) {
   diags_.report(DiagId::NotAllowedHere, f.head.range.valid() ? f.head.range : f.range,
                 fmt::format("{} cannot stand in {}", what, place_name(place)));
+  mark_uses(f);
 }
 
 void Checker::check_formula(const Formula& f, Place place) {
@@ -91,7 +106,7 @@ void Checker::check_formula(const Formula& f, Place place) {
            where);
       const std::size_t depth = scope_.size();
       const std::string who = owner();
-      push_variables(f.vars, who);
+      push_variables(f.vars, who, "variable");
       for (const auto& v : f.vars)
         if (!v.types.empty()) need(Feature::kTyping, v.type_range.valid() ? v.type_range : where);
       for (const auto& c : f.children) check_formula(*c, place);
@@ -188,11 +203,11 @@ void Checker::check_atom_arguments(const Formula& f, const SignatureInfo& sig,
     for (const Term& t : f.args) check_term(t);
     auto& d = diags_.report(DiagId::WrongArity, f.range,
                             fmt::format("{} '{}' takes {}, but {} given", what, f.head.text,
-                                        count(sig.params.size(), "argument"),
+                                        plural(sig.params.size(), "argument"),
                                         f.args.size() == 1 ? std::string("1 is")
                                                            : fmt::format("{} are", f.args.size())));
     d.note(fmt::format("'{}' is declared here with {}", sig.name->text,
-                       count(sig.params.size(), "parameter")),
+                       plural(sig.params.size(), "parameter")),
            sig.range);
     return;
   }
@@ -250,6 +265,12 @@ std::optional<TypeSet> Checker::check_term(const Term& t) {
       return b->types;
     }
     case Term::Kind::kName: {
+      if (looks_numeric(t.name.text)) {
+        diags_.report(DiagId::NotAllowedHere, t.range,
+                      "a number cannot be an argument of a predicate; arguments are ?variables "
+                      "or objects");
+        return std::nullopt;
+      }
       if (problem_) {
         if (auto it = objects_.find(t.name.key); it != objects_.end()) return it->second;
       }
@@ -324,11 +345,11 @@ void Checker::check_function_term(const Term& t) {
     diags_
         .report(DiagId::WrongArity, t.range,
                 fmt::format("function '{}' takes {}, but {} given", t.name.text,
-                            count(sig->params.size(), "argument"),
+                            plural(sig->params.size(), "argument"),
                             t.args.size() == 1 ? std::string("1 is")
                                                : fmt::format("{} are", t.args.size())))
         .note(fmt::format("'{}' is declared here with {}", sig->name->text,
-                          count(sig->params.size(), "parameter")),
+                          plural(sig->params.size(), "parameter")),
               sig->range);
     return;
   }

@@ -61,6 +61,11 @@ bool is_empty_effect(const Formula* f) {
 void Checker::check_action_hygiene(const syntax::Action& a) {
   for (std::size_t i = 0; i < a.params.size(); ++i) {
     if (action_.used[i]) continue;
+    // A parameter named twice is already an error; uses go to the later one.
+    bool repeated = false;
+    for (std::size_t j = 0; j < a.params.size(); ++j)
+      repeated = repeated || (j != i && a.params[j].name.key == a.params[i].name.key);
+    if (repeated) continue;
     diags_.report(DiagId::UnusedParameter, a.params[i].name.range,
                   fmt::format("parameter '{}' of action '{}' is never used", a.params[i].name.text,
                               a.name.text));

@@ -47,11 +47,14 @@ std::string kind_of(const AttributeInfo& a) {
   return a.kind ? std::string(descriptor::kind_name(*a.kind)) : std::string("?");
 }
 
-/// "axis (line), roi (plane)" or "no attributes".
+/// "axis (line), roi (plane)" or "no attributes". A name declared twice is listed once.
 std::string describe_attributes(const std::vector<const AttributeInfo*>& attrs) {
   if (attrs.empty()) return "no attributes";
   std::string s;
+  std::vector<std::string_view> listed;
   for (const AttributeInfo* a : attrs) {
+    if (std::find(listed.begin(), listed.end(), a->decl->name.key) != listed.end()) continue;
+    listed.push_back(a->decl->name.key);
     if (!s.empty()) s += ", ";
     s += fmt::format("{} ({})", a->decl->name.text, kind_of(*a));
   }
@@ -341,6 +344,11 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
   if (types) {
     for (TypeId t : *types)
       if ((found = t_.find_attribute(a.name->key, t))) break;
+    // A declaration whose type is unknown (already reported) might be the one meant.
+    for (const AttributeInfo* attr : named)
+      if (!found && std::find(attr->types.begin(), attr->types.end(), kUnresolvedType) !=
+                        attr->types.end())
+        found = attr;
     if (!found) {
       auto& diag = diags_.report(
           DiagId::AttributeNotForType, a.range,
