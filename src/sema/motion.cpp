@@ -152,11 +152,16 @@ void Checker::check_call(const CallView& call) {
       if (!all.empty()) all += ", ";
       all += info.name;
     }
-    // Its arguments still name parameters: they are not unused.
-    for (const CallArg& a : call.args)
-      if (a.kind == MotionArg::Kind::kVariable)
+    // Its arguments still name parameters and attributes: they are not unused.
+    for (const CallArg& a : call.args) {
+      if (a.kind == MotionArg::Kind::kVariable) {
         if (const Binding* b = lookup(a.name->key); b && b->param >= 0)
           action_.used[static_cast<std::size_t>(b->param)] = 1;
+      } else if (a.kind == MotionArg::Kind::kName) {
+        for (const AttributeInfo* attr : t_.attributes_named(a.name->key))
+          attribute_used_[t_.attribute_index(attr)] = 1;
+      }
+    }
     diags_
         .report(DiagId::UnknownDescriptor, name.range,
                 fmt::format("unknown motion descriptor '{}'{}", name.text,
@@ -209,6 +214,7 @@ void Checker::check_call(const CallView& call) {
           .report(DiagId::MissingDescriptorArgument, call.range,
                   fmt::format("'{}' needs {} as its third argument", d->name, d->number_name))
           .note(fmt::format("a call is written {}", shape(*d)));
+      check_attribute_argument(*d, args[0], object, args[1]);
       return;
     }
     const std::string who = args.empty() ? std::string("an object")

@@ -47,7 +47,9 @@ std::optional<std::string> directive(std::string_view text, std::string_view nam
   std::size_t end = text.find('\n', at);
   std::string value(text.substr(at + key.size(), end == std::string_view::npos ? end : end - at - key.size()));
   while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back()))) value.pop_back();
-  return value;
+  std::size_t first = 0;
+  while (first < value.size() && std::isspace(static_cast<unsigned char>(value[first]))) ++first;
+  return value.substr(first);
 }
 
 diag::DiagOptions options_from(std::string_view text) {
