@@ -30,6 +30,7 @@ GeometryId GeometryStore::add(std::string_view object, std::string_view attribut
   auto [it, inserted] =
       index_.try_emplace(key(object, attribute), static_cast<GeometryId>(entries_.size()));
   if (inserted) {
+    objects_.emplace(object);
     entries_.push_back(Entry{std::string(object), std::string(attribute), v});
     prepared_.emplace_back();
     gate_open_.push_back(1);
@@ -44,6 +45,10 @@ std::optional<GeometryId> GeometryStore::find(std::string_view object,
   const auto it = index_.find(key(object, attribute));
   if (it == index_.end()) return std::nullopt;
   return it->second;
+}
+
+bool GeometryStore::has_object(std::string_view object) const {
+  return objects_.count(std::string(object)) != 0;
 }
 
 bool GeometryStore::update(GeometryId id, const AttributeValue& v) {

@@ -27,6 +27,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "mdesc/descriptor/cost.hpp"
@@ -45,6 +46,8 @@ class GeometryStore {
   /// The value must be validated (parse_attribute_json) first.
   GeometryId add(std::string_view object, std::string_view attribute, const AttributeValue& v);
   std::optional<GeometryId> find(std::string_view object, std::string_view attribute) const;
+  /// Whether any attribute of `object` is in the store.
+  bool has_object(std::string_view object) const;
 
   /// Replaces one entry's value from now on and re-prepares only it. The kind must stay the
   /// same (compiled calls were checked against it): returns false, store unchanged, otherwise.
@@ -80,6 +83,7 @@ class GeometryStore {
   std::vector<PreparedGeometry> prepared_;
   std::vector<std::uint8_t> gate_open_;
   std::unordered_map<std::string, GeometryId> index_;
+  std::unordered_set<std::string> objects_;
   ReachabilityModel reach_;
   std::uint64_t version_ = 0;
 };
