@@ -11,6 +11,8 @@ if [[ $level == test || $level == live ]]; then
   # tests; about 25 s to install on a fresh Debian 12.
   pkgs+=(spacenavd libspnav-dev libx11-dev ros-core libroscpp-dev libgeometry-msgs-dev
          python3-gencpp python3-rospy python3-geometry-msgs)
+  # The docs tests run the completion scripts in each shell and render the man pages.
+  pkgs+=(bash zsh fish groff-base)
 fi
 if [[ -n ${MDESC_EXTRA_PACKAGES:-} ]]; then
   read -r -a extra <<<"$MDESC_EXTRA_PACKAGES"

@@ -2,6 +2,8 @@
 add_library(mdesc_cli_impl STATIC
   app.cpp
   common.cpp
+  completion.cpp
+  lint.cpp
 )
 target_include_directories(mdesc_cli_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mdesc_cli_impl PRIVATE MDESC_VERSION="${PROJECT_VERSION}")

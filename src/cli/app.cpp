@@ -11,14 +11,16 @@ std::unique_ptr<CLI::App> make_app(RunState& state) {
   app->require_subcommand(1);
   app->footer("Run 'mdesc SUBCOMMAND --help' for the options and an example of each subcommand.");
   // Subcommands, in the order --help lists them.
+  setup_lint(*app, state);
   setup_help(*app, state);
+  setup_complete(*app, state);
   return app;
 }
 
 void setup_help(CLI::App& app, RunState& state) {
   auto* sub = app.add_subcommand("help", "Show the help of a subcommand");
   auto name = std::make_shared<std::string>();
-  sub->add_option("SUBCOMMAND", *name, "Subcommand to describe");
+  sub->add_option("SUBCOMMAND", *name, "Subcommand to describe")->type_name("SUBCOMMAND");
   sub->final_callback([&app, &state, name] {
     if (name->empty()) {
       state.io.out << app.help();

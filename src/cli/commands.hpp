@@ -11,5 +11,7 @@ std::unique_ptr<CLI::App> make_app(RunState& state);
 
 // One per subcommand (src/cli/<cmd>.cpp).
 void setup_help(CLI::App& app, RunState& state);
+void setup_lint(CLI::App& app, RunState& state);      // lint.cpp
+void setup_complete(CLI::App& app, RunState& state);  // completion.cpp (hidden)
 
 }  // namespace mdesc::cli

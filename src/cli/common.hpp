@@ -28,6 +28,11 @@ struct Io {
 /// Colour decision of cli.md: only on a TTY, never with NO_COLOR / TERM=dumb, forced by always.
 bool use_color(ColorMode mode, bool is_tty, const Io& io);
 
+/// File arguments say their formats in CLI11's type_name, as upper-case extensions joined
+/// by '|': "PDDL", "JSON|PDDL", "NDJSON|CSV", "SVG"; "FILE" for any file. The help shows
+/// them and the completion scripts (completions/) complete files with those extensions.
+inline constexpr const char* kAnyFile = "FILE";
+
 /// Result slot a subcommand's callback writes its exit code into.
 struct RunState {
   Io io;

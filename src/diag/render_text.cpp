@@ -316,10 +316,21 @@ class TextRenderer {
     if (r.valid()) snippet(r, {}, nullptr);
   }
 
-  void fix_header(const Diagnostic& d, source::SourceRange r, std::string_view replacement,
+  /// "fix-it: insert '(', ' ' and ')'": the edits in words, a verb said once per run.
+  void fix_header(const Diagnostic& d,
+                  std::span<const std::pair<source::SourceRange, std::string_view>> edits,
                   bool with_location) {
-    if (with_location || r.file != d.range.file) out_ += paint(kBold, location(r)) + ' ';
-    out_ += paint(kGreen, "fix-it:") + ' ' + detail::edit_words(sm_.text(r), replacement, false, kMaxQuoted) + '\n';
+    const source::SourceRange first = edits.front().first;
+    if (with_location || first.file != d.range.file) out_ += paint(kBold, location(first)) + ' ';
+    std::string words, last_verb;
+    for (std::size_t i = 0; i < edits.size(); ++i) {
+      std::string w = detail::edit_words(sm_.text(edits[i].first), edits[i].second, false, kMaxQuoted);
+      std::string verb = w.substr(0, w.find(' '));
+      if (i > 0) words += i + 1 == edits.size() ? " and " : ", ";
+      words += verb == last_verb ? w.substr(verb.size() + 1) : w;
+      last_verb = verb;
+    }
+    out_ += paint(kGreen, "fix-it:") + ' ' + words + '\n';
   }
 
   /// Each line touched by fix-its is shown as it reads after them, with the new text
@@ -336,7 +347,8 @@ class TextRenderer {
       if (!r.valid()) continue;
       const std::uint32_t line = position(sm_, r.file, r.begin).line;
       if (detail::last_line(sm_, r) != line || f.replacement.find('\n') != std::string::npos) {
-        fix_header(d, r, f.replacement, true);
+        const std::pair<source::SourceRange, std::string_view> edit{r, f.replacement};
+        fix_header(d, {&edit, 1}, true);
         continue;
       }
       auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) {
@@ -346,7 +358,7 @@ class TextRenderer {
       g->edits.emplace_back(r, f.replacement);
     }
     for (Group& g : groups) {
-      for (const auto& [r, text] : g.edits) fix_header(d, r, text, false);
+      fix_header(d, g.edits, false);
       std::stable_sort(g.edits.begin(), g.edits.end(),
                        [](const auto& a, const auto& b) { return a.first.begin < b.first.begin; });
       const std::uint32_t start = line_start(sm_, g.file, g.line);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mdesc/diag/fixit.hpp"
+#include "support/sarif.hpp"
 
 namespace mdesc::diag {
 namespace {
@@ -186,6 +187,24 @@ TEST(RenderText, FixItsShowTheLineAfterTheEdit) {
             "      | ^\n");
 }
 
+TEST(RenderText, SeveralFixItsOnOneLineShareOneHeaderAndLine) {
+  SourceManager sm;
+  FileId f = sm.add_buffer("n.pddl", "  :precondition not(p ?x)\n");
+  SourceRange n = find(sm, f, "not(p ?x)");
+  Diagnostic d = error_at(n, "prefix not");
+  d.fixit({f, n.begin, n.begin}, "(");
+  d.fixit({f, n.begin + 3, n.begin + 3}, " ");
+  d.fixit({f, n.end, n.end}, ")");
+  d.fixit(find(sm, f, "?x"), "?y");
+  EXPECT_EQ(render_text(sm, d),
+            "n.pddl:1:17: error: prefix not [MD0003]\n"
+            "    1 |   :precondition not(p ?x)\n"
+            "      |                 ^~~~~~~~~\n"
+            "fix-it: insert '(', ' ', ')' and replace '?x' with '?y'\n"
+            "    1 |   :precondition (not (p ?y))\n"
+            "      |                 ~   ~   ~~ ~\n");
+}
+
 TEST(RenderText, FixItAcrossLinesIsDescribedWithItsLocation) {
   SourceManager sm;
   FileId f = sm.add_buffer("f.pddl", "((on ?s)\n (free ?m))\n");
@@ -290,84 +309,6 @@ TEST(RenderJson, InvalidUtf8DoesNotThrow) {
   EXPECT_TRUE(nlohmann::json::accept(out));
 }
 
-// The properties SARIF 2.1.0 requires (sarif-schema-2.1.0.json "required" lists) and the
-// enumerations it restricts, checked on every object mdesc emits.
-void expect_valid_sarif(const nlohmann::json& log) {
-  ASSERT_TRUE(log.is_object());
-  EXPECT_EQ(log.value("version", ""), "2.1.0");
-  ASSERT_TRUE(log.contains("runs") && log["runs"].is_array());
-  auto expect_message = [](const nlohmann::json& m) {
-    ASSERT_TRUE(m.is_object());
-    EXPECT_TRUE(m.contains("text") || m.contains("id")) << m;
-  };
-  auto expect_region = [](const nlohmann::json& r) {
-    EXPECT_GE(r.at("startLine").get<int>(), 1);
-    EXPECT_GE(r.at("startColumn").get<int>(), 1);
-    EXPECT_GE(r.at("endLine").get<int>(), r.at("startLine").get<int>());
-    EXPECT_GE(r.at("endColumn").get<int>(), 1);
-    EXPECT_GE(r.value("byteOffset", 0), 0);
-    EXPECT_GE(r.value("byteLength", 0), 0);
-  };
-  auto expect_physical = [&](const nlohmann::json& p) {
-    ASSERT_TRUE(p.contains("artifactLocation"));
-    if (p["artifactLocation"].contains("uri")) {
-      EXPECT_TRUE(p["artifactLocation"]["uri"].is_string());
-    }
-    if (p.contains("region")) expect_region(p["region"]);
-  };
-  for (const auto& run : log["runs"]) {
-    ASSERT_TRUE(run.contains("tool"));
-    ASSERT_TRUE(run["tool"].contains("driver"));
-    const auto& driver = run["tool"]["driver"];
-    ASSERT_TRUE(driver.contains("name") && driver["name"].is_string());
-    std::size_t rule_count = driver.value("rules", nlohmann::json::array()).size();
-    for (const auto& rule : driver.value("rules", nlohmann::json::array())) {
-      ASSERT_TRUE(rule.contains("id") && rule["id"].is_string());
-      if (rule.contains("shortDescription")) expect_message(rule["shortDescription"]);
-      if (rule.contains("defaultConfiguration")) {
-        std::string level = rule["defaultConfiguration"].value("level", "warning");
-        EXPECT_TRUE(level == "none" || level == "note" || level == "warning" || level == "error");
-      }
-    }
-    if (run.contains("columnKind")) {
-      std::string kind = run["columnKind"];
-      EXPECT_TRUE(kind == "utf16CodeUnits" || kind == "unicodeCodePoints");
-    }
-    for (const auto& result : run.value("results", nlohmann::json::array())) {
-      ASSERT_TRUE(result.contains("message"));
-      expect_message(result["message"]);
-      std::string level = result.value("level", "warning");
-      EXPECT_TRUE(level == "none" || level == "note" || level == "warning" || level == "error");
-      if (result.contains("ruleIndex")) {
-        EXPECT_LT(result["ruleIndex"].get<std::size_t>(), rule_count);
-      }
-      for (const auto& loc : result.value("locations", nlohmann::json::array()))
-        expect_physical(loc.at("physicalLocation"));
-      for (const auto& loc : result.value("relatedLocations", nlohmann::json::array())) {
-        expect_physical(loc.at("physicalLocation"));
-        if (loc.contains("message")) expect_message(loc["message"]);
-      }
-      for (const auto& fix : result.value("fixes", nlohmann::json::array())) {
-        ASSERT_TRUE(fix.contains("artifactChanges"));
-        EXPECT_GE(fix["artifactChanges"].size(), 1u);
-        for (const auto& change : fix["artifactChanges"]) {
-          ASSERT_TRUE(change.contains("artifactLocation"));
-          ASSERT_TRUE(change.contains("replacements"));
-          EXPECT_GE(change["replacements"].size(), 1u);
-          for (const auto& rep : change["replacements"]) {
-            ASSERT_TRUE(rep.contains("deletedRegion"));
-            expect_region(rep["deletedRegion"]);
-            if (rep.contains("insertedContent")) {
-              EXPECT_TRUE(rep["insertedContent"].contains("text") ||
-                          rep["insertedContent"].contains("binary"));
-            }
-          }
-        }
-      }
-    }
-  }
-}
-
 TEST(RenderSarif, RequiredStructureRulesAndResults) {
   SourceManager sm;
   FileId f = sm.add_buffer("dir with space/s.pddl", std::string(kStir));
@@ -380,7 +321,7 @@ TEST(RenderSarif, RequiredStructureRulesAndResults) {
   w.severity = Severity::kWarning;
   std::vector<Diagnostic> all{d, w};
   auto log = nlohmann::json::parse(render_sarif(sm, all, {"0.1.0", ""}));
-  expect_valid_sarif(log);
+  testing::expect_valid_sarif(log);
   const auto& run = log["runs"][0];
   EXPECT_EQ(run["tool"]["driver"]["version"], "0.1.0");
   EXPECT_FALSE(run["tool"]["driver"].contains("informationUri"));

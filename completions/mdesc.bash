@@ -1,0 +1,76 @@
+# bash completion for mdesc.
+# Generated from the CLI definition (src/cli) by `mdesc __complete bash`; do not edit.
+# Refresh it with: MDESC_UPDATE_GOLDEN=1 build/bin/mdesc_tests --gtest_filter='Docs*'
+
+# Directories, and files ending in one of the given extensions ("*": any file).
+_mdesc_files() {
+  local ext
+  compopt -o filenames 2>/dev/null
+  COMPREPLY=($(compgen -d -- "$cur"))
+  for ext in "$@"; do
+    if [[ $ext == '*' ]]; then
+      COMPREPLY+=($(compgen -f -- "$cur"))
+    else
+      COMPREPLY+=($(compgen -f -X "!*.$ext" -- "$cur"))
+    fi
+  done
+}
+
+_mdesc() {
+  local cur="${COMP_WORDS[COMP_CWORD]}" prev="${COMP_WORDS[COMP_CWORD-1]}"
+  local cmd="" start=1 i n skip
+  for ((i = 1; i < COMP_CWORD; i++)); do
+    case "${COMP_WORDS[i]}" in
+      lint|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
+    esac
+  done
+  case "$cmd" in
+    "")
+      COMPREPLY=($(compgen -W 'lint help -h --help --version' -- "$cur"))
+      ;;
+    lint)
+      case "$prev" in
+        --world) _mdesc_files json pddl; return ;;
+        --format) COMPREPLY=($(compgen -W 'text json sarif' -- "$cur")); return ;;
+        -W) :; return ;;
+        --error-limit) :; return ;;
+        --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
+      esac
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help --world --format --fix --werror -W --error-limit --color' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          --world|--format|-W|--error-limit|--color) skip=1 ;;
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) _mdesc_files pddl ;;
+        *) _mdesc_files pddl json ;;
+      esac
+      ;;
+    help)
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) COMPREPLY=($(compgen -W 'lint help' -- "$cur")) ;;
+      esac
+      ;;
+  esac
+}
+complete -F _mdesc mdesc

@@ -1,0 +1,6 @@
+(define (domain crlf)
+  (:requirements :strips :negative-preconditions)
+  (:predicates (free ?m))
+  (:action a :parameters (?m)
+    :precondition (free ?m)
+    :effect not(free ?m)))

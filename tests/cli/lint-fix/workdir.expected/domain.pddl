@@ -1,0 +1,12 @@
+; The paper's dialect and a few syntax slips, each reported once with a caret.
+(define (domain kitchen-slips)
+  (:requirements :strips :negative-preconditions :typing)
+  (:predicates (free ?m) (bound ?s ?m))
+  (:action grab
+    :parameters (?s ?m)
+    :precondition (not (bound ?s ?m))
+    :effect (and (bound ?s ?m) (not (free ?m))))
+  (:action drop
+    :parameters (?s ?m)
+    :precondition (bound ?s ?m)
+    :effect (and (not (bound ?s ?m)) (free ?m))))

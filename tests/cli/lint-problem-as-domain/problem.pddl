@@ -1,0 +1,5 @@
+(define (problem p1)
+  (:domain clean)
+  (:objects a - block)
+  (:init (clear a))
+  (:goal (held a)))

@@ -1,0 +1,123 @@
+// `mdesc lint` behaviour that golden files cannot pin down: SARIF structure (its rule list
+// grows with diagnostics.def), and --fix writing files atomically.
+
+#include <gtest/gtest-spi.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "support/files.hpp"
+#include "support/paths.hpp"
+#include "support/process.hpp"
+#include "support/sarif.hpp"
+
+namespace mdesc::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+ProcessResult mdesc(std::vector<std::string> args, const fs::path& cwd = source_dir()) {
+  args.insert(args.begin(), mdesc_binary().string());
+  ProcessOptions o;
+  o.cwd = cwd;
+  o.env = {{"NO_COLOR", "1"}, {"TERM", "dumb"}};
+  return run_process(args, o);
+}
+
+TEST(LintSarif, OutputIsValidSarifWithOneResultPerDiagnostic) {
+  ProcessResult r = mdesc({"lint", "--format", "sarif", "tests/cli/lint-caret/domain.pddl"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err, "");
+  ASSERT_TRUE(nlohmann::json::accept(r.out)) << r.out;
+  auto log = nlohmann::json::parse(r.out);
+  expect_valid_sarif(log);
+  const auto& results = log["runs"][0]["results"];
+  ASSERT_EQ(results.size(), 5u) << r.out;
+  EXPECT_EQ(results[0]["ruleId"], "MD0008");
+  EXPECT_EQ(results[0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"],
+            "tests/cli/lint-caret/domain.pddl");
+  EXPECT_EQ(results[0]["locations"][0]["physicalLocation"]["region"]["startLine"], 3);
+  EXPECT_EQ(results[0]["fixes"][0]["artifactChanges"][0]["replacements"][0]["insertedContent"]["text"],
+            ":typing");
+  EXPECT_FALSE(log["runs"][0]["tool"]["driver"]["version"].get<std::string>().empty());
+}
+
+TEST(LintSarif, CleanInputGivesAnEmptyResultList) {
+  ProcessResult r = mdesc({"lint", "--format", "sarif", "tests/cli/lint-clean/domain.pddl"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  auto log = nlohmann::json::parse(r.out);
+  expect_valid_sarif(log);
+  EXPECT_TRUE(log["runs"][0]["results"].empty());
+}
+
+TEST(LintSarif, TheStructureCheckRejectsBrokenLogs) {
+  auto bad = nlohmann::json::parse(R"({"version": "2.1.0", "runs": [{"tool": {"driver": {"name": "x"}},
+      "results": [{"message": {"text": "m"}, "level": "fatal",
+                   "locations": [{"physicalLocation": {"artifactLocation": {},
+                     "region": {"startLine": 1, "startColumn": 1, "endLine": 1, "endColumn": 1}}}]}]}]})");
+  EXPECT_NONFATAL_FAILURE(expect_valid_sarif(bad), "level");
+  bad["runs"][0]["results"][0]["level"] = "error";
+  bad["runs"][0]["results"][0]["locations"][0]["physicalLocation"]["region"]["startLine"] = 0;
+  EXPECT_NONFATAL_FAILURE(expect_valid_sarif(bad), "startLine");
+}
+
+/// A scratch copy of a golden input, removed afterwards.
+class FixTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mdesc-fix-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::copy_file(source_dir() / "tests/cli/lint-caret/domain.pddl", dir_ / "domain.pddl");
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(dir_, ec);
+  }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  fs::path dir_;
+};
+
+TEST_F(FixTest, KeepsPermissionsFollowsSymlinksAndLeavesNoTemporaryFile) {
+  fs::permissions(dir_ / "domain.pddl", fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  fs::create_symlink("domain.pddl", dir_ / "link.pddl");
+  ProcessResult r = mdesc({"lint", "--fix", "link.pddl"}, dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("mdesc: fixed link.pddl:3:50: replaced ':typng' with ':typing'"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.pddl"));
+  EXPECT_EQ(fs::status(dir_ / "domain.pddl").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  EXPECT_EQ(read_text(dir_ / "domain.pddl"),
+            read_text(source_dir() / "tests/cli/lint-fix/workdir.expected/domain.pddl"));
+  EXPECT_EQ(entries(), (std::vector<std::string>{"domain.pddl", "link.pddl"}));
+  // A second run finds nothing left to fix.
+  ProcessResult again = mdesc({"lint", "--fix", "domain.pddl"}, dir_);
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_EQ(again.err, "");
+}
+
+TEST_F(FixTest, AnUnwritableDirectoryLeavesTheFileUntouched) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories";
+  auto before = read_text(dir_ / "domain.pddl");
+  fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
+  ProcessResult r = mdesc({"lint", "--fix", "domain.pddl"}, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("mdesc: error: cannot create a temporary file beside 'domain.pddl'"), std::string::npos)
+      << r.err;
+  fs::permissions(dir_, fs::perms::owner_all);
+  EXPECT_EQ(read_text(dir_ / "domain.pddl"), before);
+  EXPECT_EQ(entries(), (std::vector<std::string>{"domain.pddl"}));
+}
+
+}  // namespace
+}  // namespace mdesc::testing
