@@ -69,7 +69,9 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
         "mdesc: error: '{}' holds a problem, not a domain: give the domain first\n", paths[0]);
     return run;
   }
-  if (domain.domain) sema::check_domain(sm, *domain.domain, engine);
+  // At the error limit the parser stops early; checking what it got would report every
+  // declaration after that point as missing or unused.
+  if (domain.domain && !engine.should_stop()) sema::check_domain(sm, *domain.domain, engine);
   for (std::size_t i = 1; i < run.files.size(); ++i) {
     syntax::ParsedFile input = syntax::parse_file(sm, run.files[i].second, engine);
     if (input.domain) {
@@ -78,7 +80,7 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
           run.files[i].first);
       continue;
     }
-    if (input.problem && domain.domain)
+    if (input.problem && domain.domain && !engine.should_stop())
       sema::check_problem(sm, *domain.domain, *input.problem, engine);
   }
   engine.sort_by_location();

@@ -35,6 +35,9 @@ struct GoldenCase {
   fs::path dir;
 };
 
+// gtest prints parameters on failure; the name says which case it is.
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
+
 std::vector<GoldenCase> golden_cases() {
   std::vector<GoldenCase> cases;
   fs::path root = source_dir() / "tests" / "cli";

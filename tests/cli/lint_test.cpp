@@ -34,7 +34,7 @@ TEST(LintSarif, OutputIsValidSarifWithOneResultPerDiagnostic) {
   auto log = nlohmann::json::parse(r.out);
   expect_valid_sarif(log);
   const auto& results = log["runs"][0]["results"];
-  ASSERT_EQ(results.size(), 5u) << r.out;
+  ASSERT_EQ(results.size(), 4u) << r.out;
   EXPECT_EQ(results[0]["ruleId"], "MD0008");
   EXPECT_EQ(results[0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"],
             "tests/cli/lint-caret/domain.pddl");
@@ -71,7 +71,7 @@ class FixTest : public ::testing::Test {
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    fs::copy_file(source_dir() / "tests/cli/lint-caret/domain.pddl", dir_ / "domain.pddl");
+    fs::copy_file(source_dir() / "tests/cli/lint-fix/workdir/domain.pddl", dir_ / "domain.pddl");
   }
   void TearDown() override {
     std::error_code ec;
@@ -100,10 +100,11 @@ TEST_F(FixTest, KeepsPermissionsFollowsSymlinksAndLeavesNoTemporaryFile) {
   EXPECT_EQ(read_text(dir_ / "domain.pddl"),
             read_text(source_dir() / "tests/cli/lint-fix/workdir.expected/domain.pddl"));
   EXPECT_EQ(entries(), (std::vector<std::string>{"domain.pddl", "link.pddl"}));
-  // A second run finds nothing left to fix.
+  // A second run finds nothing left to fix (a warning without fix-it remains).
   ProcessResult again = mdesc({"lint", "--fix", "domain.pddl"}, dir_);
   EXPECT_EQ(again.exit_code, 0);
-  EXPECT_EQ(again.err, "");
+  EXPECT_EQ(again.err.find("fixed"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("1 warning generated."), std::string::npos) << again.err;
 }
 
 TEST_F(FixTest, AnUnwritableDirectoryLeavesTheFileUntouched) {

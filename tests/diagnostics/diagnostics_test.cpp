@@ -14,14 +14,12 @@
 #include <filesystem>
 
 #include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/sema/check.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "support/files.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 #include "support/verify.hpp"
-#ifdef MDESC_HAVE_SEMA
-#include "mdesc/sema/check.hpp"
-#endif
 
 namespace mdesc::testing {
 namespace {
@@ -92,14 +90,10 @@ TEST_P(InlineExpectations, DiagnosticsMatchComments) {
     files.push_back(dread.file);
     syntax::ParsedFile domain = syntax::parse_file(sm, dread.file, engine);
     ASSERT_TRUE(domain.domain) << *domain_path << " holds no domain";
-#ifdef MDESC_HAVE_SEMA
     sema::check_domain(sm, *domain.domain, engine);
     sema::check_problem(sm, *domain.domain, *parsed.problem, engine);
-#endif
   } else if (parsed.domain) {
-#ifdef MDESC_HAVE_SEMA
     sema::check_domain(sm, *parsed.domain, engine);
-#endif
   }
   engine.sort_by_location();
   std::string report = verify_diagnostics(sm, files, engine.diagnostics());

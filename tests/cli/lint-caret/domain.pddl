@@ -1,7 +1,7 @@
 ; The paper's dialect and a few syntax slips, each reported once with a caret.
 (define (domain kitchen-slips)
   (:requirements :strips :negative-preconditions :typng)
-  (:predicats (free ?m) (bound ?s ?m))
+  (:predicates (free ?m) (bound ?s ?m))
   (:action grab
     :parameters (?s ?m)
     :precondition not(bound ?s ?m)

@@ -1,7 +1,7 @@
-; The paper's dialect and a few syntax slips, each reported once with a caret.
+; The paper's dialect and a few syntax slips; --fix repairs them and reports what is left.
 (define (domain kitchen-slips)
   (:requirements :strips :negative-preconditions :typng)
-  (:predicats (free ?m) (bound ?s ?m))
+  (:predicates (free ?m) (bound ?s ?m) (spare ?x))
   (:action grab
     :parameters (?s ?m)
     :precondition not(bound ?s ?m)
