@@ -14,3 +14,16 @@ target_link_libraries(mdesc_cli_impl PUBLIC ${_mdesc_modules} CLI11::CLI11 fmt::
 add_executable(mdesc main.cpp)
 target_link_libraries(mdesc PRIVATE mdesc_cli_impl mdesc_warnings)
 install(TARGETS mdesc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Man pages by section (man/NAME.N) and the generated shell completions.
+file(GLOB _mdesc_man_pages ${PROJECT_SOURCE_DIR}/man/*.[1-9])
+foreach(page IN LISTS _mdesc_man_pages)
+  string(REGEX REPLACE ".*\\.([1-9])$" "\\1" _section ${page})
+  install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man${_section})
+endforeach()
+install(FILES ${PROJECT_SOURCE_DIR}/completions/mdesc.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME mdesc)
+install(FILES ${PROJECT_SOURCE_DIR}/completions/_mdesc
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+install(FILES ${PROJECT_SOURCE_DIR}/completions/mdesc.fish
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)

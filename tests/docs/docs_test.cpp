@@ -273,7 +273,8 @@ TEST(DocsManPages, EverySubcommandHelpHasAnExample) {
 TEST(DocsManPages, RenderWithoutGroffWarnings) {
   if (!fs::exists("/usr/bin/groff")) GTEST_SKIP() << "groff is not installed";
   for (const auto& e : fs::directory_iterator(source_dir() / "man")) {
-    if (e.path().extension() != ".1") continue;
+    const std::string ext = e.path().extension().string();
+    if (ext.size() != 2 || !std::isdigit(static_cast<unsigned char>(ext[1]))) continue;  // .1 .7
     ProcessResult r = run_process({"/usr/bin/groff", "-man", "-Tutf8", "-ww", "-z", e.path().string()}, {});
     EXPECT_EQ(r.exit_code, 0) << e.path();
     EXPECT_EQ(r.err, "") << e.path() << " has roff warnings";
