@@ -1,4 +1,4 @@
 mdesc_add_module(sema
-  SOURCES tables.cpp check.cpp formula.cpp motion.cpp hygiene.cpp problem.cpp requirements.cpp
+  SOURCES name_index.cpp tables.cpp check.cpp formula.cpp motion.cpp hygiene.cpp problem.cpp requirements.cpp
           suggest.cpp
   DEPS mdesc::descriptor mdesc::diag mdesc::source)

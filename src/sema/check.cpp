@@ -15,6 +15,7 @@ Checker::Checker(const source::SourceManager& sm, const DomainTables& tables,
     : sm_(sm), t_(tables), d_(tables.domain()), diags_(diags), options_(options) {
   requirements_.add(d_.requirements);
   predicate_used_.assign(t_.predicates().size(), 0);
+  for (const auto& d : descriptor::all_descriptors()) descriptors_.emplace(d.name, &d);
   attribute_used_.assign(t_.attributes().size(), 0);
 }
 
@@ -167,15 +168,13 @@ void Checker::check_domain() {
 
   for (const auto& a : d_.actions) {
     if (diags_.should_stop()) break;
-    action_ = ActionContext{&a, {}, std::vector<char>(a.params.size(), 0)};
+    action_.action = &a;
+    action_.used.assign(a.params.size(), 0);
     const std::string who = owner();
     scope_.clear();
     push_variables(a.params, who, "parameter");
     typed_use(a.params);
-    for (std::size_t i = 0; i < a.params.size(); ++i) {
-      scope_[i].param = static_cast<int>(i);
-      action_.param_types.push_back(scope_[i].types);
-    }
+    for (std::size_t i = 0; i < a.params.size(); ++i) scope_[i].param = static_cast<int>(i);
     if (a.durative) {
       need(Feature::kDurativeActions, a.name_range.valid() ? a.name_range : a.name.range);
       // `?duration` is bound in every durative action.
@@ -190,7 +189,7 @@ void Checker::check_domain() {
       check_motion(*a.motion);
     }
     if (options_.hygiene) check_action_hygiene(a);
-    action_ = ActionContext{};
+    action_.action = nullptr;
   }
   scope_.clear();
   flush_requirements(true);

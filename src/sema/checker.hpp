@@ -59,7 +59,6 @@ class Checker {
   // ---- scopes and context
   struct ActionContext {
     const syntax::Action* action = nullptr;
-    std::vector<TypeSet> param_types;
     std::vector<char> used;
   };
   /// Brings `vars` into scope; `what` names them in messages ("parameter", "variable").
@@ -75,8 +74,9 @@ class Checker {
   void check_atom(const syntax::Formula& f, Place place);
   void check_atom_arguments(const syntax::Formula& f, const SignatureInfo& sig,
                             std::string_view what);
-  /// The types a term can have; nullopt when unknown (already diagnosed or not an object).
-  std::optional<TypeSet> check_term(const syntax::Term& t);
+  /// The types a term can have; null when unknown (already diagnosed or not an object). The
+  /// pointer is valid until the scope changes.
+  const TypeSet* check_term(const syntax::Term& t);
   void check_numeric(const syntax::Term& t);
   void check_function_term(const syntax::Term& t);
   void mark_nested_uses(const syntax::Term& t);
@@ -88,6 +88,7 @@ class Checker {
   void flush_requirements(bool domain_fixits);
 
   // ---- motion (motion.cpp)
+  const descriptor::DescriptorInfo* find_descriptor(std::string_view key) const;
   void check_motion(const syntax::Motion& motion);
   void check_call(const CallView& call);
   /// `(reachable ?c top)` as a condition: checked like the same call in :motion.
@@ -97,6 +98,8 @@ class Checker {
   /// nothing is known (the check is deferred to --world).
   std::optional<TypeSet> parameter_types_for_attributes(int index) const;
   void infer_parameter_types(const syntax::Formula* precondition);
+  /// Every attribute a value of one of `types` has (declared for it or a supertype).
+  std::vector<const AttributeInfo*> attributes_available(const TypeSet& types) const;
   void check_attribute_argument(const descriptor::DescriptorInfo& d, const CallArg& object,
                                 const Binding* object_binding, const CallArg& attribute);
 
@@ -116,7 +119,12 @@ class Checker {
 
   std::vector<Binding> scope_;
   ActionContext action_;
-  std::vector<std::vector<TypeId>> inferred_;  // per action parameter
+  std::vector<std::vector<TypeId>> inferred_;  // per action parameter (capacity reused)
+  // Scratch for conjunction walks, kept to reuse their capacity from action to action.
+  std::vector<const syntax::Formula*> formula_stack_, positive_, negative_;
+  // The registry by lower-case name: looking a call up is then one hash, not eight
+  // case-insensitive compares.
+  std::unordered_map<std::string_view, const descriptor::DescriptorInfo*> descriptors_;
   const syntax::DerivedDecl* derived_ = nullptr;
   const syntax::Problem* problem_ = nullptr;
   std::unordered_map<std::string_view, TypeSet> objects_;  // problem objects

@@ -150,7 +150,7 @@ void Checker::check_atom(const Formula& f, Place place) {
   const SignatureInfo* sig = t_.find_predicate(f.head.key);
   if (!sig) {
     // Geometric predicates: a descriptor used as a condition (`(reachable ?c top)`).
-    if (const auto* d = descriptor::find_descriptor(f.head.key)) {
+    if (const auto* d = find_descriptor(f.head.key)) {
       if (d->is_gate && is_condition(place) && action_.action) {
         check_geometric_precondition(f);
       } else {
@@ -213,7 +213,7 @@ void Checker::check_atom_arguments(const Formula& f, const SignatureInfo& sig,
   }
   for (std::size_t i = 0; i < f.args.size(); ++i) {
     const Term& arg = f.args[i];
-    auto actual = check_term(arg);
+    const TypeSet* actual = check_term(arg);
     if (!actual) continue;
     const TypeSet& expected = sig.param_types[i];
     if (t_.compatible(*actual, expected)) continue;
@@ -237,7 +237,7 @@ void Checker::mark_nested_uses(const Term& t) {
   for (const Term& u : t.args) mark_nested_uses(u);
 }
 
-std::optional<TypeSet> Checker::check_term(const Term& t) {
+const TypeSet* Checker::check_term(const Term& t) {
   switch (t.kind) {
     case Term::Kind::kVariable: {
       const Binding* b = lookup(t.name.key);
@@ -259,22 +259,22 @@ std::optional<TypeSet> Checker::check_term(const Term& t) {
           d.note(fmt::format("PDDL has no wildcard variables; to mean 'some object', quantify "
                              "it: (exists ({}) ...)",
                              t.name.text));
-        return std::nullopt;
+        return nullptr;
       }
       if (b->param >= 0) action_.used[static_cast<std::size_t>(b->param)] = 1;
-      return b->types;
+      return &b->types;
     }
     case Term::Kind::kName: {
       if (looks_numeric(t.name.text)) {
         diags_.report(DiagId::NotAllowedHere, t.range,
                       "a number cannot be an argument of a predicate; arguments are ?variables "
                       "or objects");
-        return std::nullopt;
+        return nullptr;
       }
       if (problem_) {
-        if (auto it = objects_.find(t.name.key); it != objects_.end()) return it->second;
+        if (auto it = objects_.find(t.name.key); it != objects_.end()) return &it->second;
       }
-      if (const ConstantInfo* c = t_.find_constant(t.name.key)) return c->types;
+      if (const ConstantInfo* c = t_.find_constant(t.name.key)) return &c->types;
       std::vector<std::string_view> names = t_.constant_names();
       for (const auto& [k, v] : objects_) names.push_back(k);
       std::sort(names.begin() + static_cast<std::ptrdiff_t>(t_.constants().size()), names.end());
@@ -286,21 +286,21 @@ std::optional<TypeSet> Checker::check_term(const Term& t) {
                                  did_you_mean(t.name.key, names)));
       d.note(problem_ ? "declare it in the problem's (:objects ...) or the domain's (:constants ...)"
                       : "an object named in a domain must be declared in (:constants ...)");
-      return std::nullopt;
+      return nullptr;
     }
     case Term::Kind::kNumber:
       diags_.report(DiagId::NotAllowedHere, t.range,
                     "a number cannot be an argument of a predicate; arguments are ?variables "
                     "or objects");
-      return std::nullopt;
+      return nullptr;
     case Term::Kind::kFunction:
       check_function_term(t);
-      return std::nullopt;
+      return nullptr;
     case Term::Kind::kNested:
       mark_nested_uses(t);
-      return std::nullopt;
+      return nullptr;
   }
-  return std::nullopt;
+  return nullptr;
 }
 
 void Checker::check_numeric(const Term& t) {
@@ -354,7 +354,7 @@ void Checker::check_function_term(const Term& t) {
     return;
   }
   for (std::size_t i = 0; i < t.args.size(); ++i) {
-    auto actual = check_term(t.args[i]);
+    const TypeSet* actual = check_term(t.args[i]);
     if (!actual || t_.compatible(*actual, sig->param_types[i])) continue;
     diags_.report(DiagId::TypeMismatch, t.args[i].range,
                   fmt::format("argument {} of '{}' must be a {}, but '{}' is a {}", i + 1,

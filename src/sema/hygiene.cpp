@@ -1,6 +1,5 @@
 // Hygiene warnings: declarations nobody uses and actions that cannot do what they say.
 #include <fmt/format.h>
-#include <unordered_map>
 
 #include "checker.hpp"
 
@@ -12,28 +11,43 @@ using syntax::FormulaKind;
 
 namespace {
 
-/// "on ?o ?s" for a literal whose arguments are all variables or names; "" otherwise.
-std::string atom_key(const Formula& f) {
-  if (f.kind != FormulaKind::kAtom && f.kind != FormulaKind::kEquals) return {};
-  std::string key = f.kind == FormulaKind::kEquals ? std::string("=") : f.head.key;
-  for (const auto& t : f.args) {
-    if (t.kind != syntax::Term::Kind::kVariable && t.kind != syntax::Term::Kind::kName) return {};
-    key += ' ';
-    key += t.name.key;
-  }
-  return key;
+/// A positive or negated literal whose arguments are all variables or names.
+bool plain_literal(const Formula& f) {
+  if (f.kind != FormulaKind::kAtom && f.kind != FormulaKind::kEquals) return false;
+  for (const auto& t : f.args)
+    if (t.kind != syntax::Term::Kind::kVariable && t.kind != syntax::Term::Kind::kName)
+      return false;
+  return true;
 }
 
-/// The literals of a formula's top-level conjunction (nested `and`s flattened): positive
-/// atoms and negated atoms, keyed by atom_key.
-struct Literals {
-  std::unordered_map<std::string, const Formula*> positive;
-  std::vector<std::pair<std::string, const Formula*>> negative;  // (key, the `not`)
-};
+bool same_atom(const Formula& a, const Formula& b) {
+  if (a.kind != b.kind || a.args.size() != b.args.size()) return false;
+  if (a.kind == FormulaKind::kAtom && a.head.key != b.head.key) return false;
+  for (std::size_t i = 0; i < a.args.size(); ++i)
+    if (a.args[i].name.key != b.args[i].name.key) return false;
+  return true;
+}
 
-Literals top_level_literals(const Formula& root) {
-  Literals out;
-  std::vector<const Formula*> stack{&root};
+/// "on ?o ?s", for messages.
+std::string atom_text(const Formula& f) {
+  std::string s = f.kind == FormulaKind::kEquals ? std::string("=") : f.head.key;
+  for (const auto& t : f.args) {
+    s += ' ';
+    s += t.name.key;
+  }
+  return s;
+}
+
+/// Pairs (negation, positive literal) of the same atom in a formula's top-level conjunction
+/// (nested `and`s flattened), in file order of the negations. Conjunctions are short, so a
+/// pairwise comparison beats building keys.
+template <class Report>
+void contradicting_literals(const Formula& root, std::vector<const Formula*>& stack,
+                            std::vector<const Formula*>& positive,
+                            std::vector<const Formula*>& negative, Report&& report) {
+  positive.clear();
+  negative.clear();
+  stack.assign(1, &root);
   while (!stack.empty()) {
     const Formula* f = stack.back();
     stack.pop_back();
@@ -41,13 +55,17 @@ Literals top_level_literals(const Formula& root) {
       // Reverse so that the first literal of the file is met first.
       for (auto it = f->children.rbegin(); it != f->children.rend(); ++it) stack.push_back(it->get());
     } else if (f->kind == FormulaKind::kNot && !f->children.empty()) {
-      if (std::string key = atom_key(*f->children[0]); !key.empty())
-        out.negative.emplace_back(std::move(key), f);
-    } else if (std::string key = atom_key(*f); !key.empty()) {
-      out.positive.emplace(std::move(key), f);
+      if (plain_literal(*f->children[0])) negative.push_back(f);
+    } else if (plain_literal(*f)) {
+      positive.push_back(f);
     }
   }
-  return out;
+  for (const Formula* neg : negative)
+    for (const Formula* pos : positive)
+      if (same_atom(*neg->children[0], *pos)) {
+        report(*neg, *pos);
+        break;
+      }
 }
 
 bool is_empty_effect(const Formula* f) {
@@ -71,17 +89,16 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
                               a.name.text));
   }
   if (a.precondition) {
-    const Literals lits = top_level_literals(*a.precondition);
-    for (const auto& [key, neg] : lits.negative) {
-      auto it = lits.positive.find(key);
-      if (it == lits.positive.end()) continue;
-      diags_
-          .report(DiagId::ContradictoryPrecondition, neg->range,
-                  fmt::format("the precondition of '{}' requires both '{}' and its negation: the "
-                              "action can never apply",
-                              a.name.text, key))
-          .note("the positive literal is here", it->second->range);
-    }
+    contradicting_literals(
+        *a.precondition, formula_stack_, positive_, negative_,
+        [&](const Formula& neg, const Formula& pos) {
+          diags_
+              .report(DiagId::ContradictoryPrecondition, neg.range,
+                      fmt::format("the precondition of '{}' requires both '{}' and its negation: "
+                                  "the action can never apply",
+                                  a.name.text, atom_text(pos)))
+              .note("the positive literal is here", pos.range);
+        });
   }
   if (is_empty_effect(a.effect.get())) {
     diags_.report(DiagId::ActionWithoutEffect, a.name.range,
@@ -90,16 +107,15 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
         .note("an action that changes nothing leaves the state as it was; executing it cannot "
               "make progress");
   } else {
-    const Literals lits = top_level_literals(*a.effect);
-    for (const auto& [key, neg] : lits.negative) {
-      auto it = lits.positive.find(key);
-      if (it == lits.positive.end()) continue;
-      diags_
-          .report(DiagId::AddDeleteSameAtom, neg->range,
-                  fmt::format("the effect of '{}' both adds and deletes '{}'; the add wins",
-                              a.name.text, key))
-          .note("added here", it->second->range);
-    }
+    contradicting_literals(*a.effect, formula_stack_, positive_, negative_,
+                           [&](const Formula& neg, const Formula& pos) {
+                             diags_
+                                 .report(DiagId::AddDeleteSameAtom, neg.range,
+                                         fmt::format("the effect of '{}' both adds and deletes "
+                                                     "'{}'; the add wins",
+                                                     a.name.text, atom_text(pos)))
+                                 .note("added here", pos.range);
+                           });
   }
 }
 

@@ -66,11 +66,19 @@ std::string describe_attributes(const std::vector<const AttributeInfo*>& attrs) 
 // ---------------------------------------------------------------------------------------
 // Type inference for untyped (paper-style) parameters
 
+const DescriptorInfo* Checker::find_descriptor(std::string_view key) const {
+  auto it = descriptors_.find(key);
+  return it == descriptors_.end() ? nullptr : it->second;
+}
+
 void Checker::infer_parameter_types(const Formula* precondition) {
-  inferred_.assign(action_.action ? action_.action->params.size() : 0, {});
+  const std::size_t n = action_.action ? action_.action->params.size() : 0;
+  if (inferred_.size() < n) inferred_.resize(n);
+  for (auto& v : inferred_) v.clear();
   if (!precondition || !action_.action) return;
   // Only the top-level conjunction says "?s is a sponge" unconditionally.
-  std::vector<const Formula*> stack{precondition};
+  auto& stack = formula_stack_;
+  stack.assign(1, precondition);
   while (!stack.empty()) {
     const Formula* f = stack.back();
     stack.pop_back();
@@ -92,12 +100,20 @@ void Checker::infer_parameter_types(const Formula* precondition) {
 std::optional<TypeSet> Checker::parameter_types_for_attributes(int index) const {
   const auto i = static_cast<std::size_t>(index);
   TypeSet types;
-  if (!action_.action->params[i].types.empty()) types = action_.param_types[i];
+  if (!action_.action->params[i].types.empty()) types = scope_[i].types;
   for (TypeId t : inferred_[i]) types.push_back(t);
   if (types.empty()) return std::nullopt;
   for (TypeId t : types)
     if (t == kUnresolvedType || t_.type(t).unresolved_ancestry) return std::nullopt;
   return types;
+}
+
+std::vector<const AttributeInfo*> Checker::attributes_available(const TypeSet& types) const {
+  std::vector<const AttributeInfo*> out;
+  for (TypeId t : types)
+    for (const AttributeInfo* attr : t_.attributes_of(t))
+      if (std::find(out.begin(), out.end(), attr) == out.end()) out.push_back(attr);
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -143,7 +159,7 @@ void Checker::check_geometric_precondition(const Formula& f) {
 
 void Checker::check_call(const CallView& call) {
   const syntax::Name& name = *call.descriptor;
-  const DescriptorInfo* d = descriptor::find_descriptor(name.key);
+  const DescriptorInfo* d = find_descriptor(name.key);
   if (!d) {
     std::vector<std::string_view> names;
     std::string all;
@@ -228,14 +244,10 @@ void Checker::check_call(const CallView& call) {
     diag.note(takes(*d));
     if (object) {
       if (auto types = parameter_types_for_attributes(object->param)) {
+        const auto all = attributes_available(*types);
         std::vector<const AttributeInfo*> fitting;
-        std::vector<const AttributeInfo*> all;
-        for (TypeId t : *types)
-          for (const AttributeInfo* attr : t_.attributes_of(t)) {
-            if (std::find(all.begin(), all.end(), attr) != all.end()) continue;
-            all.push_back(attr);
-            if (attr->kind && descriptor::accepts(*d, *attr->kind)) fitting.push_back(attr);
-          }
+        for (const AttributeInfo* attr : all)
+          if (attr->kind && descriptor::accepts(*d, *attr->kind)) fitting.push_back(attr);
         diag.note(fmt::format("{} ({}) has {}", args[0].name->text, t_.describe(*types),
                               describe_attributes(all)));
         // Exactly one attribute fits: it is the only way to complete the call.
@@ -277,17 +289,15 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
                                        const Binding* object, const CallArg& a) {
   std::optional<TypeSet> types;
   if (object) types = parameter_types_for_attributes(object->param);
-  const std::string object_text =
-      object ? fmt::format("{} ({})", object_arg.name->text,
-                           types ? t_.describe(*types) : std::string("untyped"))
-             : std::string();
-  // The attributes of the object (when its type is known), for notes and suggestions.
-  std::vector<const AttributeInfo*> available;
-  if (types)
-    for (TypeId t : *types)
-      for (const AttributeInfo* attr : t_.attributes_of(t))
-        if (std::find(available.begin(), available.end(), attr) == available.end())
-          available.push_back(attr);
+  // Only diagnostics need these; computing them for every call would make lint quadratic.
+  const auto object_text = [&] {
+    return object ? fmt::format("{} ({})", object_arg.name->text,
+                                types ? t_.describe(*types) : std::string("untyped"))
+                  : std::string();
+  };
+  const auto available = [&] {
+    return types ? attributes_available(*types) : std::vector<const AttributeInfo*>{};
+  };
 
   if (a.kind == MotionArg::Kind::kNumber) {
     diags_
@@ -317,7 +327,8 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
                           d.name));
     // `?frame` where the object has an attribute `frame` of a kind that fits: drop the '?'.
     const std::string_view bare = std::string_view(a.name->key).substr(1);
-    for (const AttributeInfo* attr : available) {
+    const auto attrs = available();
+    for (const AttributeInfo* attr : attrs) {
       if (attr->decl->name.key != bare) continue;
       if (attr->kind && descriptor::accepts(d, *attr->kind)) {
         diag.note(fmt::format("did you mean the attribute '{}' of {}?", attr->decl->name.text,
@@ -327,7 +338,7 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
       }
       return;
     }
-    if (types) diag.note(fmt::format("{} has {}", object_text, describe_attributes(available)));
+    if (types) diag.note(fmt::format("{} has {}", object_text(), describe_attributes(attrs)));
     return;
   }
 
@@ -335,13 +346,14 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
   const auto named = t_.attributes_named(a.name->key);
   for (const AttributeInfo* attr : named) attribute_used_[t_.attribute_index(attr)] = 1;
   if (named.empty()) {
+    const auto attrs = available();
     std::vector<std::string_view> names;
-    for (const AttributeInfo* attr : available) names.push_back(attr->decl->name.key);
+    for (const AttributeInfo* attr : attrs) names.push_back(attr->decl->name.key);
     if (names.empty()) names = t_.attribute_names();
     auto& diag = diags_.report(DiagId::UnknownAttribute, a.range,
                                fmt::format("unknown attribute '{}'{}", a.name->text,
                                            did_you_mean(a.name->key, names)));
-    if (types) diag.note(fmt::format("{} has {}", object_text, describe_attributes(available)));
+    if (types) diag.note(fmt::format("{} has {}", object_text(), describe_attributes(attrs)));
     else if (t_.attributes().empty())
       diag.note("the domain declares no attributes; declare them in (:attributes (NAME ?x - TYPE) - KIND)");
     return;
@@ -358,8 +370,8 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
     if (!found) {
       auto& diag = diags_.report(
           DiagId::AttributeNotForType, a.range,
-          fmt::format("'{}' is not an attribute of {}", a.name->text, object_text));
-      diag.note(fmt::format("{} has {}", object_text, describe_attributes(available)));
+          fmt::format("'{}' is not an attribute of {}", a.name->text, object_text()));
+      diag.note(fmt::format("{} has {}", object_text(), describe_attributes(available())));
       diag.note(fmt::format("'{}' is declared for {}", named[0]->decl->name.text,
                             t_.describe(named[0]->types)),
                 named[0]->decl->range);

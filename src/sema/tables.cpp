@@ -32,7 +32,7 @@ std::vector<TypeSet> resolve_typed_list(const DomainTables& tables,
   out.reserve(list.size());
   std::uint32_t last_reported_begin = 0xffffffffu;
   // Short lists (parameters) are searched linearly; long ones (constants, objects) hashed.
-  std::unordered_map<std::string_view, const TypedName*> seen;
+  NameIndex seen;
   const bool hashed = list.size() > 16;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const TypedName& entry = list[i];
@@ -47,8 +47,8 @@ std::vector<TypeSet> resolve_typed_list(const DomainTables& tables,
       }
       const TypedName* first = nullptr;
       if (hashed) {
-        auto [it, inserted] = seen.emplace(entry.name.key, &entry);
-        if (!inserted) first = it->second;
+        auto [at, inserted] = seen.emplace(entry.name.key, static_cast<std::uint32_t>(i));
+        if (!inserted) first = &list[at];
       } else {
         for (std::size_t j = 0; j < i && !first; ++j)
           if (list[j].name.key == entry.name.key) first = &list[j];
@@ -82,9 +82,7 @@ std::string list_names(std::span<const TypedName> list) {
 // Queries
 
 std::optional<TypeId> DomainTables::find_type(std::string_view key) const {
-  auto it = type_index_.find(key);
-  if (it == type_index_.end()) return std::nullopt;
-  return it->second;
+  return type_index_.find(key);
 }
 
 std::string_view DomainTables::type_name(TypeId id) const {
@@ -133,7 +131,6 @@ bool DomainTables::subsumed(const TypeSet& actual, const TypeSet& expected) cons
 TypeSet DomainTables::resolve(const TypedName& typed) const {
   if (typed.types.empty()) return {kObjectType};
   TypeSet out;
-  out.reserve(typed.types.size());
   for (const auto& t : typed.types) {
     auto id = find_type(t.key);
     out.push_back(id ? *id : kUnresolvedType);
@@ -152,24 +149,24 @@ std::string DomainTables::describe(const TypeSet& types) const {
 }
 
 const ConstantInfo* DomainTables::find_constant(std::string_view key) const {
-  auto it = constant_index_.find(key);
-  return it == constant_index_.end() ? nullptr : &constants_[it->second];
+  auto i = constant_index_.find(key);
+  return i ? &constants_[*i] : nullptr;
 }
 
 const SignatureInfo* DomainTables::find_predicate(std::string_view key) const {
-  auto it = predicate_index_.find(key);
-  return it == predicate_index_.end() ? nullptr : &predicates_[it->second];
+  auto i = predicate_index_.find(key);
+  return i ? &predicates_[*i] : nullptr;
 }
 
 const SignatureInfo* DomainTables::find_function(std::string_view key) const {
-  auto it = function_index_.find(key);
-  return it == function_index_.end() ? nullptr : &functions_[it->second];
+  auto i = function_index_.find(key);
+  return i ? &functions_[*i] : nullptr;
 }
 
 std::span<const AttributeInfo* const> DomainTables::attributes_named(std::string_view key) const {
-  auto it = attribute_index_.find(key);
-  if (it == attribute_index_.end()) return {};
-  return it->second;
+  auto i = attribute_index_.find(key);
+  if (!i) return {};
+  return attribute_groups_[*i];
 }
 
 const AttributeInfo* DomainTables::find_attribute(std::string_view key, TypeId type) const {
@@ -191,8 +188,8 @@ std::vector<const AttributeInfo*> DomainTables::attributes_of(TypeId type) const
 }
 
 const syntax::Action* DomainTables::find_action(std::string_view key) const {
-  auto it = action_index_.find(key);
-  return it == action_index_.end() ? nullptr : it->second;
+  auto i = action_index_.find(key);
+  return i ? &domain_->actions[*i] : nullptr;
 }
 
 std::vector<std::string_view> DomainTables::type_names() const {
@@ -241,15 +238,15 @@ class DomainTables::Builder {
     declare_functions();
     declare_attributes();
     for (const auto& dd : d_.derived)
-      if (auto it = t_.predicate_index_.find(dd.head.name.key); it != t_.predicate_index_.end())
-        t_.predicates_[it->second].derived = true;
-    for (const auto& a : d_.actions) {
-      auto [it, inserted] = t_.action_index_.emplace(a.name.key, &a);
+      if (auto i = t_.predicate_index_.find(dd.head.name.key)) t_.predicates_[*i].derived = true;
+    for (std::size_t k = 0; k < d_.actions.size(); ++k) {
+      const auto& a = d_.actions[k];
+      auto [first, inserted] = t_.action_index_.emplace(a.name.key, static_cast<std::uint32_t>(k));
       if (!inserted && diags_)
         diags_
             ->report(DiagId::DuplicateAction, a.name.range,
                      fmt::format("action '{}' is declared twice", a.name.text))
-            .note("first declared here", it->second->name.range);
+            .note("first declared here", d_.actions[first].name.range);
     }
   }
 
@@ -259,13 +256,13 @@ class DomainTables::Builder {
     t_.type_index_.emplace("object", kObjectType);
     for (const auto& entry : d_.types) {
       if (entry.name.key == "object") continue;  // the implicit root, sometimes listed
-      auto [it, inserted] =
+      auto [id, inserted] =
           t_.type_index_.emplace(entry.name.key, static_cast<TypeId>(t_.types_.size()));
       if (inserted) {
         t_.types_.push_back(TypeInfo{entry.name.key, &entry.name, {}, false});
         entries_.emplace_back();
       }
-      entries_[it->second - 1].push_back(&entry);
+      entries_[id - 1].push_back(&entry);
     }
   }
 
@@ -405,15 +402,17 @@ class DomainTables::Builder {
     auto types = resolve_typed_list(t_, d_.constants, diags_, DiagId::DuplicateConstant,
                                     {"constant", ""});
     for (std::size_t i = 0; i < d_.constants.size(); ++i) {
-      auto [it, inserted] = t_.constant_index_.emplace(d_.constants[i].name.key,
-                                                       static_cast<std::uint32_t>(t_.constants_.size()));
+      const bool inserted = t_.constant_index_
+                                .emplace(d_.constants[i].name.key,
+                                         static_cast<std::uint32_t>(t_.constants_.size()))
+                                .second;
       if (inserted) t_.constants_.push_back(ConstantInfo{&d_.constants[i], std::move(types[i])});
     }
   }
 
   template <class Decl>
   void declare_signatures(const std::vector<Decl>& decls, std::vector<SignatureInfo>& table,
-                          std::unordered_map<std::string_view, std::uint32_t>& index,
+                          NameIndex& index,
                           DiagId duplicate_id, std::string_view what) {
     for (const auto& decl : decls) {
       const std::string owner = fmt::format("{} '{}'", what, decl.name.text);
@@ -423,15 +422,15 @@ class DomainTables::Builder {
       info.param_types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameterName,
                                             {"parameter", owner});
       info.range = decl.range;
-      auto [it, inserted] = index.emplace(decl.name.key, static_cast<std::uint32_t>(table.size()));
+      auto [first, inserted] = index.emplace(decl.name.key, static_cast<std::uint32_t>(table.size()));
       if (inserted) {
         table.push_back(std::move(info));
       } else if (diags_) {
         diags_
             ->report(duplicate_id, decl.name.range,
                      fmt::format("{} '{}' is declared twice", what, decl.name.text))
-            .note(fmt::format("first declared here with {}", count_params(table[it->second])),
-                  table[it->second].name->range);
+            .note(fmt::format("first declared here with {}", count_params(table[first])),
+                  table[first].name->range);
       }
     }
   }
@@ -490,7 +489,10 @@ class DomainTables::Builder {
     }
     // Index after the vector is complete so that the pointers stay valid.
     for (const auto& a : t_.attributes_) {
-      auto& same_name = t_.attribute_index_[a.decl->name.key];
+      auto [group, inserted] = t_.attribute_index_.emplace(
+          a.decl->name.key, static_cast<std::uint32_t>(t_.attribute_groups_.size()));
+      if (inserted) t_.attribute_groups_.emplace_back();
+      auto& same_name = t_.attribute_groups_[group];
       if (diags_) {
         for (const AttributeInfo* earlier : same_name) {
           if (!overlap(earlier->types, a.types)) continue;

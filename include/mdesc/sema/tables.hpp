@@ -6,15 +6,18 @@
 //
 // The tables point into the AST (names, declarations): the Domain must outlive them.
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <span>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "mdesc/descriptor/registry.hpp"
 #include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/sema/name_index.hpp"
 #include "mdesc/syntax/ast.hpp"
 
 namespace mdesc::sema {
@@ -27,8 +30,36 @@ inline constexpr TypeId kObjectType = 0;
 /// everything, so that one unknown type does not cascade into mismatch errors.
 inline constexpr TypeId kUnresolvedType = 0xffffffffu;
 
-/// The alternatives of a typed name: one type, or several for `(either a b)`.
-using TypeSet = std::vector<TypeId>;
+/// The alternatives of a typed name: one type, or several for `(either a b)`. Holds up to two
+/// inline, so that the common single type costs no allocation.
+class TypeSet {
+ public:
+  TypeSet() = default;
+  TypeSet(std::initializer_list<TypeId> ids) {
+    for (TypeId t : ids) push_back(t);
+  }
+  void push_back(TypeId t) {
+    if (size_ < kInline) {
+      inline_[size_++] = t;
+      return;
+    }
+    if (size_ == kInline) heap_.assign(inline_.begin(), inline_.end());
+    heap_.push_back(t);
+    ++size_;
+  }
+  const TypeId* begin() const { return size_ <= kInline ? inline_.data() : heap_.data(); }
+  const TypeId* end() const { return begin() + size_; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  TypeId operator[](std::size_t i) const { return begin()[i]; }
+  bool contains(TypeId t) const { return std::find(begin(), end(), t) != end(); }
+
+ private:
+  static constexpr std::uint32_t kInline = 2;
+  std::array<TypeId, kInline> inline_{};
+  std::uint32_t size_ = 0;
+  std::vector<TypeId> heap_;  // all elements once there are more than kInline
+};
 
 struct TypeInfo {
   std::string_view name;          ///< lower-case
@@ -125,7 +156,7 @@ class DomainTables {
 
   const syntax::Domain* domain_ = nullptr;
   std::vector<TypeInfo> types_;
-  std::unordered_map<std::string_view, TypeId> type_index_;
+  NameIndex type_index_;
   // Pre/post numbers of a depth-first walk over the first-parent tree: `sub` descends from
   // `super` along first parents iff pre[super] <= pre[sub] && post[sub] <= post[super]. Types
   // with a second parent somewhere up their chain fall back to a walk.
@@ -133,14 +164,15 @@ class DomainTables {
   std::vector<char> multi_parent_chain_;
 
   std::vector<ConstantInfo> constants_;
-  std::unordered_map<std::string_view, std::uint32_t> constant_index_;
+  NameIndex constant_index_;
   std::vector<SignatureInfo> predicates_;
-  std::unordered_map<std::string_view, std::uint32_t> predicate_index_;
+  NameIndex predicate_index_;
   std::vector<SignatureInfo> functions_;
-  std::unordered_map<std::string_view, std::uint32_t> function_index_;
+  NameIndex function_index_;
   std::vector<AttributeInfo> attributes_;
-  std::unordered_map<std::string_view, std::vector<const AttributeInfo*>> attribute_index_;
-  std::unordered_map<std::string_view, const syntax::Action*> action_index_;
+  NameIndex attribute_index_;  // name -> position in attribute_groups_
+  std::vector<std::vector<const AttributeInfo*>> attribute_groups_;  // declarations by name
+  NameIndex action_index_;     // name -> position in domain().actions
 };
 
 }  // namespace mdesc::sema

@@ -1,0 +1,57 @@
+#include "mdesc/sema/name_index.hpp"
+
+#include <cstring>
+
+namespace mdesc::sema {
+
+std::uint64_t NameIndex::hash_of(std::string_view key) {
+  // FNV-1a: names are short, and this needs no tables or alignment.
+  std::uint64_t h = 14695981039346656037ull;
+  for (char c : key) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+void NameIndex::grow() {
+  std::vector<Slot> old = std::move(slots_);
+  slots_.assign(old.empty() ? 16 : old.size() * 2, Slot{});
+  const std::size_t mask = slots_.size() - 1;
+  for (const Slot& s : old) {
+    if (s.value == kEmpty) continue;
+    std::size_t i = s.hash & mask;
+    while (slots_[i].value != kEmpty) i = (i + 1) & mask;
+    slots_[i] = s;
+  }
+}
+
+std::pair<std::uint32_t, bool> NameIndex::emplace(std::string_view key, std::uint32_t value) {
+  if ((count_ + 1) * 2 > slots_.size()) grow();
+  const std::uint64_t h = hash_of(key);
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+    Slot& s = slots_[i];
+    if (s.value == kEmpty) {
+      s = Slot{h, key.data(), static_cast<std::uint32_t>(key.size()), value};
+      ++count_;
+      return {value, true};
+    }
+    if (s.hash == h && s.size == key.size() && std::memcmp(s.data, key.data(), key.size()) == 0)
+      return {s.value, false};
+  }
+}
+
+std::optional<std::uint32_t> NameIndex::find(std::string_view key) const {
+  if (slots_.empty()) return std::nullopt;
+  const std::uint64_t h = hash_of(key);
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+    const Slot& s = slots_[i];
+    if (s.value == kEmpty) return std::nullopt;
+    if (s.hash == h && s.size == key.size() && std::memcmp(s.data, key.data(), key.size()) == 0)
+      return s.value;
+  }
+}
+
+}  // namespace mdesc::sema

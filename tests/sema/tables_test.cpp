@@ -1,0 +1,104 @@
+// The declaration tables: name index, type sets, the type hierarchy and attribute lookup.
+#include "mdesc/sema/tables.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "lint_support.hpp"
+
+namespace mdesc::sema {
+namespace {
+
+TEST(SemaNameIndex, InsertsFindsAndGrows) {
+  std::vector<std::string> names;
+  for (int i = 0; i < 5000; ++i) names.push_back("name-" + std::to_string(i));
+  NameIndex index;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    auto [value, inserted] = index.emplace(names[i], static_cast<std::uint32_t>(i));
+    ASSERT_TRUE(inserted);
+    ASSERT_EQ(value, i);
+  }
+  EXPECT_EQ(index.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) ASSERT_EQ(index.find(names[i]), i);
+  // A repeat keeps the first value.
+  auto [value, inserted] = index.emplace(names[42], 7);
+  EXPECT_FALSE(inserted);
+  EXPECT_EQ(value, 42u);
+  EXPECT_FALSE(index.find("name-5000").has_value());
+  EXPECT_FALSE(index.find("").has_value());
+  EXPECT_FALSE(NameIndex().find("x").has_value());
+}
+
+TEST(SemaTypeSet, InlineThenHeap) {
+  TypeSet s{3, 4};
+  EXPECT_EQ(s.size(), 2u);
+  s.push_back(5);
+  s.push_back(6);
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_EQ(std::vector<TypeId>(s.begin(), s.end()), (std::vector<TypeId>{3, 4, 5, 6}));
+  EXPECT_TRUE(s.contains(5));
+  EXPECT_FALSE(s.contains(7));
+  TypeSet copy = s;
+  EXPECT_EQ(copy[3], 6u);
+  EXPECT_TRUE(TypeSet().empty());
+}
+
+struct Hierarchy {
+  std::unique_ptr<testing::Linted> linted;
+  DomainTables tables;
+  TypeId id(const char* name) const { return *tables.find_type(name); }
+};
+
+Hierarchy hierarchy(const std::string& types, const std::string& attributes = "") {
+  Hierarchy h;
+  h.linted = testing::lint("(define (domain d) (:requirements :typing :motion-descriptors)\n"
+                           " (:types " + types + ")\n (:attributes " + attributes + "))");
+  h.tables = DomainTables::build(*h.linted->domain.domain, nullptr);
+  return h;
+}
+
+TEST(SemaTypes, SubtypesAlongFirstAndOtherParents) {
+  // area has two parents (object and surface, as IPC storage declares it); crate is below it.
+  auto h = hierarchy("surface place area - object area - surface crate - area depot - place");
+  const DomainTables& t = h.tables;
+  EXPECT_TRUE(t.is_subtype(h.id("crate"), h.id("surface")));   // through the second parent
+  EXPECT_TRUE(t.is_subtype(h.id("crate"), h.id("area")));
+  EXPECT_TRUE(t.is_subtype(h.id("depot"), kObjectType));
+  EXPECT_FALSE(t.is_subtype(h.id("depot"), h.id("surface")));
+  EXPECT_FALSE(t.is_subtype(h.id("surface"), h.id("crate")));
+  EXPECT_TRUE(t.compatible({h.id("surface")}, {h.id("crate")}));  // a surface may be a crate
+  EXPECT_FALSE(t.compatible({h.id("depot")}, {h.id("crate")}));
+  EXPECT_TRUE(t.compatible({h.id("depot"), h.id("crate")}, {h.id("surface")}));
+  EXPECT_TRUE(t.subsumed({h.id("crate")}, {h.id("surface"), h.id("place")}));
+  EXPECT_FALSE(t.subsumed({h.id("crate"), h.id("depot")}, {h.id("surface")}));
+  EXPECT_EQ(t.describe({h.id("crate"), h.id("depot")}), "(either crate depot)");
+}
+
+TEST(SemaTypes, DeepChainsAnswerWithoutWalking) {
+  // 3000 types in one chain: the pre/post numbering answers in constant time, and building
+  // is iterative (no recursion depth to overflow).
+  std::string types = "t0 - object";
+  for (int i = 1; i < 3000; ++i) types += " t" + std::to_string(i) + " - t" + std::to_string(i - 1);
+  auto h = hierarchy(types);
+  EXPECT_TRUE(h.tables.is_subtype(h.id("t2999"), h.id("t0")));
+  EXPECT_TRUE(h.tables.is_subtype(h.id("t2999"), h.id("t1500")));
+  EXPECT_FALSE(h.tables.is_subtype(h.id("t1500"), h.id("t2999")));
+}
+
+TEST(SemaTypes, AttributesAreInherited) {
+  auto h = hierarchy("graspable surface - object cup - graspable mug - cup",
+                     "(axis ?o - graspable) - line (top ?c - cup) - point (roi ?s - surface) - plane");
+  const DomainTables& t = h.tables;
+  ASSERT_NE(t.find_attribute("axis", h.id("mug")), nullptr);
+  EXPECT_EQ(t.find_attribute("axis", h.id("mug"))->kind, descriptor::AttributeKind::kLine);
+  EXPECT_EQ(t.find_attribute("top", h.id("graspable")), nullptr);
+  EXPECT_EQ(t.find_attribute("roi", h.id("cup")), nullptr);
+  std::vector<std::string_view> names;
+  for (const AttributeInfo* a : t.attributes_of(h.id("mug"))) names.push_back(a->decl->name.key);
+  EXPECT_EQ(names, (std::vector<std::string_view>{"axis", "top"}));
+}
+
+}  // namespace
+}  // namespace mdesc::sema
