@@ -88,18 +88,23 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
                   fmt::format("parameter '{}' of action '{}' is never used", a.params[i].name.text,
                               a.name.text));
   }
-  if (a.precondition) {
-    contradicting_literals(
-        *a.precondition, formula_stack_, positive_, negative_,
-        [&](const Formula& neg, const Formula& pos) {
-          diags_
-              .report(DiagId::ContradictoryPrecondition, neg.range,
-                      fmt::format("the precondition of '{}' requires both '{}' and its negation: "
-                                  "the action can never apply",
-                                  a.name.text, atom_text(pos)))
-              .note("the positive literal is here", pos.range);
-        });
-  }
+  // An atom and its negation in one conjunction: reported at the negation.
+  const auto report_pairs = [&](const Formula& root, DiagId id, auto message, const char* note) {
+    contradicting_literals(root, formula_stack_, positive_, negative_,
+                           [&](const Formula& neg, const Formula& pos) {
+                             diags_.report(id, neg.range, message(atom_text(pos)))
+                                 .note(note, pos.range);
+                           });
+  };
+  if (a.precondition)
+    report_pairs(
+        *a.precondition, DiagId::ContradictoryPrecondition,
+        [&](const std::string& atom) {
+          return fmt::format("the precondition of '{}' requires both '{}' and its negation: the "
+                             "action can never apply",
+                             a.name.text, atom);
+        },
+        "the positive literal is here");
   if (is_empty_effect(a.effect.get())) {
     diags_.report(DiagId::ActionWithoutEffect, a.name.range,
                   a.effect ? fmt::format("action '{}' has an empty :effect", a.name.text)
@@ -107,15 +112,13 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
         .note("an action that changes nothing leaves the state as it was; executing it cannot "
               "make progress");
   } else {
-    contradicting_literals(*a.effect, formula_stack_, positive_, negative_,
-                           [&](const Formula& neg, const Formula& pos) {
-                             diags_
-                                 .report(DiagId::AddDeleteSameAtom, neg.range,
-                                         fmt::format("the effect of '{}' both adds and deletes "
-                                                     "'{}'; the add wins",
-                                                     a.name.text, atom_text(pos)))
-                                 .note("added here", pos.range);
-                           });
+    report_pairs(
+        *a.effect, DiagId::AddDeleteSameAtom,
+        [&](const std::string& atom) {
+          return fmt::format("the effect of '{}' both adds and deletes '{}'; the add wins",
+                             a.name.text, atom);
+        },
+        "added here");
   }
 }
 
