@@ -216,12 +216,11 @@ void Checker::check_atom_arguments(const Formula& f, const SignatureInfo& sig,
     const TypeSet* actual = check_term(arg);
     if (!actual) continue;
     const TypeSet& expected = sig.param_types[i];
-    if (t_.compatible(*actual, expected)) continue;
-    auto& d = diags_.report(
-        DiagId::TypeMismatch, arg.range,
-        fmt::format("argument {} of '{}' must be {} {}, but '{}' is {} {}", i + 1, f.head.text,
-                    expected.size() == 1 ? "a" : "one of", t_.describe(expected), arg.name.text,
-                    actual->size() == 1 ? "a" : "one of", t_.describe(*actual)));
+    if (argument_fits(arg, *actual, expected)) continue;
+    auto& d = diags_.report(DiagId::TypeMismatch, arg.range,
+                            fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1,
+                                        f.head.text, a_type(expected), arg.name.text,
+                                        a_type(*actual)));
     d.note(fmt::format("parameter {} of '{}' is declared here", sig.params[i].name.text,
                        sig.name->text),
            sig.params[i].type_range.valid() ? sig.params[i].type_range
@@ -354,13 +353,30 @@ void Checker::check_function_term(const Term& t) {
     return;
   }
   for (std::size_t i = 0; i < t.args.size(); ++i) {
-    const TypeSet* actual = check_term(t.args[i]);
-    if (!actual || t_.compatible(*actual, sig->param_types[i])) continue;
-    diags_.report(DiagId::TypeMismatch, t.args[i].range,
-                  fmt::format("argument {} of '{}' must be a {}, but '{}' is a {}", i + 1,
-                              t.name.text, t_.describe(sig->param_types[i]),
-                              t.args[i].name.text, t_.describe(*actual)));
+    const Term& arg = t.args[i];
+    const TypeSet* actual = check_term(arg);
+    if (!actual) continue;
+    if (argument_fits(arg, *actual, sig->param_types[i])) continue;
+    diags_.report(DiagId::TypeMismatch, arg.range,
+                  fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1,
+                              t.name.text, a_type(sig->param_types[i]), arg.name.text,
+                              a_type(*actual)));
   }
+}
+
+bool Checker::argument_fits(const Term& arg, const TypeSet& actual,
+                            const TypeSet& expected) const {
+  // A constant or object has exactly its declared type; a variable of a wider type may still
+  // hold a value of the expected one (the atom is then false for the others).
+  return arg.kind == Term::Kind::kName ? t_.subsumed(actual, expected)
+                                       : t_.compatible(actual, expected);
+}
+
+std::string Checker::a_type(const TypeSet& types) const {
+  if (types.size() != 1) return "one of " + t_.describe(types);
+  const std::string name = t_.describe(types);
+  const bool vowel = !name.empty() && std::string_view("aeiou").find(name[0]) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + name;
 }
 
 }  // namespace mdesc::sema

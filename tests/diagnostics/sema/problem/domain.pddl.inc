@@ -7,7 +7,8 @@
   (:types graspable surface manipulator - object cup - graspable table - surface)
   ; expect: note@+1 {{the constant is declared here}}
   (:constants jaco - manipulator)
-  ; expect: note@+3 {{'on' is declared here with 2 parameters}}
+  ; expect: note@+4 {{'on' is declared here with 2 parameters}}
+  ; expect: note@+3 {{parameter ?o of 'on' is declared here}}
   ; expect: note@+2 {{parameter ?o of 'on' is declared here}}
   ; expect: note@+1 {{parameter ?s of 'on' is declared here}}
   (:predicates (free ?m - manipulator) (on ?o - graspable ?s - surface)

@@ -8,7 +8,7 @@
   ; expect: note@+2 {{first declared here}}
   ; expect: warning[MD0406]@+2 {{object 'jaco' is already a constant of domain 'kitchen'}}
   (:objects cup1 - cup table1 - table
-            s1 - spnge cup1 - cup jaco - manipulator)
+            s1 - spnge cup1 - cup jaco - manipulator box)
   (:init (on cup1 table1) (free jaco)
          ; expect: error[MD0200]@+1 {{undeclared predicate 'onn'; did you mean 'on'?}}
          (onn cup1 table1)
@@ -20,6 +20,9 @@
          ; expect: error[MD0205]@+2 {{argument 1 of 'on' must be a graspable, but 'table1' is a table}}
          ; expect: error[MD0205]@+1 {{argument 2 of 'on' must be a surface, but 'cup1' is a cup}}
          (on table1 cup1)
+         ; An object has exactly its type: an untyped one is an object, never a graspable.
+         ; expect: error[MD0205]@+1 {{argument 1 of 'on' must be a graspable, but 'box' is an object}}
+         (on box table1)
          ; expect: error[MD0208]@+1 {{an :init fact cannot hold the variable '?x'}}
          (free ?x))
   ; expect: error[MD0203]@+1 {{'?y' is not bound by a quantifier}}

@@ -1,0 +1,86 @@
+// In-process cost of what `mdesc lint` does to a domain: parse, then the semantic checks.
+// bench/lint.sh generates the large motion domain and times the whole process as well.
+//
+//   MDESC_BENCH_DOMAIN=/path/to/generated.pddl build/bin/mdesc_lint_bench
+//
+// Without MDESC_BENCH_DOMAIN only domains/kitchen.pddl is measured.
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/sema/check.hpp"
+#include "mdesc/syntax/parser.hpp"
+
+namespace {
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+void parse_and_check(benchmark::State& state, const std::string& text) {
+  for (auto _ : state) {
+    mdesc::source::SourceManager sm;
+    mdesc::diag::DiagnosticEngine diags;
+    auto id = sm.add_buffer("bench.pddl", text);
+    auto parsed = mdesc::syntax::parse_file(sm, id, diags);
+    if (!parsed.domain) {
+      state.SkipWithError("the file holds no domain");
+      return;
+    }
+    mdesc::sema::check_domain(sm, *parsed.domain, diags);
+    if (diags.has_errors()) {
+      state.SkipWithError("the domain has lint errors; the benchmark wants the normal path");
+      return;
+    }
+    benchmark::DoNotOptimize(diags.diagnostics().size());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(text.size()));
+}
+
+// Sema alone: the domain is parsed once outside the timed loop.
+void check_only(benchmark::State& state, const std::string& text) {
+  mdesc::source::SourceManager sm;
+  mdesc::diag::DiagnosticEngine parse_diags;
+  auto id = sm.add_buffer("bench.pddl", text);
+  auto parsed = mdesc::syntax::parse_file(sm, id, parse_diags);
+  if (!parsed.domain) {
+    state.SkipWithError("the file holds no domain");
+    return;
+  }
+  for (auto _ : state) {
+    mdesc::diag::DiagnosticEngine diags;
+    mdesc::sema::check_domain(sm, *parsed.domain, diags);
+    benchmark::DoNotOptimize(diags.diagnostics().size());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(text.size()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string kitchen = read_all(std::string(MDESC_SOURCE_DIR) + "/domains/kitchen.pddl");
+  benchmark::RegisterBenchmark("lint/kitchen/parse+check", parse_and_check, kitchen);
+  benchmark::RegisterBenchmark("lint/kitchen/check", check_only, kitchen);
+  std::string generated;
+  if (const char* path = std::getenv("MDESC_BENCH_DOMAIN"); path && *path) {
+    generated = read_all(path);
+    benchmark::RegisterBenchmark("lint/generated/parse+check", parse_and_check, generated)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("lint/generated/check", check_only, generated)
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
