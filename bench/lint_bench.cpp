@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -25,22 +26,28 @@ std::string read_all(const std::string& path) {
   return os.str();
 }
 
+/// A parsed domain, with the source manager its ranges point into.
+struct Parsed {
+  mdesc::source::SourceManager sm;
+  mdesc::diag::DiagnosticEngine diags;
+  mdesc::syntax::ParsedFile file;
+};
+
+std::unique_ptr<Parsed> parse(const std::string& text) {
+  auto p = std::make_unique<Parsed>();
+  auto id = p->sm.add_buffer("bench.pddl", text);
+  p->file = mdesc::syntax::parse_file(p->sm, id, p->diags);
+  return p;
+}
+
 void parse_and_check(benchmark::State& state, const std::string& text) {
   for (auto _ : state) {
-    mdesc::source::SourceManager sm;
-    mdesc::diag::DiagnosticEngine diags;
-    auto id = sm.add_buffer("bench.pddl", text);
-    auto parsed = mdesc::syntax::parse_file(sm, id, diags);
-    if (!parsed.domain) {
-      state.SkipWithError("the file holds no domain");
-      return;
-    }
-    mdesc::sema::check_domain(sm, *parsed.domain, diags);
-    if (diags.has_errors()) {
-      state.SkipWithError("the domain has lint errors; the benchmark wants the normal path");
-      return;
-    }
-    benchmark::DoNotOptimize(diags.diagnostics().size());
+    auto p = parse(text);
+    if (!p->file.domain) return state.SkipWithError("the file holds no domain");
+    mdesc::sema::check_domain(p->sm, *p->file.domain, p->diags);
+    if (p->diags.has_errors())
+      return state.SkipWithError("the domain has lint errors; the benchmark wants the normal path");
+    benchmark::DoNotOptimize(p->diags.diagnostics().size());
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
                           static_cast<std::int64_t>(text.size()));
@@ -48,17 +55,11 @@ void parse_and_check(benchmark::State& state, const std::string& text) {
 
 // Sema alone: the domain is parsed once outside the timed loop.
 void check_only(benchmark::State& state, const std::string& text) {
-  mdesc::source::SourceManager sm;
-  mdesc::diag::DiagnosticEngine parse_diags;
-  auto id = sm.add_buffer("bench.pddl", text);
-  auto parsed = mdesc::syntax::parse_file(sm, id, parse_diags);
-  if (!parsed.domain) {
-    state.SkipWithError("the file holds no domain");
-    return;
-  }
+  auto p = parse(text);
+  if (!p->file.domain) return state.SkipWithError("the file holds no domain");
   for (auto _ : state) {
     mdesc::diag::DiagnosticEngine diags;
-    mdesc::sema::check_domain(sm, *parsed.domain, diags);
+    mdesc::sema::check_domain(p->sm, *p->file.domain, diags);
     benchmark::DoNotOptimize(diags.diagnostics().size());
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
