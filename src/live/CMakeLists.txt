@@ -27,3 +27,53 @@ if(_live_spacenav)
   target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_SPACENAV)
 endif()
 message(STATUS "mdesc live: spacenav input ${_live_spacenav}")
+
+# ROS 1 (Debian 12's ros_comm): roscpp from pkg-config, kinova_msgs headers generated from
+# msg/kinova_msgs/*.msg with gencpp at build time (kinova_msgs is not packaged in Debian).
+set(_live_ros OFF)
+if(MDESC_WITH_ROS)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(MDESC_ROSCPP QUIET IMPORTED_TARGET roscpp)
+  endif()
+  # genmsg lives in the system Python, whatever python3 comes first on PATH.
+  find_program(MDESC_ROS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_file(MDESC_GENCPP gen_cpp.py PATHS /usr/lib/gencpp NO_DEFAULT_PATH)
+  find_path(MDESC_GENCPP_TEMPLATES msg.h.template PATHS /usr/share/gencpp NO_DEFAULT_PATH)
+  find_path(MDESC_GEOMETRY_MSGS_INCLUDE_DIR geometry_msgs/PoseStamped.h)
+  if(MDESC_ROSCPP_FOUND AND MDESC_ROS_PYTHON AND MDESC_GENCPP AND MDESC_GENCPP_TEMPLATES
+     AND MDESC_GEOMETRY_MSGS_INCLUDE_DIR)
+    set(_live_ros ON)
+  endif()
+endif()
+if(_live_ros)
+  set(_msg_dir ${CMAKE_CURRENT_SOURCE_DIR}/msg/kinova_msgs)
+  set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/ros_gen)
+  set(_gen_headers)
+  foreach(msg PoseVelocity PoseVelocityWithFingers FingerPosition)
+    add_custom_command(
+      OUTPUT ${_gen_dir}/kinova_msgs/${msg}.h
+      COMMAND ${MDESC_ROS_PYTHON} ${MDESC_GENCPP} ${_msg_dir}/${msg}.msg -p kinova_msgs
+              -o ${_gen_dir}/kinova_msgs -e ${MDESC_GENCPP_TEMPLATES} -I kinova_msgs:${_msg_dir}
+      DEPENDS ${_msg_dir}/${msg}.msg
+      COMMENT "gencpp kinova_msgs/${msg}"
+      VERBATIM)
+    list(APPEND _gen_headers ${_gen_dir}/kinova_msgs/${msg}.h)
+  endforeach()
+  add_custom_target(mdesc_kinova_msgs_gen DEPENDS ${_gen_headers})
+  # Headers + roscpp for everything that talks to kinova-ros (the backend, the test driver).
+  add_library(mdesc_kinova_msgs INTERFACE)
+  add_dependencies(mdesc_kinova_msgs mdesc_kinova_msgs_gen)
+  target_include_directories(mdesc_kinova_msgs SYSTEM INTERFACE ${_gen_dir})
+  target_link_libraries(mdesc_kinova_msgs INTERFACE PkgConfig::MDESC_ROSCPP)
+
+  # Debian's generated message headers use std::allocator<void>::rebind, gone in C++20: the
+  # roscpp side is a C++17 object library behind ros_bridge.hpp.
+  add_library(mdesc_live_ros OBJECT ros_bridge.cpp)
+  set_target_properties(mdesc_live_ros PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(mdesc_live_ros PRIVATE mdesc_kinova_msgs mdesc_warnings)
+  target_sources(mdesc_live PRIVATE ros_parts.cpp $<TARGET_OBJECTS:mdesc_live_ros>)
+  target_link_libraries(mdesc_live PRIVATE PkgConfig::MDESC_ROSCPP)
+  target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_ROS)
+endif()
+message(STATUS "mdesc live: ROS 1 input and arm ${_live_ros}")

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <exception>
+#include <nlohmann/json.hpp>
 
 namespace mdesc::live {
 namespace {
@@ -77,6 +78,32 @@ std::string_view to_string(StopReason r) {
     case StopReason::kException: return "exception";
   }
   return "unknown";
+}
+
+namespace {
+nlohmann::json stats_json(const TimingStats& s) {
+  return {{"count", s.count}, {"p50", s.p50}, {"p99", s.p99}, {"max", s.max}, {"mean", s.mean}};
+}
+}  // namespace
+
+nlohmann::json to_json(const LoopReport& r) {
+  nlohmann::json faults = nlohmann::json::object();
+  for (std::size_t f = 0; f < kFaultCount; ++f) {
+    faults[std::string(to_string(static_cast<Fault>(f)))] = r.fault_cycles[f];
+  }
+  return {{"reason", to_string(r.reason)},
+          {"signal", r.signal},
+          {"detail", r.detail},
+          {"cycles", r.cycles},
+          {"missed_deadlines", r.missed_deadlines},
+          {"overruns", r.overruns},
+          {"zeroed_cycles", r.zeroed_cycles},
+          {"clamped_cycles", r.clamped_cycles},
+          {"faults", faults},
+          {"work", stats_json(r.work)},
+          {"jitter", stats_json(r.jitter)},
+          {"elapsed", r.elapsed},
+          {"realtime", r.realtime_granted}};
 }
 
 bool clamp_twist(Twist& v, double max_linear, double max_angular) {

@@ -46,6 +46,16 @@ class Child {
   Child(const Child&) = delete;
   Child& operator=(const Child&) = delete;
   Child(Child&& o) noexcept : pid_(o.pid_), status_(o.status_) { o.pid_ = -1; }
+  Child& operator=(Child&& o) noexcept {
+    if (this != &o) {
+      kill_group(SIGKILL);
+      reap(std::chrono::milliseconds(2000));
+      pid_ = o.pid_;
+      status_ = o.status_;
+      o.pid_ = -1;
+    }
+    return *this;
+  }
   ~Child() { kill_group(SIGKILL); reap(std::chrono::milliseconds(2000)); }
 
   /// Starts argv[0] (a full path) with the current environment plus `env` ("K=V"; a "K=" entry

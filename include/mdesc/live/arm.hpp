@@ -62,6 +62,9 @@ struct SimArmOptions {
 struct RosArmOptions {
   std::string robot = "j2n6s300";  ///< topics under /<robot>_driver/
   double connect_timeout = 5.0;    ///< s to wait for the master and the driver at start
+  /// s without a tool_pose (10 Hz from kinova-ros) before the driver counts as lost. A killed
+  /// driver leaves no other trace on the subscriber side: roscpp keeps retrying its link.
+  double pose_timeout = 0.25;
   /// Closure percentage sent with PoseVelocityWithFingers while the fingers move.
   double closed_percentage = 100.0;
   double finger_time = 2.0;  ///< s the finger command is kept up after grasp / release

@@ -14,6 +14,7 @@
 
 #include <array>
 #include <atomic>
+#include <nlohmann/json_fwd.hpp>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -127,6 +128,11 @@ struct LoopReport {
 LoopReport run_loop(Input& input, Arm& arm, IntentionEngine& engine,
                     std::span<CycleSink* const> sinks, const LoopOptions& options,
                     const std::atomic<int>& stop);
+
+/// The report as JSON (stable keys; seconds): {"reason", "signal", "detail", "cycles",
+/// "missed_deadlines", "overruns", "zeroed_cycles", "clamped_cycles", "faults": {name: cycles},
+/// "work": {"count","p50","p99","max","mean"}, "jitter": {...}, "elapsed", "realtime"}.
+nlohmann::json to_json(const LoopReport& report);
 
 /// Scales `v` down so that |v_B| <= max_linear and |w_B| <= max_angular (direction kept).
 /// Returns true when it changed anything.
