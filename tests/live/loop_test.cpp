@@ -106,7 +106,8 @@ TEST(LiveLoop, ClampsKeepTheDirection) {
   rig.in.command = twist(3.0, 4.0);  // 5 m/s
   rig.in.command.w_B = {0, 0, 2.0};
   LoopOptions o;
-  o.duration = 0.02;
+  o.duration = 0.05;
+  o.safety.max_lateness = 1.0;  // about clamps: a loaded machine must not zero every cycle
   o.safety.max_linear = 0.5;
   o.safety.max_angular = 0.25;
   const LoopReport r = rig.run(o);
