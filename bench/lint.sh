@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Times the whole `mdesc lint` process: on a generated ~3 MB motion domain (reports MB/s) and
-# on domains/kitchen.pddl (reports ms), then runs the in-process Google Benchmark.
+# Times the whole `mdesc lint` process (bench/time_process.py: wall clock and the child's CPU
+# time, at microsecond resolution) on a generated ~3 MB motion domain and on
+# domains/kitchen.pddl, then runs the in-process Google Benchmark.
 # Targets (issue 2): >= 50 MB/s on the 3 MB file, < 10 ms for kitchen.pddl.
 #
 # Usage: bench/lint.sh [RUNS]    (default 11 runs; the median and the best are printed)
@@ -17,32 +18,9 @@ domain="$build/bench/generated-motion-3mb.pddl"
 mkdir -p "$(dirname "$domain")"
 python3 bench/gen_motion_domain.py --mb 3 --seed 1 "$domain"
 
-# Prints "WALL_S CPU_S" per run of `mdesc lint FILE`, which must exit 0 (a clean domain).
-time_runs() {
-  local file=$1
-  for _ in $(seq "$runs"); do
-    /usr/bin/time -f "%e %U %S" -o "$build/bench/time.txt" "$mdesc" lint "$file" >/dev/null
-    awk '{printf "%.4f %.4f\n", $1, $2 + $3}' "$build/bench/time.txt"
-  done
-}
-
-# Median and best of column $2 of file $1, in ms.
-stats() {
-  sort -n -k"$2" "$1" | awk -v k="$2" '{ v[NR] = $k } END { printf "%.1f %.1f", v[int((NR + 1) / 2)] * 1000, v[1] * 1000 }'
-}
-
 report() {
-  local name=$1 file=$2 runs_file="$build/bench/runs.txt"
-  time_runs "$file" >"$runs_file"
-  read -r wall_med wall_best <<<"$(stats "$runs_file" 1)"
-  read -r cpu_med cpu_best <<<"$(stats "$runs_file" 2)"
-  awk -v name="$name" -v bytes="$(stat -c %s "$file")" -v wm="$wall_med" -v wb="$wall_best" \
-      -v cm="$cpu_med" -v cb="$cpu_best" 'BEGIN {
-    mb = bytes / 1e6
-    printf "%-22s %7.3f MB  wall median %7.1f ms (best %7.1f)  cpu median %7.1f ms (best %7.1f)\n", name, mb, wm, wb, cm, cb
-    if (wm > 0 && cm > 0)
-      printf "%-22s %7s     %.1f MB/s by wall time, %.1f MB/s by cpu time (medians)\n", "", "", mb / (wm / 1000), mb / (cm / 1000)
-  }'
+  python3 bench/time_process.py --runs "$runs" --bytes "$(stat -c %s "$2")" --label "$1" -- \
+    "$mdesc" lint "$2"
 }
 
 echo "mdesc lint, $runs runs each ($(nproc) CPUs, load $(cut -d' ' -f1 /proc/loadavg))"

@@ -44,9 +44,9 @@ std::string Checker::owner() const {
 void Checker::note_scope(diag::Diagnostic& d) const {
   if (action_.action) {
     const auto& a = *action_.action;
-    d.note(a.params.empty() ? fmt::format("action '{}' has no parameters", a.name.text)
-                            : fmt::format("parameters of '{}' are {}", a.name.text,
-                                          list_names(a.params)),
+    d.note(a.params.empty()
+               ? fmt::format("action '{}' has no parameters", a.name.text)
+               : fmt::format("parameters of '{}' are {}", a.name.text, list_names(a.params)),
            a.params_range);
   } else if (derived_) {
     d.note(fmt::format("variables of '{}' are {}", derived_->head.name.text,
@@ -80,7 +80,8 @@ void Checker::flush_requirements(bool domain_fixits) {
     } else if (d_.name.range.valid()) {
       std::uint32_t i = d_.name.range.end;
       while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
-      if (i < text.size() && text[i] == ')') insert_section = source::SourceRange{d_.file, i + 1, i + 1};
+      if (i < text.size() && text[i] == ')')
+        insert_section = source::SourceRange{d_.file, i + 1, i + 1};
     }
   }
   std::string all_flags = ":strips";
@@ -101,13 +102,13 @@ void Checker::flush_requirements(bool domain_fixits) {
     } else if (insert_section && !section_fix_given) {
       section_fix_given = true;
       d.fixit(*insert_section, fmt::format("\n  (:requirements {})", all_flags));
-      d.note(fmt::format("the domain has no (:requirements ...); add (:requirements {})",
-                         all_flags));
+      d.note(
+          fmt::format("the domain has no (:requirements ...); add (:requirements {})", all_flags));
     } else if (domain_fixits) {
       d.note(fmt::format("add '{}' to the domain's (:requirements ...)", requirement_flag(f)));
     } else {
-      d.note(fmt::format("add '{}' to the (:requirements ...) of domain '{}'",
-                         requirement_flag(f), d_.name.text));
+      d.note(fmt::format("add '{}' to the (:requirements ...) of domain '{}'", requirement_flag(f),
+                         d_.name.text));
     }
   }
   missing_order_.clear();
@@ -131,7 +132,7 @@ void Checker::check_domain() {
   for (const auto& f : d_.functions) {
     typed_use(f.params);
     need(f.name.key == "total-cost" && f.params.empty() ? Feature::kActionCosts
-                                                          : Feature::kNumericFluents,
+                                                        : Feature::kNumericFluents,
          f.name.range);
   }
   if (!d_.attributes.empty()) need(Feature::kMotionDescriptors, d_.attributes.front().name.range);
@@ -184,8 +185,8 @@ void Checker::check_domain() {
     if (a.precondition) check_formula(*a.precondition, Place::kPrecondition);
     if (a.effect) check_formula(*a.effect, Place::kEffect);
     if (a.motion) {
-      need(Feature::kMotionDescriptors, a.motion->keyword.valid() ? a.motion->keyword
-                                                                  : a.motion->range);
+      need(Feature::kMotionDescriptors,
+           a.motion->keyword.valid() ? a.motion->keyword : a.motion->range);
       check_motion(*a.motion);
     }
     if (options_.hygiene) check_action_hygiene(a);

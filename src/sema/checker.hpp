@@ -78,8 +78,7 @@ class Checker {
   /// pointer is valid until the scope changes.
   const TypeSet* check_term(const syntax::Term& t);
   void check_numeric(const syntax::Term& t);
-  bool argument_fits(const syntax::Term& arg, const TypeSet& actual,
-                     const TypeSet& expected) const;
+  bool argument_fits(const syntax::Term& arg, const TypeSet& actual, const TypeSet& expected) const;
   /// "a cup", "an object", "one of (either cup table)".
   std::string a_type(const TypeSet& types) const;
   void check_function_term(const syntax::Term& t);

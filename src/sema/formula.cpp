@@ -1,6 +1,7 @@
 // Formulas and terms: preconditions, effects, goals, derived-predicate bodies.
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "checker.hpp"
 #include "suggest.hpp"
@@ -17,19 +18,21 @@ namespace {
 
 std::string_view place_name(Place p) {
   switch (p) {
-    case Place::kPrecondition: return "a precondition";
-    case Place::kEffect: return "an effect";
-    case Place::kGoal: return "a goal";
-    case Place::kDerivedBody: return "a derived predicate's body";
+    case Place::kPrecondition:
+      return "a precondition";
+    case Place::kEffect:
+      return "an effect";
+    case Place::kGoal:
+      return "a goal";
+    case Place::kDerivedBody:
+      return "a derived predicate's body";
   }
   return "here";
 }
 
 bool is_condition(Place p) { return p != Place::kEffect; }
 
-bool is_arithmetic(std::string_view op) {
-  return op == "+" || op == "-" || op == "*" || op == "/";
-}
+bool is_arithmetic(std::string_view op) { return op == "+" || op == "-" || op == "*" || op == "/"; }
 
 bool looks_numeric(std::string_view s) {
   std::size_t i = (!s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
@@ -90,8 +93,7 @@ void Checker::check_formula(const Formula& f, Place place) {
     }
     case FormulaKind::kOr:
     case FormulaKind::kImply:
-      if (!condition)
-        return not_allowed(f, f.kind == FormulaKind::kOr ? "'or'" : "'imply'", place);
+      if (!condition) return not_allowed(f, f.kind == FormulaKind::kOr ? "'or'" : "'imply'", place);
       need(Feature::kDisjunctivePreconditions, f.head.range.valid() ? f.head.range : f.range);
       for (const auto& c : f.children) check_formula(*c, place);
       return;
@@ -129,7 +131,8 @@ void Checker::check_formula(const Formula& f, Place place) {
       for (const auto& c : f.children) check_formula(*c, place);
       return;
     case FormulaKind::kAssign: {
-      if (condition) return not_allowed(f, fmt::format("'{}' (a numeric effect)", f.head.text), place);
+      if (condition)
+        return not_allowed(f, fmt::format("'{}' (a numeric effect)", f.head.text), place);
       // (increase (total-cost) N) is all that :action-costs allows.
       const bool cost = f.head.key == "increase" && !f.args.empty() &&
                         f.args[0].kind == Term::Kind::kFunction &&
@@ -166,13 +169,14 @@ void Checker::check_atom(const Formula& f, Place place) {
       return;
     }
     const auto names = t_.predicate_names();
-    auto& d = diags_.report(DiagId::UndeclaredPredicate, f.head.range,
-                            fmt::format("undeclared predicate '{}'{}", f.head.text,
-                                        did_you_mean(f.head.key, names)));
+    auto& d = diags_.report(
+        DiagId::UndeclaredPredicate, f.head.range,
+        fmt::format("undeclared predicate '{}'{}", f.head.text, did_you_mean(f.head.key, names)));
     if (t_.find_type(f.head.key) && f.args.size() == 1)
-      d.note(fmt::format("'{}' is a type; to require it, type the parameter ('?x - {}') or "
-                         "declare the predicate ({} ?x) in (:predicates ...)",
-                         f.head.text, f.head.key, f.head.key));
+      d.note(
+          fmt::format("'{}' is a type; to require it, type the parameter ('?x - {}') or "
+                      "declare the predicate ({} ?x) in (:predicates ...)",
+                      f.head.text, f.head.key, f.head.key));
     else if (names.empty())
       d.note("the domain declares no predicates; declare them in (:predicates ...)");
     // The arguments may hold mistakes of their own (an undeclared ?variable).
@@ -183,8 +187,7 @@ void Checker::check_atom(const Formula& f, Place place) {
   if (place == Place::kEffect && sig->derived) {
     diags_
         .report(DiagId::DerivedInEffect, f.head.range,
-                fmt::format("'{}' is a derived predicate: actions cannot change it",
-                            f.head.text))
+                fmt::format("'{}' is a derived predicate: actions cannot change it", f.head.text))
         .note("its value follows from its (:derived ...) rule", sig->name->range);
   }
   check_atom_arguments(f, *sig, "predicate");
@@ -217,14 +220,13 @@ void Checker::check_atom_arguments(const Formula& f, const SignatureInfo& sig,
     if (!actual) continue;
     const TypeSet& expected = sig.param_types[i];
     if (argument_fits(arg, *actual, expected)) continue;
-    auto& d = diags_.report(DiagId::TypeMismatch, arg.range,
-                            fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1,
-                                        f.head.text, a_type(expected), arg.name.text,
-                                        a_type(*actual)));
+    auto& d =
+        diags_.report(DiagId::TypeMismatch, arg.range,
+                      fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1,
+                                  f.head.text, a_type(expected), arg.name.text, a_type(*actual)));
     d.note(fmt::format("parameter {} of '{}' is declared here", sig.params[i].name.text,
                        sig.name->text),
-           sig.params[i].type_range.valid() ? sig.params[i].type_range
-                                            : sig.params[i].name.range);
+           sig.params[i].type_range.valid() ? sig.params[i].type_range : sig.params[i].name.range);
   }
 }
 
@@ -244,20 +246,20 @@ const TypeSet* Checker::check_term(const Term& t) {
         std::vector<std::string_view> names;
         for (const auto& s : scope_) names.push_back(s.key);
         const bool wildcard = t.name.key.size() > 1 && t.name.key[1] == '_';
-        std::string message =
-            action_.action
-                ? fmt::format("'{}' is not a parameter of action '{}'", t.name.text,
-                              action_.action->name.text)
-            : derived_ ? fmt::format("'{}' is not a variable of derived predicate '{}'",
-                                     t.name.text, derived_->head.name.text)
-                       : fmt::format("'{}' is not bound by a quantifier", t.name.text);
+        std::string message = action_.action ? fmt::format("'{}' is not a parameter of action '{}'",
+                                                           t.name.text, action_.action->name.text)
+                              : derived_
+                                  ? fmt::format("'{}' is not a variable of derived predicate '{}'",
+                                                t.name.text, derived_->head.name.text)
+                                  : fmt::format("'{}' is not bound by a quantifier", t.name.text);
         if (!wildcard) message += did_you_mean_variable(t.name.key, names);
         auto& d = diags_.report(DiagId::UndeclaredVariable, t.range, std::move(message));
         note_scope(d);
         if (wildcard)
-          d.note(fmt::format("PDDL has no wildcard variables; to mean 'some object', quantify "
-                             "it: (exists ({}) ...)",
-                             t.name.text));
+          d.note(
+              fmt::format("PDDL has no wildcard variables; to mean 'some object', quantify "
+                          "it: (exists ({}) ...)",
+                          t.name.text));
         return nullptr;
       }
       if (b->param >= 0) action_.used[static_cast<std::size_t>(b->param)] = 1;
@@ -277,14 +279,14 @@ const TypeSet* Checker::check_term(const Term& t) {
       std::vector<std::string_view> names = t_.constant_names();
       for (const auto& [k, v] : objects_) names.push_back(k);
       std::sort(names.begin() + static_cast<std::ptrdiff_t>(t_.constants().size()), names.end());
-      auto& d = diags_.report(
-          DiagId::UndeclaredObject, t.range,
-          problem_ ? fmt::format("unknown object '{}'{}", t.name.text,
-                                 did_you_mean(t.name.key, names))
-                   : fmt::format("undeclared constant '{}'{}", t.name.text,
-                                 did_you_mean(t.name.key, names)));
-      d.note(problem_ ? "declare it in the problem's (:objects ...) or the domain's (:constants ...)"
-                      : "an object named in a domain must be declared in (:constants ...)");
+      auto& d = diags_.report(DiagId::UndeclaredObject, t.range,
+                              problem_ ? fmt::format("unknown object '{}'{}", t.name.text,
+                                                     did_you_mean(t.name.key, names))
+                                       : fmt::format("undeclared constant '{}'{}", t.name.text,
+                                                     did_you_mean(t.name.key, names)));
+      d.note(problem_
+                 ? "declare it in the problem's (:objects ...) or the domain's (:constants ...)"
+                 : "an object named in a domain must be declared in (:constants ...)");
       return nullptr;
     }
     case Term::Kind::kNumber:
@@ -332,10 +334,11 @@ void Checker::check_function_term(const Term& t) {
   const SignatureInfo* sig = t_.find_function(t.name.key);
   if (!sig) {
     const auto names = t_.function_names();
-    auto& d = diags_.report(DiagId::UndeclaredFunction, t.name.range.valid() ? t.name.range : t.range,
-                            fmt::format("undeclared function '{}'{}", t.name.text,
-                                        did_you_mean(t.name.key, names)));
-    if (names.empty()) d.note("declare it in (:functions ...), e.g. (:functions (total-cost) - number)");
+    auto& d = diags_.report(
+        DiagId::UndeclaredFunction, t.name.range.valid() ? t.name.range : t.range,
+        fmt::format("undeclared function '{}'{}", t.name.text, did_you_mean(t.name.key, names)));
+    if (names.empty())
+      d.note("declare it in (:functions ...), e.g. (:functions (total-cost) - number)");
     for (const Term& u : t.args) check_term(u);
     return;
   }
@@ -358,14 +361,12 @@ void Checker::check_function_term(const Term& t) {
     if (!actual) continue;
     if (argument_fits(arg, *actual, sig->param_types[i])) continue;
     diags_.report(DiagId::TypeMismatch, arg.range,
-                  fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1,
-                              t.name.text, a_type(sig->param_types[i]), arg.name.text,
-                              a_type(*actual)));
+                  fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, t.name.text,
+                              a_type(sig->param_types[i]), arg.name.text, a_type(*actual)));
   }
 }
 
-bool Checker::argument_fits(const Term& arg, const TypeSet& actual,
-                            const TypeSet& expected) const {
+bool Checker::argument_fits(const Term& arg, const TypeSet& actual, const TypeSet& expected) const {
   // A constant or object has exactly its declared type; a variable of a wider type may still
   // hold a value of the expected one (the atom is then false for the others).
   return arg.kind == Term::Kind::kName ? t_.subsumed(actual, expected)
@@ -375,7 +376,8 @@ bool Checker::argument_fits(const Term& arg, const TypeSet& actual,
 std::string Checker::a_type(const TypeSet& types) const {
   if (types.size() != 1) return "one of " + t_.describe(types);
   const std::string name = t_.describe(types);
-  const bool vowel = !name.empty() && std::string_view("aeiou").find(name[0]) != std::string_view::npos;
+  const bool vowel =
+      !name.empty() && std::string_view("aeiou").find(name[0]) != std::string_view::npos;
   return (vowel ? "an " : "a ") + name;
 }
 

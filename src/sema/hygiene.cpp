@@ -53,7 +53,8 @@ void contradicting_literals(const Formula& root, std::vector<const Formula*>& st
     stack.pop_back();
     if (f->kind == FormulaKind::kAnd) {
       // Reverse so that the first literal of the file is met first.
-      for (auto it = f->children.rbegin(); it != f->children.rend(); ++it) stack.push_back(it->get());
+      for (auto it = f->children.rbegin(); it != f->children.rend(); ++it)
+        stack.push_back(it->get());
     } else if (f->kind == FormulaKind::kNot && !f->children.empty()) {
       if (plain_literal(*f->children[0])) negative.push_back(f);
     } else if (plain_literal(*f)) {
@@ -90,27 +91,29 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
   }
   // An atom and its negation in one conjunction: reported at the negation.
   const auto report_pairs = [&](const Formula& root, DiagId id, auto message, const char* note) {
-    contradicting_literals(root, formula_stack_, positive_, negative_,
-                           [&](const Formula& neg, const Formula& pos) {
-                             diags_.report(id, neg.range, message(atom_text(pos)))
-                                 .note(note, pos.range);
-                           });
+    contradicting_literals(
+        root, formula_stack_, positive_, negative_, [&](const Formula& neg, const Formula& pos) {
+          diags_.report(id, neg.range, message(atom_text(pos))).note(note, pos.range);
+        });
   };
   if (a.precondition)
     report_pairs(
         *a.precondition, DiagId::ContradictoryPrecondition,
         [&](const std::string& atom) {
-          return fmt::format("the precondition of '{}' requires both '{}' and its negation: the "
-                             "action can never apply",
-                             a.name.text, atom);
+          return fmt::format(
+              "the precondition of '{}' requires both '{}' and its negation: the "
+              "action can never apply",
+              a.name.text, atom);
         },
         "the positive literal is here");
   if (is_empty_effect(a.effect.get())) {
-    diags_.report(DiagId::ActionWithoutEffect, a.name.range,
-                  a.effect ? fmt::format("action '{}' has an empty :effect", a.name.text)
-                           : fmt::format("action '{}' has no :effect", a.name.text))
-        .note("an action that changes nothing leaves the state as it was; executing it cannot "
-              "make progress");
+    diags_
+        .report(DiagId::ActionWithoutEffect, a.name.range,
+                a.effect ? fmt::format("action '{}' has an empty :effect", a.name.text)
+                         : fmt::format("action '{}' has no :effect", a.name.text))
+        .note(
+            "an action that changes nothing leaves the state as it was; executing it cannot "
+            "make progress");
   } else {
     report_pairs(
         *a.effect, DiagId::AddDeleteSameAtom,

@@ -1,8 +1,9 @@
 // :motion clauses and geometric preconditions: descriptor calls against the registry and the
 // declared attributes.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "checker.hpp"
 #include "suggest.hpp"
@@ -31,9 +32,8 @@ std::string accepted_kinds(const DescriptorInfo& d) {
 }
 
 std::string shape(const DescriptorInfo& d) {
-  return d.takes_number
-             ? fmt::format("({} ?object attribute {})", d.name, d.number_name)
-             : fmt::format("({} ?object attribute)", d.name);
+  return d.takes_number ? fmt::format("({} ?object attribute {})", d.name, d.number_name)
+                        : fmt::format("({} ?object attribute)", d.name);
 }
 
 std::string takes(const DescriptorInfo& d) {
@@ -124,18 +124,20 @@ void Checker::check_motion(const syntax::Motion& motion) {
     diags_
         .report(DiagId::EmptyMotion, motion.range,
                 fmt::format(":motion of {} holds no descriptor call", owner()))
-        .note("describe the motion, e.g. :motion (and (perpendicular-to ?o axis) "
-              "(direction-of ?o axis)), or leave :motion out");
+        .note(
+            "describe the motion, e.g. :motion (and (perpendicular-to ?o axis) "
+            "(direction-of ?o axis)), or leave :motion out");
     return;
   }
   for (const auto& call : motion.calls) {
     if (call.has_weight && !(std::isfinite(call.weight) && call.weight > 0))
-      diags_.report(DiagId::BadWeight, call.weight_range.valid() ? call.weight_range : call.range,
-                    fmt::format("the weight of a call must be a positive number, not {}",
-                                call.weight));
+      diags_.report(
+          DiagId::BadWeight, call.weight_range.valid() ? call.weight_range : call.range,
+          fmt::format("the weight of a call must be a positive number, not {}", call.weight));
     CallView view{&call.descriptor, {}, call.range};
     view.args.reserve(call.args.size());
-    for (const auto& a : call.args) view.args.push_back(CallArg{a.kind, &a.name, a.number, a.range});
+    for (const auto& a : call.args)
+      view.args.push_back(CallArg{a.kind, &a.name, a.number, a.range});
     check_call(view);
   }
 }
@@ -209,10 +211,10 @@ void Checker::check_call(const CallView& call) {
     } else {
       auto& diag = diags_.report(
           DiagId::DescriptorObjectNotParameter, a.range,
-          fmt::format("the first argument of '{}' must be a parameter of action '{}', not '{}'",
-                      d->name, action_.action->name.text,
-                      a.kind == MotionArg::Kind::kNumber ? fmt::format("{}", a.number)
-                                                         : a.name->text));
+          fmt::format(
+              "the first argument of '{}' must be a parameter of action '{}', not '{}'", d->name,
+              action_.action->name.text,
+              a.kind == MotionArg::Kind::kNumber ? fmt::format("{}", a.number) : a.name->text));
       note_scope(diag);
       diag.note(fmt::format("a call is written {}", shape(*d)));
     }
@@ -233,8 +235,8 @@ void Checker::check_call(const CallView& call) {
       check_attribute_argument(*d, args[0], object, args[1]);
       return;
     }
-    const std::string who = args.empty() ? std::string("an object")
-                                         : fmt::format("'{}'", args[0].name->text);
+    const std::string who =
+        args.empty() ? std::string("an object") : fmt::format("'{}'", args[0].name->text);
     auto& diag = diags_.report(
         DiagId::MissingDescriptorArgument, args.empty() ? call.range : name.range,
         args.empty() ? fmt::format("'{}' needs an object and one of its attributes", d->name)
@@ -348,14 +350,18 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
   if (named.empty()) {
     const auto attrs = available();
     std::vector<std::string_view> names;
+    names.reserve(attrs.size());
     for (const AttributeInfo* attr : attrs) names.push_back(attr->decl->name.key);
     if (names.empty()) names = t_.attribute_names();
-    auto& diag = diags_.report(DiagId::UnknownAttribute, a.range,
-                               fmt::format("unknown attribute '{}'{}", a.name->text,
-                                           did_you_mean(a.name->key, names)));
-    if (types) diag.note(fmt::format("{} has {}", object_text(), describe_attributes(attrs)));
+    auto& diag = diags_.report(
+        DiagId::UnknownAttribute, a.range,
+        fmt::format("unknown attribute '{}'{}", a.name->text, did_you_mean(a.name->key, names)));
+    if (types)
+      diag.note(fmt::format("{} has {}", object_text(), describe_attributes(attrs)));
     else if (t_.attributes().empty())
-      diag.note("the domain declares no attributes; declare them in (:attributes (NAME ?x - TYPE) - KIND)");
+      diag.note(
+          "the domain declares no attributes; declare them in (:attributes (NAME ?x - TYPE) - "
+          "KIND)");
     return;
   }
   const AttributeInfo* found = nullptr;
@@ -364,13 +370,13 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
       if ((found = t_.find_attribute(a.name->key, t))) break;
     // A declaration whose type is unknown (already reported) might be the one meant.
     for (const AttributeInfo* attr : named)
-      if (!found && std::find(attr->types.begin(), attr->types.end(), kUnresolvedType) !=
-                        attr->types.end())
+      if (!found &&
+          std::find(attr->types.begin(), attr->types.end(), kUnresolvedType) != attr->types.end())
         found = attr;
     if (!found) {
-      auto& diag = diags_.report(
-          DiagId::AttributeNotForType, a.range,
-          fmt::format("'{}' is not an attribute of {}", a.name->text, object_text()));
+      auto& diag =
+          diags_.report(DiagId::AttributeNotForType, a.range,
+                        fmt::format("'{}' is not an attribute of {}", a.name->text, object_text()));
       diag.note(fmt::format("{} has {}", object_text(), describe_attributes(available())));
       diag.note(fmt::format("'{}' is declared for {}", named[0]->decl->name.text,
                             t_.describe(named[0]->types)),
@@ -387,8 +393,8 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
   if (found->kind && !descriptor::accepts(d, *found->kind)) {
     diags_
         .report(DiagId::AttributeKindNotAccepted, a.range,
-                fmt::format("'{}' does not accept a {}: '{}' is a {}", d.name,
-                            kind_of(*found), a.name->text, kind_of(*found)))
+                fmt::format("'{}' does not accept a {}: '{}' is a {}", d.name, kind_of(*found),
+                            a.name->text, kind_of(*found)))
         .note(fmt::format("'{}' accepts a {}", d.name, accepted_kinds(d)))
         .note(fmt::format("'{}' is declared here", found->decl->name.text), found->decl->range);
   }

@@ -24,8 +24,8 @@ void Checker::check_problem(const syntax::Problem& problem) {
         .note("the domain is declared here", d_.name.range);
   }
 
-  auto types = resolve_typed_list(t_, problem.objects, &diags_, DiagId::DuplicateObject,
-                                  {"object", ""});
+  auto types =
+      resolve_typed_list(t_, problem.objects, &diags_, DiagId::DuplicateObject, {"object", ""});
   for (std::size_t i = 0; i < problem.objects.size(); ++i) {
     const auto& o = problem.objects[i];
     if (const ConstantInfo* c = t_.find_constant(o.name.key); c && options_.hygiene) {

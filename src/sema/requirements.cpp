@@ -37,10 +37,10 @@ void Requirements::add(std::span<const syntax::Name> flags) {
     for (std::size_t i = 0; i < std::size(kFeatures); ++i)
       if (k == kFeatures[i].flag) enable(static_cast<Feature>(i));
     if (k == ":adl") {
-      for (Feature f : {Feature::kTyping, Feature::kNegativePreconditions,
-                        Feature::kDisjunctivePreconditions, Feature::kEquality,
-                        Feature::kExistentialPreconditions, Feature::kUniversalPreconditions,
-                        Feature::kConditionalEffects})
+      for (Feature f :
+           {Feature::kTyping, Feature::kNegativePreconditions, Feature::kDisjunctivePreconditions,
+            Feature::kEquality, Feature::kExistentialPreconditions,
+            Feature::kUniversalPreconditions, Feature::kConditionalEffects})
         enable(f);
     } else if (k == ":quantified-preconditions") {
       enable(Feature::kExistentialPreconditions);

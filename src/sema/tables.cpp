@@ -1,7 +1,8 @@
 #include "mdesc/sema/tables.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <string>
 
 #include "suggest.hpp"
@@ -18,14 +19,14 @@ using syntax::TypedName;
 void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
                          diag::DiagnosticEngine& diags) {
   const auto names = tables.type_names();
-  auto& d = diags.report(DiagId::UndeclaredType, name.range,
-                         fmt::format("unknown type '{}'{}", name.text,
-                                     did_you_mean(name.key, names)));
-  if (tables.type_count() == 1) d.note("the domain declares no types; declare them in (:types ...)");
+  auto& d =
+      diags.report(DiagId::UndeclaredType, name.range,
+                   fmt::format("unknown type '{}'{}", name.text, did_you_mean(name.key, names)));
+  if (tables.type_count() == 1)
+    d.note("the domain declares no types; declare them in (:types ...)");
 }
 
-std::vector<TypeSet> resolve_typed_list(const DomainTables& tables,
-                                        std::span<const TypedName> list,
+std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<const TypedName> list,
                                         diag::DiagnosticEngine* diags, DiagId duplicate_id,
                                         const ListContext& context) {
   std::vector<TypeSet> out;
@@ -233,8 +234,8 @@ class DomainTables::Builder {
     cut_cycles();
     number_tree();
     declare_constants();
-    declare_signatures(d_.predicates, t_.predicates_, t_.predicate_index_, DiagId::DuplicatePredicate,
-                       "predicate");
+    declare_signatures(d_.predicates, t_.predicates_, t_.predicate_index_,
+                       DiagId::DuplicatePredicate, "predicate");
     declare_functions();
     declare_attributes();
     for (const auto& dd : d_.derived)
@@ -303,8 +304,7 @@ class DomainTables::Builder {
       }
       // `object` is everyone's ancestor: as an explicit parent next to others it only slows
       // subtype tests down.
-      if (info.parents.size() > 1)
-        std::erase(info.parents, kObjectType);
+      if (info.parents.size() > 1) std::erase(info.parents, kObjectType);
       if (info.parents.empty()) info.parents.push_back(kObjectType);
     }
   }
@@ -367,9 +367,9 @@ class DomainTables::Builder {
     }
     path += t_.types_[closes_at].name;
     const TypeInfo& last = t_.types_[stack.back().type];
-    auto& d = diags_->report(
-        DiagId::TypeCycle, last.decl->range,
-        fmt::format("type '{}' is its own ancestor: {}", last.decl->text, path));
+    auto& d =
+        diags_->report(DiagId::TypeCycle, last.decl->range,
+                       fmt::format("type '{}' is its own ancestor: {}", last.decl->text, path));
     d.note("each type must descend from 'object' without coming back to itself");
   }
 
@@ -399,21 +399,20 @@ class DomainTables::Builder {
   }
 
   void declare_constants() {
-    auto types = resolve_typed_list(t_, d_.constants, diags_, DiagId::DuplicateConstant,
-                                    {"constant", ""});
+    auto types =
+        resolve_typed_list(t_, d_.constants, diags_, DiagId::DuplicateConstant, {"constant", ""});
     for (std::size_t i = 0; i < d_.constants.size(); ++i) {
-      const bool inserted = t_.constant_index_
-                                .emplace(d_.constants[i].name.key,
-                                         static_cast<std::uint32_t>(t_.constants_.size()))
-                                .second;
+      const bool inserted =
+          t_.constant_index_
+              .emplace(d_.constants[i].name.key, static_cast<std::uint32_t>(t_.constants_.size()))
+              .second;
       if (inserted) t_.constants_.push_back(ConstantInfo{&d_.constants[i], std::move(types[i])});
     }
   }
 
   template <class Decl>
   void declare_signatures(const std::vector<Decl>& decls, std::vector<SignatureInfo>& table,
-                          NameIndex& index,
-                          DiagId duplicate_id, std::string_view what) {
+                          NameIndex& index, DiagId duplicate_id, std::string_view what) {
     for (const auto& decl : decls) {
       const std::string owner = fmt::format("{} '{}'", what, decl.name.text);
       SignatureInfo info;
@@ -422,7 +421,8 @@ class DomainTables::Builder {
       info.param_types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameterName,
                                             {"parameter", owner});
       info.range = decl.range;
-      auto [first, inserted] = index.emplace(decl.name.key, static_cast<std::uint32_t>(table.size()));
+      auto [first, inserted] =
+          index.emplace(decl.name.key, static_cast<std::uint32_t>(table.size()));
       if (inserted) {
         table.push_back(std::move(info));
       } else if (diags_) {
@@ -477,12 +477,11 @@ class DomainTables::Builder {
         info.kind = kind;
       } else if (diags_) {
         const SourceRange where = decl.kind.range.valid() ? decl.kind.range : decl.range;
-        auto& d = diags_->report(
-            DiagId::UnknownAttributeKind, where,
-            decl.kind.text.empty()
-                ? fmt::format("attribute '{}' has no kind", decl.name.text)
-                : fmt::format("unknown attribute kind '{}'{}", decl.kind.text,
-                              did_you_mean(decl.kind.key, kinds)));
+        auto& d = diags_->report(DiagId::UnknownAttributeKind, where,
+                                 decl.kind.text.empty()
+                                     ? fmt::format("attribute '{}' has no kind", decl.name.text)
+                                     : fmt::format("unknown attribute kind '{}'{}", decl.kind.text,
+                                                   did_you_mean(decl.kind.key, kinds)));
         d.note("the kinds are point, line, plane and frame: (NAME ?x - TYPE) - KIND");
       }
       t_.attributes_.push_back(std::move(info));

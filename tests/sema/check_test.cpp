@@ -25,11 +25,15 @@ struct Extra {
 
 std::string kitchen(const std::string& actions, const Extra& extra = {}) {
   return "(define (domain k)\n"
-         "  (:requirements " + extra.requirements + ")\n"
+         "  (:requirements " +
+         extra.requirements +
+         ")\n"
          "  (:types graspable surface manipulator - object\n"
          "          sponge cup - graspable table - surface)\n"
          "  (:predicates (free ?m - manipulator) (bound ?o - graspable ?m - manipulator)\n"
-         "               (on ?o - graspable ?s - surface) " + extra.predicates + ")\n"
+         "               (on ?o - graspable ?s - surface) " +
+         extra.predicates +
+         ")\n"
          "  (:attributes (axis ?o - graspable) - line (roi ?s - surface) - plane\n"
          "               (top ?c - cup) - point (pouring-frame ?c - cup) - frame " +
          extra.attributes + ")\n" + extra.sections + actions + ")\n";
@@ -88,9 +92,8 @@ TEST(SemaDeclarations, TypeCycleReportedOnceAndTerminates) {
 }
 
 TEST(SemaDeclarations, DuplicatesPointAtTheFirstDeclaration) {
-  auto l = lint(kitchen(kUseAll + kUseAll,
-                        Extra().secs("  (:constants c1 c1 - cup)\n"
-                                     "  (:functions (f) (f ?x))\n")));
+  auto l = lint(kitchen(kUseAll + kUseAll, Extra().secs("  (:constants c1 c1 - cup)\n"
+                                                        "  (:functions (f) (f ?x))\n")));
   EXPECT_EQ(l->count(DiagId::DuplicateConstant), 1u) << l->dump();
   EXPECT_EQ(l->count(DiagId::DuplicateFunction), 1u);
   ASSERT_EQ(l->count(DiagId::DuplicateAction), 1u);
@@ -108,9 +111,8 @@ TEST(SemaDeclarations, DuplicatePredicateNotesItsArity) {
 }
 
 TEST(SemaDeclarations, DuplicateParameters) {
-  auto l = lint(kitchen(kUseAll +
-                        "  (:action b :parameters (?m - manipulator ?m - manipulator)\n"
-                        "    :precondition (free ?m) :effect (not (free ?m)))\n",
+  auto l = lint(kitchen(kUseAll + "  (:action b :parameters (?m - manipulator ?m - manipulator)\n"
+                                  "    :precondition (free ?m) :effect (not (free ?m)))\n",
                         Extra().preds("(near ?x ?x)")));
   EXPECT_EQ(l->count(DiagId::DuplicateParameter), 1u) << l->dump();
   // In a predicate declaration the names only document: a warning (IPC logistics has one).
@@ -119,8 +121,9 @@ TEST(SemaDeclarations, DuplicateParameters) {
 }
 
 TEST(SemaDeclarations, AttributeDeclarations) {
-  auto l = lint(kitchen(kUseAll, Extra().attrs("(rim ?c - cup) - circle (grip ?a ?b) - frame "
-                                                "(axis ?s - sponge) - line (roi ?c - cup) - plane")));
+  auto l =
+      lint(kitchen(kUseAll, Extra().attrs("(rim ?c - cup) - circle (grip ?a ?b) - frame "
+                                          "(axis ?s - sponge) - line (roi ?c - cup) - plane")));
   ASSERT_EQ(l->count(DiagId::UnknownAttributeKind), 1u) << l->dump();
   EXPECT_NE(l->find(DiagId::UnknownAttributeKind)->message.find("'circle'"), std::string::npos);
   EXPECT_EQ(l->count(DiagId::MalformedAttribute), 1u);
@@ -133,10 +136,9 @@ TEST(SemaDeclarations, AttributeDeclarations) {
 // ---- references ------------------------------------------------------------------------
 
 TEST(SemaReferences, UndeclaredPredicateOncePerUseNoArity) {
-  auto l = lint(kitchen(kUseAll +
-                        "  (:action b :parameters (?o - cup ?s - table)\n"
-                        "    :precondition (and (onn ?o ?s ?s) (clean ?s))\n"
-                        "    :effect (onn ?o ?s))\n"));
+  auto l = lint(kitchen(kUseAll + "  (:action b :parameters (?o - cup ?s - table)\n"
+                                  "    :precondition (and (onn ?o ?s ?s) (clean ?s))\n"
+                                  "    :effect (onn ?o ?s))\n"));
   EXPECT_EQ(l->count(DiagId::UndeclaredPredicate), 3u) << l->dump();
   EXPECT_EQ(l->count(DiagId::WrongArity), 0u);
   EXPECT_NE(l->find(DiagId::UndeclaredPredicate)->message.find("did you mean 'on'"),
@@ -154,10 +156,9 @@ TEST(SemaReferences, TypeNamedPredicateExplainsTyping) {
 }
 
 TEST(SemaReferences, UndeclaredConstant) {
-  auto l = lint(kitchen(kUseAll +
-                        "  (:action b :parameters (?m - manipulator)\n"
-                        "    :precondition (and (free ?m) (on cup2 table1))\n"
-                        "    :effect (bound cup1 ?m))\n",
+  auto l = lint(kitchen(kUseAll + "  (:action b :parameters (?m - manipulator)\n"
+                                  "    :precondition (and (free ?m) (on cup2 table1))\n"
+                                  "    :effect (bound cup1 ?m))\n",
                         Extra().secs("  (:constants cup1 - cup table1 - table)\n")));
   ASSERT_EQ(l->count(DiagId::UndeclaredObject), 1u) << l->dump();
   EXPECT_NE(l->find(DiagId::UndeclaredObject)->message.find("'cup2'; did you mean 'cup1'"),
@@ -165,10 +166,9 @@ TEST(SemaReferences, UndeclaredConstant) {
 }
 
 TEST(SemaReferences, UndeclaredTypeDoesNotCascade) {
-  auto l = lint(kitchen(kUseAll +
-                        "  (:action b :parameters (?a ?b - spnge ?m - manipulator)\n"
-                        "    :precondition (and (free ?m) (bound ?a ?m) (bound ?b ?m))\n"
-                        "    :effect (not (free ?m)))\n"));
+  auto l = lint(kitchen(kUseAll + "  (:action b :parameters (?a ?b - spnge ?m - manipulator)\n"
+                                  "    :precondition (and (free ?m) (bound ?a ?m) (bound ?b ?m))\n"
+                                  "    :effect (not (free ?m)))\n"));
   ASSERT_EQ(l->count(DiagId::UndeclaredType), 1u) << l->dump();  // one `spnge` written
   EXPECT_NE(l->find(DiagId::UndeclaredType)->message.find("did you mean 'sponge'"),
             std::string::npos);
@@ -176,9 +176,8 @@ TEST(SemaReferences, UndeclaredTypeDoesNotCascade) {
 }
 
 TEST(SemaReferences, UndeclaredVariableListsParameters) {
-  auto l = lint(kitchen(kUseAll +
-                        "  (:action b :parameters (?o - cup ?m - manipulator)\n"
-                        "    :precondition (bound ?o ?mm) :effect (free ?m))\n"));
+  auto l = lint(kitchen(kUseAll + "  (:action b :parameters (?o - cup ?m - manipulator)\n"
+                                  "    :precondition (bound ?o ?mm) :effect (free ?m))\n"));
   const auto* d = l->find(DiagId::UndeclaredVariable);
   ASSERT_NE(d, nullptr) << l->dump();
   EXPECT_EQ(d->message, "'?mm' is not a parameter of action 'b'; did you mean '?m'?");
@@ -188,9 +187,8 @@ TEST(SemaReferences, UndeclaredVariableListsParameters) {
 }
 
 TEST(SemaReferences, WrongArityNotesTheDeclaration) {
-  auto l = lint(kitchen(kUseAll +
-                        "  (:action b :parameters (?o - cup ?m - manipulator)\n"
-                        "    :precondition (bound ?o) :effect (free ?m ?m))\n"));
+  auto l = lint(kitchen(kUseAll + "  (:action b :parameters (?o - cup ?m - manipulator)\n"
+                                  "    :precondition (bound ?o) :effect (free ?m ?m))\n"));
   ASSERT_EQ(l->count(DiagId::WrongArity), 2u) << l->dump();
   const auto* d = l->find(DiagId::WrongArity);
   EXPECT_EQ(d->message, "predicate 'bound' takes 2 arguments, but 1 is given");
@@ -214,11 +212,11 @@ TEST(SemaReferences, TypeMismatchRespectsHierarchyAndEither) {
 
 TEST(SemaReferences, MissingRequirementWarnsOnceWithFixit) {
   auto l = lint(kitchen(kUseAll +
-                        "  (:action b :parameters (?o - cup ?m - manipulator)\n"
-                        "    :precondition (and (not (free ?m)) (or (bound ?o ?m) (free ?m)))\n"
-                        "    :effect (when (free ?m) (not (free ?m))))\n"
-                        "  (:action c :parameters (?m - manipulator)\n"
-                        "    :precondition (or (free ?m) (free ?m)) :effect (free ?m))\n",
+                            "  (:action b :parameters (?o - cup ?m - manipulator)\n"
+                            "    :precondition (and (not (free ?m)) (or (bound ?o ?m) (free ?m)))\n"
+                            "    :effect (when (free ?m) (not (free ?m))))\n"
+                            "  (:action c :parameters (?m - manipulator)\n"
+                            "    :precondition (or (free ?m) (free ?m)) :effect (free ?m))\n",
                         Extra().reqs(":strips :typing :motion-descriptors")));
   EXPECT_EQ(l->count(DiagId::MissingRequirement), 3u) << l->dump();
   const auto* d = l->find(DiagId::MissingRequirement);
@@ -235,7 +233,8 @@ TEST(SemaReferences, ImpliedRequirementsAreHonoured) {
       "(define (domain d) (:requirements :adl)\n"
       " (:types t) (:predicates (p ?x - t) (q))\n"
       " (:action a :parameters (?x - t)\n"
-      "   :precondition (and (not (p ?x)) (exists (?y - t) (p ?y)) (forall (?y) (imply (p ?y) (q))))\n"
+      "   :precondition (and (not (p ?x)) (exists (?y - t) (p ?y)) (forall (?y) (imply (p ?y) "
+      "(q))))\n"
       "   :effect (forall (?y - t) (when (p ?y) (not (p ?y))))))");
   EXPECT_EQ(l->count(DiagId::MissingRequirement), 0u) << l->dump();
 }
@@ -309,13 +308,13 @@ TEST(SemaMotion, MissingAttributeWithUniqueFitGetsFixit) {
   EXPECT_NE(l2->dump().find("missing its attribute"), std::string::npos);
   bool listed = false;
   for (const auto& n : d2->notes)
-    listed = listed ||
-             n.message == "?c (cup) has axis (line), top (point), pouring-frame (frame)";
+    listed = listed || n.message == "?c (cup) has axis (line), top (point), pouring-frame (frame)";
   EXPECT_TRUE(listed);
 }
 
 TEST(SemaMotion, ExtraAndNumberArguments) {
-  auto l = motion("?o - cup", "(and (direction-of ?o axis top) (angle-between ?o axis) "
+  auto l = motion("?o - cup",
+                  "(and (direction-of ?o axis top) (angle-between ?o axis) "
                   "(angle-between ?o axis 270) (angle-between ?o axis 45))");
   EXPECT_EQ(l->count(DiagId::ExtraDescriptorArgument), 1u) << l->dump();
   EXPECT_EQ(l->count(DiagId::MissingDescriptorArgument), 1u);
@@ -327,8 +326,7 @@ TEST(SemaMotion, FirstArgumentMustBeAParameter) {
   auto l = motion("?o - cup", "(and (direction-of cup1 axis) (direction-of ?x axis))");
   EXPECT_EQ(l->count(DiagId::DescriptorObjectNotParameter), 1u) << l->dump();
   ASSERT_EQ(l->count(DiagId::UndeclaredVariable), 1u);
-  EXPECT_EQ(l->find(DiagId::UndeclaredVariable)->message,
-            "'?x' is not a parameter of action 'b'");
+  EXPECT_EQ(l->find(DiagId::UndeclaredVariable)->message, "'?x' is not a parameter of action 'b'");
 }
 
 TEST(SemaMotion, VariableWhereAttributeBelongs) {
@@ -373,9 +371,13 @@ TEST(SemaMotion, UnknownAttributeAndEmptyMotion) {
 TEST(SemaMotion, UntypedParametersInferOrDefer) {
   // Paper style: (sponge ?s) in the precondition makes ?s a sponge.
   auto body = [&](const std::string& motion_text, const std::string& pre) {
-    return lint(kitchen(kUseAll + "  (:action b :parameters (?m - manipulator ?s)\n"
-                        "    :precondition (and (free ?m) " + pre + ") :effect (not (free ?m))\n"
-                        "    :motion " + motion_text + ")\n",
+    return lint(kitchen(kUseAll +
+                            "  (:action b :parameters (?m - manipulator ?s)\n"
+                            "    :precondition (and (free ?m) " +
+                            pre +
+                            ") :effect (not (free ?m))\n"
+                            "    :motion " +
+                            motion_text + ")\n",
                         Extra().preds("(sponge ?x) (table ?x)")));
   };
   auto inferred = body("(direction-of ?s roi)", "(sponge ?s)");
@@ -413,12 +415,12 @@ TEST(SemaMotion, MotionWithoutRequirementWarnsWithFixit) {
 // ---- hygiene ---------------------------------------------------------------------------
 
 TEST(SemaHygiene, Warnings) {
-  auto l = lint(kitchen(kUseAll +
-                        "  (:action b :parameters (?o - cup ?s - table ?m - manipulator)\n"
+  auto l = lint(
+      kitchen(kUseAll + "  (:action b :parameters (?o - cup ?s - table ?m - manipulator)\n"
                         "    :precondition (and (free ?m) (not (free ?m)))\n"
                         "    :effect (and (bound ?o ?m) (not (bound ?o ?m))))\n"
                         "  (:action c :parameters (?m - manipulator) :precondition (free ?m))\n",
-                        Extra().preds("(spare ?x)").attrs("(handle ?c - cup) - line")));
+              Extra().preds("(spare ?x)").attrs("(handle ?c - cup) - line")));
   EXPECT_EQ(l->count(DiagId::UnusedParameter), 1u) << l->dump();  // ?s of b
   EXPECT_EQ(l->count(DiagId::ContradictoryPrecondition), 1u);
   EXPECT_EQ(l->count(DiagId::AddDeleteSameAtom), 1u);

@@ -25,20 +25,20 @@ TEST(SemaFiles, KitchenDomainIsClean) {
 // Every construct of the paper's dialect (language.md section 4) on the verbatim listings,
 // each diagnosed exactly once, with the fix-it that repairs it.
 TEST(SemaFiles, PaperListingsShowEveryDialectDiagnostic) {
-  auto l = testing::lint_files(
-      {(testing::source_dir() / "domains/paper-listings.pddl").string()}, true);
+  auto l =
+      testing::lint_files({(testing::source_dir() / "domains/paper-listings.pddl").string()}, true);
   ASSERT_TRUE(l->domain.domain);
   std::map<DiagId, std::size_t> counts;
   for (const auto& d : l->diags.diagnostics()) ++counts[d.id];
   const std::map<DiagId, std::size_t> expected = {
-      {DiagId::PrefixNot, 4},            // not(bound ...) x2, not (on ...), not (free ...)
-      {DiagId::BareList, 5},             // :effect ((...)) x2, :motion ((...)) x3
-      {DiagId::NestedTerm, 3},           // (free (manip)), (on (?s ?t)), (free (?m))
-      {DiagId::UndeclaredVariable, 1},   // ?_m
-      {DiagId::VariableAsAttribute, 1},  // ?frame
+      {DiagId::PrefixNot, 4},                  // not(bound ...) x2, not (on ...), not (free ...)
+      {DiagId::BareList, 5},                   // :effect ((...)) x2, :motion ((...)) x3
+      {DiagId::NestedTerm, 3},                 // (free (manip)), (on (?s ?t)), (free (?m))
+      {DiagId::UndeclaredVariable, 1},         // ?_m
+      {DiagId::VariableAsAttribute, 1},        // ?frame
       {DiagId::MissingDescriptorArgument, 1},  // (direction-of ?s)
-      {DiagId::DuplicateAction, 2},      // place (Listings 1, 3) and pour (3, 5)
-      {DiagId::ActionWithoutEffect, 1},  // stir
+      {DiagId::DuplicateAction, 2},            // place (Listings 1, 3) and pour (3, 5)
+      {DiagId::ActionWithoutEffect, 1},        // stir
   };
   EXPECT_EQ(counts, expected) << l->dump();
 

@@ -51,8 +51,8 @@ struct Linted {
 };
 
 /// Adds the domain (and problems) as buffers or reads them from disk, parses and checks.
-inline std::unique_ptr<Linted> lint_files(const std::vector<std::string>& paths,
-                                          bool from_disk, const sema::CheckOptions& options = {}) {
+inline std::unique_ptr<Linted> lint_files(const std::vector<std::string>& paths, bool from_disk,
+                                          const sema::CheckOptions& options = {}) {
   auto l = std::make_unique<Linted>();
   for (std::size_t i = 0; i < paths.size(); ++i) {
     source::FileId id = 0;

@@ -53,8 +53,10 @@ struct Hierarchy {
 
 Hierarchy hierarchy(const std::string& types, const std::string& attributes = "") {
   Hierarchy h;
-  h.linted = testing::lint("(define (domain d) (:requirements :typing :motion-descriptors)\n"
-                           " (:types " + types + ")\n (:attributes " + attributes + "))");
+  h.linted = testing::lint(
+      "(define (domain d) (:requirements :typing :motion-descriptors)\n"
+      " (:types " +
+      types + ")\n (:attributes " + attributes + "))");
   h.tables = DomainTables::build(*h.linted->domain.domain, nullptr);
   return h;
 }
@@ -63,7 +65,7 @@ TEST(SemaTypes, SubtypesAlongFirstAndOtherParents) {
   // area has two parents (object and surface, as IPC storage declares it); crate is below it.
   auto h = hierarchy("surface place area - object area - surface crate - area depot - place");
   const DomainTables& t = h.tables;
-  EXPECT_TRUE(t.is_subtype(h.id("crate"), h.id("surface")));   // through the second parent
+  EXPECT_TRUE(t.is_subtype(h.id("crate"), h.id("surface")));  // through the second parent
   EXPECT_TRUE(t.is_subtype(h.id("crate"), h.id("area")));
   EXPECT_TRUE(t.is_subtype(h.id("depot"), kObjectType));
   EXPECT_FALSE(t.is_subtype(h.id("depot"), h.id("surface")));
@@ -88,8 +90,9 @@ TEST(SemaTypes, DeepChainsAnswerWithoutWalking) {
 }
 
 TEST(SemaTypes, AttributesAreInherited) {
-  auto h = hierarchy("graspable surface - object cup - graspable mug - cup",
-                     "(axis ?o - graspable) - line (top ?c - cup) - point (roi ?s - surface) - plane");
+  auto h =
+      hierarchy("graspable surface - object cup - graspable mug - cup",
+                "(axis ?o - graspable) - line (top ?c - cup) - point (roi ?s - surface) - plane");
   const DomainTables& t = h.tables;
   ASSERT_NE(t.find_attribute("axis", h.id("mug")), nullptr);
   EXPECT_EQ(t.find_attribute("axis", h.id("mug"))->kind, descriptor::AttributeKind::kLine);

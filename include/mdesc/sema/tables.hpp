@@ -62,9 +62,9 @@ class TypeSet {
 };
 
 struct TypeInfo {
-  std::string_view name;          ///< lower-case
+  std::string_view name;               ///< lower-case
   const syntax::Name* decl = nullptr;  ///< first declaration; null for `object`
-  std::vector<TypeId> parents;    ///< direct parents (several with `either`); `object` has none
+  std::vector<TypeId> parents;       ///< direct parents (several with `either`); `object` has none
   bool unresolved_ancestry = false;  ///< a parent was unknown or part of a cycle
 };
 
@@ -84,7 +84,7 @@ struct SignatureInfo {
 
 struct AttributeInfo {
   const syntax::AttributeDecl* decl = nullptr;
-  TypeSet types;                              ///< the type(s) of its one parameter
+  TypeSet types;                                  ///< the type(s) of its one parameter
   std::optional<descriptor::AttributeKind> kind;  ///< nullopt when the kind was not valid
 };
 
@@ -172,7 +172,7 @@ class DomainTables {
   std::vector<AttributeInfo> attributes_;
   NameIndex attribute_index_;  // name -> position in attribute_groups_
   std::vector<std::vector<const AttributeInfo*>> attribute_groups_;  // declarations by name
-  NameIndex action_index_;     // name -> position in domain().actions
+  NameIndex action_index_;  // name -> position in domain().actions
 };
 
 }  // namespace mdesc::sema
