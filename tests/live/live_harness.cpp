@@ -3,7 +3,7 @@
 // which runs the real recognizer.
 //
 //   mdesc_live_harness --input SPEC --arm SPEC [--rate HZ] [--duration S] [--record FILE]
-//                      [--input-timeout S] [--arm-timeout S] [--connect-timeout S]
+//                      [--input-timeout S] [--arm-timeout S] [--connect-timeout S] [--realtime]
 // Prints the loop report as JSON on stdout; input notices and faults on stderr. Exit 130 after a
 // signal (once the arm is stopped), 2 when a part cannot be opened, 0 otherwise.
 #include <cstdio>
@@ -79,6 +79,8 @@ int main(int argc, char** argv) {
       loop.safety.input_timeout = std::atof(argv[++i]);
     } else if (a == "--arm-timeout" && has_value) {
       loop.safety.arm_timeout = std::atof(argv[++i]);
+    } else if (a == "--realtime") {
+      loop.realtime = true;
     } else if (a == "--connect-timeout" && has_value) {
       arm_options.ros.connect_timeout = std::atof(argv[++i]);
     } else {
