@@ -17,7 +17,7 @@ if(MDESC_WITH_SPACENAV AND MDESC_SPNAV_INCLUDE_DIR AND MDESC_SPNAV_LIBRARY AND M
 endif()
 
 mdesc_add_module(live SOURCES ${_live_sources}
-  PUBLIC_DEPS Eigen3::Eigen
+  PUBLIC_DEPS Eigen3::Eigen mdesc::trace
   DEPS fmt::fmt nlohmann_json::nlohmann_json)
 
 if(_live_spacenav)

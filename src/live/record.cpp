@@ -1,96 +1,48 @@
 #include "mdesc/live/record.hpp"
 
-#include <fmt/format.h>
-
-#include <cerrno>
-#include <cmath>
-#include <cstring>
-#include <iterator>
-#include <nlohmann/json.hpp>
-
 namespace mdesc::live {
 namespace {
 
-// Shortest text that reads back to the same double; a non-finite value (which the loop never
-// lets through) becomes null rather than invalid JSON.
-void put_number(std::string& out, double x) {
-  if (!std::isfinite(x)) {
-    out += "null";
-    return;
-  }
-  if (x == 0) x = 0;  // no "-0" in the file
-  fmt::format_to(std::back_inserter(out), "{}", x);
-}
-
-void put_vec(std::string& out, const double* v, int n) {
-  out += '[';
-  for (int i = 0; i < n; ++i) {
-    if (i) out += ',';
-    put_number(out, v[i]);
-  }
-  out += ']';
-}
-
-void put_sample(std::string& out, const CycleInput& s) {
-  out += "{\"t\":";
-  put_number(out, s.t);
-  out += ",\"position\":";
-  put_vec(out, s.pose.p_BE.data(), 3);
-  out += ",\"linear\":";
-  put_vec(out, s.velocity.v_B.data(), 3);
-  out += ",\"angular\":";
-  put_vec(out, s.velocity.w_B.data(), 3);
-  out += ",\"orientation\":";
-  const Eigen::Vector4d q = s.pose.q_BE.coeffs();  // Eigen's order is x, y, z, w: the trace's
-  put_vec(out, q.data(), 4);
-  out += '}';
+trace::TraceRecord sample_record(const CycleInput& s) {
+  trace::TraceRecord r;
+  r.t = s.t;
+  r.has_sample = true;
+  r.position_W = s.pose.p_BE;  // the trace's world frame is the robot base frame B
+  r.linear_W = s.velocity.v_B;
+  r.angular_W = s.velocity.w_B;
+  r.orientation_W = s.pose.q_BE;
+  return r;
 }
 
 }  // namespace
 
 std::string format_trace_sample(const CycleInput& sample) {
-  std::string out;
-  put_sample(out, sample);
-  return out;
+  return trace::format_record(sample_record(sample));
 }
 
-TraceRecorder::TraceRecorder(std::FILE* file, const TraceHeader& header) : file_(file) {
-  line_ = "{\"mdesc_trace\":1";
-  if (header.world) line_ += ",\"world\":" + nlohmann::json(*header.world).dump();
-  line_ += ",\"period\":";
-  put_number(line_, header.period);
-  line_ += "}\n";
-  write_and_flush();
+TraceRecorder::TraceRecorder(std::FILE* file, const TraceHeader& header) : writer_(file) {
+  writer_.write_header({.version = 1, .world = header.world, .period = header.period});
 }
 
 bool TraceRecorder::on_cycle(const CycleRecord& cycle) {
-  if (!error_.empty()) return false;
+  if (!writer_.error().empty()) return false;
   if (!cycle.pose_valid) return true;  // no position yet: a sample would be invalid
-  line_.clear();
-  put_sample(line_, cycle.input);
-  line_ += '\n';
+  // Sample, then its events, then a commit, one line each (formats.md), each flushed.
+  bool ok = writer_.write(sample_record(cycle.input));
   for (const OperatorEvent e : cycle.input.events) {
-    line_ += "{\"t\":";
-    put_number(line_, cycle.input.t);
-    fmt::format_to(std::back_inserter(line_), ",\"event\":\"{}\"}}\n", to_string(e));
+    trace::TraceRecord r;
+    r.t = cycle.input.t;
+    r.event = e == OperatorEvent::kGrasp ? trace::EventKind::kGrasp : trace::EventKind::kRelease;
+    ok = ok && writer_.write(r);
   }
   if (cycle.intention.commit) {
-    line_ += "{\"t\":";
-    put_number(line_, cycle.input.t);
-    line_ += ",\"commit\":" + nlohmann::json(*cycle.intention.commit).dump() + "}\n";
+    trace::TraceRecord r;
+    r.t = cycle.input.t;
+    r.commit = cycle.intention.commit;
+    ok = ok && writer_.write(r);
   }
-  ++samples_;
-  return write_and_flush();
-}
-
-bool TraceRecorder::write_and_flush() {
-  // One write per cycle, pushed to the kernel at once: a kill loses at most this cycle.
-  if (std::fwrite(line_.data(), 1, line_.size(), file_) != line_.size() ||
-      std::fflush(file_) != 0) {
-    error_ = fmt::format("cannot write the recording: {}", std::strerror(errno));
-    return false;
-  }
-  return true;
+  if (ok) ++samples_;
+  return ok;
 }
 
 }  // namespace mdesc::live

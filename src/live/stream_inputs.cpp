@@ -1,10 +1,11 @@
 // ndjson:- (commands on a descriptor, applied on arrival) and replay:FILE (a recorded trace,
-// played on the loop's clock).
+// NDJSON or CSV, read by the trace module and played on the loop's clock).
 #include <fmt/format.h>
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
+
+#include "mdesc/trace/reader.hpp"
 
 #include "command_line.hpp"
 #include "line_reader.hpp"
@@ -89,16 +90,18 @@ class NdjsonInput final : public Input {
 
 class ReplayInput final : public Input {
  public:
-  ReplayInput(std::string path, std::ifstream file) : path_(std::move(path)), file_(std::move(file)) {}
+  ReplayInput(std::string path, trace::OpenedTrace trace)
+      : path_(std::move(path)), trace_(std::move(trace)) {}
 
-  /// Reads the header (if any) and the first timed line; false with `error` when unusable.
+  /// Reads up to the first record; false with `error` when the trace is unusable.
   bool prime(std::string& error) {
     if (!read_next(error)) return false;
-    if (!next_) {
+    if (!have_next_) {
       error = fmt::format("{}: the trace has no timed line", path_);
       return false;
     }
-    t0_ = *next_->t;
+    t0_ = next_.t;
+    if (const auto& h = trace_.reader->header(); h && h->period) period_ = *h->period;
     return true;
   }
 
@@ -113,16 +116,18 @@ class ReplayInput final : public Input {
     out.last_heard = now;
     const double rel = duration<double>(now - start_).count();
     std::string error;
-    // Every line due by now, in order; the last command wins, every event is kept.
-    while (next_ && *next_->t - t0_ <= rel + 1e-9) {
-      if (next_->kind == CommandLine::Kind::kCommand) {
-        if (next_->linear || next_->angular) {
-          out.command = twist_of(*next_);
-          out.has_command = true;
-        }
-        if (next_->event) out.events.push_back(*next_->event);
+    // Every record due by now, in order; the last sample's command wins, every event is kept.
+    while (have_next_ && next_.t - t0_ <= rel + 1e-9) {
+      if (next_.has_sample) {
+        out.command.v_B = next_.linear_W;
+        out.command.w_B = next_.angular_W.value_or(Eigen::Vector3d::Zero());
+        out.has_command = true;
       }
-      last_t_ = *next_->t;
+      if (next_.event) {
+        out.events.push_back(*next_.event == trace::EventKind::kGrasp ? OperatorEvent::kGrasp
+                                                                      : OperatorEvent::kRelease);
+      }
+      last_t_ = next_.t;
       if (!read_next(error)) {
         out.state = InputState::kLost;
         out.detail = error;
@@ -132,7 +137,7 @@ class ReplayInput final : public Input {
       }
     }
     // The last command holds for one period, then the replay is over.
-    if (!next_ && rel >= last_t_ - t0_ + period_) {
+    if (!have_next_ && rel >= last_t_ - t0_ + period_) {
       out.state = InputState::kEnded;
       out.detail = fmt::format("end of {}", path_);
       out.has_command = false;
@@ -141,54 +146,28 @@ class ReplayInput final : public Input {
   }
 
  private:
-  // Advances next_ to the next timed line (nullopt at the end of the file).
+  // The trace module's reader: the same validation as `score` (formats.md).
   bool read_next(std::string& error) {
-    next_.reset();
-    std::string line;
-    while (std::getline(file_, line)) {
-      ++line_no_;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      if (is_blank(line)) continue;
-      CommandLine c;
-      if (!parse_command_line(line, c, error)) {
-        error = fmt::format("{}:{}: {}", path_, line_no_, error);
-        return false;
-      }
-      if (c.kind == CommandLine::Kind::kHeader) {
-        if (line_no_ != 1 || seen_timed_) {
-          error = fmt::format("{}:{}: a header is only allowed on the first line", path_, line_no_);
-          return false;
-        }
-        if (c.period && *c.period > 0) period_ = *c.period;
-        continue;
-      }
-      if (!c.t) {
-        error = fmt::format("{}:{}: missing \"t\"", path_, line_no_);
-        return false;
-      }
-      if (seen_timed_ && *c.t < prev_t_) {
-        error = fmt::format("{}:{}: timestamps must not decrease (t={} after t={})", path_,
-                            line_no_, *c.t, prev_t_);
-        return false;
-      }
-      seen_timed_ = true;
-      prev_t_ = *c.t;
-      next_ = c;
-      return true;
+    switch (trace_.reader->next(next_)) {
+      case trace::ReadStatus::kRecord:
+        have_next_ = true;
+        return true;
+      case trace::ReadStatus::kEnd:
+        have_next_ = false;
+        return true;
+      case trace::ReadStatus::kError:
+        break;
     }
-    if (file_.bad()) {
-      error = fmt::format("{}: read error: {}", path_, std::strerror(errno));
-      return false;
-    }
-    return true;
+    have_next_ = false;
+    error = trace::to_string(trace_.reader->error(), path_);
+    return false;
   }
 
   std::string path_;
-  std::ifstream file_;
-  std::optional<CommandLine> next_;
-  std::uint64_t line_no_ = 0;
-  bool seen_timed_ = false;
-  double prev_t_ = 0, t0_ = 0, last_t_ = 0;
+  trace::OpenedTrace trace_;
+  trace::TraceRecord next_;
+  bool have_next_ = false;
+  double t0_ = 0, last_t_ = 0;
   double period_ = 0.01;
   bool started_ = false;
   Clock::time_point start_{};
@@ -201,12 +180,12 @@ std::unique_ptr<Input> make_ndjson_input(int fd, std::string name) {
 }
 
 std::unique_ptr<Input> make_replay_input(const std::string& path, std::string& error) {
-  std::ifstream file(path);
-  if (!file) {
-    error = fmt::format("cannot open '{}': {}", path, std::strerror(errno));
+  trace::OpenedTrace trace = trace::open_trace(path);
+  if (!trace.reader) {
+    error = trace::to_string(trace.error, path);
     return nullptr;
   }
-  auto in = std::make_unique<ReplayInput>(path, std::move(file));
+  auto in = std::make_unique<ReplayInput>(path, std::move(trace));
   if (!in->prime(error)) return nullptr;
   return in;
 }

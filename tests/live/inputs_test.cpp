@@ -7,6 +7,7 @@
 
 #include "live_test_support.hpp"
 #include "mdesc/live/record.hpp"
+#include "mdesc/trace/reader.hpp"
 
 namespace mdesc::live {
 namespace {
@@ -177,16 +178,23 @@ TEST(LiveReplay, PlaysTheTraceOnTheLoopClock) {
 
 TEST(LiveReplay, ReportsBadTracesWithFileAndLine) {
   TempDir d;
+  const std::string ok = R"({"t":0,"position":[0,0,0],"linear":[0,0,0]})"
+                         "\n";
+  // The trace module's reader validates (the same rules as score); the input names the place.
   struct Case {
-    std::string text, message;
+    std::string text, place, words;
   } cases[] = {
-      {"{\"t\":0,\"linear\":[0,0,0]}\n{\"t\":0.2,\"linear\":[0,0,0]}\n{\"t\":0.1,\"linear\":[0,0,0]}\n",
-       "bad.ndjson:3: timestamps must not decrease (t=0.1 after t=0.2)"},
-      {"{\"t\":0,\"linear\":[0,0,0]}\n{\"linear\":[0,0,0]}\n", "bad.ndjson:2: missing \"t\""},
-      {"{\"t\":0,\"linear\":[0,0,0]}\n{\"t\":0.1,\"linear\":[0,0]}\n",
-       "bad.ndjson:2: \"linear\" needs 3 numbers, got 2"},
-      {"{\"t\":0,\"linear\":[0,0,0]}\n{\"mdesc_trace\":1}\n",
-       "bad.ndjson:2: a header is only allowed on the first line"},
+      {ok + R"({"t":0.2,"position":[0,0,0],"linear":[0,0,0]})"
+            "\n"
+            R"({"t":0.1,"position":[0,0,0],"linear":[0,0,0]})"
+            "\n",
+       "bad.ndjson:3:", "time goes backwards"},
+      {ok + R"({"position":[0,0,0],"linear":[0,0,0]})"
+            "\n",
+       "bad.ndjson:2:", "\"t\""},
+      {ok + R"({"t":0.1,"position":[0,0,0],"linear":[0,0]})"
+            "\n",
+       "bad.ndjson:2:", "linear"},
   };
   for (const auto& c : cases) {
     const auto path = write_file(d, "bad.ndjson", c.text);
@@ -201,18 +209,38 @@ TEST(LiveReplay, ReportsBadTracesWithFileAndLine) {
         },
         2s);
     EXPECT_EQ(poll.state, InputState::kLost);
-    EXPECT_EQ(poll.detail, (d.path / c.message).string());
+    EXPECT_THAT(poll.detail, HasSubstr((d.path / c.place).string())) << poll.detail;
+    EXPECT_THAT(poll.detail, HasSubstr(c.words)) << poll.detail;
     EXPECT_TRUE(poll.command.is_zero());
   }
-  // Unusable at open: missing file, version, no timed line.
-  EXPECT_THAT(open_input(InputSpec{InputSpec::Kind::kReplay, (d.path / "nope").string()}, {}).error,
-              HasSubstr("cannot open"));
-  const auto v2 = write_file(d, "v2.ndjson", "{\"mdesc_trace\":2}\n{\"t\":0,\"linear\":[0,0,0]}\n");
+  // Unusable at open: missing file, bad first line, no timed line.
+  EXPECT_THAT(open_input(InputSpec{InputSpec::Kind::kReplay, (d.path / "nope.ndjson").string()}, {}).error,
+              HasSubstr("nope.ndjson"));
+  const auto v2 = write_file(d, "v2.ndjson", "{\"mdesc_trace\":2}\n" + ok);
   EXPECT_THAT(open_input(InputSpec{InputSpec::Kind::kReplay, v2.string()}, {}).error,
-              HasSubstr("v2.ndjson:1: unsupported trace version"));
+              HasSubstr("v2.ndjson:1:"));
   const auto empty = write_file(d, "empty.ndjson", "{\"mdesc_trace\":1}\n\n");
   EXPECT_THAT(open_input(InputSpec{InputSpec::Kind::kReplay, empty.string()}, {}).error,
               HasSubstr("the trace has no timed line"));
+}
+
+TEST(LiveReplay, ReadsCsvTraces) {
+  TempDir d;
+  const auto path = write_file(d, "walk.trace.csv",
+                               "t,x,y,z,vx,vy,vz,event\n0,0,0,0,0.1,0,0,\n0.05,0,0,0,0.1,0,0,grasp\n"
+                               "0.1,0,0,0,0,0.2,0,\n");
+  auto r = open_input(InputSpec{InputSpec::Kind::kReplay, path.string()}, {});
+  ASSERT_TRUE(r.input) << r.error;
+  InputPoll poll;
+  const auto t0 = Clock::now();
+  poll.begin_poll();
+  r.input->poll(t0, poll);
+  EXPECT_TRUE(poll.command.v_B.isApprox(Eigen::Vector3d(0.1, 0, 0)));
+  poll.begin_poll();
+  r.input->poll(t0 + 105ms, poll);
+  EXPECT_EQ(poll.state, InputState::kActive) << poll.detail;
+  EXPECT_TRUE(poll.command.v_B.isApprox(Eigen::Vector3d(0, 0.2, 0))) << poll.command.v_B.transpose();
+  EXPECT_THAT(poll.events, ::testing::ElementsAre(OperatorEvent::kGrasp));
 }
 
 TEST(LiveAxisMap, ParsesFormatsAndRejects) {
@@ -349,6 +377,22 @@ TEST(LiveRecorder, EveryCycleIsATraceLineFlushedAtOnce) {
   }
   EXPECT_EQ(events, 1);
   EXPECT_EQ(commits, 1);
+  // score and eval read it with the trace module's reader, unchanged and without errors.
+  auto back = trace::open_trace(path.string());
+  ASSERT_TRUE(back.reader) << trace::to_string(back.error);
+  trace::TraceRecord record;
+  std::size_t read_samples = 0, read_lines = 0;
+  for (;;) {
+    const auto st = back.reader->next(record);
+    ASSERT_NE(st, trace::ReadStatus::kError) << trace::to_string(back.reader->error());
+    if (st == trace::ReadStatus::kEnd) break;
+    ++read_lines;
+    if (record.has_sample) ++read_samples;
+  }
+  EXPECT_EQ(read_samples, r.cycles);
+  EXPECT_EQ(read_lines, lines.size() - 1);
+  ASSERT_TRUE(back.reader->header());
+  EXPECT_EQ(back.reader->header()->world, "kitchen.world.json");
   // 0.1 m/s until the first zero cycle (t = 0.1 s unless a deadline was missed).
   const auto first_zero = std::find_if(check.cycles.begin(), check.cycles.end(),
                                        [](const auto& c) { return c.rec.input.velocity.is_zero(); });
@@ -370,7 +414,7 @@ TEST(LiveRecorder, WriteFailureStopsTheLoop) {
   const LoopReport r = run_loop(*in, arm, engine, sinks, {}, stop);
   std::fclose(f);
   EXPECT_EQ(r.reason, StopReason::kSinkFailed);
-  EXPECT_THAT(r.detail, HasSubstr("cannot write the recording"));
+  EXPECT_THAT(r.detail, HasSubstr("cannot write the trace"));
   EXPECT_GE(arm.stops, 1);
 }
 

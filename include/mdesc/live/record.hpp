@@ -1,5 +1,6 @@
 #pragma once
-// Records every cycle as NDJSON trace lines (formats.md): a header, then per cycle one sample
+// Records every cycle as NDJSON trace lines (formats.md, written by trace::TraceWriter): a
+// header, then per cycle one sample
 // {"t","position","linear","angular","orientation"}, one {"t","event"} line per operator event
 // and a {"t","commit"} line when the engine commits. Each cycle is flushed to the kernel, so
 // killing the process loses at most the cycle being written. `score` and `eval` read the file
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "mdesc/live/loop.hpp"
+#include "mdesc/trace/writer.hpp"
 
 namespace mdesc::live {
 
@@ -24,16 +26,13 @@ class TraceRecorder : public CycleSink {
   TraceRecorder(std::FILE* file, const TraceHeader& header);
 
   bool on_cycle(const CycleRecord& cycle) override;
-  std::string error() const override { return error_; }
+  std::string error() const override { return writer_.error(); }
 
   /// Samples written so far.
   std::uint64_t samples() const { return samples_; }
 
  private:
-  bool write_and_flush();
-  std::FILE* file_;
-  std::string line_;
-  std::string error_;
+  trace::TraceWriter writer_;
   std::uint64_t samples_ = 0;
 };
 
