@@ -1,9 +1,19 @@
 # The thin CLI. Subcommand sources are listed here; each is setup_<cmd> + run_<cmd>.
+# The JSON Schemas are compiled in, so that `mdesc schema` prints exactly the shipped files.
+file(READ ${PROJECT_SOURCE_DIR}/schemas/world.schema.json MDESC_WORLD_SCHEMA)
+file(READ ${PROJECT_SOURCE_DIR}/schemas/trace.schema.json MDESC_TRACE_SCHEMA)
+configure_file(schemas.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/schemas/world.schema.json ${PROJECT_SOURCE_DIR}/schemas/trace.schema.json)
+
 add_library(mdesc_cli_impl STATIC
   app.cpp
   common.cpp
   completion.cpp
   lint.cpp
+  ground.cpp
+  schema.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp
 )
 target_include_directories(mdesc_cli_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mdesc_cli_impl PRIVATE MDESC_VERSION="${PROJECT_VERSION}")

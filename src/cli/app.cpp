@@ -12,6 +12,8 @@ std::unique_ptr<CLI::App> make_app(RunState& state) {
   app->footer("Run 'mdesc SUBCOMMAND --help' for the options and an example of each subcommand.");
   // Subcommands, in the order --help lists them.
   setup_lint(*app, state);
+  setup_ground(*app, state);
+  setup_schema(*app, state);
   setup_help(*app, state);
   setup_complete(*app, state);
   return app;

@@ -13,5 +13,7 @@ std::unique_ptr<CLI::App> make_app(RunState& state);
 void setup_help(CLI::App& app, RunState& state);
 void setup_lint(CLI::App& app, RunState& state);      // lint.cpp
 void setup_complete(CLI::App& app, RunState& state);  // completion.cpp (hidden)
+void setup_ground(CLI::App& app, RunState& state);    // ground.cpp
+void setup_schema(CLI::App& app, RunState& state);    // schema.cpp
 
 }  // namespace mdesc::cli

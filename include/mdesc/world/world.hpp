@@ -1,0 +1,145 @@
+#pragma once
+// Worlds (formats.md): the objects, their geometry, the initial facts, the manipulator and an
+// optional reachability model. Read from a JSON world file, or from a PDDL problem plus an
+// optional geometry JSON file; validated against a domain. Never prints: every problem becomes
+// a WorldIssue that names its JSON path (or PDDL source range) and says what is wrong.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mdesc/descriptor/geometry.hpp"
+#include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/source/source.hpp"
+#include "mdesc/syntax/ast.hpp"
+#include "mdesc/world/symbols.hpp"
+
+namespace mdesc::world {
+
+/// Where a part of a world was written: a JSON pointer into `file` (JSON worlds and geometry
+/// files) and/or a source range (PDDL problems). Either may be empty.
+struct Origin {
+  source::FileId file = source::kNoFile;
+  std::string path;            ///< JSON pointer, e.g. "/objects/2/attributes/roi"
+  source::SourceRange range;   ///< PDDL source range
+};
+
+/// One problem with a world: a 06xx diagnostic kind, the place and a plain message.
+struct WorldIssue {
+  diag::DiagId id{};
+  diag::Severity severity = diag::Severity::kError;
+  Origin where;
+  std::string message;             ///< without the path; the renderer prefixes it
+  std::vector<std::string> notes;  ///< e.g. "did you mean 'sponge'?"
+};
+
+struct WorldAttribute {
+  std::string name;                ///< as written
+  descriptor::AttributeValue value;
+  Origin origin;
+};
+
+struct WorldObject {
+  std::string name;                ///< as written
+  std::vector<std::string> types;  ///< as written; empty = object; >1 = (either ...)
+  std::vector<WorldAttribute> attributes;
+  Origin origin;                   ///< the object entry
+  Origin type_origin;              ///< its "type" (or the PDDL type name)
+  const WorldAttribute* find_attribute(std::string_view name) const;
+};
+
+/// A ground atom of `init`: "(on sponge1 table1)".
+struct WorldFact {
+  std::string predicate;
+  std::vector<std::string> args;
+  Origin origin;
+};
+
+/// End-effector pose in the world frame W: p_WE (m), q_WE (unit, JSON order [x, y, z, w]).
+struct Manipulator {
+  std::string name;
+  Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WE = Eigen::Quaterniond::Identity();
+  Origin origin;
+};
+
+/// Reachability model: a spherical shell about the arm's base,
+/// reachable(x) <=> min_radius <= |x - center_W| <= max_radius (m).
+struct ReachabilitySphere {
+  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();
+  double min_radius = 0;
+  double max_radius = 0;
+  bool contains(const Eigen::Vector3d& p_W) const;
+};
+
+struct Reachability {
+  ReachabilitySphere sphere;
+  Origin origin;
+};
+
+struct World {
+  std::string domain;              ///< the domain it is for (may be empty)
+  std::string frame;               ///< name of W, e.g. "base_link"
+  std::vector<WorldObject> objects;
+  std::vector<WorldFact> init;
+  std::optional<Manipulator> manipulator;
+  std::optional<Reachability> reachability;
+  source::FileId file = source::kNoFile;          ///< the world (JSON or PDDL problem)
+  source::FileId geometry_file = source::kNoFile; ///< the geometry JSON of a PDDL world
+  /// For a PDDL world: the parsed problem (its goal, metric); null for JSON worlds.
+  std::shared_ptr<const syntax::Problem> problem;
+
+  const WorldObject* find_object(std::string_view name) const;
+};
+
+/// True when an issue list holds an error.
+bool has_errors(const std::vector<WorldIssue>& issues);
+
+/// Reads a JSON world (formats.md). Syntax errors are reported at line:col; shape problems
+/// (wrong types of values, bad geometry, unknown keys) by JSON path. Returns nullopt when the
+/// text is not JSON or not an object; otherwise the world as far as it could be read.
+std::optional<World> read_world_json(const source::SourceManager& sm, source::FileId file,
+                                     std::vector<WorldIssue>& issues);
+
+/// Builds a world from a parsed PDDL problem (objects and init; the goal is kept, optional).
+/// Negated init atoms and numeric init facts are skipped (numeric ones without a word, as
+/// action costs are not evaluated; negated ones with a warning).
+World world_from_problem(std::shared_ptr<const syntax::Problem> problem,
+                         std::vector<WorldIssue>& issues);
+
+/// Adds geometry from a JSON file holding only `objects[].attributes` (objects matched by
+/// name) and optionally `manipulator` and `reachability`.
+void read_geometry_json(const source::SourceManager& sm, source::FileId file, World& world,
+                        std::vector<WorldIssue>& issues);
+
+/// Checks a world against its domain: object types, duplicates, facts (predicates, objects,
+/// arity, argument types), attributes (declared, of the declared kind, present where the
+/// domain's descriptors need them) and the manipulator.
+void validate_world(const DomainSymbols& symbols, const World& world,
+                    std::vector<WorldIssue>& issues);
+
+/// Loads WORLD (a JSON world or a PDDL problem, by content) and, for PDDL, the optional
+/// geometry JSON. Reading and parse errors become issues / diagnostics; the world is returned
+/// when it could be read at all. Does not validate.
+struct LoadedWorld {
+  std::optional<World> world;
+  std::vector<WorldIssue> issues;
+};
+LoadedWorld load_world(source::SourceManager& sm, const std::string& world_path,
+                       const std::string& geometry_path, diag::DiagnosticEngine& diags);
+
+/// Converts issues to diagnostics, with a source range found from the JSON pointer so that
+/// the renderer can show file:line:col and a caret. The message keeps the path in front.
+void report_issues(const source::SourceManager& sm, const std::vector<WorldIssue>& issues,
+                   diag::DiagnosticEngine& diags);
+
+/// `mdesc lint --world W`: loads, validates and reports a world against a checked domain.
+/// Returns true when no error was reported.
+bool check_world(source::SourceManager& sm, const syntax::Domain& domain,
+                 const std::string& world_path, diag::DiagnosticEngine& diags,
+                 const std::string& geometry_path = {});
+
+}  // namespace mdesc::world

@@ -1,0 +1,183 @@
+#include "ground.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "mdesc/diag/render.hpp"
+#include "mdesc/diag/suggest.hpp"
+#include "mdesc/ground/grounder.hpp"
+#include "mdesc/ground/task.hpp"
+#include "mdesc/syntax/parser.hpp"
+#include "mdesc/world/world.hpp"
+
+namespace mdesc::cli {
+namespace {
+
+/// RFC 4180 quoting where a field needs it.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+nlohmann::json action_json(const ground::Task& task, ground::ActionRef a) {
+  nlohmann::json args = nlohmann::json::array();
+  for (auto o : a.args) args.push_back(task.object_names[o]);
+  return {{"action", task.schemas[a.schema].name}, {"arguments", std::move(args)}};
+}
+
+void print_actions(const ground::Task& task, const ground::GroundActionList& list,
+                   const GroundOptions& o, bool color, std::ostream& out) {
+  const char* mode = o.reachable ? "reachable" : "applicable";
+  switch (o.format) {
+    case GroundFormat::kText:
+      if (o.count) {
+        out << list.size() << '\n';
+        return;
+      }
+      for (auto a : list) {
+        if (!color) {
+          out << ground::spell(task, a) << '\n';
+          continue;
+        }
+        out << "(\033[1m" << task.schemas[a.schema].name << "\033[0m";
+        for (auto obj : a.args) out << ' ' << task.object_names[obj];
+        out << ")\n";
+      }
+      return;
+    case GroundFormat::kJson: {
+      nlohmann::json doc = {{"mode", mode}, {"count", list.size()}};
+      if (!o.count) {
+        nlohmann::json actions = nlohmann::json::array();
+        for (auto a : list) actions.push_back(action_json(task, a));
+        doc["actions"] = std::move(actions);
+      }
+      out << doc.dump(2) << '\n';
+      return;
+    }
+    case GroundFormat::kNdjson:
+      if (o.count) {
+        out << nlohmann::json{{"mode", mode}, {"count", list.size()}}.dump() << '\n';
+        return;
+      }
+      for (auto a : list) out << action_json(task, a).dump() << '\n';
+      return;
+    case GroundFormat::kCsv:
+      if (o.count) {
+        out << "count\n" << list.size() << '\n';
+        return;
+      }
+      out << "action,arguments\n";
+      for (auto a : list) {
+        std::string args;
+        for (auto obj : a.args) args += (args.empty() ? "" : " ") + task.object_names[obj];
+        out << csv_field(task.schemas[a.schema].name) << ',' << csv_field(args) << '\n';
+      }
+      return;
+  }
+}
+
+}  // namespace
+
+void setup_ground(CLI::App& app, RunState& state) {
+  auto opts = std::make_shared<GroundOptions>();
+  auto* sub = app.add_subcommand(
+      "ground", "List the grounded actions applicable in a world (or ever reachable)");
+  sub->add_option("DOMAIN", opts->domain, "PDDL domain file")->required();
+  sub->add_option("WORLD", opts->world, "World: a *.world.json file or a PDDL problem")
+      ->required();
+  sub->add_option("--geometry", opts->geometry,
+                  "Geometry JSON (objects[].attributes, manipulator, reachability) for a PDDL "
+                  "problem world");
+  sub->add_flag("--reachable", opts->reachable,
+                "List the actions that can ever become applicable (relaxed reachability, the "
+                "set Fast Downward's translator instantiates) instead of those applicable now");
+  sub->add_option("--action", opts->action, "Only grounded actions of this action schema");
+  sub->add_flag("--count", opts->count, "Print only the number of grounded actions");
+  const std::map<std::string, GroundFormat> formats{{"text", GroundFormat::kText},
+                                                    {"json", GroundFormat::kJson},
+                                                    {"ndjson", GroundFormat::kNdjson},
+                                                    {"csv", GroundFormat::kCsv}};
+  sub->add_option("--format", opts->format, "Output format: text, json, ndjson or csv")
+      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
+      ->default_str("text");
+  const std::map<std::string, ColorMode> colors{
+      {"auto", ColorMode::kAuto}, {"always", ColorMode::kAlways}, {"never", ColorMode::kNever}};
+  sub->add_option("--color", opts->color, "Colour: auto, always or never")
+      ->transform(CLI::CheckedTransformer(colors, CLI::ignore_case))
+      ->default_str("auto");
+  sub->footer(
+      "Example:\n"
+      "  mdesc ground domains/kitchen.pddl examples/kitchen/kitchen.world.json\n"
+      "  (pick bottle1 table1 jaco)\n"
+      "  (pick cup1 table1 jaco)\n"
+      "  (pick sponge1 table1 jaco)\n"
+      "  mdesc ground --reachable --count domains/kitchen.pddl examples/kitchen/kitchen.problem.pddl\n"
+      "\n"
+      "Exit status: 0 success, 2 usage or input error (unreadable file, parse error, invalid\n"
+      "world, numeric fluents or durative actions, which grounding cannot evaluate).");
+  sub->final_callback([opts, &state] { state.exit_code = run_ground(*opts, state.io); });
+}
+
+int run_ground(const GroundOptions& o, Io& io) {
+  source::SourceManager sm;
+  diag::DiagnosticEngine diags;
+  diag::TextOptions text;
+  text.color = use_color(o.color, io.err_is_tty, io);
+  auto flush = [&] {
+    io.err << diag::render_text(sm, diags.diagnostics(), text);
+    return diags.has_errors() ? kExitInput : kExitOk;
+  };
+
+  const source::ReadResult r = sm.read_file(o.domain);
+  if (!r.ok()) {
+    io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", o.domain, r.message);
+    return kExitInput;
+  }
+  syntax::ParsedFile parsed = syntax::parse_file(sm, r.file, diags);
+  if (diags.has_errors()) return flush();
+  if (!parsed.domain) {
+    io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
+                          o.domain);
+    return kExitInput;
+  }
+  world::LoadedWorld loaded = world::load_world(sm, o.world, o.geometry, diags);
+  const world::DomainSymbols symbols(*parsed.domain);
+  if (loaded.world && !diags.has_errors() && !world::has_errors(loaded.issues))
+    world::validate_world(symbols, *loaded.world, loaded.issues);
+  world::report_issues(sm, loaded.issues, diags);
+  if (!loaded.world || diags.has_errors()) return flush();
+
+  std::optional<ground::Task> task = ground::compile_task(symbols, *loaded.world, diags);
+  if (!task) return flush();
+  flush();  // warnings
+
+  std::optional<ground::SchemaId> only;
+  if (!o.action.empty()) {
+    only = task->find_schema(o.action);
+    if (!only) {
+      std::vector<std::string> names;
+      for (const auto& s : task->schemas) names.push_back(s.name);
+      const auto near = diag::closest_match(o.action, names);
+      io.err << fmt::format("mdesc: error: the domain has no action '{}'{}\n", o.action,
+                            near ? fmt::format("; did you mean '{}'?", *near) : std::string());
+      return kExitInput;
+    }
+  }
+  ground::Grounder grounder(*task);
+  ground::GroundActionList list = o.reachable ? grounder.reachable() : grounder.applicable();
+  if (only) {
+    ground::GroundActionList filtered;
+    for (auto a : list)
+      if (a.schema == *only) filtered.push(a.schema, a.args);
+    list = std::move(filtered);
+  }
+  print_actions(*task, list, o, use_color(o.color, io.out_is_tty, io), io.out);
+  return kExitOk;
+}
+
+}  // namespace mdesc::cli

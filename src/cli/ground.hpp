@@ -1,0 +1,28 @@
+#pragma once
+// `mdesc ground DOMAIN WORLD`: the grounded actions applicable in the world's state, or with
+// --reachable those that can ever become applicable (relaxed reachability).
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "common.hpp"
+
+namespace mdesc::cli {
+
+enum class GroundFormat { kText, kJson, kNdjson, kCsv };
+
+struct GroundOptions {
+  std::string domain;
+  std::string world;
+  std::string geometry;        ///< geometry JSON for a PDDL problem world
+  bool reachable = false;
+  std::string action;          ///< only this action schema
+  bool count = false;
+  GroundFormat format = GroundFormat::kText;
+  ColorMode color = ColorMode::kAuto;
+};
+
+void setup_ground(CLI::App& app, RunState& state);
+int run_ground(const GroundOptions& options, Io& io);
+
+}  // namespace mdesc::cli

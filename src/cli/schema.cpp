@@ -1,0 +1,42 @@
+#include "schema.hpp"
+
+#include <fmt/format.h>
+
+#include <ostream>
+
+namespace mdesc::cli {
+
+extern const char kWorldSchemaText[];
+extern const char kTraceSchemaText[];
+
+std::string_view embedded_schema(std::string_view which) {
+  if (which == "world") return kWorldSchemaText;
+  if (which == "trace") return kTraceSchemaText;
+  return {};
+}
+
+void setup_schema(CLI::App& app, RunState& state) {
+  auto opts = std::make_shared<SchemaOptions>();
+  auto* sub = app.add_subcommand("schema", "Print the JSON Schema of the world or trace format");
+  sub->add_option("FORMAT", opts->which, "world (*.world.json) or trace (*.trace.ndjson lines)")
+      ->required()
+      ->check(CLI::IsMember({"world", "trace"}));
+  sub->footer(
+      "Example:\n"
+      "  mdesc schema world > world.schema.json\n"
+      "  (then point an editor or a JSON Schema validator at it)\n");
+  sub->final_callback([opts, &state] { state.exit_code = run_schema(*opts, state.io); });
+}
+
+int run_schema(const SchemaOptions& options, Io& io) {
+  const std::string_view text = embedded_schema(options.which);
+  if (text.empty()) {
+    io.err << fmt::format("mdesc: error: unknown format '{}' (world, trace)\n", options.which);
+    return kExitInput;
+  }
+  io.out << text;
+  if (text.back() != '\n') io.out << '\n';
+  return kExitOk;
+}
+
+}  // namespace mdesc::cli

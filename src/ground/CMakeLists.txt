@@ -1,0 +1,2 @@
+mdesc_add_module(ground SOURCES tables.cpp join.cpp eval.cpp compile.cpp grounder.cpp reachable.cpp
+  DEPS mdesc::world mdesc::descriptor mdesc::diag fmt::fmt)
