@@ -10,6 +10,7 @@
 #include "mdesc/diag/suggest.hpp"
 #include "mdesc/ground/grounder.hpp"
 #include "mdesc/ground/task.hpp"
+#include "mdesc/sema/check.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "mdesc/world/world.hpp"
 
@@ -144,6 +145,19 @@ int run_ground(const GroundOptions& o, Io& io) {
     io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
                           o.domain);
     return kExitInput;
+  }
+  // The domain's own errors first; its warnings are lint's business, not grounding's.
+  {
+    diag::DiagnosticEngine domain_diags;
+    sema::CheckOptions checks;
+    checks.hygiene = false;
+    if (!sema::check_domain(sm, *parsed.domain, domain_diags, checks)) {
+      std::vector<diag::Diagnostic> errors;
+      for (const auto& d : domain_diags.diagnostics())
+        if (d.severity == diag::Severity::kError) errors.push_back(d);
+      io.err << diag::render_text(sm, errors, text);
+      return kExitInput;
+    }
   }
   world::LoadedWorld loaded = world::load_world(sm, o.world, o.geometry, diags);
   const world::DomainSymbols symbols(*parsed.domain);
