@@ -21,12 +21,12 @@ _mdesc() {
   local cmd="" start=1 i n skip
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
-      lint|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
+      lint|ground|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
     esac
   done
   case "$cmd" in
     "")
-      COMPREPLY=($(compgen -W 'lint help -h --help --version' -- "$cur"))
+      COMPREPLY=($(compgen -W 'lint ground schema help -h --help --version' -- "$cur"))
       ;;
     lint)
       case "$prev" in
@@ -54,6 +54,48 @@ _mdesc() {
         *) _mdesc_files pddl json ;;
       esac
       ;;
+    ground)
+      case "$prev" in
+        --geometry) _mdesc_files json; return ;;
+        --action) :; return ;;
+        --format) COMPREPLY=($(compgen -W 'text json ndjson csv' -- "$cur")); return ;;
+        --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
+      esac
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help --geometry --reachable --action --count --format --color' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          --geometry|--action|--format|--color) skip=1 ;;
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) _mdesc_files pddl ;;
+        1) _mdesc_files json pddl ;;
+      esac
+      ;;
+    schema)
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) COMPREPLY=($(compgen -W 'world trace' -- "$cur")) ;;
+      esac
+      ;;
     help)
       if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W '-h --help' -- "$cur"))
@@ -68,7 +110,7 @@ _mdesc() {
         esac
       done
       case $n in
-        0) COMPREPLY=($(compgen -W 'lint help' -- "$cur")) ;;
+        0) COMPREPLY=($(compgen -W 'lint ground schema help' -- "$cur")) ;;
       esac
       ;;
   esac

@@ -88,28 +88,28 @@ void setup_ground(CLI::App& app, RunState& state) {
   auto opts = std::make_shared<GroundOptions>();
   auto* sub = app.add_subcommand(
       "ground", "List the grounded actions applicable in a world (or ever reachable)");
-  sub->add_option("DOMAIN", opts->domain, "PDDL domain file")->required();
+  sub->add_option("DOMAIN", opts->domain, "PDDL domain file")->required()->type_name("PDDL");
   sub->add_option("WORLD", opts->world, "World: a *.world.json file or a PDDL problem")
-      ->required();
+      ->required()
+      ->type_name("JSON|PDDL");
   sub->add_option("--geometry", opts->geometry,
                   "Geometry JSON (objects[].attributes, manipulator, reachability) for a PDDL "
-                  "problem world");
+                  "problem world")
+      ->type_name("JSON");
   sub->add_flag("--reachable", opts->reachable,
                 "List the actions that can ever become applicable (relaxed reachability, the "
                 "set Fast Downward's translator instantiates) instead of those applicable now");
-  sub->add_option("--action", opts->action, "Only grounded actions of this action schema");
+  sub->add_option("--action", opts->action, "Only grounded actions of this action schema")
+      ->type_name("NAME");
   sub->add_flag("--count", opts->count, "Print only the number of grounded actions");
-  const std::map<std::string, GroundFormat> formats{{"text", GroundFormat::kText},
-                                                    {"json", GroundFormat::kJson},
-                                                    {"ndjson", GroundFormat::kNdjson},
-                                                    {"csv", GroundFormat::kCsv}};
-  sub->add_option("--format", opts->format, "Output format: text, json, ndjson or csv")
-      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
+  // Strings checked with IsMember, so that completions and man pages see the choices.
+  auto format = std::make_shared<std::string>("text");
+  auto color = std::make_shared<std::string>("auto");
+  sub->add_option("--format", *format, "Output format: text, json, ndjson or csv")
+      ->check(CLI::IsMember({"text", "json", "ndjson", "csv"}, CLI::ignore_case))
       ->default_str("text");
-  const std::map<std::string, ColorMode> colors{
-      {"auto", ColorMode::kAuto}, {"always", ColorMode::kAlways}, {"never", ColorMode::kNever}};
-  sub->add_option("--color", opts->color, "Colour: auto, always or never")
-      ->transform(CLI::CheckedTransformer(colors, CLI::ignore_case))
+  sub->add_option("--color", *color, "Colour: auto, always or never")
+      ->check(CLI::IsMember({"auto", "always", "never"}, CLI::ignore_case))
       ->default_str("auto");
   sub->footer(
       "Example:\n"
@@ -117,11 +117,23 @@ void setup_ground(CLI::App& app, RunState& state) {
       "  (pick bottle1 table1 jaco)\n"
       "  (pick cup1 table1 jaco)\n"
       "  (pick sponge1 table1 jaco)\n"
-      "  mdesc ground --reachable --count domains/kitchen.pddl examples/kitchen/kitchen.problem.pddl\n"
+      "  mdesc ground --reachable --count domains/kitchen.pddl \\\n"
+      "      examples/kitchen/kitchen.problem.pddl --geometry examples/kitchen/kitchen.geometry.json\n"
+      "  8\n"
       "\n"
       "Exit status: 0 success, 2 usage or input error (unreadable file, parse error, invalid\n"
       "world, numeric fluents or durative actions, which grounding cannot evaluate).");
-  sub->final_callback([opts, &state] { state.exit_code = run_ground(*opts, state.io); });
+  sub->final_callback([opts, format, color, &state] {
+    const std::map<std::string, GroundFormat> formats{{"text", GroundFormat::kText},
+                                                      {"json", GroundFormat::kJson},
+                                                      {"ndjson", GroundFormat::kNdjson},
+                                                      {"csv", GroundFormat::kCsv}};
+    const std::map<std::string, ColorMode> colors{
+        {"auto", ColorMode::kAuto}, {"always", ColorMode::kAlways}, {"never", ColorMode::kNever}};
+    opts->format = formats.at(world::lower(*format));
+    opts->color = colors.at(world::lower(*color));
+    state.exit_code = run_ground(*opts, state.io);
+  });
 }
 
 int run_ground(const GroundOptions& o, Io& io) {
