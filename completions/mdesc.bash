@@ -21,12 +21,12 @@ _mdesc() {
   local cmd="" start=1 i n skip
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
-      lint|ground|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
+      lint|ground|score|explain|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
     esac
   done
   case "$cmd" in
     "")
-      COMPREPLY=($(compgen -W 'lint ground schema help -h --help --version' -- "$cur"))
+      COMPREPLY=($(compgen -W 'lint ground score explain schema help -h --help --version' -- "$cur"))
       ;;
     lint)
       case "$prev" in
@@ -79,6 +79,87 @@ _mdesc() {
         1) _mdesc_files json pddl ;;
       esac
       ;;
+    score)
+      case "$prev" in
+        --recognizer) COMPREPLY=($(compgen -W 'bayes argmax maxent' -- "$cur")); return ;;
+        --beta) :; return ;;
+        --tau) :; return ;;
+        --maxent-beta) :; return ;;
+        --maxent-tau) :; return ;;
+        --threshold) :; return ;;
+        --lambda) :; return ;;
+        --d0) :; return ;;
+        --eps-v) :; return ;;
+        --eps-w) :; return ;;
+        --eps-d) :; return ;;
+        --max-gap) :; return ;;
+        --top) :; return ;;
+        --format) :; return ;;
+        -j|--jobs) :; return ;;
+        --geometry) :; return ;;
+        --color) :; return ;;
+      esac
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --top --format --summary -j --jobs --geometry --color' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--top|--format|-j|--jobs|--geometry|--color) skip=1 ;;
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) : ;;
+        1) : ;;
+        *) : ;;
+      esac
+      ;;
+    explain)
+      case "$prev" in
+        --linear) :; return ;;
+        --angular) :; return ;;
+        --position) :; return ;;
+        --trace) :; return ;;
+        --at) :; return ;;
+        --recognizer) COMPREPLY=($(compgen -W 'bayes argmax maxent' -- "$cur")); return ;;
+        --beta) :; return ;;
+        --tau) :; return ;;
+        --maxent-beta) :; return ;;
+        --maxent-tau) :; return ;;
+        --threshold) :; return ;;
+        --lambda) :; return ;;
+        --d0) :; return ;;
+        --eps-v) :; return ;;
+        --eps-w) :; return ;;
+        --eps-d) :; return ;;
+        --max-gap) :; return ;;
+        --format) :; return ;;
+        --geometry) :; return ;;
+        --color) :; return ;;
+      esac
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --format --geometry --color' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--format|--geometry|--color) skip=1 ;;
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) : ;;
+        1) : ;;
+        2) : ;;
+      esac
+      ;;
     schema)
       if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W '-h --help' -- "$cur"))
@@ -110,7 +191,7 @@ _mdesc() {
         esac
       done
       case $n in
-        0) COMPREPLY=($(compgen -W 'lint ground schema help' -- "$cur")) ;;
+        0) COMPREPLY=($(compgen -W 'lint ground score explain schema help' -- "$cur")) ;;
       esac
       ;;
   esac

@@ -10,8 +10,13 @@ add_library(mdesc_cli_impl STATIC
   app.cpp
   common.cpp
   completion.cpp
+  explain.cpp
   lint.cpp
   ground.cpp
+  score.cpp
+  session.cpp
+  trace_runner.cpp
+  usage.cpp
   schema.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp
 )

@@ -13,6 +13,8 @@ std::unique_ptr<CLI::App> make_app(RunState& state) {
   // Subcommands, in the order --help lists them.
   setup_lint(*app, state);
   setup_ground(*app, state);
+  setup_score(*app, state);
+  setup_explain(*app, state);
   setup_schema(*app, state);
   setup_help(*app, state);
   setup_complete(*app, state);

@@ -14,6 +14,8 @@ void setup_help(CLI::App& app, RunState& state);
 void setup_lint(CLI::App& app, RunState& state);      // lint.cpp
 void setup_complete(CLI::App& app, RunState& state);  // completion.cpp (hidden)
 void setup_ground(CLI::App& app, RunState& state);    // ground.cpp
+void setup_score(CLI::App& app, RunState& state);     // score.cpp
+void setup_explain(CLI::App& app, RunState& state);   // explain.cpp
 void setup_schema(CLI::App& app, RunState& state);    // schema.cpp
 
 }  // namespace mdesc::cli

@@ -20,6 +20,7 @@
 #include "mdesc/sema/check.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/parser.hpp"
+#include "mdesc/world/world.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -56,9 +57,6 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
     }
     run.files.emplace_back(path, r.file);
   }
-  for (std::size_t i = 1; i < paths.size(); ++i)
-    if (is_world_json(paths[i]))
-      run.fatal += fmt::format("mdesc: error: '{}': world files are not supported yet\n", paths[i]);
   if (!run.fatal.empty()) return run;
 
   const source::SourceManager& sm = *run.sm;
@@ -73,6 +71,13 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
   // declaration after that point as missing or unused.
   if (domain.domain && !engine.should_stop()) sema::check_domain(sm, *domain.domain, engine);
   for (std::size_t i = 1; i < run.files.size(); ++i) {
+    if (is_world_json(run.files[i].first)) {
+      // A JSON world: validated against the domain by the world module (types, facts,
+      // geometry, attributes the descriptors need, actions that can never apply).
+      if (domain.domain && !engine.has_errors() && !engine.should_stop())
+        world::check_world(*run.sm, *domain.domain, run.files[i].first, engine);
+      continue;
+    }
     syntax::ParsedFile input = syntax::parse_file(sm, run.files[i].second, engine);
     if (input.domain) {
       run.fatal += fmt::format(

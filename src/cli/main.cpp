@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "usage.hpp"
 #include "common.hpp"
 
 int main(int argc, char** argv) {
@@ -35,8 +36,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e, std::cout, std::cerr);
   } catch (const CLI::ParseError& e) {
-    // CLI11's own parse errors are usage errors: exit 2 (cli.md).
-    app.exit(e, std::cout, std::cerr);
+    // CLI11's own parse errors are usage errors: exit 2 (cli.md), in mdesc's own words.
+    std::cerr << mdesc::cli::usage_error_message(app, argc, argv, e.what());
     return mdesc::cli::kExitInput;
   }
   std::cout.flush();

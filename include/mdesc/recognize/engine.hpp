@@ -1,0 +1,170 @@
+#pragma once
+// The recognition engine: what `score`, `explain`, `eval`, `simulate` and `live` run. It keeps
+// the symbolic state (a ground::Grounder), the feasible set, the attribute geometry and one
+// recognizer; each sample costs every feasible action's motion (descriptor::MotionTable) and
+// folds the costs into the belief. Commits apply an action's effects, re-query the feasible
+// set incrementally and restart the belief (docs/recognition.md).
+//
+// Example:
+// ```
+// auto model = recognize::MotionModel::build(domain, task);      // once per (domain, world)
+// recognize::Engine engine(task, model, {});
+// engine.step({.t = 0.01, .p_WE = p, .v_WE = v});
+// if (auto i = engine.intention()) std::cout << engine.name(*i) << '\n';
+// engine.commit(*engine.find_action("pick sponge1 table1 jaco"));
+// ```
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "mdesc/descriptor/motion_table.hpp"
+#include "mdesc/ground/grounder.hpp"
+#include "mdesc/ground/task.hpp"
+#include "mdesc/recognize/recognizer.hpp"
+#include "mdesc/syntax/ast.hpp"
+
+namespace mdesc::recognize {
+
+/// One descriptor call of an action schema, resolved against the task: the object comes
+/// from parameter `parameter`, the value from attribute `attribute` of that object.
+struct SchemaCall {
+  descriptor::DescriptorId id = descriptor::DescriptorId::kDirectionOf;
+  double weight = 1.0;
+  std::uint32_t parameter = 0;
+  ground::AttributeId attribute = 0;
+  double number = 0.0;
+  source::SourceRange range;  ///< the call in the domain file
+};
+
+/// The :motion of every schema, and the attribute geometry of every object. Built once per
+/// (domain, task); shared read-only by every engine (one per trace with `-j`).
+class MotionModel {
+ public:
+  /// Calls whose descriptor, parameter or attribute cannot be resolved are left out; lint
+  /// reports those, so a lint-clean domain loses nothing.
+  static MotionModel build(const syntax::Domain& domain, const ground::Task& task);
+
+  std::span<const SchemaCall> calls(ground::SchemaId s) const { return schemas_[s]; }
+  bool has_motion(ground::SchemaId s) const { return !schemas_[s].empty(); }
+  /// The geometry every engine starts from: each (object, attribute) value of the world.
+  const descriptor::GeometryStore& initial_geometry() const { return geometry_; }
+
+ private:
+  std::vector<std::vector<SchemaCall>> schemas_;
+  descriptor::GeometryStore geometry_;
+};
+
+struct EngineOptions {
+  RecognizerKind recognizer = RecognizerKind::kBayes;
+  RecognizerParams params;
+  descriptor::MotionThresholds thresholds;
+  /// A time step longer than this (s) restarts the belief; the trace readers flag it too.
+  double max_gap = 0.5;
+};
+
+/// One sample in the world frame W.
+struct Sample {
+  double t = 0;                                    ///< s
+  Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();   ///< end-effector position (m)
+  Eigen::Vector3d v_WE = Eigen::Vector3d::Zero();   ///< commanded linear velocity (m/s)
+  Eigen::Vector3d w_WE = Eigen::Vector3d::Zero();   ///< commanded angular velocity (rad/s)
+  /// s since the previous sample; nullopt: computed from t (the first sample uses 0.01).
+  std::optional<double> dt;
+  bool gap = false;  ///< restart the belief before this sample
+};
+
+/// How one feasible action fared in the latest sample.
+struct ActionScore {
+  std::optional<double> cost;  ///< C_t(a); nullopt: no motion evidence in this sample
+  double p = 0;                ///< belief after the sample
+};
+
+/// What a commit did.
+struct CommitResult {
+  ground::GroundAction action;
+  ground::StateChange change;
+  std::size_t feasible_after = 0;
+};
+
+class Engine {
+ public:
+  /// `task` and `model` must outlive the engine. The state starts at the task's init.
+  Engine(const ground::Task& task, const MotionModel& model, EngineOptions options);
+  ~Engine();
+  Engine(Engine&&) noexcept;
+
+  /// Folds one sample into the belief and returns the scores of the feasible actions, in
+  /// feasible() order. Allocates nothing in the steady state.
+  std::span<const ActionScore> step(const Sample& s);
+
+  /// The feasible grounded actions, sorted by action name then arguments.
+  const ground::GroundActionList& feasible() const { return feasible_; }
+  std::span<const ActionScore> scores() const { return scores_; }
+  /// The recognized intention (index into feasible()), or nullopt for "uncertain".
+  std::optional<std::size_t> intention() const;
+  /// The most probable feasible action, whatever its probability.
+  std::optional<std::size_t> top() const;
+  /// "pick sponge1 table1 jaco".
+  std::string name(std::size_t feasible_index) const;
+  std::string name(ground::ActionRef a) const;
+
+  /// Parses "pick sponge1 table1 jaco" / "(pick ...)"; `error` says why not.
+  ground::ParsedAction parse_action(std::string_view text) const;
+  /// Index of `a` in feasible(), if it is feasible now.
+  std::optional<std::size_t> feasible_index(ground::ActionRef a) const;
+
+  /// Applies `a`'s effects (whether or not it is feasible: a recorded commit is a fact),
+  /// re-queries the feasible set and restarts the belief.
+  CommitResult commit(ground::ActionRef a);
+  /// grasp/release: commits the current intention; nullopt (nothing changes) when uncertain.
+  std::optional<CommitResult> commit_intention();
+
+  /// Object moved (a trace "objects" line): replaces object.attribute from now on. Geometric
+  /// gates are re-evaluated; if that changes the feasible set the belief restarts.
+  /// Returns an error message when the object or attribute is unknown or the kind differs.
+  std::optional<std::string> update_attribute(std::string_view object, std::string_view attribute,
+                                              const descriptor::AttributeValue& value);
+
+  /// Restarts the belief uniform over the current feasible set.
+  void reset_belief();
+
+  const ground::Task& task() const { return *task_; }
+  const MotionModel& model() const { return *model_; }
+  const ground::Grounder& grounder() const { return grounder_; }
+  const descriptor::GeometryStore& geometry() const { return geometry_; }
+  const descriptor::MotionTable& motion_table() const { return table_; }
+  /// MotionTable index of a feasible action (for explain).
+  descriptor::ActionIndex table_index(std::size_t feasible_index) const { return table_ids_[feasible_index]; }
+  const EngineOptions& options() const { return options_; }
+  const Recognizer& recognizer() const { return *recognizer_; }
+
+ private:
+  void refresh_feasible();
+  descriptor::ActionIndex table_action(ground::ActionRef a);
+  bool gates_open(descriptor::ActionIndex a) const;
+
+  const ground::Task* task_;
+  const MotionModel* model_;
+  EngineOptions options_;
+  ground::Grounder grounder_;
+  descriptor::GeometryStore geometry_;
+  descriptor::MotionTable table_;
+  std::unordered_map<std::string, descriptor::ActionIndex> table_index_;  // key: ids of the action
+  ground::GroundActionList feasible_;
+  std::vector<descriptor::ActionIndex> table_ids_;  // parallel to feasible_
+  std::unique_ptr<Recognizer> recognizer_;
+  // Per-sample scratch, sized with the feasible set.
+  std::vector<descriptor::ActionCost> costs_;
+  std::vector<ActionEvidence> evidence_;
+  std::vector<ActionScore> scores_;
+  descriptor::CostScratch scratch_;
+  std::optional<double> last_t_;
+};
+
+}  // namespace mdesc::recognize

@@ -1,0 +1,351 @@
+#include "score.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+#include <thread>
+
+#include "mdesc/trace/reader.hpp"
+#include "trace_runner.hpp"
+
+namespace mdesc::cli {
+namespace {
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", c);
+        else out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string opt_number(const std::optional<double>& v) { return v ? json_number(*v) : "null"; }
+
+/// Writes the per-sample lines (or the summary) of one trace.
+class ScoreWriter final : public TraceListener {
+ public:
+  ScoreWriter(const ScoreOptions& o, std::string trace, bool many, fmt::memory_buffer& out)
+      : o_(o), trace_(std::move(trace)), many_(many), out_(out) {}
+
+  void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override {
+    const auto scores = e.scores();
+    const auto intention = e.intention();
+    if (o_.summary) {
+      summarize(e, r.t, intention);
+      return;
+    }
+    rank(scores);
+    const std::string name = intention ? e.name(*intention) : std::string();
+    const double p = intention ? scores[*intention].p : (order_.empty() ? 0.0 : scores[order_[0]].p);
+    switch (o_.format) {
+      case ScoreFormat::kNdjson: {
+        auto it = std::back_inserter(out_);
+        fmt::format_to(it, "{{");
+        if (many_) fmt::format_to(it, "\"trace\":{},", json_string(trace_));
+        fmt::format_to(it, "\"t\":{},\"intention\":{},\"p\":{},\"ranking\":[", json_number(r.t),
+                       intention ? json_string(name) : "null", json_number(p));
+        for (std::size_t k = 0; k < order_.size(); ++k) {
+          const auto& s = scores[order_[k]];
+          fmt::format_to(it, "{}{{\"action\":{},\"cost\":{},\"p\":{}}}", k ? "," : "",
+                         json_string(e.name(order_[k])), opt_number(s.cost), json_number(s.p));
+        }
+        fmt::format_to(it, "]}}\n");
+        break;
+      }
+      case ScoreFormat::kCsv: {
+        auto it = std::back_inserter(out_);
+        if (!csv_header_) {
+          csv_header_ = true;
+          if (many_) fmt::format_to(it, "trace,");
+          fmt::format_to(it, "t,intention,p");
+          const std::size_t k = o_.top ? o_.top : order_.size();
+          for (std::size_t j = 1; j <= k; ++j) fmt::format_to(it, ",action{0},cost{0},p{0}", j);
+          fmt::format_to(it, "\n");
+          csv_columns_ = k;
+        }
+        if (many_) fmt::format_to(it, "{},", csv_field(trace_));
+        fmt::format_to(it, "{},{},{}", json_number(r.t), intention ? csv_field(name) : "uncertain",
+                       json_number(p));
+        for (std::size_t k = 0; k < csv_columns_; ++k) {
+          if (k < order_.size()) {
+            const auto& s = scores[order_[k]];
+            fmt::format_to(it, ",{},{},{}", csv_field(e.name(order_[k])),
+                           s.cost ? json_number(*s.cost) : "", json_number(s.p));
+          } else {
+            fmt::format_to(it, ",,,");
+          }
+        }
+        fmt::format_to(it, "\n");
+        break;
+      }
+      case ScoreFormat::kText: {
+        auto it = std::back_inserter(out_);
+        if (!text_header_) {
+          text_header_ = true;
+          if (many_) fmt::format_to(it, "# {}\n", trace_);
+          fmt::format_to(it, "{:>8}  {:<{}}  {:>5}  {}\n", "t", "intention", width(e), "p", "runner-up");
+        }
+        std::string runner;
+        for (std::size_t k = 0; k < order_.size(); ++k) {
+          if (intention && order_[k] == *intention) continue;
+          runner = fmt::format("{} {:.2f}", e.name(order_[k]), scores[order_[k]].p);
+          break;
+        }
+        fmt::format_to(it, "{:>8.3f}  {:<{}}  {:>5.2f}  {}\n", r.t,
+                       intention ? name : std::string("uncertain"), width(e), p, runner);
+        break;
+      }
+    }
+  }
+
+  void on_commit(const recognize::Engine& e, const trace::TraceRecord& r,
+                 const std::optional<trace::EventKind>& event,
+                 const std::optional<recognize::CommitResult>& commit) override {
+    if (o_.summary) close_segment();
+    const std::string what = commit ? e.name(commit->action) : std::string();
+    auto it = std::back_inserter(out_);
+    switch (o_.format) {
+      case ScoreFormat::kNdjson:
+        fmt::format_to(it, "{{");
+        if (many_) fmt::format_to(it, "\"trace\":{},", json_string(trace_));
+        fmt::format_to(it, "\"t\":{}", json_number(r.t));
+        if (event) fmt::format_to(it, ",\"event\":\"{}\"", trace::event_name(*event));
+        if (commit)
+          fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}\n", json_string(what), commit->feasible_after);
+        else
+          fmt::format_to(it, ",\"unresolved\":true}}\n");
+        break;
+      case ScoreFormat::kCsv:
+        if (o_.summary) break;  // the summary table has its own rows
+        break;  // per-sample CSV rows only; commits show as the intention set changing
+      case ScoreFormat::kText:
+        fmt::format_to(it, "{:>8.3f}  {}{}\n", r.t,
+                       event ? fmt::format("{}: ", trace::event_name(*event)) : std::string(),
+                       commit ? fmt::format("commit {} ({} feasible now)", what, commit->feasible_after)
+                              : std::string("unresolved (intention uncertain), nothing committed"));
+        break;
+    }
+  }
+
+  void on_end(const recognize::Engine&) override {
+    if (o_.summary) close_segment();
+  }
+
+ private:
+  std::size_t width(const recognize::Engine& e) {
+    if (width_ == 0 || feasible_seen_ != &e.feasible()) {
+      std::size_t w = 9;
+      for (std::size_t k = 0; k < e.feasible().size(); ++k) w = std::max(w, e.name(k).size());
+      width_ = std::min<std::size_t>(w, 60);
+      feasible_seen_ = &e.feasible();
+    }
+    return width_;
+  }
+
+  void rank(std::span<const recognize::ActionScore> scores) {
+    order_.resize(scores.size());
+    std::iota(order_.begin(), order_.end(), std::size_t{0});
+    const std::size_t k = o_.top ? std::min(o_.top, order_.size()) : order_.size();
+    auto better = [&](std::size_t a, std::size_t b) {
+      return scores[a].p != scores[b].p ? scores[a].p > scores[b].p : a < b;
+    };
+    std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(k), order_.end(), better);
+    order_.resize(k);
+  }
+
+  // ---- summary: segments of stable intention
+  void summarize(const recognize::Engine& e, double t, std::optional<std::size_t> intention) {
+    std::string name = intention ? e.name(*intention) : std::string("uncertain");
+    const double p = intention ? e.scores()[*intention].p : 0.0;
+    if (seg_open_ && name == seg_name_) {
+      seg_end_ = t;
+      seg_pmax_ = std::max(seg_pmax_, p);
+      ++seg_samples_;
+      return;
+    }
+    close_segment();
+    seg_open_ = true;
+    seg_name_ = std::move(name);
+    seg_start_ = seg_end_ = t;
+    seg_pmax_ = p;
+    seg_samples_ = 1;
+  }
+
+  void close_segment() {
+    if (!seg_open_) return;
+    seg_open_ = false;
+    auto it = std::back_inserter(out_);
+    const bool uncertain = seg_name_ == "uncertain";
+    switch (o_.format) {
+      case ScoreFormat::kNdjson:
+        fmt::format_to(it, "{{");
+        if (many_) fmt::format_to(it, "\"trace\":{},", json_string(trace_));
+        fmt::format_to(it, "\"start\":{},\"end\":{},\"intention\":{},\"p_max\":{},\"samples\":{}}}\n",
+                       json_number(seg_start_), json_number(seg_end_),
+                       uncertain ? "null" : json_string(seg_name_), json_number(seg_pmax_), seg_samples_);
+        break;
+      case ScoreFormat::kCsv:
+        if (!csv_header_) {
+          csv_header_ = true;
+          fmt::format_to(it, "{}start,end,intention,p_max,samples\n", many_ ? "trace," : "");
+        }
+        if (many_) fmt::format_to(it, "{},", csv_field(trace_));
+        fmt::format_to(it, "{},{},{},{},{}\n", json_number(seg_start_), json_number(seg_end_),
+                       csv_field(seg_name_), json_number(seg_pmax_), seg_samples_);
+        break;
+      case ScoreFormat::kText:
+        if (!text_header_) {
+          text_header_ = true;
+          if (many_) fmt::format_to(it, "# {}\n", trace_);
+          fmt::format_to(it, "{:>8}  {:>8}  {:<32}  {:>5}\n", "start", "end", "intention", "p_max");
+        }
+        fmt::format_to(it, "{:>8.3f}  {:>8.3f}  {:<32}  {}\n", seg_start_, seg_end_, seg_name_,
+                       uncertain ? std::string("    -") : fmt::format("{:>5.2f}", seg_pmax_));
+        break;
+    }
+  }
+
+  const ScoreOptions& o_;
+  std::string trace_;
+  bool many_;
+  fmt::memory_buffer& out_;
+  std::vector<std::size_t> order_;
+  bool csv_header_ = false, text_header_ = false;
+  std::size_t csv_columns_ = 0, width_ = 0;
+  const void* feasible_seen_ = nullptr;
+  bool seg_open_ = false;
+  std::string seg_name_;
+  double seg_start_ = 0, seg_end_ = 0, seg_pmax_ = 0;
+  std::size_t seg_samples_ = 0;
+};
+
+}  // namespace
+
+void setup_score(CLI::App& app, RunState& state) {
+  auto o = std::make_shared<ScoreOptions>();
+  auto* sub = app.add_subcommand("score", "Rank the feasible actions for every sample of recorded traces");
+  sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required();
+  sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")->required();
+  sub->add_option("TRACE", o->traces, "Traces (*.ndjson, *.csv; '-' reads standard input)")->required();
+  add_recognizer_options(sub, o->recognizer);
+  sub->add_option("--top", o->top, "Ranked actions shown per sample (0 = all feasible)")
+      ->default_val(3);
+  const std::map<std::string, ScoreFormat> formats{
+      {"text", ScoreFormat::kText}, {"ndjson", ScoreFormat::kNdjson}, {"csv", ScoreFormat::kCsv}};
+  sub->add_option("--format", o->format, "Output format: text, ndjson or csv")
+      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
+      ->default_str("text");
+  sub->add_flag("--summary", o->summary,
+                "Print segments of stable intention (start, end, intention) instead of every sample");
+  sub->add_option("-j,--jobs", o->jobs, "Score this many traces at once")
+      ->check(CLI::Range(1u, 256u))->default_val(1);
+  add_world_options(sub, o->paths, o->color);
+  sub->footer(
+      "Example:\n"
+      "  mdesc score domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
+      "      examples/kitchen/pick-sponge.trace.ndjson --summary\n"
+      "\n"
+      "Each sample's line echoes its t. A trace's 'commit' lines, and 'grasp'/'release' events\n"
+      "(which commit the current intention), apply the action's effects and restart the belief\n"
+      "over the new feasible set. Exit status: 0 success, 2 usage or input error.");
+  sub->final_callback([o, &state] { state.exit_code = run_score(*o, state.io); });
+}
+
+int run_score(const ScoreOptions& o, Io& io) {
+  auto session = load_session(o.paths, io, o.color);
+  if (!session) return kExitInput;
+  auto kind = recognize::parse_recognizer(o.recognizer.recognizer).value_or(recognize::RecognizerKind::kBayes);
+  const recognize::EngineOptions eo = engine_options(o.recognizer, kind);
+  const bool many = o.traces.size() > 1;
+  if (std::count(o.traces.begin(), o.traces.end(), "-") > 1) {
+    io.err << "mdesc: error: standard input ('-') can be read only once\n";
+    return kExitInput;
+  }
+
+  struct Result {
+    fmt::memory_buffer out;
+    std::string err;
+    int code = kExitOk;
+    bool done = false;
+  };
+  auto run_one = [&](const std::string& path, Result& res, bool stream_to_io) {
+    ScoreWriter writer(o, path, many, res.out);
+    TraceRunOptions ro;
+    ro.max_gap = o.recognizer.max_gap;
+    if (stream_to_io) {
+      ro.flush = [&] {
+        io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
+        res.out.clear();
+        return static_cast<bool>(io.out);
+      };
+    }
+    recognize::Engine engine(*session->task, *session->model, eo);
+    res.code = run_trace(engine, path, ro, writer, res.err);
+  };
+
+  int code = kExitOk;
+  const unsigned jobs = std::min<unsigned>(o.jobs, static_cast<unsigned>(o.traces.size()));
+  if (jobs <= 1) {
+    for (const auto& path : o.traces) {
+      Result res;
+      run_one(path, res, true);
+      io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
+      io.err << res.err;
+      code = std::max(code, res.code);
+      if (!io.out) return code;  // broken pipe: stop quietly
+    }
+    io.out.flush();
+    return code;
+  }
+  // Several at once: each trace's output is kept until the traces before it are printed, so
+  // the output is the same as with -j 1.
+  std::vector<Result> results(o.traces.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<std::thread> pool;
+  for (unsigned j = 0; j < jobs; ++j)
+    pool.emplace_back([&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < o.traces.size();) {
+        run_one(o.traces[i], results[i], false);
+        std::lock_guard lock(m);
+        results[i].done = true;
+        cv.notify_all();
+      }
+    });
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    std::unique_lock lock(m);
+    cv.wait(lock, [&] { return results[i].done; });
+    lock.unlock();
+    io.out.write(results[i].out.data(), static_cast<std::streamsize>(results[i].out.size()));
+    io.err << results[i].err;
+    code = std::max(code, results[i].code);
+    results[i].out = fmt::memory_buffer();
+  }
+  for (auto& t : pool) t.join();
+  io.out.flush();
+  return code;
+}
+
+}  // namespace mdesc::cli

@@ -1,0 +1,63 @@
+#pragma once
+// What score, explain, eval, simulate and live share: load a domain and a world, check them,
+// compile the grounding task and the motion model; and the recognizer options.
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common.hpp"
+#include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/ground/task.hpp"
+#include "mdesc/recognize/engine.hpp"
+#include "mdesc/source/source.hpp"
+#include "mdesc/syntax/ast.hpp"
+#include "mdesc/world/symbols.hpp"
+#include "mdesc/world/world.hpp"
+
+namespace mdesc::cli {
+
+/// A domain and a world, checked and compiled. Immutable once loaded; engines borrow it.
+struct Session {
+  source::SourceManager sm;
+  syntax::ParsedFile parsed;
+  std::unique_ptr<world::DomainSymbols> symbols;
+  std::optional<world::World> world;
+  std::optional<ground::Task> task;
+  std::optional<recognize::MotionModel> model;
+  const syntax::Domain& domain() const { return *parsed.domain; }
+};
+
+struct SessionPaths {
+  std::string domain, world, geometry;
+};
+
+/// Loads and checks; on any error prints the diagnostics to io.err and returns null (the
+/// caller exits 2). Warnings are printed only when `show_warnings`.
+std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMode color,
+                                      bool show_warnings = false);
+
+/// Recognizer options as the command line gives them (score, explain, eval, live, simulate).
+struct RecognizerCli {
+  std::string recognizer = "bayes";
+  recognize::RecognizerParams params;
+  descriptor::MotionThresholds thresholds;
+  double max_gap = 0.5;
+};
+
+/// Adds --recognizer (unless `with_choice` is false), --beta, --tau, --maxent-beta,
+/// --maxent-tau, --threshold, --lambda, --d0, --eps-v, --eps-w, --eps-d, --max-gap.
+/// `allow_all` accepts `all` (eval).
+void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all = false);
+
+/// The engine options for one recognizer.
+recognize::EngineOptions engine_options(const RecognizerCli& r, recognize::RecognizerKind kind);
+
+/// Adds --geometry (a PDDL problem world's geometry JSON) and --color.
+void add_world_options(CLI::App* sub, SessionPaths& paths, ColorMode& color);
+
+/// "%g"-style shortest round-trip text for a finite double; "null" otherwise (JSON).
+std::string json_number(double v);
+
+}  // namespace mdesc::cli

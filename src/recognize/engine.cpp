@@ -1,0 +1,264 @@
+#include "mdesc/recognize/engine.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <cmath>
+
+#include "mdesc/descriptor/registry.hpp"
+
+namespace mdesc::recognize {
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// The bytes of (schema, args): the MotionTable index key of a grounded action.
+std::string action_key(ground::ActionRef a) {
+  std::string k(sizeof(ground::SchemaId) + a.args.size() * sizeof(ground::ObjectId), '\0');
+  std::memcpy(k.data(), &a.schema, sizeof a.schema);
+  if (!a.args.empty()) std::memcpy(k.data() + sizeof a.schema, a.args.data(), a.args.size_bytes());
+  return k;
+}
+
+}  // namespace
+
+MotionModel MotionModel::build(const syntax::Domain& domain, const ground::Task& task) {
+  MotionModel m;
+  m.schemas_.resize(task.schemas.size());
+  for (const auto& action : domain.actions) {
+    if (!action.motion) continue;
+    auto schema = task.find_schema(action.name.text);
+    if (!schema) continue;
+    auto& out = m.schemas_[*schema];
+    for (const auto& call : action.motion->calls) {
+      const auto* d = descriptor::find_descriptor(call.descriptor.text);
+      if (!d || call.args.size() != static_cast<std::size_t>(descriptor::arity(*d))) continue;
+      const auto& obj = call.args[0];
+      const auto& attr = call.args[1];
+      if (obj.kind != syntax::MotionArg::Kind::kVariable ||
+          attr.kind != syntax::MotionArg::Kind::kName)
+        continue;
+      std::optional<std::uint32_t> param;
+      for (std::uint32_t k = 0; k < action.params.size(); ++k)
+        if (action.params[k].name.key == obj.name.key) param = k;
+      auto attribute = task.find_attribute(attr.name.key);
+      if (!param || !attribute) continue;
+      SchemaCall sc;
+      sc.id = d->id;
+      sc.weight = call.weight;
+      sc.parameter = *param;
+      sc.attribute = *attribute;
+      sc.range = call.range;
+      if (d->takes_number) {
+        if (call.args[2].kind != syntax::MotionArg::Kind::kNumber) continue;
+        sc.number = call.args[2].number;
+      }
+      out.push_back(sc);
+    }
+  }
+  const std::size_t n_attr = task.attribute_names.size();
+  for (ground::ObjectId o = 0; o < task.object_names.size(); ++o)
+    for (ground::AttributeId a = 0; a < n_attr; ++a)
+      if (const auto* v = task.attribute(o, a))
+        m.geometry_.add(lower(task.object_names[o]), task.attribute_names[a], *v);
+  if (task.reachability) {
+    descriptor::ReachabilityModel reach;
+    reach.sphere = descriptor::ReachabilityModel::Sphere{
+        task.reachability->center_W, task.reachability->min_radius, task.reachability->max_radius};
+    m.geometry_.set_reachability(reach);
+  }
+  return m;
+}
+
+Engine::Engine(const ground::Task& task, const MotionModel& model, EngineOptions options)
+    : task_(&task),
+      model_(&model),
+      options_(options),
+      grounder_(task),
+      geometry_(model.initial_geometry()),
+      recognizer_(make_recognizer(options.recognizer, options.params)) {
+  refresh_feasible();
+}
+
+Engine::~Engine() = default;
+Engine::Engine(Engine&&) noexcept = default;
+
+descriptor::ActionIndex Engine::table_action(ground::ActionRef a) {
+  std::string key = action_key(a);
+  if (auto it = table_index_.find(key); it != table_index_.end()) return it->second;
+  std::vector<descriptor::GroundedCall> calls;
+  for (const SchemaCall& sc : model_->calls(a.schema)) {
+    if (sc.parameter >= a.args.size()) continue;
+    const ground::ObjectId obj = a.args[sc.parameter];
+    auto g = geometry_.find(lower(task_->object_names[obj]), task_->attribute_names[sc.attribute]);
+    if (!g) continue;  // the world lacks it: world validation reports that
+    descriptor::GroundedCall call{sc.id, sc.weight, *g, sc.number};
+    if (descriptor::check_call(geometry_, call)) continue;
+    calls.push_back(call);
+  }
+  auto idx = table_.add_action(calls, geometry_);
+  table_index_.emplace(std::move(key), idx);
+  return idx;
+}
+
+bool Engine::gates_open(descriptor::ActionIndex a) const {
+  for (const auto& c : table_.calls(a))
+    if (c.id == descriptor::DescriptorId::kReachable && !geometry_.gate_open(c.geometry)) return false;
+  return true;
+}
+
+void Engine::refresh_feasible() {
+  const ground::GroundActionList& applicable = grounder_.applicable();
+  feasible_.clear();
+  table_ids_.clear();
+  for (auto a : applicable) {
+    auto idx = table_action(a);
+    if (!gates_open(idx)) continue;  // a closed `reachable` in :motion excludes the action
+    feasible_.push(a.schema, a.args);
+    table_ids_.push_back(idx);
+  }
+  const std::size_t n = feasible_.size();
+  costs_.resize(n);
+  evidence_.resize(n);
+  scores_.assign(n, ActionScore{});
+  reset_belief();
+}
+
+void Engine::reset_belief() {
+  recognizer_->reset(feasible_.size());
+  auto p = recognizer_->probabilities();
+  for (std::size_t k = 0; k < scores_.size(); ++k) scores_[k] = {std::nullopt, p[k]};
+}
+
+std::span<const ActionScore> Engine::step(const Sample& s) {
+  double dt = s.dt.value_or(last_t_ ? s.t - *last_t_ : 0.01);
+  if (!std::isfinite(dt) || dt < 0) dt = 0;
+  if (s.gap || (last_t_ && s.t - *last_t_ > options_.max_gap)) reset_belief();
+  last_t_ = s.t;
+  if (feasible_.empty()) return scores_;
+
+  descriptor::MotionSample ms;
+  ms.p_WE = s.p_WE;
+  ms.v_WE = s.v_WE;
+  ms.w_WE = s.w_WE;
+  ms.dt = dt;
+  const descriptor::PreparedSample prepared = descriptor::prepare(ms, options_.thresholds);
+  descriptor::CostOptions copt;
+  copt.thresholds = options_.thresholds;
+  copt.lambda = options_.params.lambda;
+  copt.d0 = options_.params.d0;
+  table_.cost_actions(geometry_, prepared, copt, table_ids_, costs_, scratch_);
+
+  const bool want_goals = options_.recognizer == RecognizerKind::kMaxent;
+  for (std::size_t k = 0; k < costs_.size(); ++k) {
+    ActionEvidence& e = evidence_[k];
+    switch (costs_[k].evidence) {
+      case descriptor::Evidence::kCost: e.cost = costs_[k].cost; break;
+      case descriptor::Evidence::kNone: e.cost.reset(); break;
+      case descriptor::Evidence::kExcluded: e.cost = 1.0; break;
+    }
+    e.goal_W.reset();
+    if (want_goals)
+      if (auto g = table_.first_direction_target(table_ids_[k]))
+        e.goal_W = descriptor::closest_W(geometry_.prepared(*g), s.p_WE);
+  }
+  SampleEvidence se;
+  se.dt = dt;
+  se.p_WE = s.p_WE;
+  se.i_W = s.v_WE * dt;
+  se.linear_idle = prepared.linear_idle;
+  se.actions = evidence_;
+  recognizer_->update(se);
+  auto p = recognizer_->probabilities();
+  for (std::size_t k = 0; k < scores_.size(); ++k) scores_[k] = {evidence_[k].cost, p[k]};
+  return scores_;
+}
+
+std::optional<std::size_t> Engine::intention() const {
+  if (feasible_.empty()) return std::nullopt;
+  return recognizer_->intention();
+}
+
+std::optional<std::size_t> Engine::top() const {
+  if (feasible_.empty()) return std::nullopt;
+  auto p = recognizer_->probabilities();
+  return static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
+}
+
+std::string Engine::name(ground::ActionRef a) const {
+  std::string out = task_->schemas[a.schema].name;
+  for (auto o : a.args) {
+    out += ' ';
+    out += task_->object_names[o];
+  }
+  return out;
+}
+
+std::string Engine::name(std::size_t feasible_index) const { return name(feasible_[feasible_index]); }
+
+ground::ParsedAction Engine::parse_action(std::string_view text) const {
+  return ground::parse_action(*task_, text);
+}
+
+std::optional<std::size_t> Engine::feasible_index(ground::ActionRef a) const {
+  for (std::size_t k = 0; k < feasible_.size(); ++k) {
+    auto f = feasible_[k];
+    if (f.schema == a.schema && std::equal(f.args.begin(), f.args.end(), a.args.begin(), a.args.end()))
+      return k;
+  }
+  return std::nullopt;
+}
+
+CommitResult Engine::commit(ground::ActionRef a) {
+  CommitResult r;
+  r.action = ground::GroundAction{a.schema, {a.args.begin(), a.args.end()}};
+  r.change = grounder_.apply(r.action);
+  refresh_feasible();
+  r.feasible_after = feasible_.size();
+  return r;
+}
+
+std::optional<CommitResult> Engine::commit_intention() {
+  auto i = intention();
+  if (!i) return std::nullopt;
+  ground::GroundAction a = feasible_.value(*i);  // copy: commit rebuilds feasible_
+  return commit(a);
+}
+
+std::optional<std::string> Engine::update_attribute(std::string_view object,
+                                                    std::string_view attribute,
+                                                    const descriptor::AttributeValue& value) {
+  auto obj = task_->find_object(object);
+  if (!obj) return fmt::format("unknown object \"{}\"", object);
+  auto attr = task_->find_attribute(lower(attribute));
+  auto g = geometry_.find(lower(object), lower(attribute));
+  if (!attr || !g) return fmt::format("{} has no attribute \"{}\"", object, attribute);
+  if (!geometry_.update(*g, value))
+    return fmt::format("{}.{} is a {}, not a {}", object, attribute,
+                       descriptor::kind_name(geometry_.kind(*g)),
+                       descriptor::kind_name(descriptor::kind_of(value)));
+  grounder_.set_attribute(*obj, *attr, value);
+  // Gates may open or close: keep the belief when the feasible set stays the same.
+  const ground::GroundActionList before = feasible_;
+  const auto& applicable = grounder_.applicable();
+  bool same = true;
+  std::size_t k = 0;
+  for (auto a : applicable) {
+    if (!gates_open(table_action(a))) continue;
+    if (k >= before.size() || !(before.value(k) == ground::GroundAction{a.schema, {a.args.begin(), a.args.end()}})) {
+      same = false;
+      break;
+    }
+    ++k;
+  }
+  if (!same || k != before.size()) refresh_feasible();
+  return std::nullopt;
+}
+
+}  // namespace mdesc::recognize

@@ -1,0 +1,225 @@
+#include "mdesc/recognize/engine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "mdesc/recognize/explain.hpp"
+#include "mdesc/syntax/parser.hpp"
+#include "mdesc/world/world.hpp"
+#include "support/paths.hpp"
+
+namespace mdesc::recognize {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A kitchen: sponge lying flat (horizontal axis), cup and bottle standing (vertical axes).
+const char* kWorld = R"json({
+  "domain": "kitchen",
+  "objects": [
+    {"name": "table1", "type": "table",
+     "attributes": {"roi": {"plane": [[0.2, -0.5, 0.0], [0.2, 0.5, 0.0], [0.9, 0.5, 0.0]]}}},
+    {"name": "sponge1", "type": "sponge",
+     "attributes": {"axis": {"line": [[0.51, 0.25, 0.02], [0.59, 0.25, 0.02]]}}},
+    {"name": "bottle1", "type": "bottle",
+     "attributes": {"axis": {"line": [[0.6, -0.2, 0.0], [0.6, -0.2, 0.25]]}}},
+    {"name": "cup1", "type": "cup",
+     "attributes": {"axis": {"line": [[0.45, -0.05, 0.0], [0.45, -0.05, 0.1]]},
+                    "top": {"point": [0.45, -0.05, 0.1]},
+                    "pouring-frame": {"frame": {"position": [0.45, -0.05, 0.16], "orientation": [0, 0, 0, 1]}}}},
+    {"name": "water1", "type": "liquid"},
+    {"name": "jaco", "type": "manipulator"}
+  ],
+  "init": ["(free jaco)", "(on sponge1 table1)", "(on bottle1 table1)", "(on cup1 table1)",
+           "(empty cup1)", "(contains bottle1 water1)"],
+  "manipulator": {"name": "jaco", "position": [0.3, 0.0, 0.4], "orientation": [0, 0, 0, 1]},
+  "reachability": {"sphere": {"center": [0, 0, 0.2755], "min_radius": 0.15, "max_radius": 0.9}}
+})json";
+
+struct Kitchen {
+  source::SourceManager sm;
+  diag::DiagnosticEngine diags;
+  syntax::ParsedFile parsed;
+  std::unique_ptr<world::DomainSymbols> symbols;
+  std::optional<world::World> world;
+  std::optional<ground::Task> task;
+  std::optional<MotionModel> model;
+
+  explicit Kitchen(const std::string& world_json = kWorld) {
+    auto d = sm.add_buffer("kitchen.pddl", slurp(testing::source_dir() / "domains/kitchen.pddl"));
+    parsed = syntax::parse_file(sm, d, diags);
+    auto w = sm.add_buffer("kitchen.world.json", world_json);
+    std::vector<world::WorldIssue> issues;
+    world = world::read_world_json(sm, w, issues);
+    symbols = std::make_unique<world::DomainSymbols>(*parsed.domain);
+    world::validate_world(*symbols, *world, issues);
+    EXPECT_FALSE(world::has_errors(issues));
+    task = ground::compile_task(*symbols, *world, diags);
+    EXPECT_FALSE(diags.has_errors());
+    model = MotionModel::build(*parsed.domain, *task);
+  }
+  Engine engine(RecognizerKind k = RecognizerKind::kBayes) const {
+    EngineOptions o;
+    o.recognizer = k;
+    return Engine(*task, *model, o);
+  }
+};
+
+std::vector<std::string> names(const Engine& e) {
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < e.feasible().size(); ++k) out.push_back(e.name(k));
+  return out;
+}
+
+Sample moving(double t, Eigen::Vector3d p, Eigen::Vector3d v) {
+  Sample s;
+  s.t = t;
+  s.p_WE = p;
+  s.v_WE = v;
+  s.dt = 0.01;
+  return s;
+}
+
+TEST(Engine, FeasibleSetIsTheApplicableSetSorted) {
+  Kitchen k;
+  Engine e = k.engine();
+  EXPECT_EQ(names(e), (std::vector<std::string>{"pick bottle1 table1 jaco", "pick cup1 table1 jaco",
+                                                "pick sponge1 table1 jaco"}));
+  for (const auto& s : e.scores()) EXPECT_NEAR(s.p, 1.0 / 3, 1e-12);
+}
+
+TEST(Engine, DownwardMotionAboveTheSpongeRecognizesPickingIt) {
+  Kitchen k;
+  Engine e = k.engine();
+  // Straight down over the sponge: perpendicular to its (horizontal) axis and toward it, but
+  // parallel to the standing cup's and bottle's axes.
+  Eigen::Vector3d p(0.55, 0.25, 0.25);
+  for (int i = 0; i < 30; ++i) {
+    e.step(moving(i * 0.01, p, {0, 0, -0.1}));
+    p.z() -= 0.001;
+  }
+  ASSERT_TRUE(e.intention());
+  EXPECT_EQ(e.name(*e.intention()), "pick sponge1 table1 jaco");
+  EXPECT_GT(e.scores()[*e.intention()].p, 0.9);
+}
+
+TEST(Engine, HorizontalApproachRecognizesTheCupNotTheSponge) {
+  Kitchen k;
+  Engine e = k.engine();
+  Eigen::Vector3d p(0.25, -0.05, 0.06);
+  for (int i = 0; i < 30; ++i) {
+    e.step(moving(i * 0.01, p, {0.1, 0, 0}));
+    p.x() += 0.001;
+  }
+  ASSERT_TRUE(e.intention());
+  EXPECT_EQ(e.name(*e.intention()), "pick cup1 table1 jaco");
+}
+
+TEST(Engine, CommitAppliesEffectsAndRestartsTheBelief) {
+  Kitchen k;
+  Engine e = k.engine();
+  e.step(moving(0, {0.55, 0.25, 0.25}, {0, 0, -0.1}));
+  auto pick = e.parse_action("(pick sponge1 table1 jaco)");
+  ASSERT_TRUE(pick.action) << pick.error;
+  auto r = e.commit(*pick.action);
+  EXPECT_EQ(r.feasible_after, 2u);
+  EXPECT_EQ(names(e), (std::vector<std::string>{"place sponge1 table1 jaco", "wipe sponge1 table1 jaco"}));
+  for (const auto& s : e.scores()) EXPECT_NEAR(s.p, 0.5, 1e-12);
+}
+
+TEST(Engine, GraspWhileUncertainCommitsNothing) {
+  Kitchen k;
+  Engine e = k.engine();
+  EXPECT_FALSE(e.intention());  // uniform over three: 1/3 < 0.5
+  EXPECT_FALSE(e.commit_intention().has_value());
+  EXPECT_EQ(e.feasible().size(), 3u);
+}
+
+TEST(Engine, OneFeasibleActionIsRecognizedWithoutMotion) {
+  Kitchen k;
+  Engine e = k.engine();
+  e.commit(*e.parse_action("pick sponge1 table1 jaco").action);
+  e.commit(*e.parse_action("wipe sponge1 table1 jaco").action);  // table clean now
+  ASSERT_EQ(e.feasible().size(), 1u);
+  e.step(moving(1, {0.5, 0.2, 0.2}, {0, 0, 0}));  // idle
+  ASSERT_TRUE(e.intention());
+  EXPECT_EQ(e.name(*e.intention()), "place sponge1 table1 jaco");
+}
+
+TEST(Engine, ReachableGateExcludesPouringWhenTheCupMovesAway) {
+  Kitchen k;
+  Engine e = k.engine();
+  e.commit(*e.parse_action("pick bottle1 table1 jaco").action);
+  auto has_pour = [&] {
+    for (const auto& n : names(e))
+      if (n.rfind("pour", 0) == 0) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_pour());
+  // The cup is carried out of reach (perception update): pour is no longer feasible.
+  auto err = e.update_attribute("cup1", "top", descriptor::PointAttr{{2.0, 0, 0.1}});
+  EXPECT_FALSE(err.has_value()) << *err;
+  EXPECT_FALSE(has_pour());
+  EXPECT_TRUE(e.update_attribute("cup9", "top", descriptor::PointAttr{{0, 0, 0}}).has_value());
+  EXPECT_TRUE(e.update_attribute("cup1", "top", descriptor::LineAttr{{0, 0, 0}, {0, 0, 1}}).has_value());
+}
+
+TEST(Engine, GapRestartsTheBelief) {
+  Kitchen k;
+  Engine e = k.engine();
+  for (int i = 0; i < 20; ++i) e.step(moving(i * 0.01, {0.55, 0.25, 0.25}, {0, 0, -0.1}));
+  ASSERT_TRUE(e.intention());
+  Sample late = moving(5.0, {0.55, 0.25, 0.25}, {0, 0, 0});  // 4.8 s later, idle
+  e.step(late);
+  for (const auto& s : e.scores()) EXPECT_NEAR(s.p, 1.0 / 3, 1e-9);
+}
+
+TEST(Engine, MaxentPrefersTheGoalTheCommandHeadsFor) {
+  Kitchen k;
+  Engine e = k.engine(RecognizerKind::kMaxent);
+  Eigen::Vector3d p(0.3, 0.0, 0.4);
+  const Eigen::Vector3d bottle(0.6, -0.2, 0.2);
+  for (int i = 0; i < 100; ++i) {
+    Eigen::Vector3d v = (bottle - p).normalized() * 0.1;
+    e.step(moving(i * 0.01, p, v));
+    p += v * 0.01;
+  }
+  ASSERT_TRUE(e.top());
+  EXPECT_EQ(e.name(*e.top()), "pick bottle1 table1 jaco");
+}
+
+TEST(Explain, PreconditionsAreListedWithTheirValues) {
+  Kitchen k;
+  Engine e = k.engine();
+  e.commit(*e.parse_action("pick sponge1 table1 jaco").action);
+  auto a = e.parse_action("pick cup1 table1 jaco");
+  auto conds = explain_precondition(*k.task, e.grounder(), *a.action);
+  ASSERT_EQ(conds.size(), 2u);
+  EXPECT_EQ(conds[0].text, "(free jaco)");
+  EXPECT_FALSE(conds[0].value);
+  EXPECT_EQ(conds[1].text, "(on cup1 table1)");
+  EXPECT_TRUE(conds[1].value);
+  EXPECT_EQ(k.sm.line_col(conds[0].range.start()).line, 28u);
+}
+
+TEST(Explain, MotionCallsCarryCostsAndGeometry) {
+  Kitchen k;
+  Engine e = k.engine();
+  auto a = e.parse_action("pick sponge1 table1 jaco");
+  Sample s = moving(0, {0.55, 0.25, 0.25}, {0, 0, -0.1});
+  auto calls = explain_motion(e, *a.action, s);
+  ASSERT_EQ(calls.size(), 2u);
+  EXPECT_EQ(calls[0].id, descriptor::DescriptorId::kPerpendicularTo);
+  ASSERT_TRUE(calls[0].eval.cost);
+  EXPECT_NEAR(*calls[0].eval.cost, 0.0, 1e-9);  // straight down, axis horizontal
+  ASSERT_TRUE(calls[1].eval.target_W);
+  EXPECT_NEAR(calls[1].eval.distance_m, 0.23, 1e-9);
+  EXPECT_NEAR(*combined_cost(e, calls, s), 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace mdesc::recognize
