@@ -103,6 +103,8 @@ bool TraceReader::read_line() {
       too_long_ = true;  // keep consuming to the newline, store nothing more
   }
   if (!line_.empty() && line_.back() == '\r') line_.pop_back();
+  // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first line's text.
+  if (line_no_ == 1 && line_.starts_with("\xEF\xBB\xBF")) line_.erase(0, 3);
   return true;
 }
 

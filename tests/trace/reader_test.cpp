@@ -358,6 +358,14 @@ TEST(CsvReader, ReadsTheSameTraceAsNdjson) {
   }
 }
 
+TEST(CsvReader, SkipsAByteOrderMark) {
+  const ReadAll all =
+      read_all("\xEF\xBB\xBFt,x,y,z,vx,vy,vz\r\n0,1,2,3,4,5,6\r\n", TraceFormat::kCsv);
+  ASSERT_FALSE(all.error) << all.error->message;
+  ASSERT_EQ(all.records.size(), 1u);
+  EXPECT_EQ(all.records[0].linear_W, Eigen::Vector3d(4, 5, 6));
+}
+
 TEST(CsvReader, AnyColumnOrderQuotingNullLabelAndOrientation) {
   const ReadAll all = read_all(
       "vz , vy,vx,z,y,x,t,qx,qy,qz,qw,label\n"
