@@ -123,6 +123,13 @@ std::optional<GeometryId> MotionTable::first_direction_target(ActionIndex a) con
   return calls_[static_cast<std::size_t>(actions_[a].direction_call)].geometry;
 }
 
+std::optional<Eigen::Vector3d> MotionTable::goal_W(const GeometryStore& geo, ActionIndex a,
+                                                   const Eigen::Vector3d& p_WE) const {
+  const auto target = first_direction_target(a);
+  if (!target) return std::nullopt;
+  return detail::closest_prepared(geo.prepared(*target), p_WE);
+}
+
 void MotionTable::cost_actions(const GeometryStore& geo, const MotionSample& sample,
                                const CostOptions& opt, std::span<const ActionIndex> actions,
                                std::span<ActionCost> out, CostScratch& scratch) const {
@@ -207,12 +214,10 @@ void MotionTable::cost_actions(const GeometryStore& geo, const PreparedSample& s
       double cost = sum / sum_w;
       if (proximity && a.direction_slot >= 0) {
         // lambda * d / (d + d0): 0 at the target, -> lambda far away (d0 in m).
+        // d/(d + d0) is in [0, 1): an overflowed distance counts as 1, d = d0 = 0 as 0.
         const double d = distance[a.direction_slot];
-        const double term = d / (d + opt.d0);
-        if (std::isfinite(term))
-          cost += opt.lambda * term;
-        else if (std::isfinite(d) == false)
-          cost += opt.lambda;  // infinitely far
+        const double term = !std::isfinite(d) ? 1.0 : d + opt.d0 > 0.0 ? d / (d + opt.d0) : 0.0;
+        cost += opt.lambda * term;
       }
       r = {cost, Evidence::kCost};
     } else {

@@ -108,6 +108,11 @@ TEST(MotionTable, WeightedMeanOverDefinedCalls) {
   EXPECT_EQ(t.first_direction_target(a_pick), k.sponge_axis);
   EXPECT_EQ(t.first_direction_target(a_place), k.table_roi);
   EXPECT_EQ(t.first_direction_target(a_stir), std::nullopt);
+  // The goal is the nearest point of the target: the sponge axis' top end from above.
+  const auto goal = t.goal_W(k.geo, a_pick, Vector3d(0.5, 0.2, 0.5));
+  ASSERT_TRUE(goal.has_value());
+  EXPECT_TRUE(goal->isApprox(Vector3d(0.5, 0.2, 0.04)));
+  EXPECT_EQ(t.goal_W(k.geo, a_stir, Vector3d::Zero()), std::nullopt);
 
   const MotionSample s = moving({0.03, 0.02, -0.08}, {0.2, 0.0, 0.4});
   const ActionIndex all[] = {a_pick, a_place, a_stir};

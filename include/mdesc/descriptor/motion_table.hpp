@@ -149,6 +149,10 @@ class MotionTable {
   /// The geometry of the action's first direction-of call: the proximity target and
   /// maxent's goal (its closest point to p). nullopt when the action has none.
   std::optional<GeometryId> first_direction_target(ActionIndex a) const;
+  /// maxent's goal g_W (m): closest(X, p) of the first direction-of target X under the
+  /// store's current geometry; nullopt when the action has no direction-of call.
+  std::optional<Eigen::Vector3d> goal_W(const GeometryStore& geo, ActionIndex a,
+                                        const Eigen::Vector3d& p_WE) const;
 
   /// Costs the actions `actions` for one sample into out[k] (out.size() >= actions.size()).
   /// Reads the current geometry of `geo`, so object updates apply at once.
