@@ -16,7 +16,10 @@ constexpr double kRadToDeg = 57.29577951308232;
 
 std::string vec(const Eigen::Vector3d& v) { return fmt::format("({:.3f}, {:.3f}, {:.3f})", v.x(), v.y(), v.z()); }
 
-nlohmann::json vec_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+/// Six significant digits: what a reader needs, and stable across optimisation levels.
+double r6(double v) { return std::isfinite(v) ? std::stod(fmt::format("{:.6g}", v)) : 0.0; }
+
+nlohmann::json vec_json(const Eigen::Vector3d& v) { return {r6(v.x()), r6(v.y()), r6(v.z())}; }
 
 /// One plain sentence on what a call measured.
 std::string describe(const recognize::CallExplanation& c) {
@@ -208,30 +211,30 @@ int run_explain(const ExplainOptions& o, Io& io) {
     for (const auto& c : calls) {
       nlohmann::json d = {{"descriptor", descriptor::info(c.id).name}, {"object", c.object},
                           {"attribute", c.attribute}, {"kind", descriptor::kind_name(c.kind)},
-                          {"weight", c.weight}, {"explanation", describe(c)}};
+                          {"weight", r6(c.weight)}, {"explanation", describe(c)}};
       if (c.id == descriptor::DescriptorId::kReachable) {
         d["gate_open"] = c.gate_open;
       } else {
-        d["cost"] = c.eval.cost ? nlohmann::json(*c.eval.cost) : nlohmann::json(nullptr);
+        d["cost"] = c.eval.cost ? nlohmann::json(r6(*c.eval.cost)) : nlohmann::json(nullptr);
         if (!c.eval.cost) d["undefined"] = descriptor::undefined_reason(c.eval.why);
-        else d["angle_deg"] = c.eval.angle_rad * kRadToDeg;
+        else d["angle_deg"] = r6(c.eval.angle_rad * kRadToDeg);
         if (c.eval.target_W) {
           d["target"] = vec_json(*c.eval.target_W);
-          d["distance"] = c.eval.distance_m;
+          d["distance"] = r6(c.eval.distance_m);
         }
       }
       ds.push_back(std::move(d));
     }
-    j["total_cost"] = total ? nlohmann::json(*total) : nlohmann::json(nullptr);
+    j["total_cost"] = total ? nlohmann::json(r6(*total)) : nlohmann::json(nullptr);
     j["feasible_count"] = engine->feasible().size();
     if (feasible_at) {
       j["rank"] = rank;
-      j["p"] = scores[*feasible_at].p;
+      j["p"] = r6(scores[*feasible_at].p);
     } else {
       j["rank"] = nullptr;
       j["p"] = 0.0;
     }
-    j["top"] = top ? nlohmann::json({{"action", engine->name(*top)}, {"p", scores[*top].p}}) : nlohmann::json(nullptr);
+    j["top"] = top ? nlohmann::json({{"action", engine->name(*top)}, {"p", r6(scores[*top].p)}}) : nlohmann::json(nullptr);
     j["intention"] = intention ? nlohmann::json(engine->name(*intention)) : nlohmann::json(nullptr);
     io.out << j.dump(2) << '\n';
     return kExitOk;
@@ -243,8 +246,10 @@ int run_explain(const ExplainOptions& o, Io& io) {
   for (const auto& c : conditions) failing += c.value ? 0 : 1;
   if (conditions.empty())
     out << "Feasible: yes, it has no precondition.\n";
+  else if (applicable && feasible_at && conditions.size() == 1)
+    out << "Feasible: yes, its precondition holds.\n";
   else if (applicable && feasible_at)
-    out << fmt::format("Feasible: yes, all {} precondition{} hold.\n", conditions.size(), conditions.size() == 1 ? "" : "s");
+    out << fmt::format("Feasible: yes, all {} preconditions hold.\n", conditions.size());
   else if (applicable)
     out << "Feasible: no, its preconditions hold but a reachable gate in :motion is closed.\n";
   else

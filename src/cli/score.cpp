@@ -40,7 +40,7 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-std::string opt_number(const std::optional<double>& v) { return v ? json_number(*v) : "null"; }
+std::string opt_number(const std::optional<double>& v) { return v ? json_value(*v) : "null"; }
 
 /// Writes the per-sample lines (or the summary) of one trace.
 class ScoreWriter final : public TraceListener {
@@ -64,11 +64,11 @@ class ScoreWriter final : public TraceListener {
         fmt::format_to(it, "{{");
         if (many_) fmt::format_to(it, "\"trace\":{},", json_string(trace_));
         fmt::format_to(it, "\"t\":{},\"intention\":{},\"p\":{},\"ranking\":[", json_number(r.t),
-                       intention ? json_string(name) : "null", json_number(p));
+                       intention ? json_string(name) : "null", json_value(p));
         for (std::size_t k = 0; k < order_.size(); ++k) {
           const auto& s = scores[order_[k]];
           fmt::format_to(it, "{}{{\"action\":{},\"cost\":{},\"p\":{}}}", k ? "," : "",
-                         json_string(e.name(order_[k])), opt_number(s.cost), json_number(s.p));
+                         json_string(e.name(order_[k])), opt_number(s.cost), json_value(s.p));
         }
         fmt::format_to(it, "]}}\n");
         break;
@@ -86,12 +86,12 @@ class ScoreWriter final : public TraceListener {
         }
         if (many_) fmt::format_to(it, "{},", csv_field(trace_));
         fmt::format_to(it, "{},{},{}", json_number(r.t), intention ? csv_field(name) : "uncertain",
-                       json_number(p));
+                       json_value(p));
         for (std::size_t k = 0; k < csv_columns_; ++k) {
           if (k < order_.size()) {
             const auto& s = scores[order_[k]];
             fmt::format_to(it, ",{},{},{}", csv_field(e.name(order_[k])),
-                           s.cost ? json_number(*s.cost) : "", json_number(s.p));
+                           s.cost ? json_value(*s.cost) : "", json_value(s.p));
           } else {
             fmt::format_to(it, ",,,");
           }
@@ -203,7 +203,7 @@ class ScoreWriter final : public TraceListener {
         if (many_) fmt::format_to(it, "\"trace\":{},", json_string(trace_));
         fmt::format_to(it, "\"start\":{},\"end\":{},\"intention\":{},\"p_max\":{},\"samples\":{}}}\n",
                        json_number(seg_start_), json_number(seg_end_),
-                       uncertain ? "null" : json_string(seg_name_), json_number(seg_pmax_), seg_samples_);
+                       uncertain ? "null" : json_string(seg_name_), json_value(seg_pmax_), seg_samples_);
         break;
       case ScoreFormat::kCsv:
         if (!csv_header_) {
@@ -212,7 +212,7 @@ class ScoreWriter final : public TraceListener {
         }
         if (many_) fmt::format_to(it, "{},", csv_field(trace_));
         fmt::format_to(it, "{},{},{},{},{}\n", json_number(seg_start_), json_number(seg_end_),
-                       csv_field(seg_name_), json_number(seg_pmax_), seg_samples_);
+                       csv_field(seg_name_), json_value(seg_pmax_), seg_samples_);
         break;
       case ScoreFormat::kText:
         if (!text_header_) {

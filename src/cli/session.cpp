@@ -115,4 +115,10 @@ std::string json_number(double v) {
   return fmt::format("{}", v);
 }
 
+std::string json_value(double v) {
+  if (!std::isfinite(v)) return "null";
+  if (v == 0) return "0";  // no "-0"
+  return fmt::format("{:.6g}", v);
+}
+
 }  // namespace mdesc::cli

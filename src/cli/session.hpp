@@ -57,7 +57,11 @@ recognize::EngineOptions engine_options(const RecognizerCli& r, recognize::Recog
 /// Adds --geometry (a PDDL problem world's geometry JSON) and --color.
 void add_world_options(CLI::App* sub, SessionPaths& paths, ColorMode& color);
 
-/// "%g"-style shortest round-trip text for a finite double; "null" otherwise (JSON).
+/// Shortest round-trip text for a finite double; "null" otherwise (JSON). For times, which
+/// the output must echo exactly as the trace gave them.
 std::string json_number(double v);
+/// Six significant digits for a finite double (probabilities, costs); "null" otherwise.
+/// Stable across optimisation levels, unlike the last bits of a long computation.
+std::string json_value(double v);
 
 }  // namespace mdesc::cli

@@ -7,6 +7,7 @@ namespace {
 
 // GCC style: "FILE:LINE:COL: error: MESSAGE" (line and column when known).
 std::string located(const std::string& file, const trace::TraceError& e) {
+  if (e.line == 0) return fmt::format("mdesc: error: {}\n", e.message);  // names the file itself
   std::string where = file;
   if (e.line) where += fmt::format(":{}", e.line);
   if (e.line && e.column) where += fmt::format(":{}", e.column);
