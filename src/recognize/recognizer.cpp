@@ -30,12 +30,14 @@ void normalize_log(std::span<double> x, std::span<double> p) {
     std::fill(p.begin(), p.end(), 1.0 / static_cast<double>(x.size()));
     return;
   }
+  // One exp per entry: p_k = e^(x_k - m) / sum, x_k - lse = (x_k - m) - ln(sum).
   double sum = 0;
-  for (double v : x) sum += std::exp(v - m);
+  for (std::size_t k = 0; k < x.size(); ++k) sum += (p[k] = std::exp(x[k] - m));
+  const double inv = 1.0 / sum;
   const double lse = m + std::log(sum);
   for (std::size_t k = 0; k < x.size(); ++k) {
     x[k] -= lse;
-    p[k] = std::exp(x[k]);
+    p[k] *= inv;
   }
 }
 
