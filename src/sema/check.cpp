@@ -12,7 +12,7 @@ using diag::DiagId;
 
 Checker::Checker(const source::SourceManager& sm, const DomainTables& tables,
                  diag::DiagnosticEngine& diags, const CheckOptions& options)
-    : sm_(sm), t_(tables), d_(tables.domain()), diags_(diags), options_(options) {
+    : sm_(sm), t_(tables), d_(tables.domain()), diags_(diags), options_(options), suggest_(tables) {
   requirements_.add(d_.requirements);
   predicate_used_.assign(t_.predicates().size(), 0);
   for (const auto& d : descriptor::all_descriptors()) descriptors_.emplace(d.name, &d);
@@ -24,7 +24,8 @@ Checker::Checker(const source::SourceManager& sm, const DomainTables& tables,
 
 void Checker::push_variables(std::span<const syntax::TypedName> vars, std::string_view owner,
                              std::string_view what) {
-  auto types = resolve_typed_list(t_, vars, &diags_, DiagId::DuplicateParameter, {what, owner});
+  auto types =
+      resolve_typed_list(t_, vars, &diags_, &suggest_, DiagId::DuplicateParameter, {what, owner});
   for (std::size_t i = 0; i < vars.size(); ++i)
     scope_.push_back(Binding{vars[i].name.key, &vars[i], std::move(types[i]), -1});
 }
@@ -156,11 +157,11 @@ void Checker::check_domain() {
                               plural(sig->params.size(), "parameter")),
                   sig->name->range);
     } else {
-      const auto names = t_.predicate_names();
       diags_
           .report(DiagId::UndeclaredPredicate, dd.head.name.range,
                   fmt::format("derived predicate '{}' is not declared in :predicates{}",
-                              dd.head.name.text, did_you_mean(dd.head.name.key, names)))
+                              dd.head.name.text,
+                              suggest_.did_you_mean(dd.head.name.key, NameKind::kPredicate)))
           .note("declare it in (:predicates ...) like any other predicate");
     }
     if (dd.body) check_formula(*dd.body, Place::kDerivedBody);

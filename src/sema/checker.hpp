@@ -14,6 +14,7 @@
 #include "mdesc/sema/check.hpp"
 #include "mdesc/sema/tables.hpp"
 #include "requirements.hpp"
+#include "suggest.hpp"
 
 namespace mdesc::sema {
 
@@ -119,6 +120,8 @@ class Checker {
   diag::DiagnosticEngine& diags_;
   CheckOptions options_;
   Requirements requirements_;
+  Suggester suggest_;
+  std::vector<std::string_view> object_names_;  // did-you-mean candidates, built once
 
   std::vector<Binding> scope_;
   ActionContext action_;

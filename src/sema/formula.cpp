@@ -168,16 +168,15 @@ void Checker::check_atom(const Formula& f, Place place) {
       }
       return;
     }
-    const auto names = t_.predicate_names();
-    auto& d = diags_.report(
-        DiagId::UndeclaredPredicate, f.head.range,
-        fmt::format("undeclared predicate '{}'{}", f.head.text, did_you_mean(f.head.key, names)));
+    auto& d = diags_.report(DiagId::UndeclaredPredicate, f.head.range,
+                            fmt::format("undeclared predicate '{}'{}", f.head.text,
+                                        suggest_.did_you_mean(f.head.key, NameKind::kPredicate)));
     if (t_.find_type(f.head.key) && f.args.size() == 1)
       d.note(
           fmt::format("'{}' is a type; to require it, type the parameter ('?x - {}') or "
                       "declare the predicate ({} ?x) in (:predicates ...)",
                       f.head.text, f.head.key, f.head.key));
-    else if (names.empty())
+    else if (t_.predicates().empty())
       d.note("the domain declares no predicates; declare them in (:predicates ...)");
     // The arguments may hold mistakes of their own (an undeclared ?variable).
     for (const Term& t : f.args) check_term(t);
@@ -252,7 +251,7 @@ const TypeSet* Checker::check_term(const Term& t) {
                                   ? fmt::format("'{}' is not a variable of derived predicate '{}'",
                                                 t.name.text, derived_->head.name.text)
                                   : fmt::format("'{}' is not bound by a quantifier", t.name.text);
-        if (!wildcard) message += did_you_mean_variable(t.name.key, names);
+        if (!wildcard) message += suggest_.did_you_mean_variable(t.name.key, names);
         auto& d = diags_.report(DiagId::UndeclaredVariable, t.range, std::move(message));
         note_scope(d);
         if (wildcard)
@@ -276,14 +275,19 @@ const TypeSet* Checker::check_term(const Term& t) {
         if (auto it = objects_.find(t.name.key); it != objects_.end()) return &it->second;
       }
       if (const ConstantInfo* c = t_.find_constant(t.name.key)) return &c->types;
-      std::vector<std::string_view> names = t_.constant_names();
-      for (const auto& [k, v] : objects_) names.push_back(k);
-      std::sort(names.begin() + static_cast<std::ptrdiff_t>(t_.constants().size()), names.end());
-      auto& d = diags_.report(DiagId::UndeclaredObject, t.range,
-                              problem_ ? fmt::format("unknown object '{}'{}", t.name.text,
-                                                     did_you_mean(t.name.key, names))
-                                       : fmt::format("undeclared constant '{}'{}", t.name.text,
-                                                     did_you_mean(t.name.key, names)));
+      if (object_names_.empty()) {
+        // Constants in declaration order, then the problem's objects sorted (deterministic).
+        object_names_ = t_.constant_names();
+        const auto first_object = object_names_.size();
+        for (const auto& entry : objects_) object_names_.push_back(entry.first);
+        std::sort(object_names_.begin() + static_cast<std::ptrdiff_t>(first_object),
+                  object_names_.end());
+      }
+      const std::string hint = suggest_.did_you_mean(t.name.key, object_names_);
+      auto& d =
+          diags_.report(DiagId::UndeclaredObject, t.range,
+                        problem_ ? fmt::format("unknown object '{}'{}", t.name.text, hint)
+                                 : fmt::format("undeclared constant '{}'{}", t.name.text, hint));
       d.note(problem_
                  ? "declare it in the problem's (:objects ...) or the domain's (:constants ...)"
                  : "an object named in a domain must be declared in (:constants ...)");
@@ -333,11 +337,11 @@ void Checker::check_numeric(const Term& t) {
 void Checker::check_function_term(const Term& t) {
   const SignatureInfo* sig = t_.find_function(t.name.key);
   if (!sig) {
-    const auto names = t_.function_names();
-    auto& d = diags_.report(
-        DiagId::UndeclaredFunction, t.name.range.valid() ? t.name.range : t.range,
-        fmt::format("undeclared function '{}'{}", t.name.text, did_you_mean(t.name.key, names)));
-    if (names.empty())
+    auto& d =
+        diags_.report(DiagId::UndeclaredFunction, t.name.range.valid() ? t.name.range : t.range,
+                      fmt::format("undeclared function '{}'{}", t.name.text,
+                                  suggest_.did_you_mean(t.name.key, NameKind::kFunction)));
+    if (suggest_.names(NameKind::kFunction).empty())
       d.note("declare it in (:functions ...), e.g. (:functions (total-cost) - number)");
     for (const Term& u : t.args) check_term(u);
     return;

@@ -183,7 +183,7 @@ void Checker::check_call(const CallView& call) {
     diags_
         .report(DiagId::UnknownDescriptor, name.range,
                 fmt::format("unknown motion descriptor '{}'{}", name.text,
-                            did_you_mean(name.key, names)))
+                            suggest_.did_you_mean(name.key, names)))
         .note(fmt::format("the descriptors are {}", all));
     return;
   }
@@ -200,10 +200,10 @@ void Checker::check_call(const CallView& call) {
         object = nullptr;
         std::vector<std::string_view> names;
         for (const auto& p : action_.action->params) names.push_back(p.name.key);
-        auto& diag = diags_.report(
-            DiagId::UndeclaredVariable, a.range,
-            fmt::format("'{}' is not a parameter of action '{}'{}", a.name->text,
-                        action_.action->name.text, did_you_mean_variable(a.name->key, names)));
+        auto& diag = diags_.report(DiagId::UndeclaredVariable, a.range,
+                                   fmt::format("'{}' is not a parameter of action '{}'{}",
+                                               a.name->text, action_.action->name.text,
+                                               suggest_.did_you_mean_variable(a.name->key, names)));
         note_scope(diag);
       } else {
         action_.used[static_cast<std::size_t>(object->param)] = 1;
@@ -352,10 +352,10 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
     std::vector<std::string_view> names;
     names.reserve(attrs.size());
     for (const AttributeInfo* attr : attrs) names.push_back(attr->decl->name.key);
-    if (names.empty()) names = t_.attribute_names();
-    auto& diag = diags_.report(
-        DiagId::UnknownAttribute, a.range,
-        fmt::format("unknown attribute '{}'{}", a.name->text, did_you_mean(a.name->key, names)));
+    if (names.empty()) names = suggest_.names(NameKind::kAttribute);
+    auto& diag = diags_.report(DiagId::UnknownAttribute, a.range,
+                               fmt::format("unknown attribute '{}'{}", a.name->text,
+                                           suggest_.did_you_mean(a.name->key, names)));
     if (types)
       diag.note(fmt::format("{} has {}", object_text(), describe_attributes(attrs)));
     else if (t_.attributes().empty())

@@ -24,8 +24,8 @@ void Checker::check_problem(const syntax::Problem& problem) {
         .note("the domain is declared here", d_.name.range);
   }
 
-  auto types =
-      resolve_typed_list(t_, problem.objects, &diags_, DiagId::DuplicateObject, {"object", ""});
+  auto types = resolve_typed_list(t_, problem.objects, &diags_, &suggest_, DiagId::DuplicateObject,
+                                  {"object", ""});
   for (std::size_t i = 0; i < problem.objects.size(); ++i) {
     const auto& o = problem.objects[i];
     if (const ConstantInfo* c = t_.find_constant(o.name.key); c && options_.hygiene) {
@@ -63,10 +63,9 @@ void Checker::check_init_fact(const Formula& f) {
       if (variables_not_allowed(f)) return;
       const SignatureInfo* sig = t_.find_predicate(f.head.key);
       if (!sig) {
-        const auto names = t_.predicate_names();
         diags_.report(DiagId::UndeclaredPredicate, f.head.range,
                       fmt::format("undeclared predicate '{}'{}", f.head.text,
-                                  did_you_mean(f.head.key, names)));
+                                  suggest_.did_you_mean(f.head.key, NameKind::kPredicate)));
         for (const Term& t : f.args) check_term(t);
         return;
       }

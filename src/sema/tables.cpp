@@ -17,18 +17,17 @@ using syntax::TypedName;
 // Typed lists
 
 void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
-                         diag::DiagnosticEngine& diags) {
-  const auto names = tables.type_names();
-  auto& d =
-      diags.report(DiagId::UndeclaredType, name.range,
-                   fmt::format("unknown type '{}'{}", name.text, did_you_mean(name.key, names)));
+                         diag::DiagnosticEngine& diags, Suggester& suggest) {
+  auto& d = diags.report(DiagId::UndeclaredType, name.range,
+                         fmt::format("unknown type '{}'{}", name.text,
+                                     suggest.did_you_mean(name.key, NameKind::kType)));
   if (tables.type_count() == 1)
     d.note("the domain declares no types; declare them in (:types ...)");
 }
 
 std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<const TypedName> list,
-                                        diag::DiagnosticEngine* diags, DiagId duplicate_id,
-                                        const ListContext& context) {
+                                        diag::DiagnosticEngine* diags, Suggester* suggest,
+                                        DiagId duplicate_id, const ListContext& context) {
   std::vector<TypeSet> out;
   out.reserve(list.size());
   std::uint32_t last_reported_begin = 0xffffffffu;
@@ -44,7 +43,7 @@ std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<co
         const syntax::Name& t = entry.types[k];
         if (t.range.begin == last_reported_begin) continue;  // `a b - t`: report `t` once
         last_reported_begin = t.range.begin;
-        report_unknown_type(tables, t, *diags);
+        if (suggest) report_unknown_type(tables, t, *diags, *suggest);
       }
       const TypedName* first = nullptr;
       if (hashed) {
@@ -225,7 +224,7 @@ std::vector<std::string_view> DomainTables::attribute_names() const {
 class DomainTables::Builder {
  public:
   Builder(DomainTables& t, const syntax::Domain& d, diag::DiagnosticEngine* diags)
-      : t_(t), d_(d), diags_(diags) {}
+      : t_(t), d_(d), diags_(diags), suggest_(t) {}
 
   void run() {
     t_.domain_ = &d_;
@@ -271,7 +270,6 @@ class DomainTables::Builder {
   // `area crate - surface`, as in IPC storage): that is how PDDL writes multiple inheritance,
   // and what planners do with it. Only a repeat that adds nothing is reported, as a warning.
   void resolve_parents() {
-    const auto names = t_.type_names();
     std::uint32_t last_reported = 0xffffffffu;
     for (std::size_t i = 0; i < entries_.size(); ++i) {
       TypeInfo& info = t_.types_[i + 1];
@@ -285,9 +283,10 @@ class DomainTables::Builder {
             adds = true;
             if (diags_ && p.range.begin != last_reported) {
               last_reported = p.range.begin;
-              diags_->report(DiagId::UnknownParentType, p.range,
-                             fmt::format("unknown parent type '{}' of '{}'{}", p.text,
-                                         entry.name.text, did_you_mean(p.key, names)));
+              diags_->report(
+                  DiagId::UnknownParentType, p.range,
+                  fmt::format("unknown parent type '{}' of '{}'{}", p.text, entry.name.text,
+                              suggest_.did_you_mean(p.key, NameKind::kType)));
             }
             continue;
           }
@@ -399,8 +398,8 @@ class DomainTables::Builder {
   }
 
   void declare_constants() {
-    auto types =
-        resolve_typed_list(t_, d_.constants, diags_, DiagId::DuplicateConstant, {"constant", ""});
+    auto types = resolve_typed_list(t_, d_.constants, diags_, &suggest_, DiagId::DuplicateConstant,
+                                    {"constant", ""});
     for (std::size_t i = 0; i < d_.constants.size(); ++i) {
       const bool inserted =
           t_.constant_index_
@@ -418,8 +417,8 @@ class DomainTables::Builder {
       SignatureInfo info;
       info.name = &decl.name;
       info.params = decl.params;
-      info.param_types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameterName,
-                                            {"parameter", owner});
+      info.param_types = resolve_typed_list(t_, decl.params, diags_, &suggest_,
+                                            DiagId::DuplicateParameterName, {"parameter", owner});
       info.range = decl.range;
       auto [first, inserted] =
           index.emplace(decl.name.key, static_cast<std::uint32_t>(table.size()));
@@ -446,7 +445,7 @@ class DomainTables::Builder {
     if (!diags_) return;
     for (const auto& f : d_.functions) {
       if (!f.type || f.type->key == "number") continue;
-      if (!t_.find_type(f.type->key)) report_unknown_type(t_, *f.type, *diags_);
+      if (!t_.find_type(f.type->key)) report_unknown_type(t_, *f.type, *diags_, suggest_);
     }
   }
 
@@ -458,8 +457,8 @@ class DomainTables::Builder {
       AttributeInfo info;
       info.decl = &decl;
       const std::string owner = fmt::format("attribute '{}'", decl.name.text);
-      auto types = resolve_typed_list(t_, decl.params, diags_, DiagId::DuplicateParameterName,
-                                      {"parameter", owner});
+      auto types = resolve_typed_list(t_, decl.params, diags_, &suggest_,
+                                      DiagId::DuplicateParameterName, {"parameter", owner});
       if (decl.params.size() == 1) {
         info.types = std::move(types[0]);
       } else {
@@ -481,7 +480,7 @@ class DomainTables::Builder {
                                  decl.kind.text.empty()
                                      ? fmt::format("attribute '{}' has no kind", decl.name.text)
                                      : fmt::format("unknown attribute kind '{}'{}", decl.kind.text,
-                                                   did_you_mean(decl.kind.key, kinds)));
+                                                   suggest_.did_you_mean(decl.kind.key, kinds)));
         d.note("the kinds are point, line, plane and frame: (NAME ?x - TYPE) - KIND");
       }
       t_.attributes_.push_back(std::move(info));
@@ -523,6 +522,7 @@ class DomainTables::Builder {
   DomainTables& t_;
   const syntax::Domain& d_;
   diag::DiagnosticEngine* diags_;
+  Suggester suggest_;  // only type and kind names: the other tables are still being built
   std::vector<std::vector<const TypedName*>> entries_;  // per type (index = TypeId - 1)
 };
 

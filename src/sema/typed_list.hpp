@@ -9,6 +9,7 @@
 
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/sema/tables.hpp"
+#include "suggest.hpp"
 
 namespace mdesc::sema {
 
@@ -18,17 +19,17 @@ struct ListContext {
   std::string_view owner;  ///< "action 'pick'", "predicate 'on'", "" (the domain)
 };
 
-/// Resolves every entry's types. With `diags`: an unknown type is reported once per written
-/// occurrence (in `a b - t` the one `t` serves both names), a repeated name as `duplicate_id`
-/// with a note at the first one.
+/// Resolves every entry's types. With `diags` (and `suggest`): an unknown type is reported once
+/// per written occurrence (in `a b - t` the one `t` serves both names), a repeated name as
+/// `duplicate_id` with a note at the first one.
 std::vector<TypeSet> resolve_typed_list(const DomainTables& tables,
                                         std::span<const syntax::TypedName> list,
-                                        diag::DiagnosticEngine* diags, diag::DiagId duplicate_id,
-                                        const ListContext& context);
+                                        diag::DiagnosticEngine* diags, Suggester* suggest,
+                                        diag::DiagId duplicate_id, const ListContext& context);
 
 /// Reports `name` as an unknown type (with did-you-mean over the domain's types).
 void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
-                         diag::DiagnosticEngine& diags);
+                         diag::DiagnosticEngine& diags, Suggester& suggest);
 
 /// "?o ?s ?m" (as written), or "none" for an empty list.
 std::string list_names(std::span<const syntax::TypedName> list);

@@ -458,3 +458,29 @@ TEST(SemaProblem, ObjectsFactsAndGoal) {
 
 }  // namespace
 }  // namespace mdesc::sema
+
+namespace mdesc::sema {
+namespace {
+
+// Thousands of the same kind of typo among thousands of names: every mistake is reported, but
+// only the first kSuggestionBudget get a did-you-mean (each one compares against every name).
+TEST(SemaCheck, SuggestionsAreBudgeted) {
+  std::string preds, actions;
+  for (int i = 0; i < 3000; ++i) {
+    preds += " (pred-number-" + std::to_string(i) + " ?x)";
+    actions += "(:action a" + std::to_string(i) + " :parameters (?x) :precondition (pred-numbr-" +
+               std::to_string(i) + " ?x) :effect (pred-number-" + std::to_string(i) + " ?x))\n";
+  }
+  auto l = lint("(define (domain d) (:requirements :strips) (:predicates" + preds + ")\n" +
+                actions + ")");
+  ASSERT_EQ(l->count(diag::DiagId::UndeclaredPredicate), 3000u);
+  std::size_t suggested = 0;
+  for (const auto& d : l->diags.diagnostics())
+    suggested += d.message.find("did you mean") != std::string::npos;
+  EXPECT_EQ(suggested, kSuggestionBudget);
+  EXPECT_NE(l->diags.diagnostics().front().message.find("did you mean 'pred-number-0'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace mdesc::sema

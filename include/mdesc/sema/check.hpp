@@ -8,6 +8,11 @@
 
 namespace mdesc::sema {
 
+/// At most this many did-you-mean suggestions per check run: each compares the unknown name
+/// with every declared one, so thousands of the same typo would otherwise be quadratic. The
+/// diagnostics themselves are all reported; only the suggestions stop.
+inline constexpr std::size_t kSuggestionBudget = 64;
+
 struct CheckOptions {
   bool hygiene = true;  ///< unused declarations, contradictory preconditions, ...
 };
