@@ -86,7 +86,7 @@ class Parser {
       return out;
     }
     auto kids = sx_.children(root);
-    if (kids.empty() || !is_atom(kids[0]) || key(kids[0]) != "define") {
+    if (kids.empty() || !is_atom(kids[0]) || !word_is(kids[0], "define")) {
       report_expected_define(root);
       return out;
     }
@@ -96,7 +96,7 @@ class Parser {
     }
     auto head = sx_.children(sx_.node(kids[1]));
     if (head.empty() || !is_atom(head[0]) ||
-        (key(head[0]) != "domain" && key(head[0]) != "problem")) {
+        (!word_is(head[0], "domain") && !word_is(head[0], "problem"))) {
       report_expected_define(sx_.node(kids[1]));
       return out;
     }
@@ -110,8 +110,8 @@ class Parser {
     for (std::size_t k = 2; k < head.size(); ++k)
       diags_.report(DiagId::UnexpectedToken, range(head[k]),
                     fmt::format("unexpected '{}' after the {} name", text(head[k]), text(head[0])));
-    std::vector<std::uint32_t> sections(kids.begin() + 2, kids.end());
-    if (key(head[0]) == "domain") {
+    std::span<const std::uint32_t> sections = kids.subspan(2);
+    if (word_is(head[0], "domain")) {
       out.domain = std::make_unique<Domain>();
       out.domain->name = std::move(name);
       out.domain->range = range(root);
@@ -134,9 +134,17 @@ class Parser {
   bool is_list(std::uint32_t i) const { return node(i).kind == SNode::Kind::kList; }
   std::string_view text(std::uint32_t i) const { return sx_.text_of(node(i)); }
   std::string key(std::uint32_t i) const { return lower(text(i)); }
+  /// text(i) equals `word` (lower-case) ignoring case, without building a string.
+  bool word_is(std::uint32_t i, std::string_view word) const {
+    std::string_view t = text(i);
+    if (t.size() != word.size()) return false;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (static_cast<char>(std::tolower(static_cast<unsigned char>(t[k]))) != word[k]) return false;
+    return true;
+  }
   SourceRange range(std::uint32_t i) const { return sx_.range_of(node(i)); }
   SourceRange range(const SNode& n) const { return sx_.range_of(n); }
-  std::vector<std::uint32_t> kids(std::uint32_t i) const { return sx_.children(node(i)); }
+  std::span<const std::uint32_t> kids(std::uint32_t i) const { return sx_.children(node(i)); }
   Name make_name(std::uint32_t i) const {
     return Name{std::string(text(i)), key(i), range(i)};
   }
@@ -183,7 +191,7 @@ class Parser {
 
   // ---- typed lists --------------------------------------------------------
   // `a b - t c - (either u v) d` ; `want_variables` for parameter lists.
-  std::vector<TypedName> parse_typed_list(const std::vector<std::uint32_t>& items, std::size_t from,
+  std::vector<TypedName> parse_typed_list(std::span<const std::uint32_t> items, std::size_t from,
                                           bool want_variables, std::string_view what) {
     std::vector<TypedName> out;
     std::size_t pending = 0;  // entries of `out` still waiting for a type
@@ -201,7 +209,7 @@ class Parser {
           types.push_back(make_name(ty));
         } else if (is_list(ty)) {
           auto e = kids(ty);
-          if (!e.empty() && is_atom(e[0]) && key(e[0]) == "either") {
+          if (!e.empty() && is_atom(e[0]) && word_is(e[0], "either")) {
             for (std::size_t j = 1; j < e.size(); ++j) {
               if (is_atom(e[j]) && !is_variable(e[j]))
                 types.push_back(make_name(e[j]));
@@ -275,7 +283,7 @@ class Parser {
     return false;
   }
 
-  std::vector<Name> parse_requirements(const std::vector<std::uint32_t>& items) {
+  std::vector<Name> parse_requirements(std::span<const std::uint32_t> items) {
     std::vector<Name> out;
     for (std::size_t k = 1; k < items.size(); ++k) {
       std::uint32_t it = items[k];
@@ -305,7 +313,7 @@ class Parser {
     return out;
   }
 
-  void parse_domain(Domain& dom, const std::vector<std::uint32_t>& sections) {
+  void parse_domain(Domain& dom, std::span<const std::uint32_t> sections) {
     for (std::uint32_t sec : sections) {
       if (!is_list(sec) || node(sec).child_count == 0 || !is_keyword(kids(sec)[0])) {
         diags_.report(DiagId::MalformedSection, range(sec),
@@ -371,7 +379,7 @@ class Parser {
     return p;
   }
 
-  void parse_functions(Domain& dom, const std::vector<std::uint32_t>& items) {
+  void parse_functions(Domain& dom, std::span<const std::uint32_t> items) {
     for (std::size_t k = 1; k < items.size(); ++k) {
       std::uint32_t it = items[k];
       if (is_atom(it) && text(it) == "-") {
@@ -393,7 +401,7 @@ class Parser {
     }
   }
 
-  void parse_attributes(Domain& dom, const std::vector<std::uint32_t>& items) {
+  void parse_attributes(Domain& dom, std::span<const std::uint32_t> items) {
     std::size_t first_untyped = dom.attributes.size();
     for (std::size_t k = 1; k < items.size(); ++k) {
       std::uint32_t it = items[k];
@@ -424,7 +432,7 @@ class Parser {
     // Attributes left without "- KIND" keep an empty kind; sema reports them.
   }
 
-  void parse_derived(Domain& dom, std::uint32_t sec, const std::vector<std::uint32_t>& items) {
+  void parse_derived(Domain& dom, std::uint32_t sec, std::span<const std::uint32_t> items) {
     if (items.size() < 3) {
       diags_.report(DiagId::MalformedSection, range(sec), "expected (:derived (PRED ?x ...) FORMULA)");
       return;
@@ -444,10 +452,10 @@ class Parser {
 
   // The value after an action keyword: normally one element, but the paper writes
   // `not(p)` as two (the symbol `not` and a list): take both and repair.
-  std::unique_ptr<Formula> parse_formula_value(const std::vector<std::uint32_t>& items,
+  std::unique_ptr<Formula> parse_formula_value(std::span<const std::uint32_t> items,
                                                std::size_t& k) {
     std::uint32_t it = items[k];
-    if (is_atom(it) && key(it) == "not" && k + 1 < items.size() && is_list(items[k + 1])) {
+    if (is_atom(it) && word_is(it, "not") && k + 1 < items.size() && is_list(items[k + 1])) {
       k += 2;
       return prefix_not(it, items[k - 1]);
     }
@@ -455,7 +463,7 @@ class Parser {
     return parse_formula(it);
   }
 
-  void parse_action(Domain& dom, std::uint32_t sec, const std::vector<std::uint32_t>& items,
+  void parse_action(Domain& dom, std::uint32_t sec, std::span<const std::uint32_t> items,
                     bool durative) {
     Action act;
     act.durative = durative;
@@ -566,9 +574,9 @@ class Parser {
   }
 
   // Parses the children of an n-ary connective (and/or or a bare list) from index `from`.
-  void parse_children(Formula& f, const std::vector<std::uint32_t>& e, std::size_t from) {
+  void parse_children(Formula& f, std::span<const std::uint32_t> e, std::size_t from) {
     for (std::size_t k = from; k < e.size();) {
-      if (is_atom(e[k]) && key(e[k]) == "not" && k + 1 < e.size() && is_list(e[k + 1])) {
+      if (is_atom(e[k]) && word_is(e[k], "not") && k + 1 < e.size() && is_list(e[k + 1])) {
         f.children.push_back(prefix_not(e[k], e[k + 1]));
         k += 2;
         continue;
@@ -677,7 +685,19 @@ class Parser {
       parse_children(*f, e, 0);
       return f;
     }
-    std::string head = key(e[0]);
+    // The head in lower case, for the keyword comparisons below (short: no allocation).
+    char head_buf[24];
+    std::string head_long;
+    std::string_view head;
+    if (text(e[0]).size() < sizeof head_buf) {
+      std::string_view t = text(e[0]);
+      for (std::size_t k = 0; k < t.size(); ++k)
+        head_buf[k] = static_cast<char>(std::tolower(static_cast<unsigned char>(t[k])));
+      head = std::string_view(head_buf, t.size());
+    } else {
+      head_long = key(e[0]);
+      head = head_long;
+    }
     Name head_name = make_name(e[0]);
     if (is_variable(e[0])) {
       diags_.report(DiagId::ExpectedName, range(e[0]),
@@ -700,7 +720,7 @@ class Parser {
       f->kind = FormulaKind::kNot;
       expect_count(1, "(not FORMULA)");
       if (e.size() >= 2) {
-        if (is_atom(e[1]) && key(e[1]) == "not" && e.size() >= 3 && is_list(e[2]))
+        if (is_atom(e[1]) && word_is(e[1], "not") && e.size() >= 3 && is_list(e[2]))
           f->children.push_back(prefix_not(e[1], e[2]));
         else
           f->children.push_back(parse_formula(e[1]));
@@ -719,12 +739,12 @@ class Parser {
       expect_count(2, "(when CONDITION EFFECT)");
       for (std::size_t k = 1; k < e.size() && k <= 2; ++k) f->children.push_back(parse_formula(e[k]));
     } else if (head == "at" && e.size() >= 2 && is_atom(e[1]) &&
-               (key(e[1]) == "start" || key(e[1]) == "end") && e.size() == 3 && is_list(e[2])) {
+               (word_is(e[1], "start") || word_is(e[1], "end")) && e.size() == 3 && is_list(e[2])) {
       f->kind = FormulaKind::kTimed;
       f->head.text = fmt::format("at {}", text(e[1]));
       f->head.key = "at " + key(e[1]);
       f->children.push_back(parse_formula(e[2]));
-    } else if (head == "over" && e.size() == 3 && is_atom(e[1]) && key(e[1]) == "all") {
+    } else if (head == "over" && e.size() == 3 && is_atom(e[1]) && word_is(e[1], "all")) {
       f->kind = FormulaKind::kTimed;
       f->head.text = "over all";
       f->head.key = "over all";
@@ -768,7 +788,7 @@ class Parser {
   }
 
   // ---- motion -------------------------------------------------------------
-  Motion parse_motion(const std::vector<std::uint32_t>& items, std::size_t& k) {
+  Motion parse_motion(std::span<const std::uint32_t> items, std::size_t& k) {
     Motion m;
     std::uint32_t it = items[k++];
     m.range = range(it);
@@ -786,7 +806,7 @@ class Parser {
       for (auto c : e) parse_motion_call(c, m);
       return m;
     }
-    if (is_atom(e[0]) && key(e[0]) == "and") {
+    if (is_atom(e[0]) && word_is(e[0], "and")) {
       for (std::size_t j = 1; j < e.size(); ++j) parse_motion_call(e[j], m);
       return m;
     }
@@ -854,7 +874,7 @@ class Parser {
   }
 
   // ---- problems -----------------------------------------------------------
-  void parse_problem(Problem& prob, const std::vector<std::uint32_t>& sections) {
+  void parse_problem(Problem& prob, std::span<const std::uint32_t> sections) {
     for (std::uint32_t sec : sections) {
       if (!is_list(sec) || node(sec).child_count == 0 || !is_keyword(kids(sec)[0])) {
         diags_.report(DiagId::MalformedSection, range(sec),

@@ -29,6 +29,7 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
     std::uint32_t last_child;
   };
   std::vector<Open> stack;
+  out.nodes.reserve(n / 4 + 16);  // about one node per 4-8 bytes of PDDL
   std::uint32_t last_root = SNode::kNone;
 
   auto append = [&](std::uint32_t idx) {
@@ -125,6 +126,14 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
       d.note(fmt::format("{} lists are open when the input ends; add the missing ')'",
                          stack.size()));
     for (auto& o : stack) out.nodes[o.node].end = n;
+  }
+  // Lay every list's children out contiguously, so the parser can take them as spans.
+  out.child_ids.reserve(out.nodes.size());
+  for (auto& node : out.nodes) {
+    if (node.kind != SNode::Kind::kList) continue;
+    node.child_begin = static_cast<std::uint32_t>(out.child_ids.size());
+    for (auto c = node.first_child; c != SNode::kNone; c = out.nodes[c].next_sibling)
+      out.child_ids.push_back(c);
   }
   return out;
 }

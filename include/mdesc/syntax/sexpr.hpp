@@ -4,6 +4,7 @@
 // recurses.
 
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct SNode {
   std::uint32_t first_child = kNone;
   std::uint32_t next_sibling = kNone;
   std::uint32_t child_count = 0;
+  std::uint32_t child_begin = 0;  ///< list: its children are child_ids[child_begin, +child_count)
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 };
 
@@ -31,17 +33,16 @@ struct SExprFile {
   std::string_view text;              ///< the whole file
   std::vector<SNode> nodes;           ///< arena
   std::vector<std::uint32_t> roots;   ///< top-level forms in order
+  std::vector<std::uint32_t> child_ids;  ///< every list's children, contiguous per list
   std::uint32_t max_depth = 0;
 
   const SNode& node(std::uint32_t i) const { return nodes[i]; }
   std::string_view text_of(const SNode& n) const { return text.substr(n.begin, n.end - n.begin); }
   source::SourceRange range_of(const SNode& n) const { return {file, n.begin, n.end}; }
-  /// Children of a list as indices.
-  std::vector<std::uint32_t> children(const SNode& n) const {
-    std::vector<std::uint32_t> out;
-    out.reserve(n.child_count);
-    for (auto c = n.first_child; c != SNode::kNone; c = nodes[c].next_sibling) out.push_back(c);
-    return out;
+  /// Children of a list as indices (a view: no allocation).
+  std::span<const std::uint32_t> children(const SNode& n) const {
+    if (n.child_count == 0) return {};
+    return {child_ids.data() + n.child_begin, n.child_count};
   }
 };
 
