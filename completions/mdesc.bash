@@ -21,12 +21,12 @@ _mdesc() {
   local cmd="" start=1 i n skip
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
-      lint|ground|score|explain|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
+      lint|ground|score|explain|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
     esac
   done
   case "$cmd" in
     "")
-      COMPREPLY=($(compgen -W 'lint ground score explain schema help -h --help --version' -- "$cur"))
+      COMPREPLY=($(compgen -W 'lint ground score explain live schema help -h --help --version' -- "$cur"))
       ;;
     lint)
       case "$prev" in
@@ -160,6 +160,59 @@ _mdesc() {
         2) : ;;
       esac
       ;;
+    live)
+      case "$prev" in
+        --input) :; return ;;
+        --arm) :; return ;;
+        --rate) :; return ;;
+        --duration) :; return ;;
+        --record) _mdesc_files ndjson; return ;;
+        --format) :; return ;;
+        --recognizer) COMPREPLY=($(compgen -W 'bayes argmax maxent' -- "$cur")); return ;;
+        --beta) :; return ;;
+        --tau) :; return ;;
+        --maxent-beta) :; return ;;
+        --maxent-tau) :; return ;;
+        --threshold) :; return ;;
+        --lambda) :; return ;;
+        --d0) :; return ;;
+        --eps-v) :; return ;;
+        --eps-w) :; return ;;
+        --eps-d) :; return ;;
+        --max-gap) :; return ;;
+        --max-linear) :; return ;;
+        --max-angular) :; return ;;
+        --input-timeout) :; return ;;
+        --arm-timeout) :; return ;;
+        --max-lateness) :; return ;;
+        --connect-timeout) :; return ;;
+        --dead-zone) :; return ;;
+        --linear-scale) :; return ;;
+        --angular-scale) :; return ;;
+        --axis-map) :; return ;;
+        --full-scale) :; return ;;
+        --twist-topic) :; return ;;
+        --geometry) :; return ;;
+        --color) :; return ;;
+      esac
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          --input|--arm|--rate|--duration|--record|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) _mdesc_files pddl ;;
+        1) _mdesc_files json pddl ;;
+      esac
+      ;;
     schema)
       if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W '-h --help' -- "$cur"))
@@ -191,7 +244,7 @@ _mdesc() {
         esac
       done
       case $n in
-        0) COMPREPLY=($(compgen -W 'lint ground score explain schema help' -- "$cur")) ;;
+        0) COMPREPLY=($(compgen -W 'lint ground score explain live schema help' -- "$cur")) ;;
       esac
       ;;
   esac

@@ -12,6 +12,7 @@ add_library(mdesc_cli_impl STATIC
   completion.cpp
   explain.cpp
   lint.cpp
+  live.cpp
   ground.cpp
   score.cpp
   session.cpp

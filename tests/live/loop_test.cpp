@@ -79,14 +79,33 @@ TEST(LiveLoop, RunsAtTheFixedRateOnNominalTimes) {
   const double wall = std::chrono::duration<double>(Clock::now() - begin).count();
 
   EXPECT_EQ(r.reason, StopReason::kDuration);
-  // 0 .. 0.25 s at 200 Hz is 50 cycles, then the one at t = 0.25 and two stop cycles.
-  ASSERT_EQ(r.cycles + r.missed_deadlines, 53u);
-  // Never ahead of the deadlines; behind them only as much as a loaded machine delays a wake-up.
-  EXPECT_GE(wall, 0.26);
-  EXPECT_LT(wall, 0.26 + 0.2);
+  // Every cycle runs on its nominal time, an exact multiple of the period: a cycle that wakes
+  // late keeps its deadline's t, and deadlines it was too late for are skipped, never burst.
+  ASSERT_EQ(rig.sink.cycles.size(), r.cycles);
+  std::uint64_t prev = 0;
   for (const auto& c : rig.sink.cycles) {
     EXPECT_DOUBLE_EQ(c.rec.input.t, static_cast<double>(c.rec.index) / 200.0);
+    if (c.ordinal > 0) {
+      EXPECT_GT(c.rec.index, prev);
+    }
+    prev = c.rec.index;
   }
+  // Each deadline either ran or was counted as missed: nothing is lost from the accounting.
+  const std::uint64_t last = rig.sink.cycles.back().rec.index;
+  EXPECT_EQ(r.cycles + r.missed_deadlines, last + 1);
+  // 0 .. 0.25 s at 200 Hz is 50 cycles, then the first at t >= 0.25 starts the stop, and two
+  // stop cycles follow: the last deadline is 52 when none was skipped. A loaded machine may
+  // skip some around the end (at most a few tenths of a second of them), never fewer.
+  std::size_t stopping = 0;
+  for (const auto& c : rig.sink.cycles) stopping += c.rec.input.t >= 0.25 ? 1 : 0;
+  EXPECT_EQ(stopping, 3u) << "the stop starts at the first cycle past the duration";
+  EXPECT_GE(last, 52u);
+  EXPECT_LE(last, 52u + 100u);
+  // Never ahead of the deadlines (the run took at least up to its last one); behind them only
+  // as much as a loaded machine delays wake-ups.
+  EXPECT_GE(wall, static_cast<double>(last) / 200.0);
+  EXPECT_LT(wall, static_cast<double>(last) / 200.0 + 1.0);
+  EXPECT_LE(r.cycles, 53u) << "late cycles skip deadlines, they never burst to catch up";
   EXPECT_EQ(r.work.count, r.cycles);
   EXPECT_EQ(r.jitter.count, r.cycles);
   EXPECT_LE(r.work.p50, r.work.p99);

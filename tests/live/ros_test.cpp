@@ -478,5 +478,49 @@ TEST(LiveRosEndToEnd, SpacenavTwistTopicDrivesTheLoop) {
   EXPECT_GT(harness_report(w.harness_log())["faults"].value("input-silent", 0), 0);
 }
 
+// The real `mdesc live` (the recognizer, not the harness's trivial engine) against roscore and
+// the stand-in driver: 100 Hz at the driver, intentions printed, SIGINT ends with zeros.
+TEST(LiveRosEndToEnd, MdescLiveDrivesTheArmAt100HzAndSigintStops) {
+  SKIP_WITHOUT_ROS();
+  RosWorld w;
+  ASSERT_TRUE(w.start_master());
+  Child driver = w.start_driver("driver.log");
+  ASSERT_TRUE(w.wait_ready("driver.log"));
+  Pipe commands;
+  const std::string src = MDESC_SOURCE_DIR;
+  Child live = Child::spawn({MDESC_BINARY, "live", src + "/domains/kitchen.pddl",
+                             src + "/examples/kitchen/kitchen.world.json", "--arm", "ros:j2n6s300",
+                             "--input", "ndjson:-", "--input-timeout", "0", "--format", "ndjson"},
+                            w.env(), w.dir(), w.dir() / "live.log", commands.read_fd);
+  const auto log = [&] { return testing::slurp(w.dir() / "live.log"); };
+  ASSERT_TRUE(testing::wait_until([&] { return log().find("-> ") != std::string::npos; }, 30s, 20ms))
+      << log();
+  ASSERT_TRUE(commands.write("{\"linear\":[0.02,0.02,-0.02]}\n"));
+  ASSERT_TRUE(w.wait_moving("driver.log", 200)) << log();
+
+  auto driven = read_driver_log(w.dir() / "driver.log");
+  std::vector<long long> times;
+  for (const auto& r : driven.commands) {
+    if (!r.zero()) times.push_back(r.ns);
+  }
+  const double rate = static_cast<double>(times.size() - 1) / secs(times.back() - times.front());
+  EXPECT_NEAR(rate, 100.0, 2.0) << times.size() << " commands";
+  ::testing::Test::RecordProperty("mdesc_live_rate_hz", std::to_string(rate));
+
+  const long long sigint_ns = monotonic_ns();
+  live.signal(SIGINT);
+  const auto st = live.reap(10s);
+  ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 130) << log();
+  driven = read_driver_log(w.dir() / "driver.log");
+  const auto first_zero = std::find_if(driven.commands.begin(), driven.commands.end(),
+                                       [&](const Received& r) { return r.ns >= sigint_ns && r.zero(); });
+  ASSERT_NE(first_zero, driven.commands.end());
+  EXPECT_LT(secs(first_zero->ns - sigint_ns), 0.05);
+  expect_only_zeros_from(driven, first_zero->ns);
+  // One ndjson line per cycle with the recognizer's answer, and the statistics at the end.
+  EXPECT_THAT(log(), ::testing::HasSubstr("\"intention\":"));
+  EXPECT_THAT(log(), ::testing::HasSubstr("jitter p50"));
+}
+
 }  // namespace
 }  // namespace mdesc::live

@@ -1,0 +1,462 @@
+#include "live.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "mdesc/live/record.hpp"
+#include "mdesc/live/signal.hpp"
+
+namespace mdesc::cli {
+namespace {
+
+/// What one operator event did to the engine in this cycle.
+struct EventOutcome {
+  live::OperatorEvent event = live::OperatorEvent::kGrasp;
+  std::optional<std::string> commit;  ///< committed action; empty: intention was uncertain
+  std::size_t feasible_after = 0;
+};
+
+/// The recognizer of `score` behind the loop's engine interface. Each cycle is one sample in
+/// the world frame W, taken to be the robot base frame B; grasp and release commit the
+/// intention of this cycle (after its sample), as `score` does on a recorded event.
+class RecognizerEngine final : public live::IntentionEngine {
+ public:
+  RecognizerEngine(recognize::Engine& engine, double period) : engine_(engine), period_(period) {
+    outcomes_.reserve(8);
+  }
+
+  live::Intention step(const live::CycleInput& in) override {
+    recognize::Sample s;
+    s.t = in.t;
+    s.p_WE = in.pose.p_BE;
+    s.v_WE = in.velocity.v_B;
+    s.w_WE = in.velocity.w_B;
+    // Nominal times: one period per cycle, more when deadlines were skipped (so that a long
+    // stall still restarts the belief through --max-gap).
+    s.dt = last_t_ ? in.t - *last_t_ : period_;
+    last_t_ = in.t;
+    engine_.step(s);
+
+    live::Intention out;
+    if (const auto i = engine_.intention()) {
+      out.action = engine_.name(*i);
+      out.p = engine_.scores()[*i].p;
+    } else if (const auto top = engine_.top()) {
+      out.p = engine_.scores()[*top].p;  // how far the best one is from the threshold
+    }
+    outcomes_.clear();
+    for (const live::OperatorEvent e : in.events) {
+      EventOutcome o{e, std::nullopt, engine_.feasible().size()};
+      if (auto c = engine_.commit_intention()) {
+        o.commit = engine_.name(c->action);
+        o.feasible_after = c->feasible_after;
+        out.commit = o.commit;
+      }
+      outcomes_.push_back(std::move(o));
+    }
+    return out;
+  }
+
+  /// The events of the cycle just stepped and what they committed.
+  const std::vector<EventOutcome>& outcomes() const { return outcomes_; }
+  std::size_t feasible() const { return engine_.feasible().size(); }
+
+ private:
+  recognize::Engine& engine_;
+  double period_;
+  std::optional<double> last_t_;
+  std::vector<EventOutcome> outcomes_;
+};
+
+/// The recorder, minus commit lines that an event line already implies: `score` commits the
+/// intention on a recorded grasp/release, so writing the commit too would commit it twice.
+class LiveRecorder final : public live::CycleSink {
+ public:
+  LiveRecorder(std::FILE* file, const live::TraceHeader& header) : rec_(file, header) {}
+  bool on_cycle(const live::CycleRecord& c) override {
+    if (!c.intention.commit || c.input.events.empty()) return rec_.on_cycle(c);
+    live::CycleRecord copy = c;
+    copy.intention.commit.reset();
+    return rec_.on_cycle(copy);
+  }
+  std::string error() const override { return rec_.error(); }
+
+ private:
+  live::TraceRecorder rec_;
+};
+
+std::string fault_list(live::FaultSet faults, std::string_view sep) {
+  std::string s;
+  for (std::size_t f = 0; f < live::kFaultCount; ++f) {
+    if (!faults.has(static_cast<live::Fault>(f))) continue;
+    if (!s.empty()) s += sep;
+    s += live::to_string(static_cast<live::Fault>(f));
+  }
+  return s;
+}
+
+std::string json_vec(const Eigen::Vector3d& v) {
+  return fmt::format("[{},{},{}]", json_number(v.x()), json_number(v.y()), json_number(v.z()));
+}
+
+std::string json_str(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\u{:04x}", c);
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+/// Prints every cycle (ndjson), or the intention as text: one line rewritten in place on a
+/// TTY, else a line whenever the intention or the faults change. Input notices go to stderr.
+class LivePrinter final : public live::CycleSink {
+ public:
+  LivePrinter(LiveFormat format, const RecognizerEngine& engine, Io& io, bool color)
+      : format_(format), engine_(engine), io_(io), color_(color), tty_(io.out_is_tty) {}
+
+  bool on_cycle(const live::CycleRecord& c) override {
+    for (const auto& n : c.notices) io_.err << "mdesc: warning: " << n << '\n';
+    buf_.clear();
+    if (format_ == LiveFormat::kNdjson) {
+      ndjson(c);
+    } else {
+      text(c);
+    }
+    if (buf_.size() == 0) return true;
+    io_.out.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    io_.out.flush();
+    // A closed stdout (broken pipe) ends the run quietly (cli.md).
+    if (!io_.out) broken_ = true;
+    return !broken_;
+  }
+
+  std::string error() const override { return {}; }
+  bool broken_pipe() const { return broken_; }
+
+  /// Ends the rewritten TTY line so that the statistics start on a line of their own.
+  void finish() {
+    if (format_ == LiveFormat::kText && tty_ && printed_) {
+      io_.out << '\n';
+      io_.out.flush();
+    }
+  }
+
+ private:
+  const std::vector<EventOutcome>& outcomes(const live::CycleRecord& c) const {
+    static const std::vector<EventOutcome> kNone;
+    return c.pose_valid ? engine_.outcomes() : kNone;
+  }
+
+  void ndjson(const live::CycleRecord& c) {
+    auto it = std::back_inserter(buf_);
+    const auto& v = c.input.velocity;
+    fmt::format_to(it, "{{\"t\":{},\"intention\":{},\"p\":{},\"linear\":{},\"angular\":{},\"faults\":[",
+                   json_number(c.input.t), c.intention.action ? json_str(*c.intention.action) : "null",
+                   json_number(c.intention.p), json_vec(v.v_B), json_vec(v.w_B));
+    bool first = true;
+    for (std::size_t f = 0; f < live::kFaultCount; ++f) {
+      if (!c.faults.has(static_cast<live::Fault>(f))) continue;
+      fmt::format_to(it, "{}\"{}\"", first ? "" : ",", live::to_string(static_cast<live::Fault>(f)));
+      first = false;
+    }
+    fmt::format_to(it, "]");
+    if (!c.input.events.empty()) {
+      fmt::format_to(it, ",\"events\":[");
+      const auto& out = outcomes(c);
+      for (std::size_t i = 0; i < c.input.events.size(); ++i) {
+        fmt::format_to(it, "{}{{\"event\":\"{}\"", i ? "," : "", live::to_string(c.input.events[i]));
+        if (i < out.size() && out[i].commit) {
+          fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}", json_str(*out[i].commit), out[i].feasible_after);
+        } else if (i < out.size()) {
+          fmt::format_to(it, ",\"unresolved\":true}}");
+        } else {
+          fmt::format_to(it, ",\"ignored\":\"no arm pose yet\"}}");
+        }
+      }
+      fmt::format_to(it, "]");
+    }
+    fmt::format_to(it, "}}\n");
+  }
+
+  void text(const live::CycleRecord& c) {
+    auto it = std::back_inserter(buf_);
+    const std::string name = c.intention.action.value_or("uncertain");
+    const std::string faults = fault_list(c.faults, ",");
+    const auto& out = outcomes(c);
+    for (std::size_t i = 0; i < c.input.events.size(); ++i) {
+      const std::string what =
+          i >= out.size() ? std::string("ignored (no arm pose yet)")
+          : out[i].commit ? fmt::format("commit {} ({} feasible now)", *out[i].commit, out[i].feasible_after)
+                          : std::string("unresolved (intention uncertain), nothing committed");
+      fmt::format_to(it, "{}{:>8.3f}  {}: {}\n", tty_ && printed_ ? "\r\x1b[K" : "", c.input.t,
+                     live::to_string(c.input.events[i]), what);
+      printed_ = false;
+    }
+    if (tty_) {
+      // At most ~20 redraws a second: a terminal cannot show more and each write costs.
+      if (c.input.events.empty() && printed_ && c.input.t - last_draw_ < 0.05) return;
+      last_draw_ = c.input.t;
+      const bool paint = color_;
+      fmt::format_to(it, "\r{:>8.3f}  {}{}{}  p {:.2f}  |v| {:.3f} m/s{}{}{}{}\x1b[K", c.input.t,
+                     paint ? "\x1b[1m" : "", name, paint ? "\x1b[0m" : "", c.intention.p,
+                     c.input.velocity.v_B.norm(), faults.empty() ? "" : "  ", paint && !faults.empty() ? "\x1b[31m" : "",
+                     faults, paint && !faults.empty() ? "\x1b[0m" : "");
+      printed_ = true;
+      return;
+    }
+    if (printed_ && name == last_name_ && faults == last_faults_) return;
+    fmt::format_to(it, "{:>8.3f}  {}  p {:.2f}{}{}\n", c.input.t, name, c.intention.p,
+                   faults.empty() ? "" : "  ", faults);
+    last_name_ = name;
+    last_faults_ = faults;
+    printed_ = true;
+  }
+
+  LiveFormat format_;
+  const RecognizerEngine& engine_;
+  Io& io_;
+  bool color_, tty_;
+  fmt::memory_buffer buf_;
+  bool printed_ = false, broken_ = false;
+  double last_draw_ = 0;
+  std::string last_name_, last_faults_;
+};
+
+std::string micros(double s) { return fmt::format("{:.0f} us", s * 1e6); }
+
+void print_report(const live::LoopReport& r, double rate, Io& io) {
+  io.err << fmt::format(
+      "mdesc live: {} cycles at {:g} Hz in {:.2f} s ({}); missed deadlines {}, overruns {}, "
+      "zero-velocity cycles {}, clamped {}\n",
+      r.cycles, rate, r.elapsed, live::to_string(r.reason), r.missed_deadlines, r.overruns,
+      r.zeroed_cycles, r.clamped_cycles);
+  io.err << fmt::format("mdesc live: work p50 {} p99 {} max {}; jitter p50 {} p99 {} max {}\n",
+                        micros(r.work.p50), micros(r.work.p99), micros(r.work.max),
+                        micros(r.jitter.p50), micros(r.jitter.p99), micros(r.jitter.max));
+  std::string faults;
+  for (std::size_t f = 0; f < live::kFaultCount; ++f) {
+    if (r.fault_cycles[f] == 0) continue;
+    faults += fmt::format("{}{} {}", faults.empty() ? "" : ", ",
+                          live::to_string(static_cast<live::Fault>(f)), r.fault_cycles[f]);
+  }
+  if (!faults.empty()) io.err << "mdesc live: cycles per fault: " << faults << '\n';
+}
+
+bool parse_specs(const LiveOptions& o, live::InputSpec& input, live::ArmSpec& arm,
+                 live::InputOptions& inputs, Io& io) {
+  std::string error;
+  auto in = live::parse_input_spec(o.input, error);
+  auto a = in ? live::parse_arm_spec(o.arm, error) : std::nullopt;
+  auto axes = a ? live::parse_axis_map(o.axis_map, error) : std::nullopt;
+  if (!in || !a || !axes) {
+    io.err << "mdesc: error: " << error << '\n';
+    return false;
+  }
+  input = *in;
+  arm = *a;
+  inputs.spacenav.axes = *axes;
+  return true;
+}
+
+}  // namespace
+
+void setup_live(CLI::App& app, RunState& state) {
+  auto o = std::make_shared<LiveOptions>();
+  auto* sub = app.add_subcommand(
+      "live", "Recognize intentions live: operator input in, arm velocity out, on a fixed-rate loop");
+  sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required()->type_name("PDDL");
+  sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")
+      ->required()->type_name("JSON|PDDL");
+  sub->add_option("--input", o->input,
+                  "Operator input: spacenav, ros (/spacenav/twist), ndjson:- (standard input) or "
+                  "replay:FILE (a recorded trace, in real time)")
+      ->default_str("ndjson:-")->type_name("SPEC");
+  sub->add_option("--arm", o->arm,
+                  "Arm: sim (a simulated JACO-like arm), ros[:ROBOT] (kinova-ros, default robot "
+                  "j2n6s300) or none")
+      ->default_str("sim")->type_name("SPEC");
+  sub->add_option("--rate", o->loop.rate_hz, "Loop rate (Hz); kinova-ros needs 100")
+      ->check(CLI::Range(1.0, 1000.0))->default_val(100.0);
+  sub->add_option("--duration", o->loop.duration, "Stop after this many seconds (0 = until the input ends or ^C)")
+      ->check(CLI::NonNegativeNumber)->default_val(0.0);
+  sub->add_option("--record", o->record, "Write every cycle to this trace (NDJSON; score and eval read it)")
+      ->type_name("NDJSON");
+  const std::map<std::string, LiveFormat> formats{{"text", LiveFormat::kText},
+                                                 {"ndjson", LiveFormat::kNdjson}};
+  sub->add_option("--format", o->format,
+                  "Output: text (a live line on a TTY) or ndjson (one line per cycle)")
+      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
+      ->default_str("text");
+  sub->add_flag("--realtime", o->loop.realtime,
+                "Run the loop with SCHED_FIFO and locked memory (needs CAP_SYS_NICE or an rtprio limit)");
+  add_recognizer_options(sub, o->recognizer);
+
+  const char* safety = "Safety";
+  auto nonneg = CLI::NonNegativeNumber;
+  sub->add_option("--max-linear", o->loop.safety.max_linear, "Clamp on the commanded linear speed (m/s)")
+      ->check(nonneg)->default_val(o->loop.safety.max_linear)->group(safety);
+  sub->add_option("--max-angular", o->loop.safety.max_angular, "Clamp on the commanded angular speed (rad/s)")
+      ->check(nonneg)->default_val(o->loop.safety.max_angular)->group(safety);
+  sub->add_option("--input-timeout", o->loop.safety.input_timeout,
+                  "Zero velocity after this long without word from the input (s, 0 = never)")
+      ->check(nonneg)->default_val(o->loop.safety.input_timeout)->group(safety);
+  sub->add_option("--arm-timeout", o->loop.safety.arm_timeout,
+                  "Zero velocity after this long without a fresh arm pose (s, 0 = never)")
+      ->check(nonneg)->default_val(o->loop.safety.arm_timeout)->group(safety);
+  sub->add_option("--max-lateness", o->loop.safety.max_lateness,
+                  "Zero velocity in a cycle that wakes this late after its deadline (s)")
+      ->check(nonneg)->default_val(o->loop.safety.max_lateness)->group(safety);
+  sub->add_option("--connect-timeout", o->arms.ros.connect_timeout,
+                  "ros arm: time to wait for the ROS master and the driver (s)")
+      ->check(nonneg)->default_val(o->arms.ros.connect_timeout)->group(safety);
+
+  const char* shaping = "Input shaping";
+  auto add_shaping = [&](const std::string& name, double live::CommandShaping::*field, const std::string& what,
+                         CLI::Validator check) {
+    sub->add_option_function<double>(
+           name,
+           [o, field](double v) {
+             o->inputs.spacenav.shaping.*field = v;
+             o->inputs.ros.shaping.*field = v;
+           },
+           what)
+        ->check(check)->default_val(o->inputs.spacenav.shaping.*field)->group(shaping);
+  };
+  add_shaping("--dead-zone", &live::CommandShaping::dead_zone,
+              "Fraction of full deflection ignored around zero (spacenav, ros)", CLI::Range(0.0, 0.95));
+  add_shaping("--linear-scale", &live::CommandShaping::linear_scale,
+              "Linear speed at full deflection (m/s; spacenav, ros)", nonneg);
+  add_shaping("--angular-scale", &live::CommandShaping::angular_scale,
+              "Angular speed at full deflection (rad/s; spacenav, ros)", nonneg);
+  sub->add_option("--axis-map", o->axis_map,
+                  "spacenav: device axis behind vx,vy,vz,wx,wy,wz, each of x y z rx ry rz, '-' negates")
+      ->default_str(o->axis_map)->group(shaping)->type_name("MAP");
+  sub->add_option("--full-scale", o->inputs.spacenav.full_scale,
+                  "spacenav: device units at full deflection (350 to 512 by model)")
+      ->check(CLI::PositiveNumber)->default_val(o->inputs.spacenav.full_scale)->group(shaping);
+  sub->add_option("--twist-topic", o->inputs.ros.topic, "ros input: the geometry_msgs/Twist topic")
+      ->default_str(o->inputs.ros.topic)->group(shaping)->type_name("TOPIC");
+  add_world_options(sub, o->paths, o->color);
+  sub->footer(
+      "Example (no hardware: the simulated arm follows a recorded trace):\n"
+      "  mdesc live domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
+      "      --input replay:examples/kitchen/pick-sponge.trace.ndjson\n"
+      "\n"
+      "The default input is ndjson:-, lines such as {\"linear\":[0.05,0,0]} or {\"event\":\"grasp\"}\n"
+      "on standard input. A grasp or release commits the current intention. The sim arm starts\n"
+      "at the world's manipulator pose; the world frame is the arm's base frame. Cycle timing\n"
+      "statistics go to stderr at the end. Exit status: 0 when the input or --duration ends,\n"
+      "2 on usage or input errors (input or arm cannot be opened), 130 after SIGINT/SIGTERM\n"
+      "(the arm is stopped first).");
+  sub->final_callback([o, &state] {
+    o->stdin_is_tty = ::isatty(0) == 1;
+    state.exit_code = run_live(*o, state.io);
+  });
+}
+
+int run_live(const LiveOptions& options, Io& io) {
+  LiveOptions o = options;
+  live::InputSpec input_spec;
+  live::ArmSpec arm_spec;
+  if (!parse_specs(o, input_spec, arm_spec, o.inputs, io)) return kExitInput;
+  auto session = load_session(o.paths, io, o.color);
+  if (!session) return kExitInput;
+  if (session->world->manipulator) {
+    o.arms.sim.start.p_BE = session->world->manipulator->p_WE;
+    o.arms.sim.start.q_BE = session->world->manipulator->q_WE;
+  }
+  const auto kind = recognize::parse_recognizer(o.recognizer.recognizer).value_or(recognize::RecognizerKind::kBayes);
+  recognize::Engine engine(*session->task, *session->model, engine_options(o.recognizer, kind));
+
+  std::FILE* record = nullptr;
+  if (!o.record.empty()) {
+    record = std::fopen(o.record.c_str(), "w");
+    if (!record) {
+      io.err << fmt::format("mdesc: error: cannot write '{}': {}\n", o.record, std::strerror(errno));
+      return kExitInput;
+    }
+  }
+  struct FileCloser {
+    std::FILE*& f;
+    ~FileCloser() {
+      if (f) std::fclose(f);
+    }
+  } closer{record};
+
+  // Before the parts: a ^C during a slow ROS connect still ends cleanly.
+  live::SignalStop signals;
+  auto arm = live::open_arm(arm_spec, o.arms);
+  if (!arm.arm) {
+    io.err << fmt::format("mdesc: error: cannot open arm '{}': {}\n", o.arm, arm.error);
+    return kExitInput;
+  }
+  auto input = live::open_input(input_spec, o.inputs);
+  if (!input.input) {
+    arm.arm->stop();
+    io.err << fmt::format("mdesc: error: cannot open input '{}': {}\n", o.input, input.error);
+    return kExitInput;
+  }
+  if (input_spec.kind == live::InputSpec::Kind::kNdjson && o.stdin_is_tty) {
+    io.err << "mdesc live: reading commands from standard input, one JSON line each, e.g. "
+              "{\"linear\":[0.05,0,0]} or {\"event\":\"grasp\"}; ^C stops\n";
+  }
+
+  const double period = 1.0 / o.loop.rate_hz;
+  RecognizerEngine adapter(engine, period);
+  LivePrinter printer(o.format, adapter, io, use_color(o.color, io.out_is_tty, io));
+  std::optional<LiveRecorder> recorder;
+  std::vector<live::CycleSink*> sinks{&printer};
+  if (record) {
+    recorder.emplace(record, live::TraceHeader{period, std::filesystem::path(o.paths.world).filename().string()});
+    sinks.push_back(&*recorder);
+  }
+  io.err << fmt::format("mdesc live: {} -> {} at {:g} Hz, {} feasible actions\n",
+                        input.input->describe(), arm.arm->describe(), o.loop.rate_hz,
+                        adapter.feasible());
+  io.err.flush();
+
+  const live::LoopReport report =
+      live::run_loop(*input.input, *arm.arm, adapter, sinks, o.loop, signals.flag());
+  arm.arm.reset();  // stopped by run_loop; a ROS node goes down here
+  printer.finish();
+  if (o.loop.realtime && !report.realtime_granted) {
+    io.err << "mdesc live: warning: --realtime: SCHED_FIFO was not granted (needs CAP_SYS_NICE "
+              "or an rtprio limit); ran with the normal scheduler\n";
+  }
+  print_report(report, o.loop.rate_hz, io);
+  switch (report.reason) {
+    case live::StopReason::kStopFlag:
+      return kExitInterrupted;
+    case live::StopReason::kDuration:
+    case live::StopReason::kInputEnded:
+      if (report.reason == live::StopReason::kInputEnded && !report.detail.empty())
+        io.err << "mdesc live: input ended: " << report.detail << '\n';
+      return kExitOk;
+    case live::StopReason::kSinkFailed:
+      if (printer.broken_pipe()) return kExitOk;
+      io.err << fmt::format("mdesc: error: writing '{}': {}\n", o.record, report.detail);
+      return kExitInput;
+    case live::StopReason::kException:
+      io.err << "mdesc: error: " << report.detail << '\n';
+      return kExitInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace mdesc::cli

@@ -1,0 +1,164 @@
+// `mdesc live` end to end, the real binary: the kitchen domain and world, a replayed trace
+// through the sim arm, the recording read back by `mdesc score`, SIGINT, and input errors.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "live_test_support.hpp"
+#include "process.hpp"
+
+namespace mdesc::live {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::Child;
+using testing::TempDir;
+
+const std::string kDomain = std::string(MDESC_SOURCE_DIR) + "/domains/kitchen.pddl";
+const std::string kWorld = std::string(MDESC_SOURCE_DIR) + "/examples/kitchen/kitchen.world.json";
+const std::string kTrace = std::string(MDESC_SOURCE_DIR) + "/examples/kitchen/pick-sponge.trace.ndjson";
+constexpr const char* kPick = "pick sponge1 table1 jaco";
+
+/// `mdesc ARGS...` with stdout to dir/out and stderr to dir/err.
+Child spawn_mdesc(const TempDir& dir, const std::vector<std::string>& args, int stdin_fd = -1) {
+  std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>\"$MDESC_TEST_ERR\"", MDESC_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return Child::spawn(argv, {"MDESC_TEST_ERR=" + (dir.path / "err").string(), "NO_COLOR=1", "TERM=dumb"},
+                      MDESC_SOURCE_DIR, dir.path / "out", stdin_fd);
+}
+
+/// The exit code, or -1 when it did not exit normally within `timeout`.
+int exit_code(Child& c, std::chrono::milliseconds timeout) {
+  const auto st = c.reap(timeout);
+  if (!st || !WIFEXITED(*st)) return -1;
+  return WEXITSTATUS(*st);
+}
+
+/// The first `samples` sample lines of the example trace, then a grasp: a 1 s run.
+std::filesystem::path short_trace(const TempDir& dir, std::size_t samples) {
+  const auto lines = testing::read_lines(kTrace);
+  const auto path = dir.path / "short.trace.ndjson";
+  std::ofstream out(path);
+  for (std::size_t i = 0; i <= samples && i < lines.size(); ++i) out << lines[i] << '\n';
+  const double t_end = static_cast<double>(samples - 1) * 0.01;
+  out << "{\"t\": " << t_end << ", \"event\": \"grasp\"}\n";
+  return path;
+}
+
+std::vector<nlohmann::json> json_lines(const std::filesystem::path& p) {
+  std::vector<nlohmann::json> out;
+  for (const auto& l : testing::read_lines(p)) out.push_back(nlohmann::json::parse(l, nullptr, false));
+  return out;
+}
+
+TEST(LiveCli, ReplaysATraceThroughTheSimArmAndTheRecordingScoresTheSame) {
+  TempDir dir;
+  const auto trace = short_trace(dir, 100);
+  const auto rec = dir.path / "rec.trace.ndjson";
+  Child live = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:" + trace.string(), "--format",
+                                 "ndjson", "--record", rec.string()});
+  ASSERT_EQ(exit_code(live, 30s), 0) << testing::slurp(dir.path / "err");
+  const std::string err = testing::slurp(dir.path / "err");
+  EXPECT_NE(err.find("work p50"), std::string::npos) << err;
+  EXPECT_NE(err.find("jitter p50"), std::string::npos) << err;
+
+  // One line per cycle at 100 Hz, on nominal times: deadlines a loaded machine skipped leave
+  // holes, never extra or early lines.
+  const auto out = json_lines(dir.path / "out");
+  ASSERT_GE(out.size(), 60u) << err;
+  std::size_t named = 0, pick = 0;
+  long long prev_k = -1;
+  bool committed = false;
+  for (const auto& j : out) {
+    ASSERT_TRUE(j.is_object());
+    const double t = j["t"].get<double>();
+    const long long k = std::llround(t * 100);
+    EXPECT_NEAR(t, static_cast<double>(k) / 100, 1e-12);
+    EXPECT_GT(k, prev_k);
+    prev_k = k;
+    ASSERT_TRUE(j.contains("linear") && j.contains("angular") && j.contains("faults") && j.contains("p"));
+    if (!j["intention"].is_null()) ++named;
+    if (j["intention"] == kPick) ++pick;
+    if (j.contains("events")) {
+      EXPECT_EQ(j["events"][0]["event"], "grasp");
+      committed = committed || j["events"][0].value("commit", "") == kPick;
+    }
+  }
+  // The replay spans 1 s, plus the stop cycles.
+  EXPECT_LE(prev_k, 100 + 3 + 30);
+  EXPECT_GE(prev_k, 99);
+  EXPECT_GT(named, 10u);
+  EXPECT_GT(pick, 10u) << "the sim arm moving toward the sponge is recognized as picking it";
+  EXPECT_TRUE(committed) << "the grasp commits the pick";
+
+  // score reads the recording unchanged and finds the same intention in every sample.
+  Child score = spawn_mdesc(dir, {"score", kDomain, kWorld, rec.string(), "--format", "ndjson", "--top", "1"});
+  ASSERT_EQ(exit_code(score, 30s), 0) << testing::slurp(dir.path / "err");
+  std::vector<nlohmann::json> scored, live_samples;
+  for (auto& j : json_lines(dir.path / "out")) {
+    if (j.contains("ranking")) scored.push_back(std::move(j));
+  }
+  for (const auto& j : out) {
+    const auto& f = j["faults"];
+    if (std::find(f.begin(), f.end(), "arm-waiting") != f.end()) continue;  // nothing recorded
+    live_samples.push_back(j);
+  }
+  std::size_t rec_samples = 0;
+  for (const auto& j : json_lines(rec)) rec_samples += j.contains("position") ? 1 : 0;
+  EXPECT_EQ(scored.size(), rec_samples);
+  ASSERT_EQ(scored.size(), live_samples.size());
+  for (std::size_t i = 0; i < scored.size(); ++i) {
+    EXPECT_EQ(scored[i]["t"], live_samples[i]["t"]);
+    EXPECT_EQ(scored[i]["intention"], live_samples[i]["intention"]) << "t = " << scored[i]["t"];
+    EXPECT_NEAR(scored[i]["p"].get<double>(), live_samples[i]["p"].get<double>(), 1e-9);
+  }
+}
+
+TEST(LiveCli, SigintStopsTheArmAndExits130) {
+  TempDir dir;
+  testing::Pipe commands;
+  const auto rec = dir.path / "rec.trace.ndjson";
+  Child live = spawn_mdesc(dir, {"live", kDomain, kWorld, "--format", "ndjson", "--record", rec.string(),
+                                 "--input-timeout", "0"},
+                           commands.read_fd);
+  ASSERT_TRUE(commands.write("{\"linear\":[0.05,0,0]}\n"));
+  // Moving: the recording holds samples with the commanded velocity.
+  const bool moving = testing::wait_until(
+      [&] {
+        std::size_t n = 0;
+        for (const auto& j : json_lines(rec)) n += j.contains("linear") && j["linear"][0] == 0.05 ? 1 : 0;
+        return n >= 20;
+      },
+      20s, 10ms);
+  ASSERT_TRUE(moving) << testing::slurp(dir.path / "err");
+  live.signal(SIGINT);
+  ASSERT_EQ(exit_code(live, 10s), 130) << testing::slurp(dir.path / "err");
+
+  const auto out = json_lines(dir.path / "out");
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out.back()["linear"], nlohmann::json::parse("[0,0,0]"));
+  EXPECT_EQ(out.back()["faults"][0], "stop-requested");
+  const auto recorded = json_lines(rec);
+  nlohmann::json last;
+  for (const auto& j : recorded) {
+    if (j.contains("position")) last = j;
+  }
+  EXPECT_EQ(last["linear"], nlohmann::json::parse("[0,0,0]"));
+  EXPECT_NE(testing::slurp(dir.path / "err").find("interrupted"), std::string::npos);
+}
+
+TEST(LiveCli, UnopenableInputOrArmIsAnInputError) {
+  TempDir dir;
+  Child a = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:/nonexistent/x.trace.ndjson"});
+  EXPECT_EQ(exit_code(a, 20s), 2);
+  const std::string err_a = testing::slurp(dir.path / "err");
+  EXPECT_NE(err_a.find("cannot open input 'replay:/nonexistent/x.trace.ndjson'"), std::string::npos) << err_a;
+  Child b = spawn_mdesc(dir, {"live", kDomain, kWorld, "--arm", "robot"});
+  EXPECT_EQ(exit_code(b, 20s), 2);
+  const std::string err_b = testing::slurp(dir.path / "err");
+  EXPECT_NE(err_b.find("unknown arm 'robot'"), std::string::npos) << err_b;
+}
+
+}  // namespace
+}  // namespace mdesc::live
