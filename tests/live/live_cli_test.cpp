@@ -111,7 +111,8 @@ TEST(LiveCli, ReplaysATraceThroughTheSimArmAndTheRecordingScoresTheSame) {
   for (std::size_t i = 0; i < scored.size(); ++i) {
     EXPECT_EQ(scored[i]["t"], live_samples[i]["t"]);
     EXPECT_EQ(scored[i]["intention"], live_samples[i]["intention"]) << "t = " << scored[i]["t"];
-    EXPECT_NEAR(scored[i]["p"].get<double>(), live_samples[i]["p"].get<double>(), 1e-9);
+    // score prints p to 6 significant digits.
+    EXPECT_NEAR(scored[i]["p"].get<double>(), live_samples[i]["p"].get<double>(), 1e-6);
   }
 }
 
