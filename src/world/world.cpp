@@ -324,6 +324,11 @@ class Validator {
       for (std::size_t i = 0; i < world_.objects.size(); ++i) {
         const WorldObject& o = world_.objects[i];
         if (o.find_attribute(need.attribute) || !may_bind(action, need.parameter, o)) continue;
+        // One root cause, one diagnostic: a value that was given but is unusable is
+        // already reported where it stands.
+        if (std::any_of(o.invalid_attributes.begin(), o.invalid_attributes.end(),
+                        [&](const std::string& a) { return lower(a) == need.attribute; }))
+          continue;
         const AttributeInfo* info = symbols_.find_attribute(need.attribute);
         if (!info || !symbols_.fits(types_of(o), info->owner)) continue;  // a domain error
         auto& uses = missing[{i, info->name}];

@@ -124,7 +124,10 @@ class JsonWorldReader {
       descriptor::AttributeValue v;
       const bool ok = descriptor::parse_attribute_json(value, at, v, found);
       take(found);
-      if (ok) object.attributes.push_back({name, v, Origin{file_, at, {}}});
+      if (ok)
+        object.attributes.push_back({name, v, Origin{file_, at, {}}});
+      else
+        object.invalid_attributes.push_back(name);
     }
   }
 

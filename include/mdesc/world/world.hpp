@@ -46,6 +46,8 @@ struct WorldObject {
   std::string name;                ///< as written
   std::vector<std::string> types;  ///< as written; empty = object; >1 = (either ...)
   std::vector<WorldAttribute> attributes;
+  /// Attributes given but unusable (bad geometry, already reported): not reported missing too.
+  std::vector<std::string> invalid_attributes;
   Origin origin;                   ///< the object entry
   Origin type_origin;              ///< its "type" (or the PDDL type name)
   const WorldAttribute* find_attribute(std::string_view name) const;
