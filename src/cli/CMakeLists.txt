@@ -15,6 +15,9 @@ add_library(mdesc_cli_impl STATIC
   live.cpp
   ground.cpp
   score.cpp
+  eval.cpp
+  simulate.cpp
+  output_file.cpp
   session.cpp
   trace_runner.cpp
   usage.cpp

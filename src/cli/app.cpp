@@ -15,6 +15,8 @@ std::unique_ptr<CLI::App> make_app(RunState& state) {
   setup_ground(*app, state);
   setup_score(*app, state);
   setup_explain(*app, state);
+  setup_eval(*app, state);
+  setup_simulate(*app, state);
   setup_live(*app, state);
   setup_schema(*app, state);
   setup_help(*app, state);

@@ -17,6 +17,8 @@ void setup_ground(CLI::App& app, RunState& state);    // ground.cpp
 void setup_score(CLI::App& app, RunState& state);     // score.cpp
 void setup_explain(CLI::App& app, RunState& state);   // explain.cpp
 void setup_schema(CLI::App& app, RunState& state);    // schema.cpp
+void setup_eval(CLI::App& app, RunState& state);      // eval.cpp
+void setup_simulate(CLI::App& app, RunState& state);  // simulate.cpp
 void setup_live(CLI::App& app, RunState& state);      // live.cpp
 
 }  // namespace mdesc::cli

@@ -1,18 +1,14 @@
 #include "lint.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <ostream>
 
 #include "commands.hpp"
+#include "output_file.hpp"
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/diag/fixit.hpp"
 #include "mdesc/diag/render.hpp"
@@ -153,37 +149,6 @@ bool diag_options_from(const LintOptions& o, diag::DiagOptions& out, std::ostrea
   return ok;
 }
 
-/// Replaces `path` by `text` without ever leaving it half-written: a temporary file beside
-/// the target (same file system), synced, given the target's permissions, then renamed over
-/// it. A symbolic link is followed, so the link stays a link. Returns an error message.
-std::string write_atomically(const std::string& path, const std::string& text) {
-  std::error_code ec;
-  fs::path target = fs::canonical(path, ec);
-  if (ec) return fmt::format("cannot resolve '{}': {}", path, ec.message());
-  struct stat st {};
-  if (::stat(target.c_str(), &st) != 0) return fmt::format("cannot stat '{}': {}", path, std::strerror(errno));
-  std::string temp = (target.parent_path() / ("." + target.filename().string() + ".mdesc-XXXXXX")).string();
-  int fd = ::mkstemp(temp.data());
-  if (fd < 0)
-    return fmt::format("cannot create a temporary file beside '{}': {}", path, std::strerror(errno));
-  std::size_t done = 0;
-  while (done < text.size()) {
-    ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
-  bool ok = done == text.size() && ::fsync(fd) == 0 && ::fchmod(fd, st.st_mode & 07777) == 0;
-  int saved = errno;
-  ok = ::close(fd) == 0 && ok;
-  if (!ok || ::rename(temp.c_str(), target.c_str()) != 0) {
-    if (ok) saved = errno;
-    ::unlink(temp.c_str());
-    return fmt::format("cannot write '{}': {}", path, std::strerror(saved));
-  }
-  return {};
-}
-
 /// Applies the fix-its of `run` to its files; reports each edit on `err`. Returns whether a
 /// file changed, or an error message in `failure`.
 bool apply_fixes(const LintRun& run, std::ostream& err, std::string& failure) {
@@ -191,7 +156,7 @@ bool apply_fixes(const LintRun& run, std::ostream& err, std::string& failure) {
   for (const auto& [path, file] : run.files) {
     diag::FixResult fixed = diag::apply_fixits(*run.sm, file, run.engine->diagnostics());
     if (!fixed.changed()) continue;
-    failure = write_atomically(path, fixed.text);
+    failure = write_file_atomically(path, fixed.text);
     if (!failure.empty()) return changed;
     for (const diag::AppliedFix& a : fixed.applied)
       err << "mdesc: fixed " << diag::describe_fix(*run.sm, a) << '\n';

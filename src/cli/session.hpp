@@ -64,4 +64,10 @@ std::string json_number(double v);
 /// Stable across optimisation levels, unlike the last bits of a long computation.
 std::string json_value(double v);
 
+/// A JSON string literal (quotes and escapes included).
+std::string json_string(const std::string& s);
+
+/// A CSV field, quoted when it holds a comma, quote or line break (RFC 4180).
+std::string csv_field(const std::string& s);
+
 }  // namespace mdesc::cli

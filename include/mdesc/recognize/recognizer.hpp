@@ -23,7 +23,7 @@ std::optional<RecognizerKind> parse_recognizer(std::string_view s);
 struct RecognizerParams {
   double beta = 8.0;        ///< bayes/argmax: evidence weight per unit cost (1)
   double tau = 0.5;         ///< bayes: belief decay time constant (s); g = exp(-dt/tau)
-  double maxent_beta = 40;  ///< maxent: rationality per metre of detour (1/m)
+  double maxent_beta = 320;  ///< maxent: rationality per metre of detour (1/m); see the sweep
   double maxent_tau = 0;    ///< maxent: decay toward uniform (s); 0 = no decay (the baseline's)
   double max_probability = 0.99;  ///< maxent: cap on any goal's probability (ada_assistance_policy)
   double threshold = 0.5;   ///< intention needs at least this probability (bayes, maxent)

@@ -1,0 +1,126 @@
+#include "simulate.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "mdesc/trace/writer.hpp"
+#include "output_file.hpp"
+
+namespace mdesc::cli {
+
+void setup_simulate(CLI::App& app, RunState& state) {
+  auto o = std::make_shared<SimulateOptions>();
+  auto* sub = app.add_subcommand("simulate", "Write a labelled trace of a synthetic SpaceMouse operator");
+  sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required()->type_name("PDDL");
+  sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")
+      ->required()
+      ->type_name("JSON|PDDL");
+  sub->add_option("--action", o->actions, "A grounded action to perform, in order (repeatable)")
+      ->required()
+      ->type_name("ACTION")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub->add_option("--style", o->styles,
+                  "Approach of the k-th --action's grasp: auto, above or side (repeatable)")
+      ->check(CLI::IsMember({"auto", "above", "side"}))
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub->add_option("--seed", o->seed, "Seed of the operator's randomness")->default_val(1);
+  sub->add_option("-o,--output", o->output, "Write the trace here (atomically) instead of stdout")
+      ->type_name("NDJSON");
+  auto* op = &o->op;
+  const char* g = "Operator model";
+  auto positive = CLI::PositiveNumber;
+  auto nonneg = CLI::NonNegativeNumber;
+  sub->add_option("--rate", op->rate, "Samples per second (Hz)")->check(CLI::Range(1.0, 10000.0))
+      ->default_val(op->rate)->group(g);
+  sub->add_option("--max-speed", op->max_speed, "Peak speed of a sub-movement (m/s)")->check(positive)
+      ->default_val(op->max_speed)->group(g);
+  sub->add_option("--noise", op->noise,
+                  "Scales heading noise, pause rate, hesitation and cross-talk (0 = steady)")
+      ->check(nonneg)->default_val(op->noise)->group(g);
+  sub->add_option("--heading-noise", op->heading_noise, "Aiming error at each re-aim, std dev (rad)")
+      ->check(nonneg)->default_val(op->heading_noise)->group(g);
+  sub->add_option("--reaim-min", op->reaim_min, "Shortest interval between re-aims (s)")->check(positive)
+      ->default_val(op->reaim_min)->group(g);
+  sub->add_option("--reaim-max", op->reaim_max, "Longest interval between re-aims (s)")->check(positive)
+      ->default_val(op->reaim_max)->group(g);
+  sub->add_option("--pause-rate", op->pause_rate, "Pauses per second of movement")->check(nonneg)
+      ->default_val(op->pause_rate)->group(g);
+  sub->add_option("--pause-max", op->pause_max, "Longest pause (s); pauses last 0.2 s or more")
+      ->check(nonneg)->default_val(op->pause_max)->group(g);
+  sub->add_option("--hesitation", op->hesitation,
+                  "Probability that a grasp first heads for a similar object")
+      ->check(CLI::Range(0.0, 1.0))->default_val(op->hesitation)->group(g);
+  sub->add_option("--dead-zone", op->dead_zone, "Device dead zone per axis (fraction of full scale)")
+      ->check(CLI::Range(0.0, 0.99))->default_val(op->dead_zone)->group(g);
+  sub->add_option("--levels", op->levels, "Device counts per direction (quantisation)")
+      ->check(CLI::Range(1, 100000))->default_val(op->levels)->group(g);
+  sub->add_option("--crosstalk", op->crosstalk, "Per-axis device noise, std dev (fraction of full scale)")
+      ->check(nonneg)->default_val(op->crosstalk)->group(g);
+  sub->add_option("--full-scale", op->full_scale, "Linear speed at full deflection (m/s)")->check(positive)
+      ->default_val(op->full_scale)->group(g);
+  sub->add_option("--full-scale-angular", op->full_scale_angular, "Angular speed at full deflection (rad/s)")
+      ->check(positive)->default_val(op->full_scale_angular)->group(g);
+  add_world_options(sub, o->paths, o->color);
+  sub->footer(
+      "Example:\n"
+      "  mdesc simulate domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
+      "      --action 'pick cup1 table1 jaco' --style above \\\n"
+      "      --action 'place cup1 table1 jaco' --seed 7 -o cup.trace.ndjson\n"
+      "\n"
+      "Each action is labelled from its first sample and followed by a 'commit' line, so the\n"
+      "state follows the truth; a placed object's new position follows as an 'objects' line.\n"
+      "The same seed and options give the same bytes. Exit status: 0 success, 2 usage or\n"
+      "input error.");
+  sub->final_callback([o, &state] { state.exit_code = run_simulate(*o, state.io); });
+}
+
+int run_simulate(const SimulateOptions& o, Io& io) {
+  if (o.styles.size() > o.actions.size()) {
+    io.err << fmt::format("mdesc: error: {} --style given for {} --action\n", o.styles.size(), o.actions.size());
+    return kExitInput;
+  }
+  if (o.op.reaim_max < o.op.reaim_min) {
+    io.err << "mdesc: error: --reaim-max is less than --reaim-min\n";
+    return kExitInput;
+  }
+  auto session = load_session(o.paths, io, o.color);
+  if (!session) return kExitInput;
+  eval::SimulationSpec spec;
+  spec.seed = o.seed;
+  spec.op = o.op;
+  spec.world_name = std::filesystem::path(o.paths.world).filename().string();
+  for (std::size_t k = 0; k < o.actions.size(); ++k) {
+    auto parsed = ground::parse_action(*session->task, o.actions[k]);
+    if (!parsed.action) {
+      io.err << fmt::format("mdesc: error: --action '{}': {}\n", o.actions[k], parsed.error);
+      return kExitInput;
+    }
+    eval::SimulatedAction a{std::move(*parsed.action), eval::ApproachStyle::kAuto};
+    if (k < o.styles.size()) a.style = eval::parse_approach_style(o.styles[k]).value_or(eval::ApproachStyle::kAuto);
+    spec.actions.push_back(std::move(a));
+  }
+  const eval::Simulation sim = eval::simulate(*session->task, *session->model, *session->world, spec);
+  if (!sim.error.empty()) {
+    io.err << "mdesc: error: " << sim.error << "\n";
+    return kExitInput;
+  }
+  std::string text = trace::format_header(sim.header) + "\n";
+  for (const auto& r : sim.records) text += trace::format_record(r) + "\n";
+  if (o.output.empty() || o.output == "-") {
+    io.out << text;
+    io.out.flush();
+    return io.out ? kExitOk : kExitInput;
+  }
+  if (auto e = write_file_atomically(o.output, text); !e.empty()) {
+    io.err << "mdesc: error: " << e << "\n";
+    return kExitInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace mdesc::cli

@@ -1,0 +1,339 @@
+// `mdesc eval` and `mdesc simulate` end to end: hand-made traces whose answers are known
+// (the motion points certainly at one action), merge exactness, sweeps, plots, and the
+// simulator's determinism and label/commit structure.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "support/files.hpp"
+#include "support/paths.hpp"
+#include "support/process.hpp"
+
+namespace mdesc::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kDomain = "domains/kitchen.pddl";
+const std::string kWorld = "examples/kitchen/kitchen.world.json";
+const std::string kPickSponge = "pick sponge1 table1 jaco";
+const std::string kPickCup = "pick cup1 table1 jaco";
+
+ProcessResult mdesc(std::vector<std::string> args) {
+  args.insert(args.begin(), mdesc_binary().string());
+  ProcessOptions o;
+  o.cwd = source_dir();
+  o.env = {{"NO_COLOR", "1"}, {"TERM", "dumb"}};
+  return run_process(args, o);
+}
+
+class EvalCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           fmt_name(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  static std::string fmt_name(const std::string& test) { return "mdesc-eval-test-" + test; }
+
+  /// Straight down onto the sponge from 28 cm above it, at 5 cm/s, `n` samples at 100 Hz,
+  /// labelled `label` (after `null_samples` samples labelled null). Nothing but pick sponge
+  /// fits this motion: it is perpendicular to the sponge's (horizontal) axis and heads at it,
+  /// while it runs along the cup's and the bottle's (vertical) axes, away from them.
+  std::string down_onto_sponge(const std::string& name, const std::string& label, int n,
+                               int null_samples = 0) {
+    std::ostringstream s;
+    s << "{\"mdesc_trace\": 1, \"period\": 0.01}\n";
+    for (int k = 0; k < null_samples + n; ++k) {
+      const double t = k / 100.0;
+      s << "{\"t\": " << t << ", \"position\": [0.55, 0.25, " << 0.30 - 0.05 * t
+        << "], \"linear\": [0, 0, -0.05]";
+      if (k == 0 && null_samples) s << ", \"label\": null";
+      if (k == null_samples) s << ", \"label\": \"" << label << "\"";
+      s << "}\n";
+    }
+    const fs::path p = dir_ / name;
+    write_text(p, s.str());
+    return p.string();
+  }
+
+  fs::path dir_;
+};
+
+nlohmann::json run_json(const std::vector<std::string>& extra) {
+  std::vector<std::string> args{"eval", "--format", "json", kDomain, kWorld};
+  args.insert(args.end(), extra.begin(), extra.end());
+  ProcessResult r = mdesc(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out;
+  return nlohmann::json::parse(r.out, nullptr, false);
+}
+
+TEST_F(EvalCli, AMotionThatFitsOnlyTheTruthIsRecognizedAtOnce) {
+  const std::string right = down_onto_sponge("right.ndjson", kPickSponge, 50, 10);
+  auto j = run_json({right});
+  ASSERT_EQ(j["runs"].size(), 1u);
+  const auto& m = j["runs"][0]["metrics"];
+  EXPECT_EQ(m["samples"], 50);
+  EXPECT_EQ(m["null_samples"], 10);
+  EXPECT_EQ(m["segments"], 1);
+  EXPECT_EQ(m["top1_correct"], 50);  // one sample of evidence already ranks the truth first
+  EXPECT_EQ(m["time_to_first"][0], 0.0);
+  EXPECT_EQ(m["time_to_stable"][0], 0.0);
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(m["checkpoint_correct"][k], 1);
+  const auto& s = j["runs"][0]["summary"];
+  EXPECT_DOUBLE_EQ(s["top1_accuracy"].get<double>(), 1.0);
+  EXPECT_GT(s["mean_p_truth"].get<double>(), 0.8);
+  EXPECT_LT(s["brier"].get<double>(), 0.1);
+  EXPECT_EQ(s["per_action"][0]["action"], kPickSponge);
+  EXPECT_DOUBLE_EQ(s["per_action"][0]["precision"].get<double>(), 1.0);
+}
+
+TEST_F(EvalCli, AMislabelledTraceIsCertainlyWrongAndTheConfusionSaysWithWhat) {
+  const std::string wrong = down_onto_sponge("wrong.ndjson", kPickCup, 50);
+  auto j = run_json({wrong});
+  const auto& m = j["runs"][0]["metrics"];
+  EXPECT_EQ(m["samples"], 50);
+  EXPECT_EQ(m["top1_correct"], 0);
+  EXPECT_EQ(m["intention_correct"], 0);
+  EXPECT_EQ(m["time_to_first"][0], -1.0);  // never
+  const auto& row = m["confusion"][kPickCup];
+  const std::uint64_t as_sponge = row.value(kPickSponge, 0);
+  const std::uint64_t uncertain = row.value("uncertain", 0);
+  EXPECT_EQ(as_sponge + uncertain, 50u) << row.dump();
+  EXPECT_GT(as_sponge, 40u) << row.dump();
+  EXPECT_LT(j["runs"][0]["summary"]["mean_p_truth"].get<double>(), 0.1);
+  EXPECT_GT(j["runs"][0]["summary"]["log_loss"].get<double>(), 2.0);
+}
+
+TEST_F(EvalCli, AnInfeasibleLabelGetsProbabilityZeroAndBrierAboveOne) {
+  // Nothing is held, so place is not feasible: p(truth) = 0 and the Brier sum gets its
+  // indicator term (0 - 1)^2 = 1 on top of sum p^2.
+  const std::string t = down_onto_sponge("infeasible.ndjson", "place sponge1 table1 jaco", 20);
+  auto j = run_json({t});
+  const auto& m = j["runs"][0]["metrics"];
+  EXPECT_EQ(m["sum_p_truth"], 0.0);
+  EXPECT_GT(m["sum_brier"].get<double>() / 20.0, 1.0);
+  EXPECT_NEAR(m["sum_log_loss"].get<double>() / 20.0, -std::log(1e-6), 1e-9);
+}
+
+TEST_F(EvalCli, MinAccuracyFailsOnlyBelowTheBar) {
+  const std::string right = down_onto_sponge("right.ndjson", kPickSponge, 30);
+  const std::string wrong = down_onto_sponge("wrong.ndjson", kPickCup, 30);
+  ProcessResult ok = mdesc({"eval", kDomain, kWorld, right, "--min-accuracy", "0.9"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  ProcessResult bad = mdesc({"eval", kDomain, kWorld, wrong, "--min-accuracy", "0.5"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("below --min-accuracy"), std::string::npos) << bad.err;
+  // Half right, half wrong: 50% passes 0.5 and fails 0.51.
+  EXPECT_EQ(mdesc({"eval", kDomain, kWorld, right, wrong, "--min-accuracy", "0.5"}).exit_code, 0);
+  EXPECT_EQ(mdesc({"eval", kDomain, kWorld, right, wrong, "--min-accuracy", "0.51"}).exit_code, 1);
+}
+
+TEST_F(EvalCli, MergedShardsEqualOneRunOverAllTracesByteForByte) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 40, 5);
+  const std::string b = down_onto_sponge("b.ndjson", kPickCup, 30);
+  const std::string c = down_onto_sponge("c.ndjson", kPickSponge, 25);
+  for (const std::string format : {"json", "text", "csv"}) {
+    ProcessResult whole = mdesc({"eval", "--recognizer", "all", "--format", format, kDomain, kWorld, a, b, c});
+    ASSERT_EQ(whole.exit_code, 0) << whole.err;
+    std::vector<std::string> shards;
+    for (const auto& part : std::vector<std::vector<std::string>>{{a}, {b, c}}) {
+      std::vector<std::string> args{"eval", "--recognizer", "all", "--format", "json", kDomain, kWorld};
+      args.insert(args.end(), part.begin(), part.end());
+      ProcessResult r = mdesc(args);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      shards.push_back((dir_ / fmt_name(std::to_string(shards.size()) + ".json")).string());
+      write_text(shards.back(), r.out);
+    }
+    ProcessResult merged = mdesc({"eval", "--format", format, "--merge", shards[0], shards[1]});
+    ASSERT_EQ(merged.exit_code, 0) << merged.err;
+    EXPECT_EQ(merged.out, whole.out) << format;
+  }
+}
+
+TEST_F(EvalCli, MergeRefusesOutputsOfOtherRunsAndBrokenFiles) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 20);
+  ProcessResult bayes = mdesc({"eval", "--format", "json", kDomain, kWorld, a});
+  ProcessResult all = mdesc({"eval", "--format", "json", "--recognizer", "all", kDomain, kWorld, a});
+  write_text(dir_ / "bayes.json", bayes.out);
+  write_text(dir_ / "all.json", all.out);
+  write_text(dir_ / "broken.json", "{\"mdesc_eval\":1,\"swept\":[],\"runs\":[{}]}");
+  ProcessResult r = mdesc({"eval", "--merge", (dir_ / "bayes.json").string(), (dir_ / "all.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("other runs"), std::string::npos) << r.err;
+  r = mdesc({"eval", "--merge", (dir_ / "broken.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/runs/0"), std::string::npos) << r.err;
+}
+
+TEST_F(EvalCli, RecognizerAllComparesTheThreeOnTheSameSamples) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 30);
+  auto j = run_json({"--recognizer", "all", a});
+  ASSERT_EQ(j["runs"].size(), 3u);
+  EXPECT_EQ(j["runs"][0]["recognizer"], "bayes");
+  EXPECT_EQ(j["runs"][1]["recognizer"], "argmax");
+  EXPECT_EQ(j["runs"][2]["recognizer"], "maxent");
+  for (const auto& run : j["runs"]) EXPECT_EQ(run["metrics"]["samples"], 30);
+}
+
+TEST_F(EvalCli, ASweepHasOneRowPerCombinationInOrder) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 30);
+  const std::string b = down_onto_sponge("b.ndjson", kPickCup, 30);
+  ProcessResult r = mdesc({"eval", "--format", "csv", "--param", "beta=4,16", "--param", "tau=0.25,1",
+                           kDomain, kWorld, a, b});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("recognizer,beta,tau,trace,samples,", 0), 0u) << line;
+  std::vector<std::string> totals;
+  std::set<std::string> log_losses;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    ASSERT_GE(f.size(), 18u) << line;
+    if (f[3] != "*") continue;
+    totals.push_back(f[0] + " " + f[1] + " " + f[2]);
+    log_losses.insert(f[18]);
+  }
+  EXPECT_EQ(totals, (std::vector<std::string>{"bayes 4 0.25", "bayes 4 1", "bayes 16 0.25", "bayes 16 1"}));
+  EXPECT_EQ(log_losses.size(), 4u) << "every combination should score differently";
+  EXPECT_EQ(mdesc({"eval", "--param", "betta=1", kDomain, kWorld, a}).exit_code, 2);
+  EXPECT_EQ(mdesc({"eval", "--param", "tau=0,1", kDomain, kWorld, a}).exit_code, 2);
+}
+
+TEST_F(EvalCli, JobsDoNotChangeTheResult) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 40);
+  const std::string b = down_onto_sponge("b.ndjson", kPickCup, 30);
+  ProcessResult one = mdesc({"eval", "--format", "json", kDomain, kWorld, a, b, a, b});
+  ProcessResult two = mdesc({"eval", "--format", "json", "-j", "3", kDomain, kWorld, a, b, a, b});
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+}
+
+TEST_F(EvalCli, PlotWritesTheConfusionAndForOneTraceTheTimeline) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 40);
+  const fs::path svg = dir_ / "plot.svg";
+  ProcessResult r = mdesc({"eval", kDomain, kWorld, a, "--plot", svg.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto confusion = read_text(svg);
+  auto timeline = read_text(dir_ / "plot-timeline.svg");
+  ASSERT_TRUE(confusion && timeline);
+  EXPECT_EQ(confusion->rfind("<svg", 0), 0u);
+  EXPECT_NE(confusion->find(kPickSponge), std::string::npos);
+  EXPECT_NE(timeline->find(kPickSponge), std::string::npos);
+}
+
+TEST_F(EvalCli, BadInputsAreUsageErrorsNamingThePlace) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 5);
+  write_text(dir_ / "typo.ndjson", "{\"t\": 0, \"position\": [0.3,0,0.4], \"linear\": [0,0,0], \"label\": \"pick spong1 table1 jaco\"}\n");
+  ProcessResult r = mdesc({"eval", kDomain, kWorld, (dir_ / "typo.ndjson").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("typo.ndjson:1: error: label:"), std::string::npos) << r.err;
+  EXPECT_EQ(mdesc({"eval", kDomain}).exit_code, 2);
+  EXPECT_EQ(mdesc({"eval", kDomain, kWorld, a, "--merge", a}).exit_code, 2);
+}
+
+// ---- simulate
+
+std::vector<std::string> simulate_args(const std::string& seed) {
+  return {"simulate", kDomain, kWorld, "--action", kPickSponge, "--action", "place sponge1 table1 jaco",
+          "--action", kPickCup, "--style", "auto", "--style", "auto", "--style", "above", "--seed", seed};
+}
+
+TEST(SimulateCli, TheSameSeedGivesTheSameBytesAndAnotherSeedOthers) {
+  ProcessResult a = mdesc(simulate_args("7"));
+  ProcessResult b = mdesc(simulate_args("7"));
+  ProcessResult c = mdesc(simulate_args("8"));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, c.out);
+}
+
+TEST(SimulateCli, LabelsPrecedeEachActionAndACommitFollowsIt) {
+  ProcessResult r = mdesc(simulate_args("3"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);
+  auto header = nlohmann::json::parse(line);
+  EXPECT_EQ(header["mdesc_trace"], 1);
+  EXPECT_EQ(header["period"], 0.01);
+  std::vector<std::string> events;  // "label X", "commit X", "objects"
+  double last_t = -1;
+  std::size_t samples = 0;
+  while (std::getline(in, line)) {
+    auto j = nlohmann::json::parse(line);
+    ASSERT_GE(j["t"].get<double>(), last_t) << line;
+    last_t = j["t"].get<double>();
+    if (j.contains("position")) {
+      ++samples;
+      for (double v : j["linear"]) EXPECT_LE(std::abs(v), 0.2 + 1e-12) << "beyond full scale: " << line;
+    }
+    if (j.contains("label")) events.push_back(j["label"].is_null() ? "label null" : "label " + j["label"].get<std::string>());
+    if (j.contains("commit")) events.push_back("commit " + j["commit"].get<std::string>());
+    if (j.contains("objects")) events.push_back("objects");
+  }
+  EXPECT_GT(samples, 200u);
+  EXPECT_EQ(events, (std::vector<std::string>{
+                        "label null", "label " + kPickSponge, "commit " + kPickSponge, "label null",
+                        "label place sponge1 table1 jaco", "commit place sponge1 table1 jaco", "objects",
+                        "label null", "label " + kPickCup, "commit " + kPickCup}));
+}
+
+TEST(SimulateCli, TheTraceReplaysAndIsMostlyRecognized) {
+  // A steady operator (--noise 0) picking the sponge: the recognizer should get most of it.
+  ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", kPickSponge, "--noise", "0", "-o",
+                             (fs::temp_directory_path() / "mdesc-sim-steady.ndjson").string()});
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  ProcessResult r = mdesc({"eval", kDomain, kWorld, (fs::temp_directory_path() / "mdesc-sim-steady.ndjson").string(),
+                           "--min-accuracy", "0.6"});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  fs::remove(fs::temp_directory_path() / "mdesc-sim-steady.ndjson");
+}
+
+TEST(SimulateCli, AnInapplicableActionOrBadStyleIsAnInputError) {
+  ProcessResult r = mdesc({"simulate", kDomain, kWorld, "--action", "place sponge1 table1 jaco"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not applicable in the initial state"), std::string::npos) << r.err;
+  EXPECT_EQ(mdesc({"simulate", kDomain, kWorld, "--action", kPickCup, "--style", "below"}).exit_code, 2);
+  EXPECT_EQ(mdesc({"simulate", kDomain, kWorld, "--action", "pick mug1 table1 jaco"}).exit_code, 2);
+}
+
+TEST(StudyScripts, TheStudyIsReproducibleAndItsEvalScriptRuns) {
+  const fs::path out = fs::temp_directory_path() / "mdesc-study-test";
+  fs::remove_all(out);
+  ProcessOptions o;
+  o.cwd = source_dir();
+  o.env = {{"MDESC", mdesc_binary().string()}, {"NO_COLOR", "1"}, {"TERM", "dumb"}};
+  o.timeout = std::chrono::milliseconds(120000);
+  ProcessResult make = run_process(
+      {"/bin/sh", "examples/kitchen/make-study.sh", out.string(), (out / "demo.ndjson").string()}, o);
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  EXPECT_EQ(read_text(out / "demo.ndjson"), read_text(source_dir() / "examples/kitchen/pick-sponge.trace.ndjson"))
+      << "examples/kitchen/pick-sponge.trace.ndjson differs from what make-study.sh generates";
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(source_dir() / "examples/kitchen/study")) {
+    ++files;
+    EXPECT_EQ(read_text(out / e.path().filename()), read_text(e.path()))
+        << e.path() << " differs from what make-study.sh generates";
+  }
+  EXPECT_GE(files, 10u);
+  fs::remove_all(out);
+  ProcessResult eval = run_process({"/bin/sh", "examples/kitchen/eval-study.sh"}, o);
+  EXPECT_EQ(eval.exit_code, 0) << eval.err;
+  for (const char* r : {"bayes", "argmax", "maxent", "Confusion"})
+    EXPECT_NE(eval.out.find(r), std::string::npos) << r << "\n" << eval.out;
+}
+
+}  // namespace
+}  // namespace mdesc::testing
