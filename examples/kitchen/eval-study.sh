@@ -1,11 +1,17 @@
 #!/bin/sh
 # The README's "How well does it recognize?" table: the three recognizers side by side on the
 # bundled study (examples/kitchen/make-study.sh made it). Extra arguments go to mdesc eval,
-# e.g. --format json, or --recognizer bayes --param beta=4,8,16 for a sweep.
+# e.g. --format json, or --recognizer bayes --param beta=4,8,16 for a sweep (a --recognizer
+# of the caller replaces 'all').
 #
 # Usage: examples/kitchen/eval-study.sh [EVAL_OPTION...]   (MDESC=path/to/mdesc)
 set -eu
 cd "$(dirname "$0")/../.."
 mdesc=${MDESC:-build/bin/mdesc}
+recognizer="--recognizer all"
+for a in "$@"; do
+  case $a in --recognizer*) recognizer="" ;; esac  # the caller chose one
+done
+# shellcheck disable=SC2086  # $recognizer is zero or two words
 exec "$mdesc" eval domains/kitchen.pddl examples/kitchen/kitchen.world.json \
-  examples/kitchen/study/*.trace.ndjson --recognizer all "$@"
+  examples/kitchen/study/*.trace.ndjson $recognizer "$@"
