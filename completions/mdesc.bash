@@ -21,12 +21,12 @@ _mdesc() {
   local cmd="" start=1 i n skip
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
-      lint|ground|score|explain|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
+      lint|ground|score|explain|eval|simulate|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
     esac
   done
   case "$cmd" in
     "")
-      COMPREPLY=($(compgen -W 'lint ground score explain live schema help -h --help --version' -- "$cur"))
+      COMPREPLY=($(compgen -W 'lint ground score explain eval simulate live schema help -h --help --version' -- "$cur"))
       ;;
     lint)
       case "$prev" in
@@ -160,6 +160,89 @@ _mdesc() {
         2) : ;;
       esac
       ;;
+    eval)
+      case "$prev" in
+        --recognizer) COMPREPLY=($(compgen -W 'bayes argmax maxent all' -- "$cur")); return ;;
+        --beta) :; return ;;
+        --tau) :; return ;;
+        --maxent-beta) :; return ;;
+        --maxent-tau) :; return ;;
+        --threshold) :; return ;;
+        --lambda) :; return ;;
+        --d0) :; return ;;
+        --eps-v) :; return ;;
+        --eps-w) :; return ;;
+        --eps-d) :; return ;;
+        --max-gap) :; return ;;
+        --param) :; return ;;
+        --min-accuracy) :; return ;;
+        --format) :; return ;;
+        --plot) _mdesc_files svg; return ;;
+        --merge) _mdesc_files json; return ;;
+        -j|--jobs) :; return ;;
+        --geometry) :; return ;;
+        --color) :; return ;;
+      esac
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) _mdesc_files pddl ;;
+        1) _mdesc_files json pddl ;;
+        *) _mdesc_files ndjson csv ;;
+      esac
+      ;;
+    simulate)
+      case "$prev" in
+        --action) :; return ;;
+        --style) COMPREPLY=($(compgen -W 'auto above side' -- "$cur")); return ;;
+        --seed) :; return ;;
+        -o|--output) _mdesc_files ndjson; return ;;
+        --rate) :; return ;;
+        --max-speed) :; return ;;
+        --noise) :; return ;;
+        --heading-noise) :; return ;;
+        --reaim-min) :; return ;;
+        --reaim-max) :; return ;;
+        --pause-rate) :; return ;;
+        --pause-max) :; return ;;
+        --hesitation) :; return ;;
+        --dead-zone) :; return ;;
+        --levels) :; return ;;
+        --crosstalk) :; return ;;
+        --full-scale) :; return ;;
+        --full-scale-angular) :; return ;;
+        --geometry) :; return ;;
+        --color) :; return ;;
+      esac
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help --action --style --seed -o --output --rate --max-speed --noise --heading-noise --reaim-min --reaim-max --pause-rate --pause-max --hesitation --dead-zone --levels --crosstalk --full-scale --full-scale-angular --geometry --color' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          --action|--style|--seed|-o|--output|--rate|--max-speed|--noise|--heading-noise|--reaim-min|--reaim-max|--pause-rate|--pause-max|--hesitation|--dead-zone|--levels|--crosstalk|--full-scale|--full-scale-angular|--geometry|--color) skip=1 ;;
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) _mdesc_files pddl ;;
+        1) _mdesc_files json pddl ;;
+      esac
+      ;;
     live)
       case "$prev" in
         --input) :; return ;;
@@ -244,7 +327,7 @@ _mdesc() {
         esac
       done
       case $n in
-        0) COMPREPLY=($(compgen -W 'lint ground score explain live schema help' -- "$cur")) ;;
+        0) COMPREPLY=($(compgen -W 'lint ground score explain eval simulate live schema help' -- "$cur")) ;;
       esac
       ;;
   esac
