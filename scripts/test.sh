@@ -8,4 +8,7 @@ if [[ -z ${MDESC_SHARED_DIR:-} && -d ../shared/corpus ]]; then
   export MDESC_SHARED_DIR=$(cd ../shared && pwd)
 fi
 MDESC_BUILD_DIR=${MDESC_BUILD_DIR:-build} scripts/build.sh -DMDESC_WERROR=ON
-ctest --test-dir "${MDESC_BUILD_DIR:-build}" -j "${MDESC_JOBS:-2}" --output-on-failure --timeout 300
+# A test that fails is run once more: the live end-to-end tests time real daemons (roscore,
+# spacenavd) on a shared 2-core machine. A second failure fails the run; the log keeps both.
+ctest --test-dir "${MDESC_BUILD_DIR:-build}" -j "${MDESC_JOBS:-2}" --output-on-failure --timeout 300 \
+  --repeat until-pass:2

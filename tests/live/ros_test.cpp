@@ -511,9 +511,17 @@ TEST(LiveRosEndToEnd, MdescLiveDrivesTheArmAt100HzAndSigintStops) {
   live.signal(SIGINT);
   const auto st = live.reap(10s);
   ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 130) << log();
+  // The driver logs what it received on its own schedule: wait (bounded) until the zeros
+  // that were sent before mdesc exited show up in its log.
+  auto zero_after_sigint = [&](const Received& r) { return r.ns >= sigint_ns && r.zero(); };
+  testing::wait_until(
+      [&] {
+        auto d = read_driver_log(w.dir() / "driver.log");
+        return std::any_of(d.commands.begin(), d.commands.end(), zero_after_sigint);
+      },
+      3s, 20ms);
   driven = read_driver_log(w.dir() / "driver.log");
-  const auto first_zero = std::find_if(driven.commands.begin(), driven.commands.end(),
-                                       [&](const Received& r) { return r.ns >= sigint_ns && r.zero(); });
+  const auto first_zero = std::find_if(driven.commands.begin(), driven.commands.end(), zero_after_sigint);
   ASSERT_NE(first_zero, driven.commands.end());
   EXPECT_LT(secs(first_zero->ns - sigint_ns), 0.05);
   expect_only_zeros_from(driven, first_zero->ns);
