@@ -21,11 +21,15 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(fmt REQUIRED)
 
+include(cmake/MdescFuzz.cmake)
 include(cmake/MdescWarnings.cmake)
 include(cmake/MdescModule.cmake)
 include(GNUInstallDirs)
 
 add_subdirectory(src)
+if(MDESC_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(MDESC_BUILD_TESTS)
   enable_testing()

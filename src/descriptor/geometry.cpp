@@ -13,6 +13,10 @@ template <class... F>
 struct Overload : F... {
   using F::operator()...;
 };
+// Written out for clang 14 (the fuzz build), which lacks class template argument deduction
+// for aggregates.
+template <class... F>
+Overload(F...) -> Overload<F...>;
 
 // v / max|v_i|: same direction, components in [-1, 1], so squared norms cannot overflow or
 // underflow to zero. False when v is zero or not finite.

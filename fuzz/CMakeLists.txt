@@ -1,0 +1,17 @@
+# libFuzzer harnesses (MDESC_FUZZ=ON, clang). Run them with fuzz/run.sh, which also builds the
+# seed corpora. A new harness: fuzz_NAME.cpp, one mdesc_add_fuzzer() line, one entry in run.sh.
+get_property(_mdesc_modules GLOBAL PROPERTY MDESC_MODULES)
+
+function(mdesc_add_fuzzer name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${_mdesc_modules} nlohmann_json::nlohmann_json
+                        mdesc_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+endfunction()
+
+mdesc_add_fuzzer(fuzz_pddl fuzz_pddl.cpp)
+mdesc_add_fuzzer(fuzz_trace_ndjson fuzz_trace.cpp)
+mdesc_add_fuzzer(fuzz_trace_csv fuzz_trace.cpp MDESC_FUZZ_TRACE_CSV)

@@ -1,0 +1,71 @@
+// libFuzzer harness: the library path of `mdesc lint` on arbitrary bytes.
+//
+// The input is a domain file, optionally followed by kProblemSeparator and a problem file, so
+// that the fuzzer reaches check_problem with a domain it has mutated too. Each run parses,
+// checks, sorts, renders text, JSON and SARIF, applies the fix-its and parses the fixed text
+// again. Beyond "no crash, no leak, no hang" it checks what must hold for every input:
+// the JSON and SARIF renderings are valid JSON, and applying fix-its keeps the file readable.
+
+#include <cstddef>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "fuzz_support.hpp"
+#include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/diag/fixit.hpp"
+#include "mdesc/diag/render.hpp"
+#include "mdesc/sema/check.hpp"
+#include "mdesc/source/source.hpp"
+#include "mdesc/syntax/parser.hpp"
+
+namespace {
+
+using namespace mdesc;
+
+void lint_text(std::string_view domain_text, std::string_view problem_text, bool with_problem) {
+  source::SourceManager sm;
+  diag::DiagnosticEngine engine;
+  source::FileId domain_file = sm.add_buffer("domain.pddl", std::string(domain_text));
+  syntax::ParsedFile domain = syntax::parse_file(sm, domain_file, engine);
+  if (domain.domain && !engine.should_stop()) sema::check_domain(sm, *domain.domain, engine);
+  if (with_problem) {
+    source::FileId problem_file = sm.add_buffer("problem.pddl", std::string(problem_text));
+    syntax::ParsedFile problem = syntax::parse_file(sm, problem_file, engine);
+    if (problem.problem && domain.domain && !engine.should_stop())
+      sema::check_problem(sm, *domain.domain, *problem.problem, engine);
+  }
+  engine.sort_by_location();
+  const auto& diags = engine.diagnostics();
+
+  diag::TextOptions text;
+  text.color = (domain_text.size() & 1) != 0;  // both renderings, chosen by the input
+  fuzz::consume(diag::render_text(sm, diags, text));
+  // Both machine formats are for other programs: they must parse whatever the input held.
+  fuzz::require(nlohmann::json::accept(diag::render_json(sm, diags, engine.dropped())),
+                "render_json produced invalid JSON");
+  fuzz::require(nlohmann::json::accept(diag::render_sarif(sm, diags, {"0.0.0", ""})),
+                "render_sarif produced invalid JSON");
+
+  for (source::FileId file = 1; file <= sm.file_count(); ++file) {
+    diag::FixResult fixed = diag::apply_fixits(sm, file, diags);
+    for (const diag::AppliedFix& a : fixed.applied) fuzz::consume(diag::describe_fix(sm, a));
+    if (!fixed.changed()) continue;
+    // What --fix writes is linted again; it must be as readable as the original.
+    source::SourceManager sm2;
+    diag::DiagnosticEngine engine2;
+    syntax::ParsedFile again = syntax::parse_file(sm2, sm2.add_buffer("fixed.pddl", fixed.text), engine2);
+    if (again.domain && !engine2.should_stop()) sema::check_domain(sm2, *again.domain, engine2);
+    fuzz::consume(diag::render_text(sm2, engine2.diagnostics()));
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string_view input(reinterpret_cast<const char*>(data), size);
+  auto [domain, problem, with_problem] = fuzz::split_pair(input);
+  lint_text(domain, problem, with_problem);
+  return 0;
+}

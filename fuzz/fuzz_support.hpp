@@ -1,0 +1,43 @@
+#pragma once
+// What the fuzz harnesses share: splitting one input into two files, and the checks that turn
+// a broken property into a crash that libFuzzer reports and saves.
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+namespace mdesc::fuzz {
+
+/// Separates the two files of a two-file input (domain + problem, domain + world). It starts
+/// with ';' so that, seen from the first file, it is a PDDL comment; run.sh writes seeds with
+/// the same text.
+inline constexpr std::string_view kPairSeparator = "\n;;@mdesc-fuzz-next-file\n";
+
+struct InputPair {
+  std::string_view first;
+  std::string_view second;
+  bool has_second = false;
+};
+
+/// The input up to the first separator, and what follows it (if any).
+inline InputPair split_pair(std::string_view input) {
+  std::size_t at = input.find(kPairSeparator);
+  if (at == std::string_view::npos) return {input, {}, false};
+  return {input.substr(0, at), input.substr(at + kPairSeparator.size()), true};
+}
+
+/// Aborts (a finding) when a property of the output does not hold.
+inline void require(bool ok, const char* what) {
+  if (ok) return;
+  std::fprintf(stderr, "mdesc fuzz: property violated: %s\n", what);
+  std::abort();
+}
+
+/// Keeps the optimiser from dropping work whose result is otherwise unused.
+inline void consume(const std::string& s) {
+  static volatile std::size_t sink = 0;
+  sink = sink + s.size();
+}
+
+}  // namespace mdesc::fuzz

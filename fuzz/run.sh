@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (MDESC_FUZZ=ON, clang, ASan + UBSan) and runs each one in
+# turn for SECONDS (default 60), with a 1 s timeout per input and leak detection on.
+#
+#   fuzz/run.sh [SECONDS] [HARNESS...]      e.g. fuzz/run.sh 600 fuzz_pddl
+#
+# Seed corpora are made at run time (nothing is copied into the repository) from domains/,
+# examples/, tests/diagnostics/, fuzz/seeds/ and, when MDESC_SHARED_DIR (or ../shared) is
+# there, the IPC corpus. What the fuzzer adds is kept in $build/corpus/HARNESS/work and reused
+# by the next run; crashing, leaking or slow inputs go to $build/findings/HARNESS/.
+# Prints one line per harness (executions, exec/s, findings); exits 1 if any harness found
+# something.
+#
+# A new harness: fuzz/fuzz_NAME.cpp, a mdesc_add_fuzzer() line in fuzz/CMakeLists.txt, and a
+# seeds_NAME function plus an entry in `harnesses` below.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+seconds=${1:-60}
+shift || true
+build=${MDESC_FUZZ_BUILD_DIR:-build-fuzz}
+sep=$'\n;;@mdesc-fuzz-next-file\n'  # fuzz/fuzz_support.hpp kPairSeparator
+if [[ -z ${MDESC_SHARED_DIR:-} && -d ../shared/corpus ]]; then MDESC_SHARED_DIR=$(cd ../shared && pwd); fi
+ipc=${MDESC_SHARED_DIR:+$MDESC_SHARED_DIR/corpus/ipc}
+
+# name:dictionary:max_len (bytes; larger seeds are cut by libFuzzer, not dropped)
+harnesses=(
+  "fuzz_pddl:pddl.dict:16384"
+  "fuzz_world:world.dict:16384"
+  "fuzz_trace_ndjson:trace_ndjson.dict:4096"
+  "fuzz_trace_csv:trace_csv.dict:4096"
+)
+
+clang=$(command -v clang++ || command -v clang++-14 || true)
+[[ -n $clang ]] || { echo "fuzz/run.sh: needs clang++ (scripts/deps.sh fuzz installs it)" >&2; exit 2; }
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$clang" \
+  -DMDESC_FUZZ=ON -DMDESC_BUILD_TESTS=OFF -DMDESC_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+
+# ---- seed corpora (one file per seed, named by content hash so reruns do not duplicate) ----
+put_seed() {  # put_seed DIR < content
+  local tmp; tmp=$(mktemp)
+  cat >"$tmp"
+  mv "$tmp" "$1/$(sha1sum "$tmp" | cut -c1-16)"
+}
+pddl_files() {
+  find domains examples tests/diagnostics tests/cli -name '*.pddl' 2>/dev/null | sort
+  [[ -n $ipc && -d $ipc ]] && find "$ipc" -name '*.pddl' | sort
+  return 0
+}
+seeds_fuzz_pddl() {
+  local dir=$1 f d p
+  while read -r f; do put_seed "$dir" <"$f"; done < <(pddl_files)
+  # Domain + problem pairs, so that check_problem runs: each IPC domain with its problems.
+  if [[ -n $ipc && -d $ipc ]]; then
+    for d in "$ipc"/*/domain.pddl; do
+      for p in "$(dirname "$d")"/*.pddl; do
+        [[ $p == "$d" ]] && continue
+        { cat "$d"; printf '%s' "$sep"; cat "$p"; } | put_seed "$dir"
+      done
+    done
+  fi
+  for p in examples/*/*.problem.pddl; do
+    [[ -f $p ]] || continue
+    { cat domains/"$(basename "$(dirname "$p")")".pddl; printf '%s' "$sep"; cat "$p"; } | put_seed "$dir"
+  done
+}
+seeds_fuzz_world() {
+  local dir=$1 w d
+  for w in examples/*/*.json tests/cli/*/*.json; do
+    [[ -f $w ]] || continue
+    d=domains/$(basename "$(dirname "$w")").pddl
+    [[ -f $d ]] || d=domains/kitchen.pddl
+    { cat "$d"; printf '%s' "$sep"; cat "$w"; } | put_seed "$dir"
+    put_seed "$dir" <"$w"
+  done
+}
+seeds_traces() {  # seeds_traces DIR PATTERN...
+  local dir=$1 f; shift
+  for f in "$@"; do [[ -f $f ]] && put_seed "$dir" <"$f"; done
+  return 0
+}
+seeds_fuzz_trace_ndjson() {
+  seeds_traces "$1" fuzz/seeds/*.ndjson examples/*/*.ndjson examples/*/*.jsonl tests/*/*.ndjson tests/cli/*/*.ndjson
+}
+seeds_fuzz_trace_csv() {
+  seeds_traces "$1" fuzz/seeds/*.csv examples/*/*.csv tests/*/*.csv tests/cli/*/*.csv
+}
+
+# ---- run ---------------------------------------------------------------------------------
+wanted=("$@")
+status=0
+summary=()
+for entry in "${harnesses[@]}"; do
+  IFS=: read -r name dict max_len <<<"$entry"
+  if ((${#wanted[@]})) && [[ " ${wanted[*]} " != *" $name "* ]]; then continue; fi
+  if ! grep -q "mdesc_add_fuzzer($name " fuzz/CMakeLists.txt; then
+    echo "fuzz/run.sh: $name is not built yet (no world reader?); skipped" >&2
+    continue
+  fi
+  cmake --build "$build" -j "${MDESC_JOBS:-2}" --target "$name"
+  corpus=$build/corpus/$name
+  findings=$build/findings/$name
+  rm -rf "$corpus/seed"
+  mkdir -p "$corpus/seed" "$corpus/work" "$findings"
+  "seeds_$name" "$corpus/seed"
+  log=$build/$name.log
+  echo "fuzz/run.sh: $name for ${seconds}s ($(ls "$corpus/seed" | wc -l) seeds, $(ls "$corpus/work" | wc -l) in the working corpus)" >&2
+  rc=0
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    "$build/fuzz/$name" -max_total_time="$seconds" -timeout=1 -detect_leaks=1 -rss_limit_mb=2048 \
+    -max_len="$max_len" -dict="fuzz/$dict" -artifact_prefix="$findings/" -print_final_stats=1 \
+    -use_value_profile=1 "$corpus/work" "$corpus/seed" >"$log" 2>&1 || rc=$?
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
+  found=$(find "$findings" -type f | wc -l)
+  result="clean"
+  if ((rc != 0)); then
+    result="FOUND (exit $rc): $(grep -m1 -E 'ERROR: |SUMMARY: |property violated' "$log" || echo "see $log")"
+    status=1
+  elif ((found)); then
+    result="clean this run; $found earlier finding(s) in $findings"
+  fi
+  summary+=("$(printf '%-20s %12s execs %8s exec/s %6s MB  %s' "$name" "${execs:-?}" "${rate:-?}" "${rss:-?}" "$result")")
+done
+printf '%s\n' "${summary[@]}"
+exit $status
