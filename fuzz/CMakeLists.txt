@@ -13,5 +13,6 @@ function(mdesc_add_fuzzer name source)
 endfunction()
 
 mdesc_add_fuzzer(fuzz_pddl fuzz_pddl.cpp)
+mdesc_add_fuzzer(fuzz_world fuzz_world.cpp)
 mdesc_add_fuzzer(fuzz_trace_ndjson fuzz_trace.cpp)
 mdesc_add_fuzzer(fuzz_trace_csv fuzz_trace.cpp MDESC_FUZZ_TRACE_CSV)

@@ -63,9 +63,14 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::string_view input(reinterpret_cast<const char*>(data), size);
-  auto [domain, problem, with_problem] = fuzz::split_pair(input);
+void mdesc::fuzz::one_pddl_input(std::string_view input) {
+  auto [domain, problem, with_problem] = split_pair(input);
   lint_text(domain, problem, with_problem);
+}
+
+#ifndef MDESC_FUZZ_REPLAY
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  mdesc::fuzz::one_pddl_input(std::string_view(reinterpret_cast<const char*>(data), size));
   return 0;
 }
+#endif

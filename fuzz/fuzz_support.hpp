@@ -4,8 +4,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "mdesc/trace/reader.hpp"
 
 namespace mdesc::fuzz {
 
@@ -27,11 +30,16 @@ inline InputPair split_pair(std::string_view input) {
   return {input.substr(0, at), input.substr(at + kPairSeparator.size()), true};
 }
 
-/// Aborts (a finding) when a property of the output does not hold.
+/// A broken property: aborts under libFuzzer (a finding it saves); throws when the harness is
+/// replayed inside the test suite (MDESC_FUZZ_REPLAY, tests/fuzz/), so that a test fails.
 inline void require(bool ok, const char* what) {
   if (ok) return;
+#ifdef MDESC_FUZZ_REPLAY
+  throw std::runtime_error(std::string("property violated: ") + what);
+#else
   std::fprintf(stderr, "mdesc fuzz: property violated: %s\n", what);
   std::abort();
+#endif
 }
 
 /// Keeps the optimiser from dropping work whose result is otherwise unused.
@@ -39,5 +47,11 @@ inline void consume(const std::string& s) {
   static volatile std::size_t sink = 0;
   sink = sink + s.size();
 }
+
+// One input through each harness (fuzz/fuzz_*.cpp). libFuzzer's entry points call these; so
+// does the regression replay in tests/fuzz/.
+void one_pddl_input(std::string_view input);
+void one_world_input(std::string_view input);
+void one_trace_input(std::string_view input, trace::TraceFormat format);
 
 }  // namespace mdesc::fuzz

@@ -1,5 +1,5 @@
-// libFuzzer harness: a trace reader (NDJSON or CSV, chosen at build time by
-// MDESC_FUZZ_TRACE_CSV) on arbitrary bytes, reading every line to the end as a validator does.
+// libFuzzer harness: a trace reader (NDJSON, or CSV when built with MDESC_FUZZ_TRACE_CSV) on
+// arbitrary bytes, reading every line to the end as a validator does.
 //
 // Properties checked for every input, beyond "no crash, no leak, no hang":
 // - next() consumes input: the number of calls is bounded by the number of lines;
@@ -25,12 +25,6 @@ namespace {
 
 using namespace mdesc;
 using nlohmann::json;
-
-#ifdef MDESC_FUZZ_TRACE_CSV
-constexpr trace::TraceFormat kFormat = trace::TraceFormat::kCsv;
-#else
-constexpr trace::TraceFormat kFormat = trace::TraceFormat::kNdjson;
-#endif
 
 bool finite(const Eigen::MatrixBase<Eigen::Vector3d>& v) { return v.allFinite(); }
 
@@ -85,7 +79,7 @@ std::vector<trace::TraceRecord> read_all(std::string_view text, trace::TraceForm
 }
 
 void check_record(const trace::TraceRecord& r, const trace::TraceRecord* previous,
-                  double max_gap) {
+                  bool any_sample_before, double max_gap) {
   mdesc::fuzz::require(std::isfinite(r.t) && std::isfinite(r.dt), "non-finite t or dt");
   mdesc::fuzz::require(finite(r.position_W) && finite(r.linear_W), "non-finite sample");
   mdesc::fuzz::require(!r.angular_W || finite(*r.angular_W), "non-finite angular");
@@ -96,7 +90,9 @@ void check_record(const trace::TraceRecord& r, const trace::TraceRecord* previou
   }
   mdesc::fuzz::require(!previous || r.t >= previous->t, "accepted records out of time order");
   mdesc::fuzz::require(r.dt >= 0.0, "negative dt");
-  mdesc::fuzz::require(r.gap == (r.has_sample && r.dt > max_gap) || !r.has_sample,
+  // The first sample's dt is the header's period: no gap whatever its length.
+  const bool first_sample = r.has_sample && !any_sample_before;
+  mdesc::fuzz::require(!r.has_sample || first_sample ? !r.gap : r.gap == (r.dt > max_gap),
                        "gap disagrees with dt");
   mdesc::fuzz::require(r.has_sample || r.label_change != trace::LabelChange::kNone || r.event ||
                            r.commit || !r.objects.empty(),
@@ -105,8 +101,8 @@ void check_record(const trace::TraceRecord& r, const trace::TraceRecord* previou
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::string_view text(reinterpret_cast<const char*>(data), size);
+void mdesc::fuzz::one_trace_input(std::string_view text, trace::TraceFormat format) {
+  const std::size_t size = text.size();
   trace::TraceReaderOptions options;
   // Option variants chosen by the input's length, so the corpus covers each of them.
   if (size % 3 == 0) options.unknown_keys = trace::UnknownKeys::kIgnore;
@@ -121,9 +117,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   std::optional<trace::TraceHeader> header;
   std::size_t errors = 0;
-  std::vector<trace::TraceRecord> records = read_all(text, kFormat, options, header, errors);
-  for (std::size_t i = 0; i < records.size(); ++i)
-    check_record(records[i], i ? &records[i - 1] : nullptr, max_gap);
+  std::vector<trace::TraceRecord> records = read_all(text, format, options, header, errors);
+  bool any_sample = false;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    check_record(records[i], i ? &records[i - 1] : nullptr, any_sample, max_gap);
+    any_sample = any_sample || records[i].has_sample;
+  }
 
   // Round trip through the writer: the same records, in the same order, without errors.
   std::ostringstream written;
@@ -149,5 +148,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     mdesc::fuzz::require(std::abs(records[i].dt - again[i].dt) <= 1e-9 * std::max(1.0, std::abs(records[i].dt)),
                          "round trip changed dt");
   }
+}
+
+#ifndef MDESC_FUZZ_REPLAY
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+#ifdef MDESC_FUZZ_TRACE_CSV
+  constexpr auto kFormat = mdesc::trace::TraceFormat::kCsv;
+#else
+  constexpr auto kFormat = mdesc::trace::TraceFormat::kNdjson;
+#endif
+  mdesc::fuzz::one_trace_input(std::string_view(reinterpret_cast<const char*>(data), size), kFormat);
   return 0;
 }
+#endif

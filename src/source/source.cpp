@@ -4,10 +4,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <iostream>
-#include <iterator>
 #include <stdexcept>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace mdesc::source {
 
@@ -44,7 +43,22 @@ FileId SourceManager::add_buffer(std::string name, std::string text) {
 ReadResult SourceManager::read_file(const std::string& path) {
   ReadResult r;
   if (path == "-") {
-    std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+    // Straight from descriptor 0, not through std::cin, whose buffer throws std::ios_failure
+    // on a read error (a closed standard input): every error must become a ReadResult.
+    std::string text;
+    char buf[1 << 16];
+    for (;;) {
+      const ssize_t n = ::read(0, buf, sizeof buf);
+      if (n > 0) {
+        text.append(buf, static_cast<std::size_t>(n));
+        continue;
+      }
+      if (n == 0) break;
+      if (errno == EINTR) continue;
+      r.error = ReadError::kIo;
+      r.message = errno == EBADF ? "standard input is closed" : std::strerror(errno);
+      return r;
+    }
     r.file = add_buffer("<stdin>", std::move(text));
     return r;
   }

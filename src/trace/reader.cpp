@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -91,16 +92,25 @@ TraceReader::TraceReader(std::istream& in, TraceFormat f, TraceReaderOptions opt
 bool TraceReader::read_line() {
   line_.clear();
   too_long_ = false;
+  if (read_failed_) return false;  // reported once; then the trace ends
   std::streambuf* buf = in_.rdbuf();
   using Traits = std::char_traits<char>;
-  int c = buf ? buf->sbumpc() : Traits::eof();
-  if (c == Traits::eof()) return false;
-  ++line_no_;
-  for (; c != Traits::eof() && c != '\n'; c = buf->sbumpc()) {
-    if (line_.size() < opt_.max_line_bytes)
-      line_.push_back(static_cast<char>(c));
-    else
-      too_long_ = true;  // keep consuming to the newline, store nothing more
+  // A file stream's buffer throws std::ios_failure when read() fails (EISDIR, EIO, EBADF):
+  // that is an I/O error of the trace, reported like any other, not an exception.
+  try {
+    int c = buf ? buf->sbumpc() : Traits::eof();
+    if (c == Traits::eof()) return false;
+    ++line_no_;
+    for (; c != Traits::eof() && c != '\n'; c = buf->sbumpc()) {
+      if (line_.size() < opt_.max_line_bytes)
+        line_.push_back(static_cast<char>(c));
+      else
+        too_long_ = true;  // keep consuming to the newline, store nothing more
+    }
+  } catch (const std::ios_base::failure&) {
+    read_failed_ = true;
+    read_error_ = fmt::format("cannot read the trace: {}", errno ? std::strerror(errno) : "read error");
+    return true;
   }
   if (!line_.empty() && line_.back() == '\r') line_.pop_back();
   // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first line's text.
@@ -157,6 +167,32 @@ std::optional<Eigen::Quaterniond> unit_quaternion(const double q[4], std::string
   return Eigen::Quaterniond(q[3] / n, q[0] / n, q[1] / n, q[2] / n);
 }
 
+// Offset of the first byte of `s` that is not part of well-formed UTF-8 (RFC 3629: no
+// overlong forms, no surrogates, nothing above U+10FFFF); nullopt when all of it is.
+std::optional<std::size_t> invalid_utf8_at(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    if (b < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (b >= 0xC2 && b <= 0xDF) len = 2;
+    else if (b >= 0xE0 && b <= 0xEF) len = 3, lo = b == 0xE0 ? 0xA0 : 0x80, hi = b == 0xED ? 0x9F : 0xBF;
+    else if (b >= 0xF0 && b <= 0xF4) len = 4, lo = b == 0xF0 ? 0x90 : 0x80, hi = b == 0xF4 ? 0x8F : 0xBF;
+    else return i;
+    if (i + len > s.size()) return i;
+    for (std::size_t k = 1; k < len; ++k) {
+      const auto c = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (c < lo || c > hi) : (c < 0x80 || c > 0xBF)) return i;
+    }
+    i += len;
+  }
+  return std::nullopt;
+}
+
 std::optional<EventKind> parse_event(std::string_view s) {
   if (s == "grasp") return EventKind::kGrasp;
   if (s == "release") return EventKind::kRelease;
@@ -177,6 +213,7 @@ class NdjsonReader final : public TraceReader {
   ReadStatus next(TraceRecord& r) override {
     for (;;) {
       if (!read_line()) return ReadStatus::kEnd;
+      if (read_failed_) return fail(TraceErrorKind::kIo, 0, "", read_error_);
       if (too_long_)
         return fail(TraceErrorKind::kLineTooLong, 0, "",
                     fmt::format("the line is longer than {} bytes", opt_.max_line_bytes));
@@ -467,7 +504,7 @@ class CsvReader final : public TraceReader {
     for (;;) {
       if (!read_line()) {
         // Even an empty CSV trace has its header row (formats.md: "Header row required").
-        if (!have_header_ && !header_error_reported_) {
+        if (!have_header_ && !header_error_reported_ && !read_failed_) {
           header_error_reported_ = true;
           return fail(TraceErrorKind::kCsvHeader, 0, "",
                       "a CSV trace needs a header row (t,x,y,z,vx,vy,vz,...)");
@@ -477,6 +514,7 @@ class CsvReader final : public TraceReader {
       if (too_long_)
         return fail(TraceErrorKind::kLineTooLong, 0, "",
                     fmt::format("the line is longer than {} bytes", opt_.max_line_bytes));
+      if (read_failed_) return fail(TraceErrorKind::kIo, 0, "", read_error_);
       if (blank(line_)) continue;
       if (!split()) return ReadStatus::kError;
       if (!have_header_) {
@@ -673,6 +711,17 @@ class CsvReader final : public TraceReader {
         }
       }
     }
+    // Actions are text: the NDJSON writer (and every JSON output) needs them as UTF-8.
+    for (int col : {kLabel, kCommit}) {
+      const Cell* c = cell(col);
+      if (!c) continue;
+      if (const auto at = invalid_utf8_at(c->text)) {
+        fail(TraceErrorKind::kBadValue, c->column, std::string(kColumns[col]),
+             fmt::format("{}: byte 0x{:02X} is not valid UTF-8 text", kColumns[col],
+                         static_cast<unsigned char>(c->text[*at])));
+        return false;
+      }
+    }
     if (const Cell* l = cell(kLabel)) {
       if (l->text == "null") {
         r.label_change = LabelChange::kNull;
@@ -737,6 +786,12 @@ OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
   OpenedTrace out;
   std::istream* in = &std::cin;
   if (path != "-") {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+      out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
+                             fmt::format("cannot open {}: is a directory", path)};
+      return out;
+    }
     auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
     if (!*file) {
       out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",

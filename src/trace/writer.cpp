@@ -30,7 +30,11 @@ void put_array(std::string& out, const double* v, int n) {
   out += ']';
 }
 
-void put_string(std::string& out, const std::string& s) { out += nlohmann::json(s).dump(); }
+// Invalid UTF-8 (which the readers reject, but a caller may build a record from anything)
+// becomes U+FFFD instead of an exception out of a writer that reports errors as values.
+void put_string(std::string& out, const std::string& s) {
+  out += nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 }  // namespace
 
@@ -80,7 +84,7 @@ std::string format_record(const TraceRecord& r) {
     nlohmann::json objects = nlohmann::json::object();
     for (const auto& u : r.objects)
       objects[u.object][u.attribute] = descriptor::attribute_to_json(u.value);
-    out += ",\"objects\":" + objects.dump();
+    out += ",\"objects\":" + objects.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   }
   out += '}';
   return out;

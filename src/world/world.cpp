@@ -383,6 +383,8 @@ class Validator {
 };
 
 bool looks_like_json(std::string_view text) {
+  // A UTF-8 byte-order mark (editors on Windows write one) is skipped, as the JSON parser does.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   for (char c : text) {
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r') continue;
     return c == '{' || c == '[';

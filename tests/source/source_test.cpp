@@ -1,6 +1,7 @@
 #include "mdesc/source/source.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace mdesc::source {
 namespace {
@@ -25,6 +26,20 @@ TEST(SourceManager, ReadFileReportsMissingAndDirectories) {
   EXPECT_EQ(missing.error, ReadError::kNotFound);
   auto dir = sm.read_file("/tmp");
   EXPECT_EQ(dir.error, ReadError::kIsDirectory);
+}
+
+TEST(SourceManager, ClosedStandardInputIsAReadErrorNotAnException) {
+  // Found by tests/badinput (`mdesc lint - <&-`): std::cin threw std::ios_failure.
+  const int saved = ::dup(0);
+  ASSERT_GE(saved, 0);
+  ::close(0);
+  SourceManager sm;
+  ReadResult r;
+  EXPECT_NO_THROW(r = sm.read_file("-"));
+  ::dup2(saved, 0);
+  ::close(saved);
+  EXPECT_EQ(r.error, ReadError::kIo);
+  EXPECT_EQ(r.message, "standard input is closed");
 }
 
 TEST(SourceRange, JoinCoversBoth) {

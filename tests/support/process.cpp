@@ -87,7 +87,10 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
   }
   if (pid == 0) {
     if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(127);
-    ::dup2(in.fd(), 0);
+    if (options.close_stdin)
+      ::close(0);
+    else
+      ::dup2(in.fd(), 0);
     ::dup2(out.fd(), 1);
     ::dup2(err.fd(), 2);
     ::execve(args[0], args.data(), envp.data());

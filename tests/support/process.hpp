@@ -23,6 +23,7 @@ struct ProcessOptions {
   std::string stdin_text;                       ///< fed on standard input (then EOF)
   std::map<std::string, std::string> env;       ///< set on top of the inherited environment
   std::chrono::milliseconds timeout{20000};     ///< killed (SIGKILL) after this
+  bool close_stdin = false;                     ///< start with fd 0 closed (stdin_text unused)
 };
 
 /// Runs `argv[0]` (a path, not searched in PATH) with `argv`. Never throws for the child's

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -421,6 +422,28 @@ TEST(CsvReader, EveryValidationErrorWithItsLine) {
   for (const Case& c : cases) expect_error(c, TraceFormat::kCsv);
 }
 
+TEST(CsvReader, ActionCellsMustBeUtf8) {
+  // Found by fuzz/fuzz_trace_csv (tests/fuzz/regressions/fuzz_trace_csv/): a label byte 0xF8
+  // was accepted and then made the NDJSON writer throw.
+  using K = TraceErrorKind;
+  const std::string h = "t,x,y,z,vx,vy,vz,label,commit\n";
+  const Case cases[] = {
+      {"bad label byte", h + "0,,,,,,,\xf8,\n", 2, 9, K::kBadValue,
+       "label: byte 0xF8 is not valid UTF-8 text"},
+      {"truncated sequence", h + "0,,,,,,,caf\xc3,\n", 2, 9, K::kBadValue,
+       "label: byte 0xC3 is not valid UTF-8 text"},
+      {"overlong slash", h + "0,,,,,,,,a\xc0\xaf\n", 2, 10, K::kBadValue,
+       "commit: byte 0xC0 is not valid UTF-8 text"},
+      {"surrogate", h + "0,,,,,,,,\xed\xa0\x80\n", 2, 10, K::kBadValue,
+       "commit: byte 0xED is not valid UTF-8 text"},
+  };
+  for (const Case& c : cases) expect_error(c, TraceFormat::kCsv);
+  const ReadAll ok = read_all(h + "0,,,,,,,pour caf\xc3\xa9 \xf0\x9f\x8d\xb5,\n", TraceFormat::kCsv);
+  ASSERT_FALSE(ok.error) << ok.error->message;
+  ASSERT_EQ(ok.records.size(), 1u);
+  EXPECT_EQ(ok.records[0].label, "pour caf\xc3\xa9 \xf0\x9f\x8d\xb5");
+}
+
 TEST(FormatDetection, ByExtensionAndContent) {
   EXPECT_EQ(format_from_extension("a/run.trace.ndjson"), TraceFormat::kNdjson);
   EXPECT_EQ(format_from_extension("run.JSONL"), TraceFormat::kNdjson);
@@ -456,6 +479,51 @@ TEST(OpenTrace, FilesByExtensionOrContentAndMissingFiles) {
   EXPECT_EQ(t.error.kind, TraceErrorKind::kIo);
   EXPECT_TRUE(t.error.message.starts_with("cannot open ")) << t.error.message;
   std::filesystem::remove_all(dir);
+}
+
+TEST(OpenTrace, ADirectoryIsAnIoErrorNotAnException) {
+  // A directory opens as an ifstream on Linux; its first read throws std::ios_failure.
+  const auto dir = std::filesystem::temp_directory_path() / "mdesc_trace_dir.trace.ndjson";
+  std::filesystem::create_directories(dir);
+  OpenedTrace t = open_trace(dir.string());
+  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(t.reader);
+  EXPECT_EQ(t.error.kind, TraceErrorKind::kIo);
+  EXPECT_NE(t.error.message.find("is a directory"), std::string::npos) << t.error.message;
+}
+
+/// A stream buffer that hands out `good` bytes and then fails as a file buffer does on EIO.
+class FailingBuf : public std::streambuf {
+ public:
+  explicit FailingBuf(std::string good) : good_(std::move(good)) {
+    setg(good_.data(), good_.data(), good_.data() + good_.size());
+  }
+
+ protected:
+  int_type underflow() override {
+    errno = EIO;
+    throw std::ios_base::failure("basic_filebuf::underflow error reading the file");
+  }
+
+ private:
+  std::string good_;
+};
+
+TEST(TraceReader, AFailingStreamIsAnIoErrorThenTheEnd) {
+  for (TraceFormat f : {TraceFormat::kNdjson, TraceFormat::kCsv}) {
+    FailingBuf buf(f == TraceFormat::kCsv ? "t,x,y,z,vx,vy,vz\n0,0,0,0,0,0,0\n"
+                                          : "{\"t\": 0, \"label\": \"a\"}\n");
+    std::istream in(&buf);
+    auto reader = make_reader(in, f);
+    TraceRecord r;
+    EXPECT_EQ(reader->next(r), ReadStatus::kRecord) << format_name(f);
+    ReadStatus s{};
+    EXPECT_NO_THROW(s = reader->next(r)) << format_name(f);
+    ASSERT_EQ(s, ReadStatus::kError) << format_name(f);
+    EXPECT_EQ(reader->error().kind, TraceErrorKind::kIo);
+    EXPECT_EQ(reader->error().message, "cannot read the trace: Input/output error");
+    EXPECT_EQ(reader->next(r), ReadStatus::kEnd) << format_name(f);
+  }
 }
 
 TEST(TraceError, RendersFileLineColumn) {

@@ -15,6 +15,19 @@
 namespace mdesc::trace {
 namespace {
 
+TEST(TraceWriter, InvalidUtf8BecomesAReplacementCharacterNotAnException) {
+  TraceRecord r;
+  r.t = 1;
+  r.label_change = LabelChange::kAction;
+  r.label = "pick \xf8";
+  r.commit = "\xc3";
+  std::string line;
+  ASSERT_NO_THROW(line = format_record(r));
+  const nlohmann::json j = nlohmann::json::parse(line);
+  EXPECT_EQ(j["label"], "pick \xef\xbf\xbd");
+  EXPECT_EQ(j["commit"], "\xef\xbf\xbd");
+}
+
 TEST(TraceWriter, FormatsSamplesExactly) {
   TraceRecord r;
   r.t = 0.01;

@@ -417,6 +417,24 @@ TEST(WorldExamples, KitchenWorldAndProblemAreValidAndAgree) {
                                       "(pick sponge1 table1 jaco)"}));
 }
 
+TEST(WorldLoad, ByteOrderMarkKeepsAJsonWorldJson) {
+  // Found by tests/badinput: with a UTF-8 BOM in front, a JSON world was parsed as PDDL.
+  const auto root = source_dir();
+  const auto text = read_text(root / "examples/kitchen/kitchen.world.json");
+  ASSERT_TRUE(text);
+  const auto path = std::filesystem::temp_directory_path() / "mdesc-world-bom.world.json";
+  ASSERT_TRUE(write_text(path, "\xEF\xBB\xBF" + *text));
+  source::SourceManager sm;
+  diag::DiagnosticEngine diags;
+  auto loaded = world::load_world(sm, path.string(), "", diags);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(loaded.world);
+  EXPECT_FALSE(loaded.world->problem) << "read as a PDDL problem";
+  EXPECT_EQ(loaded.world->objects.size(), 6u);
+  EXPECT_TRUE(diags.diagnostics().empty()) << diag::render_text(sm, diags.diagnostics());
+  EXPECT_FALSE(world::has_errors(loaded.issues));
+}
+
 TEST(WorldSchema, ReaderAndSchemaKnowTheSameKeys) {
   const auto text = read_text(source_dir() / "schemas" / "world.schema.json");
   ASSERT_TRUE(text);

@@ -122,7 +122,7 @@ class TraceReader {
   TraceReader(std::istream& in, TraceFormat f, TraceReaderOptions opt);
   /// Reads one physical line (without \n or \r\n) into line_; false at the end. A line over
   /// max_line_bytes is consumed to its end and reported through error_ (returns true,
-  /// sets too_long_).
+  /// sets too_long_). A failing stream sets read_failed_ the same way.
   bool read_line();
   /// Shared checks once a record is parsed: time order, dt and gap. False on error.
   bool finish(TraceRecord& r);
@@ -133,6 +133,10 @@ class TraceReader {
   TraceReaderOptions opt_;
   std::string line_;
   bool too_long_ = false;
+  /// The stream failed (a read error: EIO, a closed descriptor). read_line() then returns true
+  /// once with this set, for next() to report as kIo, and false (the end) after that.
+  bool read_failed_ = false;
+  std::string read_error_;
   std::size_t line_no_ = 0;
   std::optional<TraceHeader> header_;
   TraceError error_;

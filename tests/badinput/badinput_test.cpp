@@ -1,0 +1,322 @@
+// Bad input against the built binary, for every subcommand (docs/hardening.md).
+//
+// Two tables: kCommands, one row per way of calling a subcommand with its file arguments as
+// slots ({domain}, {world}, ...), and the bad inputs of each kind of file (bad_inputs()). Every
+// bad input is put in every slot of its kind, the other slots holding good files, and the run
+// must end as the input deserves:
+//   - rejected: exit 2 (or the row's findings code, 1 for lint, when the file was read but is
+//     wrong), a message on stderr that names the file and, for a file that was read, a line
+//     ("FILE:LINE"), and nothing on stdout that claims success;
+//   - accepted (CRLF line ends, a UTF-8 byte-order mark): the exit code and stdout of the run
+//     with the good file;
+// and always: no signal, no hang (a timeout), no "nan" or "inf" in any output unless the input
+// itself holds that word, no sanitizer report.
+// A new subcommand is one more row; a new kind of file is one more Kind with its good file and
+// its own bad inputs.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <regex>
+#include <string>
+#include <sstream>
+#include <vector>
+
+#include "commands.hpp"
+#include "support/files.hpp"
+#include "support/paths.hpp"
+#include "support/process.hpp"
+
+namespace mdesc::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class Kind { kDomain, kProblem, kWorld, kGeometry, kTraceNdjson, kTraceCsv };
+
+struct KindInfo {
+  const char* slot;       ///< how rows name it: "{domain}"
+  const char* file_name;  ///< the bad file's name (its extension picks the format)
+  const char* good;       ///< a good file of this kind, relative to the repository
+  bool json;              ///< a JSON text (nesting is '[' instead of '(')
+};
+
+const std::map<Kind, KindInfo>& kinds() {
+  static const std::map<Kind, KindInfo> k = {
+      {Kind::kDomain, {"{domain}", "domain.pddl", "domains/kitchen.pddl", false}},
+      {Kind::kProblem, {"{problem}", "problem.pddl", "examples/kitchen/kitchen.problem.pddl", false}},
+      {Kind::kWorld, {"{world}", "world.json", "examples/kitchen/kitchen.world.json", true}},
+      {Kind::kGeometry, {"{geometry}", "geometry.json", "examples/kitchen/kitchen.geometry.json", true}},
+      {Kind::kTraceNdjson, {"{trace}", "run.trace.ndjson", "fuzz/seeds/basic.trace.ndjson", true}},
+      {Kind::kTraceCsv, {"{csv-trace}", "run.trace.csv", "fuzz/seeds/basic.trace.csv", false}},
+  };
+  return k;
+}
+
+/// One way of calling a subcommand. `args` hold slots that the test fills with files.
+struct Command {
+  const char* name;
+  std::vector<std::string> args;
+  int findings_exit;  ///< exit code when a file was read but is wrong: 1 for lint, else 2
+};
+
+// Every subcommand that reads files, with each kind of file it reads. `schema` reads none:
+// its row checks a closed standard input and a bad argument only.
+const std::vector<Command> kCommands = {
+    {"lint", {"lint", "{domain}"}, 1},
+    {"lint_problem", {"lint", "{domain}", "{problem}"}, 1},
+    // lint --world: add {"lint_world", {"lint", "{domain}", "--world", "{world}"}, 1} once
+    // lint reads worlds (it answers "world files are not supported yet" today).
+    {"ground", {"ground", "{domain}", "{world}"}, 2},
+    {"ground_problem", {"ground", "{domain}", "{problem}", "--geometry", "{geometry}"}, 2},
+    {"ground_count", {"ground", "--count", "--reachable", "{domain}", "{world}"}, 2},
+    {"schema", {"schema", "world"}, 2},
+};
+
+enum class Expect {
+  kRejectUnread,  ///< cannot be read: exit 2, the message names the path
+  kRejectKind,    ///< the wrong kind of file (a problem for a domain): the message names it
+  kRejectRead,    ///< read but wrong: the message names FILE:LINE
+  kAccept,        ///< as good as the good file
+};
+
+/// A bad input: the file's bytes, or a path that is not a readable file.
+struct BadInput {
+  std::string name;
+  Expect expect = Expect::kRejectRead;
+  std::string bytes;
+  enum class Special { kNone, kMissing, kDirectory, kClosedStdin } special = Special::kNone;
+};
+
+std::string good_text(Kind kind) {
+  std::optional<std::string> t = read_text(source_dir() / kinds().at(kind).good);
+  return t.value_or("");
+}
+
+std::string garbage(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::string s(n, '\0');
+  for (char& c : s) c = static_cast<char>(rng() & 0xFF);
+  return s;
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size())
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+/// Three NUL bytes after the first token of `text` (outside any comment, where PDDL allows
+/// anything): "(define", a JSON '{', a CSV header row.
+std::string with_nul_bytes(std::string text) {
+  std::size_t at = text.find("(define");
+  if (at != std::string::npos) at += 7;
+  if (at == std::string::npos && (at = text.find('{')) != std::string::npos) at += 1;
+  if (at == std::string::npos && (at = text.find('\n')) != std::string::npos) at += 1;
+  if (at == std::string::npos) at = 0;
+  return text.insert(at, std::string(3, '\0'));
+}
+
+std::string utf16le(const std::string& ascii) {
+  std::string out = "\xFF\xFE";
+  for (char c : ascii) out += std::string{c, '\0'};
+  return out;
+}
+
+std::vector<BadInput> bad_inputs(Kind kind) {
+  using S = BadInput::Special;
+  const KindInfo& info = kinds().at(kind);
+  const std::string good = good_text(kind);
+  const char open = info.json ? '[' : '(', close = info.json ? ']' : ')';
+  std::vector<BadInput> v = {
+      {"missing", Expect::kRejectUnread, "", S::kMissing},
+      {"directory", Expect::kRejectUnread, "", S::kDirectory},
+      {"empty", Expect::kRejectRead, ""},
+      {"truncated", Expect::kRejectRead, good.substr(0, good.size() / 2)},
+      {"garbage", Expect::kRejectRead, garbage(4096, 7)},
+      {"nul_bytes", Expect::kRejectRead, with_nul_bytes(good)},
+      {"nested_open", Expect::kRejectRead, std::string(200000, open)},
+      {"nested_balanced", Expect::kRejectRead,
+       std::string(200000, open) + std::string(200000, close)},
+      {"utf16", Expect::kRejectRead, utf16le(good)},
+      {"crlf", Expect::kAccept, replace_all(good, "\n", "\r\n")},
+  };
+  if (kind != Kind::kTraceCsv) v.push_back({"bom", Expect::kAccept, "\xEF\xBB\xBF" + good});
+  // Huge tokens: a 4 MiB name where the format has one, in a place that makes it an error.
+  const std::string huge(4u << 20, 'a');
+  switch (kind) {
+    case Kind::kDomain:
+      v.push_back({"huge_token", Expect::kRejectRead, replace_all(good, "(free ?m)", "(" + huge + " ?m)")});
+      v.push_back({"problem_instead", Expect::kRejectKind, good_text(Kind::kProblem)});
+      v.push_back({"only_comment", Expect::kRejectRead, "; nothing here\n"});
+      break;
+    case Kind::kProblem:
+      v.push_back({"huge_token", Expect::kRejectRead, replace_all(good, "(free jaco)", "(" + huge + " jaco)")});
+      v.push_back({"domain_instead", Expect::kRejectKind, good_text(Kind::kDomain)});
+      break;
+    case Kind::kWorld:
+    case Kind::kGeometry:
+      v.push_back({"huge_token", Expect::kRejectRead, replace_all(good, "\"table1\"", "\"" + huge + "\"")});
+      v.push_back({"array_instead", Expect::kRejectRead, "[]"});
+      v.push_back({"wrong_types", Expect::kRejectRead, "{\"objects\": 5, \"init\": {}}"});
+      v.push_back({"number_overflow", Expect::kRejectRead, replace_all(good, "0.20", "1e999")});
+      v.push_back({"nan_literal", Expect::kRejectRead, replace_all(good, "0.20", "NaN")});
+      v.push_back({"domain_instead", Expect::kRejectRead, good_text(Kind::kDomain)});
+      break;
+    case Kind::kTraceNdjson:
+      v.push_back({"huge_token", Expect::kRejectRead, "{\"t\": 0, \"label\": \"" + huge + "\"}\n"});
+      v.push_back({"number_overflow", Expect::kRejectRead, replace_all(good, "0.2,", "1e999,")});
+      break;
+    case Kind::kTraceCsv:
+      v.push_back({"huge_token", Expect::kRejectRead, "t,x,y,z,vx,vy,vz,label\n0,,,,,,," + huge + "\n"});
+      v.push_back({"number_overflow", Expect::kRejectRead, replace_all(good, "0.2,", "1e999,")});
+      break;
+  }
+  v.push_back({"stdin_closed", Expect::kRejectUnread, "", S::kClosedStdin});
+  return v;
+}
+
+/// A word "nan", "inf" or "infinity" (any case, optionally signed) standing alone.
+bool has_non_finite(const std::string& text) {
+  static const std::regex re(R"((^|[^A-Za-z0-9_])[-+]?(nan|inf|infinity)([^A-Za-z0-9_]|$))",
+                             std::regex::icase);
+  return std::regex_search(text, re);
+}
+
+struct Case {
+  const Command* command;
+  std::size_t slot;  ///< index into command->args
+  Kind kind;
+  BadInput input;
+  std::string label;
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.label; }
+
+std::vector<Case> all_cases() {
+  std::vector<Case> cases;
+  for (const Command& c : kCommands) {
+    bool any_slot = false;
+    for (std::size_t i = 0; i < c.args.size(); ++i)
+      for (const auto& [kind, info] : kinds()) {
+        if (c.args[i] != info.slot) continue;
+        any_slot = true;
+        for (BadInput& b : bad_inputs(kind)) {
+          std::string label = std::string(c.name) + "_" + std::string(info.slot + 1, std::strlen(info.slot) - 2) + "_" + b.name;
+          std::replace(label.begin(), label.end(), '-', '_');
+          cases.push_back({&c, i, kind, std::move(b), std::move(label)});
+        }
+      }
+    if (!any_slot) {  // no file argument: a closed stdin must not matter
+      BadInput b{"stdin_closed", Expect::kAccept, "", BadInput::Special::kClosedStdin};
+      cases.push_back({&c, c.args.size(), Kind::kDomain, b, std::string(c.name) + "_stdin_closed"});
+    }
+  }
+  return cases;
+}
+
+/// Runs `args` with every slot filled with its good file, except `override_slot`.
+ProcessResult run(const Command& c, std::size_t override_slot, const std::string& override_arg,
+                  bool close_stdin) {
+  std::vector<std::string> argv{mdesc_binary().string()};
+  for (std::size_t i = 0; i < c.args.size(); ++i) {
+    if (i == override_slot) {
+      argv.push_back(override_arg);
+      continue;
+    }
+    std::string a = c.args[i];
+    for (const auto& [kind, info] : kinds())
+      if (a == info.slot) a = (source_dir() / info.good).string();
+    argv.push_back(a);
+  }
+  ProcessOptions o;
+  o.cwd = source_dir();
+  o.env = {{"NO_COLOR", "1"}, {"TERM", "dumb"}};
+  o.close_stdin = close_stdin;
+  o.timeout = std::chrono::seconds(60);
+  return run_process(argv, o);
+}
+
+const ProcessResult& good_run(const Command& c) {
+  static std::map<const Command*, ProcessResult> cache;
+  auto it = cache.find(&c);
+  if (it == cache.end()) it = cache.emplace(&c, run(c, c.args.size(), "", false)).first;
+  return it->second;
+}
+
+class BadInputTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
+  const Case& c = GetParam();
+  const fs::path dir = fs::temp_directory_path() / ("mdesc-badinput-" + c.label);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / kinds().at(c.kind).file_name;
+  std::string arg = file.string();
+  using S = BadInput::Special;
+  switch (c.input.special) {
+    case S::kNone: ASSERT_TRUE(write_text(file, c.input.bytes)); break;
+    case S::kMissing: break;
+    case S::kDirectory: fs::create_directories(file); break;
+    case S::kClosedStdin: arg = "-"; break;
+  }
+  const bool close_stdin = c.input.special == S::kClosedStdin;
+  const ProcessResult r = run(*c.command, c.slot, arg, close_stdin);
+  fs::remove_all(dir);
+  const std::string both = r.out + r.err;
+  SCOPED_TRACE("stdout:\n" + r.out.substr(0, 2000) + "\nstderr:\n" + r.err.substr(0, 2000));
+
+  EXPECT_FALSE(r.timed_out) << "hung (killed after 60 s)";
+  EXPECT_EQ(r.signal, 0) << "killed by signal " << r.signal;
+  EXPECT_EQ(both.find("Sanitizer"), std::string::npos) << "sanitizer report";
+  EXPECT_EQ(both.find("terminate called"), std::string::npos) << "uncaught exception";
+  if (!has_non_finite(c.input.bytes)) {
+    EXPECT_FALSE(has_non_finite(both)) << "non-finite number in the output";
+  }
+
+  if (c.input.expect == Expect::kAccept) {
+    const ProcessResult& good = good_run(*c.command);
+    EXPECT_EQ(r.exit_code, good.exit_code) << "treated differently from the good file";
+    EXPECT_EQ(r.out, good.out) << "stdout differs from the good file's";
+    return;
+  }
+  // Where the place is named: the path as given.
+  if (c.input.expect == Expect::kRejectUnread || c.input.expect == Expect::kRejectKind) {
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(arg), std::string::npos) << "the message does not name " << arg;
+    return;
+  }
+  const std::string& shown = arg;
+  EXPECT_TRUE(r.exit_code == 2 || r.exit_code == c.command->findings_exit)
+      << "exit " << r.exit_code;
+  const std::regex place(std::regex_replace(shown, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                         R"(:[0-9]+)");
+  EXPECT_TRUE(std::regex_search(r.err, place)) << "the message does not name " << shown << ":LINE";
+}
+
+INSTANTIATE_TEST_SUITE_P(EverySubcommand, BadInputTest, ::testing::ValuesIn(all_cases()),
+                         [](const ::testing::TestParamInfo<Case>& p) { return p.param.label; });
+
+TEST(BadInputTable, CoversEverySubcommand) {
+  // Every visible subcommand but `help` needs a row: a new subcommand fails here until added.
+  std::ostringstream out, err;
+  cli::RunState state{cli::Io{out, err}};
+  auto app = cli::make_app(state);
+  std::size_t seen = 0;
+  for (const CLI::App* sub : app->get_subcommands({})) {
+    const std::string& name = sub->get_name();
+    if (name == "help" || sub->get_group().empty()) continue;  // hidden: __complete
+    ++seen;
+    EXPECT_TRUE(std::any_of(kCommands.begin(), kCommands.end(),
+                            [&](const Command& c) { return c.args[0] == name; }))
+        << "no bad-input row for subcommand '" << name << "' (tests/badinput/badinput_test.cpp)";
+  }
+  EXPECT_GE(seen, 2u);
+}
+
+}  // namespace
+}  // namespace mdesc::testing
