@@ -30,6 +30,7 @@ add_subdirectory(src)
 if(MDESC_FUZZ)
   add_subdirectory(fuzz)
 endif()
+include(cmake/MdescInstall.cmake)
 
 if(MDESC_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,8 @@ function(mdesc_add_module name)
   target_include_directories(mdesc_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(mdesc_${name} PUBLIC ${M_PUBLIC_DEPS} ${M_DEPS} PRIVATE mdesc_warnings)
+  # The warnings target is for building mdesc only: BUILD_INTERFACE keeps it out of the export.
+  target_link_libraries(mdesc_${name} PUBLIC ${M_PUBLIC_DEPS} ${M_DEPS}
+                        PRIVATE $<BUILD_INTERFACE:mdesc_warnings>)
   set_property(GLOBAL APPEND PROPERTY MDESC_MODULES mdesc_${name})
 endfunction()

@@ -31,6 +31,7 @@ harnesses=(
   "fuzz_trace_csv:trace_csv.dict:4096"
 )
 
+scripts/deps.sh fuzz
 clang=$(command -v clang++ || command -v clang++-14 || true)
 [[ -n $clang ]] || { echo "fuzz/run.sh: needs clang++ (scripts/deps.sh fuzz installs it)" >&2; exit 2; }
 launcher=()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages mdesc needs, by name, only when missing.
-# Usage: scripts/deps.sh [build|test|live]   (each level includes the previous ones)
+# Usage: scripts/deps.sh [build|test|live|fuzz]   (build < test = live; fuzz: build + clang)
 set -euo pipefail
 level=${1:-build}
 pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev)
@@ -13,6 +13,12 @@ if [[ $level == test || $level == live ]]; then
          python3-gencpp python3-rospy python3-geometry-msgs)
   # The docs tests run the completion scripts in each shell and render the man pages.
   pkgs+=(bash zsh fish groff-base)
+  # The package test (tests/install) builds the .deb with CPack, which runs dpkg-shlibdeps.
+  pkgs+=(dpkg-dev file)
+fi
+if [[ $level == fuzz ]]; then
+  # fuzz/run.sh: libFuzzer comes with clang's runtime libraries.
+  pkgs+=(clang-14 libclang-rt-14-dev)
 fi
 if [[ -n ${MDESC_EXTRA_PACKAGES:-} ]]; then
   read -r -a extra <<<"$MDESC_EXTRA_PACKAGES"

@@ -138,6 +138,10 @@ int run_explain(const ExplainOptions& o, Io& io) {
   std::optional<recognize::Engine> engine;
   recognize::Sample sample;
   if (!o.trace.empty()) {
+    if (!std::isfinite(*o.at)) {
+      io.err << "mdesc: error: --at takes a finite time in seconds\n";
+      return kExitInput;
+    }
     StopAt stop(*o.at);
     std::string err;
     TraceRunOptions ro;

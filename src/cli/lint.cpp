@@ -240,8 +240,11 @@ void setup_lint(CLI::App& app, RunState& state) {
                   "no-X: switch warnings X off; error=X: make them errors (X: group, name or code)")
       ->type_name("FLAG")
       ->allow_extra_args(false);
+  // size_t would take "-1" as a huge limit; the check has no description, so that the help
+  // text stays "N".
   sub->add_option("--error-limit", o->error_limit, "Stop reporting after N errors (0: no limit)")
-      ->type_name("N");
+      ->type_name("N")
+      ->check(CLI::Validator(CLI::NonNegativeNumber).description(""));
   sub->add_option("--color", *color, "Colour the text output: auto (on a terminal), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->default_str("auto");

@@ -5,9 +5,12 @@
 namespace mdesc::cli {
 namespace {
 
-// GCC style: "FILE:LINE:COL: error: MESSAGE" (line and column when known).
-std::string located(const std::string& file, const trace::TraceError& e) {
-  if (e.line == 0) return fmt::format("mdesc: error: {}\n", e.message);  // names the file itself
+// GCC style: "FILE:LINE:COL: error: MESSAGE" (line and column when known). Errors of
+// open_trace name the file in their message; the reader's do not, even without a line ("a CSV
+// trace needs a header row").
+std::string located(const std::string& file, const trace::TraceError& e, bool names_file = false) {
+  if (e.line == 0 && names_file) return fmt::format("mdesc: error: {}\n", e.message);
+  if (e.line == 0) return fmt::format("{}: error: {}\n", file, e.message);
   std::string where = file;
   if (e.line) where += fmt::format(":{}", e.line);
   if (e.line && e.column) where += fmt::format(":{}", e.column);
@@ -24,7 +27,7 @@ int run_trace(recognize::Engine& engine, const std::string& path, const TraceRun
   trace::OpenedTrace opened = trace::open_trace(path, ro);
   const std::string shown = path == "-" ? "<stdin>" : path;
   if (!opened.reader) {
-    err += located(shown, opened.error);
+    err += located(shown, opened.error, /*names_file=*/true);
     return kExitInput;
   }
   auto fail = [&](std::size_t line, const std::string& msg) {
@@ -32,10 +35,11 @@ int run_trace(recognize::Engine& engine, const std::string& path, const TraceRun
     return kExitInput;
   };
   trace::TraceRecord r;
-  std::size_t count = 0;
+  std::size_t count = 0, records = 0;
   for (;;) {
     const trace::ReadStatus st = opened.reader->next(r);
     if (st == trace::ReadStatus::kEnd) break;
+    ++records;
     if (st == trace::ReadStatus::kError) {
       err += located(shown, opened.reader->error());
       listener.on_end(engine);
@@ -65,6 +69,12 @@ int run_trace(recognize::Engine& engine, const std::string& path, const TraceRun
     }
     if (listener.done()) break;
     if (run.flush && ++count % 256 == 0 && !run.flush()) return kExitOk;
+  }
+  // An empty file (a recorder that died, a wrong path in a script) is an input error, not
+  // a run with nothing to say (found by tests/badinput).
+  if (records == 0) {
+    err += fmt::format("{}: error: the trace holds no records (is the file empty?)\n", shown);
+    return kExitInput;
   }
   listener.on_end(engine);
   return kExitOk;

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -97,10 +98,12 @@ bool TraceReader::read_line() {
   using Traits = std::char_traits<char>;
   // A file stream's buffer throws std::ios_failure when read() fails (EISDIR, EIO, EBADF):
   // that is an I/O error of the trace, reported like any other, not an exception.
+  bool counted = false;
   try {
     int c = buf ? buf->sbumpc() : Traits::eof();
     if (c == Traits::eof()) return false;
     ++line_no_;
+    counted = true;
     for (; c != Traits::eof() && c != '\n'; c = buf->sbumpc()) {
       if (line_.size() < opt_.max_line_bytes)
         line_.push_back(static_cast<char>(c));
@@ -108,6 +111,7 @@ bool TraceReader::read_line() {
         too_long_ = true;  // keep consuming to the newline, store nothing more
     }
   } catch (const std::ios_base::failure&) {
+    if (!counted) ++line_no_;  // the error is about the line being read
     read_failed_ = true;
     read_error_ = fmt::format("cannot read the trace: {}", errno ? std::strerror(errno) : "read error");
     return true;
@@ -784,6 +788,10 @@ std::unique_ptr<TraceReader> make_reader(std::istream& in, TraceFormat f, TraceR
 OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
                        std::optional<TraceFormat> force) {
   OpenedTrace out;
+  if (path == "-" && ::fcntl(0, F_GETFD) == -1) {
+    out.error = TraceError{TraceErrorKind::kIo, 0, 0, "", "cannot read standard input: it is closed"};
+    return out;
+  }
   std::istream* in = &std::cin;
   if (path != "-") {
     std::error_code ec;

@@ -51,35 +51,68 @@ const std::map<Kind, KindInfo>& kinds() {
       {Kind::kProblem, {"{problem}", "problem.pddl", "examples/kitchen/kitchen.problem.pddl", false}},
       {Kind::kWorld, {"{world}", "world.json", "examples/kitchen/kitchen.world.json", true}},
       {Kind::kGeometry, {"{geometry}", "geometry.json", "examples/kitchen/kitchen.geometry.json", true}},
-      {Kind::kTraceNdjson, {"{trace}", "run.trace.ndjson", "fuzz/seeds/basic.trace.ndjson", true}},
+      {Kind::kTraceNdjson, {"{trace}", "run.trace.ndjson", "examples/kitchen/pick-sponge.trace.ndjson", true}},
       {Kind::kTraceCsv, {"{csv-trace}", "run.trace.csv", "fuzz/seeds/basic.trace.csv", false}},
   };
   return k;
 }
+
+/// Arguments that are wrong in themselves (not a file): exit 2, and stderr names `named`.
+struct BadArgs {
+  const char* name;
+  std::vector<std::string> args;  ///< the whole command line after "mdesc", slots allowed
+  const char* named;              ///< what the message must mention (the option, the value)
+};
 
 /// One way of calling a subcommand. `args` hold slots that the test fills with files.
 struct Command {
   const char* name;
   std::vector<std::string> args;
   int findings_exit;  ///< exit code when a file was read but is wrong: 1 for lint, else 2
+  std::vector<BadArgs> bad_args = {};
 };
+
+const std::string kPick = "pick sponge1 table1 jaco";
 
 // Every subcommand that reads files, with each kind of file it reads. `schema` reads none:
 // its row checks a closed standard input and a bad argument only.
 const std::vector<Command> kCommands = {
-    {"lint", {"lint", "{domain}"}, 1},
+    {"lint", {"lint", "{domain}"}, 1,
+     {{"error_limit_negative", {"lint", "{domain}", "--error-limit", "-1"}, "--error-limit"},
+      {"unknown_warning", {"lint", "{domain}", "-W", "no-nosuch"}, "nosuch"}}},
     {"lint_problem", {"lint", "{domain}", "{problem}"}, 1},
     // lint --world: add {"lint_world", {"lint", "{domain}", "--world", "{world}"}, 1} once
     // lint reads worlds (it answers "world files are not supported yet" today).
-    {"ground", {"ground", "{domain}", "{world}"}, 2},
+    {"ground", {"ground", "{domain}", "{world}"}, 2,
+     {{"unknown_action", {"ground", "{domain}", "{world}", "--action", "pik"}, "pik"},
+      {"bad_format", {"ground", "{domain}", "{world}", "--format", "yaml"}, "--format"}}},
     {"ground_problem", {"ground", "{domain}", "{problem}", "--geometry", "{geometry}"}, 2},
     {"ground_count", {"ground", "--count", "--reachable", "{domain}", "{world}"}, 2},
-    {"schema", {"schema", "world"}, 2},
+    {"schema", {"schema", "world"}, 2, {{"unknown_format", {"schema", "wrld"}, "wrld"}}},
+    {"score", {"score", "{domain}", "{world}", "{trace}"}, 2,
+     {{"beta_nan", {"score", "{domain}", "{world}", "{trace}", "--beta", "nan"}, "--beta"},
+      {"tau_inf", {"score", "{domain}", "{world}", "{trace}", "--tau", "inf"}, "--tau"},
+      {"threshold_nan", {"score", "{domain}", "{world}", "{trace}", "--threshold", "nan"}, "--threshold"},
+      {"lambda_nan", {"score", "{domain}", "{world}", "{trace}", "--lambda", "NaN"}, "--lambda"},
+      {"max_gap_negative", {"score", "{domain}", "{world}", "{trace}", "--max-gap", "-1"}, "--max-gap"},
+      {"jobs_zero", {"score", "{domain}", "{world}", "{trace}", "-j", "0"}, "--jobs"},
+      {"two_stdin", {"score", "{domain}", "{world}", "-", "-"}, "-"}}},
+    {"score_csv", {"score", "{domain}", "{world}", "{csv-trace}", "--summary"}, 2},
+    {"explain", {"explain", "{domain}", "{world}", kPick, "--linear", "0.05", "0.05", "-0.1"}, 2,
+     {{"linear_nan", {"explain", "{domain}", "{world}", kPick, "--linear", "nan", "0", "0"}, "--linear"},
+      {"position_inf", {"explain", "{domain}", "{world}", kPick, "--position", "inf", "0", "0"}, "--position"},
+      {"at_nan", {"explain", "{domain}", "{world}", kPick, "--trace", "{trace}", "--at", "nan"}, "--at"},
+      {"at_inf", {"explain", "{domain}", "{world}", kPick, "--trace", "{trace}", "--at", "inf"}, "--at"},
+      {"unknown_action", {"explain", "{domain}", "{world}", "pik sponge1 table1 jaco"}, "pik"},
+      {"wrong_arity", {"explain", "{domain}", "{world}", "pick sponge1"}, "pick"},
+      {"unknown_object", {"explain", "{domain}", "{world}", "pick spnge1 table1 jaco"}, "spnge1"}}},
+    {"explain_trace",
+     {"explain", "{domain}", "{world}", "place sponge1 table1 jaco", "--trace", "{trace}", "--at", "9.5"}, 2},
 };
 
 enum class Expect {
   kRejectUnread,  ///< cannot be read: exit 2, the message names the path
-  kRejectKind,    ///< the wrong kind of file (a problem for a domain): the message names it
+  kRejectWhole,   ///< wrong as a whole (empty, a problem for a domain): the message names it
   kRejectRead,    ///< read but wrong: the message names FILE:LINE
   kAccept,        ///< as good as the good file
 };
@@ -110,6 +143,13 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
+/// `text` with `line` inserted after its first `n` lines.
+std::string insert_after_line(std::string text, std::size_t n, const std::string& line) {
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < n && at != std::string::npos; ++i) at = text.find('\n', at) + 1;
+  return text.insert(at == std::string::npos ? text.size() : at, line);
+}
+
 /// Three NUL bytes after the first token of `text` (outside any comment, where PDDL allows
 /// anything): "(define", a JSON '{', a CSV header row.
 std::string with_nul_bytes(std::string text) {
@@ -135,7 +175,7 @@ std::vector<BadInput> bad_inputs(Kind kind) {
   std::vector<BadInput> v = {
       {"missing", Expect::kRejectUnread, "", S::kMissing},
       {"directory", Expect::kRejectUnread, "", S::kDirectory},
-      {"empty", Expect::kRejectRead, ""},
+      {"empty", Expect::kRejectWhole, ""},
       {"truncated", Expect::kRejectRead, good.substr(0, good.size() / 2)},
       {"garbage", Expect::kRejectRead, garbage(4096, 7)},
       {"nul_bytes", Expect::kRejectRead, with_nul_bytes(good)},
@@ -151,12 +191,12 @@ std::vector<BadInput> bad_inputs(Kind kind) {
   switch (kind) {
     case Kind::kDomain:
       v.push_back({"huge_token", Expect::kRejectRead, replace_all(good, "(free ?m)", "(" + huge + " ?m)")});
-      v.push_back({"problem_instead", Expect::kRejectKind, good_text(Kind::kProblem)});
+      v.push_back({"problem_instead", Expect::kRejectWhole, good_text(Kind::kProblem)});
       v.push_back({"only_comment", Expect::kRejectRead, "; nothing here\n"});
       break;
     case Kind::kProblem:
       v.push_back({"huge_token", Expect::kRejectRead, replace_all(good, "(free jaco)", "(" + huge + " jaco)")});
-      v.push_back({"domain_instead", Expect::kRejectKind, good_text(Kind::kDomain)});
+      v.push_back({"domain_instead", Expect::kRejectWhole, good_text(Kind::kDomain)});
       break;
     case Kind::kWorld:
     case Kind::kGeometry:
@@ -169,7 +209,8 @@ std::vector<BadInput> bad_inputs(Kind kind) {
       break;
     case Kind::kTraceNdjson:
       v.push_back({"huge_token", Expect::kRejectRead, "{\"t\": 0, \"label\": \"" + huge + "\"}\n"});
-      v.push_back({"number_overflow", Expect::kRejectRead, replace_all(good, "0.2,", "1e999,")});
+      v.push_back({"number_overflow", Expect::kRejectRead, replace_all(good, "[0.3,", "[1e999,")});
+      v.push_back({"time_backwards", Expect::kRejectRead, insert_after_line(good, 20, "{\"t\": 0.001, \"label\": null}\n")});
       break;
     case Kind::kTraceCsv:
       v.push_back({"huge_token", Expect::kRejectRead, "t,x,y,z,vx,vy,vz,label\n0,,,,,,," + huge + "\n"});
@@ -219,16 +260,16 @@ std::vector<Case> all_cases() {
   return cases;
 }
 
-/// Runs `args` with every slot filled with its good file, except `override_slot`.
-ProcessResult run(const Command& c, std::size_t override_slot, const std::string& override_arg,
-                  bool close_stdin) {
+/// Runs mdesc with `args`, every slot filled with its good file, except `override_slot`.
+ProcessResult run(const std::vector<std::string>& args, std::size_t override_slot,
+                  const std::string& override_arg, bool close_stdin) {
   std::vector<std::string> argv{mdesc_binary().string()};
-  for (std::size_t i = 0; i < c.args.size(); ++i) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
     if (i == override_slot) {
       argv.push_back(override_arg);
       continue;
     }
-    std::string a = c.args[i];
+    std::string a = args[i];
     for (const auto& [kind, info] : kinds())
       if (a == info.slot) a = (source_dir() / info.good).string();
     argv.push_back(a);
@@ -239,6 +280,24 @@ ProcessResult run(const Command& c, std::size_t override_slot, const std::string
   o.close_stdin = close_stdin;
   o.timeout = std::chrono::seconds(60);
   return run_process(argv, o);
+}
+
+ProcessResult run(const Command& c, std::size_t override_slot, const std::string& override_arg,
+                  bool close_stdin) {
+  return run(c.args, override_slot, override_arg, close_stdin);
+}
+
+/// What holds for every run, good or bad: no signal, no hang, no sanitizer report, no
+/// non-finite number that the input did not hold itself.
+void expect_sound(const ProcessResult& r, const std::string& input) {
+  const std::string both = r.out + r.err;
+  EXPECT_FALSE(r.timed_out) << "hung (killed after 60 s)";
+  EXPECT_EQ(r.signal, 0) << "killed by signal " << r.signal;
+  EXPECT_EQ(both.find("Sanitizer"), std::string::npos) << "sanitizer report";
+  EXPECT_EQ(both.find("terminate called"), std::string::npos) << "uncaught exception";
+  if (!has_non_finite(input)) {
+    EXPECT_FALSE(has_non_finite(both)) << "non-finite number in the output";
+  }
 }
 
 const ProcessResult& good_run(const Command& c) {
@@ -267,27 +326,28 @@ TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   const bool close_stdin = c.input.special == S::kClosedStdin;
   const ProcessResult r = run(*c.command, c.slot, arg, close_stdin);
   fs::remove_all(dir);
-  const std::string both = r.out + r.err;
   SCOPED_TRACE("stdout:\n" + r.out.substr(0, 2000) + "\nstderr:\n" + r.err.substr(0, 2000));
-
-  EXPECT_FALSE(r.timed_out) << "hung (killed after 60 s)";
-  EXPECT_EQ(r.signal, 0) << "killed by signal " << r.signal;
-  EXPECT_EQ(both.find("Sanitizer"), std::string::npos) << "sanitizer report";
-  EXPECT_EQ(both.find("terminate called"), std::string::npos) << "uncaught exception";
-  if (!has_non_finite(c.input.bytes)) {
-    EXPECT_FALSE(has_non_finite(both)) << "non-finite number in the output";
-  }
+  expect_sound(r, c.input.bytes);
 
   if (c.input.expect == Expect::kAccept) {
     const ProcessResult& good = good_run(*c.command);
     EXPECT_EQ(r.exit_code, good.exit_code) << "treated differently from the good file";
-    EXPECT_EQ(r.out, good.out) << "stdout differs from the good file's";
+    // Outputs that name their input (explain's "domain.pddl:28") name the other path.
+    std::string out = r.out;
+    const std::string good_path = (source_dir() / kinds().at(c.kind).good).string();
+    if (!close_stdin) out = replace_all(out, arg, good_path);
+    EXPECT_EQ(out, good.out) << "stdout differs from the good file's";
     return;
   }
-  // Where the place is named: the path as given.
-  if (c.input.expect == Expect::kRejectUnread || c.input.expect == Expect::kRejectKind) {
+  // Where the place is named: the path as given, or standard input.
+  if (c.input.expect == Expect::kRejectUnread) {
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find(arg), std::string::npos) << "the message does not name " << arg;
+  }
+  if (c.input.expect == Expect::kRejectUnread || c.input.expect == Expect::kRejectWhole) {
+    EXPECT_TRUE(r.exit_code == 2 || r.exit_code == c.command->findings_exit)
+        << "exit " << r.exit_code;
+    const std::string named = close_stdin ? "standard input" : arg;
+    EXPECT_NE(r.err.find(named), std::string::npos) << "the message does not name " << named;
     return;
   }
   const std::string& shown = arg;
@@ -300,6 +360,36 @@ TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
 
 INSTANTIATE_TEST_SUITE_P(EverySubcommand, BadInputTest, ::testing::ValuesIn(all_cases()),
                          [](const ::testing::TestParamInfo<Case>& p) { return p.param.label; });
+
+struct ArgCase {
+  const BadArgs* bad;
+  std::string label;
+};
+
+void PrintTo(const ArgCase& c, std::ostream* os) { *os << c.label; }
+
+std::vector<ArgCase> all_arg_cases() {
+  std::vector<ArgCase> cases;
+  for (const Command& c : kCommands)
+    for (const BadArgs& b : c.bad_args) cases.push_back({&b, std::string(c.name) + "_" + b.name});
+  return cases;
+}
+
+class BadArgsTest : public ::testing::TestWithParam<ArgCase> {};
+
+TEST_P(BadArgsTest, ExitTwoNamingTheArgument) {
+  const BadArgs& b = *GetParam().bad;
+  const ProcessResult r = run(b.args, b.args.size(), "", false);
+  SCOPED_TRACE("stdout:\n" + r.out.substr(0, 2000) + "\nstderr:\n" + r.err.substr(0, 2000));
+  std::string input;
+  for (const std::string& a : b.args) input += a + ' ';
+  expect_sound(r, input);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(b.named), std::string::npos) << "the message does not name " << b.named;
+}
+
+INSTANTIATE_TEST_SUITE_P(EverySubcommand, BadArgsTest, ::testing::ValuesIn(all_arg_cases()),
+                         [](const ::testing::TestParamInfo<ArgCase>& p) { return p.param.label; });
 
 TEST(BadInputTable, CoversEverySubcommand) {
   // Every visible subcommand but `help` needs a row: a new subcommand fails here until added.

@@ -522,6 +522,7 @@ TEST(TraceReader, AFailingStreamIsAnIoErrorThenTheEnd) {
     ASSERT_EQ(s, ReadStatus::kError) << format_name(f);
     EXPECT_EQ(reader->error().kind, TraceErrorKind::kIo);
     EXPECT_EQ(reader->error().message, "cannot read the trace: Input/output error");
+    EXPECT_EQ(reader->error().line, f == TraceFormat::kCsv ? 3u : 2u) << "the line being read";
     EXPECT_EQ(reader->next(r), ReadStatus::kEnd) << format_name(f);
   }
 }

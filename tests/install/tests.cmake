@@ -1,0 +1,13 @@
+# Install and packaging tests (docs/hardening.md): shell scripts run by ctest, not gtest cases.
+# Not in a sanitizer build: its libraries need the sanitizer runtime in every consumer, and the
+# package is made from the Release build.
+if(NOT MDESC_SANITIZE)
+  add_test(NAME Install.PrefixHasEveryPartAndAConsumerBuilds
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+  add_test(NAME Package.DebInstallsIntoATempRootAndRuns
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/deb_test.sh ${PROJECT_BINARY_DIR})
+  # Both read the whole build tree; the consumer build takes a minute on a loaded machine.
+  set_tests_properties(Install.PrefixHasEveryPartAndAConsumerBuilds Package.DebInstallsIntoATempRootAndRuns
+                       PROPERTIES TIMEOUT 600 RESOURCE_LOCK mdesc_install)
+endif()
