@@ -1,5 +1,9 @@
 #include "common.hpp"
 
+#include <cmath>
+#include <limits>
+#include <sstream>
+
 namespace mdesc::cli {
 
 bool use_color(ColorMode mode, bool is_tty, const Io& io) {
@@ -9,6 +13,44 @@ bool use_color(ColorMode mode, bool is_tty, const Io& io) {
     case ColorMode::kAuto: return is_tty && !io.no_color_env;
   }
   return false;
+}
+
+namespace {
+
+/// A finite number in [lo, hi], or (lo, hi] when `open_low`; `description` is the help text.
+CLI::Validator finite_number(double lo, double hi, bool open_low, std::string description) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v)) return "'" + text + "' is not a number";
+        if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (v < lo || (open_low && v == lo) || v > hi) {
+          std::ostringstream why;
+          if (hi < std::numeric_limits<double>::max())
+            why << text << " is not in [" << lo << ", " << hi << "]";
+          else
+            why << text << " is not " << (open_low ? "> " : ">= ") << lo;
+          return why.str();
+        }
+        return {};
+      },
+      std::move(description));
+}
+
+}  // namespace
+
+CLI::Validator finite_positive() {
+  return finite_number(0.0, std::numeric_limits<double>::max(), true, "POSITIVE");
+}
+
+CLI::Validator finite_nonnegative() {
+  return finite_number(0.0, std::numeric_limits<double>::max(), false, "NONNEGATIVE");
+}
+
+CLI::Validator finite_range(double lo, double hi) {
+  std::ostringstream description;  // as CLI::Range(lo, hi) describes itself
+  description << "FLOAT in [" << lo << " - " << hi << "]";
+  return finite_number(lo, hi, false, description.str());
 }
 
 }  // namespace mdesc::cli

@@ -1,6 +1,7 @@
 #pragma once
 // What every subcommand shares: output streams, colour, and the exit-code contract.
 
+#include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <string>
 
@@ -32,6 +33,14 @@ bool use_color(ColorMode mode, bool is_tty, const Io& io);
 /// by '|': "PDDL", "JSON|PDDL", "NDJSON|CSV", "SVG"; "FILE" for any file. The help shows
 /// them and the completion scripts (completions/) complete files with those extensions.
 inline constexpr const char* kAnyFile = "FILE";
+
+/// Checks for floating-point options that also reject "nan" and "inf". CLI11's
+/// PositiveNumber, NonNegativeNumber and Range only compare, and every comparison with NaN is
+/// false, so they let "nan" through (found by tests/badinput). Each has the help text of the
+/// CLI11 check it replaces ("POSITIVE", "NONNEGATIVE", "FLOAT in [1 - 1000]").
+CLI::Validator finite_positive();
+CLI::Validator finite_nonnegative();
+CLI::Validator finite_range(double lo, double hi);
 
 /// Result slot a subcommand's callback writes its exit code into.
 struct RunState {

@@ -292,9 +292,9 @@ void setup_live(CLI::App& app, RunState& state) {
                   "j2n6s300) or none")
       ->default_str("sim")->type_name("SPEC");
   sub->add_option("--rate", o->loop.rate_hz, "Loop rate (Hz); kinova-ros needs 100")
-      ->check(CLI::Range(1.0, 1000.0))->default_val(100.0);
+      ->check(finite_range(1.0, 1000.0))->default_val(100.0);
   sub->add_option("--duration", o->loop.duration, "Stop after this many seconds (0 = until the input ends or ^C)")
-      ->check(CLI::NonNegativeNumber)->default_val(0.0);
+      ->check(finite_nonnegative())->default_val(0.0);
   sub->add_option("--record", o->record, "Write every cycle to this trace (NDJSON; score and eval read it)")
       ->type_name("NDJSON");
   const std::map<std::string, LiveFormat> formats{{"text", LiveFormat::kText},
@@ -308,7 +308,7 @@ void setup_live(CLI::App& app, RunState& state) {
   add_recognizer_options(sub, o->recognizer);
 
   const char* safety = "Safety";
-  auto nonneg = CLI::NonNegativeNumber;
+  const CLI::Validator nonneg = finite_nonnegative();
   sub->add_option("--max-linear", o->loop.safety.max_linear, "Clamp on the commanded linear speed (m/s)")
       ->check(nonneg)->default_val(o->loop.safety.max_linear)->group(safety);
   sub->add_option("--max-angular", o->loop.safety.max_angular, "Clamp on the commanded angular speed (rad/s)")
@@ -339,7 +339,7 @@ void setup_live(CLI::App& app, RunState& state) {
         ->check(check)->default_val(o->inputs.spacenav.shaping.*field)->group(shaping);
   };
   add_shaping("--dead-zone", &live::CommandShaping::dead_zone,
-              "Fraction of full deflection ignored around zero (spacenav, ros)", CLI::Range(0.0, 0.95));
+              "Fraction of full deflection ignored around zero (spacenav, ros)", finite_range(0.0, 0.95));
   add_shaping("--linear-scale", &live::CommandShaping::linear_scale,
               "Linear speed at full deflection (m/s; spacenav, ros)", nonneg);
   add_shaping("--angular-scale", &live::CommandShaping::angular_scale,
@@ -349,7 +349,7 @@ void setup_live(CLI::App& app, RunState& state) {
       ->default_str(o->axis_map)->group(shaping)->type_name("MAP");
   sub->add_option("--full-scale", o->inputs.spacenav.full_scale,
                   "spacenav: device units at full deflection (350 to 512 by model)")
-      ->check(CLI::PositiveNumber)->default_val(o->inputs.spacenav.full_scale)->group(shaping);
+      ->check(finite_positive())->default_val(o->inputs.spacenav.full_scale)->group(shaping);
   sub->add_option("--twist-topic", o->inputs.ros.topic, "ros input: the geometry_msgs/Twist topic")
       ->default_str(o->inputs.ros.topic)->group(shaping)->type_name("TOPIC");
   add_world_options(sub, o->paths, o->color);

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <limits>
 #include <map>
 
 #include "mdesc/diag/render.hpp"
@@ -56,28 +55,6 @@ std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMo
   return s;
 }
 
-namespace {
-
-/// A number in [lo, hi] (or (lo, hi] when `open_low`), finite. CLI11's PositiveNumber,
-/// NonNegativeNumber and Range only compare, and every comparison with NaN is false, so they
-/// let "nan" through (found by tests/badinput). Same help text as the CLI11 checks they replace.
-CLI::Validator finite_number(double lo, double hi, bool open_low, std::string description) {
-  return CLI::Validator(
-      [=](std::string& text) -> std::string {
-        double v = 0;
-        if (!CLI::detail::lexical_cast(text, v)) return fmt::format("'{}' is not a number", text);
-        if (!std::isfinite(v)) return fmt::format("'{}' is not a finite number", text);
-        if (v < lo || (open_low && v == lo) || v > hi)
-          return hi < std::numeric_limits<double>::max()
-                     ? fmt::format("{} is not in [{}, {}]", text, lo, hi)
-                     : fmt::format("{} is not {} {}", text, open_low ? ">" : ">=", lo);
-        return {};
-      },
-      std::move(description));
-}
-
-}  // namespace
-
 void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all) {
   std::vector<std::string> names{"bayes", "argmax", "maxent"};
   if (allow_all) names.push_back("all");
@@ -86,9 +63,8 @@ void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all) {
                             : "Recognizer: bayes (default), argmax (the paper) or maxent")
       ->check(CLI::IsMember(names))
       ->default_str("bayes");
-  constexpr double kMax = std::numeric_limits<double>::max();
-  const CLI::Validator positive = finite_number(0.0, kMax, true, "POSITIVE");
-  const CLI::Validator nonneg = finite_number(0.0, kMax, false, "NONNEGATIVE");
+  const CLI::Validator positive = finite_positive();
+  const CLI::Validator nonneg = finite_nonnegative();
   sub->add_option("--beta", r.params.beta, "bayes/argmax: evidence weight per unit cost")
       ->check(nonneg)->default_val(r.params.beta)->group("Recognizer parameters");
   sub->add_option("--tau", r.params.tau, "bayes: belief decay time constant (s)")
@@ -99,7 +75,7 @@ void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all) {
       ->check(nonneg)->default_val(r.params.maxent_tau)->group("Recognizer parameters");
   sub->add_option("--threshold", r.params.threshold,
                   "Probability an action needs to be the intention (else 'uncertain')")
-      ->check(finite_number(0.0, 1.0, false, "FLOAT in [0 - 1]"))->default_val(r.params.threshold)->group("Recognizer parameters");
+      ->check(finite_range(0.0, 1.0))->default_val(r.params.threshold)->group("Recognizer parameters");
   sub->add_option("--lambda", r.params.lambda, "Weight of the proximity term lambda*d/(d+d0)")
       ->check(nonneg)->default_val(r.params.lambda)->group("Recognizer parameters");
   sub->add_option("--d0", r.params.d0, "Distance scale of the proximity term (m)")

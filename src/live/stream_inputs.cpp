@@ -180,6 +180,19 @@ std::unique_ptr<Input> make_ndjson_input(int fd, std::string name) {
 }
 
 std::unique_ptr<Input> make_replay_input(const std::string& path, std::string& error) {
+  // A recorded file is read to its end once before the arm moves: a bad line halfway would
+  // otherwise leave the loop commanding zero (input lost) until ^C, the replay neither going
+  // on nor ending (found by tests/badinput). Standard input can be read only once.
+  if (path != "-") {
+    trace::OpenedTrace check = trace::open_trace(path);
+    trace::TraceRecord r;
+    for (trace::ReadStatus st; check.reader && (st = check.reader->next(r)) != trace::ReadStatus::kEnd;) {
+      if (st == trace::ReadStatus::kError) {
+        error = trace::to_string(check.reader->error(), path);
+        return nullptr;
+      }
+    }
+  }
   trace::OpenedTrace trace = trace::open_trace(path);
   if (!trace.reader) {
     error = trace::to_string(trace.error, path);

@@ -51,7 +51,8 @@ const std::map<Kind, KindInfo>& kinds() {
       {Kind::kProblem, {"{problem}", "problem.pddl", "examples/kitchen/kitchen.problem.pddl", false}},
       {Kind::kWorld, {"{world}", "world.json", "examples/kitchen/kitchen.world.json", true}},
       {Kind::kGeometry, {"{geometry}", "geometry.json", "examples/kitchen/kitchen.geometry.json", true}},
-      {Kind::kTraceNdjson, {"{trace}", "run.trace.ndjson", "examples/kitchen/pick-sponge.trace.ndjson", true}},
+      // The first 0.5 s of examples/kitchen/pick-sponge.trace.ndjson: live replays in real time.
+      {Kind::kTraceNdjson, {"{trace}", "run.trace.ndjson", "tests/badinput/short.trace.ndjson", true}},
       {Kind::kTraceCsv, {"{csv-trace}", "run.trace.csv", "fuzz/seeds/basic.trace.csv", false}},
   };
   return k;
@@ -70,6 +71,7 @@ struct Command {
   std::vector<std::string> args;
   int findings_exit;  ///< exit code when a file was read but is wrong: 1 for lint, else 2
   std::vector<BadArgs> bad_args = {};
+  bool same_stdout = true;  ///< an accepted input gives the good file's stdout (not live: timing)
 };
 
 const std::string kPick = "pick sponge1 table1 jaco";
@@ -107,7 +109,15 @@ const std::vector<Command> kCommands = {
       {"wrong_arity", {"explain", "{domain}", "{world}", "pick sponge1"}, "pick"},
       {"unknown_object", {"explain", "{domain}", "{world}", "pick spnge1 table1 jaco"}, "spnge1"}}},
     {"explain_trace",
-     {"explain", "{domain}", "{world}", "place sponge1 table1 jaco", "--trace", "{trace}", "--at", "9.5"}, 2},
+     {"explain", "{domain}", "{world}", "place sponge1 table1 jaco", "--trace", "{trace}", "--at", "0.4"}, 2},
+    {"live", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--format", "ndjson"}, 2,
+     {{"rate_nan", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--rate", "nan"}, "--rate"},
+      {"duration_inf", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--duration", "inf"}, "--duration"},
+      {"dead_zone_nan", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--dead-zone", "nan"}, "--dead-zone"},
+      {"max_linear_nan", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--max-linear", "nan"}, "--max-linear"},
+      {"unknown_input", {"live", "{domain}", "{world}", "--input", "joystick"}, "joystick"},
+      {"unknown_arm", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--arm", "robot"}, "robot"}},
+     /*same_stdout=*/false},
 };
 
 enum class Expect {
@@ -244,7 +254,7 @@ std::vector<Case> all_cases() {
     bool any_slot = false;
     for (std::size_t i = 0; i < c.args.size(); ++i)
       for (const auto& [kind, info] : kinds()) {
-        if (c.args[i] != info.slot) continue;
+        if (c.args[i].find(info.slot) == std::string::npos) continue;
         any_slot = true;
         for (BadInput& b : bad_inputs(kind)) {
           std::string label = std::string(c.name) + "_" + std::string(info.slot + 1, std::strlen(info.slot) - 2) + "_" + b.name;
@@ -265,13 +275,9 @@ ProcessResult run(const std::vector<std::string>& args, std::size_t override_slo
                   const std::string& override_arg, bool close_stdin) {
   std::vector<std::string> argv{mdesc_binary().string()};
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (i == override_slot) {
-      argv.push_back(override_arg);
-      continue;
-    }
-    std::string a = args[i];
+    std::string a = args[i];  // a slot may be part of an argument: "replay:{trace}"
     for (const auto& [kind, info] : kinds())
-      if (a == info.slot) a = (source_dir() / info.good).string();
+      a = replace_all(a, info.slot, i == override_slot ? override_arg : (source_dir() / info.good).string());
     argv.push_back(a);
   }
   ProcessOptions o;
@@ -332,6 +338,7 @@ TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   if (c.input.expect == Expect::kAccept) {
     const ProcessResult& good = good_run(*c.command);
     EXPECT_EQ(r.exit_code, good.exit_code) << "treated differently from the good file";
+    if (!c.command->same_stdout) return;
     // Outputs that name their input (explain's "domain.pddl:28") name the other path.
     std::string out = r.out;
     const std::string good_path = (source_dir() / kinds().at(c.kind).good).string();

@@ -181,6 +181,8 @@ TEST(LiveReplay, ReportsBadTracesWithFileAndLine) {
   const std::string ok = R"({"t":0,"position":[0,0,0],"linear":[0,0,0]})"
                          "\n";
   // The trace module's reader validates (the same rules as score); the input names the place.
+  // A file is read to its end at open, so that a bad line halfway stops the run before the
+  // arm moves instead of leaving the loop with a lost input.
   struct Case {
     std::string text, place, words;
   } cases[] = {
@@ -199,19 +201,9 @@ TEST(LiveReplay, ReportsBadTracesWithFileAndLine) {
   for (const auto& c : cases) {
     const auto path = write_file(d, "bad.ndjson", c.text);
     auto r = open_input(InputSpec{InputSpec::Kind::kReplay, path.string()}, {});
-    ASSERT_TRUE(r.input) << r.error;
-    InputPoll poll;
-    testing::wait_until(
-        [&] {
-          poll.begin_poll();
-          r.input->poll(Clock::now(), poll);
-          return poll.state != InputState::kActive;
-        },
-        2s);
-    EXPECT_EQ(poll.state, InputState::kLost);
-    EXPECT_THAT(poll.detail, HasSubstr((d.path / c.place).string())) << poll.detail;
-    EXPECT_THAT(poll.detail, HasSubstr(c.words)) << poll.detail;
-    EXPECT_TRUE(poll.command.is_zero());
+    EXPECT_FALSE(r.input);
+    EXPECT_THAT(r.error, HasSubstr((d.path / c.place).string())) << r.error;
+    EXPECT_THAT(r.error, HasSubstr(c.words)) << r.error;
   }
   // Unusable at open: missing file, bad first line, no timed line.
   EXPECT_THAT(open_input(InputSpec{InputSpec::Kind::kReplay, (d.path / "nope.ndjson").string()}, {}).error,
