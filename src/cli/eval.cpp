@@ -608,7 +608,7 @@ void setup_eval(CLI::App& app, RunState& state) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sub->add_option("--min-accuracy", o->min_accuracy,
                   "Exit 1 when the (first) recognizer's top-1 accuracy is below this")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_range(0.0, 1.0));
   const std::map<std::string, EvalFormat> formats{
       {"text", EvalFormat::kText}, {"json", EvalFormat::kJson}, {"csv", EvalFormat::kCsv}};
   sub->add_option("--format", o->format, "Output format: text, json or csv")

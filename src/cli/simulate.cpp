@@ -33,9 +33,9 @@ void setup_simulate(CLI::App& app, RunState& state) {
       ->type_name("NDJSON");
   auto* op = &o->op;
   const char* g = "Operator model";
-  auto positive = CLI::PositiveNumber;
-  auto nonneg = CLI::NonNegativeNumber;
-  sub->add_option("--rate", op->rate, "Samples per second (Hz)")->check(CLI::Range(1.0, 10000.0))
+  const CLI::Validator positive = finite_positive();
+  const CLI::Validator nonneg = finite_nonnegative();
+  sub->add_option("--rate", op->rate, "Samples per second (Hz)")->check(finite_range(1.0, 10000.0))
       ->default_val(op->rate)->group(g);
   sub->add_option("--max-speed", op->max_speed, "Peak speed of a sub-movement (m/s)")->check(positive)
       ->default_val(op->max_speed)->group(g);
@@ -54,9 +54,9 @@ void setup_simulate(CLI::App& app, RunState& state) {
       ->check(nonneg)->default_val(op->pause_max)->group(g);
   sub->add_option("--hesitation", op->hesitation,
                   "Probability that a grasp first heads for a similar object")
-      ->check(CLI::Range(0.0, 1.0))->default_val(op->hesitation)->group(g);
+      ->check(finite_range(0.0, 1.0))->default_val(op->hesitation)->group(g);
   sub->add_option("--dead-zone", op->dead_zone, "Device dead zone per axis (fraction of full scale)")
-      ->check(CLI::Range(0.0, 0.99))->default_val(op->dead_zone)->group(g);
+      ->check(finite_range(0.0, 0.99))->default_val(op->dead_zone)->group(g);
   sub->add_option("--levels", op->levels, "Device counts per direction (quantisation)")
       ->check(CLI::Range(1, 100000))->default_val(op->levels)->group(g);
   sub->add_option("--crosstalk", op->crosstalk, "Per-axis device noise, std dev (fraction of full scale)")

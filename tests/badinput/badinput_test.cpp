@@ -40,20 +40,19 @@ enum class Kind { kDomain, kProblem, kWorld, kGeometry, kTraceNdjson, kTraceCsv 
 
 struct KindInfo {
   const char* slot;       ///< how rows name it: "{domain}"
-  const char* file_name;  ///< the bad file's name (its extension picks the format)
   const char* good;       ///< a good file of this kind, relative to the repository
   bool json;              ///< a JSON text (nesting is '[' instead of '(')
 };
 
 const std::map<Kind, KindInfo>& kinds() {
   static const std::map<Kind, KindInfo> k = {
-      {Kind::kDomain, {"{domain}", "domain.pddl", "domains/kitchen.pddl", false}},
-      {Kind::kProblem, {"{problem}", "problem.pddl", "examples/kitchen/kitchen.problem.pddl", false}},
-      {Kind::kWorld, {"{world}", "world.json", "examples/kitchen/kitchen.world.json", true}},
-      {Kind::kGeometry, {"{geometry}", "geometry.json", "examples/kitchen/kitchen.geometry.json", true}},
+      {Kind::kDomain, {"{domain}", "domains/kitchen.pddl", false}},
+      {Kind::kProblem, {"{problem}", "examples/kitchen/kitchen.problem.pddl", false}},
+      {Kind::kWorld, {"{world}", "examples/kitchen/kitchen.world.json", true}},
+      {Kind::kGeometry, {"{geometry}", "examples/kitchen/kitchen.geometry.json", true}},
       // The first 0.5 s of examples/kitchen/pick-sponge.trace.ndjson: live replays in real time.
-      {Kind::kTraceNdjson, {"{trace}", "run.trace.ndjson", "tests/badinput/short.trace.ndjson", true}},
-      {Kind::kTraceCsv, {"{csv-trace}", "run.trace.csv", "fuzz/seeds/basic.trace.csv", false}},
+      {Kind::kTraceNdjson, {"{trace}", "tests/badinput/short.trace.ndjson", true}},
+      {Kind::kTraceCsv, {"{csv-trace}", "fuzz/seeds/basic.trace.csv", false}},
   };
   return k;
 }
@@ -118,6 +117,18 @@ const std::vector<Command> kCommands = {
       {"unknown_input", {"live", "{domain}", "{world}", "--input", "joystick"}, "joystick"},
       {"unknown_arm", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--arm", "robot"}, "robot"}},
      /*same_stdout=*/false},
+    {"eval", {"eval", "{domain}", "{world}", "{trace}"}, 2,
+     {{"min_accuracy_nan", {"eval", "{domain}", "{world}", "{trace}", "--min-accuracy", "nan"}, "--min-accuracy"},
+      {"param_inf", {"eval", "{domain}", "{world}", "{trace}", "--param", "beta=1,inf"}, "beta"},
+      {"param_unknown", {"eval", "{domain}", "{world}", "{trace}", "--param", "bta=1"}, "bta"},
+      {"merge_not_eval_json", {"eval", "--merge", "{world}"}, "kitchen.world.json"}}},
+    {"eval_csv", {"eval", "{domain}", "{world}", "{csv-trace}"}, 2},
+    {"simulate", {"simulate", "{domain}", "{world}", "--action", kPick}, 2,
+     {{"rate_nan", {"simulate", "{domain}", "{world}", "--action", kPick, "--rate", "nan"}, "--rate"},
+      {"max_speed_inf", {"simulate", "{domain}", "{world}", "--action", kPick, "--max-speed", "inf"}, "--max-speed"},
+      {"noise_nan", {"simulate", "{domain}", "{world}", "--action", kPick, "--noise", "nan"}, "--noise"},
+      {"unknown_action", {"simulate", "{domain}", "{world}", "--action", "pik sponge1 table1 jaco"}, "pik"},
+      {"output_directory", {"simulate", "{domain}", "{world}", "--action", kPick, "-o", "/tmp"}, "/tmp"}}},
 };
 
 enum class Expect {
@@ -320,7 +331,8 @@ TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   const fs::path dir = fs::temp_directory_path() / ("mdesc-badinput-" + c.label);
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const fs::path file = dir / kinds().at(c.kind).file_name;
+  // Named as the good file, so that outputs that name their input by file name compare equal.
+  const fs::path file = dir / fs::path(kinds().at(c.kind).good).filename();
   std::string arg = file.string();
   using S = BadInput::Special;
   switch (c.input.special) {
@@ -331,21 +343,27 @@ TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   }
   const bool close_stdin = c.input.special == S::kClosedStdin;
   const ProcessResult r = run(*c.command, c.slot, arg, close_stdin);
-  fs::remove_all(dir);
   SCOPED_TRACE("stdout:\n" + r.out.substr(0, 2000) + "\nstderr:\n" + r.err.substr(0, 2000));
   expect_sound(r, c.input.bytes);
 
   if (c.input.expect == Expect::kAccept) {
-    const ProcessResult& good = good_run(*c.command);
+    // The good file at the same path: outputs that name their input (explain's
+    // "domain.pddl:28", eval's table of traces) then agree too.
+    ProcessResult good = r;
+    if (!close_stdin) {
+      ASSERT_TRUE(write_text(file, good_text(c.kind)));
+      good = run(*c.command, c.slot, arg, false);
+    } else {
+      good = good_run(*c.command);
+    }
+    fs::remove_all(dir);
     EXPECT_EQ(r.exit_code, good.exit_code) << "treated differently from the good file";
-    if (!c.command->same_stdout) return;
-    // Outputs that name their input (explain's "domain.pddl:28") name the other path.
-    std::string out = r.out;
-    const std::string good_path = (source_dir() / kinds().at(c.kind).good).string();
-    if (!close_stdin) out = replace_all(out, arg, good_path);
-    EXPECT_EQ(out, good.out) << "stdout differs from the good file's";
+    if (c.command->same_stdout) {
+      EXPECT_EQ(r.out, good.out) << "stdout differs from the good file's";
+    }
     return;
   }
+  fs::remove_all(dir);
   // Where the place is named: the path as given, or standard input.
   if (c.input.expect == Expect::kRejectUnread) {
     EXPECT_EQ(r.exit_code, 2);
