@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <random>
 #include <regex>
@@ -138,11 +139,13 @@ enum class Expect {
   kAccept,        ///< as good as the good file
 };
 
-/// A bad input: the file's bytes, or a path that is not a readable file.
+/// A bad input: how to make the file's bytes, or a path that is not a readable file. The bytes
+/// are made when the test runs: the cases are registered at start-up of every test process
+/// (ctest runs each case in its own), so megabytes made there would be made a thousand times.
 struct BadInput {
   std::string name;
   Expect expect = Expect::kRejectRead;
-  std::string bytes;
+  std::function<std::string()> make_bytes = [] { return std::string(); };
   enum class Special { kNone, kMissing, kDirectory, kClosedStdin } special = Special::kNone;
 };
 
@@ -188,57 +191,64 @@ std::string utf16le(const std::string& ascii) {
   return out;
 }
 
+/// A 4 MiB name, for the huge-token inputs.
+std::string huge_token() { return std::string(4u << 20, 'a'); }
+
 std::vector<BadInput> bad_inputs(Kind kind) {
   using S = BadInput::Special;
-  const KindInfo& info = kinds().at(kind);
-  const std::string good = good_text(kind);
-  const char open = info.json ? '[' : '(', close = info.json ? ']' : ')';
-  std::vector<BadInput> v = {
-      {"missing", Expect::kRejectUnread, "", S::kMissing},
-      {"directory", Expect::kRejectUnread, "", S::kDirectory},
-      {"empty", Expect::kRejectWhole, ""},
-      {"truncated", Expect::kRejectRead, good.substr(0, good.size() / 2)},
-      {"garbage", Expect::kRejectRead, garbage(4096, 7)},
-      {"nul_bytes", Expect::kRejectRead, with_nul_bytes(good)},
-      {"nested_open", Expect::kRejectRead, std::string(200000, open)},
-      {"nested_balanced", Expect::kRejectRead,
-       std::string(200000, open) + std::string(200000, close)},
-      {"utf16", Expect::kRejectRead, utf16le(good)},
-      {"crlf", Expect::kAccept, replace_all(good, "\n", "\r\n")},
+  const char open = kinds().at(kind).json ? '[' : '(';
+  const char close = kinds().at(kind).json ? ']' : ')';
+  auto good = [kind] { return good_text(kind); };
+  auto edited = [kind](std::string from, std::string to) {
+    return [kind, from = std::move(from), to = std::move(to)] { return replace_all(good_text(kind), from, to); };
   };
-  if (kind != Kind::kTraceCsv) v.push_back({"bom", Expect::kAccept, "\xEF\xBB\xBF" + good});
+  auto text = [](std::string t) { return [t = std::move(t)] { return t; }; };
+  std::vector<BadInput> v = {
+      {"missing", Expect::kRejectUnread, text(""), S::kMissing},
+      {"directory", Expect::kRejectUnread, text(""), S::kDirectory},
+      {"empty", Expect::kRejectWhole, text("")},
+      {"truncated", Expect::kRejectRead, [good] { const std::string g = good(); return g.substr(0, g.size() / 2); }},
+      {"garbage", Expect::kRejectRead, [] { return garbage(4096, 7); }},
+      {"nul_bytes", Expect::kRejectRead, [good] { return with_nul_bytes(good()); }},
+      {"nested_open", Expect::kRejectRead, [open] { return std::string(200000, open); }},
+      {"nested_balanced", Expect::kRejectRead,
+       [open, close] { return std::string(200000, open) + std::string(200000, close); }},
+      {"utf16", Expect::kRejectRead, [good] { return utf16le(good()); }},
+      {"crlf", Expect::kAccept, edited("\n", "\r\n")},
+  };
+  if (kind != Kind::kTraceCsv) v.push_back({"bom", Expect::kAccept, [good] { return "\xEF\xBB\xBF" + good(); }});
   // Huge tokens: a 4 MiB name where the format has one, in a place that makes it an error.
-  const std::string huge(4u << 20, 'a');
   switch (kind) {
     case Kind::kDomain:
-      v.push_back({"huge_token", Expect::kRejectRead, replace_all(good, "(free ?m)", "(" + huge + " ?m)")});
-      v.push_back({"problem_instead", Expect::kRejectWhole, good_text(Kind::kProblem)});
-      v.push_back({"only_comment", Expect::kRejectRead, "; nothing here\n"});
+      v.push_back({"huge_token", Expect::kRejectRead, [kind] { return replace_all(good_text(kind), "(free ?m)", "(" + huge_token() + " ?m)"); }});
+      v.push_back({"problem_instead", Expect::kRejectWhole, [] { return good_text(Kind::kProblem); }});
+      v.push_back({"only_comment", Expect::kRejectRead, text("; nothing here\n")});
       break;
     case Kind::kProblem:
-      v.push_back({"huge_token", Expect::kRejectRead, replace_all(good, "(free jaco)", "(" + huge + " jaco)")});
-      v.push_back({"domain_instead", Expect::kRejectWhole, good_text(Kind::kDomain)});
+      v.push_back({"huge_token", Expect::kRejectRead, [kind] { return replace_all(good_text(kind), "(free jaco)", "(" + huge_token() + " jaco)"); }});
+      v.push_back({"domain_instead", Expect::kRejectWhole, [] { return good_text(Kind::kDomain); }});
       break;
     case Kind::kWorld:
     case Kind::kGeometry:
-      v.push_back({"huge_token", Expect::kRejectRead, replace_all(good, "\"table1\"", "\"" + huge + "\"")});
-      v.push_back({"array_instead", Expect::kRejectRead, "[]"});
-      v.push_back({"wrong_types", Expect::kRejectRead, "{\"objects\": 5, \"init\": {}}"});
-      v.push_back({"number_overflow", Expect::kRejectRead, replace_all(good, "0.20", "1e999")});
-      v.push_back({"nan_literal", Expect::kRejectRead, replace_all(good, "0.20", "NaN")});
-      v.push_back({"domain_instead", Expect::kRejectRead, good_text(Kind::kDomain)});
+      v.push_back({"huge_token", Expect::kRejectRead, [kind] { return replace_all(good_text(kind), "\"table1\"", "\"" + huge_token() + "\""); }});
+      v.push_back({"array_instead", Expect::kRejectRead, text("[]")});
+      v.push_back({"wrong_types", Expect::kRejectRead, text("{\"objects\": 5, \"init\": {}}")});
+      v.push_back({"number_overflow", Expect::kRejectRead, edited("0.20", "1e999")});
+      v.push_back({"nan_literal", Expect::kRejectRead, edited("0.20", "NaN")});
+      v.push_back({"domain_instead", Expect::kRejectRead, [] { return good_text(Kind::kDomain); }});
       break;
     case Kind::kTraceNdjson:
-      v.push_back({"huge_token", Expect::kRejectRead, "{\"t\": 0, \"label\": \"" + huge + "\"}\n"});
-      v.push_back({"number_overflow", Expect::kRejectRead, replace_all(good, "[0.3,", "[1e999,")});
-      v.push_back({"time_backwards", Expect::kRejectRead, insert_after_line(good, 20, "{\"t\": 0.001, \"label\": null}\n")});
+      v.push_back({"huge_token", Expect::kRejectRead, [] { return "{\"t\": 0, \"label\": \"" + huge_token() + "\"}\n"; }});
+      v.push_back({"number_overflow", Expect::kRejectRead, edited("[0.3,", "[1e999,")});
+      v.push_back({"time_backwards", Expect::kRejectRead,
+                   [good] { return insert_after_line(good(), 20, "{\"t\": 0.001, \"label\": null}\n"); }});
       break;
     case Kind::kTraceCsv:
-      v.push_back({"huge_token", Expect::kRejectRead, "t,x,y,z,vx,vy,vz,label\n0,,,,,,," + huge + "\n"});
-      v.push_back({"number_overflow", Expect::kRejectRead, replace_all(good, "0.2,", "1e999,")});
+      v.push_back({"huge_token", Expect::kRejectRead, [] { return "t,x,y,z,vx,vy,vz,label\n0,,,,,,," + huge_token() + "\n"; }});
+      v.push_back({"number_overflow", Expect::kRejectRead, edited("0.2,", "1e999,")});
       break;
   }
-  v.push_back({"stdin_closed", Expect::kRejectUnread, "", S::kClosedStdin});
+  v.push_back({"stdin_closed", Expect::kRejectUnread, text(""), S::kClosedStdin});
   return v;
 }
 
@@ -274,7 +284,7 @@ std::vector<Case> all_cases() {
         }
       }
     if (!any_slot) {  // no file argument: a closed stdin must not matter
-      BadInput b{"stdin_closed", Expect::kAccept, "", BadInput::Special::kClosedStdin};
+      BadInput b{"stdin_closed", Expect::kAccept, [] { return std::string(); }, BadInput::Special::kClosedStdin};
       cases.push_back({&c, c.args.size(), Kind::kDomain, b, std::string(c.name) + "_stdin_closed"});
     }
   }
@@ -334,9 +344,10 @@ TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   // Named as the good file, so that outputs that name their input by file name compare equal.
   const fs::path file = dir / fs::path(kinds().at(c.kind).good).filename();
   std::string arg = file.string();
+  const std::string bytes = c.input.make_bytes();
   using S = BadInput::Special;
   switch (c.input.special) {
-    case S::kNone: ASSERT_TRUE(write_text(file, c.input.bytes)); break;
+    case S::kNone: ASSERT_TRUE(write_text(file, bytes)); break;
     case S::kMissing: break;
     case S::kDirectory: fs::create_directories(file); break;
     case S::kClosedStdin: arg = "-"; break;
@@ -344,7 +355,7 @@ TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   const bool close_stdin = c.input.special == S::kClosedStdin;
   const ProcessResult r = run(*c.command, c.slot, arg, close_stdin);
   SCOPED_TRACE("stdout:\n" + r.out.substr(0, 2000) + "\nstderr:\n" + r.err.substr(0, 2000));
-  expect_sound(r, c.input.bytes);
+  expect_sound(r, bytes);
 
   if (c.input.expect == Expect::kAccept) {
     // The good file at the same path: outputs that name their input (explain's

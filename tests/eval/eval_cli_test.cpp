@@ -220,6 +220,42 @@ TEST_F(EvalCli, JobsDoNotChangeTheResult) {
   EXPECT_EQ(one.out, two.out);
 }
 
+// The progress bar is for a person watching many files: on a terminal, redrawn in place per
+// finished trace and wiped at the end; never in a pipe, never for a few files, never on stdout.
+TEST_F(EvalCli, AProgressBarOnATerminalForManyFilesAndNowhereElse) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 20);
+  std::vector<std::string> args{mdesc_binary().string(), "eval", "--format", "json", kDomain, kWorld};
+  for (int k = 0; k < 8; ++k) args.push_back(a);
+  ProcessOptions tty;
+  tty.cwd = source_dir();
+  tty.env = {{"NO_COLOR", "1"}, {"TERM", "dumb"}};
+  tty.stderr_is_tty = true;
+  for (const char* jobs : {"1", "3"}) {
+    std::vector<std::string> with_jobs = args;
+    with_jobs.insert(with_jobs.begin() + 2, {"-j", jobs});
+    ProcessResult r = run_process(with_jobs, tty);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(nlohmann::json::accept(r.out)) << "progress must not reach stdout: " << r.out;
+    EXPECT_NE(r.err.find("\r[##############################] 8/8 traces"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\r\033[K"), std::string::npos) << "the bar is wiped at the end: " << r.err;
+    if (std::string(jobs) == "1") {  // one redraw per finished trace, in order
+      for (int done = 1; done <= 8; ++done) {
+        std::string shown = "] ";  // built in steps: GCC 12 warns falsely on a chain of +
+        shown += std::to_string(done);
+        shown += "/8 traces";
+        EXPECT_NE(r.err.find(shown), std::string::npos) << done;
+      }
+    }
+  }
+  // The same run with stderr in a file, and a few files on a terminal: no bar.
+  ProcessResult piped = mdesc(std::vector<std::string>(args.begin() + 1, args.end()));
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.err.find("traces"), std::string::npos) << piped.err;
+  ProcessResult few = run_process({args[0], "eval", kDomain, kWorld, a, a}, tty);
+  ASSERT_EQ(few.exit_code, 0) << few.err;
+  EXPECT_EQ(few.err.find("traces"), std::string::npos) << few.err;
+}
+
 TEST_F(EvalCli, PlotWritesTheConfusionAndForOneTraceTheTimeline) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 40);
   const fs::path svg = dir_ / "plot.svg";

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
+#include <poll.h>
 #include <sstream>
 #include <sys/wait.h>
 #include <thread>
@@ -79,8 +80,36 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
   args.push_back(nullptr);
   std::string cwd = options.cwd.string();
 
+  // A pseudo-terminal for stderr: the master stays here and is drained while the child runs
+  // (a full terminal buffer would block the child).
+  int pty_master = -1;
+  std::string pty_slave;
+  if (options.stderr_is_tty) {
+    pty_master = ::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
+    const char* name = pty_master >= 0 && ::grantpt(pty_master) == 0 && ::unlockpt(pty_master) == 0
+                           ? ::ptsname(pty_master)
+                           : nullptr;
+    if (name == nullptr) {
+      if (pty_master >= 0) ::close(pty_master);
+      r.exit_code = 127;
+      r.err = "run_process: no pseudo-terminal";
+      return r;
+    }
+    pty_slave = name;
+  }
+  auto drain_pty = [&](int wait_ms) {
+    if (pty_master < 0) return;
+    char buf[4096];
+    for (pollfd p{pty_master, POLLIN, 0}; ::poll(&p, 1, wait_ms) > 0; p.revents = 0) {
+      const ssize_t n = ::read(pty_master, buf, sizeof buf);
+      if (n <= 0) break;  // EIO once the child's side is closed
+      r.err.append(buf, static_cast<std::size_t>(n));
+    }
+  };
+
   pid_t pid = ::fork();
   if (pid < 0) {
+    if (pty_master >= 0) ::close(pty_master);
     r.exit_code = 127;
     r.err = std::string("run_process: fork: ") + std::strerror(errno);
     return r;
@@ -92,7 +121,13 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
     else
       ::dup2(in.fd(), 0);
     ::dup2(out.fd(), 1);
-    ::dup2(err.fd(), 2);
+    if (pty_master >= 0) {
+      const int slave = ::open(pty_slave.c_str(), O_RDWR | O_NOCTTY);
+      if (slave < 0) ::_exit(127);
+      ::dup2(slave, 2);
+    } else {
+      ::dup2(err.fd(), 2);
+    }
     ::execve(args[0], args.data(), envp.data());
     ::_exit(127);
   }
@@ -102,6 +137,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
     pid_t done = ::waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
     if (done < 0 && errno != EINTR) break;
+    drain_pty(0);
     if (std::chrono::steady_clock::now() > deadline) {
       ::kill(pid, SIGKILL);
       ::waitpid(pid, &status, 0);
@@ -113,7 +149,12 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   r.out = out.read();
-  r.err = err.read();
+  if (pty_master >= 0) {
+    drain_pty(50);
+    ::close(pty_master);
+  } else {
+    r.err = err.read();
+  }
   return r;
 }
 

@@ -24,6 +24,9 @@ struct ProcessOptions {
   std::map<std::string, std::string> env;       ///< set on top of the inherited environment
   std::chrono::milliseconds timeout{20000};     ///< killed (SIGKILL) after this
   bool close_stdin = false;                     ///< start with fd 0 closed (stdin_text unused)
+  /// Standard error is the slave side of a pseudo-terminal (isatty(2) holds in the child), read
+  /// from the master side into `err`; the terminal turns "\n" into "\r\n".
+  bool stderr_is_tty = false;
 };
 
 /// Runs `argv[0]` (a path, not searched in PATH) with `argv`. Never throws for the child's
