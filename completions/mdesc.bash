@@ -250,6 +250,7 @@ _mdesc() {
         --rate) :; return ;;
         --duration) :; return ;;
         --record) _mdesc_files ndjson; return ;;
+        --record-bag) _mdesc_files bag; return ;;
         --format) :; return ;;
         --recognizer) COMPREPLY=($(compgen -W 'bayes argmax maxent' -- "$cur")); return ;;
         --beta) :; return ;;
@@ -279,14 +280,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --input|--arm|--rate|--duration|--record|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
+          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac

@@ -141,6 +141,7 @@ complete -c mdesc -n '__fish_seen_subcommand_from live' -l arm -x -d 'Arm: sim (
 complete -c mdesc -n '__fish_seen_subcommand_from live' -l rate -x -d 'Loop rate (Hz); kinova-ros needs 100'
 complete -c mdesc -n '__fish_seen_subcommand_from live' -l duration -x -d 'Stop after this many seconds (0 = until the input ends or ^C)'
 complete -c mdesc -n '__fish_seen_subcommand_from live' -l record -x -a '(__mdesc_files ndjson)' -d 'Write every cycle to this trace (NDJSON; score and eval read it)'
+complete -c mdesc -n '__fish_seen_subcommand_from live' -l record-bag -x -a '(__mdesc_files bag)' -d 'Also write every cycle to this ROS 1 bag: command, arm velocity, pose, intention (builds with ROS)'
 complete -c mdesc -n '__fish_seen_subcommand_from live' -l format -x -d 'Output: text (a live line on a TTY) or ndjson (one line per cycle)'
 complete -c mdesc -n '__fish_seen_subcommand_from live' -l realtime -d 'Run the loop with SCHED_FIFO and locked memory (needs CAP_SYS_NICE or an rtprio limit)'
 complete -c mdesc -n '__fish_seen_subcommand_from live' -l recognizer -x -a 'bayes argmax maxent' -d 'Recognizer: bayes (default), argmax (the paper) or maxent'

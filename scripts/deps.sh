@@ -11,6 +11,9 @@ if [[ $level == test || $level == live ]]; then
   # tests; about 25 s to install on a fresh Debian 12.
   pkgs+=(spacenavd libspnav-dev libx11-dev ros-core libroscpp-dev libgeometry-msgs-dev
          python3-gencpp python3-rospy python3-geometry-msgs)
+  # Bag recording (live --record-bag) links rosbag_storage; its tests read the bags back with
+  # the rosbag command and python module.
+  pkgs+=(librosbag-storage-dev python3-rosbag)
   # The docs tests run the completion scripts in each shell and render the man pages.
   pkgs+=(bash zsh fish groff-base)
   # The package test (tests/install) builds the .deb with CPack, which runs dpkg-shlibdeps.

@@ -12,7 +12,7 @@ namespace mdesc::cli {
 namespace {
 
 /// Upper-case type names that stand for a file format (common.hpp); kAnyFile is any file.
-constexpr std::string_view kFileFormats[] = {"PDDL", "JSON", "NDJSON", "CSV", "SVG", "TSV"};
+constexpr std::string_view kFileFormats[] = {"PDDL", "JSON", "NDJSON", "CSV", "SVG", "TSV", "BAG"};
 
 std::string lower(std::string_view s) {
   std::string out(s);

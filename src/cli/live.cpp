@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "mdesc/live/bag.hpp"
 #include "mdesc/live/record.hpp"
 #include "mdesc/live/signal.hpp"
 
@@ -81,17 +82,19 @@ class RecognizerEngine final : public live::IntentionEngine {
 /// intention on a recorded grasp/release, so writing the commit too would commit it twice.
 class LiveRecorder final : public live::CycleSink {
  public:
-  LiveRecorder(std::FILE* file, const live::TraceHeader& header) : rec_(file, header) {}
+  LiveRecorder(std::FILE* file, const live::TraceHeader& header, std::string path)
+      : rec_(file, header), path_(std::move(path)) {}
   bool on_cycle(const live::CycleRecord& c) override {
     if (!c.intention.commit || c.input.events.empty()) return rec_.on_cycle(c);
     live::CycleRecord copy = c;
     copy.intention.commit.reset();
     return rec_.on_cycle(copy);
   }
-  std::string error() const override { return rec_.error(); }
+  std::string error() const override { return fmt::format("writing '{}': {}", path_, rec_.error()); }
 
  private:
   live::TraceRecorder rec_;
+  std::string path_;
 };
 
 std::string fault_list(live::FaultSet faults, std::string_view sep) {
@@ -122,6 +125,64 @@ std::string json_str(std::string_view s) {
   }
   return out + "\"";
 }
+
+/// The events of this cycle and what they did: none when the engine did not step (no pose).
+const std::vector<EventOutcome>& cycle_outcomes(const live::CycleRecord& c, const RecognizerEngine& engine) {
+  static const std::vector<EventOutcome> kNone;
+  return c.pose_valid ? engine.outcomes() : kNone;
+}
+
+/// One cycle as the JSON object of `--format ndjson` (no newline), appended to `buf`; the bag
+/// recording carries the same text.
+void format_cycle_json(const live::CycleRecord& c, const std::vector<EventOutcome>& out,
+                       fmt::memory_buffer& buf) {
+  auto it = std::back_inserter(buf);
+  const auto& v = c.input.velocity;
+  fmt::format_to(it, "{{\"t\":{},\"intention\":{},\"p\":{},\"linear\":{},\"angular\":{},\"faults\":[",
+                 json_number(c.input.t), c.intention.action ? json_str(*c.intention.action) : "null",
+                 json_number(c.intention.p), json_vec(v.v_B), json_vec(v.w_B));
+  bool first = true;
+  for (std::size_t f = 0; f < live::kFaultCount; ++f) {
+    if (!c.faults.has(static_cast<live::Fault>(f))) continue;
+    fmt::format_to(it, "{}\"{}\"", first ? "" : ",", live::to_string(static_cast<live::Fault>(f)));
+    first = false;
+  }
+  fmt::format_to(it, "]");
+  if (!c.input.events.empty()) {
+    fmt::format_to(it, ",\"events\":[");
+    for (std::size_t i = 0; i < c.input.events.size(); ++i) {
+      fmt::format_to(it, "{}{{\"event\":\"{}\"", i ? "," : "", live::to_string(c.input.events[i]));
+      if (i < out.size() && out[i].commit) {
+        fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}", json_str(*out[i].commit), out[i].feasible_after);
+      } else if (i < out.size()) {
+        fmt::format_to(it, ",\"unresolved\":true}}");
+      } else {
+        fmt::format_to(it, ",\"ignored\":\"no arm pose yet\"}}");
+      }
+    }
+    fmt::format_to(it, "]");
+  }
+  fmt::format_to(it, "}}");
+}
+
+/// The bag recording (--record-bag): each cycle's messages, with the ndjson line as the intention.
+class LiveBagRecorder final : public live::CycleSink {
+ public:
+  LiveBagRecorder(live::BagRecorder& bag, const RecognizerEngine& engine, std::string path)
+      : bag_(bag), engine_(engine), path_(std::move(path)) {}
+  bool on_cycle(const live::CycleRecord& c) override {
+    buf_.clear();
+    format_cycle_json(c, cycle_outcomes(c, engine_), buf_);
+    return bag_.record(c, std::string_view(buf_.data(), buf_.size()));
+  }
+  std::string error() const override { return fmt::format("writing '{}': {}", path_, bag_.error()); }
+
+ private:
+  live::BagRecorder& bag_;
+  const RecognizerEngine& engine_;
+  std::string path_;
+  fmt::memory_buffer buf_;
+};
 
 /// Prints every cycle (ndjson), or the intention as text: one line rewritten in place on a
 /// TTY, else a line whenever the intention or the faults change. Input notices go to stderr.
@@ -159,39 +220,12 @@ class LivePrinter final : public live::CycleSink {
 
  private:
   const std::vector<EventOutcome>& outcomes(const live::CycleRecord& c) const {
-    static const std::vector<EventOutcome> kNone;
-    return c.pose_valid ? engine_.outcomes() : kNone;
+    return cycle_outcomes(c, engine_);
   }
 
   void ndjson(const live::CycleRecord& c) {
-    auto it = std::back_inserter(buf_);
-    const auto& v = c.input.velocity;
-    fmt::format_to(it, "{{\"t\":{},\"intention\":{},\"p\":{},\"linear\":{},\"angular\":{},\"faults\":[",
-                   json_number(c.input.t), c.intention.action ? json_str(*c.intention.action) : "null",
-                   json_number(c.intention.p), json_vec(v.v_B), json_vec(v.w_B));
-    bool first = true;
-    for (std::size_t f = 0; f < live::kFaultCount; ++f) {
-      if (!c.faults.has(static_cast<live::Fault>(f))) continue;
-      fmt::format_to(it, "{}\"{}\"", first ? "" : ",", live::to_string(static_cast<live::Fault>(f)));
-      first = false;
-    }
-    fmt::format_to(it, "]");
-    if (!c.input.events.empty()) {
-      fmt::format_to(it, ",\"events\":[");
-      const auto& out = outcomes(c);
-      for (std::size_t i = 0; i < c.input.events.size(); ++i) {
-        fmt::format_to(it, "{}{{\"event\":\"{}\"", i ? "," : "", live::to_string(c.input.events[i]));
-        if (i < out.size() && out[i].commit) {
-          fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}", json_str(*out[i].commit), out[i].feasible_after);
-        } else if (i < out.size()) {
-          fmt::format_to(it, ",\"unresolved\":true}}");
-        } else {
-          fmt::format_to(it, ",\"ignored\":\"no arm pose yet\"}}");
-        }
-      }
-      fmt::format_to(it, "]");
-    }
-    fmt::format_to(it, "}}\n");
+    format_cycle_json(c, outcomes(c), buf_);
+    buf_.push_back('\n');
   }
 
   void text(const live::CycleRecord& c) {
@@ -297,6 +331,10 @@ void setup_live(CLI::App& app, RunState& state) {
       ->check(finite_nonnegative())->default_val(0.0);
   sub->add_option("--record", o->record, "Write every cycle to this trace (NDJSON; score and eval read it)")
       ->type_name("NDJSON");
+  sub->add_option("--record-bag", o->record_bag,
+                  "Also write every cycle to this ROS 1 bag: command, arm velocity, pose, intention "
+                  "(builds with ROS)")
+      ->type_name("BAG");
   const std::map<std::string, LiveFormat> formats{{"text", LiveFormat::kText},
                                                  {"ndjson", LiveFormat::kNdjson}};
   sub->add_option("--format", o->format,
@@ -398,6 +436,22 @@ int run_live(const LiveOptions& options, Io& io) {
       if (f) std::fclose(f);
     }
   } closer{record};
+  std::unique_ptr<live::BagRecorder> bag;
+  if (!o.record_bag.empty() && !live::built_with_rosbag()) {
+    io.err << "mdesc: error: --record-bag needs a build with ROS 1 (Debian: librosbag-storage-dev "
+              "and the ROS packages of scripts/deps.sh test); this mdesc was built without it\n";
+    return kExitInput;
+  }
+  if (!o.record_bag.empty()) {
+    std::string error;
+    live::BagOptions bag_options;
+    bag_options.robot = arm_spec.robot.empty() ? o.arms.ros.robot : arm_spec.robot;
+    bag = live::BagRecorder::open(o.record_bag, bag_options, error);
+    if (!bag) {
+      io.err << fmt::format("mdesc: error: --record-bag: cannot write '{}': {}\n", o.record_bag, error);
+      return kExitInput;
+    }
+  }
 
   // Before the parts: a ^C during a slow ROS connect still ends cleanly.
   live::SignalStop signals;
@@ -421,10 +475,16 @@ int run_live(const LiveOptions& options, Io& io) {
   RecognizerEngine adapter(engine, period);
   LivePrinter printer(o.format, adapter, io, use_color(o.color, io.out_is_tty, io));
   std::optional<LiveRecorder> recorder;
+  std::optional<LiveBagRecorder> bag_recorder;
   std::vector<live::CycleSink*> sinks{&printer};
   if (record) {
-    recorder.emplace(record, live::TraceHeader{period, std::filesystem::path(o.paths.world).filename().string()});
+    recorder.emplace(record, live::TraceHeader{period, std::filesystem::path(o.paths.world).filename().string()},
+                     o.record);
     sinks.push_back(&*recorder);
+  }
+  if (bag) {
+    bag_recorder.emplace(*bag, adapter, o.record_bag);
+    sinks.push_back(&*bag_recorder);
   }
   io.err << fmt::format("mdesc live: {} -> {} at {:g} Hz, {} feasible actions\n",
                         input.input->describe(), arm.arm->describe(), o.loop.rate_hz,
@@ -440,6 +500,9 @@ int run_live(const LiveOptions& options, Io& io) {
               "or an rtprio limit); ran with the normal scheduler\n";
   }
   print_report(report, o.loop.rate_hz, io);
+  // The index is written last: until then a kill leaves a bag that `rosbag reindex` repairs.
+  const bool bag_closed = !bag || bag->close() || report.reason == live::StopReason::kSinkFailed;
+  if (!bag_closed) io.err << fmt::format("mdesc: error: closing '{}': {}\n", o.record_bag, bag->error());
   switch (report.reason) {
     case live::StopReason::kStopFlag:
       return kExitInterrupted;
@@ -447,10 +510,10 @@ int run_live(const LiveOptions& options, Io& io) {
     case live::StopReason::kInputEnded:
       if (report.reason == live::StopReason::kInputEnded && !report.detail.empty())
         io.err << "mdesc live: input ended: " << report.detail << '\n';
-      return kExitOk;
+      return bag_closed ? kExitOk : kExitInput;
     case live::StopReason::kSinkFailed:
       if (printer.broken_pipe()) return kExitOk;
-      io.err << fmt::format("mdesc: error: writing '{}': {}\n", o.record, report.detail);
+      io.err << "mdesc: error: " << report.detail << '\n';
       return kExitInput;
     case live::StopReason::kException:
       io.err << "mdesc: error: " << report.detail << '\n';

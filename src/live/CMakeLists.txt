@@ -4,7 +4,7 @@ option(MDESC_WITH_SPACENAV "Build the spacenav input (libspnav) when found" ON)
 option(MDESC_WITH_ROS "Build the ROS 1 input and arm (kinova-ros) when found" ON)
 
 set(_live_sources
-  command_line.cpp factory.cpp line_reader.cpp loop.cpp record.cpp shaping.cpp signal.cpp
+  bag.cpp command_line.cpp factory.cpp line_reader.cpp loop.cpp record.cpp shaping.cpp signal.cpp
   sim_arm.cpp stats.cpp stream_inputs.cpp)
 
 find_path(MDESC_SPNAV_INCLUDE_DIR spnav.h)
@@ -46,6 +46,32 @@ if(MDESC_WITH_ROS)
     set(_live_ros ON)
   endif()
 endif()
+
+# Bag recording (--record-bag) with rosbag_storage, in ROS builds. Debian 12's rosbag_storage.pc
+# requires a pluginlib .pc that does not exist (its pluginlib is ROS 2's, without one), so the
+# target is assembled here: bag.h includes pluginlib/class_loader.hpp, whose headers and
+# libraries are those of class_loader, rcpputils, rcutils, ament_index_cpp and tinyxml2.
+set(_live_rosbag OFF)
+if(_live_ros)
+  find_path(MDESC_ROSBAG_INCLUDE_DIR rosbag/bag.h)
+  set(_rosbag_include_dirs ${MDESC_ROSBAG_INCLUDE_DIR})
+  foreach(part pluginlib class_loader rcpputils rcutils ament_index_cpp)
+    find_path(MDESC_ROSBAG_${part}_INCLUDE_DIR ${part} PATHS /usr/include/${part} NO_DEFAULT_PATH)
+    list(APPEND _rosbag_include_dirs ${MDESC_ROSBAG_${part}_INCLUDE_DIR})
+  endforeach()
+  set(_rosbag_libraries)
+  foreach(lib rosbag_storage roslz4 console_bridge boost_filesystem class_loader rcpputils rcutils
+              ament_index_cpp tinyxml2)
+    find_library(MDESC_ROSBAG_${lib}_LIBRARY ${lib})
+    list(APPEND _rosbag_libraries ${MDESC_ROSBAG_${lib}_LIBRARY})
+  endforeach()
+  if(NOT "${_rosbag_include_dirs};${_rosbag_libraries}" MATCHES "NOTFOUND")
+    set(_live_rosbag ON)
+    add_library(mdesc_rosbag_storage INTERFACE)
+    target_include_directories(mdesc_rosbag_storage SYSTEM INTERFACE ${_rosbag_include_dirs})
+    target_link_libraries(mdesc_rosbag_storage INTERFACE ${_rosbag_libraries})
+  endif()
+endif()
 if(_live_ros)
   set(_msg_dir ${CMAKE_CURRENT_SOURCE_DIR}/msg/kinova_msgs)
   set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/ros_gen)
@@ -77,3 +103,13 @@ if(_live_ros)
   target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_ROS)
 endif()
 message(STATUS "mdesc live: ROS 1 input and arm ${_live_ros}")
+if(_live_rosbag)
+  add_library(mdesc_live_rosbag OBJECT bag_bridge.cpp)  # C++17, as ros_bridge.cpp
+  set_target_properties(mdesc_live_rosbag PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(mdesc_live_rosbag PRIVATE mdesc_kinova_msgs mdesc_rosbag_storage mdesc_warnings)
+  target_sources(mdesc_live PRIVATE $<TARGET_OBJECTS:mdesc_live_rosbag>)
+  # Full paths rather than the target: the exported (static) mdesc::live carries them along.
+  target_link_libraries(mdesc_live PRIVATE ${_rosbag_libraries})
+  target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_ROSBAG)
+endif()
+message(STATUS "mdesc live: rosbag recording ${_live_rosbag}")

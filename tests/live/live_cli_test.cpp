@@ -5,52 +5,21 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "live_test_support.hpp"
-#include "process.hpp"
+#include "live_cli_support.hpp"
 
 namespace mdesc::live {
 namespace {
 
 using namespace std::chrono_literals;
 using testing::Child;
+using testing::exit_code;
+using testing::json_lines;
+using testing::kDomain;
+using testing::kPick;
+using testing::kWorld;
+using testing::short_trace;
+using testing::spawn_mdesc;
 using testing::TempDir;
-
-const std::string kDomain = std::string(MDESC_SOURCE_DIR) + "/domains/kitchen.pddl";
-const std::string kWorld = std::string(MDESC_SOURCE_DIR) + "/examples/kitchen/kitchen.world.json";
-const std::string kTrace = std::string(MDESC_SOURCE_DIR) + "/examples/kitchen/pick-sponge.trace.ndjson";
-constexpr const char* kPick = "pick sponge1 table1 jaco";
-
-/// `mdesc ARGS...` with stdout to dir/out and stderr to dir/err.
-Child spawn_mdesc(const TempDir& dir, const std::vector<std::string>& args, int stdin_fd = -1) {
-  std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>\"$MDESC_TEST_ERR\"", MDESC_BINARY};
-  argv.insert(argv.end(), args.begin(), args.end());
-  return Child::spawn(argv, {"MDESC_TEST_ERR=" + (dir.path / "err").string(), "NO_COLOR=1", "TERM=dumb"},
-                      MDESC_SOURCE_DIR, dir.path / "out", stdin_fd);
-}
-
-/// The exit code, or -1 when it did not exit normally within `timeout`.
-int exit_code(Child& c, std::chrono::milliseconds timeout) {
-  const auto st = c.reap(timeout);
-  if (!st || !WIFEXITED(*st)) return -1;
-  return WEXITSTATUS(*st);
-}
-
-/// The first `samples` sample lines of the example trace, then a grasp: a 1 s run.
-std::filesystem::path short_trace(const TempDir& dir, std::size_t samples) {
-  const auto lines = testing::read_lines(kTrace);
-  const auto path = dir.path / "short.trace.ndjson";
-  std::ofstream out(path);
-  for (std::size_t i = 0; i <= samples && i < lines.size(); ++i) out << lines[i] << '\n';
-  const double t_end = static_cast<double>(samples - 1) * 0.01;
-  out << "{\"t\": " << t_end << ", \"event\": \"grasp\"}\n";
-  return path;
-}
-
-std::vector<nlohmann::json> json_lines(const std::filesystem::path& p) {
-  std::vector<nlohmann::json> out;
-  for (const auto& l : testing::read_lines(p)) out.push_back(nlohmann::json::parse(l, nullptr, false));
-  return out;
-}
 
 TEST(LiveCli, ReplaysATraceThroughTheSimArmAndTheRecordingScoresTheSame) {
   TempDir dir;

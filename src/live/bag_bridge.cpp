@@ -1,0 +1,129 @@
+// rosbag_storage side of bag recording (C++17: see bag_bridge.hpp).
+#include "bag_bridge.hpp"
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <kinova_msgs/PoseVelocity.h>
+#include <rosbag/bag.h>
+#include <std_msgs/String.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <limits>
+
+namespace mdesc::live::detail::bag_bridge {
+
+struct BagWriter::Impl {
+  rosbag::Bag bag;
+  Topics topics;
+  bool open = false;
+};
+
+BagWriter::BagWriter() : impl_(std::make_unique<Impl>()) {}
+
+BagWriter::~BagWriter() {
+  std::string ignored;
+  close(ignored);
+}
+
+std::unique_ptr<BagWriter> BagWriter::open(const std::string& path, const Topics& topics,
+                                           std::string& error) {
+  std::unique_ptr<BagWriter> w(new BagWriter());
+  try {
+    w->impl_->bag.open(path, rosbag::bagmode::Write);
+  } catch (const std::exception& e) {
+    error = e.what();
+    return nullptr;
+  }
+  w->impl_->topics = topics;
+  w->impl_->open = true;
+  return w;
+}
+
+namespace {
+
+template <class Twist>
+void fill_twist(Twist& t, const std::array<double, 6>& v) {
+  t.linear.x = v[0];
+  t.linear.y = v[1];
+  t.linear.z = v[2];
+  t.angular.x = v[3];
+  t.angular.y = v[4];
+  t.angular.z = v[5];
+}
+
+}  // namespace
+
+bool BagWriter::write(const CycleMessages& m, std::string& error) {
+  Impl& d = *impl_;
+  if (!d.open) {
+    error = "the bag is closed";
+    return false;
+  }
+  ros::Time stamp;
+  stamp.fromNSec(static_cast<std::uint64_t>(m.stamp_ns));
+  try {
+    // One chunk per cycle: the chunk closes (and its index records are written) once its size
+    // passes the threshold, so the threshold drops to 0 for the cycle's last message only.
+    d.bag.setChunkThreshold(std::numeric_limits<std::uint32_t>::max());
+
+    geometry_msgs::TwistStamped command;
+    command.header.stamp = stamp;
+    command.header.frame_id = d.topics.frame_id;
+    fill_twist(command.twist, m.command);
+    d.bag.write(d.topics.command, stamp, command);
+
+    kinova_msgs::PoseVelocity velocity;
+    velocity.twist_linear_x = static_cast<float>(m.velocity[0]);
+    velocity.twist_linear_y = static_cast<float>(m.velocity[1]);
+    velocity.twist_linear_z = static_cast<float>(m.velocity[2]);
+    velocity.twist_angular_x = static_cast<float>(m.velocity[3]);
+    velocity.twist_angular_y = static_cast<float>(m.velocity[4]);
+    velocity.twist_angular_z = static_cast<float>(m.velocity[5]);
+    d.bag.write(d.topics.velocity, stamp, velocity);
+
+    if (m.have_pose) {
+      geometry_msgs::PoseStamped pose;
+      pose.header.stamp = stamp;
+      pose.header.frame_id = d.topics.frame_id;
+      pose.pose.position.x = m.p[0];
+      pose.pose.position.y = m.p[1];
+      pose.pose.position.z = m.p[2];
+      pose.pose.orientation.x = m.q[0];
+      pose.pose.orientation.y = m.q[1];
+      pose.pose.orientation.z = m.q[2];
+      pose.pose.orientation.w = m.q[3];
+      d.bag.write(d.topics.pose, stamp, pose);
+    }
+
+    d.bag.setChunkThreshold(0);
+    std_msgs::String intention;
+    intention.data = m.intention;
+    d.bag.write(d.topics.intention, stamp, intention);
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+  // rosbag_storage writes through a stdio FILE* that it never flushes and does not expose:
+  // flushing every output stream hands the closed chunk to the kernel, so a kill loses at most
+  // this cycle and `rosbag reindex` recovers the rest. (The result says nothing about the bag
+  // alone: a closed stdout fails it too, and is handled where stdout is written.)
+  std::fflush(nullptr);
+  return true;
+}
+
+bool BagWriter::close(std::string& error) {
+  Impl& d = *impl_;
+  if (!d.open) return true;
+  d.open = false;
+  try {
+    d.bag.close();
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace mdesc::live::detail::bag_bridge

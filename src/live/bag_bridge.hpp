@@ -1,0 +1,49 @@
+#pragma once
+// Private to the live module: rosbag_storage behind plain types (C++17, no ROS types, for the
+// reason given in ros_bridge.hpp). bag.cpp builds the public BagRecorder on top of it.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace mdesc::live::detail::bag_bridge {
+
+/// Topic names and the frame id of the stamped messages.
+struct Topics {
+  std::string command;    ///< geometry_msgs/TwistStamped
+  std::string velocity;   ///< kinova_msgs/PoseVelocity
+  std::string pose;       ///< geometry_msgs/PoseStamped
+  std::string intention;  ///< std_msgs/String
+  std::string frame_id;   ///< header.frame_id of the stamped messages
+};
+
+/// One cycle in plain numbers: twists are (vx, vy, vz, wx, wy, wz) in m/s and rad/s.
+struct CycleMessages {
+  std::int64_t stamp_ns = 0;  ///< ns since the Unix epoch: bag time and header.stamp
+  std::array<double, 6> command{};
+  std::array<double, 6> velocity{};
+  bool have_pose = false;
+  std::array<double, 3> p{};            ///< m
+  std::array<double, 4> q{0, 0, 0, 1};  ///< x, y, z, w
+  std::string intention;
+};
+
+class BagWriter {
+ public:
+  /// Creates (truncates) `path` as a bag, uncompressed. Null and `error` set on failure.
+  static std::unique_ptr<BagWriter> open(const std::string& path, const Topics& topics,
+                                         std::string& error);
+  ~BagWriter();
+  /// Writes the cycle's messages as one chunk and hands it to the kernel.
+  bool write(const CycleMessages& m, std::string& error);
+  /// Writes the index and closes the file (the destructor does it too, ignoring errors).
+  bool close(std::string& error);
+
+ private:
+  BagWriter();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mdesc::live::detail::bag_bridge
