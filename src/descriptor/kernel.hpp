@@ -36,22 +36,26 @@ inline const std::array<double, 17> kAtanSixteenths = [] {
 /// Reduction: t = min(y,|x|)/max(y,|x|) in [0,1]; t_k = round(16 t)/16;
 /// atan t = atan t_k + atan z with z = (t - t_k)/(1 + t t_k), |z| <= 1/32, where the odd
 /// series to z^11 is exact to ~1e-21; then reflect into the octant of (x, y).
-/// NaN or infinite inputs give a finite angle rather than NaN (callers check finiteness).
+/// NaN or infinite inputs give a finite angle rather than NaN (callers check finiteness): 0 or
+/// pi by the sign of x when max(y, |x|) is 0, infinite or NaN.
+/// Branch-free, so the batch loops (batch_kernel.hpp) that call it per element vectorize:
+/// every operation runs unconditionally and ?: only picks among results (a conditional
+/// floating-point operation or table load keeps GCC from if-converting a loop).
 inline double atan2_nonneg(double y, double x) {
   const double ax = std::abs(x);
-  const double hi = std::max(y, ax), lo = std::min(y, ax);
-  if (!(hi > 0.0) || !(hi < INFINITY)) return x < 0.0 ? kPi : 0.0;
-  const double t = std::min(lo / hi, 1.0);
+  const double hi = y < ax ? ax : y, lo = ax < y ? ax : y;  // std::max/min, by value
+  const double ratio = lo / hi;                              // in [0, 1], or NaN (0/0, inf/inf)
+  const double t = ratio >= 0.0 && ratio <= 1.0 ? ratio : 0.0;
   const int k = static_cast<int>(t * 16.0 + 0.5);
   const double tk = k / 16.0;
   const double z = (t - tk) / (1.0 + t * tk);
   const double z2 = z * z;
-  double a =
-      z * (1.0 + z2 * (-1.0 / 3 + z2 * (1.0 / 5 + z2 * (-1.0 / 7 + z2 * (1.0 / 9 - z2 / 11.0)))));
-  a += kAtanSixteenths[static_cast<std::size_t>(k)];
-  if (y > ax) a = kHalfPi - a;
-  if (x < 0.0) a = kPi - a;
-  return a;
+  const double a_low =
+      z * (1.0 + z2 * (-1.0 / 3 + z2 * (1.0 / 5 + z2 * (-1.0 / 7 + z2 * (1.0 / 9 - z2 / 11.0))))) +
+      kAtanSixteenths[static_cast<std::size_t>(k)];
+  // Above the diagonal reflect; not for y = inf, whose t is 0 and whose answer is 0 or pi.
+  const double a_right = y > ax && y < INFINITY ? kHalfPi - a_low : a_low;
+  return x < 0.0 ? kPi - a_right : a_right;
 }
 
 /// The point of segment a-b nearest to p (m).

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "batch_kernel.hpp"
 #include "kernel.hpp"
 
 namespace mdesc::descriptor {
@@ -103,10 +104,8 @@ ActionIndex MotionTable::add_action(std::span<const GroundedCall> calls, const G
   a.count = static_cast<std::uint32_t>(calls.size());
   for (const auto& c : calls) {
     const std::uint32_t slot = intern(c);
-    if (c.id == DescriptorId::kDirectionOf && a.direction_slot < 0) {
-      a.direction_slot = static_cast<std::int32_t>(slot);
+    if (c.id == DescriptorId::kDirectionOf && a.direction_call < 0)
       a.direction_call = static_cast<std::int32_t>(calls_.size());
-    }
     calls_.push_back(c);
     compiled_.push_back(CompiledCall{slot, info(c.id).is_gate, c.weight});
   }
@@ -141,70 +140,222 @@ void MotionTable::cost_actions(const GeometryStore& geo, const PreparedSample& s
                                std::span<ActionCost> out, CostScratch& scratch) const {
   if (out.size() < actions.size())
     throw std::invalid_argument("mdesc: cost_actions output shorter than the action list");
-  const std::size_t n_slots = slots_.size();
-  if (scratch.stamp_.size() < n_slots) {  // the table grew: the only allocation
-    scratch.value_.resize(n_slots);
-    scratch.distance_.resize(n_slots);
-    scratch.defined_.resize(n_slots);
-    scratch.todo_.resize(n_slots);
-    scratch.stamp_.resize(n_slots, 0);
-  }
-  // A new generation marks every slot stale without touching them; on wrap-around clear.
-  if (++scratch.generation_ == 0) {
-    std::fill(scratch.stamp_.begin(), scratch.stamp_.end(), 0u);
-    scratch.generation_ = 1;
-  }
-  const std::uint32_t gen = scratch.generation_;
-  double* const value = scratch.value_.data();
-  double* const distance = scratch.distance_.data();
-  std::uint8_t* const defined = scratch.defined_.data();
-  std::uint32_t* const stamp = scratch.stamp_.data();
-  std::uint32_t* const todo = scratch.todo_.data();
-  const bool proximity = opt.lambda != 0.0;
+  plan(actions, scratch.plan_);
+  scratch.plan_.cost(geo, sample, opt, out);
+}
 
-  // Pass 1: the distinct calls the feasible set needs, each once. Pass 2: cost them in one
-  // loop of independent iterations (the CPU overlaps them; an action-by-action loop would
-  // wait on each result). Pass 3: combine per action.
-  std::size_t n_todo = 0;
+void MotionTable::plan(std::span<const ActionIndex> actions, CostPlan& p) const {
+  for (const ActionIndex a : actions)
+    if (a >= actions_.size())
+      throw std::invalid_argument("mdesc: plan of an action the table does not have");
+  p.distinct_.clear();
+  p.calls_.clear();
+  p.actions_.clear();
+  p.laid_out_for_ = nullptr;  // lay out again at the next cost()
+  const std::size_t n_slots = slots_.size();
+  if (p.slot_stamp_.size() < n_slots) {
+    p.slot_stamp_.resize(n_slots, 0);
+    p.distinct_of_slot_.resize(n_slots);
+  }
+  // A new generation marks every slot unseen without touching them; on wrap-around clear.
+  if (++p.generation_ == 0) {
+    std::fill(p.slot_stamp_.begin(), p.slot_stamp_.end(), 0u);
+    p.generation_ = 1;
+  }
   for (const ActionIndex a : actions) {
     const ActionCalls& ac = actions_[a];
-    const CompiledCall* c = compiled_.data() + ac.begin;
-    for (std::uint32_t k = 0; k < ac.count; ++k) {
-      const std::uint32_t slot = c[k].slot;
-      if (stamp[slot] != gen) {
-        stamp[slot] = gen;
-        todo[n_todo++] = slot;
+    CostPlan::Action pa;
+    pa.begin = static_cast<std::uint32_t>(p.calls_.size());
+    pa.count = ac.count;
+    if (ac.direction_call >= 0)
+      pa.direction_call = static_cast<std::int32_t>(pa.begin) + ac.direction_call -
+                          static_cast<std::int32_t>(ac.begin);
+    for (std::uint32_t k = ac.begin; k < ac.begin + ac.count; ++k) {
+      const CompiledCall& c = compiled_[k];
+      if (p.slot_stamp_[c.slot] != p.generation_) {
+        p.slot_stamp_[c.slot] = p.generation_;
+        p.distinct_of_slot_[c.slot] = static_cast<std::uint32_t>(p.distinct_.size());
+        const Slot& s = slots_[c.slot];
+        p.distinct_.push_back(CostPlan::Distinct{s.id, s.geometry, s.number});
       }
+      p.calls_.push_back(CostPlan::Call{p.distinct_of_slot_[c.slot], c.gate, c.weight});
     }
+    p.actions_.push_back(pa);
   }
-  const PreparedGeometry* const prepared = geo.prepared_data();
-  for (std::size_t n = 0; n < n_todo; ++n) {
-    const std::uint32_t k = todo[n];
-    const Slot& s = slots_[k];
-    double cost = 0.0;
-    distance[k] = 0.0;
-    if (s.id == DescriptorId::kReachable) {
-      defined[k] = geo.gate_open(s.geometry);  // a gate: "defined" means open
-    } else {
-      defined[k] = detail::evaluate_kernel<false>(s.id, prepared[s.geometry], s.number, sample,
-                                                  opt.thresholds, cost, &distance[k],
-                                                  nullptr) == Undefined::kNo;
+}
+
+// ---- CostPlan --------------------------------------------------------------------------
+
+namespace {
+
+using Kernel = CostPlan::Kernel;
+
+// The kernel of (id, kind); kOneByOne for anything without a batch form.
+Kernel kernel_of(DescriptorId id, AttributeKind kind) {
+  using D = DescriptorId;
+  using K = AttributeKind;
+  const bool line_like = kind == K::kLine || kind == K::kFrame;
+  const bool plane = kind == K::kPlane;
+  switch (id) {
+    case D::kParallelTo:
+      return line_like ? Kernel::kAngleUnsigned : plane ? Kernel::kAngleFromNormal : Kernel::kOneByOne;
+    case D::kPerpendicularTo:
+      return line_like ? Kernel::kAngleFromNormal : plane ? Kernel::kAngleUnsigned : Kernel::kOneByOne;
+    case D::kAngleBetween:
+      return line_like ? Kernel::kAngleToLine : plane ? Kernel::kAngleToPlane : Kernel::kOneByOne;
+    case D::kDirectionOf:
+    case D::kOppositeTo: {
+      const bool away = id == D::kOppositeTo;
+      if (kind == K::kPoint || kind == K::kFrame)
+        return away ? Kernel::kAwayFromAnchor : Kernel::kTowardAnchor;
+      if (kind == K::kLine) return away ? Kernel::kAwayFromLine : Kernel::kTowardLine;
+      return Kernel::kOneByOne;
     }
-    value[k] = cost;
+    default:
+      return Kernel::kOneByOne;
+  }
+}
+
+}  // namespace
+
+std::array<std::size_t, CostPlan::kKernelCount> CostPlan::kernel_sizes() const {
+  std::array<std::size_t, kKernelCount> n{};
+  if (laid_out_for_)
+    for (std::size_t k = 0; k < kKernelCount; ++k) n[k] = kernel_begin_[k + 1] - kernel_begin_[k];
+  return n;
+}
+
+void CostPlan::lay_out(const GeometryStore& geo) {
+  const std::size_t n = distinct_.size();
+  for (const Distinct& d : distinct_)
+    if (d.geometry >= geo.size())
+      throw std::invalid_argument("mdesc: cost plan used with a store that lacks its geometry");
+  // Counting sort of the distinct calls by kernel, stable (first appearance within a kernel).
+  position_of_distinct_.resize(n);
+  std::array<std::uint32_t, kKernelCount + 1> count{};
+  for (const Distinct& d : distinct_)
+    ++count[static_cast<std::size_t>(kernel_of(d.id, geo.kind(d.geometry))) + 1];
+  for (std::size_t k = 0; k < kKernelCount; ++k) count[k + 1] += count[k];
+  kernel_begin_ = count;
+  order_.resize(n);
+  for (std::uint32_t d = 0; d < n; ++d) {
+    const auto k = static_cast<std::size_t>(kernel_of(distinct_[d].id, geo.kind(distinct_[d].geometry)));
+    position_of_distinct_[d] = count[k]++;
+    order_[position_of_distinct_[d]] = d;
+  }
+  position_of_call_.resize(calls_.size());
+  for (std::size_t c = 0; c < calls_.size(); ++c)
+    position_of_call_[c] = position_of_distinct_[calls_[c].distinct];
+
+  // The columns each batch kernel reads (see the kernels in batch_kernel.hpp).
+  for (auto& col : column_) col.resize(n);
+  const PreparedGeometry* prepared = geo.prepared_data();
+  for (std::size_t p = 0; p < kernel_begin_[static_cast<std::size_t>(Kernel::kOneByOne)]; ++p) {
+    const Distinct& d = distinct_[order_[p]];
+    const PreparedGeometry& g = prepared[d.geometry];
+    const bool angle = p < kernel_begin_[static_cast<std::size_t>(Kernel::kTowardAnchor)];
+    const Eigen::Vector3d& v = angle ? g.unit_W : g.anchor_W;
+    column_[0][p] = v.x();
+    column_[1][p] = v.y();
+    column_[2][p] = v.z();
+    column_[3][p] = angle ? d.number * detail::kRadPerDeg : g.edge1_W.x();
+    column_[4][p] = g.edge1_W.y();
+    column_[5][p] = g.edge1_W.z();
+    column_[6][p] = g.inv11;
+  }
+  value_.resize(n);
+  distance_.resize(n);
+  defined_.resize(n);
+  laid_out_for_ = &geo;
+  laid_out_version_ = geo.version();
+}
+
+void CostPlan::cost(const GeometryStore& geo, const PreparedSample& sample, const CostOptions& opt,
+                    std::span<ActionCost> out) {
+  if (out.size() < actions_.size())
+    throw std::invalid_argument("mdesc: cost output shorter than the planned action list");
+  if (laid_out_for_ != &geo || laid_out_version_ != geo.version()) lay_out(geo);
+
+  // Pass 1: every distinct call once, kernel by kernel, each a loop of independent
+  // iterations over columns (no dispatch inside; the compiler may vectorize). Pass 2: combine
+  // per action.
+  double* const value = value_.data();
+  double* const distance = distance_.data();
+  std::uint8_t* const defined = defined_.data();
+  auto range = [&](Kernel k) {
+    const auto i = static_cast<std::size_t>(k);
+    return std::pair<std::size_t, std::size_t>{kernel_begin_[i], kernel_begin_[i + 1]};
+  };
+  const std::array<const double*, kColumns> col = {column_[0].data(), column_[1].data(),
+                                                   column_[2].data(), column_[3].data(),
+                                                   column_[4].data(), column_[5].data(),
+                                                   column_[6].data()};
+  const detail::BatchOut to{value, distance, defined};
+  {
+    const auto [b, e] = range(Kernel::kAngleUnsigned);
+    detail::angle_costs<detail::AngleForm::kUnsigned>(sample, col, b, e, to);
+  }
+  {
+    const auto [b, e] = range(Kernel::kAngleFromNormal);
+    detail::angle_costs<detail::AngleForm::kFromNormal>(sample, col, b, e, to);
+  }
+  {
+    const auto [b, e] = range(Kernel::kAngleToLine);
+    detail::angle_costs<detail::AngleForm::kToLine>(sample, col, b, e, to);
+  }
+  {
+    const auto [b, e] = range(Kernel::kAngleToPlane);
+    detail::angle_costs<detail::AngleForm::kToPlane>(sample, col, b, e, to);
+  }
+  const double eps_d = opt.thresholds.eps_d;
+  {
+    const auto [b, e] = range(Kernel::kTowardAnchor);
+    detail::toward_costs<false, false>(sample, eps_d, col, b, e, to);
+  }
+  {
+    const auto [b, e] = range(Kernel::kAwayFromAnchor);
+    detail::toward_costs<false, true>(sample, eps_d, col, b, e, to);
+  }
+  {
+    const auto [b, e] = range(Kernel::kTowardLine);
+    detail::toward_costs<true, false>(sample, eps_d, col, b, e, to);
+  }
+  {
+    const auto [b, e] = range(Kernel::kAwayFromLine);
+    detail::toward_costs<true, true>(sample, eps_d, col, b, e, to);
+  }
+  {
+    const PreparedGeometry* const prepared = geo.prepared_data();
+    const auto [b, e] = range(Kernel::kOneByOne);
+    for (std::size_t p = b; p < e; ++p) {
+      const Distinct& d = distinct_[order_[p]];
+      double c = 0.0;
+      distance[p] = 0.0;
+      if (d.id == DescriptorId::kReachable) {
+        defined[p] = geo.gate_open(d.geometry);  // a gate: "defined" means open
+      } else {
+        defined[p] = detail::evaluate_kernel<false>(d.id, prepared[d.geometry], d.number, sample,
+                                                    opt.thresholds, c, &distance[p],
+                                                    nullptr) == Undefined::kNo;
+      }
+      value[p] = c;
+    }
   }
 
-  for (std::size_t n = 0; n < actions.size(); ++n) {
-    const ActionCalls& a = actions_[actions[n]];
+  const bool proximity = opt.lambda != 0.0;
+  const std::uint32_t* const position = position_of_call_.data();
+  for (std::size_t n = 0; n < actions_.size(); ++n) {
+    const Action& a = actions_[n];
     double sum = 0.0, sum_w = 0.0;  // sum w_k c_k, sum w_k over defined calls
     bool excluded = false;
-    const CompiledCall* c = compiled_.data() + a.begin;
-    for (std::uint32_t k = 0; k < a.count; ++k) {
-      const std::uint32_t slot = c[k].slot;
-      if (c[k].gate) {
-        excluded |= defined[slot] == 0;
-      } else if (defined[slot]) {
-        sum += c[k].weight * value[slot];
-        sum_w += c[k].weight;
+    for (std::uint32_t k = a.begin; k < a.begin + a.count; ++k) {
+      const std::uint32_t p = position[k];
+      const Call& c = calls_[k];
+      if (c.gate) {
+        excluded |= defined[p] == 0;
+      } else if (defined[p]) {
+        sum += c.weight * value[p];
+        sum_w += c.weight;
       }
     }
     ActionCost& r = out[n];
@@ -212,10 +363,10 @@ void MotionTable::cost_actions(const GeometryStore& geo, const PreparedSample& s
       r = {1.0, Evidence::kExcluded};
     } else if (sum_w > 0.0) {
       double cost = sum / sum_w;
-      if (proximity && a.direction_slot >= 0) {
+      if (proximity && a.direction_call >= 0) {
         // lambda * d / (d + d0): 0 at the target, -> lambda far away (d0 in m).
         // d/(d + d0) is in [0, 1): an overflowed distance counts as 1, d = d0 = 0 as 0.
-        const double d = distance[a.direction_slot];
+        const double d = distance[position[a.direction_call]];
         const double term = !std::isfinite(d) ? 1.0 : d + opt.d0 > 0.0 ? d / (d + opt.d0) : 0.0;
         cost += opt.lambda * term;
       }

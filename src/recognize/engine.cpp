@@ -123,6 +123,7 @@ void Engine::refresh_feasible() {
     feasible_.push(a.schema, a.args);
     table_ids_.push_back(idx);
   }
+  table_.plan(table_ids_, plan_);
   const std::size_t n = feasible_.size();
   costs_.resize(n);
   evidence_.resize(n);
@@ -153,7 +154,7 @@ std::span<const ActionScore> Engine::step(const Sample& s) {
   copt.thresholds = options_.thresholds;
   copt.lambda = options_.params.lambda;
   copt.d0 = options_.params.d0;
-  table_.cost_actions(geometry_, prepared, copt, table_ids_, costs_, scratch_);
+  plan_.cost(geometry_, prepared, copt, costs_);
 
   const bool want_goals = options_.recognizer == RecognizerKind::kMaxent;
   for (std::size_t k = 0; k < costs_.size(); ++k) {

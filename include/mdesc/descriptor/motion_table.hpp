@@ -7,6 +7,8 @@
 //   GroundedCall    one call of one grounded action: descriptor, weight, geometry entry, number.
 //   MotionTable     the actions' calls, with identical calls shared, and cost_actions(), which
 //                   costs a feasible set for one sample into a caller's array, allocating nothing.
+//   CostPlan        a feasible set compiled once (MotionTable::plan) and costed sample after
+//                   sample: its distinct calls grouped by kernel over columns of geometry.
 //
 // Example:
 // ```
@@ -21,6 +23,7 @@
 // table.cost_actions(geo, sample, CostOptions{}, std::span(&pick, 1), out, scratch);
 // ```
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -121,18 +124,101 @@ struct ActionCost {
   Evidence evidence = Evidence::kNone;
 };
 
-/// Per-sample working memory of cost_actions; reuse one per thread. It grows (allocates)
-/// only when the table has grown since its last use.
+class MotionTable;
+
+/// A list of actions compiled for costing sample after sample: their distinct calls, grouped by
+/// the kernel that costs them, with the geometry each group reads laid out column by column
+/// (see cost()). Built by MotionTable::plan; self-contained afterwards (it copies what it needs
+/// of the table), so a plan stays valid when the table grows or moves.
+///
+/// Example (the recognizer's loop: plan once per feasible set, cost every sample):
+/// ```
+/// CostPlan plan;
+/// table.plan(feasible, plan);
+/// for (const PreparedSample& s : samples) plan.cost(geo, s, CostOptions{}, out);
+/// ```
+class CostPlan {
+ public:
+  CostPlan() = default;
+
+  std::size_t action_count() const { return actions_.size(); }
+  /// Number of distinct calls among the planned actions (each is costed once per sample).
+  std::size_t distinct_calls() const { return distinct_.size(); }
+
+  /// Costs the planned actions for one sample into out[k] (out.size() >= action_count()), the
+  /// same numbers, bit for bit, as costing each call with call_cost and combining them as
+  /// descriptors.md says. Reads the current geometry of `geo`: when the store has changed
+  /// since the last call (object updates) the columns are gathered again first; that, and the
+  /// first call, are the only times it may allocate.
+  void cost(const GeometryStore& geo, const PreparedSample& sample, const CostOptions& opt,
+            std::span<ActionCost> out);
+
+  /// The kernels of the batch loop; every distinct call is costed by exactly one. Public for
+  /// tests that check each kernel is reached.
+  enum class Kernel : std::uint8_t {
+    kAngleUnsigned,     ///< parallel-to line/frame, perpendicular-to plane: uang(i, u)
+    kAngleFromNormal,   ///< perpendicular-to line/frame, parallel-to plane: |pi/2 - ang(i, u)|
+    kAngleToLine,       ///< angle-between line/frame
+    kAngleToPlane,      ///< angle-between plane
+    kTowardAnchor,      ///< direction-of point/frame
+    kAwayFromAnchor,    ///< opposite-to point/frame
+    kTowardLine,        ///< direction-of line
+    kAwayFromLine,      ///< opposite-to line
+    kOneByOne,          ///< the rest (planes as targets, rotate-around, tilt, gates): per call
+  };
+  static constexpr std::size_t kKernelCount = 9;
+  /// How many distinct calls each kernel costs under the geometry of the last cost() call.
+  std::array<std::size_t, kKernelCount> kernel_sizes() const;
+
+ private:
+  friend class MotionTable;
+  struct Distinct {  // one distinct (descriptor, geometry, number)
+    DescriptorId id;
+    GeometryId geometry;
+    double number;
+  };
+  struct Call {
+    std::uint32_t distinct;  // index in distinct_
+    bool gate;
+    double weight;
+  };
+  struct Action {
+    std::uint32_t begin = 0, count = 0;  // range in calls_ / position_of_call_
+    std::int32_t direction_call = -1;    // the first direction-of call, index in calls_
+  };
+  void lay_out(const GeometryStore& geo);
+
+  // What MotionTable::plan fills.
+  std::vector<Distinct> distinct_;
+  std::vector<Call> calls_;
+  std::vector<Action> actions_;
+  // Built from those by lay_out() for one state of one store: position p of every distinct
+  // call in kernel order, the kernels' ranges of positions, the columns they read at p.
+  const GeometryStore* laid_out_for_ = nullptr;
+  std::uint64_t laid_out_version_ = 0;
+  std::vector<std::uint32_t> order_;                 // distinct index at position p
+  std::vector<std::uint32_t> position_of_distinct_;  // its inverse
+  std::vector<std::uint32_t> position_of_call_;  // parallel to calls_
+  std::array<std::uint32_t, kKernelCount + 1> kernel_begin_{};
+  static constexpr std::size_t kColumns = 7;
+  std::array<std::vector<double>, kColumns> column_;
+  // Per-sample results by position.
+  std::vector<double> value_, distance_;
+  std::vector<std::uint8_t> defined_;
+  // plan()'s working memory: the position of a table slot in distinct_, valid when stamped.
+  std::vector<std::uint32_t> slot_stamp_, distinct_of_slot_;
+  std::uint32_t generation_ = 0;
+};
+
+/// Working memory of cost_actions(span): the plan of the last list. Reuse one per thread;
+/// it allocates only while the table or the list grows past what it has seen.
 class CostScratch {
  public:
   CostScratch() = default;
 
  private:
   friend class MotionTable;
-  std::vector<double> value_, distance_;
-  std::vector<std::uint32_t> stamp_, todo_;
-  std::vector<std::uint8_t> defined_;
-  std::uint32_t generation_ = 0;
+  CostPlan plan_;
 };
 
 class MotionTable {
@@ -154,8 +240,13 @@ class MotionTable {
   std::optional<Eigen::Vector3d> goal_W(const GeometryStore& geo, ActionIndex a,
                                         const Eigen::Vector3d& p_WE) const;
 
+  /// Compiles `actions` (indices of this table, repeats allowed) into `plan`, reusing its
+  /// memory; plan.cost(...) then costs them in this order.
+  void plan(std::span<const ActionIndex> actions, CostPlan& plan) const;
+
   /// Costs the actions `actions` for one sample into out[k] (out.size() >= actions.size()).
-  /// Reads the current geometry of `geo`, so object updates apply at once.
+  /// Reads the current geometry of `geo`, so object updates apply at once. Plans the list
+  /// every call: a caller that costs the same list many times keeps a CostPlan instead.
   void cost_actions(const GeometryStore& geo, const PreparedSample& sample, const CostOptions& opt,
                     std::span<const ActionIndex> actions, std::span<ActionCost> out,
                     CostScratch& scratch) const;
@@ -173,8 +264,7 @@ class MotionTable {
   };
   struct ActionCalls {
     std::uint32_t begin = 0, count = 0;  // range in calls_ / compiled_
-    std::int32_t direction_slot = -1;    // first direction-of call's slot
-    std::int32_t direction_call = -1;    // ... and its index in calls_
+    std::int32_t direction_call = -1;    // first direction-of call's index in calls_
   };
   std::uint32_t intern(const GroundedCall& c);
 

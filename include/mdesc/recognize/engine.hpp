@@ -163,7 +163,7 @@ class Engine {
   std::vector<descriptor::ActionCost> costs_;
   std::vector<ActionEvidence> evidence_;
   std::vector<ActionScore> scores_;
-  descriptor::CostScratch scratch_;
+  descriptor::CostPlan plan_;  // the feasible set's calls, compiled once per refresh
   std::optional<double> last_t_;
 };
 
