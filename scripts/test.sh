@@ -12,3 +12,17 @@ MDESC_BUILD_DIR=${MDESC_BUILD_DIR:-build} scripts/build.sh -DMDESC_WERROR=ON
 # spacenavd) on a shared 2-core machine. A second failure fails the run; the log keeps both.
 ctest --test-dir "${MDESC_BUILD_DIR:-build}" -j "${MDESC_JOBS:-2}" --output-on-failure --timeout 300 \
   --repeat until-pass:2
+
+# A second build runs the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer
+# (LeakSanitizer included): every test, and every mdesc process the tests start, is instrumented.
+# -O1 keeps the build and the run short. MDESC_SANITIZERS=off skips it (a quick local run).
+if [[ ${MDESC_SANITIZERS:-on} != off ]]; then
+  asan=${MDESC_ASAN_BUILD_DIR:-build-asan}
+  MDESC_BUILD_DIR=$asan MDESC_BUILD_TYPE=RelWithDebInfo scripts/build.sh -DMDESC_WERROR=ON \
+    "-DMDESC_SANITIZE=address;undefined" -DMDESC_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+  supp=$PWD/tests/sanitizers
+  ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1 \
+  LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "$asan" -j "${MDESC_JOBS:-2}" --output-on-failure --timeout 300 --repeat until-pass:2
+fi

@@ -29,12 +29,19 @@ inline int exit_code(Child& c, std::chrono::milliseconds timeout) {
   return WEXITSTATUS(*st);
 }
 
-/// The first `samples` sample lines of the example trace, then a grasp: a 1 s run.
-inline std::filesystem::path short_trace(const TempDir& dir, std::size_t samples) {
+/// `samples` samples of kTrace from sample `first` on, re-timed to start at t = 0, then a grasp
+/// at the last sample's time. Sample 250 on, the operator moves every cycle: with fewer moving
+/// samples one late cycle on a loaded machine could leave the replay without motion.
+inline std::filesystem::path short_trace(const TempDir& dir, std::size_t samples, std::size_t first = 250) {
   const auto lines = read_lines(kTrace);
   const auto path = dir.path / "short.trace.ndjson";
   std::ofstream out(path);
-  for (std::size_t i = 0; i <= samples && i < lines.size(); ++i) out << lines[i] << '\n';
+  out << lines.at(0) << '\n';  // the header
+  for (std::size_t i = 0; i < samples && first + 1 + i < lines.size(); ++i) {
+    nlohmann::json j = nlohmann::json::parse(lines[first + 1 + i]);
+    j["t"] = static_cast<double>(i) * 0.01;
+    out << j.dump() << '\n';
+  }
   const double t_end = static_cast<double>(samples - 1) * 0.01;
   out << "{\"t\": " << t_end << ", \"event\": \"grasp\"}\n";
   return path;
