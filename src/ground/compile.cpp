@@ -67,7 +67,7 @@ class Compiler {
     std::vector<std::pair<std::string, std::uint32_t>> names;  // innermost last
     std::vector<PredId>* reads = nullptr;
     bool* has_geometry = nullptr;
-    std::optional<std::uint32_t> find(const std::string& key) const {
+    std::optional<std::uint32_t> find(std::string_view key) const {
       for (auto it = names.rbegin(); it != names.rend(); ++it)
         if (it->first == key) return it->second;
       return std::nullopt;
@@ -171,7 +171,7 @@ class Compiler {
 
   std::uint32_t new_var(Scope& scope, const syntax::TypedName& t) {
     const auto slot = static_cast<std::uint32_t>(scope.vars->size());
-    scope.vars->push_back({t.name.text, symbols_.resolve(t), domain_of(symbols_.resolve(t))});
+    scope.vars->push_back({std::string(t.name.text), symbols_.resolve(t), domain_of(symbols_.resolve(t))});
     scope.names.emplace_back(t.name.key, slot);
     return slot;
   }
@@ -336,7 +336,7 @@ class Compiler {
   NodeRef atom(const syntax::Formula& f, Scope& scope) {
     CondNode n;
     n.range = f.range;
-    auto it = task_.predicate_index.find(f.head.key);
+    auto it = task_.predicate_index.find(std::string(f.head.key));
     if (it == task_.predicate_index.end()) {
       // A geometric gate: (reachable ?c top).
       const auto* d = descriptor::find_descriptor(f.head.key);
@@ -395,7 +395,7 @@ class Compiler {
           }
           a = f.children[0].get();
         }
-        auto it = task_.predicate_index.find(a->head.key);
+        auto it = task_.predicate_index.find(std::string(a->head.key));
         if (it == task_.predicate_index.end() ||
             task_.predicates[it->second].arity != a->args.size()) {
           error(DiagId::GroundUnresolved, a->range,
@@ -519,7 +519,7 @@ class Compiler {
                         a.name.text, s.vars.size()));
       return;
     }
-    const std::string key = a.name.key;
+    const std::string key(a.name.key);
     if (task_.schema_index.count(key)) return;  // duplicate action: sema reports it
     task_.schema_index.emplace(key, static_cast<SchemaId>(task_.schemas.size()));
     task_.schemas.push_back(std::move(s));
@@ -528,7 +528,7 @@ class Compiler {
   void derived(const syntax::DerivedDecl& d) {
     DerivedRule r;
     r.range = d.range;
-    auto it = task_.predicate_index.find(d.head.name.key);
+    auto it = task_.predicate_index.find(std::string(d.head.name.key));
     if (it == task_.predicate_index.end()) return;
     r.head = it->second;
     Scope scope;

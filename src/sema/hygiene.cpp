@@ -30,7 +30,7 @@ bool same_atom(const Formula& a, const Formula& b) {
 
 /// "on ?o ?s", for messages.
 std::string atom_text(const Formula& f) {
-  std::string s = f.kind == FormulaKind::kEquals ? std::string("=") : f.head.key;
+  std::string s(f.kind == FormulaKind::kEquals ? std::string_view("=") : f.head.key);
   for (const auto& t : f.args) {
     s += ' ';
     s += t.name.key;

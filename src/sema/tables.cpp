@@ -25,6 +25,11 @@ void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
     d.note("the domain declares no types; declare them in (:types ...)");
 }
 
+std::string ListContext::owner_text() const {
+  if (owner_name.empty()) return std::string(owner);
+  return fmt::format("{} '{}'", owner, owner_name);
+}
+
 std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<const TypedName> list,
                                         diag::DiagnosticEngine* diags, Suggester* suggest,
                                         DiagId duplicate_id, const ListContext& context) {
@@ -59,7 +64,7 @@ std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<co
             context.owner.empty()
                 ? fmt::format("{} '{}' is declared twice", context.what, entry.name.text)
                 : fmt::format("{} '{}' is declared twice in {}", context.what, entry.name.text,
-                              context.owner));
+                              context.owner_text()));
         d.note("first declared here", first->name.range);
       }
     }
@@ -413,12 +418,12 @@ class DomainTables::Builder {
   void declare_signatures(const std::vector<Decl>& decls, std::vector<SignatureInfo>& table,
                           NameIndex& index, DiagId duplicate_id, std::string_view what) {
     for (const auto& decl : decls) {
-      const std::string owner = fmt::format("{} '{}'", what, decl.name.text);
       SignatureInfo info;
       info.name = &decl.name;
       info.params = decl.params;
       info.param_types = resolve_typed_list(t_, decl.params, diags_, &suggest_,
-                                            DiagId::DuplicateParameterName, {"parameter", owner});
+                                            DiagId::DuplicateParameterName,
+                                            {"parameter", what, decl.name.text});
       info.range = decl.range;
       auto [first, inserted] =
           index.emplace(decl.name.key, static_cast<std::uint32_t>(table.size()));
@@ -456,9 +461,9 @@ class DomainTables::Builder {
     for (const auto& decl : d_.attributes) {
       AttributeInfo info;
       info.decl = &decl;
-      const std::string owner = fmt::format("attribute '{}'", decl.name.text);
       auto types = resolve_typed_list(t_, decl.params, diags_, &suggest_,
-                                      DiagId::DuplicateParameterName, {"parameter", owner});
+                                      DiagId::DuplicateParameterName,
+                                      {"parameter", "attribute", decl.name.text});
       if (decl.params.size() == 1) {
         info.types = std::move(types[0]);
       } else {

@@ -13,10 +13,15 @@
 
 namespace mdesc::sema {
 
-/// What a typed list declares, for messages: e.g. {"parameter", "action 'pick'"}.
+/// What a typed list declares, for messages: e.g. {"parameter", "action 'pick'"}, or
+/// {"parameter", "predicate", "on"} for "predicate 'on'" formatted only when a message needs it.
 struct ListContext {
-  std::string_view what;   ///< "parameter", "constant", "object", "variable"
-  std::string_view owner;  ///< "action 'pick'", "predicate 'on'", "" (the domain)
+  ListContext(std::string_view what_declared, std::string_view owned_by, std::string_view name = {})
+      : what(what_declared), owner(owned_by), owner_name(name) {}
+  std::string_view what;        ///< "parameter", "constant", "object", "variable"
+  std::string_view owner;       ///< "action 'pick'", "predicate", "" (the domain)
+  std::string_view owner_name;  ///< when set, the owner reads "OWNER 'OWNER_NAME'"
+  std::string owner_text() const;
 };
 
 /// Resolves every entry's types. With `diags` (and `suggest`): an unknown type is reported once

@@ -12,14 +12,15 @@ namespace mdesc::source {
 
 struct SourceManager::File {
   std::string name;
-  std::string text;
+  std::shared_ptr<const std::string> text;
   mutable std::vector<std::uint32_t> line_starts;  // built on first use
 
   void build_lines() const {
     if (!line_starts.empty()) return;
     line_starts.push_back(0);
-    for (std::uint32_t i = 0; i < text.size(); ++i)
-      if (text[i] == '\n') line_starts.push_back(i + 1);
+    const std::string_view t = *text;
+    for (std::size_t i = t.find('\n'); i != std::string_view::npos; i = t.find('\n', i + 1))
+      line_starts.push_back(static_cast<std::uint32_t>(i + 1));
   }
 };
 
@@ -35,7 +36,7 @@ SourceManager::~SourceManager() = default;
 FileId SourceManager::add_buffer(std::string name, std::string text) {
   auto f = std::make_unique<File>();
   f->name = std::move(name);
-  f->text = std::move(text);
+  f->text = std::make_shared<const std::string>(std::move(text));
   files_.push_back(std::move(f));
   return static_cast<FileId>(files_.size());
 }
@@ -86,6 +87,7 @@ ReadResult SourceManager::read_file(const std::string& path) {
     return r;
   }
   std::string text;
+  text.reserve(static_cast<std::size_t>(st.st_size));  // one buffer, not doubling copies
   char buf[1 << 16];
   std::size_t n;
   while ((n = std::fread(buf, 1, sizeof buf, fp)) > 0) text.append(buf, n);
@@ -105,7 +107,10 @@ const SourceManager::File& SourceManager::file(FileId id) const {
   return *files_[id - 1];
 }
 
-std::string_view SourceManager::text(FileId id) const { return file(id).text; }
+std::string_view SourceManager::text(FileId id) const { return *file(id).text; }
+std::shared_ptr<const std::string> SourceManager::shared_text(FileId id) const {
+  return file(id).text;
+}
 const std::string& SourceManager::name(FileId id) const { return file(id).name; }
 
 std::string_view SourceManager::text(SourceRange range) const {
@@ -128,8 +133,8 @@ std::string_view SourceManager::line_text(FileId id, std::uint32_t line) const {
   f.build_lines();
   if (line == 0 || line > f.line_starts.size()) return {};
   std::size_t b = f.line_starts[line - 1];
-  std::size_t e = line < f.line_starts.size() ? f.line_starts[line] : f.text.size();
-  std::string_view s(f.text.data() + b, e - b);
+  std::size_t e = line < f.line_starts.size() ? f.line_starts[line] : f.text->size();
+  std::string_view s(f.text->data() + b, e - b);
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
   return s;
 }

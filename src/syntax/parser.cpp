@@ -27,7 +27,7 @@ using source::SourceRange;
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char& c : out) c = fold_case(c);
   return out;
 }
 
@@ -60,9 +60,28 @@ std::vector<std::string_view> as_views(const std::array<const char*, N>& a) {
   return {a.begin(), a.end()};
 }
 
+/// What a typed list is, for its diagnostics: "PREFIX", "PREFIX NAME" or "PREFIX 'NAME'".
+/// Formatted only when a diagnostic needs it, not for every list read.
+struct ListWhat {
+  std::string_view prefix;
+  std::string_view name = {};
+  bool quoted = false;
+  ListWhat(const char* fixed) : prefix(fixed) {}  // NOLINT: a literal is the common case
+  ListWhat(std::string_view p, std::string_view n, bool q = false) : prefix(p), name(n), quoted(q) {}
+  std::string str() const {
+    if (name.empty() && !quoted) return std::string(prefix);
+    return quoted ? fmt::format("{} '{}'", prefix, name) : fmt::format("{} {}", prefix, name);
+  }
+};
+
 class Parser {
  public:
-  Parser(const SExprFile& sx, diag::DiagnosticEngine& diags) : sx_(sx), diags_(diags) {}
+  /// `source` is the text `sx` was read from: names point into it, and the Domain or
+  /// Problem keeps it alive.
+  Parser(const SExprFile& sx, std::shared_ptr<const std::string> source, diag::DiagnosticEngine& diags)
+      : sx_(sx), diags_(diags) {
+    names_.keep_source(std::move(source));
+  }
 
   ParsedFile parse() {
     ParsedFile out;
@@ -117,12 +136,14 @@ class Parser {
       out.domain->range = range(root);
       out.domain->file = sx_.file;
       parse_domain(*out.domain, sections);
+      out.domain->names = std::move(names_);
     } else {
       out.problem = std::make_unique<Problem>();
       out.problem->name = std::move(name);
       out.problem->range = range(root);
       out.problem->file = sx_.file;
       parse_problem(*out.problem, sections);
+      out.problem->names = std::move(names_);
     }
     return out;
   }
@@ -139,14 +160,18 @@ class Parser {
     std::string_view t = text(i);
     if (t.size() != word.size()) return false;
     for (std::size_t k = 0; k < t.size(); ++k)
-      if (static_cast<char>(std::tolower(static_cast<unsigned char>(t[k]))) != word[k]) return false;
+      if (fold_case(t[k]) != word[k]) return false;
     return true;
   }
   SourceRange range(std::uint32_t i) const { return sx_.range_of(node(i)); }
   SourceRange range(const SNode& n) const { return sx_.range_of(n); }
   std::span<const std::uint32_t> kids(std::uint32_t i) const { return sx_.children(node(i)); }
-  Name make_name(std::uint32_t i) const {
-    return Name{std::string(text(i)), key(i), range(i)};
+  Name make_name(std::uint32_t i) { return names_.make_in_source(text(i), range(i)); }
+  /// The name of atom `i` with a missing '?' or ':' put in front (the paper's dialect).
+  Name make_prefixed_name(char prefix, std::uint32_t i) {
+    std::string spelled(1, prefix);
+    spelled.append(text(i));
+    return names_.make(spelled, range(i));
   }
   bool is_keyword(std::uint32_t i) const { return is_atom(i) && text(i).front() == ':'; }
   bool is_variable(std::uint32_t i) const { return is_atom(i) && text(i).front() == '?'; }
@@ -192,15 +217,20 @@ class Parser {
   // ---- typed lists --------------------------------------------------------
   // `a b - t c - (either u v) d` ; `want_variables` for parameter lists.
   std::vector<TypedName> parse_typed_list(std::span<const std::uint32_t> items, std::size_t from,
-                                          bool want_variables, std::string_view what) {
+                                          bool want_variables, const ListWhat& what) {
     std::vector<TypedName> out;
+    // Each `- TYPE` takes two items and names none.
+    std::size_t dashes = 0;
+    for (std::size_t k = from; k < items.size(); ++k) dashes += is_atom(items[k]) && text(items[k]) == "-";
+    const std::size_t written = items.size() - std::min(from, items.size());
+    out.reserve(written > 2 * dashes ? written - 2 * dashes : 0);
     std::size_t pending = 0;  // entries of `out` still waiting for a type
     for (std::size_t k = from; k < items.size(); ++k) {
       std::uint32_t it = items[k];
       if (is_atom(it) && text(it) == "-") {
         if (k + 1 >= items.size()) {
           diags_.report(DiagId::MissingTypeAfterDash, range(it),
-                        fmt::format("'-' must be followed by a type in {}", what));
+                        fmt::format("'-' must be followed by a type in {}", what.str()));
           break;
         }
         std::uint32_t ty = items[++k];
@@ -229,9 +259,13 @@ class Parser {
         }
         if (pending == 0)
           diags_.report(DiagId::UnexpectedToken, range(it),
-                        fmt::format("'- {}' has no names before it in {}", text(ty), what));
+                        fmt::format("'- {}' has no names before it in {}", text(ty), what.str()));
         for (std::size_t j = out.size() - pending; j < out.size(); ++j) {
-          out[j].types = types;
+          // The last entry takes the list itself; the others get copies.
+          if (j + 1 == out.size())
+            out[j].types = std::move(types);
+          else
+            out[j].types = types;
           out[j].type_range = range(ty);
         }
         pending = 0;
@@ -239,24 +273,24 @@ class Parser {
       }
       if (is_list(it)) {
         diags_.report(DiagId::UnexpectedToken, range(it),
-                      fmt::format("unexpected list in {}; expected {}", what,
+                      fmt::format("unexpected list in {}; expected {}", what.str(),
                                   want_variables ? "?variables" : "names"));
         continue;
       }
       if (want_variables && !is_variable(it)) {
         diags_.report(DiagId::ExpectedName, range(it),
-                      fmt::format("expected a ?variable in {}, got '{}'", what, text(it)))
+                      fmt::format("expected a ?variable in {}, got '{}'", what.str(), text(it)))
             .fixit({sx_.file, node(it).begin, node(it).begin}, "?");
         // Keep it as a variable so references to ?name resolve; the fix-it adds the '?'.
         TypedName tn;
-        tn.name = Name{"?" + std::string(text(it)), "?" + key(it), range(it)};
+        tn.name = make_prefixed_name('?', it);
         out.push_back(std::move(tn));
         ++pending;
         continue;
       }
       if (!want_variables && (is_variable(it) || is_keyword(it))) {
         diags_.report(DiagId::ExpectedName, range(it),
-                      fmt::format("expected a name in {}, got '{}'", what, text(it)));
+                      fmt::format("expected a name in {}, got '{}'", what.str(), text(it)));
         continue;
       }
       TypedName tn;
@@ -296,7 +330,7 @@ class Parser {
         diags_.report(DiagId::UnknownRequirement, range(it),
                       fmt::format("requirement '{}' must start with ':'", text(it)))
             .fixit({sx_.file, node(it).begin, node(it).begin}, ":");
-        out.push_back(Name{":" + std::string(text(it)), ":" + kk, range(it)});
+        out.push_back(make_prefixed_name(':', it));
         continue;
       }
       if (!contains(kRequirements, kk)) {
@@ -314,6 +348,8 @@ class Parser {
   }
 
   void parse_domain(Domain& dom, std::span<const std::uint32_t> sections) {
+    // Most sections of a large domain are actions: one vector growth instead of many copies.
+    dom.actions.reserve(sections.size());
     for (std::uint32_t sec : sections) {
       if (!is_list(sec) || node(sec).child_count == 0 || !is_keyword(kids(sec)[0])) {
         diags_.report(DiagId::MalformedSection, range(sec),
@@ -349,6 +385,7 @@ class Parser {
       } else if (kw.key == ":constants") {
         dom.constants = parse_typed_list(items, 1, false, "(:constants ...)");
       } else if (kw.key == ":predicates") {
+        dom.predicates.reserve(dom.predicates.size() + items.size() - 1);
         for (std::size_t k = 1; k < items.size(); ++k)
           if (auto p = parse_predicate_decl(items[k], "(:predicates ...)")) dom.predicates.push_back(std::move(*p));
       } else if (kw.key == ":functions") {
@@ -374,7 +411,7 @@ class Parser {
     auto e = kids(it);
     PredicateDecl p;
     p.name = make_name(e[0]);
-    p.params = parse_typed_list(e, 1, true, fmt::format("the parameters of '{}'", p.name.text));
+    p.params = parse_typed_list(e, 1, true, ListWhat{"the parameters of", p.name.text, true});
     p.range = range(it);
     return p;
   }
@@ -575,6 +612,7 @@ class Parser {
 
   // Parses the children of an n-ary connective (and/or or a bare list) from index `from`.
   void parse_children(Formula& f, std::span<const std::uint32_t> e, std::size_t from) {
+    f.children.reserve(e.size() - std::min(from, e.size()));
     for (std::size_t k = from; k < e.size();) {
       if (is_atom(e[k]) && word_is(e[k], "not") && k + 1 < e.size() && is_list(e[k + 1])) {
         f.children.push_back(prefix_not(e[k], e[k + 1]));
@@ -599,7 +637,7 @@ class Parser {
       diags_.report(DiagId::ExpectedList, range(it), fmt::format("expected (?x - type ...) after {}", what));
       return {};
     }
-    return parse_typed_list(kids(it), 0, true, fmt::format("the variables of {}", what));
+    return parse_typed_list(kids(it), 0, true, ListWhat{"the variables of", what});
   }
 
   Term parse_term(std::uint32_t it, bool numeric) {
@@ -629,8 +667,9 @@ class Parser {
       DepthGuard g(depth_);
       if (too_deep(it)) return t;
       t.name = make_name(e[0]);
-      std::string op = key(e[0]);
+      const std::string_view op = text(e[0]);
       bool arith = op == "+" || op == "-" || op == "*" || op == "/";
+      t.args.reserve(e.size() - 1);
       for (std::size_t k = 1; k < e.size(); ++k) t.args.push_back(parse_term(e[k], arith));
       return t;
     }
@@ -643,7 +682,10 @@ class Parser {
                                         text(it)));
     if (all_atoms) {
       std::string inner;
-      for (auto c : e) inner += (inner.empty() ? "" : " ") + std::string(text(c));
+      for (auto c : e) {
+        if (!inner.empty()) inner += ' ';
+        inner += text(c);
+      }
       d.message += fmt::format("; write '{}'", inner);
       d.fixit(range(it), inner);
       for (auto c : e) t.args.push_back(parse_term(c, false));
@@ -692,7 +734,7 @@ class Parser {
     if (text(e[0]).size() < sizeof head_buf) {
       std::string_view t = text(e[0]);
       for (std::size_t k = 0; k < t.size(); ++k)
-        head_buf[k] = static_cast<char>(std::tolower(static_cast<unsigned char>(t[k])));
+        head_buf[k] = fold_case(t[k]);
       head = std::string_view(head_buf, t.size());
     } else {
       head_long = key(e[0]);
@@ -741,13 +783,11 @@ class Parser {
     } else if (head == "at" && e.size() >= 2 && is_atom(e[1]) &&
                (word_is(e[1], "start") || word_is(e[1], "end")) && e.size() == 3 && is_list(e[2])) {
       f->kind = FormulaKind::kTimed;
-      f->head.text = fmt::format("at {}", text(e[1]));
-      f->head.key = "at " + key(e[1]);
+      f->head = names_.make(fmt::format("at {}", text(e[1])), f->head.range);
       f->children.push_back(parse_formula(e[2]));
     } else if (head == "over" && e.size() == 3 && is_atom(e[1]) && word_is(e[1], "all")) {
       f->kind = FormulaKind::kTimed;
-      f->head.text = "over all";
-      f->head.key = "over all";
+      f->head.text = f->head.key = "over all";
       f->children.push_back(parse_formula(e[2]));
     } else if (head == "preference") {
       f->kind = FormulaKind::kPreference;
@@ -758,15 +798,18 @@ class Parser {
                                                    looks_numeric(text(e[2])))))) {
       f->kind = FormulaKind::kCompare;
       expect_count(2, fmt::format("({} EXPRESSION EXPRESSION)", head));
+      f->args.reserve(e.size() - 1);
       for (std::size_t k = 1; k < e.size(); ++k) f->args.push_back(parse_term(e[k], true));
     } else if (head == "=") {
       f->kind = FormulaKind::kEquals;
       expect_count(2, "(= TERM TERM)");
+      f->args.reserve(e.size() - 1);
       for (std::size_t k = 1; k < e.size(); ++k) f->args.push_back(parse_term(e[k], false));
     } else if (head == "increase" || head == "decrease" || head == "assign" ||
                head == "scale-up" || head == "scale-down") {
       f->kind = FormulaKind::kAssign;
       expect_count(2, fmt::format("({} (FUNCTION ...) EXPRESSION)", head));
+      f->args.reserve(e.size() - 1);
       for (std::size_t k = 1; k < e.size(); ++k) f->args.push_back(parse_term(e[k], true));
     } else if (is_keyword(e[0])) {
       diags_.report(DiagId::UnknownFormula, range(e[0]),
@@ -774,6 +817,7 @@ class Parser {
       f->kind = FormulaKind::kEmpty;
     } else {
       f->kind = FormulaKind::kAtom;
+      f->args.reserve(e.size() - 1);
       for (std::size_t k = 1; k < e.size(); ++k) {
         if (is_keyword(e[k])) {
           diags_.report(DiagId::UnexpectedToken, range(e[k]),
@@ -807,6 +851,7 @@ class Parser {
       return m;
     }
     if (is_atom(e[0]) && word_is(e[0], "and")) {
+      m.calls.reserve(e.size() - 1);
       for (std::size_t j = 1; j < e.size(); ++j) parse_motion_call(e[j], m);
       return m;
     }
@@ -849,6 +894,7 @@ class Parser {
     MotionCall call;
     call.descriptor = make_name(e[0]);
     call.range = range(it);
+    call.args.reserve(e.size() - 1);
     for (std::size_t j = 1; j < e.size(); ++j) {
       MotionArg a;
       a.range = range(e[j]);
@@ -933,6 +979,7 @@ class Parser {
 
   const SExprFile& sx_;
   diag::DiagnosticEngine& diags_;
+  NameStore names_;  ///< moved into the Domain or Problem at the end
   int depth_ = 0;
   bool reported_depth_ = false;
 };
@@ -942,7 +989,7 @@ class Parser {
 ParsedFile parse_file(const source::SourceManager& sm, source::FileId file,
                       diag::DiagnosticEngine& diags) {
   SExprFile sx = read_sexprs(sm, file, diags);
-  Parser p(sx, diags);
+  Parser p(sx, sm.shared_text(file), diags);
   return p.parse();
 }
 

@@ -2,16 +2,29 @@
 
 #include <fmt/format.h>
 
+#include <array>
+
 namespace mdesc::syntax {
 namespace {
 
-bool is_space(unsigned char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+// What a byte starts: the lexer looks each byte up once instead of testing it several times.
+enum class ByteClass : std::uint8_t { kSpace, kComment, kOpen, kClose, kAtom, kInvalid };
+
+constexpr std::array<ByteClass, 256> make_byte_classes() {
+  std::array<ByteClass, 256> classes{};
+  for (int c = 0; c < 256; ++c) {
+    // Printable ASCII other than the structural characters and ';' is part of an atom.
+    classes[c] = c > ' ' && c < 0x7F ? ByteClass::kAtom : ByteClass::kInvalid;
+  }
+  for (unsigned char c : {' ', '\t', '\n', '\r', '\f', '\v'}) classes[c] = ByteClass::kSpace;
+  classes[';'] = ByteClass::kComment;
+  classes['('] = ByteClass::kOpen;
+  classes[')'] = ByteClass::kClose;
+  return classes;
 }
-// Printable ASCII other than the structural characters and ';'.
-bool is_atom_char(unsigned char c) {
-  return c > ' ' && c < 0x7F && c != '(' && c != ')' && c != ';';
-}
+constexpr std::array<ByteClass, 256> kByteClass = make_byte_classes();
+
+ByteClass class_of(char c) { return kByteClass[static_cast<unsigned char>(c)]; }
 
 }  // namespace
 
@@ -23,31 +36,37 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
   const std::string_view t = out.text;
   const auto n = static_cast<std::uint32_t>(t.size());
 
-  // Open lists, innermost last, with the last child seen in each (for sibling links).
+  // Open lists, innermost last. Every element read goes on `pending` (a top-level one on
+  // `roots`); when its list closes, the list's run of `pending` moves to `child_ids`, so
+  // each list's children end up contiguous without links between siblings.
   struct Open {
     std::uint32_t node;
-    std::uint32_t last_child;
+    std::uint32_t pending_begin;
   };
   std::vector<Open> stack;
-  out.nodes.reserve(n / 4 + 16);  // about one node per 4-8 bytes of PDDL
-  std::uint32_t last_root = SNode::kNone;
+  std::vector<std::uint32_t> pending;
+  pending.reserve(256);
+  // About one node per 4-8 bytes of PDDL; pages of the reserve that are not used are never
+  // touched.
+  out.nodes.reserve(n / 4 + 16);
+  out.child_ids.reserve(n / 4 + 16);
 
   auto append = [&](std::uint32_t idx) {
-    if (stack.empty()) {
+    if (stack.empty())
       out.roots.push_back(idx);
-      last_root = idx;
-      return;
-    }
-    Open& top = stack.back();
-    SNode& parent = out.nodes[top.node];
-    if (top.last_child == SNode::kNone)
-      parent.first_child = idx;
     else
-      out.nodes[top.last_child].next_sibling = idx;
-    top.last_child = idx;
-    ++parent.child_count;
+      pending.push_back(idx);
   };
-  (void)last_root;
+  auto close = [&](std::uint32_t end) {
+    const Open top = stack.back();
+    stack.pop_back();
+    SNode& node = out.nodes[top.node];
+    node.end = end;
+    node.child_begin = static_cast<std::uint32_t>(out.child_ids.size());
+    node.child_count = static_cast<std::uint32_t>(pending.size() - top.pending_begin);
+    out.child_ids.insert(out.child_ids.end(), pending.begin() + top.pending_begin, pending.end());
+    pending.resize(top.pending_begin);
+  };
 
   std::uint32_t i = 0;
   // Skip a UTF-8 byte-order mark: editors on Windows write one.
@@ -55,63 +74,71 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
   std::size_t bad_runs = 0;
   while (i < n) {
     const auto c = static_cast<unsigned char>(t[i]);
-    if (is_space(c)) {
-      ++i;
-    } else if (c == ';') {
-      while (i < n && t[i] != '\n') ++i;
-    } else if (c == '(') {
-      SNode node;
-      node.kind = SNode::Kind::kList;
-      node.closed = false;
-      node.begin = i;
-      node.end = i + 1;
-      out.nodes.push_back(node);
-      auto idx = static_cast<std::uint32_t>(out.nodes.size() - 1);
-      append(idx);
-      stack.push_back({idx, SNode::kNone});
-      out.max_depth = std::max<std::uint32_t>(out.max_depth, static_cast<std::uint32_t>(stack.size()));
-      ++i;
-    } else if (c == ')') {
-      if (stack.empty()) {
-        diags.report(diag::DiagId::UnbalancedClose, {file, i, i + 1},
-                     "this ')' has no matching '('")
-            .note("remove it, or add the '(' it was meant to close");
-      } else {
-        SNode& node = out.nodes[stack.back().node];
-        node.closed = true;
+    switch (kByteClass[c]) {
+      case ByteClass::kSpace:
+        // Indentation comes in runs: skip them here rather than once around the switch per byte.
+        do ++i;
+        while (i < n && class_of(t[i]) == ByteClass::kSpace);
+        break;
+      case ByteClass::kComment: {
+        const std::size_t eol = t.find('\n', i);
+        i = eol == std::string_view::npos ? n : static_cast<std::uint32_t>(eol);
+        break;
+      }
+      case ByteClass::kOpen: {
+        SNode node;
+        node.kind = SNode::Kind::kList;
+        node.closed = false;
+        node.begin = i;
         node.end = i + 1;
-        stack.pop_back();
-      }
-      ++i;
-    } else if (is_atom_char(c)) {
-      std::uint32_t b = i;
-      while (i < n && is_atom_char(static_cast<unsigned char>(t[i]))) ++i;
-      SNode node;
-      node.begin = b;
-      node.end = i;
-      out.nodes.push_back(node);
-      append(static_cast<std::uint32_t>(out.nodes.size() - 1));
-    } else {
-      // A run of bytes that cannot be PDDL (NUL, control characters, non-ASCII outside
-      // comments): one diagnostic per run, and at most a few per file so that binary
-      // garbage gives a readable answer.
-      std::uint32_t b = i;
-      while (i < n) {
-        auto d = static_cast<unsigned char>(t[i]);
-        if (is_space(d) || d == '(' || d == ')' || d == ';' || is_atom_char(d)) break;
+        const auto idx = static_cast<std::uint32_t>(out.nodes.size());
+        out.nodes.push_back(node);
+        append(idx);
+        stack.push_back({idx, static_cast<std::uint32_t>(pending.size())});
+        out.max_depth = std::max<std::uint32_t>(out.max_depth, static_cast<std::uint32_t>(stack.size()));
         ++i;
+        break;
       }
-      ++bad_runs;
-      if (bad_runs <= 3) {
-        std::string what = c == 0 ? "a NUL byte" : c < 0x20 || c == 0x7F
-                                       ? fmt::format("control character 0x{:02X}", c)
-                                       : fmt::format("non-ASCII byte 0x{:02X}", c);
-        auto& d = diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
-                               fmt::format("{} cannot appear in PDDL outside a comment", what));
-        if (c >= 0x80) d.note("names in PDDL are ASCII; non-ASCII text is fine after ';'");
-      } else if (bad_runs == 4) {
-        diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
-                     "more invalid bytes follow; is this a PDDL text file?");
+      case ByteClass::kClose:
+        if (stack.empty()) {
+          diags.report(diag::DiagId::UnbalancedClose, {file, i, i + 1},
+                       "this ')' has no matching '('")
+              .note("remove it, or add the '(' it was meant to close");
+        } else {
+          out.nodes[stack.back().node].closed = true;
+          close(i + 1);
+        }
+        ++i;
+        break;
+      case ByteClass::kAtom: {
+        SNode node;
+        node.begin = i;
+        while (i < n && class_of(t[i]) == ByteClass::kAtom) ++i;
+        node.end = i;
+        const auto idx = static_cast<std::uint32_t>(out.nodes.size());
+        out.nodes.push_back(node);
+        append(idx);
+        break;
+      }
+      case ByteClass::kInvalid: {
+        // A run of bytes that cannot be PDDL (NUL, control characters, non-ASCII outside
+        // comments): one diagnostic per run, and at most a few per file so that binary
+        // garbage gives a readable answer.
+        std::uint32_t b = i;
+        while (i < n && class_of(t[i]) == ByteClass::kInvalid) ++i;
+        ++bad_runs;
+        if (bad_runs <= 3) {
+          std::string what = c == 0 ? "a NUL byte" : c < 0x20 || c == 0x7F
+                                         ? fmt::format("control character 0x{:02X}", c)
+                                         : fmt::format("non-ASCII byte 0x{:02X}", c);
+          auto& d = diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
+                                 fmt::format("{} cannot appear in PDDL outside a comment", what));
+          if (c >= 0x80) d.note("names in PDDL are ASCII; non-ASCII text is fine after ';'");
+        } else if (bad_runs == 4) {
+          diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
+                       "more invalid bytes follow; is this a PDDL text file?");
+        }
+        break;
       }
     }
   }
@@ -125,15 +152,7 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
     if (stack.size() > 1)
       d.note(fmt::format("{} lists are open when the input ends; add the missing ')'",
                          stack.size()));
-    for (auto& o : stack) out.nodes[o.node].end = n;
-  }
-  // Lay every list's children out contiguously, so the parser can take them as spans.
-  out.child_ids.reserve(out.nodes.size());
-  for (auto& node : out.nodes) {
-    if (node.kind != SNode::Kind::kList) continue;
-    node.child_begin = static_cast<std::uint32_t>(out.child_ids.size());
-    for (auto c = node.first_child; c != SNode::kNone; c = out.nodes[c].next_sibling)
-      out.child_ids.push_back(c);
+    while (!stack.empty()) close(n);
   }
   return out;
 }

@@ -71,7 +71,7 @@ World world_from_problem(std::shared_ptr<const syntax::Problem> problem,
   for (const auto& o : problem->objects) {
     WorldObject object;
     object.name = o.name.text;
-    for (const auto& t : o.types) object.types.push_back(t.text);
+    for (const auto& t : o.types) object.types.emplace_back(t.text);
     object.origin = {problem->file, "", o.name.range};
     object.type_origin = {problem->file, "", o.type_range.valid() ? o.type_range : o.name.range};
     world.objects.push_back(std::move(object));
@@ -98,7 +98,7 @@ World world_from_problem(std::shared_ptr<const syntax::Problem> problem,
         ground = false;
         break;
       }
-      fact.args.push_back(t.name.text);
+      fact.args.emplace_back(t.name.text);
     }
     if (ground) world.init.push_back(std::move(fact));
   }

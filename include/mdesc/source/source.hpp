@@ -66,6 +66,8 @@ class SourceManager {
   ReadResult read_file(const std::string& path);
 
   std::string_view text(FileId file) const;
+  /// The same text, shared: holders (a parsed file's names) keep it alive past this manager.
+  std::shared_ptr<const std::string> shared_text(FileId file) const;
   const std::string& name(FileId file) const;
   std::string_view text(SourceRange range) const;
 

@@ -4,7 +4,7 @@
 //
 // Shape decisions:
 //  - Names keep their spelling as written; PDDL is case-insensitive, so `key` holds the
-//    lower-cased form used for lookups.
+//    lower-cased form used for lookups. Both are views into the file's NameStore.
 //  - Formulas and effects share one node type (`Formula`) with a kind tag: the parser
 //    accepts the same constructs in both places and sema says which are allowed where.
 //  - Nesting depth is bounded by the parser (kMaxNesting), so recursive walks are safe.
@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mdesc/source/source.hpp"
@@ -24,13 +25,51 @@ using source::SourceRange;
 /// Formulas nested deeper than this are rejected by the parser (MD0006).
 inline constexpr int kMaxNesting = 512;
 
-/// An identifier as written, e.g. `Pick`, `?o`, `:typing`.
+/// An identifier as written, e.g. `Pick`, `?o`, `:typing`. Both views point into the
+/// NameStore of the Domain or Problem that holds the name (or at string literals), so a
+/// Name is cheap to copy and valid as long as its Domain or Problem.
 struct Name {
-  std::string text;   ///< spelling as written
-  std::string key;    ///< lower-cased, for lookups
+  std::string_view text;  ///< spelling as written
+  std::string_view key;   ///< lower-cased, for lookups (the same bytes as `text` when equal)
   SourceRange range;
   bool is_variable() const { return !text.empty() && text[0] == '?'; }
 };
+
+/// Owns the spellings of one file's names: bump-allocated chunks that never move (so moving
+/// the store keeps every view valid) and are freed at once with it.
+class NameStore {
+ public:
+  NameStore() = default;
+  NameStore(NameStore&&) noexcept = default;
+  NameStore& operator=(NameStore&&) noexcept = default;
+  NameStore(const NameStore&) = delete;
+  NameStore& operator=(const NameStore&) = delete;
+
+  /// A Name spelled `text`: the spelling is copied, and the key is a lower-cased copy only
+  /// when the spelling has upper-case letters.
+  Name make(std::string_view text, SourceRange range);
+  /// Keeps a file's text alive as long as the store, for make_in_source.
+  void keep_source(std::shared_ptr<const std::string> text);
+  /// A Name whose spelling `text` lies inside a kept source: not copied (only a key with
+  /// upper-case letters folded is).
+  Name make_in_source(std::string_view text, SourceRange range);
+  /// A copy of `text` that lives as long as the store.
+  std::string_view copy(std::string_view text);
+  /// Bytes handed out so far (for tests and statistics).
+  std::size_t bytes_used() const { return used_; }
+
+ private:
+  char* allocate(std::size_t size);
+  std::string_view folded_key(std::string_view text);
+  std::vector<std::shared_ptr<const std::string>> sources_;
+  std::vector<std::unique_ptr<char[]>> chunks_;
+  char* next_ = nullptr;
+  std::size_t left_ = 0;
+  std::size_t used_ = 0;
+};
+
+/// Lower-cases ASCII letters (PDDL names are ASCII; other bytes are kept).
+inline char fold_case(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
 
 /// `a b - t` or `?x - (either t u)`: one entry per name.
 struct TypedName {
@@ -162,6 +201,7 @@ struct Domain {
   SourceRange range;               ///< the whole (define ...)
   SourceRange requirements_range;  ///< the (:requirements ...) list; invalid if absent
   source::FileId file = source::kNoFile;
+  NameStore names;                 ///< the spellings every Name above points at
 };
 
 /// An :init element: a ground atom, a negated atom (tolerated), or (= (f ..) NUMBER).
@@ -181,6 +221,7 @@ struct Problem {
   std::vector<Section> sections;
   SourceRange range;
   source::FileId file = source::kNoFile;
+  NameStore names;                 ///< the spellings every Name above points at
 };
 
 /// What a file held: a domain, a problem, or (after fatal errors) nothing.

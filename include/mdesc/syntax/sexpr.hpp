@@ -14,17 +14,15 @@
 namespace mdesc::syntax {
 
 /// One node: a list or an atom (symbol, ?variable, :keyword or number: all kept as text).
+/// Kept small (20 bytes): a 3 MB domain has about half a million of them.
 struct SNode {
   enum class Kind : std::uint8_t { kList, kAtom };
   Kind kind = Kind::kAtom;
   bool closed = true;            ///< list: its ')' was found
   std::uint32_t begin = 0;       ///< byte range in the file
   std::uint32_t end = 0;
-  std::uint32_t first_child = kNone;
-  std::uint32_t next_sibling = kNone;
   std::uint32_t child_count = 0;
   std::uint32_t child_begin = 0;  ///< list: its children are child_ids[child_begin, +child_count)
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 };
 
 /// The forms of one file.
