@@ -25,15 +25,9 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/mdesc DESTINATION ${CMAKE_INSTAL
 install(EXPORT mdescTargets NAMESPACE mdesc:: DESTINATION ${MDESC_INSTALL_CMAKEDIR}
         COMPONENT development)
 
-# What the exported static libraries need found again in the consumer: the public header
-# dependencies always, and the live module's private libraries when it was built with them.
-set(MDESC_CONFIG_NEEDS_ROSCPP OFF)
-if(TARGET mdesc_live)
-  get_target_property(_live_links mdesc_live LINK_LIBRARIES)
-  if("PkgConfig::MDESC_ROSCPP" IN_LIST _live_links)
-    set(MDESC_CONFIG_NEEDS_ROSCPP ON)
-  endif()
-endif()
+# The exported static libraries need only their public header dependencies found again: the
+# live module reaches ROS through its plugin (installed with the binary, src/live), not by
+# linking it.
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mdescConfig.cmake.in
   ${PROJECT_BINARY_DIR}/mdescConfig.cmake INSTALL_DESTINATION ${MDESC_INSTALL_CMAKEDIR})
 # 0.x: minor versions may break the API, so only the same minor version is compatible.
@@ -56,8 +50,9 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION devel)
-# Runtime dependencies from the binary's shared libraries (dpkg-shlibdeps): libc, libstdc++,
-# libfmt, and libspnav / roscpp when live was built with them.
+# Runtime dependencies from the shared libraries of the binary and the ROS plugin
+# (dpkg-shlibdeps): libc, libstdc++, libfmt, libspnav, and roscpp / rosbag_storage for the
+# plugin when live was built with them.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The headers and the CMake package need these to compile against.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libfmt-dev, nlohmann-json3-dev, cmake")

@@ -47,7 +47,7 @@ if(MDESC_WITH_ROS)
   endif()
 endif()
 
-# Bag recording (--record-bag) with rosbag_storage, in ROS builds. Debian 12's rosbag_storage.pc
+# Bag recording (--record-bag) with rosbag_storage, in ROS builds (in the ROS plugin). Debian 12's rosbag_storage.pc
 # requires a pluginlib .pc that does not exist (its pluginlib is ROS 2's, without one), so the
 # target is assembled here: bag.h includes pluginlib/class_loader.hpp, whose headers and
 # libraries are those of class_loader, rcpputils, rcutils, ament_index_cpp and tinyxml2.
@@ -93,23 +93,32 @@ if(_live_ros)
   target_include_directories(mdesc_kinova_msgs SYSTEM INTERFACE ${_gen_dir})
   target_link_libraries(mdesc_kinova_msgs INTERFACE PkgConfig::MDESC_ROSCPP)
 
-  # Debian's generated message headers use std::allocator<void>::rebind, gone in C++20: the
-  # roscpp side is a C++17 object library behind ros_bridge.hpp.
-  add_library(mdesc_live_ros OBJECT ros_bridge.cpp)
-  set_target_properties(mdesc_live_ros PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(mdesc_live_ros PRIVATE mdesc_kinova_msgs mdesc_warnings)
-  target_sources(mdesc_live PRIVATE ros_parts.cpp $<TARGET_OBJECTS:mdesc_live_ros>)
-  target_link_libraries(mdesc_live PRIVATE PkgConfig::MDESC_ROSCPP)
-  target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_ROS)
+  # The ROS plugin (src/live/ros_plugin.hpp): roscpp and rosbag_storage pull in log4cxx, boost
+  # and ICU, milliseconds of every process's start-up, so they live in libmdesc_ros.so, which
+  # the live module dlopens only for a ROS option. It sits in lib/mdesc/ of the build tree as of
+  # an install, so that bin/mdesc finds it at ../lib/mdesc/ in both. C++17: Debian's generated
+  # message headers use std::allocator<void>::rebind, gone in C++20.
+  add_library(mdesc_ros MODULE ros_bridge.cpp ros_plugin_entry.cpp)
+  set_target_properties(mdesc_ros PROPERTIES
+    CXX_STANDARD 17 CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/mdesc)
+  target_link_libraries(mdesc_ros PRIVATE mdesc_kinova_msgs mdesc_warnings)
+  if(NOT MDESC_SANITIZE)  # sanitized, the runtime's symbols come from the program
+    target_link_options(mdesc_ros PRIVATE -Wl,--no-undefined)
+  endif()
+  install(TARGETS mdesc_ros LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mdesc)
+  target_sources(mdesc_live PRIVATE ros_parts.cpp ros_plugin.cpp)
+  target_link_libraries(mdesc_live PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_ROS
+    MDESC_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/mdesc")
+  # Whatever links the live module gets a plugin to load.
+  add_dependencies(mdesc_live mdesc_ros)
 endif()
 message(STATUS "mdesc live: ROS 1 input and arm ${_live_ros}")
 if(_live_rosbag)
-  add_library(mdesc_live_rosbag OBJECT bag_bridge.cpp)  # C++17, as ros_bridge.cpp
-  set_target_properties(mdesc_live_rosbag PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(mdesc_live_rosbag PRIVATE mdesc_kinova_msgs mdesc_rosbag_storage mdesc_warnings)
-  target_sources(mdesc_live PRIVATE $<TARGET_OBJECTS:mdesc_live_rosbag>)
-  # Full paths rather than the target: the exported (static) mdesc::live carries them along.
-  target_link_libraries(mdesc_live PRIVATE ${_rosbag_libraries})
+  target_sources(mdesc_ros PRIVATE bag_bridge.cpp)
+  target_link_libraries(mdesc_ros PRIVATE mdesc_rosbag_storage)
+  target_compile_definitions(mdesc_ros PRIVATE MDESC_HAVE_ROSBAG)
   target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_ROSBAG)
 endif()
 message(STATUS "mdesc live: rosbag recording ${_live_rosbag}")

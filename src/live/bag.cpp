@@ -6,7 +6,7 @@
 #include <optional>
 
 #ifdef MDESC_HAVE_ROSBAG
-#include "bag_bridge.hpp"
+#include "ros_plugin.hpp"
 #endif
 
 namespace mdesc::live {
@@ -45,9 +45,14 @@ std::array<double, 6> six(const Twist& v) {
 std::unique_ptr<BagRecorder> BagRecorder::open(const std::string& path, const BagOptions& options,
                                                std::string& error) {
   const BagTopics t = bag_topics(options);
+  const detail::RosPluginApi* plugin = detail::load_ros_plugin(error);
+  if (!plugin) return nullptr;
+  if (!plugin->open_bag) {
+    error = "the ROS plugin was built without rosbag_storage";
+    return nullptr;
+  }
   auto impl = std::make_unique<Impl>();
-  impl->writer = detail::bag_bridge::BagWriter::open(
-      path, {t.command, t.velocity, t.pose, t.intention, t.frame_id}, error);
+  impl->writer = plugin->open_bag(path, {t.command, t.velocity, t.pose, t.intention, t.frame_id}, error);
   if (!impl->writer) return nullptr;
   return std::unique_ptr<BagRecorder>(new BagRecorder(std::move(impl)));
 }

@@ -1,4 +1,4 @@
-// rosbag_storage side of bag recording (C++17: see bag_bridge.hpp).
+// rosbag_storage side of bag recording (C++17: see bag_bridge.hpp), in the ROS plugin.
 #include "bag_bridge.hpp"
 
 #include <geometry_msgs/PoseStamped.h>
@@ -12,32 +12,46 @@
 #include <exception>
 #include <limits>
 
+#include "ros_plugin.hpp"
+
 namespace mdesc::live::detail::bag_bridge {
 
-struct BagWriter::Impl {
-  rosbag::Bag bag;
-  Topics topics;
-  bool open = false;
+namespace {
+
+class RosbagWriter final : public BagWriter {
+ public:
+  explicit RosbagWriter(const Topics& topics) : topics_(topics) {}
+  ~RosbagWriter() override {
+    std::string ignored;
+    close(ignored);
+  }
+
+  bool open(const std::string& path, std::string& error) {
+    try {
+      bag_.open(path, rosbag::bagmode::Write);
+    } catch (const std::exception& e) {
+      error = e.what();
+      return false;
+    }
+    open_ = true;
+    return true;
+  }
+
+  bool write(const CycleMessages& m, std::string& error) override;
+  bool close(std::string& error) override;
+
+ private:
+  rosbag::Bag bag_;
+  Topics topics_;
+  bool open_ = false;
 };
 
-BagWriter::BagWriter() : impl_(std::make_unique<Impl>()) {}
+}  // namespace
 
-BagWriter::~BagWriter() {
-  std::string ignored;
-  close(ignored);
-}
-
-std::unique_ptr<BagWriter> BagWriter::open(const std::string& path, const Topics& topics,
-                                           std::string& error) {
-  std::unique_ptr<BagWriter> w(new BagWriter());
-  try {
-    w->impl_->bag.open(path, rosbag::bagmode::Write);
-  } catch (const std::exception& e) {
-    error = e.what();
-    return nullptr;
-  }
-  w->impl_->topics = topics;
-  w->impl_->open = true;
+std::unique_ptr<BagWriter> open_bag(const std::string& path, const Topics& topics,
+                                    std::string& error) {
+  auto w = std::make_unique<RosbagWriter>(topics);
+  if (!w->open(path, error)) return nullptr;
   return w;
 }
 
@@ -55,9 +69,8 @@ void fill_twist(Twist& t, const std::array<double, 6>& v) {
 
 }  // namespace
 
-bool BagWriter::write(const CycleMessages& m, std::string& error) {
-  Impl& d = *impl_;
-  if (!d.open) {
+bool RosbagWriter::write(const CycleMessages& m, std::string& error) {
+  if (!open_) {
     error = "the bag is closed";
     return false;
   }
@@ -66,13 +79,13 @@ bool BagWriter::write(const CycleMessages& m, std::string& error) {
   try {
     // One chunk per cycle: the chunk closes (and its index records are written) once its size
     // passes the threshold, so the threshold drops to 0 for the cycle's last message only.
-    d.bag.setChunkThreshold(std::numeric_limits<std::uint32_t>::max());
+    bag_.setChunkThreshold(std::numeric_limits<std::uint32_t>::max());
 
     geometry_msgs::TwistStamped command;
     command.header.stamp = stamp;
-    command.header.frame_id = d.topics.frame_id;
+    command.header.frame_id = topics_.frame_id;
     fill_twist(command.twist, m.command);
-    d.bag.write(d.topics.command, stamp, command);
+    bag_.write(topics_.command, stamp, command);
 
     kinova_msgs::PoseVelocity velocity;
     velocity.twist_linear_x = static_cast<float>(m.velocity[0]);
@@ -81,12 +94,12 @@ bool BagWriter::write(const CycleMessages& m, std::string& error) {
     velocity.twist_angular_x = static_cast<float>(m.velocity[3]);
     velocity.twist_angular_y = static_cast<float>(m.velocity[4]);
     velocity.twist_angular_z = static_cast<float>(m.velocity[5]);
-    d.bag.write(d.topics.velocity, stamp, velocity);
+    bag_.write(topics_.velocity, stamp, velocity);
 
     if (m.have_pose) {
       geometry_msgs::PoseStamped pose;
       pose.header.stamp = stamp;
-      pose.header.frame_id = d.topics.frame_id;
+      pose.header.frame_id = topics_.frame_id;
       pose.pose.position.x = m.p[0];
       pose.pose.position.y = m.p[1];
       pose.pose.position.z = m.p[2];
@@ -94,13 +107,13 @@ bool BagWriter::write(const CycleMessages& m, std::string& error) {
       pose.pose.orientation.y = m.q[1];
       pose.pose.orientation.z = m.q[2];
       pose.pose.orientation.w = m.q[3];
-      d.bag.write(d.topics.pose, stamp, pose);
+      bag_.write(topics_.pose, stamp, pose);
     }
 
-    d.bag.setChunkThreshold(0);
+    bag_.setChunkThreshold(0);
     std_msgs::String intention;
     intention.data = m.intention;
-    d.bag.write(d.topics.intention, stamp, intention);
+    bag_.write(topics_.intention, stamp, intention);
   } catch (const std::exception& e) {
     error = e.what();
     return false;
@@ -113,12 +126,11 @@ bool BagWriter::write(const CycleMessages& m, std::string& error) {
   return true;
 }
 
-bool BagWriter::close(std::string& error) {
-  Impl& d = *impl_;
-  if (!d.open) return true;
-  d.open = false;
+bool RosbagWriter::close(std::string& error) {
+  if (!open_) return true;
+  open_ = false;
   try {
-    d.bag.close();
+    bag_.close();
   } catch (const std::exception& e) {
     error = e.what();
     return false;

@@ -1,6 +1,7 @@
 #pragma once
 // Private to the live module: rosbag_storage behind plain types (C++17, no ROS types, for the
-// reason given in ros_bridge.hpp). bag.cpp builds the public BagRecorder on top of it.
+// reason given in ros_bridge.hpp). bag.cpp builds the public BagRecorder on top of it. The
+// implementation is in the ROS plugin (ros_plugin.hpp), whose open_bag makes a BagWriter.
 
 #include <array>
 #include <cstdint>
@@ -31,19 +32,12 @@ struct CycleMessages {
 
 class BagWriter {
  public:
-  /// Creates (truncates) `path` as a bag, uncompressed. Null and `error` set on failure.
-  static std::unique_ptr<BagWriter> open(const std::string& path, const Topics& topics,
-                                         std::string& error);
-  ~BagWriter();
+  /// Closes the bag if close() was not called, ignoring errors.
+  virtual ~BagWriter() = default;
   /// Writes the cycle's messages as one chunk and hands it to the kernel.
-  bool write(const CycleMessages& m, std::string& error);
-  /// Writes the index and closes the file (the destructor does it too, ignoring errors).
-  bool close(std::string& error);
-
- private:
-  BagWriter();
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  virtual bool write(const CycleMessages& m, std::string& error) = 0;
+  /// Writes the index and closes the file.
+  virtual bool close(std::string& error) = 0;
 };
 
 }  // namespace mdesc::live::detail::bag_bridge

@@ -1,4 +1,4 @@
-// roscpp side of the ROS backends (C++17: see ros_bridge.hpp).
+// roscpp side of the ROS backends (C++17: see ros_bridge.hpp), in the ROS plugin.
 #include "ros_bridge.hpp"
 
 #include <geometry_msgs/PoseStamped.h>
@@ -15,16 +15,49 @@
 #include <mutex>
 #include <thread>
 
+#include "ros_plugin.hpp"
+
 namespace mdesc::live::detail::ros_bridge {
 
-struct Node::Impl {
-  ros::CallbackQueue queue;
-  std::unique_ptr<ros::NodeHandle> nh;
-  std::atomic<bool> master_ok{true}, done{false};
-  std::thread watchdog;
+namespace {
+
+class RosNode final : public Node {
+ public:
+  RosNode() : nh_(std::make_unique<ros::NodeHandle>()) {
+    nh_->setCallbackQueue(&queue_);
+    watchdog_ = std::thread([this] {
+      while (!done_) {
+        master_ok_ = ros::master::check() && ros::ok();
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    });
+  }
+
+  ~RosNode() override {
+    done_ = true;
+    if (watchdog_.joinable()) watchdog_.join();
+    nh_.reset();
+    ros::shutdown();
+  }
+
+  void spin_once() override { queue_.callAvailable(ros::WallDuration(0)); }
+  bool master_ok() const override { return master_ok_.load(); }
+  std::string master_uri() const override { return ros::master::getURI(); }
+  ros::NodeHandle& handle() { return *nh_; }
+
+ private:
+  ros::CallbackQueue queue_;
+  std::unique_ptr<ros::NodeHandle> nh_;
+  std::atomic<bool> master_ok_{true}, done_{false};
+  std::thread watchdog_;
 };
 
-std::shared_ptr<Node> Node::acquire(double timeout, std::string& error) {
+/// Every Node comes from acquire_node, so it is a RosNode.
+ros::NodeHandle& handle_of(Node& node) { return static_cast<RosNode&>(node).handle(); }
+
+}  // namespace
+
+std::shared_ptr<Node> acquire_node(double timeout, std::string& error) {
   static std::mutex mu;
   static std::weak_ptr<Node> current;
   static bool initialised = false;
@@ -52,42 +85,60 @@ std::shared_ptr<Node> Node::acquire(double timeout, std::string& error) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  std::shared_ptr<Node> node(new Node());
+  auto node = std::make_shared<RosNode>();
   current = node;
   return node;
 }
 
-Node::Node() : impl_(std::make_unique<Impl>()) {
-  impl_->nh = std::make_unique<ros::NodeHandle>();
-  impl_->nh->setCallbackQueue(&impl_->queue);
-  Impl* impl = impl_.get();
-  impl_->watchdog = std::thread([impl] {
-    while (!impl->done) {
-      impl->master_ok = ros::master::check() && ros::ok();
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+namespace {
+
+template <class Msg>
+void fill(Msg& m, const std::array<double, 6>& v) {
+  m.twist_linear_x = static_cast<float>(v[0]);
+  m.twist_linear_y = static_cast<float>(v[1]);
+  m.twist_linear_z = static_cast<float>(v[2]);
+  m.twist_angular_x = static_cast<float>(v[3]);
+  m.twist_angular_y = static_cast<float>(v[4]);
+  m.twist_angular_z = static_cast<float>(v[5]);
+}
+
+class RosKinovaLink final : public KinovaLink {
+ public:
+  RosKinovaLink(std::shared_ptr<Node> node, const std::string& robot)
+      : node_(std::move(node)), prefix_("/" + robot + "_driver/") {
+    ros::NodeHandle& nh = handle_of(*node_);
+    // Queue of 1: a late command is replaced, never queued (the driver would keep moving).
+    velocity_ = nh.advertise<kinova_msgs::PoseVelocity>(prefix_ + "in/cartesian_velocity", 1);
+    velocity_fingers_ = nh.advertise<kinova_msgs::PoseVelocityWithFingers>(
+        prefix_ + "in/cartesian_velocity_with_fingers", 1);
+    pose_sub_ = nh.subscribe(prefix_ + "out/tool_pose", 1, &RosKinovaLink::on_pose, this,
+                             ros::TransportHints().tcpNoDelay());
+    fingers_sub_ = nh.subscribe(prefix_ + "out/finger_position", 1, &RosKinovaLink::on_fingers, this);
+  }
+
+  void publish(const std::array<double, 6>& v, bool with_fingers,
+               double closure_percentage) override {
+    if (with_fingers) {
+      kinova_msgs::PoseVelocityWithFingers m;
+      fill(m, v);
+      m.fingers_closure_percentage = static_cast<float>(closure_percentage);
+      velocity_fingers_.publish(m);
+    } else {
+      kinova_msgs::PoseVelocity m;
+      fill(m, v);
+      velocity_.publish(m);
     }
-  });
-}
+  }
 
-Node::~Node() {
-  impl_->done = true;
-  if (impl_->watchdog.joinable()) impl_->watchdog.join();
-  impl_->nh.reset();
-  ros::shutdown();
-}
+  PoseReading pose() const override { return pose_; }
+  double finger_closure() const override { return closure_; }
+  int command_subscribers() const override {
+    return static_cast<int>(velocity_.getNumSubscribers());
+  }
+  int pose_publishers() const override { return static_cast<int>(pose_sub_.getNumPublishers()); }
+  std::string prefix() const override { return prefix_; }
 
-void Node::spin_once() { impl_->queue.callAvailable(ros::WallDuration(0)); }
-bool Node::master_ok() const { return impl_->master_ok.load(); }
-std::string Node::master_uri() const { return ros::master::getURI(); }
-
-struct KinovaLink::Impl {
-  std::shared_ptr<Node> node;
-  std::string prefix;
-  ros::Publisher velocity, velocity_fingers;
-  ros::Subscriber pose_sub, fingers_sub;
-  PoseReading pose;
-  double closure = 0;
-
+ private:
   void on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
     const auto& p = msg->pose.position;
     const auto& q = msg->pose.orientation;
@@ -97,95 +148,60 @@ struct KinovaLink::Impl {
         n < 1e-6) {
       return;
     }
-    pose.p = {p.x, p.y, p.z};
-    pose.q = {q.x / n, q.y / n, q.z / n, q.w / n};
-    pose.stamp = std::chrono::steady_clock::now();
-    pose.have = true;
+    pose_.p = {p.x, p.y, p.z};
+    pose_.q = {q.x / n, q.y / n, q.z / n, q.w / n};
+    pose_.stamp = std::chrono::steady_clock::now();
+    pose_.have = true;
   }
   void on_fingers(const kinova_msgs::FingerPosition::ConstPtr& msg) {
-    if (std::isfinite(msg->finger1)) closure = std::clamp(msg->finger1 / 6800.0, 0.0, 1.0);
+    if (std::isfinite(msg->finger1)) closure_ = std::clamp(msg->finger1 / 6800.0, 0.0, 1.0);
   }
+
+  std::shared_ptr<Node> node_;
+  std::string prefix_;
+  ros::Publisher velocity_, velocity_fingers_;
+  ros::Subscriber pose_sub_, fingers_sub_;
+  PoseReading pose_;
+  double closure_ = 0;
 };
 
-KinovaLink::KinovaLink(std::shared_ptr<Node> node, const std::string& robot)
-    : impl_(std::make_unique<Impl>()) {
-  impl_->node = std::move(node);
-  impl_->prefix = "/" + robot + "_driver/";
-  ros::NodeHandle& nh = *impl_->node->impl().nh;
-  const std::string& ns = impl_->prefix;
-  // Queue of 1: a late command is replaced, never queued (the driver would keep moving).
-  impl_->velocity = nh.advertise<kinova_msgs::PoseVelocity>(ns + "in/cartesian_velocity", 1);
-  impl_->velocity_fingers = nh.advertise<kinova_msgs::PoseVelocityWithFingers>(
-      ns + "in/cartesian_velocity_with_fingers", 1);
-  impl_->pose_sub = nh.subscribe(ns + "out/tool_pose", 1, &Impl::on_pose, impl_.get(),
-                                 ros::TransportHints().tcpNoDelay());
-  impl_->fingers_sub =
-      nh.subscribe(ns + "out/finger_position", 1, &Impl::on_fingers, impl_.get());
-}
-
-KinovaLink::~KinovaLink() = default;
-
-template <class Msg>
-static void fill(Msg& m, const std::array<double, 6>& v) {
-  m.twist_linear_x = static_cast<float>(v[0]);
-  m.twist_linear_y = static_cast<float>(v[1]);
-  m.twist_linear_z = static_cast<float>(v[2]);
-  m.twist_angular_x = static_cast<float>(v[3]);
-  m.twist_angular_y = static_cast<float>(v[4]);
-  m.twist_angular_z = static_cast<float>(v[5]);
-}
-
-void KinovaLink::publish(const std::array<double, 6>& v, bool with_fingers,
-                         double closure_percentage) {
-  if (with_fingers) {
-    kinova_msgs::PoseVelocityWithFingers m;
-    fill(m, v);
-    m.fingers_closure_percentage = static_cast<float>(closure_percentage);
-    impl_->velocity_fingers.publish(m);
-  } else {
-    kinova_msgs::PoseVelocity m;
-    fill(m, v);
-    impl_->velocity.publish(m);
+class RosTwistListener final : public TwistListener {
+ public:
+  RosTwistListener(std::shared_ptr<Node> node, const std::string& topic) : node_(std::move(node)) {
+    sub_ = handle_of(*node_).subscribe(topic, 1, &RosTwistListener::on_twist, this,
+                                       ros::TransportHints().tcpNoDelay());
   }
-}
 
-PoseReading KinovaLink::pose() const { return impl_->pose; }
-double KinovaLink::finger_closure() const { return impl_->closure; }
-int KinovaLink::command_subscribers() const {
-  return static_cast<int>(impl_->velocity.getNumSubscribers());
-}
-int KinovaLink::pose_publishers() const {
-  return static_cast<int>(impl_->pose_sub.getNumPublishers());
-}
-std::string KinovaLink::prefix() const { return impl_->prefix; }
+  bool take(std::array<double, 6>& out) override {
+    if (!fresh_) return false;
+    out = last_;
+    fresh_ = false;
+    return true;
+  }
 
-struct TwistListener::Impl {
-  std::shared_ptr<Node> node;
-  ros::Subscriber sub;
-  std::array<double, 6> last{};
-  bool fresh = false;
+  int publishers() const override { return static_cast<int>(sub_.getNumPublishers()); }
+
+ private:
   void on_twist(const geometry_msgs::Twist::ConstPtr& m) {
-    last = {m->linear.x, m->linear.y, m->linear.z, m->angular.x, m->angular.y, m->angular.z};
-    fresh = true;
+    last_ = {m->linear.x, m->linear.y, m->linear.z, m->angular.x, m->angular.y, m->angular.z};
+    fresh_ = true;
   }
+
+  std::shared_ptr<Node> node_;
+  ros::Subscriber sub_;
+  std::array<double, 6> last_{};
+  bool fresh_ = false;
 };
 
-TwistListener::TwistListener(std::shared_ptr<Node> node, const std::string& topic)
-    : impl_(std::make_unique<Impl>()) {
-  impl_->node = std::move(node);
-  impl_->sub = impl_->node->impl().nh->subscribe(topic, 1, &Impl::on_twist, impl_.get(),
-                                                 ros::TransportHints().tcpNoDelay());
+}  // namespace
+
+std::unique_ptr<KinovaLink> make_kinova_link(std::shared_ptr<Node> node, const std::string& robot) {
+  return std::make_unique<RosKinovaLink>(std::move(node), robot);
 }
 
-TwistListener::~TwistListener() = default;
-
-bool TwistListener::take(std::array<double, 6>& out) {
-  if (!impl_->fresh) return false;
-  out = impl_->last;
-  impl_->fresh = false;
-  return true;
+std::unique_ptr<TwistListener> make_twist_listener(std::shared_ptr<Node> node,
+                                                   const std::string& topic) {
+  return std::make_unique<RosTwistListener>(std::move(node), topic);
 }
-
-int TwistListener::publishers() const { return static_cast<int>(impl_->sub.getNumPublishers()); }
 
 }  // namespace mdesc::live::detail::ros_bridge

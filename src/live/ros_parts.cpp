@@ -1,12 +1,13 @@
 // ROS 1 backends (live.md): the kinova-ros arm (PoseVelocity at the loop rate on
 // /<robot>_driver/in/cartesian_velocity, pose from out/tool_pose, fingers through
-// in/cartesian_velocity_with_fingers) and the /spacenav/twist input, on ros_bridge.
+// in/cartesian_velocity_with_fingers) and the /spacenav/twist input, on ros_bridge (made by the
+// ROS plugin, loaded here the first time).
 #include <fmt/format.h>
 
 #include <thread>
 
 #include "backends.hpp"
-#include "ros_bridge.hpp"
+#include "ros_plugin.hpp"
 
 namespace mdesc::live::detail {
 namespace {
@@ -19,22 +20,23 @@ Clock::duration seconds_to_duration(double s) {
 
 class RosArm final : public Arm {
  public:
-  RosArm(std::shared_ptr<ros_bridge::Node> node, const RosArmOptions& o)
-      : node_(node), link_(std::move(node), o.robot), options_(o) {}
+  RosArm(const RosPluginApi& plugin, std::shared_ptr<ros_bridge::Node> node,
+         const RosArmOptions& o)
+      : node_(node), link_(plugin.make_kinova_link(std::move(node), o.robot)), options_(o) {}
 
   ~RosArm() override { stop(); }
 
   /// Waits for the driver: subscribed to the commands, and a first tool_pose received.
   bool connect(std::string& error) {
     const auto end = Clock::now() + seconds_to_duration(options_.connect_timeout);
-    while (link_.command_subscribers() == 0 || !link_.pose().have) {
+    while (link_->command_subscribers() == 0 || !link_->pose().have) {
       node_->spin_once();
       if (Clock::now() >= end) {
         error = fmt::format(
             "no kinova-ros driver answered within {} s ({}in/cartesian_velocity has {} "
             "subscribers; {}out/tool_pose {})",
-            options_.connect_timeout, link_.prefix(), link_.command_subscribers(),
-            link_.prefix(), link_.pose().have ? "received" : "never received");
+            options_.connect_timeout, link_->prefix(), link_->command_subscribers(),
+            link_->prefix(), link_->pose().have ? "received" : "never received");
         return false;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -43,20 +45,20 @@ class RosArm final : public Arm {
   }
 
   std::string describe() const override {
-    return fmt::format("ros (kinova-ros {}, master {})", link_.prefix(), node_->master_uri());
+    return fmt::format("ros (kinova-ros {}, master {})", link_->prefix(), node_->master_uri());
   }
 
   void read(double, Clock::time_point now, ArmState& out) override {
     node_->spin_once();
-    const ros_bridge::PoseReading p = link_.pose();
+    const ros_bridge::PoseReading p = link_->pose();
     out.pose.p_BE = {p.p[0], p.p[1], p.p[2]};
     out.pose.q_BE = Eigen::Quaterniond(p.q[3], p.q[0], p.q[1], p.q[2]);
     out.stamp = p.stamp;
-    out.gripper_closure = link_.finger_closure();
+    out.gripper_closure = link_->finger_closure();
     if (!node_->master_ok()) {
       out.link = ArmLink::kLost;
       out.detail = "the ROS master is gone";
-    } else if (link_.pose_publishers() == 0 || link_.command_subscribers() == 0) {
+    } else if (link_->pose_publishers() == 0 || link_->command_subscribers() == 0) {
       // The driver's TCP connections drop as soon as it dies.
       out.link = ArmLink::kLost;
       out.detail = "the kinova-ros driver is gone";
@@ -75,7 +77,7 @@ class RosArm final : public Arm {
 
   void command(const Twist& v, double) override {
     const Twist safe = v.all_finite() ? v : Twist::zero();
-    link_.publish({safe.v_B.x(), safe.v_B.y(), safe.v_B.z(), safe.w_B.x(), safe.w_B.y(),
+    link_->publish({safe.v_B.x(), safe.v_B.y(), safe.v_B.z(), safe.w_B.x(), safe.w_B.y(),
                    safe.w_B.z()},
                   Clock::now() < fingers_until_, finger_target_);
   }
@@ -86,11 +88,11 @@ class RosArm final : public Arm {
     fingers_until_ = Clock::now() + seconds_to_duration(options_.finger_time);
   }
 
-  void stop() override { link_.publish({}, false, 0); }
+  void stop() override { link_->publish({}, false, 0); }
 
  private:
   std::shared_ptr<ros_bridge::Node> node_;
-  ros_bridge::KinovaLink link_;
+  std::unique_ptr<ros_bridge::KinovaLink> link_;
   RosArmOptions options_;
   double finger_target_ = 0;
   Clock::time_point fingers_until_{};
@@ -98,15 +100,16 @@ class RosArm final : public Arm {
 
 class RosInput final : public Input {
  public:
-  RosInput(std::shared_ptr<ros_bridge::Node> node, const RosInputOptions& o)
-      : node_(node), listener_(std::move(node), o.topic), options_(o) {}
+  RosInput(const RosPluginApi& plugin, std::shared_ptr<ros_bridge::Node> node,
+           const RosInputOptions& o)
+      : node_(node), listener_(plugin.make_twist_listener(std::move(node), o.topic)), options_(o) {}
 
   std::string describe() const override { return fmt::format("ros ({})", options_.topic); }
 
   void poll(Clock::time_point now, InputPoll& out) override {
     node_->spin_once();
     std::array<double, 6> n{};
-    const bool fresh = listener_.take(n);
+    const bool fresh = listener_->take(n);
     if (fresh) {
       out.has_command = true;
       const bool finite = std::all_of(n.begin(), n.end(), [](double x) { return std::isfinite(x); });
@@ -117,7 +120,7 @@ class RosInput final : public Input {
     // static_count_threshold of 30 polls of 1 ms), so message silence means a lost publisher:
     // a killed one stays "connected" while roscpp retries it.
     if (fresh || out.last_heard == Clock::time_point{}) out.last_heard = now;
-    if (listener_.publishers() == 0 && out.has_command) {
+    if (listener_->publishers() == 0 && out.has_command) {
       // The publisher left: forget its last command, so a new one starts from rest.
       out.has_command = false;
       out.command = Twist::zero();
@@ -126,24 +129,28 @@ class RosInput final : public Input {
 
  private:
   std::shared_ptr<ros_bridge::Node> node_;
-  ros_bridge::TwistListener listener_;
+  std::unique_ptr<ros_bridge::TwistListener> listener_;
   RosInputOptions options_;
 };
 
 }  // namespace
 
 std::unique_ptr<Arm> make_ros_arm(const RosArmOptions& options, std::string& error) {
-  auto node = ros_bridge::Node::acquire(options.connect_timeout, error);
+  const RosPluginApi* plugin = load_ros_plugin(error);
+  if (!plugin) return nullptr;
+  auto node = plugin->acquire_node(options.connect_timeout, error);
   if (!node) return nullptr;
-  auto arm = std::make_unique<RosArm>(std::move(node), options);
+  auto arm = std::make_unique<RosArm>(*plugin, std::move(node), options);
   if (!arm->connect(error)) return nullptr;
   return arm;
 }
 
 std::unique_ptr<Input> make_ros_input(const RosInputOptions& options, std::string& error) {
-  auto node = ros_bridge::Node::acquire(5.0, error);
+  const RosPluginApi* plugin = load_ros_plugin(error);
+  if (!plugin) return nullptr;
+  auto node = plugin->acquire_node(5.0, error);
   if (!node) return nullptr;
-  return std::make_unique<RosInput>(std::move(node), options);
+  return std::make_unique<RosInput>(*plugin, std::move(node), options);
 }
 
 }  // namespace mdesc::live::detail

@@ -7,6 +7,7 @@ set -euo pipefail
 build=$1
 tmp=$(mktemp -d /tmp/mdesc-deb-test.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/loads_ros_plugin.sh"
 fail() { echo "deb test: $*" >&2; exit 1; }
 
 (cd "$build" && cpack -G DEB -B "$tmp/out" >"$tmp/cpack.log" 2>&1) || { cat "$tmp/cpack.log"; fail "cpack failed"; }
@@ -25,6 +26,11 @@ for f in ./usr/bin/mdesc ./usr/share/man/man1/mdesc.1 ./usr/share/bash-completio
          ./usr/lib/cmake/mdesc/mdescConfig.cmake; do
   grep -qF " $f" <<<"$contents" || fail "the package lacks $f"
 done
+ros_plugin=
+if [[ -f $build/lib/mdesc/libmdesc_ros.so ]]; then
+  ros_plugin=./usr/lib/mdesc/libmdesc_ros.so
+  grep -qF " $ros_plugin" <<<"$contents" || fail "the package lacks $ros_plugin (the ROS plugin)"
+fi
 
 # dpkg -i into a root of its own: its database starts as a copy of this machine's.
 root=$tmp/root
@@ -39,7 +45,13 @@ version=$("$root/usr/bin/mdesc" --version)
 [[ $version == "mdesc $(dpkg-deb -f "$deb" Version)" ]] || fail "mdesc --version printed '$version'"
 "$root/usr/bin/mdesc" lint "$(dirname "$0")/../../domains/kitchen.pddl" 2>"$tmp/lint.log" \
   || { cat "$tmp/lint.log"; fail "the installed mdesc cannot lint the kitchen domain"; }
+# The packaged mdesc loads the packaged ROS plugin: --record-bag into a missing directory fails
+# at rosbag's open, not at the loader.
+if [[ -n $ros_plugin ]]; then
+  loads_ros_plugin "$root/usr/bin/mdesc" "$(dirname "$0")/../.." "$tmp"
+fi
 dpkg --root="$root" --force-script-chrootless --log=/dev/null -r mdesc >"$tmp/remove.log" 2>&1 \
   || { cat "$tmp/remove.log"; fail "dpkg -r failed"; }
 [[ ! -e $root/usr/bin/mdesc ]] || fail "dpkg -r left usr/bin/mdesc behind"
+[[ -z $ros_plugin || ! -e $root/$ros_plugin ]] || fail "dpkg -r left $ros_plugin behind"
 echo "deb test: $(basename "$deb") ($(du -k "$deb" | cut -f1) KiB) installs, runs ($version) and removes; Depends: $depends"

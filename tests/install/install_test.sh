@@ -8,6 +8,7 @@ build=$1 src=$2 cxx=$3
 tmp=$(mktemp -d /tmp/mdesc-install-test.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
+. "$(dirname "$0")/loads_ros_plugin.sh"
 fail() { echo "install test: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" || { cat "$tmp/install.log"; fail "cmake --install failed"; }
@@ -36,6 +37,13 @@ fi
 
 version=$("$prefix/bin/mdesc" --version)
 [[ $version == "mdesc "* ]] || fail "mdesc --version printed '$version'"
+
+# A ROS build installs its plugin where the installed mdesc looks (lib/mdesc/), and that mdesc
+# loads it: --record-bag into a missing directory fails at rosbag's open, not at the loader.
+if [[ -f $build/lib/mdesc/libmdesc_ros.so ]]; then
+  [[ -f $prefix/lib/mdesc/libmdesc_ros.so ]] || fail "missing lib/mdesc/libmdesc_ros.so (the ROS plugin)"
+  loads_ros_plugin "$prefix/bin/mdesc" "$src" "$tmp"
+fi
 
 # A consumer project, configured only with the prefix.
 cmake -S "$src/tests/install/consumer" -B "$tmp/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \

@@ -14,12 +14,13 @@ inline const std::string kWorld = std::string(MDESC_SOURCE_DIR) + "/examples/kit
 inline const std::string kTrace = std::string(MDESC_SOURCE_DIR) + "/examples/kitchen/pick-sponge.trace.ndjson";
 inline constexpr const char* kPick = "pick sponge1 table1 jaco";
 
-/// `mdesc ARGS...` with stdout to dir/out and stderr to dir/err.
-inline Child spawn_mdesc(const TempDir& dir, const std::vector<std::string>& args, int stdin_fd = -1) {
+/// `mdesc ARGS...` with stdout to dir/out and stderr to dir/err; `env` adds to the environment.
+inline Child spawn_mdesc(const TempDir& dir, const std::vector<std::string>& args, int stdin_fd = -1,
+                         std::vector<std::string> env = {}) {
   std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>\"$MDESC_TEST_ERR\"", MDESC_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
-  return Child::spawn(argv, {"MDESC_TEST_ERR=" + (dir.path / "err").string(), "NO_COLOR=1", "TERM=dumb"},
-                      MDESC_SOURCE_DIR, dir.path / "out", stdin_fd);
+  env.insert(env.end(), {"MDESC_TEST_ERR=" + (dir.path / "err").string(), "NO_COLOR=1", "TERM=dumb"});
+  return Child::spawn(argv, env, MDESC_SOURCE_DIR, dir.path / "out", stdin_fd);
 }
 
 /// The exit code, or -1 when it did not exit normally within `timeout`.
