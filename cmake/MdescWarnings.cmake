@@ -9,5 +9,10 @@ endif()
 if(MDESC_SANITIZE)
   string(REPLACE ";" "," _mdesc_san "${MDESC_SANITIZE}")
   add_compile_options(-fsanitize=${_mdesc_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12's sanitizer instrumentation makes -Wmaybe-uninitialized fire inside libstdc++'s
+  # std::regex (a known false positive); the plain build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(mdesc_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=${_mdesc_san})
 endif()

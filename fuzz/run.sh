@@ -23,13 +23,18 @@ sep=$'\n;;@mdesc-fuzz-next-file\n'  # fuzz/fuzz_support.hpp kPairSeparator
 if [[ -z ${MDESC_SHARED_DIR:-} && -d ../shared/corpus ]]; then MDESC_SHARED_DIR=$(cd ../shared && pwd); fi
 ipc=${MDESC_SHARED_DIR:+$MDESC_SHARED_DIR/corpus/ipc}
 
-# name:dictionary:max_len (bytes; larger seeds are cut by libFuzzer, not dropped)
+# name:dictionary:max_len (bytes; larger seeds are cut by libFuzzer, not dropped). Trace lines
+# are read one by one, so ten lines (1 KiB) reach every cross-line rule (time order, gaps) and
+# run four times as many executions as 4 KiB.
 harnesses=(
-  "fuzz_pddl:pddl.dict:16384"
-  "fuzz_world:world.dict:16384"
-  "fuzz_trace_ndjson:trace_ndjson.dict:4096"
-  "fuzz_trace_csv:trace_csv.dict:4096"
+  "fuzz_pddl:pddl.dict:8192"
+  "fuzz_world:world.dict:8192"
+  "fuzz_trace_ndjson:trace_ndjson.dict:1024"
+  "fuzz_trace_csv:trace_csv.dict:1024"
 )
+# Value profiling (libFuzzer's comparison-operand feedback) finds magic numbers but costs about
+# 30% of the executions: MDESC_FUZZ_VALUE_PROFILE=1 turns it on.
+value_profile=${MDESC_FUZZ_VALUE_PROFILE:-0}
 
 scripts/deps.sh fuzz
 clang=$(command -v clang++ || command -v clang++-14 || true)
@@ -113,7 +118,7 @@ for entry in "${harnesses[@]}"; do
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$build/fuzz/$name" -max_total_time="$seconds" -timeout=1 -detect_leaks=1 -rss_limit_mb=2048 \
     -max_len="$max_len" -dict="fuzz/$dict" -artifact_prefix="$findings/" -print_final_stats=1 \
-    -use_value_profile=1 "$corpus/work" "$corpus/seed" >"$log" 2>&1 || rc=$?
+    -use_value_profile="$value_profile" "$corpus/work" "$corpus/seed" >"$log" 2>&1 || rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)

@@ -39,8 +39,20 @@ struct LintRun {
   std::unique_ptr<source::SourceManager> sm = std::make_unique<source::SourceManager>();
   std::unique_ptr<diag::DiagnosticEngine> engine;
   std::vector<std::pair<std::string, source::FileId>> files;  ///< every input read, by path
+  std::vector<syntax::ParsedFile> parsed;  ///< the trees, kept for keep_until_exit()
   std::string fatal;
 };
+
+/// Hands the last run to the end of the process instead of freeing it: a lint ends right
+/// after its report, the kernel takes the memory back at once, and freeing a large domain
+/// node by node was a fifth of its lint time (clang's -disable-free does the same). The run
+/// stays reachable from a static, so LeakSanitizer does not count it as a leak; a later run in
+/// the same process (the tests call run_lint many times) frees the one kept before it.
+void keep_until_exit(LintRun run) {
+  static LintRun* kept = nullptr;  // a raw pointer: no destructor runs at exit
+  delete kept;
+  kept = new LintRun(std::move(run));
+}
 
 LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions& diag_options) {
   LintRun run;
@@ -83,7 +95,9 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
     }
     if (input.problem && domain.domain && !engine.should_stop())
       sema::check_problem(sm, *domain.domain, *input.problem, engine);
+    run.parsed.push_back(std::move(input));
   }
+  run.parsed.push_back(std::move(domain));
   engine.sort_by_location();
   return run;
 }
@@ -216,7 +230,9 @@ int run_lint(const LintOptions& o, Io& io) {
   }
   report(run, o, io);
   io.out.flush();
-  return run.engine->has_errors() ? kExitFindings : kExitOk;
+  const int code = run.engine->has_errors() ? kExitFindings : kExitOk;
+  keep_until_exit(std::move(run));
+  return code;
 }
 
 void setup_lint(CLI::App& app, RunState& state) {
