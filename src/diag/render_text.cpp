@@ -135,8 +135,13 @@ Shown show(const Layout& line, std::uint32_t focus, unsigned max_width) {
     start = stop > max_width ? stop - max_width : 0;
   }
   bool any = false;
-  for (const Glyph& g : line.glyphs) {
-    if (g.column < start || g.column + g.width > stop) continue;
+  // Only the glyphs of the window are visited (columns only grow along the line), so a long
+  // line costs its window, not its length, per diagnostic.
+  auto from = std::lower_bound(line.glyphs.begin(), line.glyphs.end(), start,
+                               [](const Glyph& g, std::uint32_t c) { return g.column < c; });
+  for (auto it = from; it != line.glyphs.end(); ++it) {
+    const Glyph& g = *it;
+    if (g.column + g.width > stop) break;
     if (!any) {
       out.first = g.column;
       if (g.column > 0) out.text = "...";
@@ -184,7 +189,7 @@ std::size_t digits(std::uint32_t n) {
   return d;
 }
 
-/// Renders one diagnostic into `out`.
+/// Renders diagnostics into `out`, one render() call each.
 class TextRenderer {
  public:
   TextRenderer(const source::SourceManager& sm, const TextOptions& options, std::string& out)
@@ -293,7 +298,7 @@ class TextRenderer {
       const auto size = static_cast<std::uint32_t>(text.size());
       std::uint32_t b = n == first_line ? r.begin - start : static_cast<std::uint32_t>(first_non_blank(text));
       std::uint32_t e = n == end_line ? std::min(r.end - start, size) : size;
-      Layout lay = layout(text, options_.tab_width);
+      const Layout& lay = line_layout(r.file, n, text);
       const std::uint32_t bc = lay.column_of(b), ec = std::max(lay.column_of(e), bc);
       Shown shown = show(lay, bc, options_.max_line_width);
       source_line(n, shown);
@@ -390,9 +395,24 @@ class TextRenderer {
     }
   }
 
+  /// The layout of source line `n`, kept for the next call: diagnostics come sorted by
+  /// place, so many in a row quote the same line, and laying out a long line for each of
+  /// them made a file of many errors on one long line quadratic (a fuzzer's timeout).
+  const Layout& line_layout(source::FileId file, std::uint32_t n, std::string_view text) {
+    if (!(cached_line_ == n && cached_file_ == file)) {
+      cached_layout_ = layout(text, options_.tab_width);
+      cached_file_ = file;
+      cached_line_ = n;
+    }
+    return cached_layout_;
+  }
+
   const source::SourceManager& sm_;
   const TextOptions& options_;
   std::string& out_;
+  source::FileId cached_file_{};
+  std::uint32_t cached_line_ = 0;  ///< 0: nothing cached (lines count from 1)
+  Layout cached_layout_;
   std::size_t gutter_ = 5;
 };
 
@@ -408,7 +428,8 @@ std::string render_text(const source::SourceManager& sm, const Diagnostic& diagn
 std::string render_text(const source::SourceManager& sm, std::span<const Diagnostic> diagnostics,
                         const TextOptions& options) {
   std::string out;
-  for (const Diagnostic& d : diagnostics) TextRenderer(sm, options, out).render(d);
+  TextRenderer renderer(sm, options, out);  // one for all: it keeps the last line's layout
+  for (const Diagnostic& d : diagnostics) renderer.render(d);
   return out;
 }
 

@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
+#include <ctime>
 #include <string>
+#include <vector>
 
 #include "mdesc/diag/fixit.hpp"
 #include "support/sarif.hpp"
@@ -417,6 +420,33 @@ TEST(FixIts, InsertionBeforeAReplacementAtTheSameOffset) {
   d.fixit({f, 1, 1}, "not ");
   std::vector<Diagnostic> all{d};
   EXPECT_EQ(apply_fixits(sm, f, all).text, "(not q)");
+}
+
+
+// A fuzzer's timeout: thousands of errors on one long line laid the whole line out for each
+// of them (quadratic). Now the layout is kept for the next diagnostic on the same line and
+// only the shown window is visited: 3,000 errors on a 100,000-character line take a few ms
+// (before: tens of seconds). The bound leaves a wide margin for sanitizers and a busy machine.
+TEST(RenderText, ManyErrorsOnOneLongLineRenderInLinearTime) {
+  SourceManager sm;
+  std::string line;
+  for (int i = 0; i < 25000; ++i) line += "(p ";
+  line += "\n";
+  FileId f = sm.add_buffer("long.pddl", line);
+  std::vector<Diagnostic> diags;
+  for (std::uint32_t k = 0; k < 3000; ++k) {
+    const std::uint32_t at = k * 25;  // spread over the line
+    diags.push_back(error_at({f, at, at + 2}, "unexpected '('"));
+  }
+  const std::clock_t start = std::clock();
+  const std::string out = render_text(sm, diags);
+  const double cpu_s = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  EXPECT_LT(cpu_s, 2.0);
+  // The output is what one render per diagnostic gives, windowed to max_line_width.
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 3000 * 3);
+  EXPECT_EQ(out.substr(out.find('\n') + 1, 19), std::string("    1 | (p (p (p (p"));
+  const std::string one = render_text(sm, diags[1500]);
+  EXPECT_NE(out.find(one), std::string::npos);
 }
 
 }  // namespace
