@@ -111,21 +111,6 @@ std::string json_vec(const Eigen::Vector3d& v) {
   return fmt::format("[{},{},{}]", json_number(v.x()), json_number(v.y()), json_number(v.z()));
 }
 
-std::string json_str(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", c);
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 /// The events of this cycle and what they did: none when the engine did not step (no pose).
 const std::vector<EventOutcome>& cycle_outcomes(const live::CycleRecord& c, const RecognizerEngine& engine) {
   static const std::vector<EventOutcome> kNone;
@@ -139,7 +124,7 @@ void format_cycle_json(const live::CycleRecord& c, const std::vector<EventOutcom
   auto it = std::back_inserter(buf);
   const auto& v = c.input.velocity;
   fmt::format_to(it, "{{\"t\":{},\"intention\":{},\"p\":{},\"linear\":{},\"angular\":{},\"faults\":[",
-                 json_number(c.input.t), c.intention.action ? json_str(*c.intention.action) : "null",
+                 json_number(c.input.t), c.intention.action ? json_string(*c.intention.action) : "null",
                  json_number(c.intention.p), json_vec(v.v_B), json_vec(v.w_B));
   bool first = true;
   for (std::size_t f = 0; f < live::kFaultCount; ++f) {
@@ -153,7 +138,7 @@ void format_cycle_json(const live::CycleRecord& c, const std::vector<EventOutcom
     for (std::size_t i = 0; i < c.input.events.size(); ++i) {
       fmt::format_to(it, "{}{{\"event\":\"{}\"", i ? "," : "", live::to_string(c.input.events[i]));
       if (i < out.size() && out[i].commit) {
-        fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}", json_str(*out[i].commit), out[i].feasible_after);
+        fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}", json_string(*out[i].commit), out[i].feasible_after);
       } else if (i < out.size()) {
         fmt::format_to(it, ",\"unresolved\":true}}");
       } else {
