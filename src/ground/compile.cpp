@@ -214,7 +214,7 @@ class Compiler {
     return false;
   }
 
-  bool terms(const std::vector<syntax::Term>& args, const Scope& scope, std::uint32_t& first,
+  bool terms(syntax::Seq<syntax::Term> args, const Scope& scope, std::uint32_t& first,
              std::uint32_t& count) {
     std::vector<Term> out;
     for (const auto& a : args) {
@@ -393,7 +393,7 @@ class Compiler {
             error(DiagId::GroundUnresolved, f.range, "an effect can only negate an atom");
             return kNoNode;
           }
-          a = f.children[0].get();
+          a = f.children[0];
         }
         auto it = task_.predicate_index.find(std::string(a->head.key));
         if (it == task_.predicate_index.end() ||
@@ -487,7 +487,7 @@ class Compiler {
     }
   }
 
-  void params(const std::vector<syntax::TypedName>& list, Scope& scope) {
+  void params(syntax::Seq<syntax::TypedName> list, Scope& scope) {
     for (const auto& p : list) new_var(scope, p);
   }
 

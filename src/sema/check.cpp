@@ -182,7 +182,7 @@ void Checker::check_domain() {
       // `?duration` is bound in every durative action.
       scope_.push_back(Binding{"?duration", nullptr, {kObjectType}, -1});
     }
-    infer_parameter_types(a.precondition.get());
+    infer_parameter_types(a.precondition);
     if (a.precondition) check_formula(*a.precondition, Place::kPrecondition);
     if (a.effect) check_formula(*a.effect, Place::kEffect);
     if (a.motion) {

@@ -77,7 +77,7 @@ void Checker::check_formula(const Formula& f, Place place) {
       for (const auto& c : f.children) check_formula(*c, place);
       return;
     case FormulaKind::kNot: {
-      const Formula* child = f.children.empty() ? nullptr : f.children.front().get();
+      const Formula* child = f.children.empty() ? nullptr : f.children.front();
       if (!child) return;
       if (!condition) {
         if (child->kind != FormulaKind::kAtom)

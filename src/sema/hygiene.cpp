@@ -54,7 +54,7 @@ void contradicting_literals(const Formula& root, std::vector<const Formula*>& st
     if (f->kind == FormulaKind::kAnd) {
       // Reverse so that the first literal of the file is met first.
       for (auto it = f->children.rbegin(); it != f->children.rend(); ++it)
-        stack.push_back(it->get());
+        stack.push_back(*it);
     } else if (f->kind == FormulaKind::kNot && !f->children.empty()) {
       if (plain_literal(*f->children[0])) negative.push_back(f);
     } else if (plain_literal(*f)) {
@@ -106,7 +106,7 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
               a.name.text, atom);
         },
         "the positive literal is here");
-  if (is_empty_effect(a.effect.get())) {
+  if (is_empty_effect(a.effect)) {
     diags_
         .report(DiagId::ActionWithoutEffect, a.name.range,
                 a.effect ? fmt::format("action '{}' has an empty :effect", a.name.text)

@@ -83,7 +83,7 @@ void Checker::infer_parameter_types(const Formula* precondition) {
     const Formula* f = stack.back();
     stack.pop_back();
     if (f->kind == FormulaKind::kAnd) {
-      for (const auto& c : f->children) stack.push_back(c.get());
+      for (const auto& c : f->children) stack.push_back(c);
       continue;
     }
     if (f->kind != FormulaKind::kAtom || f->args.size() != 1 ||

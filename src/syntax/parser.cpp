@@ -74,86 +74,102 @@ struct ListWhat {
   }
 };
 
-class Parser {
+class Parser final : public ElementSink {
  public:
-  /// `source` is the text `sx` was read from: names point into it, and the Domain or
-  /// Problem keeps it alive.
-  Parser(const SExprFile& sx, std::shared_ptr<const std::string> source, diag::DiagnosticEngine& diags)
-      : sx_(sx), diags_(diags) {
-    names_.keep_source(std::move(source));
+  /// `source` is the text the s-expressions are read from: names point into it, and the
+  /// Domain or Problem keeps it alive.
+  Parser(std::shared_ptr<const std::string> source, diag::DiagnosticEngine& diags) : diags_(diags) {
+    arena_.keep_source(std::move(source));
   }
 
-  ParsedFile parse() {
-    ParsedFile out;
-    if (sx_.roots.empty()) {
+  /// The reader hands over `(define`, its `(domain NAME)` head and then each section as
+  /// soon as it is read; each is parsed into the AST at once and its tree forgotten.
+  void element(const SExprFile& sx, std::uint32_t node, std::uint32_t root,
+               std::uint32_t position) override {
+    sx_ = &sx;
+    if (root > 0 || bad_define_ != BadDefine::kNo) return;  // trailing input and a bad head: see finish()
+    if (position == 0) {
+      if (!is_atom(node) || !word_is(node, "define")) bad_define_ = BadDefine::kAtRoot;
+      return;
+    }
+    if (position == 1) {
+      start_definition(node);
+      return;
+    }
+    if (out_.domain) parse_domain_section(*out_.domain, node);
+    if (out_.problem) parse_problem_section(*out_.problem, node);
+  }
+
+  /// After the whole file was read: what only the whole file shows.
+  ParsedFile finish(const SExprFile& sx) {
+    sx_ = &sx;
+    if (sx.roots.empty()) {
       if (!diags_.has_errors())
-        diags_.report(DiagId::EmptyInput, {sx_.file, 0, 0},
+        diags_.report(DiagId::EmptyInput, {sx.file, 0, 0},
                       "the file is empty: expected (define (domain NAME) ...) or "
                       "(define (problem NAME) ...)");
-      return out;
+      return {};
     }
-    const SNode& root = sx_.node(sx_.roots[0]);
-    for (std::size_t r = 1; r < sx_.roots.size(); ++r) {
-      const SNode& extra = sx_.node(sx_.roots[r]);
-      diags_.report(DiagId::TrailingInput, range(extra),
-                    "text after the end of the definition")
+    const SNode& root = sx.node(sx.roots[0]);
+    if (sx.roots.size() > 1)
+      diags_.report(DiagId::TrailingInput, range(sx.roots[1]), "text after the end of the definition")
           .note("a file holds one (define ...); check for an extra ')' earlier", range(root));
-      break;
+    // A root with fewer than two elements never got as far as its head.
+    if (root.kind != SNode::Kind::kList || (bad_define_ == BadDefine::kNo && !out_.domain && !out_.problem))
+      bad_define_ = BadDefine::kAtRoot;
+    if (bad_define_ != BadDefine::kNo) {
+      // An unclosed file already has its diagnostic; its shape is a consequence.
+      if (root.closed)
+        diags_.report(DiagId::ExpectedDefine, bad_define_ == BadDefine::kAtRoot ? range(root) : bad_head_,
+                      "expected (define (domain NAME) ...) or (define (problem NAME) ...)");
+      return {};
     }
-    if (root.kind != SNode::Kind::kList) {
-      report_expected_define(root);
-      return out;
+    if (out_.domain) {
+      out_.domain->range = range(root);
+      out_.domain->arena = std::move(arena_);
+    } else {
+      out_.problem->range = range(root);
+      out_.problem->arena = std::move(arena_);
     }
-    auto kids = sx_.children(root);
-    if (kids.empty() || !is_atom(kids[0]) || !word_is(kids[0], "define")) {
-      report_expected_define(root);
-      return out;
-    }
-    if (kids.size() < 2 || !is_list(kids[1])) {
-      report_expected_define(kids.size() < 2 ? root : sx_.node(kids[1]));
-      return out;
-    }
-    auto head = sx_.children(sx_.node(kids[1]));
+    return std::move(out_);
+  }
+
+ private:
+  // `(domain NAME)` or `(problem NAME)`: starts the Domain or Problem the sections go into.
+  void start_definition(std::uint32_t header) {
+    auto head = is_list(header) ? kids(header) : std::span<const std::uint32_t>();
     if (head.empty() || !is_atom(head[0]) ||
         (!word_is(head[0], "domain") && !word_is(head[0], "problem"))) {
-      report_expected_define(sx_.node(kids[1]));
-      return out;
+      bad_define_ = BadDefine::kAtHead;
+      bad_head_ = range(header);
+      return;
     }
     Name name;
     if (head.size() >= 2 && is_atom(head[1])) {
       name = make_name(head[1]);
     } else {
-      diags_.report(DiagId::MalformedSection, range(kids[1]),
+      diags_.report(DiagId::MalformedSection, range(header),
                     fmt::format("the {} needs a name: ({} NAME)", text(head[0]), text(head[0])));
     }
     for (std::size_t k = 2; k < head.size(); ++k)
       diags_.report(DiagId::UnexpectedToken, range(head[k]),
                     fmt::format("unexpected '{}' after the {} name", text(head[k]), text(head[0])));
-    std::span<const std::uint32_t> sections = kids.subspan(2);
     if (word_is(head[0], "domain")) {
-      out.domain = std::make_unique<Domain>();
-      out.domain->name = std::move(name);
-      out.domain->range = range(root);
-      out.domain->file = sx_.file;
-      parse_domain(*out.domain, sections);
-      out.domain->names = std::move(names_);
+      out_.domain = std::make_unique<Domain>();
+      out_.domain->name = name;
+      out_.domain->file = sx_->file;
     } else {
-      out.problem = std::make_unique<Problem>();
-      out.problem->name = std::move(name);
-      out.problem->range = range(root);
-      out.problem->file = sx_.file;
-      parse_problem(*out.problem, sections);
-      out.problem->names = std::move(names_);
+      out_.problem = std::make_unique<Problem>();
+      out_.problem->name = name;
+      out_.problem->file = sx_->file;
     }
-    return out;
   }
 
- private:
   // ---- small helpers ------------------------------------------------------
-  const SNode& node(std::uint32_t i) const { return sx_.node(i); }
+  const SNode& node(std::uint32_t i) const { return sx_->node(i); }
   bool is_atom(std::uint32_t i) const { return node(i).kind == SNode::Kind::kAtom; }
   bool is_list(std::uint32_t i) const { return node(i).kind == SNode::Kind::kList; }
-  std::string_view text(std::uint32_t i) const { return sx_.text_of(node(i)); }
+  std::string_view text(std::uint32_t i) const { return sx_->text_of(node(i)); }
   std::string key(std::uint32_t i) const { return lower(text(i)); }
   /// text(i) equals `word` (lower-case) ignoring case, without building a string.
   bool word_is(std::uint32_t i, std::string_view word) const {
@@ -163,15 +179,15 @@ class Parser {
       if (fold_case(t[k]) != word[k]) return false;
     return true;
   }
-  SourceRange range(std::uint32_t i) const { return sx_.range_of(node(i)); }
-  SourceRange range(const SNode& n) const { return sx_.range_of(n); }
-  std::span<const std::uint32_t> kids(std::uint32_t i) const { return sx_.children(node(i)); }
-  Name make_name(std::uint32_t i) { return names_.make_in_source(text(i), range(i)); }
+  SourceRange range(std::uint32_t i) const { return sx_->range_of(node(i)); }
+  SourceRange range(const SNode& n) const { return sx_->range_of(n); }
+  std::span<const std::uint32_t> kids(std::uint32_t i) const { return sx_->children(node(i)); }
+  Name make_name(std::uint32_t i) { return arena_.make_in_source(text(i), range(i)); }
   /// The name of atom `i` with a missing '?' or ':' put in front (the paper's dialect).
   Name make_prefixed_name(char prefix, std::uint32_t i) {
     std::string spelled(1, prefix);
     spelled.append(text(i));
-    return names_.make(spelled, range(i));
+    return arena_.make(spelled, range(i));
   }
   bool is_keyword(std::uint32_t i) const { return is_atom(i) && text(i).front() == ':'; }
   bool is_variable(std::uint32_t i) const { return is_atom(i) && text(i).front() == '?'; }
@@ -190,13 +206,6 @@ class Parser {
     return k < s.size() && (std::isdigit(static_cast<unsigned char>(s[k])) || s[k] == '.');
   }
 
-  void report_expected_define(const SNode& at) {
-    // An unclosed file already has its diagnostic; its shape is a consequence.
-    if (!sx_.roots.empty() && !node(sx_.roots[0]).closed) return;
-    diags_.report(DiagId::ExpectedDefine, range(at),
-                  "expected (define (domain NAME) ...) or (define (problem NAME) ...)");
-  }
-
   // Depth guard: formulas nested deeper than kMaxNesting are reported once and skipped.
   struct DepthGuard {
     int& depth;
@@ -207,7 +216,7 @@ class Parser {
     if (depth_ <= kMaxNesting) return false;
     if (!reported_depth_) {
       reported_depth_ = true;
-      diags_.report(DiagId::NestingTooDeep, {sx_.file, node(at).begin, node(at).begin + 1},
+      diags_.report(DiagId::NestingTooDeep, {sx_->file, node(at).begin, node(at).begin + 1},
                     fmt::format("formulas nested more than {} levels deep", kMaxNesting))
           .note("mdesc skips what is inside; no real domain nests this deep");
     }
@@ -216,14 +225,12 @@ class Parser {
 
   // ---- typed lists --------------------------------------------------------
   // `a b - t c - (either u v) d` ; `want_variables` for parameter lists.
-  std::vector<TypedName> parse_typed_list(std::span<const std::uint32_t> items, std::size_t from,
-                                          bool want_variables, const ListWhat& what) {
-    std::vector<TypedName> out;
-    // Each `- TYPE` takes two items and names none.
-    std::size_t dashes = 0;
-    for (std::size_t k = from; k < items.size(); ++k) dashes += is_atom(items[k]) && text(items[k]) == "-";
-    const std::size_t written = items.size() - std::min(from, items.size());
-    out.reserve(written > 2 * dashes ? written - 2 * dashes : 0);
+  Seq<TypedName> parse_typed_list(std::span<const std::uint32_t> items, std::size_t from,
+                                  bool want_variables, const ListWhat& what) {
+    // Entries are gathered in a scratch vector kept across lists and then copied to the
+    // arena (typed lists do not nest, so one scratch vector is enough).
+    std::vector<TypedName>& out = typed_scratch_;
+    out.clear();
     std::size_t pending = 0;  // entries of `out` still waiting for a type
     for (std::size_t k = from; k < items.size(); ++k) {
       std::uint32_t it = items[k];
@@ -234,7 +241,8 @@ class Parser {
           break;
         }
         std::uint32_t ty = items[++k];
-        std::vector<Name> types;
+        std::vector<Name>& types = type_scratch_;
+        types.clear();
         if (is_atom(ty) && !is_variable(ty) && !is_keyword(ty) && text(ty) != "-") {
           types.push_back(make_name(ty));
         } else if (is_list(ty)) {
@@ -260,12 +268,10 @@ class Parser {
         if (pending == 0)
           diags_.report(DiagId::UnexpectedToken, range(it),
                         fmt::format("'- {}' has no names before it in {}", text(ty), what.str()));
+        // The entries of one `- TYPE` share its (read-only) arena copy.
+        const Seq<Name> shared = arena_.copy_of(std::span<const Name>(types));
         for (std::size_t j = out.size() - pending; j < out.size(); ++j) {
-          // The last entry takes the list itself; the others get copies.
-          if (j + 1 == out.size())
-            out[j].types = std::move(types);
-          else
-            out[j].types = types;
+          out[j].types = shared;
           out[j].type_range = range(ty);
         }
         pending = 0;
@@ -280,7 +286,7 @@ class Parser {
       if (want_variables && !is_variable(it)) {
         diags_.report(DiagId::ExpectedName, range(it),
                       fmt::format("expected a ?variable in {}, got '{}'", what.str(), text(it)))
-            .fixit({sx_.file, node(it).begin, node(it).begin}, "?");
+            .fixit({sx_->file, node(it).begin, node(it).begin}, "?");
         // Keep it as a variable so references to ?name resolve; the fix-it adds the '?'.
         TypedName tn;
         tn.name = make_prefixed_name('?', it);
@@ -298,7 +304,7 @@ class Parser {
       out.push_back(std::move(tn));
       ++pending;
     }
-    return out;
+    return arena_.copy_of(std::span<const TypedName>(out));
   }
 
   // ---- sections -----------------------------------------------------------
@@ -317,7 +323,7 @@ class Parser {
     return false;
   }
 
-  std::vector<Name> parse_requirements(std::span<const std::uint32_t> items) {
+  Seq<Name> parse_requirements(std::span<const std::uint32_t> items) {
     std::vector<Name> out;
     for (std::size_t k = 1; k < items.size(); ++k) {
       std::uint32_t it = items[k];
@@ -329,7 +335,7 @@ class Parser {
       if (!kk.empty() && kk[0] != ':' && contains(kRequirements, ":" + kk)) {
         diags_.report(DiagId::UnknownRequirement, range(it),
                       fmt::format("requirement '{}' must start with ':'", text(it)))
-            .fixit({sx_.file, node(it).begin, node(it).begin}, ":");
+            .fixit({sx_->file, node(it).begin, node(it).begin}, ":");
         out.push_back(make_prefixed_name(':', it));
         continue;
       }
@@ -344,61 +350,58 @@ class Parser {
       }
       out.push_back(make_name(it));
     }
-    return out;
+    return arena_.copy_of(std::span<const Name>(out));
   }
 
-  void parse_domain(Domain& dom, std::span<const std::uint32_t> sections) {
-    // Most sections of a large domain are actions: one vector growth instead of many copies.
-    dom.actions.reserve(sections.size());
-    for (std::uint32_t sec : sections) {
-      if (!is_list(sec) || node(sec).child_count == 0 || !is_keyword(kids(sec)[0])) {
-        diags_.report(DiagId::MalformedSection, range(sec),
-                      is_list(sec) ? "expected a section like (:predicates ...)"
-                                   : fmt::format("unexpected '{}' in the domain; sections are "
-                                                 "lists like (:action ...)",
-                                                 text(sec)));
-        continue;
-      }
-      auto items = kids(sec);
-      Name kw = make_name(items[0]);
-      const bool repeatable = kw.key == ":action" || kw.key == ":durative-action" ||
-                              kw.key == ":derived" || kw.key == ":axiom";
-      if (!contains(kDomainSections, kw.key)) {
-        auto& d = diags_.report(DiagId::UnknownSection, kw.range,
-                                fmt::format("unknown domain section '{}'", kw.text));
-        if (auto s = closest_match(kw.key, as_views(kDomainSections))) {
-          d.message += fmt::format("; did you mean '{}'?", *s);
-          d.fixit(kw.range, std::string(*s));
-        }
-        if (contains(kProblemSections, kw.key))
-          d.note(fmt::format("'{}' belongs in a problem file", kw.text));
-        continue;
-      }
-      if (!repeatable && check_duplicate(dom.sections, kw, sec)) continue;
-      if (repeatable) dom.sections.push_back(Section{kw, range(sec)});
-
-      if (kw.key == ":requirements") {
-        dom.requirements = parse_requirements(items);
-        dom.requirements_range = range(sec);
-      } else if (kw.key == ":types") {
-        dom.types = parse_typed_list(items, 1, false, "(:types ...)");
-      } else if (kw.key == ":constants") {
-        dom.constants = parse_typed_list(items, 1, false, "(:constants ...)");
-      } else if (kw.key == ":predicates") {
-        dom.predicates.reserve(dom.predicates.size() + items.size() - 1);
-        for (std::size_t k = 1; k < items.size(); ++k)
-          if (auto p = parse_predicate_decl(items[k], "(:predicates ...)")) dom.predicates.push_back(std::move(*p));
-      } else if (kw.key == ":functions") {
-        parse_functions(dom, items);
-      } else if (kw.key == ":attributes") {
-        parse_attributes(dom, items);
-      } else if (kw.key == ":derived" || kw.key == ":axiom") {
-        parse_derived(dom, sec, items);
-      } else if (kw.key == ":action" || kw.key == ":durative-action") {
-        parse_action(dom, sec, items, kw.key == ":durative-action");
-      }
-      // :constraints is accepted and ignored (PDDL3 trajectory constraints).
+  // One element after the domain head: a section such as (:predicates ...) or (:action ...).
+  void parse_domain_section(Domain& dom, std::uint32_t sec) {
+    if (!is_list(sec) || node(sec).child_count == 0 || !is_keyword(kids(sec)[0])) {
+      diags_.report(DiagId::MalformedSection, range(sec),
+                    is_list(sec) ? "expected a section like (:predicates ...)"
+                                 : fmt::format("unexpected '{}' in the domain; sections are "
+                                               "lists like (:action ...)",
+                                               text(sec)));
+      return;
     }
+    auto items = kids(sec);
+    Name kw = make_name(items[0]);
+    const bool repeatable = kw.key == ":action" || kw.key == ":durative-action" ||
+                            kw.key == ":derived" || kw.key == ":axiom";
+    if (!contains(kDomainSections, kw.key)) {
+      auto& d = diags_.report(DiagId::UnknownSection, kw.range,
+                              fmt::format("unknown domain section '{}'", kw.text));
+      if (auto s = closest_match(kw.key, as_views(kDomainSections))) {
+        d.message += fmt::format("; did you mean '{}'?", *s);
+        d.fixit(kw.range, std::string(*s));
+      }
+      if (contains(kProblemSections, kw.key))
+        d.note(fmt::format("'{}' belongs in a problem file", kw.text));
+      return;
+    }
+    if (!repeatable && check_duplicate(dom.sections, kw, sec)) return;
+    if (repeatable) dom.sections.push_back(Section{kw, range(sec)});
+
+    if (kw.key == ":requirements") {
+      dom.requirements = parse_requirements(items);
+      dom.requirements_range = range(sec);
+    } else if (kw.key == ":types") {
+      dom.types = parse_typed_list(items, 1, false, "(:types ...)");
+    } else if (kw.key == ":constants") {
+      dom.constants = parse_typed_list(items, 1, false, "(:constants ...)");
+    } else if (kw.key == ":predicates") {
+      dom.predicates.reserve(dom.predicates.size() + items.size() - 1);
+      for (std::size_t k = 1; k < items.size(); ++k)
+        if (auto p = parse_predicate_decl(items[k], "(:predicates ...)")) dom.predicates.push_back(std::move(*p));
+    } else if (kw.key == ":functions") {
+      parse_functions(dom, items);
+    } else if (kw.key == ":attributes") {
+      parse_attributes(dom, items);
+    } else if (kw.key == ":derived" || kw.key == ":axiom") {
+      parse_derived(dom, sec, items);
+    } else if (kw.key == ":action" || kw.key == ":durative-action") {
+      parse_action(dom, sec, items, kw.key == ":durative-action");
+    }
+    // :constraints is accepted and ignored (PDDL3 trajectory constraints).
   }
 
   std::optional<PredicateDecl> parse_predicate_decl(std::uint32_t it, std::string_view what) {
@@ -489,7 +492,7 @@ class Parser {
 
   // The value after an action keyword: normally one element, but the paper writes
   // `not(p)` as two (the symbol `not` and a list): take both and repair.
-  std::unique_ptr<Formula> parse_formula_value(std::span<const std::uint32_t> items,
+  const Formula* parse_formula_value(std::span<const std::uint32_t> items,
                                                std::size_t& k) {
     std::uint32_t it = items[k];
     if (is_atom(it) && word_is(it, "not") && k + 1 < items.size() && is_list(items[k + 1])) {
@@ -582,40 +585,57 @@ class Parser {
   }
 
   // ---- formulas -----------------------------------------------------------
-  std::unique_ptr<Formula> make(FormulaKind kind, std::uint32_t at) {
-    auto f = std::make_unique<Formula>();
+  Formula* make(FormulaKind kind, std::uint32_t at) {
+    Formula* f = arena_.create<Formula>();
     f->kind = kind;
     f->range = range(at);
     return f;
   }
 
   // `not(p ...)` / `not (p ...)`: two elements that mean (not (p ...)).
-  std::unique_ptr<Formula> prefix_not(std::uint32_t not_atom, std::uint32_t list) {
+  const Formula* prefix_not(std::uint32_t not_atom, std::uint32_t list) {
     const SNode& a = node(not_atom);
     const SNode& l = node(list);
-    auto& d = diags_.report(DiagId::PrefixNot, {sx_.file, a.begin, l.end},
+    auto& d = diags_.report(DiagId::PrefixNot, {sx_->file, a.begin, l.end},
                             fmt::format("write '(not {})' instead of 'not{}'", text(list),
-                                        std::string_view(sx_.text).substr(a.end, l.end - a.end)));
+                                        std::string_view(sx_->text).substr(a.end, l.end - a.end)));
     d.note("in PDDL every operator goes inside the parentheses: (not (p ?x))");
     // Two insertions, so that fix-its inside the list (nested terms) stay independent.
-    d.fixit({sx_.file, a.begin, a.begin}, "(");
-    if (l.begin == a.end) d.fixit({sx_.file, a.end, a.end}, " ");
-    d.fixit({sx_.file, l.end, l.end}, ")");
-    auto f = std::make_unique<Formula>();
+    d.fixit({sx_->file, a.begin, a.begin}, "(");
+    if (l.begin == a.end) d.fixit({sx_->file, a.end, a.end}, " ");
+    d.fixit({sx_->file, l.end, l.end}, ")");
+    Formula* f = arena_.create<Formula>();
     f->kind = FormulaKind::kNot;
     f->head = make_name(not_atom);
-    f->range = {sx_.file, a.begin, l.end};
+    f->range = {sx_->file, a.begin, l.end};
     f->recovered = true;
-    f->children.push_back(parse_formula(list));
+    const std::size_t mark = open_children();
+    child_stack_.push_back(parse_formula(list));
+    close_children(*f, mark);
     return f;
   }
 
-  // Parses the children of an n-ary connective (and/or or a bare list) from index `from`.
-  void parse_children(Formula& f, std::span<const std::uint32_t> e, std::size_t from) {
-    f.children.reserve(e.size() - std::min(from, e.size()));
+  // A formula's children are pushed on child_stack_ above a mark while they are parsed
+  // (each child pushes and pops its own above that), then copied to the arena at once.
+  std::size_t open_children() const { return child_stack_.size(); }
+  void close_children(Formula& f, std::size_t mark) {
+    f.children = arena_.copy_of(std::span<const Formula* const>(child_stack_).subspan(mark));
+    child_stack_.resize(mark);
+  }
+  // The same for a list of terms.
+  std::size_t open_terms() const { return term_stack_.size(); }
+  Seq<Term> close_terms(std::size_t mark) {
+    const Seq<Term> out = arena_.copy_of(std::span<const Term>(term_stack_).subspan(mark));
+    term_stack_.resize(mark);
+    return out;
+  }
+
+  // Parses the children of an n-ary connective (and/or or a bare list) from index `from`
+  // onto child_stack_ (the caller closes them).
+  void parse_children(std::span<const std::uint32_t> e, std::size_t from) {
     for (std::size_t k = from; k < e.size();) {
       if (is_atom(e[k]) && word_is(e[k], "not") && k + 1 < e.size() && is_list(e[k + 1])) {
-        f.children.push_back(prefix_not(e[k], e[k + 1]));
+        child_stack_.push_back(prefix_not(e[k], e[k + 1]));
         k += 2;
         continue;
       }
@@ -627,12 +647,12 @@ class Parser {
         ++k;
         continue;
       }
-      f.children.push_back(parse_formula(e[k]));
+      child_stack_.push_back(parse_formula(e[k]));
       ++k;
     }
   }
 
-  std::vector<TypedName> parse_quantified_vars(std::uint32_t it, std::string_view what) {
+  Seq<TypedName> parse_quantified_vars(std::uint32_t it, std::string_view what) {
     if (!is_list(it)) {
       diags_.report(DiagId::ExpectedList, range(it), fmt::format("expected (?x - type ...) after {}", what));
       return {};
@@ -669,8 +689,9 @@ class Parser {
       t.name = make_name(e[0]);
       const std::string_view op = text(e[0]);
       bool arith = op == "+" || op == "-" || op == "*" || op == "/";
-      t.args.reserve(e.size() - 1);
-      for (std::size_t k = 1; k < e.size(); ++k) t.args.push_back(parse_term(e[k], arith));
+      const std::size_t mark = open_terms();
+      for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], arith));
+      t.args = close_terms(mark);
       return t;
     }
     // A list where an object belongs: the paper writes (free (manip)), (on (?s ?t)).
@@ -688,14 +709,16 @@ class Parser {
       }
       d.message += fmt::format("; write '{}'", inner);
       d.fixit(range(it), inner);
-      for (auto c : e) t.args.push_back(parse_term(c, false));
+      const std::size_t mark = open_terms();
+      for (auto c : e) term_stack_.push_back(parse_term(c, false));
+      t.args = close_terms(mark);
     } else {
       d.note("remove the inner parentheses");
     }
     return t;
   }
 
-  std::unique_ptr<Formula> parse_formula(std::uint32_t it) {
+  const Formula* parse_formula(std::uint32_t it) {
     DepthGuard g(depth_);
     if (too_deep(it)) return make(FormulaKind::kEmpty, it);
     if (is_atom(it)) {
@@ -710,7 +733,7 @@ class Parser {
     if (is_list(e[0]) && (node(e[0]).child_count == 0 || is_list(kids(e[0])[0]))) {
       // `((( ...` is not the paper's dialect but stray parentheses: one diagnostic for the
       // whole thing, without descending (that would repeat it at every level).
-      diags_.report(DiagId::UnexpectedToken, {sx_.file, node(it).begin, node(e[0]).begin + 1},
+      diags_.report(DiagId::UnexpectedToken, {sx_->file, node(it).begin, node(e[0]).begin + 1},
                     "too many parentheses: a formula starts with a predicate or an operator")
           .note("remove the extra '('");
       auto f = make(FormulaKind::kEmpty, it);
@@ -719,12 +742,14 @@ class Parser {
     }
     if (is_list(e[0])) {
       // Bare list ((a) (b)): the paper's conjunction without `and`.
-      diags_.report(DiagId::BareList, {sx_.file, node(it).begin, node(it).begin + 1},
+      diags_.report(DiagId::BareList, {sx_->file, node(it).begin, node(it).begin + 1},
                     "a list of formulas needs 'and': write (and (...) (...))")
-          .fixit({sx_.file, node(it).begin + 1, node(it).begin + 1}, "and ");
-      auto f = make(FormulaKind::kAnd, it);
+          .fixit({sx_->file, node(it).begin + 1, node(it).begin + 1}, "and ");
+      Formula* f = make(FormulaKind::kAnd, it);
       f->recovered = true;
-      parse_children(*f, e, 0);
+      const std::size_t mark = open_children();
+      parse_children(e, 0);
+      close_children(*f, mark);
       return f;
     }
     // The head in lower case, for the keyword comparisons below (short: no allocation).
@@ -748,8 +773,11 @@ class Parser {
                                 text(e[0])));
       return make(FormulaKind::kEmpty, it);
     }
-    auto f = make(FormulaKind::kAtom, it);
+    Formula* f = make(FormulaKind::kAtom, it);
     f->head = head_name;
+    // Children and terms of whichever kind this is; copied to the arena at the end.
+    const std::size_t child_mark = open_children();
+    const std::size_t term_mark = open_terms();
     auto expect_count = [&](std::size_t n, std::string_view shape) {
       if (e.size() - 1 != n)
         diags_.report(DiagId::MalformedSection, range(it),
@@ -757,67 +785,63 @@ class Parser {
     };
     if (head == "and" || head == "or") {
       f->kind = head == "and" ? FormulaKind::kAnd : FormulaKind::kOr;
-      parse_children(*f, e, 1);
+      parse_children(e, 1);
     } else if (head == "not") {
       f->kind = FormulaKind::kNot;
       expect_count(1, "(not FORMULA)");
       if (e.size() >= 2) {
         if (is_atom(e[1]) && word_is(e[1], "not") && e.size() >= 3 && is_list(e[2]))
-          f->children.push_back(prefix_not(e[1], e[2]));
+          child_stack_.push_back(prefix_not(e[1], e[2]));
         else
-          f->children.push_back(parse_formula(e[1]));
+          child_stack_.push_back(parse_formula(e[1]));
       }
     } else if (head == "imply") {
       f->kind = FormulaKind::kImply;
       expect_count(2, "(imply CONDITION CONSEQUENCE)");
-      for (std::size_t k = 1; k < e.size() && k <= 2; ++k) f->children.push_back(parse_formula(e[k]));
+      for (std::size_t k = 1; k < e.size() && k <= 2; ++k) child_stack_.push_back(parse_formula(e[k]));
     } else if (head == "exists" || head == "forall") {
       f->kind = head == "exists" ? FormulaKind::kExists : FormulaKind::kForall;
       expect_count(2, fmt::format("({} (?x - type) FORMULA)", head));
       if (e.size() >= 2) f->vars = parse_quantified_vars(e[1], head);
-      if (e.size() >= 3) f->children.push_back(parse_formula(e[2]));
+      if (e.size() >= 3) child_stack_.push_back(parse_formula(e[2]));
     } else if (head == "when") {
       f->kind = FormulaKind::kWhen;
       expect_count(2, "(when CONDITION EFFECT)");
-      for (std::size_t k = 1; k < e.size() && k <= 2; ++k) f->children.push_back(parse_formula(e[k]));
+      for (std::size_t k = 1; k < e.size() && k <= 2; ++k) child_stack_.push_back(parse_formula(e[k]));
     } else if (head == "at" && e.size() >= 2 && is_atom(e[1]) &&
                (word_is(e[1], "start") || word_is(e[1], "end")) && e.size() == 3 && is_list(e[2])) {
       f->kind = FormulaKind::kTimed;
-      f->head = names_.make(fmt::format("at {}", text(e[1])), f->head.range);
-      f->children.push_back(parse_formula(e[2]));
+      f->head = arena_.make(fmt::format("at {}", text(e[1])), f->head.range);
+      child_stack_.push_back(parse_formula(e[2]));
     } else if (head == "over" && e.size() == 3 && is_atom(e[1]) && word_is(e[1], "all")) {
       f->kind = FormulaKind::kTimed;
       f->head.text = f->head.key = "over all";
-      f->children.push_back(parse_formula(e[2]));
+      child_stack_.push_back(parse_formula(e[2]));
     } else if (head == "preference") {
       f->kind = FormulaKind::kPreference;
-      if (e.size() >= 2) f->children.push_back(parse_formula(e.back()));
+      if (e.size() >= 2) child_stack_.push_back(parse_formula(e.back()));
     } else if (head == "<" || head == "<=" || head == ">" || head == ">=" ||
                (head == "=" && (e.size() == 3 && (is_list(e[1]) || is_list(e[2]) ||
                                                    looks_numeric(text(e[1])) ||
                                                    looks_numeric(text(e[2])))))) {
       f->kind = FormulaKind::kCompare;
       expect_count(2, fmt::format("({} EXPRESSION EXPRESSION)", head));
-      f->args.reserve(e.size() - 1);
-      for (std::size_t k = 1; k < e.size(); ++k) f->args.push_back(parse_term(e[k], true));
+      for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], true));
     } else if (head == "=") {
       f->kind = FormulaKind::kEquals;
       expect_count(2, "(= TERM TERM)");
-      f->args.reserve(e.size() - 1);
-      for (std::size_t k = 1; k < e.size(); ++k) f->args.push_back(parse_term(e[k], false));
+      for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], false));
     } else if (head == "increase" || head == "decrease" || head == "assign" ||
                head == "scale-up" || head == "scale-down") {
       f->kind = FormulaKind::kAssign;
       expect_count(2, fmt::format("({} (FUNCTION ...) EXPRESSION)", head));
-      f->args.reserve(e.size() - 1);
-      for (std::size_t k = 1; k < e.size(); ++k) f->args.push_back(parse_term(e[k], true));
+      for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], true));
     } else if (is_keyword(e[0])) {
       diags_.report(DiagId::UnknownFormula, range(e[0]),
                     fmt::format("'{}' cannot start a formula; is a ')' missing before it?", text(e[0])));
       f->kind = FormulaKind::kEmpty;
     } else {
       f->kind = FormulaKind::kAtom;
-      f->args.reserve(e.size() - 1);
       for (std::size_t k = 1; k < e.size(); ++k) {
         if (is_keyword(e[k])) {
           diags_.report(DiagId::UnexpectedToken, range(e[k]),
@@ -825,9 +849,11 @@ class Parser {
                                     text(e[k]), text(e[0])));
           break;
         }
-        f->args.push_back(parse_term(e[k], false));
+        term_stack_.push_back(parse_term(e[k], false));
       }
     }
+    close_children(*f, child_mark);
+    f->args = close_terms(term_mark);
     return f;
   }
 
@@ -843,23 +869,26 @@ class Parser {
     }
     auto e = kids(it);
     if (e.empty()) return m;  // empty :motion: sema reports it
+    call_scratch_.clear();
     if (is_list(e[0])) {
-      diags_.report(DiagId::BareList, {sx_.file, node(it).begin, node(it).begin + 1},
+      diags_.report(DiagId::BareList, {sx_->file, node(it).begin, node(it).begin + 1},
                     "several descriptor calls need 'and': write (and (...) (...))")
-          .fixit({sx_.file, node(it).begin + 1, node(it).begin + 1}, "and ");
-      for (auto c : e) parse_motion_call(c, m);
+          .fixit({sx_->file, node(it).begin + 1, node(it).begin + 1}, "and ");
+      for (auto c : e) parse_motion_call(c);
+      m.calls = arena_.copy_of(std::span<const MotionCall>(call_scratch_));
       return m;
     }
     if (is_atom(e[0]) && word_is(e[0], "and")) {
-      m.calls.reserve(e.size() - 1);
-      for (std::size_t j = 1; j < e.size(); ++j) parse_motion_call(e[j], m);
-      return m;
+      for (std::size_t j = 1; j < e.size(); ++j) parse_motion_call(e[j]);
+    } else {
+      parse_motion_call(it);
     }
-    parse_motion_call(it, m);
+    m.calls = arena_.copy_of(std::span<const MotionCall>(call_scratch_));
     return m;
   }
 
-  void parse_motion_call(std::uint32_t it, Motion& m) {
+  // Appends the call(s) of `it` to call_scratch_.
+  void parse_motion_call(std::uint32_t it) {
     if (!is_list(it)) {
       diags_.report(DiagId::UnexpectedToken, range(it),
                     fmt::format("expected a descriptor call in parentheses, got '{}'", text(it)));
@@ -879,22 +908,23 @@ class Parser {
         diags_.report(DiagId::MalformedSection, range(it),
                       "a weighted call is written (* WEIGHT (DESCRIPTOR ...)) with a "
                       "non-negative number");
-        if (e.size() == 3 && is_list(e[2])) parse_motion_call(e[2], m);
+        if (e.size() == 3 && is_list(e[2])) parse_motion_call(e[2]);
         return;
       }
-      std::size_t before = m.calls.size();
-      parse_motion_call(e[2], m);
-      if (m.calls.size() > before) {
-        m.calls.back().weight = w;
-        m.calls.back().has_weight = true;
-        m.calls.back().weight_range = range(it);
+      std::size_t before = call_scratch_.size();
+      parse_motion_call(e[2]);
+      if (call_scratch_.size() > before) {
+        call_scratch_.back().weight = w;
+        call_scratch_.back().has_weight = true;
+        call_scratch_.back().weight_range = range(it);
       }
       return;
     }
     MotionCall call;
     call.descriptor = make_name(e[0]);
     call.range = range(it);
-    call.args.reserve(e.size() - 1);
+    std::vector<MotionArg>& args = arg_scratch_;
+    args.clear();
     for (std::size_t j = 1; j < e.size(); ++j) {
       MotionArg a;
       a.range = range(e[j]);
@@ -914,72 +944,83 @@ class Parser {
       } else {
         a.kind = MotionArg::Kind::kName;
       }
-      call.args.push_back(std::move(a));
+      args.push_back(a);
     }
-    m.calls.push_back(std::move(call));
+    call.args = arena_.copy_of(std::span<const MotionArg>(args));
+    call_scratch_.push_back(call);
   }
 
   // ---- problems -----------------------------------------------------------
-  void parse_problem(Problem& prob, std::span<const std::uint32_t> sections) {
-    for (std::uint32_t sec : sections) {
-      if (!is_list(sec) || node(sec).child_count == 0 || !is_keyword(kids(sec)[0])) {
-        diags_.report(DiagId::MalformedSection, range(sec),
-                      is_list(sec) ? "expected a section like (:init ...)"
-                                   : fmt::format("unexpected '{}' in the problem", text(sec)));
-        continue;
+  // One element after the problem head: (:objects ...), (:init ...), (:goal ...), ...
+  void parse_problem_section(Problem& prob, std::uint32_t sec) {
+    if (!is_list(sec) || node(sec).child_count == 0 || !is_keyword(kids(sec)[0])) {
+      diags_.report(DiagId::MalformedSection, range(sec),
+                    is_list(sec) ? "expected a section like (:init ...)"
+                                 : fmt::format("unexpected '{}' in the problem", text(sec)));
+      return;
+    }
+    auto items = kids(sec);
+    Name kw = make_name(items[0]);
+    if (!contains(kProblemSections, kw.key)) {
+      auto& d = diags_.report(DiagId::UnknownSection, kw.range,
+                              fmt::format("unknown problem section '{}'", kw.text));
+      if (auto s = closest_match(kw.key, as_views(kProblemSections))) {
+        d.message += fmt::format("; did you mean '{}'?", *s);
+        d.fixit(kw.range, std::string(*s));
       }
-      auto items = kids(sec);
-      Name kw = make_name(items[0]);
-      if (!contains(kProblemSections, kw.key)) {
-        auto& d = diags_.report(DiagId::UnknownSection, kw.range,
-                                fmt::format("unknown problem section '{}'", kw.text));
-        if (auto s = closest_match(kw.key, as_views(kProblemSections))) {
-          d.message += fmt::format("; did you mean '{}'?", *s);
-          d.fixit(kw.range, std::string(*s));
+      if (contains(kDomainSections, kw.key))
+        d.note(fmt::format("'{}' belongs in a domain file", kw.text));
+      return;
+    }
+    if (check_duplicate(prob.sections, kw, sec)) return;
+    if (kw.key == ":domain") {
+      if (items.size() == 2 && is_atom(items[1]))
+        prob.domain_name = make_name(items[1]);
+      else
+        diags_.report(DiagId::MalformedSection, range(sec), "expected (:domain NAME)");
+    } else if (kw.key == ":requirements") {
+      prob.requirements = parse_requirements(items);
+    } else if (kw.key == ":objects") {
+      prob.objects = parse_typed_list(items, 1, false, "(:objects ...)");
+    } else if (kw.key == ":init") {
+      for (std::size_t k = 1; k < items.size(); ++k) {
+        if (is_atom(items[k])) {
+          diags_.report(DiagId::UnexpectedToken, range(items[k]),
+                        fmt::format("expected a fact like (on a b) in :init, got '{}'", text(items[k])));
+          continue;
         }
-        if (contains(kDomainSections, kw.key))
-          d.note(fmt::format("'{}' belongs in a domain file", kw.text));
-        continue;
+        InitFact fact;
+        fact.range = range(items[k]);
+        fact.fact = parse_formula(items[k]);
+        prob.init.push_back(std::move(fact));
       }
-      if (check_duplicate(prob.sections, kw, sec)) continue;
-      if (kw.key == ":domain") {
-        if (items.size() == 2 && is_atom(items[1]))
-          prob.domain_name = make_name(items[1]);
-        else
-          diags_.report(DiagId::MalformedSection, range(sec), "expected (:domain NAME)");
-      } else if (kw.key == ":requirements") {
-        prob.requirements = parse_requirements(items);
-      } else if (kw.key == ":objects") {
-        prob.objects = parse_typed_list(items, 1, false, "(:objects ...)");
-      } else if (kw.key == ":init") {
-        for (std::size_t k = 1; k < items.size(); ++k) {
-          if (is_atom(items[k])) {
-            diags_.report(DiagId::UnexpectedToken, range(items[k]),
-                          fmt::format("expected a fact like (on a b) in :init, got '{}'", text(items[k])));
-            continue;
-          }
-          InitFact fact;
-          fact.range = range(items[k]);
-          fact.fact = parse_formula(items[k]);
-          prob.init.push_back(std::move(fact));
-        }
-      } else if (kw.key == ":goal") {
-        if (items.size() >= 2) {
-          std::size_t k = 1;
-          prob.goal = parse_formula_value(items, k);
-          for (; k < items.size(); ++k)
-            diags_.report(DiagId::UnexpectedToken, range(items[k]),
-                          "unexpected extra goal; combine goals with (and ...)");
-        }
-      } else if (kw.key == ":metric") {
-        prob.metric = range(sec);
+    } else if (kw.key == ":goal") {
+      if (items.size() >= 2) {
+        std::size_t k = 1;
+        prob.goal = parse_formula_value(items, k);
+        for (; k < items.size(); ++k)
+          diags_.report(DiagId::UnexpectedToken, range(items[k]),
+                        "unexpected extra goal; combine goals with (and ...)");
       }
+    } else if (kw.key == ":metric") {
+      prob.metric = range(sec);
     }
   }
 
-  const SExprFile& sx_;
+  const SExprFile* sx_ = nullptr;  ///< what the reader has of the file now
   diag::DiagnosticEngine& diags_;
-  NameStore names_;  ///< moved into the Domain or Problem at the end
+  ParsedFile out_;
+  enum class BadDefine : std::uint8_t { kNo, kAtRoot, kAtHead };
+  BadDefine bad_define_ = BadDefine::kNo;  ///< not (define (domain|problem ...) ...)
+  SourceRange bad_head_;                   ///< kAtHead: the head that is wrong
+  AstArena arena_;  ///< moved into the Domain or Problem at the end
+  // Scratch space reused across the file (see open_children, parse_typed_list, parse_motion).
+  std::vector<const Formula*> child_stack_;
+  std::vector<Term> term_stack_;
+  std::vector<TypedName> typed_scratch_;
+  std::vector<Name> type_scratch_;
+  std::vector<MotionCall> call_scratch_;
+  std::vector<MotionArg> arg_scratch_;
   int depth_ = 0;
   bool reported_depth_ = false;
 };
@@ -988,9 +1029,9 @@ class Parser {
 
 ParsedFile parse_file(const source::SourceManager& sm, source::FileId file,
                       diag::DiagnosticEngine& diags) {
-  SExprFile sx = read_sexprs(sm, file, diags);
-  Parser p(sx, sm.shared_text(file), diags);
-  return p.parse();
+  Parser p(sm.shared_text(file), diags);
+  const SExprFile sx = read_sexprs(sm, file, diags, &p);
+  return p.finish(sx);
 }
 
 }  // namespace mdesc::syntax

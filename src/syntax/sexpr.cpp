@@ -29,7 +29,7 @@ ByteClass class_of(char c) { return kByteClass[static_cast<unsigned char>(c)]; }
 }  // namespace
 
 SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
-                      diag::DiagnosticEngine& diags) {
+                      diag::DiagnosticEngine& diags, ElementSink* sink) {
   SExprFile out;
   out.file = file;
   out.text = sm.text(file);
@@ -42,20 +42,34 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
   struct Open {
     std::uint32_t node;
     std::uint32_t pending_begin;
+    std::uint32_t child_ids_begin;  ///< child_ids.size() when the list opened
+    std::uint32_t elements = 0;     ///< a streamed root: elements handed to the sink so far
   };
   std::vector<Open> stack;
   std::vector<std::uint32_t> pending;
   pending.reserve(256);
-  // About one node per 4-8 bytes of PDDL; pages of the reserve that are not used are never
-  // touched.
-  out.nodes.reserve(n / 4 + 16);
-  out.child_ids.reserve(n / 4 + 16);
+  if (!sink) {
+    // About one node per 4-8 bytes of PDDL; pages of the reserve that are not used are never
+    // touched. (Streamed, the arrays hold one section and grow to its size once.)
+    out.nodes.reserve(n / 4 + 16);
+    out.child_ids.reserve(n / 4 + 16);
+  }
 
+  // A streamed element (a child of a root) goes to the sink instead of `pending`.
+  auto streamed = [&] { return sink != nullptr && stack.size() == 1; };
   auto append = [&](std::uint32_t idx) {
     if (stack.empty())
       out.roots.push_back(idx);
-    else
+    else if (!streamed())
       pending.push_back(idx);
+  };
+  // Element `idx`, which began when child_ids had `child_ids_begin` entries, is complete.
+  auto completed = [&](std::uint32_t idx, std::uint32_t child_ids_begin) {
+    if (!streamed()) return;
+    sink->element(out, idx, static_cast<std::uint32_t>(out.roots.size() - 1), stack.back().elements++);
+    // Its subtree is the last nodes and child ids read: forget them.
+    out.nodes.resize(idx);
+    out.child_ids.resize(child_ids_begin);
   };
   auto close = [&](std::uint32_t end) {
     const Open top = stack.back();
@@ -66,6 +80,7 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
     node.child_count = static_cast<std::uint32_t>(pending.size() - top.pending_begin);
     out.child_ids.insert(out.child_ids.end(), pending.begin() + top.pending_begin, pending.end());
     pending.resize(top.pending_begin);
+    completed(top.node, top.child_ids_begin);
   };
 
   std::uint32_t i = 0;
@@ -94,7 +109,8 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
         const auto idx = static_cast<std::uint32_t>(out.nodes.size());
         out.nodes.push_back(node);
         append(idx);
-        stack.push_back({idx, static_cast<std::uint32_t>(pending.size())});
+        stack.push_back({idx, static_cast<std::uint32_t>(pending.size()),
+                         static_cast<std::uint32_t>(out.child_ids.size())});
         out.max_depth = std::max<std::uint32_t>(out.max_depth, static_cast<std::uint32_t>(stack.size()));
         ++i;
         break;
@@ -118,6 +134,7 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
         const auto idx = static_cast<std::uint32_t>(out.nodes.size());
         out.nodes.push_back(node);
         append(idx);
+        completed(idx, static_cast<std::uint32_t>(out.child_ids.size()));
         break;
       }
       case ByteClass::kInvalid: {

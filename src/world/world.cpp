@@ -291,12 +291,12 @@ class Validator {
   bool may_bind(const syntax::Action& action, std::uint32_t p, const WorldObject& o) const {
     if (!symbols_.fits(types_of(o), symbols_.resolve(action.params[p]))) return false;
     if (!action.precondition) return true;
-    std::vector<const syntax::Formula*> stack{action.precondition.get()};
+    std::vector<const syntax::Formula*> stack{action.precondition};
     while (!stack.empty()) {
       const syntax::Formula* f = stack.back();
       stack.pop_back();
       if (f->kind == syntax::FormulaKind::kAnd) {
-        for (const auto& c : f->children) stack.push_back(c.get());
+        for (const auto& c : f->children) stack.push_back(c);
         continue;
       }
       if (f->kind != syntax::FormulaKind::kAtom || f->args.size() != 1 ||

@@ -67,7 +67,8 @@ TEST(Parser, ParsesTheMotionExtension) {
   EXPECT_EQ(d.requirements.size(), 4u);
   ASSERT_EQ(d.types.size(), 8u);
   EXPECT_EQ(d.types[4].name.text, "sponge");
-  EXPECT_EQ(d.types[4].types.at(0).key, "graspable");
+  ASSERT_EQ(d.types[4].types.size(), 1u);
+  EXPECT_EQ(d.types[4].types[0].key, "graspable");
   ASSERT_EQ(d.attributes.size(), 4u);
   EXPECT_EQ(d.attributes[0].kind.key, "line");
   EXPECT_EQ(d.attributes[2].kind.key, "frame");
@@ -84,7 +85,8 @@ TEST(Parser, ParsesTheMotionExtension) {
   EXPECT_EQ(a.motion->calls[0].descriptor.key, "perpendicular-to");
   EXPECT_FALSE(a.motion->calls[0].has_weight);
   EXPECT_DOUBLE_EQ(a.motion->calls[1].weight, 2.0);
-  EXPECT_EQ(a.motion->calls[1].args.at(0).kind, MotionArg::Kind::kVariable);
+  ASSERT_EQ(a.motion->calls[1].args.size(), 2u);
+  EXPECT_EQ(a.motion->calls[1].args[0].kind, MotionArg::Kind::kVariable);
   EXPECT_EQ(p->sm.text(a.motion->calls[1].args[1].range), "axis");
 }
 

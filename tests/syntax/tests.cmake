@@ -1,2 +1,2 @@
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/parser_test.cpp
-                                   ${CMAKE_CURRENT_LIST_DIR}/name_store_test.cpp)
+                                   ${CMAKE_CURRENT_LIST_DIR}/ast_arena_test.cpp)

@@ -4,13 +4,17 @@
 //
 // Shape decisions:
 //  - Names keep their spelling as written; PDDL is case-insensitive, so `key` holds the
-//    lower-cased form used for lookups. Both are views into the file's NameStore.
+//    lower-cased form used for lookups. Both are views into the file's text or AstArena.
+//  - Nodes and their arrays live in the AstArena of the Domain or Problem (Seq, raw
+//    pointers): parsed once, never changed, freed all at once.
 //  - Formulas and effects share one node type (`Formula`) with a kind tag: the parser
 //    accepts the same constructs in both places and sema says which are allowed where.
 //  - Nesting depth is bounded by the parser (kMaxNesting), so recursive walks are safe.
 
 #include <cstdint>
 #include <memory>
+#include <span>
+#include <type_traits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,9 +29,9 @@ using source::SourceRange;
 /// Formulas nested deeper than this are rejected by the parser (MD0006).
 inline constexpr int kMaxNesting = 512;
 
-/// An identifier as written, e.g. `Pick`, `?o`, `:typing`. Both views point into the
-/// NameStore of the Domain or Problem that holds the name (or at string literals), so a
-/// Name is cheap to copy and valid as long as its Domain or Problem.
+/// An identifier as written, e.g. `Pick`, `?o`, `:typing`. Both views point into the file's
+/// text or the AstArena of the Domain or Problem that holds the name (or at string
+/// literals), so a Name is cheap to copy and valid as long as its Domain or Problem.
 struct Name {
   std::string_view text;  ///< spelling as written
   std::string_view key;   ///< lower-cased, for lookups (the same bytes as `text` when equal)
@@ -35,35 +39,65 @@ struct Name {
   bool is_variable() const { return !text.empty() && text[0] == '?'; }
 };
 
-/// Owns the spellings of one file's names: bump-allocated chunks that never move (so moving
-/// the store keeps every view valid) and are freed at once with it.
-class NameStore {
+/// A read-only sequence of AST nodes. The nodes live in the AstArena of their Domain or
+/// Problem: the AST is built once by the parser and never changed afterwards.
+template <class T>
+using Seq = std::span<const T>;
+
+/// Owns everything one parsed file's AST points at: the spellings of its names and every
+/// node and node array. Bump-allocated chunks that never move (so moving the arena keeps
+/// every view and pointer valid) and are freed at once with it. A 3 MB domain has about
+/// half a million nodes: one malloc each would cost more than parsing them.
+class AstArena {
  public:
-  NameStore() = default;
-  NameStore(NameStore&&) noexcept = default;
-  NameStore& operator=(NameStore&&) noexcept = default;
-  NameStore(const NameStore&) = delete;
-  NameStore& operator=(const NameStore&) = delete;
+  AstArena() = default;
+  AstArena(AstArena&&) noexcept = default;
+  AstArena& operator=(AstArena&&) noexcept = default;
+  AstArena(const AstArena&) = delete;
+  AstArena& operator=(const AstArena&) = delete;
 
   /// A Name spelled `text`: the spelling is copied, and the key is a lower-cased copy only
   /// when the spelling has upper-case letters.
   Name make(std::string_view text, SourceRange range);
-  /// Keeps a file's text alive as long as the store, for make_in_source.
+  /// Keeps a file's text alive as long as the arena, for make_in_source.
   void keep_source(std::shared_ptr<const std::string> text);
   /// A Name whose spelling `text` lies inside a kept source: not copied (only a key with
   /// upper-case letters folded is).
   Name make_in_source(std::string_view text, SourceRange range);
-  /// A copy of `text` that lives as long as the store.
+  /// A copy of `text` that lives as long as the arena.
   std::string_view copy(std::string_view text);
+
+  /// Room for `count` default-constructed T. Nodes are never destroyed one by one, so T
+  /// must not need a destructor.
+  template <class T>
+  T* new_array(std::size_t count) {
+    static_assert(std::is_trivially_destructible_v<T>, "arena nodes are never destroyed");
+    if (count == 0) return nullptr;
+    T* first = static_cast<T*>(allocate(sizeof(T) * count, alignof(T)));
+    std::uninitialized_value_construct_n(first, count);
+    return first;
+  }
+  template <class T>
+  T* create() { return new_array<T>(1); }
+  /// An arena copy of `items`.
+  template <class T>
+  Seq<T> copy_of(std::span<const T> items) {
+    static_assert(std::is_trivially_destructible_v<T>, "arena nodes are never destroyed");
+    if (items.empty()) return {};
+    T* first = static_cast<T*>(allocate(sizeof(T) * items.size(), alignof(T)));
+    std::uninitialized_copy(items.begin(), items.end(), first);
+    return {first, items.size()};
+  }
+
   /// Bytes handed out so far (for tests and statistics).
   std::size_t bytes_used() const { return used_; }
 
  private:
-  char* allocate(std::size_t size);
+  void* allocate(std::size_t size, std::size_t align);
   std::string_view folded_key(std::string_view text);
   std::vector<std::shared_ptr<const std::string>> sources_;
-  std::vector<std::unique_ptr<char[]>> chunks_;
-  char* next_ = nullptr;
+  std::vector<std::unique_ptr<std::byte[]>> chunks_;
+  std::byte* next_ = nullptr;
   std::size_t left_ = 0;
   std::size_t used_ = 0;
 };
@@ -74,7 +108,7 @@ inline char fold_case(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(
 /// `a b - t` or `?x - (either t u)`: one entry per name.
 struct TypedName {
   Name name;
-  std::vector<Name> types;   ///< empty: untyped (implicitly `object`); >1: (either ...)
+  Seq<Name> types;           ///< empty: untyped (implicitly `object`); >1: (either ...)
   SourceRange type_range;    ///< the type or the whole (either ...) expression; invalid if untyped
 };
 
@@ -84,7 +118,7 @@ struct Term {
   Kind kind = Kind::kName;
   Name name;                  ///< variable or object name; function name for kFunction
   double number = 0;          ///< for kNumber
-  std::vector<Term> args;     ///< for kFunction (numeric expressions) and kNested (paper style)
+  Seq<Term> args;             ///< for kFunction (numeric expressions) and kNested (paper style)
   SourceRange range;
 };
 
@@ -105,9 +139,9 @@ enum class FormulaKind : std::uint8_t {
 struct Formula {
   FormulaKind kind = FormulaKind::kAtom;
   Name head;                            ///< predicate / comparison / assignment operator / keyword
-  std::vector<Term> args;               ///< atom/equals arguments; numeric operands for compare/assign
-  std::vector<TypedName> vars;          ///< quantified variables
-  std::vector<std::unique_ptr<Formula>> children;
+  Seq<Term> args;                       ///< atom/equals arguments; numeric operands for compare/assign
+  Seq<TypedName> vars;                  ///< quantified variables
+  Seq<const Formula*> children;
   SourceRange range;
   /// Written in the paper's dialect and repaired by the parser (e.g. `not(p)`, bare lists).
   /// Sema has already got a diagnostic for it; later stages treat the node normally.
@@ -126,7 +160,7 @@ struct MotionArg {
 /// `(DESCRIPTOR ARG...)` possibly wrapped in `(* WEIGHT ...)`.
 struct MotionCall {
   Name descriptor;
-  std::vector<MotionArg> args;
+  Seq<MotionArg> args;
   double weight = 1.0;
   bool has_weight = false;
   SourceRange weight_range;  ///< the `(* W ...)` form if present
@@ -135,7 +169,7 @@ struct MotionCall {
 
 /// `:motion EXPR`.
 struct Motion {
-  std::vector<MotionCall> calls;
+  Seq<MotionCall> calls;
   SourceRange range;        ///< the whole expression after `:motion`
   SourceRange keyword;      ///< the `:motion` keyword
 };
@@ -143,14 +177,14 @@ struct Motion {
 /// `(pred ?a - t ...)` in :predicates, :functions, :attributes or :derived heads.
 struct PredicateDecl {
   Name name;
-  std::vector<TypedName> params;
+  Seq<TypedName> params;
   SourceRange range;
 };
 
 /// `(NAME ?x - T) - KIND` in :attributes.
 struct AttributeDecl {
   Name name;
-  std::vector<TypedName> params;  ///< exactly one in well-formed files
+  Seq<TypedName> params;  ///< exactly one in well-formed files
   Name kind;                      ///< point | line | plane | frame (checked by sema)
   SourceRange range;
 };
@@ -158,24 +192,24 @@ struct AttributeDecl {
 /// `(NAME ?x ...) - number` in :functions (the type is optional in PDDL 2.1).
 struct FunctionDecl {
   Name name;
-  std::vector<TypedName> params;
+  Seq<TypedName> params;
   std::optional<Name> type;
   SourceRange range;
 };
 
 struct DerivedDecl {
   PredicateDecl head;
-  std::unique_ptr<Formula> body;
+  const Formula* body = nullptr;
   SourceRange range;
 };
 
 struct Action {
   Name name;
   bool durative = false;          ///< :durative-action (parsed, not evaluated)
-  std::vector<TypedName> params;
+  Seq<TypedName> params;
   SourceRange params_range;       ///< the parameter list, for "parameters are ..." notes
-  std::unique_ptr<Formula> precondition;  ///< null when absent; :condition for durative
-  std::unique_ptr<Formula> effect;        ///< null when absent
+  const Formula* precondition = nullptr;  ///< null when absent; :condition for durative
+  const Formula* effect = nullptr;        ///< null when absent
   std::optional<Motion> motion;
   SourceRange range;
   SourceRange name_range;
@@ -189,9 +223,9 @@ struct Section {
 
 struct Domain {
   Name name;
-  std::vector<Name> requirements;
-  std::vector<TypedName> types;
-  std::vector<TypedName> constants;
+  Seq<Name> requirements;
+  Seq<TypedName> types;
+  Seq<TypedName> constants;
   std::vector<PredicateDecl> predicates;
   std::vector<FunctionDecl> functions;
   std::vector<AttributeDecl> attributes;
@@ -201,27 +235,27 @@ struct Domain {
   SourceRange range;               ///< the whole (define ...)
   SourceRange requirements_range;  ///< the (:requirements ...) list; invalid if absent
   source::FileId file = source::kNoFile;
-  NameStore names;                 ///< the spellings every Name above points at
+  AstArena arena;                  ///< what every Name, Seq and Formula above points into
 };
 
 /// An :init element: a ground atom, a negated atom (tolerated), or (= (f ..) NUMBER).
 struct InitFact {
-  std::unique_ptr<Formula> fact;
+  const Formula* fact = nullptr;
   SourceRange range;
 };
 
 struct Problem {
   Name name;
   Name domain_name;
-  std::vector<Name> requirements;
-  std::vector<TypedName> objects;
+  Seq<Name> requirements;
+  Seq<TypedName> objects;
   std::vector<InitFact> init;
-  std::unique_ptr<Formula> goal;   ///< optional for mdesc worlds
+  const Formula* goal = nullptr;   ///< optional for mdesc worlds
   std::optional<SourceRange> metric;
   std::vector<Section> sections;
   SourceRange range;
   source::FileId file = source::kNoFile;
-  NameStore names;                 ///< the spellings every Name above points at
+  AstArena arena;                  ///< what every Name, Seq and Formula above points into
 };
 
 /// What a file held: a domain, a problem, or (after fatal errors) nothing.

@@ -44,9 +44,24 @@ struct SExprFile {
   }
 };
 
+/// Receives, in file order, each element of a top-level form (the sections of a
+/// (define ...)) as soon as the element is complete.
+class ElementSink {
+ public:
+  virtual ~ElementSink() = default;
+  /// `node` and its subtree are complete in `sx`; `root` counts the top-level forms from 0,
+  /// `position` the elements of that form. The subtree is forgotten after the call.
+  virtual void element(const SExprFile& sx, std::uint32_t node, std::uint32_t root,
+                       std::uint32_t position) = 0;
+};
+
 /// Reads every top-level form of a file, reporting unbalanced parentheses and bytes that
 /// cannot be part of PDDL. Comments (`;` to end of line) are skipped.
+///
+/// With a `sink`, the elements of top-level forms are handed to it one by one and not kept:
+/// memory then holds one section's tree rather than the whole file's (a 3 MB domain is
+/// about 600k nodes). The returned roots keep their ranges and `closed`, with no children.
 SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
-                      diag::DiagnosticEngine& diags);
+                      diag::DiagnosticEngine& diags, ElementSink* sink = nullptr);
 
 }  // namespace mdesc::syntax

@@ -1,5 +1,5 @@
 // Names are views: into the parsed file's text (kept alive by the Domain or Problem) or into
-// the NameStore's chunks. These tests pin what that representation promises.
+// the AstArena's chunks. These tests pin what that representation promises.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -16,8 +16,8 @@ bool inside(std::string_view part, std::string_view whole) {
   return part.data() >= whole.data() && part.data() + part.size() <= whole.data() + whole.size();
 }
 
-TEST(NameStore, CopiesTheSpellingAndFoldsOnlyWhenNeeded) {
-  NameStore store;
+TEST(AstArena, CopiesTheSpellingAndFoldsOnlyWhenNeeded) {
+  AstArena store;
   std::string spelled = "Pick-Up";
   const Name mixed = store.make(spelled, {});
   spelled.assign("xxxxxxx");  // the name owns its bytes, not the caller's buffer
@@ -30,14 +30,14 @@ TEST(NameStore, CopiesTheSpellingAndFoldsOnlyWhenNeeded) {
   EXPECT_EQ(store.make("", {}).key, "");
 }
 
-TEST(NameStore, ViewsSurviveGrowthAndMoves) {
-  NameStore store;
+TEST(AstArena, ViewsSurviveGrowthAndMoves) {
+  AstArena store;
   std::vector<Name> names;
   // Enough to need many chunks, including one name larger than any chunk.
   for (int i = 0; i < 50000; ++i) names.push_back(store.make("Name-" + std::to_string(i), {}));
   const std::string huge(3 * 1024 * 1024, 'Q');
   names.push_back(store.make(huge, {}));
-  NameStore moved = std::move(store);
+  AstArena moved = std::move(store);
   for (int i = 0; i < 50000; ++i) {
     ASSERT_EQ(names[i].text, "Name-" + std::to_string(i));
     ASSERT_EQ(names[i].key, "name-" + std::to_string(i));
@@ -46,9 +46,9 @@ TEST(NameStore, ViewsSurviveGrowthAndMoves) {
   EXPECT_EQ(moved.make("After", {}).key, "after");
 }
 
-TEST(NameStore, SourceNamesPointIntoTheKeptText) {
+TEST(AstArena, SourceNamesPointIntoTheKeptText) {
   auto text = std::make_shared<const std::string>("(On ?x)");
-  NameStore store;
+  AstArena store;
   store.keep_source(text);
   const Name on = store.make_in_source(std::string_view(*text).substr(1, 2), {});
   EXPECT_EQ(on.text, "On");
@@ -61,7 +61,32 @@ TEST(NameStore, SourceNamesPointIntoTheKeptText) {
   EXPECT_EQ(on.text, "On");
 }
 
-TEST(NameStore, ParsedNamesOutliveTheSourceManager) {
+TEST(AstArena, NodeArraysAreAlignedCopiesThatSurviveGrowthAndMoves) {
+  AstArena arena;
+  std::vector<Seq<Term>> lists;
+  for (int i = 0; i < 20000; ++i) {
+    arena.copy("x");  // an odd byte between arrays: the next array must still be aligned
+    std::vector<Term> terms(static_cast<std::size_t>(i % 5));
+    for (std::size_t k = 0; k < terms.size(); ++k) terms[k].number = i * 10.0 + static_cast<double>(k);
+    lists.push_back(arena.copy_of(std::span<const Term>(terms)));
+    terms.assign(terms.size(), Term{});  // the arena holds a copy, not a view of `terms`
+  }
+  Formula* f = arena.create<Formula>();
+  EXPECT_EQ(f->kind, FormulaKind::kAtom) << "created nodes are value-initialised";
+  EXPECT_TRUE(f->children.empty());
+  AstArena moved = std::move(arena);
+  for (int i = 0; i < 20000; ++i) {
+    ASSERT_EQ(lists[i].size(), static_cast<std::size_t>(i % 5));
+    if (lists[i].empty()) continue;
+    ASSERT_EQ(reinterpret_cast<std::uintptr_t>(lists[i].data()) % alignof(Term), 0u);
+    for (std::size_t k = 0; k < lists[i].size(); ++k)
+      ASSERT_EQ(lists[i][k].number, i * 10.0 + static_cast<double>(k));
+  }
+  EXPECT_TRUE(moved.copy_of(std::span<const Term>()).empty());
+  EXPECT_EQ(moved.new_array<Term>(0), nullptr);
+}
+
+TEST(AstArena, ParsedNamesOutliveTheSourceManager) {
   std::unique_ptr<Domain> domain;
   {
     source::SourceManager sm;
@@ -78,7 +103,7 @@ TEST(NameStore, ParsedNamesOutliveTheSourceManager) {
   EXPECT_EQ(domain->predicates[0].params[0].name.key, "?m");
 }
 
-TEST(NameStore, CaseInsensitiveAcrossTheRepresentation) {
+TEST(AstArena, CaseInsensitiveAcrossTheRepresentation) {
   // Declared in one case, used in others: keys agree, spellings stay as written, and sema
   // resolves every use (no undeclared predicate, type or parameter).
   source::SourceManager sm;
