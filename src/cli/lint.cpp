@@ -69,15 +69,14 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
 
   const source::SourceManager& sm = *run.sm;
   diag::DiagnosticEngine& engine = *run.engine;
-  syntax::ParsedFile domain = syntax::parse_file(sm, run.files[0].second, engine);
+  // Parsed and checked (unless the error limit is reached while parsing: checking what the
+  // parser got would report every declaration after that point as missing or unused).
+  syntax::ParsedFile domain = sema::parse_and_check(sm, run.files[0].second, engine);
   if (!domain.domain && domain.problem) {
     run.fatal += fmt::format(
         "mdesc: error: '{}' holds a problem, not a domain: give the domain first\n", paths[0]);
     return run;
   }
-  // At the error limit the parser stops early; checking what it got would report every
-  // declaration after that point as missing or unused.
-  if (domain.domain && !engine.should_stop()) sema::check_domain(sm, *domain.domain, engine);
   for (std::size_t i = 1; i < run.files.size(); ++i) {
     if (is_world_json(run.files[i].first)) {
       // A JSON world: validated against the domain by the world module (types, facts,

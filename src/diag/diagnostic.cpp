@@ -98,6 +98,22 @@ Diagnostic& DiagnosticEngine::report(DiagId id, source::SourceRange range, std::
   return kept_.back();
 }
 
+void DiagnosticEngine::absorb(DiagnosticEngine&& other) {
+  kept_.reserve(kept_.size() + other.kept_.size());
+  for (Diagnostic& d : other.kept_) {
+    if (d.severity == Severity::kError && options_.error_limit && errors_ >= options_.error_limit) {
+      ++dropped_;
+      continue;
+    }
+    if (d.severity == Severity::kError) ++errors_;
+    if (d.severity == Severity::kWarning) ++warnings_;
+    kept_.push_back(std::move(d));
+  }
+  dropped_ += other.dropped_;
+  other.kept_.clear();
+  other.errors_ = other.warnings_ = other.dropped_ = 0;
+}
+
 bool DiagnosticEngine::should_stop() const {
   return options_.error_limit && errors_ >= options_.error_limit;
 }

@@ -1,4 +1,5 @@
 mdesc_add_module(sema
   SOURCES name_index.cpp tables.cpp check.cpp formula.cpp motion.cpp hygiene.cpp problem.cpp requirements.cpp
+          parallel_check.cpp
           suggest.cpp
-  DEPS mdesc::descriptor mdesc::diag mdesc::source)
+  DEPS mdesc::descriptor mdesc::diag mdesc::source mdesc::syntax)

@@ -118,20 +118,31 @@ void Checker::flush_requirements(bool domain_fixits) {
 // ---------------------------------------------------------------------------------------
 // Domain
 
+// A typed list needs :typing: its first typed entry is where to say so.
+void Checker::need_typing_for(std::span<const syntax::TypedName> list) {
+  for (const auto& e : list)
+    if (!e.types.empty()) {
+      need(Feature::kTyping, e.type_range.valid() ? e.type_range : e.name.range);
+      return;
+    }
+}
+
 void Checker::check_domain() {
+  check_declarations();
+  for (const auto& a : d_.actions) {
+    if (diags_.should_stop()) break;
+    check_action(a);
+  }
+  finish_domain();
+}
+
+void Checker::check_declarations() {
   // A (:types ...) section needs :typing; it is the first place to say so.
   if (!d_.types.empty()) need(Feature::kTyping, d_.types.front().name.range);
-  auto typed_use = [&](std::span<const syntax::TypedName> list) {
-    for (const auto& e : list)
-      if (!e.types.empty()) {
-        need(Feature::kTyping, e.type_range.valid() ? e.type_range : e.name.range);
-        return;
-      }
-  };
-  typed_use(d_.constants);
-  for (const auto& p : d_.predicates) typed_use(p.params);
+  need_typing_for(d_.constants);
+  for (const auto& p : d_.predicates) need_typing_for(p.params);
   for (const auto& f : d_.functions) {
-    typed_use(f.params);
+    need_typing_for(f.params);
     need(f.name.key == "total-cost" && f.params.empty() ? Feature::kActionCosts
                                                         : Feature::kNumericFluents,
          f.name.range);
@@ -144,7 +155,7 @@ void Checker::check_domain() {
     const std::string who = owner();
     scope_.clear();
     push_variables(dd.head.params, who, "parameter");
-    typed_use(dd.head.params);
+    need_typing_for(dd.head.params);
     if (const SignatureInfo* sig = t_.find_predicate(dd.head.name.key)) {
       predicate_used_[t_.predicate_index(sig)] = 1;
       if (sig->params.size() != dd.head.params.size())
@@ -167,32 +178,34 @@ void Checker::check_domain() {
     if (dd.body) check_formula(*dd.body, Place::kDerivedBody);
     derived_ = nullptr;
   }
+}
 
-  for (const auto& a : d_.actions) {
-    if (diags_.should_stop()) break;
-    action_.action = &a;
-    action_.used.assign(a.params.size(), 0);
-    const std::string who = owner();
-    scope_.clear();
-    push_variables(a.params, who, "parameter");
-    typed_use(a.params);
-    for (std::size_t i = 0; i < a.params.size(); ++i) scope_[i].param = static_cast<int>(i);
-    if (a.durative) {
-      need(Feature::kDurativeActions, a.name_range.valid() ? a.name_range : a.name.range);
-      // `?duration` is bound in every durative action.
-      scope_.push_back(Binding{"?duration", nullptr, {kObjectType}, -1});
-    }
-    infer_parameter_types(a.precondition);
-    if (a.precondition) check_formula(*a.precondition, Place::kPrecondition);
-    if (a.effect) check_formula(*a.effect, Place::kEffect);
-    if (a.motion) {
-      need(Feature::kMotionDescriptors,
-           a.motion->keyword.valid() ? a.motion->keyword : a.motion->range);
-      check_motion(*a.motion);
-    }
-    if (options_.hygiene) check_action_hygiene(a);
-    action_.action = nullptr;
+void Checker::check_action(const syntax::Action& a) {
+  action_.action = &a;
+  action_.used.assign(a.params.size(), 0);
+  const std::string who = owner();
+  scope_.clear();
+  push_variables(a.params, who, "parameter");
+  need_typing_for(a.params);
+  for (std::size_t i = 0; i < a.params.size(); ++i) scope_[i].param = static_cast<int>(i);
+  if (a.durative) {
+    need(Feature::kDurativeActions, a.name_range.valid() ? a.name_range : a.name.range);
+    // `?duration` is bound in every durative action.
+    scope_.push_back(Binding{"?duration", nullptr, {kObjectType}, -1});
   }
+  infer_parameter_types(a.precondition);
+  if (a.precondition) check_formula(*a.precondition, Place::kPrecondition);
+  if (a.effect) check_formula(*a.effect, Place::kEffect);
+  if (a.motion) {
+    need(Feature::kMotionDescriptors,
+         a.motion->keyword.valid() ? a.motion->keyword : a.motion->range);
+    check_motion(*a.motion);
+  }
+  if (options_.hygiene) check_action_hygiene(a);
+  action_.action = nullptr;
+}
+
+void Checker::finish_domain() {
   scope_.clear();
   flush_requirements(true);
   if (options_.hygiene) check_unused_declarations();

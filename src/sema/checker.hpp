@@ -51,8 +51,14 @@ class Checker {
   Checker(const source::SourceManager& sm, const DomainTables& tables,
           diag::DiagnosticEngine& diags, const CheckOptions& options);
 
-  /// Every check of a domain (the tables have already reported the declaration checks).
+  /// Every check of a domain (the tables have already reported the declaration checks):
+  /// check_declarations, check_action for each action, finish_domain.
   void check_domain();
+  /// The parts of check_domain, for a check that runs while the actions are being parsed.
+  /// check_action reads nothing of the domain's action list.
+  void check_declarations();
+  void check_action(const syntax::Action& action);
+  void finish_domain();
   /// Every check of a problem against the domain of the tables.
   void check_problem(const syntax::Problem& problem);
 
@@ -62,6 +68,7 @@ class Checker {
     const syntax::Action* action = nullptr;
     std::vector<char> used;
   };
+  void need_typing_for(std::span<const syntax::TypedName> list);
   /// Brings `vars` into scope; `what` names them in messages ("parameter", "variable").
   void push_variables(std::span<const syntax::TypedName> vars, std::string_view owner,
                       std::string_view what);

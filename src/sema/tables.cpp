@@ -244,15 +244,6 @@ class DomainTables::Builder {
     declare_attributes();
     for (const auto& dd : d_.derived)
       if (auto i = t_.predicate_index_.find(dd.head.name.key)) t_.predicates_[*i].derived = true;
-    for (std::size_t k = 0; k < d_.actions.size(); ++k) {
-      const auto& a = d_.actions[k];
-      auto [first, inserted] = t_.action_index_.emplace(a.name.key, static_cast<std::uint32_t>(k));
-      if (!inserted && diags_)
-        diags_
-            ->report(DiagId::DuplicateAction, a.name.range,
-                     fmt::format("action '{}' is declared twice", a.name.text))
-            .note("first declared here", d_.actions[first].name.range);
-    }
   }
 
  private:
@@ -532,9 +523,29 @@ class DomainTables::Builder {
 };
 
 DomainTables DomainTables::build(const syntax::Domain& domain, diag::DiagnosticEngine* diags) {
+  DomainTables tables = build_declarations(domain, diags);
+  tables.index_actions(diags);
+  return tables;
+}
+
+DomainTables DomainTables::build_declarations(const syntax::Domain& domain,
+                                              diag::DiagnosticEngine* diags) {
   DomainTables tables;
   Builder(tables, domain, diags).run();
   return tables;
+}
+
+void DomainTables::index_actions(diag::DiagnosticEngine* diags) {
+  const auto& actions = domain_->actions;
+  for (std::size_t k = 0; k < actions.size(); ++k) {
+    const auto& a = actions[k];
+    auto [first, inserted] = action_index_.emplace(a.name.key, static_cast<std::uint32_t>(k));
+    if (!inserted && diags)
+      diags
+          ->report(DiagId::DuplicateAction, a.name.range,
+                   fmt::format("action '{}' is declared twice", a.name.text))
+          .note("first declared here", actions[first].name.range);
+  }
 }
 
 }  // namespace mdesc::sema

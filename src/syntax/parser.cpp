@@ -78,7 +78,9 @@ class Parser final : public ElementSink {
  public:
   /// `source` is the text the s-expressions are read from: names point into it, and the
   /// Domain or Problem keeps it alive.
-  Parser(std::shared_ptr<const std::string> source, diag::DiagnosticEngine& diags) : diags_(diags) {
+  Parser(std::shared_ptr<const std::string> source, diag::DiagnosticEngine& diags,
+         DomainObserver* observer)
+      : diags_(diags), observer_(observer) {
     arena_.keep_source(std::move(source));
   }
 
@@ -118,6 +120,7 @@ class Parser final : public ElementSink {
     if (root.kind != SNode::Kind::kList || (bad_define_ == BadDefine::kNo && !out_.domain && !out_.problem))
       bad_define_ = BadDefine::kAtRoot;
     if (bad_define_ != BadDefine::kNo) {
+      if (observer_ && out_.domain) observer_->parsing_ends(nullptr);
       // An unclosed file already has its diagnostic; its shape is a consequence.
       if (root.closed)
         diags_.report(DiagId::ExpectedDefine, bad_define_ == BadDefine::kAtRoot ? range(root) : bad_head_,
@@ -125,6 +128,7 @@ class Parser final : public ElementSink {
       return {};
     }
     if (out_.domain) {
+      if (observer_) observer_->parsing_ends(out_.domain.get());
       out_.domain->range = range(root);
       out_.domain->arena = std::move(arena_);
     } else {
@@ -367,6 +371,7 @@ class Parser final : public ElementSink {
     Name kw = make_name(items[0]);
     const bool repeatable = kw.key == ":action" || kw.key == ":durative-action" ||
                             kw.key == ":derived" || kw.key == ":axiom";
+    if (observer_) observer_->section_starts(dom, kw.key);
     if (!contains(kDomainSections, kw.key)) {
       auto& d = diags_.report(DiagId::UnknownSection, kw.range,
                               fmt::format("unknown domain section '{}'", kw.text));
@@ -582,6 +587,7 @@ class Parser final : public ElementSink {
       }
     }
     dom.actions.push_back(std::move(act));
+    if (observer_) observer_->action_parsed(dom);
   }
 
   // ---- formulas -----------------------------------------------------------
@@ -1009,6 +1015,7 @@ class Parser final : public ElementSink {
 
   const SExprFile* sx_ = nullptr;  ///< what the reader has of the file now
   diag::DiagnosticEngine& diags_;
+  DomainObserver* observer_;
   ParsedFile out_;
   enum class BadDefine : std::uint8_t { kNo, kAtRoot, kAtHead };
   BadDefine bad_define_ = BadDefine::kNo;  ///< not (define (domain|problem ...) ...)
@@ -1028,8 +1035,8 @@ class Parser final : public ElementSink {
 }  // namespace
 
 ParsedFile parse_file(const source::SourceManager& sm, source::FileId file,
-                      diag::DiagnosticEngine& diags) {
-  Parser p(sm.shared_text(file), diags);
+                      diag::DiagnosticEngine& diags, DomainObserver* observer) {
+  Parser p(sm.shared_text(file), diags, observer);
   const SExprFile sx = read_sexprs(sm, file, diags, &p);
   return p.finish(sx);
 }

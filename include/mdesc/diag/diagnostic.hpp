@@ -104,6 +104,11 @@ class DiagnosticEngine {
   /// returned (into a scratch slot) so callers need no special case.
   Diagnostic& report(DiagId id, source::SourceRange range, std::string message);
 
+  /// Appends what `other` kept, as if reported here after everything reported so far.
+  /// `other` must have been made with the same options (its severities are final); this
+  /// engine's error limit applies.
+  void absorb(DiagnosticEngine&& other);
+
   /// True once the error limit is reached: producers may stop early.
   bool should_stop() const;
   std::size_t error_count() const { return errors_; }

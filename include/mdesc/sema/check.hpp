@@ -15,11 +15,23 @@ inline constexpr std::size_t kSuggestionBudget = 64;
 
 struct CheckOptions {
   bool hygiene = true;  ///< unused declarations, contradictory preconditions, ...
+  /// parse_and_check checks a domain beside the parser (on a second thread) from this size
+  /// of file on; smaller files are not worth the thread.
+  std::size_t parallel_from_bytes = 256 * 1024;
 };
 
 /// Checks a domain. Diagnostics go to `diags`; returns true when no error was reported.
 bool check_domain(const source::SourceManager& sm, const syntax::Domain& domain,
                   diag::DiagnosticEngine& diags, const CheckOptions& options = {});
+
+/// parse_file, then check_domain when the file holds a domain (and the error limit is not
+/// reached): the same findings in the same order. A large domain is checked on a second
+/// thread while the parser reads its actions, when every declaration comes before the first
+/// action (the usual order; otherwise the check runs after parsing).
+/// `checked_beside`, if given, tells whether the check ran beside the parser.
+syntax::ParsedFile parse_and_check(const source::SourceManager& sm, source::FileId file,
+                                   diag::DiagnosticEngine& diags, const CheckOptions& options = {},
+                                   bool* checked_beside = nullptr);
 
 /// Checks a problem against its (already checked) domain: objects of unknown types, facts with
 /// unknown predicates/objects or wrong arity, goal references.

@@ -95,6 +95,12 @@ class DomainTables {
   /// parent types, type cycles, unknown types in declarations, attribute kinds); pass null to
   /// build silently (e.g. when a problem is checked against an already checked domain).
   static DomainTables build(const syntax::Domain& domain, diag::DiagnosticEngine* diags);
+  /// `build` in two steps, for a check that starts while the parser is still reading
+  /// actions: everything but the actions (which the tables then do not read), then the
+  /// action index (with its duplicate-action check) once every action is parsed.
+  static DomainTables build_declarations(const syntax::Domain& domain,
+                                         diag::DiagnosticEngine* diags);
+  void index_actions(diag::DiagnosticEngine* diags);
 
   const syntax::Domain& domain() const { return *domain_; }
 

@@ -1,0 +1,185 @@
+// parse_and_check: the parser and the domain check side by side on two threads.
+//
+// In the usual section order every declaration comes before the first action, so when the
+// parser announces that action, what the check needs of the declarations is final. A second
+// thread then builds the tables and checks each action as the parser delivers it, while the
+// parser goes on reading. A declaration section after an action ends that: the thread is
+// stopped, its findings are dropped, and the domain is checked after parsing as usual.
+//
+// The findings are the same, in the same order, as parse_file followed by check_domain:
+// each part of the check reports into its own engine, and the engines are appended in the
+// order the one-thread check reports them (tables, duplicate actions, checks).
+
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "checker.hpp"
+#include "mdesc/sema/check.hpp"
+#include "mdesc/sema/tables.hpp"
+#include "mdesc/syntax/parser.hpp"
+
+namespace mdesc::sema {
+namespace {
+
+bool is_action_section(std::string_view keyword) {
+  return keyword == ":action" || keyword == ":durative-action";
+}
+
+// The sections the tables and check_declarations read.
+bool is_declaration_section(std::string_view keyword) {
+  return keyword == ":requirements" || keyword == ":types" || keyword == ":constants" ||
+         keyword == ":predicates" || keyword == ":functions" || keyword == ":attributes" ||
+         keyword == ":derived" || keyword == ":axiom";
+}
+
+class ParallelCheck final : public syntax::DomainObserver {
+ public:
+  ParallelCheck(const source::SourceManager& sm, const diag::DiagOptions& diag_options,
+                const CheckOptions& options)
+      : sm_(sm),
+        diag_options_(diag_options),
+        options_(options),
+        tables_diags_(diag_options),
+        check_diags_(diag_options) {}
+  ParallelCheck(const ParallelCheck&) = delete;
+  ParallelCheck& operator=(const ParallelCheck&) = delete;
+  ~ParallelCheck() override { abandon(); }
+
+  void section_starts(const syntax::Domain& domain, std::string_view keyword) override {
+    if (is_action_section(keyword)) {
+      if (!started_ && !abandoned_) start(domain);
+    } else if (started_ && is_declaration_section(keyword)) {
+      abandon();  // before the parser writes the section the thread is reading
+    }
+  }
+
+  void action_parsed(const syntax::Domain& domain) override {
+    if (!started_ || abandoned_) return;
+    // A copy: the parser's vector of actions may reallocate. Its nodes are in the arena.
+    batch_.push_back(domain.actions.back());
+    if (batch_.size() >= kBatch) publish();
+  }
+
+  void parsing_ends(const syntax::Domain* kept) override {
+    if (!kept) abandon();  // the domain is about to be destroyed
+  }
+
+  /// After parsing: true when the check ran beside the parser and its findings are now in
+  /// `diags`; false when the caller still has to check the domain.
+  bool finish(diag::DiagnosticEngine& diags) {
+    if (!started_ || abandoned_) return false;
+    publish();
+    {
+      std::lock_guard lock(mutex_);
+      closed_ = true;
+    }
+    wake_.notify_one();
+    worker_.join();
+    if (error_) std::rethrow_exception(error_);
+    diag::DiagnosticEngine action_diags(diag_options_);
+    tables_->index_actions(&action_diags);
+    checker_->finish_domain();
+    diags.absorb(std::move(tables_diags_));
+    diags.absorb(std::move(action_diags));
+    diags.absorb(std::move(check_diags_));
+    return true;
+  }
+
+ private:
+  // Actions are handed over in batches: one lock and wake-up per batch, not per action.
+  static constexpr std::size_t kBatch = 64;
+
+  void start(const syntax::Domain& domain) {
+    started_ = true;
+    worker_ = std::thread([this, &domain] { run(domain); });
+  }
+
+  void publish() {
+    if (batch_.empty()) return;
+    {
+      std::lock_guard lock(mutex_);
+      queue_.insert(queue_.end(), batch_.begin(), batch_.end());
+    }
+    batch_.clear();
+    wake_.notify_one();
+  }
+
+  void abandon() {
+    if (!worker_.joinable()) return;  // never started, or already joined
+    {
+      std::lock_guard lock(mutex_);
+      abandoned_ = true;
+    }
+    wake_.notify_one();
+    worker_.join();
+  }
+
+  void run(const syntax::Domain& domain) {
+    try {
+      tables_.emplace(DomainTables::build_declarations(domain, &tables_diags_));
+      checker_.emplace(sm_, *tables_, check_diags_, options_);
+      checker_->check_declarations();
+      std::vector<syntax::Action> taken;
+      for (;;) {
+        {
+          std::unique_lock lock(mutex_);
+          wake_.wait(lock, [&] { return !queue_.empty() || closed_ || abandoned_; });
+          if (abandoned_ || (queue_.empty() && closed_)) return;
+          taken.swap(queue_);
+        }
+        for (const syntax::Action& action : taken) checker_->check_action(action);
+        taken.clear();
+      }
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+  }
+
+  const source::SourceManager& sm_;
+  const diag::DiagOptions& diag_options_;
+  const CheckOptions& options_;
+
+  bool started_ = false;                // parser thread only
+  std::vector<syntax::Action> batch_;   // parser thread only: parsed, not yet published
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<syntax::Action> queue_;   // published, not yet taken (under mutex_)
+  bool closed_ = false;                 // every action is published (under mutex_)
+  bool abandoned_ = false;              // under mutex_; read unlocked only by the parser thread
+  std::thread worker_;
+
+  // The worker's, until it is joined.
+  diag::DiagnosticEngine tables_diags_, check_diags_;
+  std::optional<DomainTables> tables_;
+  std::optional<Checker> checker_;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
+syntax::ParsedFile parse_and_check(const source::SourceManager& sm, source::FileId file,
+                                   diag::DiagnosticEngine& diags, const CheckOptions& options,
+                                   bool* checked_beside) {
+  if (checked_beside) *checked_beside = false;
+  const bool parallel = sm.text(file).size() >= options.parallel_from_bytes &&
+                        diags.options().error_limit == 0 &&
+                        std::thread::hardware_concurrency() > 1;
+  if (!parallel) {
+    syntax::ParsedFile parsed = syntax::parse_file(sm, file, diags);
+    if (parsed.domain && !diags.should_stop()) check_domain(sm, *parsed.domain, diags, options);
+    return parsed;
+  }
+  ParallelCheck beside(sm, diags.options(), options);
+  syntax::ParsedFile parsed = syntax::parse_file(sm, file, diags, &beside);
+  const bool done = parsed.domain && beside.finish(diags);
+  if (checked_beside) *checked_beside = done;
+  if (parsed.domain && !done) check_domain(sm, *parsed.domain, diags, options);
+  return parsed;
+}
+
+}  // namespace mdesc::sema
