@@ -89,6 +89,10 @@ class AstArena {
     return {first, items.size()};
   }
 
+  /// Makes the next `bytes` of node memory one piece, allocated now and returned (its pages
+  /// are not touched here), unless what is left of the current chunk already has that room.
+  std::span<std::byte> reserve(std::size_t bytes);
+
   /// Bytes handed out so far (for tests and statistics).
   std::size_t bytes_used() const { return used_; }
 
@@ -115,11 +119,11 @@ struct TypedName {
 /// An argument of an atom or a function term.
 struct Term {
   enum class Kind : std::uint8_t { kVariable, kName, kNumber, kFunction, kNested };
-  Kind kind = Kind::kName;
   Name name;                  ///< variable or object name; function name for kFunction
   double number = 0;          ///< for kNumber
   Seq<Term> args;             ///< for kFunction (numeric expressions) and kNested (paper style)
   SourceRange range;
+  Kind kind = Kind::kName;    // after `range`, in its padding: nodes are many (88 bytes)
 };
 
 enum class FormulaKind : std::uint8_t {
@@ -137,12 +141,12 @@ enum class FormulaKind : std::uint8_t {
 
 /// A precondition, goal, effect or derived-predicate body.
 struct Formula {
-  FormulaKind kind = FormulaKind::kAtom;
   Name head;                            ///< predicate / comparison / assignment operator / keyword
   Seq<Term> args;                       ///< atom/equals arguments; numeric operands for compare/assign
   Seq<TypedName> vars;                  ///< quantified variables
   Seq<const Formula*> children;
   SourceRange range;
+  FormulaKind kind = FormulaKind::kAtom;  // the two small fields share range's padding
   /// Written in the paper's dialect and repaired by the parser (e.g. `not(p)`, bare lists).
   /// Sema has already got a diagnostic for it; later stages treat the node normally.
   bool recovered = false;
@@ -151,10 +155,10 @@ struct Formula {
 /// One argument of a descriptor call: `?o`, `axis`, or a number (angle-between).
 struct MotionArg {
   enum class Kind : std::uint8_t { kVariable, kName, kNumber };
-  Kind kind = Kind::kName;
   Name name;
   double number = 0;
   SourceRange range;
+  Kind kind = Kind::kName;
 };
 
 /// `(DESCRIPTOR ARG...)` possibly wrapped in `(* WEIGHT ...)`.
