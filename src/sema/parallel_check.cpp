@@ -6,21 +6,14 @@
 // parser goes on reading. A declaration section after an action ends that: the thread is
 // stopped, its findings are dropped, and the domain is checked after parsing as usual.
 //
-// Before the first action, the second thread prefaults the parser's node memory.
-//
 // The findings are the same, in the same order, as parse_file followed by check_domain:
 // each part of the check reports into its own engine, and the engines are appended in the
 // order the one-thread check reports them (tables, duplicate actions, checks).
 
-#include <sys/mman.h>
-
-#include <algorithm>
 #include <condition_variable>
-#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <optional>
-#include <span>
 #include <thread>
 #include <vector>
 
@@ -46,26 +39,15 @@ bool is_declaration_section(std::string_view keyword) {
 class ParallelCheck final : public syntax::DomainObserver {
  public:
   ParallelCheck(const source::SourceManager& sm, const diag::DiagOptions& diag_options,
-                const CheckOptions& options, std::size_t file_bytes)
+                const CheckOptions& options)
       : sm_(sm),
         diag_options_(diag_options),
         options_(options),
-        file_bytes_(file_bytes),
         tables_diags_(diag_options),
         check_diags_(diag_options) {}
   ParallelCheck(const ParallelCheck&) = delete;
   ParallelCheck& operator=(const ParallelCheck&) = delete;
   ~ParallelCheck() override { abandon(); }
-
-  // About what a motion domain's AST takes per byte of PDDL (bench/gen_motion_domain.py: 9.6).
-  std::size_t arena_reserve() const override {
-    return options_.prefault ? std::min(file_bytes_ * 10, kMaxReserve) : 0;
-  }
-
-  void arena_reserved(std::span<std::byte> region) override {
-    region_ = region;
-    start_thread();
-  }
 
   void section_starts(const syntax::Domain& domain, std::string_view keyword) override {
     if (is_action_section(keyword)) {
@@ -113,20 +95,10 @@ class ParallelCheck final : public syntax::DomainObserver {
  private:
   // Actions are handed over in batches: one lock and wake-up per batch, not per action.
   static constexpr std::size_t kBatch = 64;
-  static constexpr std::size_t kMaxReserve = std::size_t{1} << 30;
-
-  void start_thread() {
-    if (!worker_.joinable() && !abandoned_) worker_ = std::thread([this] { run(); });
-  }
 
   void start_checking(const syntax::Domain& domain) {
     checking_ = true;
-    {
-      std::lock_guard lock(mutex_);
-      domain_ = &domain;
-    }
-    wake_.notify_one();
-    start_thread();  // without a reserved region the thread starts only now
+    worker_ = std::thread([this, &domain] { run(domain); });
   }
 
   void publish() {
@@ -148,38 +120,9 @@ class ParallelCheck final : public syntax::DomainObserver {
     if (worker_.joinable()) worker_.join();
   }
 
-  // Until the first action the thread has nothing to check: it spends the time taking the
-  // page faults of the parser's node memory (a 3 MB domain needs about 30 MB), so that the
-  // parser, which the whole run waits for, does not. MADV_POPULATE_WRITE maps the pages
-  // without writing them, so it is safe while the parser fills the same region.
-  void prefault() {
-    constexpr std::size_t kPage = 4096, kStep = std::size_t{1} << 20;
-    auto first = (reinterpret_cast<std::uintptr_t>(region_.data()) + kPage - 1) / kPage * kPage;
-    const auto last =
-        reinterpret_cast<std::uintptr_t>(region_.data() + region_.size()) / kPage * kPage;
-    while (first < last) {
-      {
-        std::lock_guard lock(mutex_);
-        if (domain_ || abandoned_ || closed_) return;
-      }
-      const std::size_t step = std::min<std::size_t>(kStep, last - first);
-      // An old kernel (before 5.14) refuses; the parser then takes its own faults.
-      if (madvise(reinterpret_cast<void*>(first), step, MADV_POPULATE_WRITE) != 0) return;
-      first += step;
-    }
-  }
-
-  void run() {
+  void run(const syntax::Domain& domain) {
     try {
-      if (!region_.empty()) prefault();
-      const syntax::Domain* domain = nullptr;
-      {
-        std::unique_lock lock(mutex_);
-        wake_.wait(lock, [&] { return domain_ != nullptr || abandoned_; });
-        if (abandoned_) return;
-        domain = domain_;
-      }
-      tables_.emplace(DomainTables::build_declarations(*domain, &tables_diags_));
+      tables_.emplace(DomainTables::build_declarations(domain, &tables_diags_));
       checker_.emplace(sm_, *tables_, check_diags_, options_);
       checker_->check_declarations();
       std::vector<syntax::Action> taken;
@@ -201,15 +144,12 @@ class ParallelCheck final : public syntax::DomainObserver {
   const source::SourceManager& sm_;
   const diag::DiagOptions& diag_options_;
   const CheckOptions& options_;
-  const std::size_t file_bytes_;
-  std::span<std::byte> region_;  // the parser's reserved node memory, to prefault
 
   bool checking_ = false;              // parser thread only: the first action has come
   std::vector<syntax::Action> batch_;  // parser thread only: parsed, not yet published
 
   std::mutex mutex_;
   std::condition_variable wake_;
-  const syntax::Domain* domain_ = nullptr;  // set at the first action (under mutex_)
   std::vector<syntax::Action> queue_;       // published, not yet taken (under mutex_)
   bool closed_ = false;                     // every action is published (under mutex_)
   bool abandoned_ = false;                  // under mutex_; read unlocked only by the parser
@@ -236,7 +176,7 @@ syntax::ParsedFile parse_and_check(const source::SourceManager& sm, source::File
     if (parsed.domain && !diags.should_stop()) check_domain(sm, *parsed.domain, diags, options);
     return parsed;
   }
-  ParallelCheck beside(sm, diags.options(), options, sm.text(file).size());
+  ParallelCheck beside(sm, diags.options(), options);
   syntax::ParsedFile parsed = syntax::parse_file(sm, file, diags, &beside);
   const bool done = parsed.domain && beside.finish(diags);
   if (checked_beside) *checked_beside = done;

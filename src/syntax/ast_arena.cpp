@@ -33,15 +33,6 @@ void* AstArena::allocate(std::size_t size, std::size_t align) {
   return out;
 }
 
-std::span<std::byte> AstArena::reserve(std::size_t bytes) {
-  if (bytes <= left_) return {};
-  // Large allocations are mapped fresh by malloc, so untouched pages cost nothing yet.
-  chunks_.push_back(std::make_unique_for_overwrite<std::byte[]>(bytes));
-  next_ = chunks_.back().get();
-  left_ = bytes;
-  return {next_, bytes};
-}
-
 std::string_view AstArena::copy(std::string_view text) {
   if (text.empty()) return {};
   char* out = static_cast<char*>(allocate(text.size(), 1));

@@ -82,9 +82,6 @@ class Parser final : public ElementSink {
          DomainObserver* observer)
       : diags_(diags), observer_(observer) {
     arena_.keep_source(std::move(source));
-    if (observer_)
-      if (const std::size_t bytes = observer_->arena_reserve())
-        observer_->arena_reserved(arena_.reserve(bytes));
   }
 
   /// The reader hands over `(define`, its `(domain NAME)` head and then each section as

@@ -18,8 +18,6 @@ struct CheckOptions {
   /// parse_and_check checks a domain beside the parser (on a second thread) from this size
   /// of file on; smaller files are not worth the thread.
   std::size_t parallel_from_bytes = 256 * 1024;
-  /// ... and until the first action, that thread prefaults the parser's node memory.
-  bool prefault = true;
 };
 
 /// Checks a domain. Diagnostics go to `diags`; returns true when no error was reported.

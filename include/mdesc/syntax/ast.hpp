@@ -89,10 +89,6 @@ class AstArena {
     return {first, items.size()};
   }
 
-  /// Makes the next `bytes` of node memory one piece, allocated now and returned (its pages
-  /// are not touched here), unless what is left of the current chunk already has that room.
-  std::span<std::byte> reserve(std::size_t bytes);
-
   /// Bytes handed out so far (for tests and statistics).
   std::size_t bytes_used() const { return used_; }
 

@@ -4,8 +4,6 @@
 // errors so that one pass reports every problem of a file; the paper's dialect
 // (`not(p)`, bare lists, nested terms) is diagnosed with fix-its and repaired in the AST.
 
-#include <cstddef>
-#include <span>
 #include <string_view>
 
 #include "mdesc/diag/diagnostic.hpp"
@@ -19,11 +17,6 @@ namespace mdesc::syntax {
 class DomainObserver {
  public:
   virtual ~DomainObserver() = default;
-  /// Bytes of node memory the parser should take in one piece before it starts (0: none).
-  virtual std::size_t arena_reserve() const { return 0; }
-  /// That piece, before anything is parsed into it. Its bytes are the parser's; the
-  /// observer may only have the pages mapped (e.g. madvise MADV_POPULATE_WRITE).
-  virtual void arena_reserved(std::span<std::byte> /*region*/) {}
   /// A section `keyword` (lower case, e.g. ":predicates") is next: nothing of it is in
   /// `domain` yet. Every section is announced before it touches `domain`, duplicates too.
   virtual void section_starts(const Domain& domain, std::string_view keyword) = 0;
