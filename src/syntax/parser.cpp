@@ -31,7 +31,7 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-constexpr std::array kRequirements = {
+constexpr std::array kRequirements = std::to_array<std::string_view>({
     ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
     ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
     ":conditional-effects", ":fluents", ":numeric-fluents", ":object-fluents", ":adl",
@@ -40,23 +40,22 @@ constexpr std::array kRequirements = {
     ":motion-descriptors", ":domain-axioms", ":action-expansions", ":foreach-expansions",
     ":dag-expansions", ":subgoals-through-axioms", ":safety-constraints", ":expression-evaluation",
     ":open-world", ":true-negation", ":ucpop", ":non-deterministic", ":probabilistic-effects",
-    ":rewards", ":mdp", ":time", ":numbers"};
+    ":rewards", ":mdp", ":time", ":numbers"});
 
-constexpr std::array kDomainSections = {":requirements", ":types",     ":constants",
-                                        ":predicates",   ":functions", ":attributes",
-                                        ":derived",      ":action",    ":durative-action",
-                                        ":constraints",  ":axiom"};
-constexpr std::array kProblemSections = {":domain", ":requirements", ":objects", ":init",
-                                         ":goal",   ":metric",       ":constraints"};
-constexpr std::array kActionKeys = {":parameters", ":precondition", ":effect", ":motion",
-                                    ":vars",       ":duration",     ":condition"};
+constexpr std::array kDomainSections = std::to_array<std::string_view>(
+    {":requirements", ":types", ":constants", ":predicates", ":functions", ":attributes",
+     ":derived", ":action", ":durative-action", ":constraints", ":axiom"});
+constexpr std::array kProblemSections = std::to_array<std::string_view>(
+    {":domain", ":requirements", ":objects", ":init", ":goal", ":metric", ":constraints"});
+constexpr std::array kActionKeys = std::to_array<std::string_view>(
+    {":parameters", ":precondition", ":effect", ":motion", ":vars", ":duration", ":condition"});
 
 template <std::size_t N>
-bool contains(const std::array<const char*, N>& a, std::string_view s) {
-  return std::find_if(a.begin(), a.end(), [&](const char* x) { return s == x; }) != a.end();
+bool contains(const std::array<std::string_view, N>& a, std::string_view s) {
+  return std::find(a.begin(), a.end(), s) != a.end();
 }
 template <std::size_t N>
-std::vector<std::string_view> as_views(const std::array<const char*, N>& a) {
+std::vector<std::string_view> as_views(const std::array<std::string_view, N>& a) {
   return {a.begin(), a.end()};
 }
 
@@ -523,7 +522,8 @@ class Parser final : public ElementSink {
                     fmt::format("'{}' needs a name: ({} NAME :parameters ...)", text(items[0]),
                                 text(items[0])));
     }
-    std::vector<Name> seen;
+    std::vector<Name>& seen = keyword_scratch_;  // the keywords given so far
+    seen.clear();
     while (k < items.size()) {
       std::uint32_t it = items[k];
       if (!is_keyword(it)) {
@@ -1028,6 +1028,7 @@ class Parser final : public ElementSink {
   std::vector<Name> type_scratch_;
   std::vector<MotionCall> call_scratch_;
   std::vector<MotionArg> arg_scratch_;
+  std::vector<Name> keyword_scratch_;
   int depth_ = 0;
   bool reported_depth_ = false;
 };

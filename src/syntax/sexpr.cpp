@@ -48,12 +48,11 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
   std::vector<Open> stack;
   std::vector<std::uint32_t> pending;
   pending.reserve(256);
-  if (!sink) {
-    // About one node per 4-8 bytes of PDDL; pages of the reserve that are not used are never
-    // touched. (Streamed, the arrays hold one section and grow to its size once.)
-    out.nodes.reserve(n / 4 + 16);
-    out.child_ids.reserve(n / 4 + 16);
-  }
+  // About one node per 4-8 bytes of PDDL. Pages of the reserve that are not used are never
+  // touched, so streamed (the arrays then hold one section) it costs only address space,
+  // and a large section is read without growing the arrays by copies.
+  out.nodes.reserve(n / 4 + 16);
+  out.child_ids.reserve(n / 4 + 16);
 
   // A streamed element (a child of a root) goes to the sink instead of `pending`.
   auto streamed = [&] { return sink != nullptr && stack.size() == 1; };
