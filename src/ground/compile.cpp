@@ -171,36 +171,36 @@ class Compiler {
 
   std::uint32_t new_var(Scope& scope, const syntax::TypedName& t) {
     const auto slot = static_cast<std::uint32_t>(scope.vars->size());
-    scope.vars->push_back({std::string(t.name.text), symbols_.resolve(t), domain_of(symbols_.resolve(t))});
-    scope.names.emplace_back(t.name.key, slot);
+    scope.vars->push_back({std::string(t.name.text()), symbols_.resolve(t), domain_of(symbols_.resolve(t))});
+    scope.names.emplace_back(t.name.key(), slot);
     return slot;
   }
 
   bool term(const syntax::Term& t, const Scope& scope, Term& out) {
     switch (t.kind) {
       case syntax::Term::Kind::kVariable:
-        if (auto slot = scope.find(t.name.key)) {
+        if (auto slot = scope.find(t.name.key())) {
           out = {*slot, true};
           return true;
         }
         error(DiagId::GroundUnresolved, t.range,
-              fmt::format("'{}' is not a parameter or quantified variable here", t.name.text));
+              fmt::format("'{}' is not a parameter or quantified variable here", t.name.text()));
         return false;
       case syntax::Term::Kind::kName:
-        if (!symbols_.find_constant(t.name.key)) {
+        if (!symbols_.find_constant(t.name.key())) {
           error(DiagId::GroundUnresolved, t.range,
                 fmt::format("'{}' is not a constant of the domain; a domain can name only its "
                             ":constants, not the objects of a problem",
-                            t.name.text));
+                            t.name.text()));
           return false;
         }
-        if (auto o = task_.find_object(t.name.text)) {
+        if (auto o = task_.find_object(t.name.text())) {
           out = {*o, false};
           return true;
         }
         error(DiagId::GroundUnresolved, t.range,
               fmt::format("'{}' is neither a constant of the domain nor an object of the world",
-                          t.name.text));
+                          t.name.text()));
         return false;
       case syntax::Term::Kind::kNumber:
       case syntax::Term::Kind::kFunction:
@@ -311,13 +311,13 @@ class Compiler {
         error(DiagId::UnsupportedConstruct, f.range,
               fmt::format("numeric fluents: the comparison ({} ...) cannot be grounded; mdesc "
                           "ground evaluates propositional conditions only",
-                          f.head.text));
+                          f.head.text()));
         return kNoNode;
       case FormulaKind::kTimed:
         error(DiagId::UnsupportedConstruct, f.range,
               fmt::format("durative actions: ({} ...) is a timed condition; mdesc ground grounds "
                           "instantaneous actions only",
-                          f.head.text));
+                          f.head.text()));
         return kNoNode;
       case FormulaKind::kPreference:
         error(DiagId::UnsupportedConstruct, f.range,
@@ -327,7 +327,7 @@ class Compiler {
       case FormulaKind::kWhen:
       case FormulaKind::kAssign:
         error(DiagId::GroundUnresolved, f.range,
-              fmt::format("'{}' is an effect and cannot stand in a condition", f.head.text));
+              fmt::format("'{}' is an effect and cannot stand in a condition", f.head.text()));
         return kNoNode;
     }
     return kNoNode;
@@ -336,15 +336,15 @@ class Compiler {
   NodeRef atom(const syntax::Formula& f, Scope& scope) {
     CondNode n;
     n.range = f.range;
-    auto it = task_.predicate_index.find(std::string(f.head.key));
+    auto it = task_.predicate_index.find(std::string(f.head.key()));
     if (it == task_.predicate_index.end()) {
       // A geometric gate: (reachable ?c top).
-      const auto* d = descriptor::find_descriptor(f.head.key);
+      const auto* d = descriptor::find_descriptor(f.head.key());
       if (d && d->is_gate && f.args.size() == 2 && f.args[1].kind == syntax::Term::Kind::kName) {
-        auto attr = task_.find_attribute(f.args[1].name.text);
+        auto attr = task_.find_attribute(f.args[1].name.text());
         if (!attr) {
           error(DiagId::GroundUnresolved, f.args[1].range,
-                fmt::format("the domain declares no attribute '{}'", f.args[1].name.text));
+                fmt::format("the domain declares no attribute '{}'", f.args[1].name.text()));
           return kNoNode;
         }
         Term t;
@@ -359,7 +359,7 @@ class Compiler {
         return push(n);
       }
       error(DiagId::GroundUnresolved, f.head.range,
-            fmt::format("the domain declares no predicate '{}'", f.head.text));
+            fmt::format("the domain declares no predicate '{}'", f.head.text()));
       return kNoNode;
     }
     const Predicate& p = task_.predicates[it->second];
@@ -395,16 +395,16 @@ class Compiler {
           }
           a = f.children[0];
         }
-        auto it = task_.predicate_index.find(std::string(a->head.key));
+        auto it = task_.predicate_index.find(std::string(a->head.key()));
         if (it == task_.predicate_index.end() ||
             task_.predicates[it->second].arity != a->args.size()) {
           error(DiagId::GroundUnresolved, a->range,
-                fmt::format("'{}' is no predicate of this arity", a->head.text));
+                fmt::format("'{}' is no predicate of this arity", a->head.text()));
           return kNoNode;
         }
         if (task_.predicates[it->second].derived) {
           error(DiagId::GroundUnresolved, a->range,
-                fmt::format("'{}' is derived; effects cannot change it", a->head.text));
+                fmt::format("'{}' is derived; effects cannot change it", a->head.text()));
           return kNoNode;
         }
         n.kind = f.kind == FormulaKind::kNot ? EffKind::kDelete : EffKind::kAdd;
@@ -464,9 +464,9 @@ class Compiler {
       }
       case FormulaKind::kAssign: {
         // Action costs: (increase (total-cost) N) changes no fact; grounding ignores it.
-        const bool cost = f.head.key == "increase" && !f.args.empty() &&
+        const bool cost = f.head.key() == "increase" && !f.args.empty() &&
                           f.args[0].kind == syntax::Term::Kind::kFunction &&
-                          f.args[0].name.key == "total-cost";
+                          f.args[0].name.key() == "total-cost";
         if (cost) {
           if (!noted_costs_) {
             task_.remarks.push_back(
@@ -478,7 +478,7 @@ class Compiler {
         error(DiagId::UnsupportedConstruct, f.range,
               fmt::format("numeric fluents: the effect ({} ...) cannot be grounded; mdesc ground "
                           "supports only (increase (total-cost) ...), which it ignores",
-                          f.head.text));
+                          f.head.text()));
         return kNoNode;
       }
       default:
@@ -496,11 +496,11 @@ class Compiler {
       error(DiagId::UnsupportedConstruct, a.name_range.valid() ? a.name_range : a.range,
             fmt::format("durative actions: '{}' is a :durative-action; mdesc ground grounds "
                         "instantaneous actions (:action) only",
-                        a.name.text));
+                        a.name.text()));
       return;
     }
     Schema s;
-    s.name = a.name.text;
+    s.name = a.name.text();
     s.range = a.range;
     Scope scope;
     scope.vars = &s.vars;
@@ -516,10 +516,10 @@ class Compiler {
       error(DiagId::UnsupportedConstruct, a.name_range,
             fmt::format("'{}' has {} parameters and quantified variables; the grounder handles "
                         "up to 64",
-                        a.name.text, s.vars.size()));
+                        a.name.text(), s.vars.size()));
       return;
     }
-    const std::string key(a.name.key);
+    const std::string key(a.name.key());
     if (task_.schema_index.count(key)) return;  // duplicate action: sema reports it
     task_.schema_index.emplace(key, static_cast<SchemaId>(task_.schemas.size()));
     task_.schemas.push_back(std::move(s));
@@ -528,7 +528,7 @@ class Compiler {
   void derived(const syntax::DerivedDecl& d) {
     DerivedRule r;
     r.range = d.range;
-    auto it = task_.predicate_index.find(std::string(d.head.name.key));
+    auto it = task_.predicate_index.find(std::string(d.head.name.key()));
     if (it == task_.predicate_index.end()) return;
     r.head = it->second;
     Scope scope;

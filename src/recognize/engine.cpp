@@ -33,11 +33,11 @@ MotionModel MotionModel::build(const syntax::Domain& domain, const ground::Task&
   m.schemas_.resize(task.schemas.size());
   for (const auto& action : domain.actions) {
     if (!action.motion) continue;
-    auto schema = task.find_schema(action.name.text);
+    auto schema = task.find_schema(action.name.text());
     if (!schema) continue;
     auto& out = m.schemas_[*schema];
     for (const auto& call : action.motion->calls) {
-      const auto* d = descriptor::find_descriptor(call.descriptor.text);
+      const auto* d = descriptor::find_descriptor(call.descriptor.text());
       if (!d || call.args.size() != static_cast<std::size_t>(descriptor::arity(*d))) continue;
       const auto& obj = call.args[0];
       const auto& attr = call.args[1];
@@ -46,8 +46,8 @@ MotionModel MotionModel::build(const syntax::Domain& domain, const ground::Task&
         continue;
       std::optional<std::uint32_t> param;
       for (std::uint32_t k = 0; k < action.params.size(); ++k)
-        if (action.params[k].name.key == obj.name.key) param = k;
-      auto attribute = task.find_attribute(attr.name.key);
+        if (action.params[k].name.key() == obj.name.key()) param = k;
+      auto attribute = task.find_attribute(attr.name.key());
       if (!param || !attribute) continue;
       SchemaCall sc;
       sc.id = d->id;

@@ -27,7 +27,7 @@ void Checker::push_variables(std::span<const syntax::TypedName> vars, std::strin
   auto types =
       resolve_typed_list(t_, vars, &diags_, &suggest_, DiagId::DuplicateParameter, {what, owner});
   for (std::size_t i = 0; i < vars.size(); ++i)
-    scope_.push_back(Binding{vars[i].name.key, &vars[i], std::move(types[i]), -1});
+    scope_.push_back(Binding{vars[i].name.key(), &vars[i], std::move(types[i]), -1});
 }
 
 const Binding* Checker::lookup(std::string_view key) const {
@@ -37,8 +37,8 @@ const Binding* Checker::lookup(std::string_view key) const {
 }
 
 std::string Checker::owner() const {
-  if (action_.action) return fmt::format("action '{}'", action_.action->name.text);
-  if (derived_) return fmt::format("derived predicate '{}'", derived_->head.name.text);
+  if (action_.action) return fmt::format("action '{}'", action_.action->name.text());
+  if (derived_) return fmt::format("derived predicate '{}'", derived_->head.name.text());
   return "the goal";
 }
 
@@ -46,11 +46,11 @@ void Checker::note_scope(diag::Diagnostic& d) const {
   if (action_.action) {
     const auto& a = *action_.action;
     d.note(a.params.empty()
-               ? fmt::format("action '{}' has no parameters", a.name.text)
-               : fmt::format("parameters of '{}' are {}", a.name.text, list_names(a.params)),
+               ? fmt::format("action '{}' has no parameters", a.name.text())
+               : fmt::format("parameters of '{}' are {}", a.name.text(), list_names(a.params)),
            a.params_range);
   } else if (derived_) {
-    d.note(fmt::format("variables of '{}' are {}", derived_->head.name.text,
+    d.note(fmt::format("variables of '{}' are {}", derived_->head.name.text(),
                        list_names(derived_->head.params)),
            derived_->head.range);
   }
@@ -109,7 +109,7 @@ void Checker::flush_requirements(bool domain_fixits) {
       d.note(fmt::format("add '{}' to the domain's (:requirements ...)", requirement_flag(f)));
     } else {
       d.note(fmt::format("add '{}' to the (:requirements ...) of domain '{}'", requirement_flag(f),
-                         d_.name.text));
+                         d_.name.text()));
     }
   }
   missing_order_.clear();
@@ -143,7 +143,7 @@ void Checker::check_declarations() {
   for (const auto& p : d_.predicates) need_typing_for(p.params);
   for (const auto& f : d_.functions) {
     need_typing_for(f.params);
-    need(f.name.key == "total-cost" && f.params.empty() ? Feature::kActionCosts
+    need(f.name.key() == "total-cost" && f.params.empty() ? Feature::kActionCosts
                                                         : Feature::kNumericFluents,
          f.name.range);
   }
@@ -156,23 +156,23 @@ void Checker::check_declarations() {
     scope_.clear();
     push_variables(dd.head.params, who, "parameter");
     need_typing_for(dd.head.params);
-    if (const SignatureInfo* sig = t_.find_predicate(dd.head.name.key)) {
+    if (const SignatureInfo* sig = t_.find_predicate(dd.head.name.key())) {
       predicate_used_[t_.predicate_index(sig)] = 1;
       if (sig->params.size() != dd.head.params.size())
         diags_
             .report(DiagId::WrongArity, dd.head.name.range,
                     fmt::format("derived predicate '{}' has {} parameters here but {} in "
                                 ":predicates",
-                                dd.head.name.text, dd.head.params.size(), sig->params.size()))
-            .note(fmt::format("'{}' is declared here with {}", sig->name->text,
+                                dd.head.name.text(), dd.head.params.size(), sig->params.size()))
+            .note(fmt::format("'{}' is declared here with {}", sig->name->text(),
                               plural(sig->params.size(), "parameter")),
                   sig->name->range);
     } else {
       diags_
           .report(DiagId::UndeclaredPredicate, dd.head.name.range,
                   fmt::format("derived predicate '{}' is not declared in :predicates{}",
-                              dd.head.name.text,
-                              suggest_.did_you_mean(dd.head.name.key, NameKind::kPredicate)))
+                              dd.head.name.text(),
+                              suggest_.did_you_mean(dd.head.name.key(), NameKind::kPredicate)))
           .note("declare it in (:predicates ...) like any other predicate");
     }
     if (dd.body) check_formula(*dd.body, Place::kDerivedBody);

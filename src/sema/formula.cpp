@@ -48,7 +48,7 @@ std::string plural(std::size_t n, std::string_view word) {
 
 void Checker::mark_uses(const Formula& f) {
   if (f.kind == FormulaKind::kAtom)
-    if (const SignatureInfo* sig = t_.find_predicate(f.head.key))
+    if (const SignatureInfo* sig = t_.find_predicate(f.head.key()))
       predicate_used_[t_.predicate_index(sig)] = 1;
   for (const Term& t : f.args) mark_nested_uses(t);
   for (const auto& c : f.children) mark_uses(*c);
@@ -122,7 +122,7 @@ void Checker::check_formula(const Formula& f, Place place) {
       if (f.children.size() > 1) check_formula(*f.children[1], Place::kEffect);
       return;
     case FormulaKind::kCompare:
-      if (!condition) return not_allowed(f, fmt::format("'{}' (a comparison)", f.head.text), place);
+      if (!condition) return not_allowed(f, fmt::format("'{}' (a comparison)", f.head.text()), place);
       need(Feature::kNumericFluents, f.head.range.valid() ? f.head.range : f.range);
       for (const Term& t : f.args) check_numeric(t);
       return;
@@ -132,14 +132,14 @@ void Checker::check_formula(const Formula& f, Place place) {
       return;
     case FormulaKind::kAssign: {
       if (condition)
-        return not_allowed(f, fmt::format("'{}' (a numeric effect)", f.head.text), place);
+        return not_allowed(f, fmt::format("'{}' (a numeric effect)", f.head.text()), place);
       // (increase (total-cost) N) is all that :action-costs allows.
-      const bool cost = f.head.key == "increase" && !f.args.empty() &&
+      const bool cost = f.head.key() == "increase" && !f.args.empty() &&
                         f.args[0].kind == Term::Kind::kFunction &&
-                        f.args[0].name.key == "total-cost" && f.args[0].args.empty();
+                        f.args[0].name.key() == "total-cost" && f.args[0].args.empty();
       // An undeclared target is its own diagnostic; which requirement it needs is moot.
       const bool known_target = !f.args.empty() && f.args[0].kind == Term::Kind::kFunction &&
-                                t_.find_function(f.args[0].name.key);
+                                t_.find_function(f.args[0].name.key());
       if (known_target)
         need(cost ? Feature::kActionCosts : Feature::kNumericFluents,
              f.head.range.valid() ? f.head.range : f.range);
@@ -150,10 +150,10 @@ void Checker::check_formula(const Formula& f, Place place) {
 }
 
 void Checker::check_atom(const Formula& f, Place place) {
-  const SignatureInfo* sig = t_.find_predicate(f.head.key);
+  const SignatureInfo* sig = t_.find_predicate(f.head.key());
   if (!sig) {
     // Geometric predicates: a descriptor used as a condition (`(reachable ?c top)`).
-    if (const auto* d = find_descriptor(f.head.key)) {
+    if (const auto* d = find_descriptor(f.head.key())) {
       if (d->is_gate && is_condition(place) && action_.action) {
         check_geometric_precondition(f);
       } else {
@@ -169,13 +169,13 @@ void Checker::check_atom(const Formula& f, Place place) {
       return;
     }
     auto& d = diags_.report(DiagId::UndeclaredPredicate, f.head.range,
-                            fmt::format("undeclared predicate '{}'{}", f.head.text,
-                                        suggest_.did_you_mean(f.head.key, NameKind::kPredicate)));
-    if (t_.find_type(f.head.key) && f.args.size() == 1)
+                            fmt::format("undeclared predicate '{}'{}", f.head.text(),
+                                        suggest_.did_you_mean(f.head.key(), NameKind::kPredicate)));
+    if (t_.find_type(f.head.key()) && f.args.size() == 1)
       d.note(
           fmt::format("'{}' is a type; to require it, type the parameter ('?x - {}') or "
                       "declare the predicate ({} ?x) in (:predicates ...)",
-                      f.head.text, f.head.key, f.head.key));
+                      f.head.text(), f.head.key(), f.head.key()));
     else if (t_.predicates().empty())
       d.note("the domain declares no predicates; declare them in (:predicates ...)");
     // The arguments may hold mistakes of their own (an undeclared ?variable).
@@ -186,7 +186,7 @@ void Checker::check_atom(const Formula& f, Place place) {
   if (place == Place::kEffect && sig->derived) {
     diags_
         .report(DiagId::DerivedInEffect, f.head.range,
-                fmt::format("'{}' is a derived predicate: actions cannot change it", f.head.text))
+                fmt::format("'{}' is a derived predicate: actions cannot change it", f.head.text()))
         .note("its value follows from its (:derived ...) rule", sig->name->range);
   }
   check_atom_arguments(f, *sig, "predicate");
@@ -204,11 +204,11 @@ void Checker::check_atom_arguments(const Formula& f, const SignatureInfo& sig,
   if (f.args.size() != sig.params.size()) {
     for (const Term& t : f.args) check_term(t);
     auto& d = diags_.report(DiagId::WrongArity, f.range,
-                            fmt::format("{} '{}' takes {}, but {} given", what, f.head.text,
+                            fmt::format("{} '{}' takes {}, but {} given", what, f.head.text(),
                                         plural(sig.params.size(), "argument"),
                                         f.args.size() == 1 ? std::string("1 is")
                                                            : fmt::format("{} are", f.args.size())));
-    d.note(fmt::format("'{}' is declared here with {}", sig.name->text,
+    d.note(fmt::format("'{}' is declared here with {}", sig.name->text(),
                        plural(sig.params.size(), "parameter")),
            sig.range);
     return;
@@ -222,16 +222,16 @@ void Checker::check_atom_arguments(const Formula& f, const SignatureInfo& sig,
     auto& d =
         diags_.report(DiagId::TypeMismatch, arg.range,
                       fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1,
-                                  f.head.text, a_type(expected), arg.name.text, a_type(*actual)));
-    d.note(fmt::format("parameter {} of '{}' is declared here", sig.params[i].name.text,
-                       sig.name->text),
+                                  f.head.text(), a_type(expected), arg.name.text(), a_type(*actual)));
+    d.note(fmt::format("parameter {} of '{}' is declared here", sig.params[i].name.text(),
+                       sig.name->text()),
            sig.params[i].type_range.valid() ? sig.params[i].type_range : sig.params[i].name.range);
   }
 }
 
 void Checker::mark_nested_uses(const Term& t) {
   if (t.kind == Term::Kind::kVariable) {
-    if (const Binding* b = lookup(t.name.key); b && b->param >= 0)
+    if (const Binding* b = lookup(t.name.key()); b && b->param >= 0)
       action_.used[static_cast<std::size_t>(b->param)] = 1;
   }
   for (const Term& u : t.args) mark_nested_uses(u);
@@ -240,41 +240,41 @@ void Checker::mark_nested_uses(const Term& t) {
 const TypeSet* Checker::check_term(const Term& t) {
   switch (t.kind) {
     case Term::Kind::kVariable: {
-      const Binding* b = lookup(t.name.key);
+      const Binding* b = lookup(t.name.key());
       if (!b) {
         std::vector<std::string_view> names;
         for (const auto& s : scope_) names.push_back(s.key);
-        const bool wildcard = t.name.key.size() > 1 && t.name.key[1] == '_';
+        const bool wildcard = t.name.key().size() > 1 && t.name.key()[1] == '_';
         std::string message = action_.action ? fmt::format("'{}' is not a parameter of action '{}'",
-                                                           t.name.text, action_.action->name.text)
+                                                           t.name.text(), action_.action->name.text())
                               : derived_
                                   ? fmt::format("'{}' is not a variable of derived predicate '{}'",
-                                                t.name.text, derived_->head.name.text)
-                                  : fmt::format("'{}' is not bound by a quantifier", t.name.text);
-        if (!wildcard) message += suggest_.did_you_mean_variable(t.name.key, names);
+                                                t.name.text(), derived_->head.name.text())
+                                  : fmt::format("'{}' is not bound by a quantifier", t.name.text());
+        if (!wildcard) message += suggest_.did_you_mean_variable(t.name.key(), names);
         auto& d = diags_.report(DiagId::UndeclaredVariable, t.range, std::move(message));
         note_scope(d);
         if (wildcard)
           d.note(
               fmt::format("PDDL has no wildcard variables; to mean 'some object', quantify "
                           "it: (exists ({}) ...)",
-                          t.name.text));
+                          t.name.text()));
         return nullptr;
       }
       if (b->param >= 0) action_.used[static_cast<std::size_t>(b->param)] = 1;
       return &b->types;
     }
     case Term::Kind::kName: {
-      if (looks_numeric(t.name.text)) {
+      if (looks_numeric(t.name.text())) {
         diags_.report(DiagId::NotAllowedHere, t.range,
                       "a number cannot be an argument of a predicate; arguments are ?variables "
                       "or objects");
         return nullptr;
       }
       if (problem_) {
-        if (auto it = objects_.find(t.name.key); it != objects_.end()) return &it->second;
+        if (auto it = objects_.find(t.name.key()); it != objects_.end()) return &it->second;
       }
-      if (const ConstantInfo* c = t_.find_constant(t.name.key)) return &c->types;
+      if (const ConstantInfo* c = t_.find_constant(t.name.key())) return &c->types;
       if (object_names_.empty()) {
         // Constants in declaration order, then the problem's objects sorted (deterministic).
         object_names_ = t_.constant_names();
@@ -283,11 +283,11 @@ const TypeSet* Checker::check_term(const Term& t) {
         std::sort(object_names_.begin() + static_cast<std::ptrdiff_t>(first_object),
                   object_names_.end());
       }
-      const std::string hint = suggest_.did_you_mean(t.name.key, object_names_);
+      const std::string hint = suggest_.did_you_mean(t.name.key(), object_names_);
       auto& d =
           diags_.report(DiagId::UndeclaredObject, t.range,
-                        problem_ ? fmt::format("unknown object '{}'{}", t.name.text, hint)
-                                 : fmt::format("undeclared constant '{}'{}", t.name.text, hint));
+                        problem_ ? fmt::format("unknown object '{}'{}", t.name.text(), hint)
+                                 : fmt::format("undeclared constant '{}'{}", t.name.text(), hint));
       d.note(problem_
                  ? "declare it in the problem's (:objects ...) or the domain's (:constants ...)"
                  : "an object named in a domain must be declared in (:constants ...)");
@@ -313,7 +313,7 @@ void Checker::check_numeric(const Term& t) {
     case Term::Kind::kNumber:
       return;
     case Term::Kind::kFunction:
-      if (is_arithmetic(t.name.key)) {
+      if (is_arithmetic(t.name.key())) {
         for (const Term& u : t.args) check_numeric(u);
         return;
       }
@@ -325,7 +325,7 @@ void Checker::check_numeric(const Term& t) {
       return;
     case Term::Kind::kName:
       // A 0-ary function written without parentheses is a common slip, but still a name.
-      if (t_.find_function(t.name.key)) return;
+      if (t_.find_function(t.name.key())) return;
       check_term(t);
       return;
     case Term::Kind::kNested:
@@ -335,12 +335,12 @@ void Checker::check_numeric(const Term& t) {
 }
 
 void Checker::check_function_term(const Term& t) {
-  const SignatureInfo* sig = t_.find_function(t.name.key);
+  const SignatureInfo* sig = t_.find_function(t.name.key());
   if (!sig) {
     auto& d =
         diags_.report(DiagId::UndeclaredFunction, t.name.range.valid() ? t.name.range : t.range,
-                      fmt::format("undeclared function '{}'{}", t.name.text,
-                                  suggest_.did_you_mean(t.name.key, NameKind::kFunction)));
+                      fmt::format("undeclared function '{}'{}", t.name.text(),
+                                  suggest_.did_you_mean(t.name.key(), NameKind::kFunction)));
     if (suggest_.names(NameKind::kFunction).empty())
       d.note("declare it in (:functions ...), e.g. (:functions (total-cost) - number)");
     for (const Term& u : t.args) check_term(u);
@@ -350,11 +350,11 @@ void Checker::check_function_term(const Term& t) {
     for (const Term& u : t.args) check_term(u);
     diags_
         .report(DiagId::WrongArity, t.range,
-                fmt::format("function '{}' takes {}, but {} given", t.name.text,
+                fmt::format("function '{}' takes {}, but {} given", t.name.text(),
                             plural(sig->params.size(), "argument"),
                             t.args.size() == 1 ? std::string("1 is")
                                                : fmt::format("{} are", t.args.size())))
-        .note(fmt::format("'{}' is declared here with {}", sig->name->text,
+        .note(fmt::format("'{}' is declared here with {}", sig->name->text(),
                           plural(sig->params.size(), "parameter")),
               sig->range);
     return;
@@ -365,8 +365,8 @@ void Checker::check_function_term(const Term& t) {
     if (!actual) continue;
     if (argument_fits(arg, *actual, sig->param_types[i])) continue;
     diags_.report(DiagId::TypeMismatch, arg.range,
-                  fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, t.name.text,
-                              a_type(sig->param_types[i]), arg.name.text, a_type(*actual)));
+                  fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, t.name.text(),
+                              a_type(sig->param_types[i]), arg.name.text(), a_type(*actual)));
   }
 }
 

@@ -22,18 +22,18 @@ bool plain_literal(const Formula& f) {
 
 bool same_atom(const Formula& a, const Formula& b) {
   if (a.kind != b.kind || a.args.size() != b.args.size()) return false;
-  if (a.kind == FormulaKind::kAtom && a.head.key != b.head.key) return false;
+  if (a.kind == FormulaKind::kAtom && a.head.key() != b.head.key()) return false;
   for (std::size_t i = 0; i < a.args.size(); ++i)
-    if (a.args[i].name.key != b.args[i].name.key) return false;
+    if (a.args[i].name.key() != b.args[i].name.key()) return false;
   return true;
 }
 
 /// "on ?o ?s", for messages.
 std::string atom_text(const Formula& f) {
-  std::string s(f.kind == FormulaKind::kEquals ? std::string_view("=") : f.head.key);
+  std::string s(f.kind == FormulaKind::kEquals ? std::string_view("=") : f.head.key());
   for (const auto& t : f.args) {
     s += ' ';
-    s += t.name.key;
+    s += t.name.key();
   }
   return s;
 }
@@ -83,11 +83,11 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
     // A parameter named twice is already an error; uses go to the later one.
     bool repeated = false;
     for (std::size_t j = 0; j < a.params.size(); ++j)
-      repeated = repeated || (j != i && a.params[j].name.key == a.params[i].name.key);
+      repeated = repeated || (j != i && a.params[j].name.key() == a.params[i].name.key());
     if (repeated) continue;
     diags_.report(DiagId::UnusedParameter, a.params[i].name.range,
-                  fmt::format("parameter '{}' of action '{}' is never used", a.params[i].name.text,
-                              a.name.text));
+                  fmt::format("parameter '{}' of action '{}' is never used", a.params[i].name.text(),
+                              a.name.text()));
   }
   // An atom and its negation in one conjunction: reported at the negation.
   const auto report_pairs = [&](const Formula& root, DiagId id, auto message, const char* note) {
@@ -103,14 +103,14 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
           return fmt::format(
               "the precondition of '{}' requires both '{}' and its negation: the "
               "action can never apply",
-              a.name.text, atom);
+              a.name.text(), atom);
         },
         "the positive literal is here");
   if (is_empty_effect(a.effect)) {
     diags_
         .report(DiagId::ActionWithoutEffect, a.name.range,
-                a.effect ? fmt::format("action '{}' has an empty :effect", a.name.text)
-                         : fmt::format("action '{}' has no :effect", a.name.text))
+                a.effect ? fmt::format("action '{}' has an empty :effect", a.name.text())
+                         : fmt::format("action '{}' has no :effect", a.name.text()))
         .note(
             "an action that changes nothing leaves the state as it was; executing it cannot "
             "make progress");
@@ -119,7 +119,7 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
         *a.effect, DiagId::AddDeleteSameAtom,
         [&](const std::string& atom) {
           return fmt::format("the effect of '{}' both adds and deletes '{}'; the add wins",
-                             a.name.text, atom);
+                             a.name.text(), atom);
         },
         "added here");
   }
@@ -130,14 +130,14 @@ void Checker::check_unused_declarations() {
   for (std::size_t i = 0; i < preds.size(); ++i) {
     if (predicate_used_[i]) continue;
     diags_.report(DiagId::UnusedPredicate, preds[i].name->range,
-                  fmt::format("predicate '{}' is declared but never used", preds[i].name->text));
+                  fmt::format("predicate '{}' is declared but never used", preds[i].name->text()));
   }
   const auto attrs = t_.attributes();
   for (std::size_t i = 0; i < attrs.size(); ++i) {
     if (attribute_used_[i]) continue;
     diags_.report(DiagId::UnusedAttribute, attrs[i].decl->name.range,
                   fmt::format("attribute '{}' is declared but no :motion call uses it",
-                              attrs[i].decl->name.text));
+                              attrs[i].decl->name.text()));
   }
 }
 

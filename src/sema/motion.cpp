@@ -53,10 +53,10 @@ std::string describe_attributes(const std::vector<const AttributeInfo*>& attrs) 
   std::string s;
   std::vector<std::string_view> listed;
   for (const AttributeInfo* a : attrs) {
-    if (std::find(listed.begin(), listed.end(), a->decl->name.key) != listed.end()) continue;
-    listed.push_back(a->decl->name.key);
+    if (std::find(listed.begin(), listed.end(), a->decl->name.key()) != listed.end()) continue;
+    listed.push_back(a->decl->name.key());
     if (!s.empty()) s += ", ";
-    s += fmt::format("{} ({})", a->decl->name.text, kind_of(*a));
+    s += fmt::format("{} ({})", a->decl->name.text(), kind_of(*a));
   }
   return s;
 }
@@ -89,11 +89,11 @@ void Checker::infer_parameter_types(const Formula* precondition) {
     if (f->kind != FormulaKind::kAtom || f->args.size() != 1 ||
         f->args[0].kind != syntax::Term::Kind::kVariable)
       continue;
-    auto type = t_.find_type(f->head.key);
+    auto type = t_.find_type(f->head.key());
     if (!type) continue;
     const auto& params = action_.action->params;
     for (std::size_t i = 0; i < params.size(); ++i)
-      if (params[i].name.key == f->args[0].name.key) inferred_[i].push_back(*type);
+      if (params[i].name.key() == f->args[0].name.key()) inferred_[i].push_back(*type);
   }
 }
 
@@ -161,7 +161,7 @@ void Checker::check_geometric_precondition(const Formula& f) {
 
 void Checker::check_call(const CallView& call) {
   const syntax::Name& name = *call.descriptor;
-  const DescriptorInfo* d = find_descriptor(name.key);
+  const DescriptorInfo* d = find_descriptor(name.key());
   if (!d) {
     std::vector<std::string_view> names;
     std::string all;
@@ -173,17 +173,17 @@ void Checker::check_call(const CallView& call) {
     // Its arguments still name parameters and attributes: they are not unused.
     for (const CallArg& a : call.args) {
       if (a.kind == MotionArg::Kind::kVariable) {
-        if (const Binding* b = lookup(a.name->key); b && b->param >= 0)
+        if (const Binding* b = lookup(a.name->key()); b && b->param >= 0)
           action_.used[static_cast<std::size_t>(b->param)] = 1;
       } else if (a.kind == MotionArg::Kind::kName) {
-        for (const AttributeInfo* attr : t_.attributes_named(a.name->key))
+        for (const AttributeInfo* attr : t_.attributes_named(a.name->key()))
           attribute_used_[t_.attribute_index(attr)] = 1;
       }
     }
     diags_
         .report(DiagId::UnknownDescriptor, name.range,
-                fmt::format("unknown motion descriptor '{}'{}", name.text,
-                            suggest_.did_you_mean(name.key, names)))
+                fmt::format("unknown motion descriptor '{}'{}", name.text(),
+                            suggest_.did_you_mean(name.key(), names)))
         .note(fmt::format("the descriptors are {}", all));
     return;
   }
@@ -195,15 +195,15 @@ void Checker::check_call(const CallView& call) {
   if (!args.empty()) {
     const CallArg& a = args[0];
     if (a.kind == MotionArg::Kind::kVariable) {
-      object = lookup(a.name->key);
+      object = lookup(a.name->key());
       if (!object || object->param < 0) {
         object = nullptr;
         std::vector<std::string_view> names;
-        for (const auto& p : action_.action->params) names.push_back(p.name.key);
+        for (const auto& p : action_.action->params) names.push_back(p.name.key());
         auto& diag = diags_.report(DiagId::UndeclaredVariable, a.range,
                                    fmt::format("'{}' is not a parameter of action '{}'{}",
-                                               a.name->text, action_.action->name.text,
-                                               suggest_.did_you_mean_variable(a.name->key, names)));
+                                               a.name->text(), action_.action->name.text(),
+                                               suggest_.did_you_mean_variable(a.name->key(), names)));
         note_scope(diag);
       } else {
         action_.used[static_cast<std::size_t>(object->param)] = 1;
@@ -213,8 +213,8 @@ void Checker::check_call(const CallView& call) {
           DiagId::DescriptorObjectNotParameter, a.range,
           fmt::format(
               "the first argument of '{}' must be a parameter of action '{}', not '{}'", d->name,
-              action_.action->name.text,
-              a.kind == MotionArg::Kind::kNumber ? fmt::format("{}", a.number) : a.name->text));
+              action_.action->name.text(),
+              a.kind == MotionArg::Kind::kNumber ? fmt::format("{}", a.number) : a.name->text()));
       note_scope(diag);
       diag.note(fmt::format("a call is written {}", shape(*d)));
     }
@@ -236,7 +236,7 @@ void Checker::check_call(const CallView& call) {
       return;
     }
     const std::string who =
-        args.empty() ? std::string("an object") : fmt::format("'{}'", args[0].name->text);
+        args.empty() ? std::string("an object") : fmt::format("'{}'", args[0].name->text());
     auto& diag = diags_.report(
         DiagId::MissingDescriptorArgument, args.empty() ? call.range : name.range,
         args.empty() ? fmt::format("'{}' needs an object and one of its attributes", d->name)
@@ -250,12 +250,12 @@ void Checker::check_call(const CallView& call) {
         std::vector<const AttributeInfo*> fitting;
         for (const AttributeInfo* attr : all)
           if (attr->kind && descriptor::accepts(*d, *attr->kind)) fitting.push_back(attr);
-        diag.note(fmt::format("{} ({}) has {}", args[0].name->text, t_.describe(*types),
+        diag.note(fmt::format("{} ({}) has {}", args[0].name->text(), t_.describe(*types),
                               describe_attributes(all)));
         // Exactly one attribute fits: it is the only way to complete the call.
         if (fitting.size() == 1 && !d->takes_number) {
           diag.fixit(SourceRange{where.file, where.end, where.end},
-                     fmt::format(" {}", fitting[0]->decl->name.text));
+                     fmt::format(" {}", fitting[0]->decl->name.text()));
           attribute_used_[t_.attribute_index(fitting[0])] = 1;
         }
       }
@@ -277,7 +277,7 @@ void Checker::check_call(const CallView& call) {
       diags_
           .report(DiagId::BadNumberArgument, n.range,
                   fmt::format("the third argument of '{}' is {} (a number), not '{}'", d->name,
-                              d->number_name, n.name->text))
+                              d->number_name, n.name->text()))
           .note(fmt::format("a call is written {}", shape(*d)));
     } else if (!(n.number >= 0 && n.number <= 180)) {
       diags_.report(DiagId::BadNumberArgument, n.range,
@@ -293,7 +293,7 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
   if (object) types = parameter_types_for_attributes(object->param);
   // Only diagnostics need these; computing them for every call would make lint quadratic.
   const auto object_text = [&] {
-    return object ? fmt::format("{} ({})", object_arg.name->text,
+    return object ? fmt::format("{} ({})", object_arg.name->text(),
                                 types ? t_.describe(*types) : std::string("untyped"))
                   : std::string();
   };
@@ -310,32 +310,32 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
     return;
   }
   if (a.kind == MotionArg::Kind::kVariable) {
-    const Binding* b = lookup(a.name->key);
+    const Binding* b = lookup(a.name->key());
     const bool is_param = b && b->param >= 0;
     auto& diag = diags_.report(
         DiagId::VariableAsAttribute, a.range,
         is_param ? fmt::format("'{}' is a parameter, but the second argument of '{}' must be an "
                                "attribute of {}",
-                               a.name->text, d.name,
-                               object ? object_arg.name->text : std::string("the object"))
-                 : fmt::format("'{}' is not a parameter of action '{}'", a.name->text,
-                               action_.action->name.text));
+                               a.name->text(), d.name,
+                               object ? object_arg.name->text() : std::string("the object"))
+                 : fmt::format("'{}' is not a parameter of action '{}'", a.name->text(),
+                               action_.action->name.text()));
     if (is_param) action_.used[static_cast<std::size_t>(b->param)] = 1;
     diag.note(fmt::format("{}; {} takes an object and one of its attributes",
                           action_.action->params.empty()
                               ? std::string("the action has no parameters")
-                              : fmt::format("parameters of '{}' are {}", action_.action->name.text,
+                              : fmt::format("parameters of '{}' are {}", action_.action->name.text(),
                                             list_names(action_.action->params)),
                           d.name));
     // `?frame` where the object has an attribute `frame` of a kind that fits: drop the '?'.
-    const std::string_view bare = std::string_view(a.name->key).substr(1);
+    const std::string_view bare = std::string_view(a.name->key()).substr(1);
     const auto attrs = available();
     for (const AttributeInfo* attr : attrs) {
-      if (attr->decl->name.key != bare) continue;
+      if (attr->decl->name.key() != bare) continue;
       if (attr->kind && descriptor::accepts(d, *attr->kind)) {
-        diag.note(fmt::format("did you mean the attribute '{}' of {}?", attr->decl->name.text,
-                              object_arg.name->text));
-        diag.fixit(a.range, std::string(attr->decl->name.text));
+        diag.note(fmt::format("did you mean the attribute '{}' of {}?", attr->decl->name.text(),
+                              object_arg.name->text()));
+        diag.fixit(a.range, std::string(attr->decl->name.text()));
         attribute_used_[t_.attribute_index(attr)] = 1;
       }
       return;
@@ -345,17 +345,17 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
   }
 
   // An attribute name.
-  const auto named = t_.attributes_named(a.name->key);
+  const auto named = t_.attributes_named(a.name->key());
   for (const AttributeInfo* attr : named) attribute_used_[t_.attribute_index(attr)] = 1;
   if (named.empty()) {
     const auto attrs = available();
     std::vector<std::string_view> names;
     names.reserve(attrs.size());
-    for (const AttributeInfo* attr : attrs) names.push_back(attr->decl->name.key);
+    for (const AttributeInfo* attr : attrs) names.push_back(attr->decl->name.key());
     if (names.empty()) names = suggest_.names(NameKind::kAttribute);
     auto& diag = diags_.report(DiagId::UnknownAttribute, a.range,
-                               fmt::format("unknown attribute '{}'{}", a.name->text,
-                                           suggest_.did_you_mean(a.name->key, names)));
+                               fmt::format("unknown attribute '{}'{}", a.name->text(),
+                                           suggest_.did_you_mean(a.name->key(), names)));
     if (types)
       diag.note(fmt::format("{} has {}", object_text(), describe_attributes(attrs)));
     else if (t_.attributes().empty())
@@ -367,7 +367,7 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
   const AttributeInfo* found = nullptr;
   if (types) {
     for (TypeId t : *types)
-      if ((found = t_.find_attribute(a.name->key, t))) break;
+      if ((found = t_.find_attribute(a.name->key(), t))) break;
     // A declaration whose type is unknown (already reported) might be the one meant.
     for (const AttributeInfo* attr : named)
       if (!found &&
@@ -376,9 +376,9 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
     if (!found) {
       auto& diag =
           diags_.report(DiagId::AttributeNotForType, a.range,
-                        fmt::format("'{}' is not an attribute of {}", a.name->text, object_text()));
+                        fmt::format("'{}' is not an attribute of {}", a.name->text(), object_text()));
       diag.note(fmt::format("{} has {}", object_text(), describe_attributes(available())));
-      diag.note(fmt::format("'{}' is declared for {}", named[0]->decl->name.text,
+      diag.note(fmt::format("'{}' is declared for {}", named[0]->decl->name.text(),
                             t_.describe(named[0]->types)),
                 named[0]->decl->range);
       return;
@@ -394,9 +394,9 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
     diags_
         .report(DiagId::AttributeKindNotAccepted, a.range,
                 fmt::format("'{}' does not accept a {}: '{}' is a {}", d.name, kind_of(*found),
-                            a.name->text, kind_of(*found)))
+                            a.name->text(), kind_of(*found)))
         .note(fmt::format("'{}' accepts a {}", d.name, accepted_kinds(d)))
-        .note(fmt::format("'{}' is declared here", found->decl->name.text), found->decl->range);
+        .note(fmt::format("'{}' is declared here", found->decl->name.text()), found->decl->range);
   }
 }
 

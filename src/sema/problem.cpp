@@ -16,11 +16,11 @@ void Checker::check_problem(const syntax::Problem& problem) {
   problem_ = &problem;
   requirements_.add(problem.requirements);
 
-  if (problem.domain_name.range.valid() && problem.domain_name.key != d_.name.key) {
+  if (problem.domain_name.range.valid() && problem.domain_name.key() != d_.name.key()) {
     diags_
         .report(DiagId::DomainNameMismatch, problem.domain_name.range,
                 fmt::format("problem '{}' is for domain '{}', but is checked against domain '{}'",
-                            problem.name.text, problem.domain_name.text, d_.name.text))
+                            problem.name.text(), problem.domain_name.text(), d_.name.text()))
         .note("the domain is declared here", d_.name.range);
   }
 
@@ -28,14 +28,14 @@ void Checker::check_problem(const syntax::Problem& problem) {
                                   {"object", ""});
   for (std::size_t i = 0; i < problem.objects.size(); ++i) {
     const auto& o = problem.objects[i];
-    if (const ConstantInfo* c = t_.find_constant(o.name.key); c && options_.hygiene) {
+    if (const ConstantInfo* c = t_.find_constant(o.name.key()); c && options_.hygiene) {
       diags_
           .report(DiagId::ObjectRedeclaresConstant, o.name.range,
-                  fmt::format("object '{}' is already a constant of domain '{}'", o.name.text,
-                              d_.name.text))
+                  fmt::format("object '{}' is already a constant of domain '{}'", o.name.text(),
+                              d_.name.text()))
           .note("the constant is declared here", c->decl->name.range);
     }
-    objects_.emplace(o.name.key, std::move(types[i]));
+    objects_.emplace(o.name.key(), std::move(types[i]));
   }
 
   for (const auto& fact : problem.init) {
@@ -53,7 +53,7 @@ void Checker::check_init_fact(const Formula& f) {
       if (t.kind == Term::Kind::kVariable) {
         diags_.report(DiagId::NotAllowedHere, t.range,
                       fmt::format("an :init fact cannot hold the variable '{}'; facts name objects",
-                                  t.name.text));
+                                  t.name.text()));
         return true;
       }
     return false;
@@ -61,11 +61,11 @@ void Checker::check_init_fact(const Formula& f) {
   switch (f.kind) {
     case FormulaKind::kAtom: {
       if (variables_not_allowed(f)) return;
-      const SignatureInfo* sig = t_.find_predicate(f.head.key);
+      const SignatureInfo* sig = t_.find_predicate(f.head.key());
       if (!sig) {
         diags_.report(DiagId::UndeclaredPredicate, f.head.range,
-                      fmt::format("undeclared predicate '{}'{}", f.head.text,
-                                  suggest_.did_you_mean(f.head.key, NameKind::kPredicate)));
+                      fmt::format("undeclared predicate '{}'{}", f.head.text(),
+                                  suggest_.did_you_mean(f.head.key(), NameKind::kPredicate)));
         for (const Term& t : f.args) check_term(t);
         return;
       }
@@ -74,7 +74,7 @@ void Checker::check_init_fact(const Formula& f) {
             .report(DiagId::DerivedInEffect, f.head.range,
                     fmt::format("'{}' is a derived predicate: its value follows from its rule and "
                                 "cannot be given in :init",
-                                f.head.text))
+                                f.head.text()))
             .note("its rule is declared here", sig->name->range);
         return;
       }

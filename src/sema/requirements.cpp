@@ -33,7 +33,7 @@ std::string_view feature_description(Feature f) {
 
 void Requirements::add(std::span<const syntax::Name> flags) {
   for (const auto& name : flags) {
-    std::string_view k = name.key;
+    std::string_view k = name.key();
     for (std::size_t i = 0; i < std::size(kFeatures); ++i)
       if (k == kFeatures[i].flag) enable(static_cast<Feature>(i));
     if (k == ":adl") {

@@ -19,8 +19,8 @@ using syntax::TypedName;
 void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
                          diag::DiagnosticEngine& diags, Suggester& suggest) {
   auto& d = diags.report(DiagId::UndeclaredType, name.range,
-                         fmt::format("unknown type '{}'{}", name.text,
-                                     suggest.did_you_mean(name.key, NameKind::kType)));
+                         fmt::format("unknown type '{}'{}", name.text(),
+                                     suggest.did_you_mean(name.key(), NameKind::kType)));
   if (tables.type_count() == 1)
     d.note("the domain declares no types; declare them in (:types ...)");
 }
@@ -52,18 +52,18 @@ std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<co
       }
       const TypedName* first = nullptr;
       if (hashed) {
-        auto [at, inserted] = seen.emplace(entry.name.key, static_cast<std::uint32_t>(i));
+        auto [at, inserted] = seen.emplace(entry.name.key(), static_cast<std::uint32_t>(i));
         if (!inserted) first = &list[at];
       } else {
         for (std::size_t j = 0; j < i && !first; ++j)
-          if (list[j].name.key == entry.name.key) first = &list[j];
+          if (list[j].name.key() == entry.name.key()) first = &list[j];
       }
       if (first) {
         auto& d = diags->report(
             duplicate_id, entry.name.range,
             context.owner.empty()
-                ? fmt::format("{} '{}' is declared twice", context.what, entry.name.text)
-                : fmt::format("{} '{}' is declared twice in {}", context.what, entry.name.text,
+                ? fmt::format("{} '{}' is declared twice", context.what, entry.name.text())
+                : fmt::format("{} '{}' is declared twice in {}", context.what, entry.name.text(),
                               context.owner_text()));
         d.note("first declared here", first->name.range);
       }
@@ -78,7 +78,7 @@ std::string list_names(std::span<const TypedName> list) {
   std::string s;
   for (const auto& p : list) {
     if (!s.empty()) s += ' ';
-    s += p.name.text;
+    s += p.name.text();
   }
   return s;
 }
@@ -137,7 +137,7 @@ TypeSet DomainTables::resolve(const TypedName& typed) const {
   if (typed.types.empty()) return {kObjectType};
   TypeSet out;
   for (const auto& t : typed.types) {
-    auto id = find_type(t.key);
+    auto id = find_type(t.key());
     out.push_back(id ? *id : kUnresolvedType);
   }
   return out;
@@ -204,22 +204,22 @@ std::vector<std::string_view> DomainTables::type_names() const {
 }
 std::vector<std::string_view> DomainTables::constant_names() const {
   std::vector<std::string_view> v;
-  for (const auto& c : constants_) v.push_back(c.decl->name.key);
+  for (const auto& c : constants_) v.push_back(c.decl->name.key());
   return v;
 }
 std::vector<std::string_view> DomainTables::predicate_names() const {
   std::vector<std::string_view> v;
-  for (const auto& p : predicates_) v.push_back(p.name->key);
+  for (const auto& p : predicates_) v.push_back(p.name->key());
   return v;
 }
 std::vector<std::string_view> DomainTables::function_names() const {
   std::vector<std::string_view> v;
-  for (const auto& f : functions_) v.push_back(f.name->key);
+  for (const auto& f : functions_) v.push_back(f.name->key());
   return v;
 }
 std::vector<std::string_view> DomainTables::attribute_names() const {
   std::vector<std::string_view> v;
-  for (const auto& a : attributes_) v.push_back(a.decl->name.key);
+  for (const auto& a : attributes_) v.push_back(a.decl->name.key());
   return v;
 }
 
@@ -243,7 +243,7 @@ class DomainTables::Builder {
     declare_functions();
     declare_attributes();
     for (const auto& dd : d_.derived)
-      if (auto i = t_.predicate_index_.find(dd.head.name.key)) t_.predicates_[*i].derived = true;
+      if (auto i = t_.predicate_index_.find(dd.head.name.key())) t_.predicates_[*i].derived = true;
   }
 
  private:
@@ -251,11 +251,11 @@ class DomainTables::Builder {
     t_.types_.push_back(TypeInfo{"object", nullptr, {}, false});
     t_.type_index_.emplace("object", kObjectType);
     for (const auto& entry : d_.types) {
-      if (entry.name.key == "object") continue;  // the implicit root, sometimes listed
+      if (entry.name.key() == "object") continue;  // the implicit root, sometimes listed
       auto [id, inserted] =
-          t_.type_index_.emplace(entry.name.key, static_cast<TypeId>(t_.types_.size()));
+          t_.type_index_.emplace(entry.name.key(), static_cast<TypeId>(t_.types_.size()));
       if (inserted) {
-        t_.types_.push_back(TypeInfo{entry.name.key, &entry.name, {}, false});
+        t_.types_.push_back(TypeInfo{entry.name.key(), &entry.name, {}, false});
         entries_.emplace_back();
       }
       entries_[id - 1].push_back(&entry);
@@ -273,7 +273,7 @@ class DomainTables::Builder {
         const TypedName& entry = *entries_[i][e];
         bool adds = e == 0;
         for (const auto& p : entry.types) {
-          auto id = t_.find_type(p.key);
+          auto id = t_.find_type(p.key());
           if (!id) {
             info.unresolved_ancestry = true;
             adds = true;
@@ -281,8 +281,8 @@ class DomainTables::Builder {
               last_reported = p.range.begin;
               diags_->report(
                   DiagId::UnknownParentType, p.range,
-                  fmt::format("unknown parent type '{}' of '{}'{}", p.text, entry.name.text,
-                              suggest_.did_you_mean(p.key, NameKind::kType)));
+                  fmt::format("unknown parent type '{}' of '{}'{}", p.text(), entry.name.text(),
+                              suggest_.did_you_mean(p.key(), NameKind::kType)));
             }
             continue;
           }
@@ -294,7 +294,7 @@ class DomainTables::Builder {
         if (!adds && diags_)
           diags_
               ->report(DiagId::DuplicateType, entry.name.range,
-                       fmt::format("type '{}' is declared again with nothing new", entry.name.text))
+                       fmt::format("type '{}' is declared again with nothing new", entry.name.text()))
               .note("first declared here", entries_[i][0]->name.range);
       }
       // `object` is everyone's ancestor: as an explicit parent next to others it only slows
@@ -364,7 +364,7 @@ class DomainTables::Builder {
     const TypeInfo& last = t_.types_[stack.back().type];
     auto& d =
         diags_->report(DiagId::TypeCycle, last.decl->range,
-                       fmt::format("type '{}' is its own ancestor: {}", last.decl->text, path));
+                       fmt::format("type '{}' is its own ancestor: {}", last.decl->text(), path));
     d.note("each type must descend from 'object' without coming back to itself");
   }
 
@@ -399,7 +399,7 @@ class DomainTables::Builder {
     for (std::size_t i = 0; i < d_.constants.size(); ++i) {
       const bool inserted =
           t_.constant_index_
-              .emplace(d_.constants[i].name.key, static_cast<std::uint32_t>(t_.constants_.size()))
+              .emplace(d_.constants[i].name.key(), static_cast<std::uint32_t>(t_.constants_.size()))
               .second;
       if (inserted) t_.constants_.push_back(ConstantInfo{&d_.constants[i], std::move(types[i])});
     }
@@ -414,16 +414,16 @@ class DomainTables::Builder {
       info.params = decl.params;
       info.param_types = resolve_typed_list(t_, decl.params, diags_, &suggest_,
                                             DiagId::DuplicateParameterName,
-                                            {"parameter", what, decl.name.text});
+                                            {"parameter", what, decl.name.text()});
       info.range = decl.range;
       auto [first, inserted] =
-          index.emplace(decl.name.key, static_cast<std::uint32_t>(table.size()));
+          index.emplace(decl.name.key(), static_cast<std::uint32_t>(table.size()));
       if (inserted) {
         table.push_back(std::move(info));
       } else if (diags_) {
         diags_
             ->report(duplicate_id, decl.name.range,
-                     fmt::format("{} '{}' is declared twice", what, decl.name.text))
+                     fmt::format("{} '{}' is declared twice", what, decl.name.text()))
             .note(fmt::format("first declared here with {}", count_params(table[first])),
                   table[first].name->range);
       }
@@ -440,8 +440,8 @@ class DomainTables::Builder {
                        "function");
     if (!diags_) return;
     for (const auto& f : d_.functions) {
-      if (!f.type || f.type->key == "number") continue;
-      if (!t_.find_type(f.type->key)) report_unknown_type(t_, *f.type, *diags_, suggest_);
+      if (!f.type || f.type->key() == "number") continue;
+      if (!t_.find_type(f.type->key())) report_unknown_type(t_, *f.type, *diags_, suggest_);
     }
   }
 
@@ -454,7 +454,7 @@ class DomainTables::Builder {
       info.decl = &decl;
       auto types = resolve_typed_list(t_, decl.params, diags_, &suggest_,
                                       DiagId::DuplicateParameterName,
-                                      {"parameter", "attribute", decl.name.text});
+                                      {"parameter", "attribute", decl.name.text()});
       if (decl.params.size() == 1) {
         info.types = std::move(types[0]);
       } else {
@@ -464,19 +464,19 @@ class DomainTables::Builder {
               ->report(DiagId::MalformedAttribute, decl.range,
                        fmt::format("attribute '{}' has {} parameters; an attribute belongs to "
                                    "exactly one object",
-                                   decl.name.text, decl.params.size()))
+                                   decl.name.text(), decl.params.size()))
               .note("write it as (NAME ?x - TYPE) - KIND, e.g. (axis ?o - graspable) - line");
       }
       descriptor::AttributeKind kind{};
-      if (descriptor::parse_kind(decl.kind.key, kind)) {
+      if (descriptor::parse_kind(decl.kind.key(), kind)) {
         info.kind = kind;
       } else if (diags_) {
         const SourceRange where = decl.kind.range.valid() ? decl.kind.range : decl.range;
         auto& d = diags_->report(DiagId::UnknownAttributeKind, where,
-                                 decl.kind.text.empty()
-                                     ? fmt::format("attribute '{}' has no kind", decl.name.text)
-                                     : fmt::format("unknown attribute kind '{}'{}", decl.kind.text,
-                                                   suggest_.did_you_mean(decl.kind.key, kinds)));
+                                 decl.kind.text().empty()
+                                     ? fmt::format("attribute '{}' has no kind", decl.name.text())
+                                     : fmt::format("unknown attribute kind '{}'{}", decl.kind.text(),
+                                                   suggest_.did_you_mean(decl.kind.key(), kinds)));
         d.note("the kinds are point, line, plane and frame: (NAME ?x - TYPE) - KIND");
       }
       t_.attributes_.push_back(std::move(info));
@@ -484,7 +484,7 @@ class DomainTables::Builder {
     // Index after the vector is complete so that the pointers stay valid.
     for (const auto& a : t_.attributes_) {
       auto [group, inserted] = t_.attribute_index_.emplace(
-          a.decl->name.key, static_cast<std::uint32_t>(t_.attribute_groups_.size()));
+          a.decl->name.key(), static_cast<std::uint32_t>(t_.attribute_groups_.size()));
       if (inserted) t_.attribute_groups_.emplace_back();
       auto& same_name = t_.attribute_groups_[group];
       if (diags_) {
@@ -492,7 +492,7 @@ class DomainTables::Builder {
           if (!overlap(earlier->types, a.types)) continue;
           diags_
               ->report(DiagId::DuplicateAttribute, a.decl->name.range,
-                       fmt::format("attribute '{}' is declared twice for {}", a.decl->name.text,
+                       fmt::format("attribute '{}' is declared twice for {}", a.decl->name.text(),
                                    t_.describe(a.types)))
               .note(fmt::format("first declared here for {}", t_.describe(earlier->types)),
                     earlier->decl->name.range);
@@ -539,11 +539,11 @@ void DomainTables::index_actions(diag::DiagnosticEngine* diags) {
   const auto& actions = domain_->actions;
   for (std::size_t k = 0; k < actions.size(); ++k) {
     const auto& a = actions[k];
-    auto [first, inserted] = action_index_.emplace(a.name.key, static_cast<std::uint32_t>(k));
+    auto [first, inserted] = action_index_.emplace(a.name.key(), static_cast<std::uint32_t>(k));
     if (!inserted && diags)
       diags
           ->report(DiagId::DuplicateAction, a.name.range,
-                   fmt::format("action '{}' is declared twice", a.name.text))
+                   fmt::format("action '{}' is declared twice", a.name.text()))
           .note("first declared here", actions[first].name.range);
   }
 }

@@ -40,23 +40,25 @@ std::string_view AstArena::copy(std::string_view text) {
   return {out, text.size()};
 }
 
-// The key of `text`: `text` itself when it has no upper-case letter, else a folded copy.
-std::string_view AstArena::folded_key(std::string_view text) {
-  std::size_t first_upper = 0;
-  while (first_upper < text.size() && !(text[first_upper] >= 'A' && text[first_upper] <= 'Z'))
-    ++first_upper;
-  if (first_upper == text.size()) return text;
-  char* key = static_cast<char*>(allocate(text.size(), 1));
-  std::transform(text.begin(), text.end(), key, fold_case);
-  return {key, text.size()};
+namespace {
+bool has_upper(std::string_view text) {
+  return std::any_of(text.begin(), text.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+}
+}  // namespace
+
+// A spelling with upper-case letters: [folded key][spelling] in the arena (see Name).
+Name AstArena::make_folded(std::string_view text, SourceRange range) {
+  char* room = static_cast<char*>(allocate(2 * text.size(), 1));
+  std::transform(text.begin(), text.end(), room, fold_case);
+  std::memcpy(room + text.size(), text.data(), text.size());
+  Name name({room + text.size(), text.size()}, range);
+  name.folded_ = 1;
+  return name;
 }
 
 Name AstArena::make(std::string_view text, SourceRange range) {
-  Name name;
-  name.range = range;
-  name.text = copy(text);
-  name.key = folded_key(name.text);
-  return name;
+  if (has_upper(text)) return make_folded(text, range);
+  return Name(copy(text), range);
 }
 
 void AstArena::keep_source(std::shared_ptr<const std::string> text) {
@@ -65,11 +67,8 @@ void AstArena::keep_source(std::shared_ptr<const std::string> text) {
 }
 
 Name AstArena::make_in_source(std::string_view text, SourceRange range) {
-  Name name;
-  name.range = range;
-  name.text = text;
-  name.key = folded_key(text);
-  return name;
+  if (has_upper(text)) return make_folded(text, range);
+  return Name(text, range);
 }
 
 }  // namespace mdesc::syntax

@@ -314,9 +314,9 @@ class Parser final : public ElementSink {
   // Reports a duplicate of a once-only section; returns true when `sec` is a duplicate.
   bool check_duplicate(std::vector<Section>& seen, const Name& kw, std::uint32_t sec) {
     for (const auto& s : seen) {
-      if (s.keyword.key == kw.key) {
+      if (s.keyword.key() == kw.key()) {
         diags_.report(DiagId::DuplicateSection, kw.range,
-                      fmt::format("duplicate '{}' section", kw.text))
+                      fmt::format("duplicate '{}' section", kw.text()))
             .label(s.keyword.range, "first defined here")
             .note("merge the two into one section");
         return true;
@@ -368,42 +368,42 @@ class Parser final : public ElementSink {
     }
     auto items = kids(sec);
     Name kw = make_name(items[0]);
-    const bool repeatable = kw.key == ":action" || kw.key == ":durative-action" ||
-                            kw.key == ":derived" || kw.key == ":axiom";
-    if (observer_) observer_->section_starts(dom, kw.key);
-    if (!contains(kDomainSections, kw.key)) {
+    const bool repeatable = kw.key() == ":action" || kw.key() == ":durative-action" ||
+                            kw.key() == ":derived" || kw.key() == ":axiom";
+    if (observer_) observer_->section_starts(dom, kw.key());
+    if (!contains(kDomainSections, kw.key())) {
       auto& d = diags_.report(DiagId::UnknownSection, kw.range,
-                              fmt::format("unknown domain section '{}'", kw.text));
-      if (auto s = closest_match(kw.key, as_views(kDomainSections))) {
+                              fmt::format("unknown domain section '{}'", kw.text()));
+      if (auto s = closest_match(kw.key(), as_views(kDomainSections))) {
         d.message += fmt::format("; did you mean '{}'?", *s);
         d.fixit(kw.range, std::string(*s));
       }
-      if (contains(kProblemSections, kw.key))
-        d.note(fmt::format("'{}' belongs in a problem file", kw.text));
+      if (contains(kProblemSections, kw.key()))
+        d.note(fmt::format("'{}' belongs in a problem file", kw.text()));
       return;
     }
     if (!repeatable && check_duplicate(dom.sections, kw, sec)) return;
     if (repeatable) dom.sections.push_back(Section{kw, range(sec)});
 
-    if (kw.key == ":requirements") {
+    if (kw.key() == ":requirements") {
       dom.requirements = parse_requirements(items);
       dom.requirements_range = range(sec);
-    } else if (kw.key == ":types") {
+    } else if (kw.key() == ":types") {
       dom.types = parse_typed_list(items, 1, false, "(:types ...)");
-    } else if (kw.key == ":constants") {
+    } else if (kw.key() == ":constants") {
       dom.constants = parse_typed_list(items, 1, false, "(:constants ...)");
-    } else if (kw.key == ":predicates") {
+    } else if (kw.key() == ":predicates") {
       dom.predicates.reserve(dom.predicates.size() + items.size() - 1);
       for (std::size_t k = 1; k < items.size(); ++k)
         if (auto p = parse_predicate_decl(items[k], "(:predicates ...)")) dom.predicates.push_back(std::move(*p));
-    } else if (kw.key == ":functions") {
+    } else if (kw.key() == ":functions") {
       parse_functions(dom, items);
-    } else if (kw.key == ":attributes") {
+    } else if (kw.key() == ":attributes") {
       parse_attributes(dom, items);
-    } else if (kw.key == ":derived" || kw.key == ":axiom") {
+    } else if (kw.key() == ":derived" || kw.key() == ":axiom") {
       parse_derived(dom, sec, items);
-    } else if (kw.key == ":action" || kw.key == ":durative-action") {
-      parse_action(dom, sec, items, kw.key == ":durative-action");
+    } else if (kw.key() == ":action" || kw.key() == ":durative-action") {
+      parse_action(dom, sec, items, kw.key() == ":durative-action");
     }
     // :constraints is accepted and ignored (PDDL3 trajectory constraints).
   }
@@ -418,7 +418,7 @@ class Parser final : public ElementSink {
     auto e = kids(it);
     PredicateDecl p;
     p.name = make_name(e[0]);
-    p.params = parse_typed_list(e, 1, true, ListWhat{"the parameters of", p.name.text, true});
+    p.params = parse_typed_list(e, 1, true, ListWhat{"the parameters of", p.name.text(), true});
     p.range = range(it);
     return p;
   }
@@ -537,32 +537,32 @@ class Parser final : public ElementSink {
       }
       Name kw = make_name(it);
       ++k;
-      if (!contains(kActionKeys, kw.key)) {
+      if (!contains(kActionKeys, kw.key())) {
         auto& d = diags_.report(DiagId::UnknownSection, kw.range,
-                                fmt::format("unknown action keyword '{}'", kw.text));
-        if (auto s = closest_match(kw.key, as_views(kActionKeys))) {
+                                fmt::format("unknown action keyword '{}'", kw.text()));
+        if (auto s = closest_match(kw.key(), as_views(kActionKeys))) {
           d.message += fmt::format("; did you mean '{}'?", *s);
           d.fixit(kw.range, std::string(*s));
         }
-        if (contains(kDomainSections, kw.key))
-          d.note(fmt::format("'{}' is a domain section: is a ')' missing before it?", kw.text));
+        if (contains(kDomainSections, kw.key()))
+          d.note(fmt::format("'{}' is a domain section: is a ')' missing before it?", kw.text()));
         if (k < items.size() && !is_keyword(items[k])) ++k;
         continue;
       }
       bool dup = false;
       for (const auto& s : seen)
-        if (s.key == kw.key) {
+        if (s.key() == kw.key()) {
           diags_.report(DiagId::DuplicateSection, kw.range,
-                        fmt::format("'{}' given twice in action '{}'", kw.text, act.name.text))
+                        fmt::format("'{}' given twice in action '{}'", kw.text(), act.name.text()))
               .label(s.range, "first given here");
           dup = true;
         }
       seen.push_back(kw);
       if (k >= items.size() || is_keyword(items[k])) {
-        diags_.report(DiagId::MissingValue, kw.range, fmt::format("'{}' has no value", kw.text));
+        diags_.report(DiagId::MissingValue, kw.range, fmt::format("'{}' has no value", kw.text()));
         continue;
       }
-      if (kw.key == ":parameters" || kw.key == ":vars") {
+      if (kw.key() == ":parameters" || kw.key() == ":vars") {
         std::uint32_t v = items[k++];
         if (!is_list(v)) {
           diags_.report(DiagId::ExpectedList, range(v), "expected (?param - type ...) after :parameters");
@@ -572,15 +572,15 @@ class Parser final : public ElementSink {
           act.params = parse_typed_list(kids(v), 0, true, "the parameters");
           act.params_range = range(v);
         }
-      } else if (kw.key == ":precondition" || kw.key == ":condition") {
+      } else if (kw.key() == ":precondition" || kw.key() == ":condition") {
         auto f = parse_formula_value(items, k);
         if (!dup) act.precondition = std::move(f);
-      } else if (kw.key == ":effect") {
+      } else if (kw.key() == ":effect") {
         auto f = parse_formula_value(items, k);
         if (!dup) act.effect = std::move(f);
-      } else if (kw.key == ":duration") {
+      } else if (kw.key() == ":duration") {
         ++k;  // (= ?duration X): parsed as a value, not evaluated
-      } else if (kw.key == ":motion") {
+      } else if (kw.key() == ":motion") {
         Motion m = parse_motion(items, k);
         m.keyword = kw.range;
         if (!dup) act.motion = std::move(m);
@@ -821,7 +821,7 @@ class Parser final : public ElementSink {
       child_stack_.push_back(parse_formula(e[2]));
     } else if (head == "over" && e.size() == 3 && is_atom(e[1]) && word_is(e[1], "all")) {
       f->kind = FormulaKind::kTimed;
-      f->head.text = f->head.key = "over all";
+      f->head = Name("over all", f->head.range);
       child_stack_.push_back(parse_formula(e[2]));
     } else if (head == "preference") {
       f->kind = FormulaKind::kPreference;
@@ -967,28 +967,28 @@ class Parser final : public ElementSink {
     }
     auto items = kids(sec);
     Name kw = make_name(items[0]);
-    if (!contains(kProblemSections, kw.key)) {
+    if (!contains(kProblemSections, kw.key())) {
       auto& d = diags_.report(DiagId::UnknownSection, kw.range,
-                              fmt::format("unknown problem section '{}'", kw.text));
-      if (auto s = closest_match(kw.key, as_views(kProblemSections))) {
+                              fmt::format("unknown problem section '{}'", kw.text()));
+      if (auto s = closest_match(kw.key(), as_views(kProblemSections))) {
         d.message += fmt::format("; did you mean '{}'?", *s);
         d.fixit(kw.range, std::string(*s));
       }
-      if (contains(kDomainSections, kw.key))
-        d.note(fmt::format("'{}' belongs in a domain file", kw.text));
+      if (contains(kDomainSections, kw.key()))
+        d.note(fmt::format("'{}' belongs in a domain file", kw.text()));
       return;
     }
     if (check_duplicate(prob.sections, kw, sec)) return;
-    if (kw.key == ":domain") {
+    if (kw.key() == ":domain") {
       if (items.size() == 2 && is_atom(items[1]))
         prob.domain_name = make_name(items[1]);
       else
         diags_.report(DiagId::MalformedSection, range(sec), "expected (:domain NAME)");
-    } else if (kw.key == ":requirements") {
+    } else if (kw.key() == ":requirements") {
       prob.requirements = parse_requirements(items);
-    } else if (kw.key == ":objects") {
+    } else if (kw.key() == ":objects") {
       prob.objects = parse_typed_list(items, 1, false, "(:objects ...)");
-    } else if (kw.key == ":init") {
+    } else if (kw.key() == ":init") {
       for (std::size_t k = 1; k < items.size(); ++k) {
         if (is_atom(items[k])) {
           diags_.report(DiagId::UnexpectedToken, range(items[k]),
@@ -1000,7 +1000,7 @@ class Parser final : public ElementSink {
         fact.fact = parse_formula(items[k]);
         prob.init.push_back(std::move(fact));
       }
-    } else if (kw.key == ":goal") {
+    } else if (kw.key() == ":goal") {
       if (items.size() >= 2) {
         std::size_t k = 1;
         prob.goal = parse_formula_value(items, k);
@@ -1008,7 +1008,7 @@ class Parser final : public ElementSink {
           diags_.report(DiagId::UnexpectedToken, range(items[k]),
                         "unexpected extra goal; combine goals with (and ...)");
       }
-    } else if (kw.key == ":metric") {
+    } else if (kw.key() == ":metric") {
       prob.metric = range(sec);
     }
   }

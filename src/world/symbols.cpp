@@ -24,7 +24,7 @@ DomainSymbols::DomainSymbols(const syntax::Domain& domain) : domain_(&domain) {
   // Two passes so that a type may be used as a parent before its own line.
   for (const auto& t : domain.types) intern_type(t.name, true);
   for (const auto& t : domain.types) {
-    const TypeId id = type_index_.at(std::string(t.name.key));
+    const TypeId id = type_index_.at(std::string(t.name.key()));
     if (id == kObjectType) continue;
     for (const auto& parent : t.types) {
       const TypeId p = intern_type(parent, false);
@@ -51,50 +51,50 @@ DomainSymbols::DomainSymbols(const syntax::Domain& domain) : domain_(&domain) {
   }
 
   for (const auto& p : domain.predicates) {
-    if (predicate_index_.count(std::string(p.name.key))) continue;  // duplicates: sema's business
-    PredicateInfo info{std::string(p.name.text), {}, false, false, p.range};
+    if (predicate_index_.count(std::string(p.name.key()))) continue;  // duplicates: sema's business
+    PredicateInfo info{std::string(p.name.text()), {}, false, false, p.range};
     for (const auto& param : p.params) info.params.push_back(resolve(param));
-    predicate_index_[std::string(p.name.key)] = predicates_.size();
+    predicate_index_[std::string(p.name.key())] = predicates_.size();
     predicates_.push_back(std::move(info));
   }
   for (const auto& d : domain.derived) {
-    auto it = predicate_index_.find(std::string(d.head.name.key));
+    auto it = predicate_index_.find(std::string(d.head.name.key()));
     if (it == predicate_index_.end()) {
-      PredicateInfo info{std::string(d.head.name.text), {}, true, false, d.head.range};
+      PredicateInfo info{std::string(d.head.name.text()), {}, true, false, d.head.range};
       for (const auto& param : d.head.params) info.params.push_back(resolve(param));
-      predicate_index_[std::string(d.head.name.key)] = predicates_.size();
+      predicate_index_[std::string(d.head.name.key())] = predicates_.size();
       predicates_.push_back(std::move(info));
     } else {
       predicates_[it->second].derived = true;
     }
   }
   for (const auto& c : domain.constants) {
-    if (constant_index_.count(std::string(c.name.key))) continue;
-    constant_index_[std::string(c.name.key)] = constants_.size();
-    constants_.push_back({std::string(c.name.text), resolve(c), c.name.range});
+    if (constant_index_.count(std::string(c.name.key()))) continue;
+    constant_index_[std::string(c.name.key())] = constants_.size();
+    constants_.push_back({std::string(c.name.text()), resolve(c), c.name.range});
   }
   for (const auto& a : domain.attributes) {
-    if (attribute_index_.count(std::string(a.name.key))) continue;
-    AttributeInfo info{std::string(a.name.text), {kObjectType}, descriptor::AttributeKind::kPoint, a.range};
+    if (attribute_index_.count(std::string(a.name.key()))) continue;
+    AttributeInfo info{std::string(a.name.text()), {kObjectType}, descriptor::AttributeKind::kPoint, a.range};
     if (!a.params.empty()) info.owner = resolve(a.params[0]);
-    descriptor::parse_kind(a.kind.key, info.kind);
-    attribute_index_[std::string(a.name.key)] = attributes_.size();
+    descriptor::parse_kind(a.kind.key(), info.kind);
+    attribute_index_[std::string(a.name.key())] = attributes_.size();
     attributes_.push_back(std::move(info));
   }
-  for (const auto& f : domain.functions) functions_.emplace_back(f.name.key);
+  for (const auto& f : domain.functions) functions_.emplace_back(f.name.key());
   mark_fluents();
   collect_needs();
 }
 
 TypeId DomainSymbols::intern_type(const syntax::Name& name, bool declared) {
-  auto it = type_index_.find(std::string(name.key));
+  auto it = type_index_.find(std::string(name.key()));
   if (it != type_index_.end()) {
     if (declared && !types_[it->second].range.valid()) types_[it->second].range = name.range;
     return it->second;
   }
   const auto id = static_cast<TypeId>(types_.size());
-  types_.push_back({std::string(name.text), {}, declared ? name.range : source::SourceRange{}});
-  type_index_[std::string(name.key)] = id;
+  types_.push_back({std::string(name.text()), {}, declared ? name.range : source::SourceRange{}});
+  type_index_[std::string(name.key())] = id;
   return id;
 }
 
@@ -130,7 +130,7 @@ std::string DomainSymbols::spell(const TypeUnion& u) const {
 TypeUnion DomainSymbols::resolve(const syntax::TypedName& t) const {
   TypeUnion u;
   for (const auto& name : t.types) {
-    auto it = type_index_.find(std::string(name.key));
+    auto it = type_index_.find(std::string(name.key()));
     const TypeId id = it == type_index_.end() ? kObjectType : it->second;
     if (std::find(u.begin(), u.end(), id) == u.end()) u.push_back(id);
   }
@@ -168,7 +168,7 @@ bool DomainSymbols::is_function(std::string_view name) const {
 void DomainSymbols::mark_fluents() {
   std::function<void(const syntax::Formula&)> walk = [&](const syntax::Formula& f) {
     if (f.kind == syntax::FormulaKind::kAtom) {
-      auto it = predicate_index_.find(std::string(f.head.key));
+      auto it = predicate_index_.find(std::string(f.head.key()));
       if (it != predicate_index_.end()) predicates_[it->second].fluent = true;
     }
     if (f.kind == syntax::FormulaKind::kWhen) {  // the condition is read, not changed
@@ -188,17 +188,17 @@ void DomainSymbols::collect_needs() {
     const auto& action = actions[a];
     auto parameter_of = [&](std::string_view key) -> std::optional<std::uint32_t> {
       for (std::uint32_t i = 0; i < action.params.size(); ++i)
-        if (action.params[i].name.key == key) return i;
+        if (action.params[i].name.key() == key) return i;
       return std::nullopt;
     };
     // Geometric preconditions: (reachable ?c top) where `reachable` is no declared predicate.
     std::function<void(const syntax::Formula&)> walk = [&](const syntax::Formula& f) {
-      if (f.kind == syntax::FormulaKind::kAtom && !find_predicate(f.head.key)) {
-        const auto* d = descriptor::find_descriptor(f.head.key);
+      if (f.kind == syntax::FormulaKind::kAtom && !find_predicate(f.head.key())) {
+        const auto* d = descriptor::find_descriptor(f.head.key());
         if (d && f.args.size() == 2 && f.args[0].kind == syntax::Term::Kind::kVariable &&
             f.args[1].kind == syntax::Term::Kind::kName) {
-          if (auto p = parameter_of(f.args[0].name.key))
-            needs_.push_back({a, *p, std::string(f.args[1].name.key), d->name, f.range});
+          if (auto p = parameter_of(f.args[0].name.key()))
+            needs_.push_back({a, *p, std::string(f.args[1].name.key()), d->name, f.range});
         }
       }
       for (const auto& c : f.children) walk(*c);
@@ -206,13 +206,13 @@ void DomainSymbols::collect_needs() {
     if (action.precondition) walk(*action.precondition);
     if (!action.motion) continue;
     for (const auto& call : action.motion->calls) {
-      const auto* d = descriptor::find_descriptor(call.descriptor.key);
+      const auto* d = descriptor::find_descriptor(call.descriptor.key());
       if (!d || call.args.size() < 2) continue;
       if (call.args[0].kind != syntax::MotionArg::Kind::kVariable ||
           call.args[1].kind != syntax::MotionArg::Kind::kName)
         continue;
-      if (auto p = parameter_of(call.args[0].name.key))
-        needs_.push_back({a, *p, std::string(call.args[1].name.key), d->name, call.range});
+      if (auto p = parameter_of(call.args[0].name.key()))
+        needs_.push_back({a, *p, std::string(call.args[1].name.key()), d->name, call.range});
     }
   }
 }

@@ -67,11 +67,11 @@ World world_from_problem(std::shared_ptr<const syntax::Problem> problem,
                          std::vector<WorldIssue>& issues) {
   World world;
   world.file = problem->file;
-  world.domain = problem->domain_name.text;
+  world.domain = problem->domain_name.text();
   for (const auto& o : problem->objects) {
     WorldObject object;
-    object.name = o.name.text;
-    for (const auto& t : o.types) object.types.emplace_back(t.text);
+    object.name = o.name.text();
+    for (const auto& t : o.types) object.types.emplace_back(t.text());
     object.origin = {problem->file, "", o.name.range};
     object.type_origin = {problem->file, "", o.type_range.valid() ? o.type_range : o.name.range};
     world.objects.push_back(std::move(object));
@@ -88,7 +88,7 @@ World world_from_problem(std::shared_ptr<const syntax::Problem> problem,
     }
     if (f.kind != syntax::FormulaKind::kAtom) continue;  // numeric (= (f) n): not evaluated
     WorldFact fact;
-    fact.predicate = f.head.text;
+    fact.predicate = f.head.text();
     fact.origin = where;
     bool ground = true;
     for (const auto& t : f.args) {
@@ -98,7 +98,7 @@ World world_from_problem(std::shared_ptr<const syntax::Problem> problem,
         ground = false;
         break;
       }
-      fact.args.emplace_back(t.name.text);
+      fact.args.emplace_back(t.name.text());
     }
     if (ground) world.init.push_back(std::move(fact));
   }
@@ -130,12 +130,12 @@ class Validator {
   }
 
   void check_domain_name() {
-    if (world_.domain.empty() || lower(world_.domain) == symbols_.domain().name.key) return;
+    if (world_.domain.empty() || lower(world_.domain) == symbols_.domain().name.key()) return;
     Origin where{world_.file, "/domain", {}};
     if (world_.problem) where = {world_.file, "", world_.problem->domain_name.range};
     report(DiagId::WorldDomainMismatch, where,
            fmt::format("the world is for domain '{}', but the domain file defines '{}'",
-                       world_.domain, symbols_.domain().name.text));
+                       world_.domain, symbols_.domain().name.text()));
   }
 
   void check_objects() {
@@ -301,12 +301,12 @@ class Validator {
       }
       if (f->kind != syntax::FormulaKind::kAtom || f->args.size() != 1 ||
           f->args[0].kind != syntax::Term::Kind::kVariable ||
-          f->args[0].name.key != action.params[p].name.key)
+          f->args[0].name.key() != action.params[p].name.key())
         continue;
-      const PredicateInfo* info = symbols_.find_predicate(f->head.key);
+      const PredicateInfo* info = symbols_.find_predicate(f->head.key());
       if (!info || info->fluent) continue;
       const bool holds = std::any_of(world_.init.begin(), world_.init.end(), [&](const auto& x) {
-        return x.args.size() == 1 && lower(x.predicate) == f->head.key &&
+        return x.args.size() == 1 && lower(x.predicate) == f->head.key() &&
                lower(x.args[0]) == lower(o.name);
       });
       if (!holds) return false;
@@ -333,11 +333,11 @@ class Validator {
         if (!info || !symbols_.fits(types_of(o), info->owner)) continue;  // a domain error
         auto& uses = missing[{i, info->name}];
         const bool known = std::any_of(uses.begin(), uses.end(),
-                                       [&](const auto& u) { return u.first == action.name.text; });
+                                       [&](const auto& u) { return u.first == action.name.text(); });
         if (!known)
-          uses.emplace_back(action.name.text,
+          uses.emplace_back(action.name.text(),
                             fmt::format("({} {} {})", need.descriptor,
-                                        action.params[need.parameter].name.text, info->name));
+                                        action.params[need.parameter].name.text(), info->name));
       }
     }
     for (const auto& [key, uses] : missing) {

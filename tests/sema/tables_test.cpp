@@ -99,7 +99,7 @@ TEST(SemaTypes, AttributesAreInherited) {
   EXPECT_EQ(t.find_attribute("top", h.id("graspable")), nullptr);
   EXPECT_EQ(t.find_attribute("roi", h.id("cup")), nullptr);
   std::vector<std::string_view> names;
-  for (const AttributeInfo* a : t.attributes_of(h.id("mug"))) names.push_back(a->decl->name.key);
+  for (const AttributeInfo* a : t.attributes_of(h.id("mug"))) names.push_back(a->decl->name.key());
   EXPECT_EQ(names, (std::vector<std::string_view>{"axis", "top"}));
 }
 

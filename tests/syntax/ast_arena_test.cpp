@@ -21,13 +21,13 @@ TEST(AstArena, CopiesTheSpellingAndFoldsOnlyWhenNeeded) {
   std::string spelled = "Pick-Up";
   const Name mixed = store.make(spelled, {});
   spelled.assign("xxxxxxx");  // the name owns its bytes, not the caller's buffer
-  EXPECT_EQ(mixed.text, "Pick-Up");
-  EXPECT_EQ(mixed.key, "pick-up");
+  EXPECT_EQ(mixed.text(), "Pick-Up");
+  EXPECT_EQ(mixed.key(), "pick-up");
   const Name lower = store.make("place", {});
-  EXPECT_EQ(lower.key, "place");
-  EXPECT_EQ(lower.key.data(), lower.text.data()) << "an all-lower-case name needs no second copy";
-  EXPECT_EQ(store.bytes_used(), 7u + 7u + 5u);
-  EXPECT_EQ(store.make("", {}).key, "");
+  EXPECT_EQ(lower.key(), "place");
+  EXPECT_EQ(lower.key().data(), lower.text().data()) << "an all-lower-case name needs no second copy";
+  EXPECT_EQ(store.bytes_used(), 2 * 7u + 5u) << "a folded key and its spelling, then one copy";
+  EXPECT_EQ(store.make("", {}).key(), "");
 }
 
 TEST(AstArena, ViewsSurviveGrowthAndMoves) {
@@ -39,26 +39,42 @@ TEST(AstArena, ViewsSurviveGrowthAndMoves) {
   names.push_back(store.make(huge, {}));
   AstArena moved = std::move(store);
   for (int i = 0; i < 50000; ++i) {
-    ASSERT_EQ(names[i].text, "Name-" + std::to_string(i));
-    ASSERT_EQ(names[i].key, "name-" + std::to_string(i));
+    ASSERT_EQ(names[i].text(), "Name-" + std::to_string(i));
+    ASSERT_EQ(names[i].key(), "name-" + std::to_string(i));
   }
-  EXPECT_EQ(names.back().key, std::string(huge.size(), 'q'));
-  EXPECT_EQ(moved.make("After", {}).key, "after");
+  EXPECT_EQ(names.back().key(), std::string(huge.size(), 'q'));
+  EXPECT_EQ(moved.make("After", {}).key(), "after");
 }
 
 TEST(AstArena, SourceNamesPointIntoTheKeptText) {
   auto text = std::make_shared<const std::string>("(On ?x)");
   AstArena store;
   store.keep_source(text);
-  const Name on = store.make_in_source(std::string_view(*text).substr(1, 2), {});
-  EXPECT_EQ(on.text, "On");
-  EXPECT_EQ(on.key, "on");
-  EXPECT_TRUE(inside(on.text, *text)) << "the spelling is not copied";
-  EXPECT_FALSE(inside(on.key, *text)) << "a folded key is";
   const Name x = store.make_in_source(std::string_view(*text).substr(4, 2), {});
-  EXPECT_TRUE(inside(x.key, *text));
+  EXPECT_TRUE(inside(x.text(), *text)) << "a lower-case spelling is not copied";
+  EXPECT_EQ(x.key().data(), x.text().data()) << "and is its own key";
+  const Name on = store.make_in_source(std::string_view(*text).substr(1, 2), {});
+  EXPECT_EQ(on.text(), "On");
+  EXPECT_EQ(on.key(), "on");
+  EXPECT_FALSE(inside(on.text(), *text)) << "one with upper case is copied next to its key";
+  EXPECT_EQ(on.key().data() + on.key().size(), on.text().data());
+  EXPECT_EQ(store.bytes_used(), 4u);
   text.reset();  // the store keeps the text alive
-  EXPECT_EQ(on.text, "On");
+  EXPECT_EQ(x.text(), "?x");
+  EXPECT_EQ(on.text(), "On");
+}
+
+TEST(AstArena, ANameIsOnePointerALengthAndARange) {
+  // A 3 MB domain holds about 400k names: their size is most of the AST's memory.
+  EXPECT_EQ(sizeof(Name), sizeof(const char*) + 4 + sizeof(source::SourceRange));
+  const Name literal("over all", {7, 1, 9});
+  EXPECT_EQ(literal.text(), "over all");
+  EXPECT_EQ(literal.key(), "over all");
+  EXPECT_EQ(literal.range.begin, 1u);
+  EXPECT_FALSE(literal.is_variable());
+  EXPECT_TRUE(Name("?o", {}).is_variable());
+  EXPECT_EQ(Name().text(), "");
+  EXPECT_EQ(Name().key(), "");
 }
 
 TEST(AstArena, NodeArraysAreAlignedCopiesThatSurviveGrowthAndMoves) {
@@ -97,10 +113,10 @@ TEST(AstArena, ParsedNamesOutliveTheSourceManager) {
     EXPECT_FALSE(diags.has_errors());
   }
   ASSERT_EQ(domain->predicates.size(), 1u);
-  EXPECT_EQ(domain->name.text, "D");
-  EXPECT_EQ(domain->predicates[0].name.text, "Free");
-  EXPECT_EQ(domain->predicates[0].name.key, "free");
-  EXPECT_EQ(domain->predicates[0].params[0].name.key, "?m");
+  EXPECT_EQ(domain->name.text(), "D");
+  EXPECT_EQ(domain->predicates[0].name.text(), "Free");
+  EXPECT_EQ(domain->predicates[0].name.key(), "free");
+  EXPECT_EQ(domain->predicates[0].params[0].name.key(), "?m");
 }
 
 TEST(AstArena, CaseInsensitiveAcrossTheRepresentation) {
@@ -122,14 +138,14 @@ TEST(AstArena, CaseInsensitiveAcrossTheRepresentation) {
   EXPECT_FALSE(diags.has_errors());
   for (const auto& d : diags.diagnostics()) ADD_FAILURE() << d.message;
   const Domain& dom = *parsed.domain;
-  EXPECT_EQ(dom.requirements[0].text, ":STRIPS");
-  EXPECT_EQ(dom.requirements[0].key, ":strips");
-  EXPECT_EQ(dom.predicates[0].name.text, "ON");
-  EXPECT_EQ(dom.predicates[0].name.key, "on");
+  EXPECT_EQ(dom.requirements[0].text(), ":STRIPS");
+  EXPECT_EQ(dom.requirements[0].key(), ":strips");
+  EXPECT_EQ(dom.predicates[0].name.text(), "ON");
+  EXPECT_EQ(dom.predicates[0].name.key(), "on");
   const Formula& pre = *dom.actions[0].precondition;
-  EXPECT_EQ(pre.children[0]->head.text, "Clear");
-  EXPECT_EQ(pre.children[0]->head.key, "clear");
-  EXPECT_EQ(pre.children[1]->args[0].name.key, "?a");
+  EXPECT_EQ(pre.children[0]->head.text(), "Clear");
+  EXPECT_EQ(pre.children[0]->head.key(), "clear");
+  EXPECT_EQ(pre.children[1]->args[0].name.key(), "?a");
 }
 
 TEST(SExpr, ChildrenAreContiguousAndUnclosedListsEndAtTheInput) {

@@ -29,14 +29,33 @@ using source::SourceRange;
 /// Formulas nested deeper than this are rejected by the parser (MD0006).
 inline constexpr int kMaxNesting = 512;
 
-/// An identifier as written, e.g. `Pick`, `?o`, `:typing`. Both views point into the file's
-/// text or the AstArena of the Domain or Problem that holds the name (or at string
-/// literals), so a Name is cheap to copy and valid as long as its Domain or Problem.
-struct Name {
-  std::string_view text;  ///< spelling as written
-  std::string_view key;   ///< lower-cased, for lookups (the same bytes as `text` when equal)
+/// An identifier as written, e.g. `Pick`, `?o`, `:typing`. Its spelling points into the
+/// file's text or the AstArena of the Domain or Problem that holds the name (or at a string
+/// literal), so a Name is cheap to copy and valid as long as its Domain or Problem.
+///
+/// 24 bytes, as a 3 MB domain has about 400k names: one pointer and a length serve both the
+/// spelling and the lower-case key. A spelling with upper-case letters is copied into the
+/// arena right after its folded key, so the key is then the bytes just before the spelling.
+class Name {
+ public:
+  Name() = default;
+  /// A name whose key is its spelling: `text` has no upper-case letter (e.g. a literal).
+  Name(std::string_view text, SourceRange where)
+      : text_(text.data()), size_(static_cast<std::uint32_t>(text.size()) & 0x7FFFFFFFu), range(where) {}
+
+  std::string_view text() const { return {text_, size_}; }  ///< spelling as written
+  /// Lower-cased, for lookups: the spelling itself unless it has upper-case letters.
+  std::string_view key() const { return folded_ ? std::string_view(text_ - size_, size_) : text(); }
+  bool is_variable() const { return size_ > 0 && text_[0] == '?'; }
+
+ private:
+  friend class AstArena;
+  const char* text_ = "";
+  std::uint32_t size_ : 31 = 0;
+  std::uint32_t folded_ : 1 = 0;  ///< the key is the size_ bytes before text_
+
+ public:
   SourceRange range;
-  bool is_variable() const { return !text.empty() && text[0] == '?'; }
 };
 
 /// A read-only sequence of AST nodes. The nodes live in the AstArena of their Domain or
@@ -61,8 +80,8 @@ class AstArena {
   Name make(std::string_view text, SourceRange range);
   /// Keeps a file's text alive as long as the arena, for make_in_source.
   void keep_source(std::shared_ptr<const std::string> text);
-  /// A Name whose spelling `text` lies inside a kept source: not copied (only a key with
-  /// upper-case letters folded is).
+  /// A Name whose spelling `text` lies inside a kept source: not copied, unless it has
+  /// upper-case letters (then it is copied next to its folded key).
   Name make_in_source(std::string_view text, SourceRange range);
   /// A copy of `text` that lives as long as the arena.
   std::string_view copy(std::string_view text);
@@ -94,7 +113,7 @@ class AstArena {
 
  private:
   void* allocate(std::size_t size, std::size_t align);
-  std::string_view folded_key(std::string_view text);
+  Name make_folded(std::string_view text, SourceRange range);
   std::vector<std::shared_ptr<const std::string>> sources_;
   std::vector<std::unique_ptr<std::byte[]>> chunks_;
   std::byte* next_ = nullptr;
