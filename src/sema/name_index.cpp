@@ -14,9 +14,17 @@ std::uint64_t NameIndex::hash_of(std::string_view key) {
   return h;
 }
 
-void NameIndex::grow() {
+void NameIndex::reserve(std::size_t count) {
+  std::size_t size = slots_.empty() ? 16 : slots_.size();
+  while (count * 2 > size) size *= 2;
+  if (size > slots_.size()) rehash(size);
+}
+
+void NameIndex::grow() { rehash(slots_.empty() ? 16 : slots_.size() * 2); }
+
+void NameIndex::rehash(std::size_t size) {
   std::vector<Slot> old = std::move(slots_);
-  slots_.assign(old.empty() ? 16 : old.size() * 2, Slot{});
+  slots_.assign(size, Slot{});
   const std::size_t mask = slots_.size() - 1;
   for (const Slot& s : old) {
     if (s.value == kEmpty) continue;

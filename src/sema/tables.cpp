@@ -249,6 +249,7 @@ class DomainTables::Builder {
  private:
   void declare_types() {
     t_.types_.push_back(TypeInfo{"object", nullptr, {}, false});
+    t_.type_index_.reserve(d_.types.size() + 1);
     t_.type_index_.emplace("object", kObjectType);
     for (const auto& entry : d_.types) {
       if (entry.name.key() == "object") continue;  // the implicit root, sometimes listed
@@ -396,6 +397,7 @@ class DomainTables::Builder {
   void declare_constants() {
     auto types = resolve_typed_list(t_, d_.constants, diags_, &suggest_, DiagId::DuplicateConstant,
                                     {"constant", ""});
+    t_.constant_index_.reserve(d_.constants.size());
     for (std::size_t i = 0; i < d_.constants.size(); ++i) {
       const bool inserted =
           t_.constant_index_
@@ -408,6 +410,8 @@ class DomainTables::Builder {
   template <class Decl>
   void declare_signatures(const std::vector<Decl>& decls, std::vector<SignatureInfo>& table,
                           NameIndex& index, DiagId duplicate_id, std::string_view what) {
+    index.reserve(decls.size());
+    table.reserve(decls.size());
     for (const auto& decl : decls) {
       SignatureInfo info;
       info.name = &decl.name;
@@ -482,6 +486,7 @@ class DomainTables::Builder {
       t_.attributes_.push_back(std::move(info));
     }
     // Index after the vector is complete so that the pointers stay valid.
+    t_.attribute_index_.reserve(t_.attributes_.size());
     for (const auto& a : t_.attributes_) {
       auto [group, inserted] = t_.attribute_index_.emplace(
           a.decl->name.key(), static_cast<std::uint32_t>(t_.attribute_groups_.size()));
@@ -537,6 +542,7 @@ DomainTables DomainTables::build_declarations(const syntax::Domain& domain,
 
 void DomainTables::index_actions(diag::DiagnosticEngine* diags) {
   const auto& actions = domain_->actions;
+  action_index_.reserve(actions.size());
   for (std::size_t k = 0; k < actions.size(); ++k) {
     const auto& a = actions[k];
     auto [first, inserted] = action_index_.emplace(a.name.key(), static_cast<std::uint32_t>(k));

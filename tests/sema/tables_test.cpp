@@ -31,6 +31,24 @@ TEST(SemaNameIndex, InsertsFindsAndGrows) {
   EXPECT_FALSE(NameIndex().find("x").has_value());
 }
 
+TEST(SemaNameIndex, ReservedKeepsWhatItHoldsAndNeverShrinks) {
+  std::vector<std::string> names;
+  for (int i = 0; i < 3000; ++i) names.push_back("pred-" + std::to_string(i));
+  NameIndex index;
+  index.emplace("first", 7);
+  index.reserve(names.size());  // after an insert: the present key is carried over
+  for (std::size_t i = 0; i < names.size(); ++i)
+    ASSERT_TRUE(index.emplace(names[i], static_cast<std::uint32_t>(i)).second);
+  index.reserve(1);
+  EXPECT_EQ(index.size(), names.size() + 1);
+  EXPECT_EQ(index.find("first"), 7u);
+  for (std::size_t i = 0; i < names.size(); ++i) ASSERT_EQ(index.find(names[i]), i);
+  EXPECT_FALSE(index.find("pred-3000").has_value());
+  NameIndex empty;
+  empty.reserve(0);
+  EXPECT_FALSE(empty.find("x").has_value());
+}
+
 TEST(SemaTypeSet, InlineThenHeap) {
   TypeSet s{3, 4};
   EXPECT_EQ(s.size(), 2u);

@@ -18,6 +18,8 @@ class NameIndex {
   /// whether it was inserted. `key` must outlive the index (it views the AST).
   std::pair<std::uint32_t, bool> emplace(std::string_view key, std::uint32_t value);
   std::optional<std::uint32_t> find(std::string_view key) const;
+  /// Room for `count` keys without growing (a table's size is known before it is filled).
+  void reserve(std::size_t count);
   std::size_t size() const { return count_; }
 
  private:
@@ -30,6 +32,7 @@ class NameIndex {
   static constexpr std::uint32_t kEmpty = 0xffffffffu;
   static std::uint64_t hash_of(std::string_view key);
   void grow();
+  void rehash(std::size_t size);  // size: a power of two
 
   std::vector<Slot> slots_;  // power-of-two size, at most half full
   std::size_t count_ = 0;
