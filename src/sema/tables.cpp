@@ -35,6 +35,13 @@ std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<co
                                         DiagId duplicate_id, const ListContext& context) {
   std::vector<TypeSet> out;
   out.reserve(list.size());
+  resolve_typed_list_into(out, tables, list, diags, suggest, duplicate_id, context);
+  return out;
+}
+
+void resolve_typed_list_into(std::vector<TypeSet>& out, const DomainTables& tables,
+                             std::span<const TypedName> list, diag::DiagnosticEngine* diags,
+                             Suggester* suggest, DiagId duplicate_id, const ListContext& context) {
   std::uint32_t last_reported_begin = 0xffffffffu;
   // Short lists (parameters) are searched linearly; long ones (constants, objects) hashed.
   NameIndex seen;
@@ -70,7 +77,6 @@ std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<co
     }
     out.push_back(std::move(types));
   }
-  return out;
 }
 
 std::string list_names(std::span<const TypedName> list) {
@@ -238,7 +244,7 @@ class DomainTables::Builder {
     cut_cycles();
     number_tree();
     declare_constants();
-    declare_signatures(d_.predicates, t_.predicates_, t_.predicate_index_,
+    declare_signatures(d_.predicates, t_.predicates_, t_.predicate_param_types_, t_.predicate_index_,
                        DiagId::DuplicatePredicate, "predicate");
     declare_functions();
     declare_attributes();
@@ -407,23 +413,30 @@ class DomainTables::Builder {
     }
   }
 
+  // The parameter types of every declaration go into one vector, `pool` (a malloc per
+  // predicate would be 30k of them in a large domain, and as many frees); each entry's
+  // span into it is set once the pool no longer grows.
   template <class Decl>
   void declare_signatures(const std::vector<Decl>& decls, std::vector<SignatureInfo>& table,
-                          NameIndex& index, DiagId duplicate_id, std::string_view what) {
+                          std::vector<TypeSet>& pool, NameIndex& index, DiagId duplicate_id,
+                          std::string_view what) {
     index.reserve(decls.size());
     table.reserve(decls.size());
+    std::vector<std::size_t> first_type;  // per table entry: where its types start in `pool`
+    first_type.reserve(decls.size());
     for (const auto& decl : decls) {
+      const std::size_t begin = pool.size();
+      resolve_typed_list_into(pool, t_, decl.params, diags_, &suggest_,
+                              DiagId::DuplicateParameterName, {"parameter", what, decl.name.text()});
       SignatureInfo info;
       info.name = &decl.name;
       info.params = decl.params;
-      info.param_types = resolve_typed_list(t_, decl.params, diags_, &suggest_,
-                                            DiagId::DuplicateParameterName,
-                                            {"parameter", what, decl.name.text()});
       info.range = decl.range;
       auto [first, inserted] =
           index.emplace(decl.name.key(), static_cast<std::uint32_t>(table.size()));
       if (inserted) {
         table.push_back(std::move(info));
+        first_type.push_back(begin);
       } else if (diags_) {
         diags_
             ->report(duplicate_id, decl.name.range,
@@ -432,6 +445,8 @@ class DomainTables::Builder {
                   table[first].name->range);
       }
     }
+    for (std::size_t k = 0; k < table.size(); ++k)
+      table[k].param_types = std::span<const TypeSet>(pool).subspan(first_type[k], table[k].params.size());
   }
 
   static std::string count_params(const SignatureInfo& s) {
@@ -440,7 +455,8 @@ class DomainTables::Builder {
   }
 
   void declare_functions() {
-    declare_signatures(d_.functions, t_.functions_, t_.function_index_, DiagId::DuplicateFunction,
+    declare_signatures(d_.functions, t_.functions_, t_.function_param_types_, t_.function_index_,
+                       DiagId::DuplicateFunction,
                        "function");
     if (!diags_) return;
     for (const auto& f : d_.functions) {

@@ -77,7 +77,7 @@ struct ConstantInfo {
 struct SignatureInfo {
   const syntax::Name* name = nullptr;
   std::span<const syntax::TypedName> params;
-  std::vector<TypeSet> param_types;
+  std::span<const TypeSet> param_types;  ///< into the tables' pool, one per parameter
   SourceRange range;  ///< the whole declaration
   bool derived = false;
 };
@@ -95,6 +95,12 @@ class DomainTables {
   /// parent types, type cycles, unknown types in declarations, attribute kinds); pass null to
   /// build silently (e.g. when a problem is checked against an already checked domain).
   static DomainTables build(const syntax::Domain& domain, diag::DiagnosticEngine* diags);
+  // Movable, not copyable: signatures view the tables' own pools of parameter types.
+  DomainTables() = default;
+  DomainTables(DomainTables&&) noexcept = default;
+  DomainTables& operator=(DomainTables&&) noexcept = default;
+  DomainTables(const DomainTables&) = delete;
+  DomainTables& operator=(const DomainTables&) = delete;
   /// `build` in two steps, for a check that starts while the parser is still reading
   /// actions: everything but the actions (which the tables then do not read), then the
   /// action index (with its duplicate-action check) once every action is parsed.
@@ -172,8 +178,10 @@ class DomainTables {
   std::vector<ConstantInfo> constants_;
   NameIndex constant_index_;
   std::vector<SignatureInfo> predicates_;
+  std::vector<TypeSet> predicate_param_types_;  // what predicates_[k].param_types view
   NameIndex predicate_index_;
   std::vector<SignatureInfo> functions_;
+  std::vector<TypeSet> function_param_types_;
   NameIndex function_index_;
   std::vector<AttributeInfo> attributes_;
   NameIndex attribute_index_;  // name -> position in attribute_groups_
