@@ -1,4 +1,5 @@
-// In-process cost of what `mdesc lint` does to a domain: parse, then the semantic checks.
+// In-process cost of what `mdesc lint` does to a domain: parse, then the semantic checks
+// (one thread), and the two side by side as `mdesc lint` runs them.
 // bench/lint.sh generates the large motion domain and times the whole process as well.
 //
 //   MDESC_BENCH_DOMAIN=/path/to/generated.pddl build/bin/mdesc_lint_bench
@@ -53,6 +54,25 @@ void parse_and_check(benchmark::State& state, const std::string& text) {
                           static_cast<std::int64_t>(text.size()));
 }
 
+// What `mdesc lint` runs: sema::parse_and_check, which checks a large domain on a second
+// thread while the parser reads its actions. Real time is the figure (two threads).
+void parse_beside_check(benchmark::State& state, const std::string& text) {
+  for (auto _ : state) {
+    mdesc::source::SourceManager sm;
+    mdesc::diag::DiagnosticEngine diags;
+    auto id = sm.add_buffer("bench.pddl", text);
+    bool beside = false;
+    auto file = mdesc::sema::parse_and_check(sm, id, diags, {}, &beside);
+    if (!file.domain) return state.SkipWithError("the file holds no domain");
+    if (diags.has_errors())
+      return state.SkipWithError("the domain has lint errors; the benchmark wants the normal path");
+    state.counters["beside"] = beside;
+    benchmark::DoNotOptimize(diags.diagnostics().size());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(text.size()));
+}
+
 // Sema alone: the domain is parsed once outside the timed loop.
 void check_only(benchmark::State& state, const std::string& text) {
   auto p = parse(text);
@@ -79,6 +99,9 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("lint/generated/check", check_only, generated)
         ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("lint/generated/parse_and_check", parse_beside_check, generated)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
