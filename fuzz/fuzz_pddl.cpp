@@ -28,8 +28,19 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
   source::SourceManager sm;
   diag::DiagnosticEngine engine;
   source::FileId domain_file = sm.add_buffer("domain.pddl", std::string(domain_text));
-  syntax::ParsedFile domain = syntax::parse_file(sm, domain_file, engine);
-  if (domain.domain && !engine.should_stop()) sema::check_domain(sm, *domain.domain, engine);
+  // What lint runs, with the check beside the parser whatever the size of the input.
+  sema::CheckOptions beside;
+  beside.parallel_from_bytes = 0;
+  syntax::ParsedFile domain = sema::parse_and_check(sm, domain_file, engine, beside);
+  if (domain_text.size() % 4 == 0) {
+    // Now and then, against the one-thread path: the same findings in the same order.
+    diag::DiagnosticEngine alone;
+    syntax::ParsedFile again = syntax::parse_file(sm, domain_file, alone);
+    if (again.domain && !alone.should_stop()) sema::check_domain(sm, *again.domain, alone);
+    fuzz::require(diag::render_json(sm, alone.diagnostics()) ==
+                      diag::render_json(sm, engine.diagnostics()),
+                  "parse_and_check found other things than parse_file + check_domain");
+  }
   if (with_problem) {
     source::FileId problem_file = sm.add_buffer("problem.pddl", std::string(problem_text));
     syntax::ParsedFile problem = syntax::parse_file(sm, problem_file, engine);

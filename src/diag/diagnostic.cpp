@@ -87,28 +87,26 @@ Diagnostic& DiagnosticEngine::report(DiagId id, source::SourceRange range, std::
   }
   if (sev == Severity::kWarning && (options_.warnings_as_errors || matches(options_.errors, id)))
     sev = Severity::kError;
-  if (sev == Severity::kError && options_.error_limit && errors_ >= options_.error_limit) {
+  if (Diagnostic* kept = keep(Diagnostic{id, sev, range, std::move(message), {}, {}, {}}))
+    return *kept;
+  return scratch_;
+}
+
+Diagnostic* DiagnosticEngine::keep(Diagnostic&& d) {
+  if (d.severity == Severity::kError && options_.error_limit && errors_ >= options_.error_limit) {
     ++dropped_;
-    scratch_ = Diagnostic{id, sev, range, std::move(message), {}, {}, {}};
-    return scratch_;
+    scratch_ = std::move(d);
+    return nullptr;
   }
-  if (sev == Severity::kError) ++errors_;
-  if (sev == Severity::kWarning) ++warnings_;
-  kept_.push_back(Diagnostic{id, sev, range, std::move(message), {}, {}, {}});
-  return kept_.back();
+  if (d.severity == Severity::kError) ++errors_;
+  if (d.severity == Severity::kWarning) ++warnings_;
+  kept_.push_back(std::move(d));
+  return &kept_.back();
 }
 
 void DiagnosticEngine::absorb(DiagnosticEngine&& other) {
   kept_.reserve(kept_.size() + other.kept_.size());
-  for (Diagnostic& d : other.kept_) {
-    if (d.severity == Severity::kError && options_.error_limit && errors_ >= options_.error_limit) {
-      ++dropped_;
-      continue;
-    }
-    if (d.severity == Severity::kError) ++errors_;
-    if (d.severity == Severity::kWarning) ++warnings_;
-    kept_.push_back(std::move(d));
-  }
+  for (Diagnostic& d : other.kept_) keep(std::move(d));
   dropped_ += other.dropped_;
   other.kept_.clear();
   other.errors_ = other.warnings_ = other.dropped_ = 0;

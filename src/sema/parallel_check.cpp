@@ -14,6 +14,7 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -97,8 +98,12 @@ class ParallelCheck final : public syntax::DomainObserver {
   static constexpr std::size_t kBatch = 64;
 
   void start_checking(const syntax::Domain& domain) {
-    checking_ = true;
-    worker_ = std::thread([this, &domain] { run(domain); });
+    try {
+      worker_ = std::thread([this, &domain] { run(domain); });
+      checking_ = true;
+    } catch (const std::system_error&) {
+      abandoned_ = true;  // no thread to be had: the domain is checked after parsing
+    }
   }
 
   void publish() {

@@ -83,6 +83,13 @@ class Parser final : public ElementSink {
     arena_.keep_source(std::move(source));
   }
 
+  Parser(const Parser&) = delete;
+  Parser& operator=(const Parser&) = delete;
+  // Also when parsing ends by an exception: an observer may be working on the domain.
+  ~Parser() override {
+    if (observer_ && out_.domain) observer_->parsing_ends(nullptr);
+  }
+
   /// The reader hands over `(define`, its `(domain NAME)` head and then each section as
   /// soon as it is read; each is parsed into the AST at once and its tree forgotten.
   void element(const SExprFile& sx, std::uint32_t node, std::uint32_t root,

@@ -125,6 +125,8 @@ class DiagnosticEngine {
 
  private:
   bool matches(const std::vector<std::string>& list, DiagId id) const;
+  /// Stores `d` (severity final) unless the error limit drops it (then into scratch_).
+  Diagnostic* keep(Diagnostic&& d);
   DiagOptions options_;
   std::vector<Diagnostic> kept_;
   Diagnostic scratch_;
