@@ -375,20 +375,26 @@ class Parser final : public ElementSink {
     }
     auto items = kids(sec);
     Name kw = make_name(items[0]);
-    const bool repeatable = kw.key() == ":action" || kw.key() == ":durative-action" ||
-                            kw.key() == ":derived" || kw.key() == ":axiom";
-    if (observer_) observer_->section_starts(dom, kw.key());
     if (!contains(kDomainSections, kw.key())) {
       auto& d = diags_.report(DiagId::UnknownSection, kw.range,
                               fmt::format("unknown domain section '{}'", kw.text()));
-      if (auto s = closest_match(kw.key(), as_views(kDomainSections))) {
-        d.message += fmt::format("; did you mean '{}'?", *s);
-        d.fixit(kw.range, std::string(*s));
+      const auto meant = closest_match(kw.key(), as_views(kDomainSections));
+      if (meant) {
+        d.message += fmt::format("; did you mean '{}'?", *meant);
+        d.fixit(kw.range, std::string(*meant));
       }
-      if (contains(kProblemSections, kw.key()))
+      if (contains(kProblemSections, kw.key())) {
         d.note(fmt::format("'{}' belongs in a problem file", kw.text()));
-      return;
+        return;
+      }
+      if (!meant) return;
+      // Read on as the section it was meant to be, as clang does after a typo it corrects:
+      // its declarations then exist, and their every use is not reported again.
+      kw = Name(*meant, kw.range);
     }
+    const bool repeatable = kw.key() == ":action" || kw.key() == ":durative-action" ||
+                            kw.key() == ":derived" || kw.key() == ":axiom";
+    if (observer_) observer_->section_starts(dom, kw.key());
     if (!repeatable && check_duplicate(dom.sections, kw, sec)) return;
     if (repeatable) dom.sections.push_back(Section{kw, range(sec)});
 
@@ -547,14 +553,19 @@ class Parser final : public ElementSink {
       if (!contains(kActionKeys, kw.key())) {
         auto& d = diags_.report(DiagId::UnknownSection, kw.range,
                                 fmt::format("unknown action keyword '{}'", kw.text()));
-        if (auto s = closest_match(kw.key(), as_views(kActionKeys))) {
-          d.message += fmt::format("; did you mean '{}'?", *s);
-          d.fixit(kw.range, std::string(*s));
+        const auto meant = closest_match(kw.key(), as_views(kActionKeys));
+        if (meant) {
+          d.message += fmt::format("; did you mean '{}'?", *meant);
+          d.fixit(kw.range, std::string(*meant));
         }
-        if (contains(kDomainSections, kw.key()))
+        const bool section = contains(kDomainSections, kw.key());
+        if (section)
           d.note(fmt::format("'{}' is a domain section: is a ')' missing before it?", kw.text()));
-        if (k < items.size() && !is_keyword(items[k])) ++k;
-        continue;
+        if (section || !meant) {
+          if (k < items.size() && !is_keyword(items[k])) ++k;
+          continue;
+        }
+        kw = Name(*meant, kw.range);  // read its value as meant (see parse_domain_section)
       }
       bool dup = false;
       for (const auto& s : seen)
