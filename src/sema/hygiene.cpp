@@ -71,7 +71,8 @@ void contradicting_literals(const Formula& root, std::vector<const Formula*>& st
 
 bool is_empty_effect(const Formula* f) {
   if (!f) return true;
-  if (f->kind == FormulaKind::kEmpty) return true;
+  // A formula the parser could not read (and reported) is not an empty one.
+  if (f->kind == FormulaKind::kEmpty) return !f->recovered;
   return f->kind == FormulaKind::kAnd && f->children.empty();
 }
 

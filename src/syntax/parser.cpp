@@ -200,6 +200,13 @@ class Parser final : public ElementSink {
     return arena_.make(spelled, range(i));
   }
   bool is_keyword(std::uint32_t i) const { return is_atom(i) && text(i).front() == ':'; }
+  /// An atom with bytes the reader reported as invalid: its diagnostic is given, so what it
+  /// was meant to name is not reported again (as undeclared, unknown, ...).
+  bool tainted(std::uint32_t i) const { return node(i).tainted; }
+  bool any_tainted(std::span<const std::uint32_t> items) const {
+    return std::any_of(items.begin(), items.end(),
+                       [&](std::uint32_t k) { return is_atom(k) && tainted(k); });
+  }
   bool is_variable(std::uint32_t i) const { return is_atom(i) && text(i).front() == '?'; }
 
   static bool parse_number(std::string_view s, double& out) {
@@ -374,6 +381,7 @@ class Parser final : public ElementSink {
       return;
     }
     auto items = kids(sec);
+    if (tainted(items[0])) return;
     Name kw = make_name(items[0]);
     if (!contains(kDomainSections, kw.key())) {
       auto& d = diags_.report(DiagId::UnknownSection, kw.range,
@@ -429,6 +437,7 @@ class Parser final : public ElementSink {
       return std::nullopt;
     }
     auto e = kids(it);
+    if (any_tainted(e)) return std::nullopt;  // reported by the reader; declares nothing
     PredicateDecl p;
     p.name = make_name(e[0]);
     p.params = parse_typed_list(e, 1, true, ListWhat{"the parameters of", p.name.text(), true});
@@ -550,6 +559,10 @@ class Parser final : public ElementSink {
       }
       Name kw = make_name(it);
       ++k;
+      if (tainted(it)) {
+        if (k < items.size() && !is_keyword(items[k])) ++k;
+        continue;
+      }
       if (!contains(kActionKeys, kw.key())) {
         auto& d = diags_.report(DiagId::UnknownSection, kw.range,
                                 fmt::format("unknown action keyword '{}'", kw.text()));
@@ -746,13 +759,19 @@ class Parser final : public ElementSink {
     DepthGuard g(depth_);
     if (too_deep(it)) return make(FormulaKind::kEmpty, it);
     if (is_atom(it)) {
-      diags_.report(DiagId::UnexpectedToken, range(it),
-                    fmt::format("expected a formula in parentheses, got '{}'", text(it)));
+      if (!tainted(it))
+        diags_.report(DiagId::UnexpectedToken, range(it),
+                      fmt::format("expected a formula in parentheses, got '{}'", text(it)));
       auto f = make(FormulaKind::kEmpty, it);
       f->recovered = true;
       return f;
     }
     auto e = kids(it);
+    if (tainted(it) || any_tainted(e)) {
+      Formula* f = make(FormulaKind::kEmpty, it);
+      f->recovered = true;
+      return f;
+    }
     if (e.empty()) return make(FormulaKind::kEmpty, it);
     if (is_list(e[0]) && (node(e[0]).child_count == 0 || is_list(kids(e[0])[0]))) {
       // `((( ...` is not the paper's dialect but stray parentheses: one diagnostic for the
@@ -919,6 +938,7 @@ class Parser final : public ElementSink {
       return;
     }
     auto e = kids(it);
+    if (any_tainted(e)) return;
     if (e.empty() || !is_atom(e[0]) || is_variable(e[0])) {
       diags_.report(DiagId::ExpectedName, range(it),
                     "expected (DESCRIPTOR ?object attribute), e.g. (direction-of ?o axis)");

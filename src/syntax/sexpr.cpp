@@ -125,35 +125,53 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
         }
         ++i;
         break;
-      case ByteClass::kAtom: {
+      case ByteClass::kAtom:
+      case ByteClass::kInvalid: {
+        // A word: atom bytes, and bytes that cannot be PDDL (NUL, control characters,
+        // non-ASCII outside comments) where they stand. Each run of invalid bytes gets one
+        // diagnostic, at most a few per file so that binary garbage gives a readable answer;
+        // a word that also has atom bytes stays one atom, marked tainted, so that `fr\0ee`
+        // is one mistake and not two names besides.
         SNode node;
         node.begin = i;
-        while (i < n && class_of(t[i]) == ByteClass::kAtom) ++i;
+        bool has_atom_bytes = false;
+        while (i < n) {
+          const ByteClass k = class_of(t[i]);
+          if (k == ByteClass::kAtom) {
+            has_atom_bytes = true;
+            ++i;
+            continue;
+          }
+          if (k != ByteClass::kInvalid) break;
+          const std::uint32_t b = i;
+          const auto first = static_cast<unsigned char>(t[i]);
+          while (i < n && class_of(t[i]) == ByteClass::kInvalid) ++i;
+          node.tainted = true;
+          ++bad_runs;
+          if (bad_runs <= 3) {
+            std::string what = first == 0 ? "a NUL byte"
+                               : first < 0x20 || first == 0x7F
+                                   ? fmt::format("control character 0x{:02X}", first)
+                                   : fmt::format("non-ASCII byte 0x{:02X}", first);
+            auto& d = diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
+                                   fmt::format("{} cannot appear in PDDL outside a comment", what));
+            if (first >= 0x80) d.note("names in PDDL are ASCII; non-ASCII text is fine after ';'");
+          } else if (bad_runs == 4) {
+            diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
+                         "more invalid bytes follow; is this a PDDL text file?");
+          }
+        }
+        if (!has_atom_bytes) {
+          // Only invalid bytes: reported, nothing to read; the list they stand in is marked,
+          // so that `(\xFF)` is not also taken for an empty formula.
+          if (!stack.empty()) out.nodes[stack.back().node].tainted = true;
+          break;
+        }
         node.end = i;
         const auto idx = static_cast<std::uint32_t>(out.nodes.size());
         out.nodes.push_back(node);
         append(idx);
         completed(idx, static_cast<std::uint32_t>(out.child_ids.size()));
-        break;
-      }
-      case ByteClass::kInvalid: {
-        // A run of bytes that cannot be PDDL (NUL, control characters, non-ASCII outside
-        // comments): one diagnostic per run, and at most a few per file so that binary
-        // garbage gives a readable answer.
-        std::uint32_t b = i;
-        while (i < n && class_of(t[i]) == ByteClass::kInvalid) ++i;
-        ++bad_runs;
-        if (bad_runs <= 3) {
-          std::string what = c == 0 ? "a NUL byte" : c < 0x20 || c == 0x7F
-                                         ? fmt::format("control character 0x{:02X}", c)
-                                         : fmt::format("non-ASCII byte 0x{:02X}", c);
-          auto& d = diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
-                                 fmt::format("{} cannot appear in PDDL outside a comment", what));
-          if (c >= 0x80) d.note("names in PDDL are ASCII; non-ASCII text is fine after ';'");
-        } else if (bad_runs == 4) {
-          diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
-                       "more invalid bytes follow; is this a PDDL text file?");
-        }
         break;
       }
     }

@@ -19,6 +19,7 @@ struct SNode {
   enum class Kind : std::uint8_t { kList, kAtom };
   Kind kind = Kind::kAtom;
   bool closed = true;            ///< list: its ')' was found
+  bool tainted = false;          ///< holds bytes already reported as invalid (a list: directly)
   std::uint32_t begin = 0;       ///< byte range in the file
   std::uint32_t end = 0;
   std::uint32_t child_count = 0;
