@@ -54,10 +54,6 @@ template <std::size_t N>
 bool contains(const std::array<std::string_view, N>& a, std::string_view s) {
   return std::find(a.begin(), a.end(), s) != a.end();
 }
-template <std::size_t N>
-std::vector<std::string_view> as_views(const std::array<std::string_view, N>& a) {
-  return {a.begin(), a.end()};
-}
 
 /// What a typed list is, for its diagnostics: "PREFIX", "PREFIX NAME" or "PREFIX 'NAME'".
 /// Formatted only when a diagnostic needs it, not for every list read.
@@ -126,7 +122,7 @@ class Parser final : public ElementSink {
     if (root.kind != SNode::Kind::kList || (bad_define_ == BadDefine::kNo && !out_.domain && !out_.problem))
       bad_define_ = BadDefine::kAtRoot;
     if (bad_define_ != BadDefine::kNo) {
-      if (observer_ && out_.domain) observer_->parsing_ends(nullptr);
+      // (~Parser tells the observer before the domain announced so far is dropped.)
       // An unclosed file already has its diagnostic; its shape is a consequence.
       if (root.closed)
         diags_.report(DiagId::ExpectedDefine, bad_define_ == BadDefine::kAtRoot ? range(root) : bad_head_,
@@ -208,6 +204,25 @@ class Parser final : public ElementSink {
                        [&](std::uint32_t k) { return is_atom(k) && tainted(k); });
   }
   bool is_variable(std::uint32_t i) const { return is_atom(i) && text(i).front() == '?'; }
+
+  /// Reports `word`, written at `where` and none of `known`, as `message` with a did-you-mean
+  /// and the fix-it that writes the suggestion. Returns the diagnostic (for notes) and the
+  /// keyword most likely meant, if any.
+  struct Unknown {
+    diag::Diagnostic& diagnostic;
+    std::optional<std::string_view> meant;
+  };
+  template <std::size_t N>
+  Unknown report_unknown(DiagId id, SourceRange where, std::string message, std::string_view word,
+                         const std::array<std::string_view, N>& known) {
+    auto& d = diags_.report(id, where, std::move(message));
+    const auto meant = closest_match(word, std::span<const std::string_view>(known));
+    if (meant) {
+      d.message += fmt::format("; did you mean '{}'?", *meant);
+      d.fixit(where, std::string(*meant));
+    }
+    return {d, meant};
+  }
 
   static bool parse_number(std::string_view s, double& out) {
     if (s.empty()) return false;
@@ -357,12 +372,8 @@ class Parser final : public ElementSink {
         continue;
       }
       if (!contains(kRequirements, kk)) {
-        auto& d = diags_.report(DiagId::UnknownRequirement, range(it),
-                                fmt::format("unknown requirement '{}'", text(it)));
-        if (auto s = closest_match(kk, as_views(kRequirements))) {
-          d.message += fmt::format("; did you mean '{}'?", *s);
-          d.fixit(range(it), std::string(*s));
-        }
+        report_unknown(DiagId::UnknownRequirement, range(it),
+                       fmt::format("unknown requirement '{}'", text(it)), kk, kRequirements);
         continue;
       }
       out.push_back(make_name(it));
@@ -384,21 +395,17 @@ class Parser final : public ElementSink {
     if (tainted(items[0])) return;
     Name kw = make_name(items[0]);
     if (!contains(kDomainSections, kw.key())) {
-      auto& d = diags_.report(DiagId::UnknownSection, kw.range,
-                              fmt::format("unknown domain section '{}'", kw.text()));
-      const auto meant = closest_match(kw.key(), as_views(kDomainSections));
-      if (meant) {
-        d.message += fmt::format("; did you mean '{}'?", *meant);
-        d.fixit(kw.range, std::string(*meant));
-      }
+      const Unknown u = report_unknown(DiagId::UnknownSection, kw.range,
+                                       fmt::format("unknown domain section '{}'", kw.text()),
+                                       kw.key(), kDomainSections);
       if (contains(kProblemSections, kw.key())) {
-        d.note(fmt::format("'{}' belongs in a problem file", kw.text()));
+        u.diagnostic.note(fmt::format("'{}' belongs in a problem file", kw.text()));
         return;
       }
-      if (!meant) return;
+      if (!u.meant) return;
       // Read on as the section it was meant to be, as clang does after a typo it corrects:
       // its declarations then exist, and their every use is not reported again.
-      kw = Name(*meant, kw.range);
+      kw = Name(*u.meant, kw.range);
     }
     const bool repeatable = kw.key() == ":action" || kw.key() == ":durative-action" ||
                             kw.key() == ":derived" || kw.key() == ":axiom";
@@ -518,8 +525,7 @@ class Parser final : public ElementSink {
 
   // The value after an action keyword: normally one element, but the paper writes
   // `not(p)` as two (the symbol `not` and a list): take both and repair.
-  const Formula* parse_formula_value(std::span<const std::uint32_t> items,
-                                               std::size_t& k) {
+  const Formula* parse_formula_value(std::span<const std::uint32_t> items, std::size_t& k) {
     std::uint32_t it = items[k];
     if (is_atom(it) && word_is(it, "not") && k + 1 < items.size() && is_list(items[k + 1])) {
       k += 2;
@@ -564,21 +570,18 @@ class Parser final : public ElementSink {
         continue;
       }
       if (!contains(kActionKeys, kw.key())) {
-        auto& d = diags_.report(DiagId::UnknownSection, kw.range,
-                                fmt::format("unknown action keyword '{}'", kw.text()));
-        const auto meant = closest_match(kw.key(), as_views(kActionKeys));
-        if (meant) {
-          d.message += fmt::format("; did you mean '{}'?", *meant);
-          d.fixit(kw.range, std::string(*meant));
-        }
+        const Unknown u = report_unknown(DiagId::UnknownSection, kw.range,
+                                         fmt::format("unknown action keyword '{}'", kw.text()),
+                                         kw.key(), kActionKeys);
         const bool section = contains(kDomainSections, kw.key());
         if (section)
-          d.note(fmt::format("'{}' is a domain section: is a ')' missing before it?", kw.text()));
-        if (section || !meant) {
+          u.diagnostic.note(
+              fmt::format("'{}' is a domain section: is a ')' missing before it?", kw.text()));
+        if (section || !u.meant) {
           if (k < items.size() && !is_keyword(items[k])) ++k;
           continue;
         }
-        kw = Name(*meant, kw.range);  // read its value as meant (see parse_domain_section)
+        kw = Name(*u.meant, kw.range);  // read its value as meant (see parse_domain_section)
       }
       bool dup = false;
       for (const auto& s : seen)
@@ -605,10 +608,10 @@ class Parser final : public ElementSink {
         }
       } else if (kw.key() == ":precondition" || kw.key() == ":condition") {
         auto f = parse_formula_value(items, k);
-        if (!dup) act.precondition = std::move(f);
+        if (!dup) act.precondition = f;
       } else if (kw.key() == ":effect") {
         auto f = parse_formula_value(items, k);
-        if (!dup) act.effect = std::move(f);
+        if (!dup) act.effect = f;
       } else if (kw.key() == ":duration") {
         ++k;  // (= ?duration X): parsed as a value, not evaluated
       } else if (kw.key() == ":motion") {
@@ -626,6 +629,12 @@ class Parser final : public ElementSink {
     Formula* f = arena_.create<Formula>();
     f->kind = kind;
     f->range = range(at);
+    return f;
+  }
+  // What stands for a formula that could not be read (and was reported).
+  const Formula* unreadable(std::uint32_t at) {
+    Formula* f = make(FormulaKind::kEmpty, at);
+    f->recovered = true;
     return f;
   }
 
@@ -762,16 +771,10 @@ class Parser final : public ElementSink {
       if (!tainted(it))
         diags_.report(DiagId::UnexpectedToken, range(it),
                       fmt::format("expected a formula in parentheses, got '{}'", text(it)));
-      auto f = make(FormulaKind::kEmpty, it);
-      f->recovered = true;
-      return f;
+      return unreadable(it);
     }
     auto e = kids(it);
-    if (tainted(it) || any_tainted(e)) {
-      Formula* f = make(FormulaKind::kEmpty, it);
-      f->recovered = true;
-      return f;
-    }
+    if (tainted(it) || any_tainted(e)) return unreadable(it);
     if (e.empty()) return make(FormulaKind::kEmpty, it);
     if (is_list(e[0]) && (node(e[0]).child_count == 0 || is_list(kids(e[0])[0]))) {
       // `((( ...` is not the paper's dialect but stray parentheses: one diagnostic for the
@@ -779,9 +782,7 @@ class Parser final : public ElementSink {
       diags_.report(DiagId::UnexpectedToken, {sx_->file, node(it).begin, node(e[0]).begin + 1},
                     "too many parentheses: a formula starts with a predicate or an operator")
           .note("remove the extra '('");
-      auto f = make(FormulaKind::kEmpty, it);
-      f->recovered = true;
-      return f;
+      return unreadable(it);
     }
     if (is_list(e[0])) {
       // Bare list ((a) (b)): the paper's conjunction without `and`.
@@ -918,10 +919,7 @@ class Parser final : public ElementSink {
                     "several descriptor calls need 'and': write (and (...) (...))")
           .fixit({sx_->file, node(it).begin + 1, node(it).begin + 1}, "and ");
       for (auto c : e) parse_motion_call(c);
-      m.calls = arena_.copy_of(std::span<const MotionCall>(call_scratch_));
-      return m;
-    }
-    if (is_atom(e[0]) && word_is(e[0], "and")) {
+    } else if (is_atom(e[0]) && word_is(e[0], "and")) {
       for (std::size_t j = 1; j < e.size(); ++j) parse_motion_call(e[j]);
     } else {
       parse_motion_call(it);
@@ -1006,14 +1004,11 @@ class Parser final : public ElementSink {
     auto items = kids(sec);
     Name kw = make_name(items[0]);
     if (!contains(kProblemSections, kw.key())) {
-      auto& d = diags_.report(DiagId::UnknownSection, kw.range,
-                              fmt::format("unknown problem section '{}'", kw.text()));
-      if (auto s = closest_match(kw.key(), as_views(kProblemSections))) {
-        d.message += fmt::format("; did you mean '{}'?", *s);
-        d.fixit(kw.range, std::string(*s));
-      }
+      const Unknown u = report_unknown(DiagId::UnknownSection, kw.range,
+                                       fmt::format("unknown problem section '{}'", kw.text()),
+                                       kw.key(), kProblemSections);
       if (contains(kDomainSections, kw.key()))
-        d.note(fmt::format("'{}' belongs in a domain file", kw.text()));
+        u.diagnostic.note(fmt::format("'{}' belongs in a domain file", kw.text()));
       return;
     }
     if (check_duplicate(prob.sections, kw, sec)) return;

@@ -10,6 +10,7 @@
 #include "mdesc/diag/render.hpp"
 #include "mdesc/sema/check.hpp"
 #include "mdesc/syntax/parser.hpp"
+#include "support/files.hpp"
 #include "support/paths.hpp"
 
 namespace mdesc::sema {
@@ -49,12 +50,6 @@ Outcome side_by_side(const std::string& text, CheckOptions check = always_beside
   return out;
 }
 
-std::string read(const std::filesystem::path& p) {
-  source::SourceManager sm;
-  auto r = sm.read_file(p.string());
-  return r.ok() ? std::string(sm.text(r.file)) : std::string();
-}
-
 // A domain with a mistake of most kinds every few actions, so that the findings of both
 // threads (tables, checks, duplicate actions, requirements, unused declarations) interleave.
 std::string flawed_domain(int actions) {
@@ -85,14 +80,13 @@ std::string flawed_domain(int actions) {
 }
 
 TEST(ParseAndCheck, BundledDomainsAndEveryDiagnosticsCase) {
-  std::vector<std::filesystem::path> files;
-  for (const char* d : {"domains", "tests/diagnostics"})
-    for (const auto& e : std::filesystem::recursive_directory_iterator(testing::source_dir() / d))
-      if (e.path().extension() == ".pddl") files.push_back(e.path());
+  std::vector<std::filesystem::path> files = testing::pddl_files(testing::source_dir() / "domains");
+  for (const auto& f : testing::pddl_files(testing::source_dir() / "tests/diagnostics"))
+    files.push_back(f);
   ASSERT_GT(files.size(), 30u);
   std::size_t beside = 0;
   for (const auto& f : files) {
-    const std::string text = read(f);
+    const std::string text = testing::read_text(f).value_or("");
     const Outcome a = one_thread(text), b = side_by_side(text);
     EXPECT_EQ(a.json, b.json) << f;
     EXPECT_EQ(a.actions, b.actions) << f;
@@ -106,11 +100,10 @@ TEST(ParseAndCheck, TheIpcCorpus) {
   auto corpus = testing::ipc_corpus();
   if (!corpus) GTEST_SKIP() << "MDESC_SHARED_DIR is not set or has no corpus/ipc";
   std::size_t domains = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(*corpus)) {
-    if (e.path().extension() != ".pddl") continue;
-    const std::string text = read(e.path());
+  for (const auto& f : testing::pddl_files(*corpus)) {
+    const std::string text = testing::read_text(f).value_or("");
     const Outcome a = one_thread(text), b = side_by_side(text);
-    EXPECT_EQ(a.json, b.json) << e.path();
+    EXPECT_EQ(a.json, b.json) << f;
     domains += b.checked_beside;
   }
   EXPECT_GT(domains, 20u);

@@ -1,12 +1,14 @@
 #pragma once
 // Small file helpers for tests that compare against checked-in expectations.
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace mdesc::testing {
 
@@ -17,6 +19,15 @@ inline std::optional<std::string> read_text(const std::filesystem::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// Every `.pddl` file under `dir`, recursively, in a stable order.
+inline std::vector<std::filesystem::path> pddl_files(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".pddl") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 inline bool write_text(const std::filesystem::path& path, const std::string& text) {

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <sstream>
 
 #include "mdesc/syntax/sexpr.hpp"
+#include "support/files.hpp"
 #include "support/paths.hpp"
 
 namespace mdesc::syntax {
@@ -200,21 +200,15 @@ TEST(Parser, ProblemFiles) {
   EXPECT_TRUE(pr.metric.has_value());
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 TEST(ParserCorpus, EveryIpcFileParsesWithoutSyntaxErrors) {
   auto corpus = testing::ipc_corpus();
   if (!corpus) GTEST_SKIP() << "MDESC_SHARED_DIR not set: IPC corpus not available";
   std::size_t files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(*corpus)) {
-    if (entry.path().extension() != ".pddl") continue;
-    auto p = parse(slurp(entry.path()));
+  for (const auto& path : testing::pddl_files(*corpus)) {
+    auto p = parse(testing::read_text(path).value_or(""));
     ++files;
-    EXPECT_EQ(dump(*p), "") << entry.path();
-    EXPECT_TRUE(p->file.domain || p->file.problem) << entry.path();
+    EXPECT_EQ(dump(*p), "") << path;
+    EXPECT_TRUE(p->file.domain || p->file.problem) << path;
   }
   EXPECT_GT(files, 50u);
 }

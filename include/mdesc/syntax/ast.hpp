@@ -3,8 +3,8 @@
 // later stage (sema, ground, explain) can point back into the file.
 //
 // Shape decisions:
-//  - Names keep their spelling as written; PDDL is case-insensitive, so `key` holds the
-//    lower-cased form used for lookups. Both are views into the file's text or AstArena.
+//  - Names keep their spelling as written; PDDL is case-insensitive, so `key()` is the
+//    lower-cased form used for lookups. Both point into the file's text or the AstArena.
 //  - Nodes and their arrays live in the AstArena of the Domain or Problem (Seq, raw
 //    pointers): parsed once, never changed, freed all at once.
 //  - Formulas and effects share one node type (`Formula`) with a kind tag: the parser
@@ -75,8 +75,8 @@ class AstArena {
   AstArena(const AstArena&) = delete;
   AstArena& operator=(const AstArena&) = delete;
 
-  /// A Name spelled `text`: the spelling is copied, and the key is a lower-cased copy only
-  /// when the spelling has upper-case letters.
+  /// A Name spelled `text`, copied into the arena (next to its folded key when the spelling
+  /// has upper-case letters).
   Name make(std::string_view text, SourceRange range);
   /// Keeps a file's text alive as long as the arena, for make_in_source.
   void keep_source(std::shared_ptr<const std::string> text);
@@ -138,7 +138,7 @@ struct Term {
   double number = 0;          ///< for kNumber
   Seq<Term> args;             ///< for kFunction (numeric expressions) and kNested (paper style)
   SourceRange range;
-  Kind kind = Kind::kName;    // after `range`, in its padding: nodes are many (88 bytes)
+  Kind kind = Kind::kName;    // after `range`, in its padding: terms are many (64 bytes)
 };
 
 enum class FormulaKind : std::uint8_t {
