@@ -132,6 +132,7 @@ void Engine::refresh_feasible() {
 }
 
 void Engine::reset_belief() {
+  evidence_samples_ = 0;
   recognizer_->reset(feasible_.size());
   auto p = recognizer_->probabilities();
   for (std::size_t k = 0; k < scores_.size(); ++k) scores_[k] = {std::nullopt, p[k]};
@@ -142,6 +143,7 @@ std::span<const ActionScore> Engine::step(const Sample& s) {
   if (!std::isfinite(dt) || dt < 0) dt = 0;
   if (s.gap || (last_t_ && s.t - *last_t_ > options_.max_gap)) reset_belief();
   last_t_ = s.t;
+  sample_had_evidence_ = false;
   if (feasible_.empty()) return scores_;
 
   descriptor::MotionSample ms;
@@ -169,6 +171,9 @@ std::span<const ActionScore> Engine::step(const Sample& s) {
       if (auto g = table_.first_direction_target(table_ids_[k]))
         e.goal_W = descriptor::closest_W(geometry_.prepared(*g), s.p_WE);
   }
+  sample_had_evidence_ = false;
+  for (const auto& e : evidence_) sample_had_evidence_ = sample_had_evidence_ || e.cost.has_value();
+  if (sample_had_evidence_) ++evidence_samples_;
   SampleEvidence se;
   se.dt = dt;
   se.p_WE = s.p_WE;
@@ -183,7 +188,25 @@ std::span<const ActionScore> Engine::step(const Sample& s) {
 
 std::optional<std::size_t> Engine::intention() const {
   if (feasible_.empty()) return std::nullopt;
+  if (feasible_.size() == 1) return 0;  // recognized symbolically
+  // A tie is not an intention, and neither is a belief that no evidence has moved yet.
+  if (!evidence_backed() || !top_is_strict()) return std::nullopt;
   return recognizer_->intention();
+}
+
+bool Engine::top_is_strict() const {
+  auto p = recognizer_->probabilities();
+  if (p.size() < 2) return !p.empty();
+  double best = -1, second = -1;
+  for (double v : p) {
+    if (v > best) {
+      second = best;
+      best = v;
+    } else if (v > second) {
+      second = v;
+    }
+  }
+  return best > second;
 }
 
 std::optional<std::size_t> Engine::top() const {

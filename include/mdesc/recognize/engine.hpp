@@ -106,8 +106,16 @@ class Engine {
   /// The feasible grounded actions, sorted by action name then arguments.
   const ground::GroundActionList& feasible() const { return feasible_; }
   std::span<const ActionScore> scores() const { return scores_; }
-  /// The recognized intention (index into feasible()), or nullopt for "uncertain".
+  /// The recognized intention (index into feasible()), or nullopt for "uncertain": no
+  /// evidence since the belief restarted, a tie at the top, or below the threshold.
   std::optional<std::size_t> intention() const;
+  /// True when the belief rests on evidence: at least one sample since the last restart
+  /// carried motion evidence (or a single action is feasible: recognized symbolically).
+  bool evidence_backed() const { return feasible_.size() == 1 || evidence_samples_ > 0; }
+  /// True when the latest step() carried motion evidence (some action had a defined cost).
+  bool sample_had_evidence() const { return sample_had_evidence_; }
+  /// True when the top action strictly leads every other (no tie at the top).
+  bool top_is_strict() const;
   /// The most probable feasible action, whatever its probability.
   std::optional<std::size_t> top() const;
   /// "pick sponge1 table1 jaco".
@@ -165,6 +173,8 @@ class Engine {
   std::vector<ActionScore> scores_;
   descriptor::CostPlan plan_;  // the feasible set's calls, compiled once per refresh
   std::optional<double> last_t_;
+  std::size_t evidence_samples_ = 0;  // evidence-carrying samples since the belief restarted
+  bool sample_had_evidence_ = false;
 };
 
 }  // namespace mdesc::recognize
