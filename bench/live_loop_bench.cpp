@@ -29,7 +29,7 @@ using Eigen::Vector3d;
 class CostingEngine : public live::IntentionEngine {
  public:
   explicit CostingEngine(int n) : recognizer_(recognize::make_recognizer(
-                                      recognize::RecognizerKind::kBayes, {})) {
+                                      recognize::kDefaultRecognizer, {})) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-0.8, 0.8);
     for (int i = 0; i < n; ++i) {
@@ -76,7 +76,7 @@ class CostingEngine : public live::IntentionEngine {
     recognize::SampleEvidence e;
     e.dt = s.dt;
     e.p_WE = s.p_WE;
-    e.i_W = s.v_WE * s.dt;
+    e.v_WE = s.v_WE;
     e.linear_idle = s.v_WE.norm() < 1e-3;
     e.actions = evidence_;
     recognizer_->update(e);

@@ -24,33 +24,9 @@ namespace {
 
 // ---------------------------------------------------------------- runs and parameter sweeps
 
-/// A tunable that --param can sweep, with the spelling of its command-line option.
-struct ParamDef {
-  const char* name;
-  double& (*ref)(RecognizerCli&);
-  double min;
-  bool strictly_positive;
-};
-
-constexpr ParamDef kParams[] = {
-    {"beta", [](RecognizerCli& r) -> double& { return r.params.beta; }, 0, false},
-    {"tau", [](RecognizerCli& r) -> double& { return r.params.tau; }, 0, true},
-    {"maxent-beta", [](RecognizerCli& r) -> double& { return r.params.maxent_beta; }, 0, false},
-    {"maxent-tau", [](RecognizerCli& r) -> double& { return r.params.maxent_tau; }, 0, false},
-    {"threshold", [](RecognizerCli& r) -> double& { return r.params.threshold; }, 0, false},
-    {"lambda", [](RecognizerCli& r) -> double& { return r.params.lambda; }, 0, false},
-    {"d0", [](RecognizerCli& r) -> double& { return r.params.d0; }, 0, true},
-    {"eps-v", [](RecognizerCli& r) -> double& { return r.thresholds.eps_v; }, 0, false},
-    {"eps-w", [](RecognizerCli& r) -> double& { return r.thresholds.eps_w; }, 0, false},
-    {"eps-d", [](RecognizerCli& r) -> double& { return r.thresholds.eps_d; }, 0, false},
-    {"max-gap", [](RecognizerCli& r) -> double& { return r.max_gap; }, 0, true},
-};
-
-const ParamDef* find_param(std::string_view name) {
-  for (const auto& p : kParams)
-    if (name == p.name) return &p;
-  return nullptr;
-}
+using recognize::find_param;
+using recognize::param_specs;
+using recognize::ParamSpec;
 
 /// One column of the comparison: a recognizer with one set of parameters.
 struct RunConfig {
@@ -65,16 +41,16 @@ struct RunConfig {
   }
   /// Every parameter's value, as JSON object text (identifies the run when merging).
   std::string params_json() const {
-    RecognizerCli copy = cli;
+    recognize::EngineOptions copy = cli.engine;
     std::string s = "{";
-    for (const auto& p : kParams)
+    for (const auto& p : param_specs())
       s += fmt::format("{}\"{}\":{}", s.size() > 1 ? "," : "", p.name, json_number(p.ref(copy)));
     return s + "}";
   }
 };
 
 struct ParamAxis {
-  const ParamDef* def;
+  const ParamSpec* def;
   std::vector<double> values;
 };
 
@@ -82,10 +58,10 @@ struct ParamAxis {
 std::optional<ParamAxis> parse_axis(const std::string& text, std::string& error) {
   const auto eq = text.find('=');
   const std::string name = text.substr(0, eq);
-  const ParamDef* def = find_param(name);
+  const ParamSpec* def = find_param(name);
   if (eq == std::string::npos || !def) {
     std::string names;
-    for (const auto& p : kParams) names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name);
+    for (const auto& p : param_specs()) names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name);
     error = fmt::format("--param '{}': expected NAME=V1,V2,... with NAME one of {}", text, names);
     return std::nullopt;
   }
@@ -94,8 +70,7 @@ std::optional<ParamAxis> parse_axis(const std::string& text, std::string& error)
   for (std::string item; std::getline(list, item, ',');) {
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !std::isfinite(v) || v < def->min ||
-        (def->strictly_positive && v <= 0) || (name == "threshold" && v > 1)) {
+    if (item.empty() || *end != '\0' || !def->accepts(v)) {
       error = fmt::format("--param {}: '{}' is not a valid value", name, item);
       return std::nullopt;
     }
@@ -112,15 +87,18 @@ std::optional<ParamAxis> parse_axis(const std::string& text, std::string& error)
 /// first axis varying slowest.
 std::vector<RunConfig> make_runs(const EvalOptions& o, const std::vector<ParamAxis>& axes) {
   std::vector<std::string> recognizers;
-  if (o.recognizer.recognizer == "all") recognizers = {"bayes", "argmax", "maxent"};
-  else recognizers = {o.recognizer.recognizer};
+  if (o.recognizer.recognizer == "all") {
+    for (auto k : recognize::kAllRecognizers) recognizers.emplace_back(recognize::recognizer_name(k));
+  } else {
+    recognizers = {o.recognizer.recognizer};
+  }
   std::vector<RunConfig> runs;
   for (const auto& rec : recognizers) {
     std::vector<std::size_t> at(axes.size(), 0);
     for (;;) {
       RunConfig c{rec, o.recognizer, {}};
       for (std::size_t k = 0; k < axes.size(); ++k) {
-        axes[k].def->ref(c.cli) = axes[k].values[at[k]];
+        axes[k].def->ref(c.cli.engine) = axes[k].values[at[k]];
         c.swept.emplace_back(axes[k].def->name, axes[k].values[at[k]]);
       }
       runs.push_back(std::move(c));
@@ -672,8 +650,10 @@ int run_eval(const EvalOptions& o, Io& io) {
   if (!session) return kExitInput;
 
   Report report;
-  for (const auto& a : axes) report.swept.push_back(a.def->name);
-  const std::vector<RunConfig> runs = make_runs(o, axes);
+  for (const auto& a : axes) report.swept.emplace_back(a.def->name);
+  EvalOptions resolved = o;
+  if (!resolve_recognizer(resolved.recognizer, io)) return kExitInput;
+  const std::vector<RunConfig> runs = make_runs(resolved, axes);
   for (const auto& c : runs) report.runs.push_back({c.recognizer, c.label(), c.params_json()});
 
   const bool want_timeline = !o.plot.empty() && o.traces.size() == 1;
@@ -692,12 +672,12 @@ int run_eval(const EvalOptions& o, Io& io) {
     slot.result.metrics.resize(runs.size());
     const std::string shown = path == "-" ? "<stdin>" : path;
     for (std::size_t k = 0; k < runs.size() && slot.code == kExitOk; ++k) {
-      const auto kind = recognize::parse_recognizer(runs[k].recognizer).value_or(recognize::RecognizerKind::kBayes);
+      const auto kind = recognize::parse_recognizer(runs[k].recognizer).value_or(recognize::kDefaultRecognizer);
       recognize::Engine engine(*session->task, *session->model, engine_options(runs[k].cli, kind));
       EvalListener listener(slot.result.metrics[k], want_timeline && k == 0 ? &timeline : nullptr, shown,
                             slot.err);
       TraceRunOptions ro;
-      ro.max_gap = runs[k].cli.max_gap;
+      ro.max_gap = runs[k].cli.engine.max_gap;
       slot.code = run_trace(engine, path, ro, listener, slot.err);
       if (listener.failed()) slot.code = kExitInput;
       if (path == "-" && k + 1 < runs.size()) {

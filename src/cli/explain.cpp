@@ -130,8 +130,10 @@ void setup_explain(CLI::App& app, RunState& state) {
 int run_explain(const ExplainOptions& o, Io& io) {
   auto session = load_session(o.paths, io, o.color);
   if (!session) return kExitInput;
-  auto kind = recognize::parse_recognizer(o.recognizer.recognizer).value_or(recognize::RecognizerKind::kBayes);
-  const recognize::EngineOptions eo = engine_options(o.recognizer, kind);
+  RecognizerCli rec = o.recognizer;
+  if (!resolve_recognizer(rec, io)) return kExitInput;
+  const recognize::EngineOptions eo = rec.engine;
+  const recognize::RecognizerKind kind = eo.recognizer;
 
   // The state and sample: from the trace at --at, or the world's initial state and the
   // command given on the command line.
@@ -145,7 +147,7 @@ int run_explain(const ExplainOptions& o, Io& io) {
     StopAt stop(*o.at);
     std::string err;
     TraceRunOptions ro;
-    ro.max_gap = o.recognizer.max_gap;
+    ro.max_gap = eo.max_gap;
     engine.emplace(*session->task, *session->model, eo);
     if (int code = run_trace(*engine, o.trace, ro, stop, err); code != kExitOk) {
       io.err << err;

@@ -15,6 +15,7 @@
 #include "mdesc/live/bag.hpp"
 #include "mdesc/live/record.hpp"
 #include "mdesc/live/signal.hpp"
+#include "mdesc/recognize/replay.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -27,55 +28,96 @@ struct EventOutcome {
 };
 
 /// The recognizer of `score` behind the loop's engine interface. Each cycle is one sample in
-/// the world frame W, taken to be the robot base frame B; grasp and release commit the
-/// intention of this cycle (after its sample), as `score` does on a recorded event.
-class RecognizerEngine final : public live::IntentionEngine {
+/// the world frame W, taken to be the robot base frame B, applied through the trace replay of
+/// `score` (recognize::Replay): objects, the sample, events (grasp and release commit what the
+/// operator was doing), then explicit commits.
+class RecognizerEngine final : public live::IntentionEngine, private recognize::TraceListener {
  public:
-  RecognizerEngine(recognize::Engine& engine, double period) : engine_(engine), period_(period) {
+  RecognizerEngine(recognize::Engine& engine, double period)
+      : engine_(engine), period_(period), replay_(engine, *this) {
     outcomes_.reserve(8);
   }
 
   live::Intention step(const live::CycleInput& in) override {
-    recognize::Sample s;
-    s.t = in.t;
-    s.p_WE = in.pose.p_BE;
-    s.v_WE = in.velocity.v_B;
-    s.w_WE = in.velocity.w_B;
-    // Nominal times: one period per cycle, more when deadlines were skipped (so that a long
-    // stall still restarts the belief through --max-gap).
-    s.dt = last_t_ ? in.t - *last_t_ : period_;
-    last_t_ = in.t;
-    engine_.step(s);
-
-    live::Intention out;
-    if (const auto i = engine_.intention()) {
-      out.action = engine_.name(*i);
-      out.p = engine_.scores()[*i].p;
-    } else if (const auto top = engine_.top()) {
-      out.p = engine_.scores()[*top].p;  // how far the best one is from the threshold
-    }
     outcomes_.clear();
+    commits_.clear();
+    errors_.clear();
+    live::Intention out;
+    out_ = &out;
+    trace::TraceRecord r;
+    r.t = in.t;
+    r.objects.assign(in.objects.begin(), in.objects.end());
+    r.has_sample = true;
+    r.position_W = in.pose.p_BE;
+    r.linear_W = in.velocity.v_B;
+    r.angular_W = in.velocity.w_B;
+    // Nominal times: one period per cycle, more when deadlines were skipped (a long stall is
+    // a gap: reported, no evidence).
+    r.dt = last_t_ ? in.t - *last_t_ : period_;
+    last_t_ = in.t;
+    apply(r);
+    // The intention after the sample, before what the events commit (as `score` prints it).
     for (const live::OperatorEvent e : in.events) {
-      EventOutcome o{e, std::nullopt, engine_.feasible().size()};
-      if (auto c = engine_.commit_intention()) {
-        o.commit = engine_.name(c->action);
-        o.feasible_after = c->feasible_after;
-        out.commit = o.commit;
-      }
-      outcomes_.push_back(std::move(o));
+      trace::TraceRecord ev;
+      ev.t = in.t;
+      ev.event = e == live::OperatorEvent::kGrasp ? trace::EventKind::kGrasp : trace::EventKind::kRelease;
+      apply(ev);
     }
+    for (const std::string& c : in.commits) {
+      trace::TraceRecord cr;
+      cr.t = in.t;
+      cr.commit = c;
+      apply(cr);
+    }
+    out_ = nullptr;
     return out;
   }
 
   /// The events of the cycle just stepped and what they committed.
   const std::vector<EventOutcome>& outcomes() const { return outcomes_; }
+  /// The explicit commits of the cycle just stepped: what each committed, feasible after.
+  const std::vector<std::pair<std::string, std::size_t>>& commits() const { return commits_; }
+  /// Problems of the cycle just stepped (an unknown object, a commit that is not applicable).
+  const std::vector<std::string>& errors() const { return errors_; }
   std::size_t feasible() const { return engine_.feasible().size(); }
 
  private:
+  void apply(const trace::TraceRecord& r) {
+    if (auto e = replay_.apply(r)) errors_.push_back(fmt::format("t = {:.3f} s: {}", r.t, *e));
+  }
+  void on_sample(const recognize::Engine& e, const trace::TraceRecord&) override {
+    if (const auto i = e.intention()) {
+      out_->action = e.name(*i);
+      out_->p = e.scores()[*i].p;
+    } else if (const auto top = e.top()) {
+      out_->p = e.scores()[*top].p;  // how far the best one is from the threshold
+    }
+  }
+  void on_commit(const recognize::Engine& e, const trace::TraceRecord&,
+                 const std::optional<trace::EventKind>& event,
+                 const std::optional<recognize::CommitResult>& commit) override {
+    if (!event) {
+      if (commit) commits_.emplace_back(e.name(commit->action), commit->feasible_after);
+      return;
+    }
+    EventOutcome o{*event == trace::EventKind::kGrasp ? live::OperatorEvent::kGrasp : live::OperatorEvent::kRelease,
+                   std::nullopt, e.feasible().size()};
+    if (commit) {
+      o.commit = e.name(commit->action);
+      o.feasible_after = commit->feasible_after;
+      out_->commit = o.commit;
+    }
+    outcomes_.push_back(std::move(o));
+  }
+
   recognize::Engine& engine_;
   double period_;
+  recognize::Replay replay_;
   std::optional<double> last_t_;
+  live::Intention* out_ = nullptr;
   std::vector<EventOutcome> outcomes_;
+  std::vector<std::pair<std::string, std::size_t>> commits_;
+  std::vector<std::string> errors_;
 };
 
 /// The recorder, minus commit lines that an event line already implies: `score` commits the
@@ -178,6 +220,8 @@ class LivePrinter final : public live::CycleSink {
 
   bool on_cycle(const live::CycleRecord& c) override {
     for (const auto& n : c.notices) io_.err << "mdesc: warning: " << n << '\n';
+    if (c.pose_valid)
+      for (const auto& n : engine_.errors()) io_.err << "mdesc: warning: " << n << '\n';
     buf_.clear();
     if (format_ == LiveFormat::kNdjson) {
       ndjson(c);
@@ -404,8 +448,8 @@ int run_live(const LiveOptions& options, Io& io) {
     o.arms.sim.start.p_BE = session->world->manipulator->p_WE;
     o.arms.sim.start.q_BE = session->world->manipulator->q_WE;
   }
-  const auto kind = recognize::parse_recognizer(o.recognizer.recognizer).value_or(recognize::RecognizerKind::kBayes);
-  recognize::Engine engine(*session->task, *session->model, engine_options(o.recognizer, kind));
+  if (!resolve_recognizer(o.recognizer, io)) return kExitInput;
+  recognize::Engine engine(*session->task, *session->model, o.recognizer.engine);
 
   std::FILE* record = nullptr;
   if (!o.record.empty()) {

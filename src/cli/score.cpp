@@ -252,8 +252,9 @@ void setup_score(CLI::App& app, RunState& state) {
 int run_score(const ScoreOptions& o, Io& io) {
   auto session = load_session(o.paths, io, o.color);
   if (!session) return kExitInput;
-  auto kind = recognize::parse_recognizer(o.recognizer.recognizer).value_or(recognize::RecognizerKind::kBayes);
-  const recognize::EngineOptions eo = engine_options(o.recognizer, kind);
+  RecognizerCli rec = o.recognizer;
+  if (!resolve_recognizer(rec, io)) return kExitInput;
+  const recognize::EngineOptions eo = rec.engine;
   const bool many = o.traces.size() > 1;
   if (std::count(o.traces.begin(), o.traces.end(), "-") > 1) {
     io.err << "mdesc: error: standard input ('-') can be read only once\n";
@@ -269,7 +270,7 @@ int run_score(const ScoreOptions& o, Io& io) {
   auto run_one = [&](const std::string& path, Result& res, bool stream_to_io) {
     ScoreWriter writer(o, path, many, res.out);
     TraceRunOptions ro;
-    ro.max_gap = o.recognizer.max_gap;
+    ro.max_gap = eo.max_gap;
     if (stream_to_io) {
       ro.flush = [&] {
         io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));

@@ -56,46 +56,56 @@ std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMo
 }
 
 void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all) {
-  std::vector<std::string> names{"bayes", "argmax", "maxent"};
+  std::vector<std::string> names;
+  for (auto k : recognize::kAllRecognizers) names.emplace_back(recognize::recognizer_name(k));
   if (allow_all) names.push_back("all");
-  sub->add_option("--recognizer", r.recognizer,
-                  allow_all ? "Recognizer: bayes, argmax, maxent or all (side by side)"
-                            : "Recognizer: bayes (default), argmax (the paper) or maxent")
-      ->check(CLI::IsMember(names))
-      ->default_str("bayes");
+  r.recognizer = std::string(recognize::recognizer_name(recognize::kDefaultRecognizer));
+  r.recognizer_option =
+      sub->add_option("--recognizer", r.recognizer,
+                      allow_all ? "Recognizer: fused (the default), bayes, argmax (the paper), maxent, "
+                                  "or all (side by side)"
+                                : "Recognizer: fused (the default), bayes, argmax (the paper) or maxent")
+          ->check(CLI::IsMember(names))
+          ->default_str(r.recognizer);
   const CLI::Validator positive = finite_positive();
   const CLI::Validator nonneg = finite_nonnegative();
-  sub->add_option("--beta", r.params.beta, "bayes/argmax: evidence weight per unit cost")
-      ->check(nonneg)->default_val(r.params.beta)->group("Recognizer parameters");
-  sub->add_option("--tau", r.params.tau, "bayes: belief decay time constant (s)")
-      ->check(positive)->default_val(r.params.tau)->group("Recognizer parameters");
-  sub->add_option("--maxent-beta", r.params.maxent_beta, "maxent: rationality per metre of detour (1/m)")
-      ->check(nonneg)->default_val(r.params.maxent_beta)->group("Recognizer parameters");
-  sub->add_option("--maxent-tau", r.params.maxent_tau, "maxent: decay time constant (s), 0 = none")
-      ->check(nonneg)->default_val(r.params.maxent_tau)->group("Recognizer parameters");
-  sub->add_option("--threshold", r.params.threshold,
-                  "Probability an action needs to be the intention (else 'uncertain')")
-      ->check(finite_range(0.0, 1.0))->default_val(r.params.threshold)->group("Recognizer parameters");
-  sub->add_option("--lambda", r.params.lambda, "Weight of the proximity term lambda*d/(d+d0)")
-      ->check(nonneg)->default_val(r.params.lambda)->group("Recognizer parameters");
-  sub->add_option("--d0", r.params.d0, "Distance scale of the proximity term (m)")
-      ->check(positive)->default_val(r.params.d0)->group("Recognizer parameters");
-  sub->add_option("--eps-v", r.thresholds.eps_v, "Linear idle threshold (m/s)")
-      ->check(nonneg)->default_val(r.thresholds.eps_v)->group("Recognizer parameters");
-  sub->add_option("--eps-w", r.thresholds.eps_w, "Angular idle threshold (rad/s)")
-      ->check(nonneg)->default_val(r.thresholds.eps_w)->group("Recognizer parameters");
-  sub->add_option("--eps-d", r.thresholds.eps_d, "'Already there' distance of direction-of (m)")
-      ->check(nonneg)->default_val(r.thresholds.eps_d)->group("Recognizer parameters");
-  sub->add_option("--max-gap", r.max_gap, "A pause longer than this (s) restarts the belief")
-      ->check(positive)->default_val(r.max_gap)->group("Recognizer parameters");
+  for (const recognize::ParamSpec& p : recognize::param_specs()) {
+    double& value = p.ref(r.engine);
+    CLI::Option* opt = sub->add_option(fmt::format("--{}", p.name), value, std::string(p.help))
+                           ->check(p.strictly_positive ? positive
+                                   : p.max             ? finite_range(p.min, *p.max)
+                                                       : nonneg)
+                           ->default_val(value)
+                           ->group("Recognizer parameters");
+    r.param_options.emplace_back(p.name, opt);
+  }
+  sub->add_option("--params", r.params_file,
+                  "Recognizer and parameters fitted by 'mdesc fit' (PARAMS.json); options given "
+                  "here override it")
+      ->group("Recognizer parameters");
+}
+
+bool resolve_recognizer(RecognizerCli& r, Io& io) {
+  if (!r.params_file.empty()) {
+    const recognize::ParamsFile f = recognize::read_params_file(r.params_file);
+    if (!f.error.empty()) {
+      io.err << fmt::format("mdesc: error: --params: {}\n", f.error);
+      return false;
+    }
+    std::vector<std::string> keep;  // options given on the command line win over the file
+    for (const auto& [name, opt] : r.param_options)
+      if (opt && opt->count() > 0) keep.push_back(name);
+    recognize::apply_params(f, r.engine, keep);
+    if (!r.recognizer_option || r.recognizer_option->count() == 0)
+      r.recognizer = std::string(recognize::recognizer_name(f.recognizer));
+  }
+  if (auto k = recognize::parse_recognizer(r.recognizer)) r.engine.recognizer = *k;
+  return true;
 }
 
 recognize::EngineOptions engine_options(const RecognizerCli& r, recognize::RecognizerKind kind) {
-  recognize::EngineOptions o;
+  recognize::EngineOptions o = r.engine;
   o.recognizer = kind;
-  o.params = r.params;
-  o.thresholds = r.thresholds;
-  o.max_gap = r.max_gap;
   return o;
 }
 

@@ -11,6 +11,7 @@
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
+#include "mdesc/recognize/params.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/ast.hpp"
 #include "mdesc/world/symbols.hpp"
@@ -38,18 +39,24 @@ struct SessionPaths {
 std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMode color,
                                       bool show_warnings = false);
 
-/// Recognizer options as the command line gives them (score, explain, eval, live, simulate).
+/// Recognizer options as the command line gives them (score, explain, eval, live, fit).
 struct RecognizerCli {
-  std::string recognizer = "bayes";
-  recognize::RecognizerParams params;
-  descriptor::MotionThresholds thresholds;
-  double max_gap = 0.5;
+  std::string recognizer{recognize::recognizer_name(recognize::kDefaultRecognizer)};
+  /// Every parameter (recognize::param_specs() names them); `engine.recognizer` is set from
+  /// `recognizer` by resolve_recognizer().
+  recognize::EngineOptions engine;
+  std::string params_file;  ///< --params PARAMS.json
+  CLI::Option* recognizer_option = nullptr;
+  std::vector<std::pair<std::string, CLI::Option*>> param_options;
 };
 
-/// Adds --recognizer (unless `with_choice` is false), --beta, --tau, --maxent-beta,
-/// --maxent-tau, --threshold, --lambda, --d0, --eps-v, --eps-w, --eps-d, --max-gap.
-/// `allow_all` accepts `all` (eval).
+/// Adds --recognizer, one option per recognize::param_specs() entry and --params.
+/// `allow_all` accepts `all` (eval, fit).
 void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all = false);
+
+/// Applies --params (a fitted PARAMS.json) under the options given explicitly, and sets the
+/// recognizer. False with the message printed to io.err when the file is unusable.
+bool resolve_recognizer(RecognizerCli& r, Io& io);
 
 /// The engine options for one recognizer.
 recognize::EngineOptions engine_options(const RecognizerCli& r, recognize::RecognizerKind kind);

@@ -1,35 +1,16 @@
 #pragma once
-// Runs one recorded trace through a recognition engine, applying each record's parts in the
-// order formats.md gives (objects, label, sample, event, commit), and tells a listener what
-// happened. Shared by score, eval and explain --trace.
+// The CLI's side of the trace replay (recognize/replay.hpp): runs it and maps its outcome to
+// an exit code and GCC-style error lines.
 
 #include <functional>
-#include <optional>
 #include <string>
 
-#include "mdesc/recognize/engine.hpp"
-#include "mdesc/trace/reader.hpp"
-#include "mdesc/trace/record.hpp"
+#include "mdesc/recognize/replay.hpp"
 #include "session.hpp"
 
 namespace mdesc::cli {
 
-class TraceListener {
- public:
-  virtual ~TraceListener() = default;
-  /// After the engine folded in the record's sample (labels in `r` are already current).
-  virtual void on_sample(const recognize::Engine&, const trace::TraceRecord&) {}
-  /// A record without a sample (label or objects only) — eval needs label changes.
-  virtual void on_record(const recognize::Engine&, const trace::TraceRecord&) {}
-  /// A commit: from a `commit` line (`event` empty), or a grasp/release event (`commit`
-  /// empty when the intention was uncertain and nothing was committed).
-  virtual void on_commit(const recognize::Engine&, const trace::TraceRecord&,
-                         const std::optional<trace::EventKind>& /*event*/,
-                         const std::optional<recognize::CommitResult>& /*commit*/) {}
-  virtual void on_end(const recognize::Engine&) {}
-  /// Polled after each record: true stops the run early (explain --at).
-  virtual bool done() const { return false; }
-};
+using TraceListener = recognize::TraceListener;
 
 struct TraceRunOptions {
   double max_gap = 0.5;

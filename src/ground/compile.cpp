@@ -122,6 +122,12 @@ class Compiler {
     });
     task_.object_rank.resize(order.size());
     for (std::uint32_t r = 0; r < order.size(); ++r) task_.object_rank[order[r]] = r;
+    task_.is_manipulator.assign(task_.object_names.size(), false);
+    if (auto t = symbols_.find_type("manipulator"))
+      for (ObjectId o = 0; o < task_.object_names.size(); ++o)
+        task_.is_manipulator[o] = symbols_.fits(object_types_[o], {*t});
+    if (world_.manipulator)
+      if (auto o = task_.find_object(world_.manipulator->name)) task_.is_manipulator[*o] = true;
   }
 
   void predicates() {

@@ -217,7 +217,7 @@ LoopReport run_loop(Input& input, Arm& arm, IntentionEngine& engine,
       }
 
       rec.index = k;
-      rec.input = CycleInput{t, arm_state.pose, commanded, poll.events, faults.any()};
+      rec.input = CycleInput{t, arm_state.pose, commanded, poll.events, faults.any(), poll.objects, poll.commits};
       rec.pose_valid = pose_known;
       rec.requested = requested;
       rec.intention = pose_known ? engine.step(rec.input) : Intention{};

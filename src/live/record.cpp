@@ -27,8 +27,15 @@ TraceRecorder::TraceRecorder(std::FILE* file, const TraceHeader& header) : write
 bool TraceRecorder::on_cycle(const CycleRecord& cycle) {
   if (!writer_.error().empty()) return false;
   if (!cycle.pose_valid) return true;  // no position yet: a sample would be invalid
-  // Sample, then its events, then a commit, one line each (formats.md), each flushed.
-  bool ok = writer_.write(sample_record(cycle.input));
+  // Objects, the sample, its events, then commits, one line each (formats.md), each flushed.
+  bool ok = true;
+  if (!cycle.input.objects.empty()) {
+    trace::TraceRecord r;
+    r.t = cycle.input.t;
+    r.objects.assign(cycle.input.objects.begin(), cycle.input.objects.end());
+    ok = writer_.write(r);
+  }
+  ok = ok && writer_.write(sample_record(cycle.input));
   for (const OperatorEvent e : cycle.input.events) {
     trace::TraceRecord r;
     r.t = cycle.input.t;
@@ -39,6 +46,12 @@ bool TraceRecorder::on_cycle(const CycleRecord& cycle) {
     trace::TraceRecord r;
     r.t = cycle.input.t;
     r.commit = cycle.intention.commit;
+    ok = ok && writer_.write(r);
+  }
+  for (const std::string& c : cycle.input.commits) {
+    trace::TraceRecord r;
+    r.t = cycle.input.t;
+    r.commit = c;
     ok = ok && writer_.write(r);
   }
   if (ok) ++samples_;

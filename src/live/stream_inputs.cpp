@@ -123,10 +123,14 @@ class ReplayInput final : public Input {
         out.command.w_B = next_.angular_W.value_or(Eigen::Vector3d::Zero());
         out.has_command = true;
       }
+      // The trace's parts in its order: objects, sample, event, commit (the engine applies
+      // them the same way as the trace replay of `score`).
+      for (auto& u : next_.objects) out.objects.push_back(std::move(u));
       if (next_.event) {
         out.events.push_back(*next_.event == trace::EventKind::kGrasp ? OperatorEvent::kGrasp
                                                                       : OperatorEvent::kRelease);
       }
+      if (next_.commit) out.commits.push_back(*next_.commit);
       last_t_ = next_.t;
       if (!read_next(error)) {
         out.state = InputState::kLost;

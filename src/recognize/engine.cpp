@@ -26,6 +26,44 @@ std::string action_key(ground::ActionRef a) {
   return k;
 }
 
+// Which events can end `a`: a grasp one whose effects add an atom binding a manipulator to
+// another object, a release one whose effects delete such an atom (descriptors.md, state
+// updates). Conditional effects count: the event may end the action when they apply.
+std::uint8_t event_ends_of(const ground::Task& task, ground::ActionRef a) {
+  const ground::Schema& s = task.schemas[a.schema];
+  if (s.effect == ground::kNoNode || task.is_manipulator.empty()) return 0;
+  std::uint8_t ends = 0;
+  std::vector<ground::NodeRef> stack{s.effect};
+  while (!stack.empty()) {
+    const ground::EffNode& n = task.effects[stack.back()];
+    stack.pop_back();
+    switch (n.kind) {
+      case ground::EffKind::kAdd:
+      case ground::EffKind::kDelete: {
+        bool manipulator = false, other = false;
+        for (const ground::Term& t : task.terms_of(n)) {
+          // A quantified variable is some object: never the manipulator itself.
+          const bool param = t.is_var && t.value < a.args.size();
+          const bool is_m = (param || !t.is_var) &&
+                            task.is_manipulator[param ? a.args[t.value] : t.value];
+          (is_m ? manipulator : other) = true;
+        }
+        if (manipulator && other) ends |= n.kind == ground::EffKind::kAdd ? 1 : 2;
+        break;
+      }
+      case ground::EffKind::kAnd:
+        for (auto c : task.children_of(n)) stack.push_back(c);
+        break;
+      case ground::EffKind::kWhen:
+      case ground::EffKind::kForall: stack.push_back(task.children[n.first_child]); break;
+      case ground::EffKind::kNone: break;
+    }
+  }
+  return ends;
+}
+
+std::size_t event_bit(trace::EventKind e) { return e == trace::EventKind::kGrasp ? 0 : 1; }
+
 }  // namespace
 
 MotionModel MotionModel::build(const syntax::Domain& domain, const ground::Task& task) {
@@ -104,6 +142,8 @@ descriptor::ActionIndex Engine::table_action(ground::ActionRef a) {
   }
   auto idx = table_.add_action(calls, geometry_);
   table_index_.emplace(std::move(key), idx);
+  if (table_ends_.size() <= idx) table_ends_.resize(idx + 1, 0);
+  table_ends_[idx] = event_ends_of(*task_, a);
   return idx;
 }
 
@@ -117,11 +157,13 @@ void Engine::refresh_feasible() {
   const ground::GroundActionList& applicable = grounder_.applicable();
   feasible_.clear();
   table_ids_.clear();
+  ends_.clear();
   for (auto a : applicable) {
     auto idx = table_action(a);
     if (!gates_open(idx)) continue;  // a closed `reachable` in :motion excludes the action
     feasible_.push(a.schema, a.args);
     table_ids_.push_back(idx);
+    ends_.push_back(table_ends_[idx]);
   }
   table_.plan(table_ids_, plan_);
   const std::size_t n = feasible_.size();
@@ -133,15 +175,24 @@ void Engine::refresh_feasible() {
 
 void Engine::reset_belief() {
   evidence_samples_ = 0;
+  last_intention_.reset();
+  last_endable_[0].reset();
+  last_endable_[1].reset();
   recognizer_->reset(feasible_.size());
   auto p = recognizer_->probabilities();
   for (std::size_t k = 0; k < scores_.size(); ++k) scores_[k] = {std::nullopt, p[k]};
 }
 
 std::span<const ActionScore> Engine::step(const Sample& s) {
-  double dt = s.dt.value_or(last_t_ ? s.t - *last_t_ : 0.01);
+  double dt = s.dt.value_or(last_t_ ? s.t - *last_t_ : nominal_dt_);
   if (!std::isfinite(dt) || dt < 0) dt = 0;
-  if (s.gap || (last_t_ && s.t - *last_t_ > options_.max_gap)) reset_belief();
+  last_dt_ = dt;
+  // A gap is reported, not a reset: it carries no evidence, and the sample after it weighs
+  // one usual period (the operator's command is evidence, the pause before it is not).
+  after_gap_ = s.gap || (last_t_ && dt > options_.max_gap);
+  double dt_evidence = dt;
+  if (after_gap_ || dt <= 0) dt_evidence = nominal_dt_;
+  else nominal_dt_ = dt;
   last_t_ = s.t;
   sample_had_evidence_ = false;
   if (feasible_.empty()) return scores_;
@@ -158,7 +209,8 @@ std::span<const ActionScore> Engine::step(const Sample& s) {
   copt.d0 = options_.params.d0;
   plan_.cost(geometry_, prepared, copt, costs_);
 
-  const bool want_goals = options_.recognizer == RecognizerKind::kMaxent;
+  const bool want_goals =
+      options_.recognizer == RecognizerKind::kMaxent || options_.recognizer == RecognizerKind::kFused;
   for (std::size_t k = 0; k < costs_.size(); ++k) {
     ActionEvidence& e = evidence_[k];
     switch (costs_[k].evidence) {
@@ -166,24 +218,50 @@ std::span<const ActionScore> Engine::step(const Sample& s) {
       case descriptor::Evidence::kNone: e.cost.reset(); break;
       case descriptor::Evidence::kExcluded: e.cost = 1.0; break;
     }
+    sample_had_evidence_ = sample_had_evidence_ || e.cost.has_value();
     e.goal_W.reset();
     if (want_goals)
       if (auto g = table_.first_direction_target(table_ids_[k]))
         e.goal_W = descriptor::closest_W(geometry_.prepared(*g), s.p_WE);
   }
-  sample_had_evidence_ = false;
-  for (const auto& e : evidence_) sample_had_evidence_ = sample_had_evidence_ || e.cost.has_value();
-  if (sample_had_evidence_) ++evidence_samples_;
-  SampleEvidence se;
-  se.dt = dt;
-  se.p_WE = s.p_WE;
-  se.i_W = s.v_WE * dt;
-  se.linear_idle = prepared.linear_idle;
-  se.actions = evidence_;
-  recognizer_->update(se);
+  if (sample_had_evidence_) {
+    // Only evidence moves a belief: an idle sample leaves every recognizer as it was.
+    ++evidence_samples_;
+    SampleEvidence se;
+    se.dt = dt_evidence;
+    se.p_WE = s.p_WE;
+    se.v_WE = s.v_WE;
+    se.linear_idle = prepared.linear_idle;
+    se.actions = evidence_;
+    recognizer_->update(se);
+    if (const auto i = intention()) {
+      ground::GroundAction a = feasible_.value(*i);
+      for (auto ev : {trace::EventKind::kGrasp, trace::EventKind::kRelease})
+        if (ends_[*i] & (1u << event_bit(ev))) last_endable_[event_bit(ev)] = a;
+      last_intention_ = std::move(a);
+    }
+  }
   auto p = recognizer_->probabilities();
   for (std::size_t k = 0; k < scores_.size(); ++k) scores_[k] = {evidence_[k].cost, p[k]};
   return scores_;
+}
+
+bool Engine::event_ends(std::size_t feasible_index, trace::EventKind event) const {
+  return feasible_index < ends_.size() && (ends_[feasible_index] & (1u << event_bit(event)));
+}
+
+std::optional<ground::GroundAction> Engine::event_candidate(trace::EventKind event) const {
+  const auto& a = last_endable_[event_bit(event)];
+  if (a && feasible_index(*a)) return a;
+  // A single feasible action is recognized symbolically, with or without motion.
+  if (feasible_.size() == 1 && event_ends(0, event)) return feasible_.value(0);
+  return std::nullopt;
+}
+
+std::optional<CommitResult> Engine::commit_event(trace::EventKind event) {
+  auto a = event_candidate(event);
+  if (!a) return std::nullopt;
+  return commit(*a);
 }
 
 std::optional<std::size_t> Engine::intention() const {
@@ -246,13 +324,6 @@ CommitResult Engine::commit(ground::ActionRef a) {
   refresh_feasible();
   r.feasible_after = feasible_.size();
   return r;
-}
-
-std::optional<CommitResult> Engine::commit_intention() {
-  auto i = intention();
-  if (!i) return std::nullopt;
-  ground::GroundAction a = feasible_.value(*i);  // copy: commit rebuilds feasible_
-  return commit(a);
 }
 
 std::optional<std::string> Engine::update_attribute(std::string_view object,

@@ -11,12 +11,13 @@ std::string_view recognizer_name(RecognizerKind k) {
     case RecognizerKind::kArgmax: return "argmax";
     case RecognizerKind::kBayes: return "bayes";
     case RecognizerKind::kMaxent: return "maxent";
+    case RecognizerKind::kFused: return "fused";
   }
   return "?";
 }
 
 std::optional<RecognizerKind> parse_recognizer(std::string_view s) {
-  for (auto k : {RecognizerKind::kArgmax, RecognizerKind::kBayes, RecognizerKind::kMaxent})
+  for (auto k : kAllRecognizers)
     if (s == recognizer_name(k)) return k;
   return std::nullopt;
 }
@@ -73,38 +74,45 @@ bool fill_costs(const SampleEvidence& e, std::vector<double>& cost) {
   return true;
 }
 
-/// The paper's recognizer: each sample on its own, the least-cost action wins.
-/// Probabilities shown are the sample's softmax(-beta C), which ranks exactly as the costs do.
+// The commanded step over the look-ahead: i = v H (m), or one sample's v dt when H is 0.
+Eigen::Vector3d step_W(const SampleEvidence& e, double horizon) {
+  return e.v_WE * (horizon > 0 ? horizon : e.dt);
+}
+
+// Detour of the step i from the straight line to g (m), in [0, 2|i|]: how much longer the path
+// p -> p+i -> g is than p -> g. nullopt when not finite.
+std::optional<double> detour(const SampleEvidence& e, const Eigen::Vector3d& i_W, const Eigen::Vector3d& g_W) {
+  const double d = i_W.norm() + (e.p_WE + i_W - g_W).norm() - (e.p_WE - g_W).norm();
+  if (!std::isfinite(d)) return std::nullopt;
+  return std::max(d, 0.0);
+}
+
+/// The paper's recognizer: the least-cost action of the latest evidence-carrying sample wins.
+/// Probabilities shown are that sample's softmax(-beta C), which ranks exactly as the costs do.
 class ArgmaxRecognizer final : public Recognizer {
  public:
   explicit ArgmaxRecognizer(const RecognizerParams& p) : Recognizer(RecognizerKind::kArgmax, p) {}
   void reset(std::size_t n) override {
     p_.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
     log_.assign(n, 0.0);
-    has_evidence_ = false;
   }
   void update(const SampleEvidence& e) override {
-    has_evidence_ = fill_costs(e, cost_);
-    if (!has_evidence_) {
-      reset(p_.size());
-      return;
-    }
+    if (!fill_costs(e, cost_)) return;
     for (std::size_t k = 0; k < cost_.size(); ++k) log_[k] = -params_.beta * cost_[k];
     normalize_log(log_, p_);
   }
-  /// The least-cost action whenever the sample had evidence: the paper applies no threshold.
+  /// The least-cost action: the paper applies no threshold.
   std::optional<std::size_t> intention() const override {
     if (p_.size() == 1) return 0;
-    if (!has_evidence_) return std::nullopt;
     return top();
   }
 
  private:
   std::vector<double> cost_, log_;
-  bool has_evidence_ = false;
 };
 
-/// Recursive Bayes with forgetting: L_t = g L_{t-1} - beta C_t, g = exp(-dt/tau).
+/// Recursive Bayes with forgetting in moving time: L_t = g L_{t-1} - beta C_t,
+/// g = exp(-dt/tau) with dt the sample's moving time.
 class BayesRecognizer final : public Recognizer {
  public:
   explicit BayesRecognizer(const RecognizerParams& p) : Recognizer(RecognizerKind::kBayes, p) {}
@@ -113,12 +121,9 @@ class BayesRecognizer final : public Recognizer {
     p_.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
   }
   void update(const SampleEvidence& e) override {
-    const double g = params_.tau > 0 ? std::exp(-std::max(e.dt, 0.0) / params_.tau) : 0.0;
-    const bool evidence = fill_costs(e, cost_);
-    for (std::size_t k = 0; k < log_.size(); ++k) {
-      log_[k] *= g;  // idle samples only decay toward uniform
-      if (evidence) log_[k] -= params_.beta * cost_[k];
-    }
+    if (!fill_costs(e, cost_)) return;
+    const double g = params_.tau > 0 ? std::exp(-e.dt / params_.tau) : 0.0;
+    for (std::size_t k = 0; k < log_.size(); ++k) log_[k] = g * log_[k] - params_.beta * cost_[k];
     normalize_log(log_, p_);
   }
 
@@ -128,7 +133,8 @@ class BayesRecognizer final : public Recognizer {
 
 /// Max-ent goal prediction (Dragan & Srinivasa; Javdani et al.): the commanded step i is
 /// scored by how much it detours from a straight path to each goal:
-/// log P(g) += -beta_g (|i| + d(p + i, g) - d(p, g)). Actions without a goal are not updated.
+/// log P(g) += -beta_g (|i| + d(p + i, g) - d(p, g)), i = v H (or v dt). Actions without a goal
+/// are not updated.
 class MaxentRecognizer final : public Recognizer {
  public:
   explicit MaxentRecognizer(const RecognizerParams& p) : Recognizer(RecognizerKind::kMaxent, p) {}
@@ -137,20 +143,16 @@ class MaxentRecognizer final : public Recognizer {
     p_.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
   }
   void update(const SampleEvidence& e) override {
+    if (e.linear_idle) return;  // angular input says nothing about a goal point
     if (params_.maxent_tau > 0) {
-      const double g = std::exp(-std::max(e.dt, 0.0) / params_.maxent_tau);
+      const double g = std::exp(-e.dt / params_.maxent_tau);
       for (double& l : log_) l *= g;
     }
-    if (!e.linear_idle) {
-      const double step = e.i_W.norm();
-      const Eigen::Vector3d next = e.p_WE + e.i_W;
-      for (std::size_t k = 0; k < log_.size() && k < e.actions.size(); ++k) {
-        const auto& goal = e.actions[k].goal_W;
-        if (!goal) continue;
-        // Detour of this step from the straight line to g (m), in [0, 2|i|].
-        const double detour = step + (next - *goal).norm() - (e.p_WE - *goal).norm();
-        if (std::isfinite(detour)) log_[k] -= params_.maxent_beta * std::max(detour, 0.0);
-      }
+    const Eigen::Vector3d i_W = step_W(e, params_.horizon);
+    for (std::size_t k = 0; k < log_.size() && k < e.actions.size(); ++k) {
+      const auto& goal = e.actions[k].goal_W;
+      if (!goal) continue;
+      if (auto d = detour(e, i_W, *goal)) log_[k] -= params_.maxent_beta * *d;
     }
     normalize_log(log_, p_);
     cap();
@@ -162,7 +164,11 @@ class MaxentRecognizer final : public Recognizer {
     if (p_.size() < 2 || params_.max_probability >= 1.0) return;
     auto t = top();
     if (!t || p_[*t] <= params_.max_probability) return;
-    const double rest = 1.0 - p_[*t];
+    // The others' mass summed, not 1 - p_top: that difference loses every digit when the top
+    // is within an ulp of 1.
+    double rest = 0;
+    for (std::size_t k = 0; k < p_.size(); ++k)
+      if (k != *t) rest += p_[k];
     const double want_rest = 1.0 - params_.max_probability;
     for (std::size_t k = 0; k < p_.size(); ++k) {
       if (k == *t) continue;
@@ -175,6 +181,65 @@ class MaxentRecognizer final : public Recognizer {
   std::vector<double> log_;
 };
 
+/// The default (docs/recognition.md, "fused"): a hidden Markov model over the feasible actions,
+/// filtered forward on evidence only. Each evidence-carrying sample of moving time dt:
+///   predict: P(a) <- (1 - h) P(a) + h / N,  h = 1 - exp(-dt / switch_time)
+///   update:  log P(a) += -beta (dt / 10 ms) C(a) - beta_g (dt / H) detour_H(a)
+/// with C the descriptor cost (angles) and detour_H the max-ent path term of the step v H
+/// projected toward the action's goal. Both terms are rates per second of motion, so a trace
+/// sampled at 50 Hz says as much per second as one at 100 Hz.
+class FusedRecognizer final : public Recognizer {
+ public:
+  explicit FusedRecognizer(const RecognizerParams& p) : Recognizer(RecognizerKind::kFused, p) {}
+  void reset(std::size_t n) override {
+    log_.assign(n, n ? -std::log(static_cast<double>(n)) : 0.0);
+    p_.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
+  }
+  void update(const SampleEvidence& e) override {
+    const std::size_t n = log_.size();
+    if (n == 0) return;
+    const bool costs = fill_costs(e, cost_);
+    const bool path = !e.linear_idle && params_.maxent_beta > 0 && fill_detours(e);
+    if (!costs && !path) return;
+    if (params_.switch_time > 0) {
+      const double h = -std::expm1(-e.dt / params_.switch_time);
+      const double floor = h / static_cast<double>(n);
+      for (std::size_t k = 0; k < n; ++k) log_[k] = std::log((1.0 - h) * p_[k] + floor);
+    }
+    const double w_cost = params_.beta * e.dt / 0.01;
+    const double w_path = params_.maxent_beta * e.dt / std::max(params_.horizon, e.dt);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (costs) log_[k] -= w_cost * cost_[k];
+      if (path) log_[k] -= w_path * detour_[k];
+    }
+    normalize_log(log_, p_);
+  }
+
+ private:
+  // The detour of every action with a goal; the others get the mean (no evidence either way).
+  bool fill_detours(const SampleEvidence& e) {
+    detour_.resize(e.actions.size());
+    const Eigen::Vector3d i_W = step_W(e, params_.horizon);
+    double sum = 0;
+    std::size_t with = 0;
+    for (std::size_t k = 0; k < e.actions.size(); ++k) {
+      std::optional<double> d;
+      if (e.actions[k].goal_W) d = detour(e, i_W, *e.actions[k].goal_W);
+      detour_[k] = d.value_or(-1.0);
+      if (d) {
+        sum += *d;
+        ++with;
+      }
+    }
+    if (with == 0) return false;
+    const double mean = sum / static_cast<double>(with);
+    for (double& d : detour_)
+      if (d < 0) d = mean;
+    return true;
+  }
+  std::vector<double> cost_, detour_, log_;
+};
+
 }  // namespace
 
 std::unique_ptr<Recognizer> make_recognizer(RecognizerKind kind, const RecognizerParams& params) {
@@ -182,6 +247,7 @@ std::unique_ptr<Recognizer> make_recognizer(RecognizerKind kind, const Recognize
     case RecognizerKind::kArgmax: return std::make_unique<ArgmaxRecognizer>(params);
     case RecognizerKind::kBayes: return std::make_unique<BayesRecognizer>(params);
     case RecognizerKind::kMaxent: return std::make_unique<MaxentRecognizer>(params);
+    case RecognizerKind::kFused: return std::make_unique<FusedRecognizer>(params);
   }
   return nullptr;
 }

@@ -174,13 +174,14 @@ TEST_F(EvalCli, MergeRefusesOutputsOfOtherRunsAndBrokenFiles) {
   EXPECT_NE(r.err.find("/runs/0"), std::string::npos) << r.err;
 }
 
-TEST_F(EvalCli, RecognizerAllComparesTheThreeOnTheSameSamples) {
+TEST_F(EvalCli, RecognizerAllComparesEveryOneOnTheSameSamples) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 30);
   auto j = run_json({"--recognizer", "all", a});
-  ASSERT_EQ(j["runs"].size(), 3u);
-  EXPECT_EQ(j["runs"][0]["recognizer"], "bayes");
-  EXPECT_EQ(j["runs"][1]["recognizer"], "argmax");
-  EXPECT_EQ(j["runs"][2]["recognizer"], "maxent");
+  ASSERT_EQ(j["runs"].size(), 4u);
+  EXPECT_EQ(j["runs"][0]["recognizer"], "fused");
+  EXPECT_EQ(j["runs"][1]["recognizer"], "bayes");
+  EXPECT_EQ(j["runs"][2]["recognizer"], "argmax");
+  EXPECT_EQ(j["runs"][3]["recognizer"], "maxent");
   for (const auto& run : j["runs"]) EXPECT_EQ(run["metrics"]["samples"], 30);
 }
 

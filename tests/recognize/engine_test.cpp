@@ -62,7 +62,7 @@ struct Kitchen {
     EXPECT_FALSE(diags.has_errors());
     model = MotionModel::build(*parsed.domain, *task);
   }
-  Engine engine(RecognizerKind k = RecognizerKind::kBayes) const {
+  Engine engine(RecognizerKind k = kDefaultRecognizer) const {
     EngineOptions o;
     o.recognizer = k;
     return Engine(*task, *model, o);
@@ -135,7 +135,7 @@ TEST(Engine, GraspWhileUncertainCommitsNothing) {
   Kitchen k;
   Engine e = k.engine();
   EXPECT_FALSE(e.intention());  // uniform over three: 1/3 < 0.5
-  EXPECT_FALSE(e.commit_intention().has_value());
+  EXPECT_FALSE(e.commit_event(trace::EventKind::kGrasp).has_value());
   EXPECT_EQ(e.feasible().size(), 3u);
 }
 
@@ -168,14 +168,97 @@ TEST(Engine, ReachableGateExcludesPouringWhenTheCupMovesAway) {
   EXPECT_TRUE(e.update_attribute("cup1", "top", descriptor::LineAttr{{0, 0, 0}, {0, 0, 1}}).has_value());
 }
 
-TEST(Engine, GapRestartsTheBelief) {
+TEST(Engine, AGapIsReportedNotAReset) {
+  for (auto kind : kAllRecognizers) {
+    Kitchen k;
+    Engine e = k.engine(kind);
+    for (int i = 0; i < 20; ++i) e.step(moving(i * 0.01, {0.55, 0.25, 0.25}, {0, 0, -0.1}));
+    ASSERT_TRUE(e.intention()) << recognizer_name(kind);
+    const std::vector<ActionScore> before(e.scores().begin(), e.scores().end());
+    Sample late = moving(5.0, {0.55, 0.25, 0.25}, {0, 0, 0});  // 4.8 s later, idle
+    late.dt.reset();
+    e.step(late);
+    EXPECT_TRUE(e.after_gap());
+    for (std::size_t a = 0; a < before.size(); ++a)
+      EXPECT_EQ(e.scores()[a].p, before[a].p) << recognizer_name(kind);
+  }
+}
+
+TEST(Engine, IdleSamplesLeaveEveryBeliefUnchanged) {
+  for (auto kind : kAllRecognizers) {
+    Kitchen k;
+    Engine e = k.engine(kind);
+    Eigen::Vector3d p(0.55, 0.25, 0.25);
+    for (int i = 0; i < 15; ++i) {
+      e.step(moving(i * 0.01, p, {0.02, 0, -0.1}));
+      p.z() -= 0.001;
+    }
+    const std::vector<ActionScore> before(e.scores().begin(), e.scores().end());
+    const auto intention = e.intention();
+    // Ten seconds of a resting hand (below eps_v and eps_w), sampled at 100 Hz.
+    for (int i = 0; i < 1000; ++i) {
+      Sample rest = moving(0.15 + i * 0.01, p, {0.001, 0, 0});
+      rest.w_WE = {0, 0.005, 0};
+      e.step(rest);
+      EXPECT_FALSE(e.sample_had_evidence());
+    }
+    for (std::size_t a = 0; a < before.size(); ++a)
+      EXPECT_EQ(e.scores()[a].p, before[a].p) << recognizer_name(kind) << " action " << a;
+    EXPECT_EQ(e.intention(), intention) << recognizer_name(kind);
+  }
+}
+
+TEST(Engine, NoEvidenceYetIsUncertainNotTheFirstAction) {
+  for (auto kind : kAllRecognizers) {
+    Kitchen k;
+    Engine e = k.engine(kind);
+    e.step(moving(0, {0.3, 0, 0.4}, {0, 0, 0}));  // idle: a tie at 1/3 each
+    EXPECT_FALSE(e.intention()) << recognizer_name(kind);
+    EXPECT_FALSE(e.evidence_backed());
+  }
+}
+
+TEST(Engine, AGraspAfterAStillHandCommitsWhatWasBeingDone) {
+  for (auto kind : kAllRecognizers) {
+    Kitchen k;
+    Engine e = k.engine(kind);
+    Eigen::Vector3d p(0.55, 0.25, 0.25);
+    for (int i = 0; i < 30; ++i) {
+      e.step(moving(i * 0.01, p, {0, 0, -0.1}));
+      p.z() -= 0.001;
+    }
+    // The hand stops above the sponge, then the gripper closes.
+    for (int i = 0; i < 50; ++i) e.step(moving(0.3 + i * 0.01, p, {0, 0, 0}));
+    auto c = e.commit_event(trace::EventKind::kGrasp);
+    ASSERT_TRUE(c) << recognizer_name(kind);
+    EXPECT_EQ(e.name(c->action), "pick sponge1 table1 jaco") << recognizer_name(kind);
+    // A second grasp right after (a double click) commits nothing: one event, one action.
+    EXPECT_FALSE(e.commit_event(trace::EventKind::kGrasp)) << recognizer_name(kind);
+    EXPECT_EQ(e.feasible().size(), 2u);
+  }
+}
+
+TEST(Engine, AnEventCommitsOnlyAnActionItCanEnd) {
   Kitchen k;
   Engine e = k.engine();
-  for (int i = 0; i < 20; ++i) e.step(moving(i * 0.01, {0.55, 0.25, 0.25}, {0, 0, -0.1}));
+  e.commit(*e.parse_action("pick sponge1 table1 jaco").action);
+  // Wiping: moving within the table's plane. A release does not end a wipe (its effects free
+  // nothing), and no place was recognized: unresolved.
+  Eigen::Vector3d p(0.5, 0.2, 0.05);
+  for (int i = 0; i < 60; ++i) {
+    e.step(moving(i * 0.01, p, {0.1, 0, 0}));
+    p.x() += 0.001;
+  }
   ASSERT_TRUE(e.intention());
-  Sample late = moving(5.0, {0.55, 0.25, 0.25}, {0, 0, 0});  // 4.8 s later, idle
-  e.step(late);
-  for (const auto& s : e.scores()) EXPECT_NEAR(s.p, 1.0 / 3, 1e-9);
+  ASSERT_EQ(e.name(*e.intention()), "wipe sponge1 table1 jaco");
+  EXPECT_FALSE(e.commit_event(trace::EventKind::kGrasp));
+  EXPECT_FALSE(e.commit_event(trace::EventKind::kRelease));
+  const auto wipe = e.feasible_index(*e.parse_action("wipe sponge1 table1 jaco").action);
+  const auto place = e.feasible_index(*e.parse_action("place sponge1 table1 jaco").action);
+  ASSERT_TRUE(wipe && place);
+  EXPECT_FALSE(e.event_ends(*wipe, trace::EventKind::kRelease));
+  EXPECT_TRUE(e.event_ends(*place, trace::EventKind::kRelease));
+  EXPECT_FALSE(e.event_ends(*place, trace::EventKind::kGrasp));
 }
 
 TEST(Engine, MaxentPrefersTheGoalTheCommandHeadsFor) {

@@ -40,22 +40,22 @@ TEST(Bayes, OneSampleMatchesTheFormula) {
   EXPECT_EQ(r->intention(), 0u);
 }
 
-TEST(Bayes, IdleSamplesDecayTowardUniform) {
+TEST(Bayes, DecayCountsMovingTimeOnly) {
   RecognizerParams params;
   auto r = make_recognizer(RecognizerKind::kBayes, params);
   r->reset(2);
   std::vector<ActionEvidence> a{{0.0, {}}, {0.5, {}}};
   r->update(sample(a));
   const double p0 = r->probabilities()[0];
+  // A sample whose actions all lack evidence is a no-op, whatever time it stands for.
   std::vector<ActionEvidence> none{{std::nullopt, {}}, {std::nullopt, {}}};
-  r->update(sample(none, 0.5));  // one tau: log-odds shrink by e
-  const double logodds0 = std::log(p0 / (1 - p0));
+  r->update(sample(none, 100.0));
+  EXPECT_DOUBLE_EQ(r->probabilities()[0], p0);
+  // Evidence with equal costs over one tau of moving time: the log-odds shrink by e.
+  std::vector<ActionEvidence> equal{{0.3, {}}, {0.3, {}}};
+  r->update(sample(equal, 0.5));
   const double p1 = r->probabilities()[0];
-  EXPECT_NEAR(std::log(p1 / (1 - p1)), logodds0 * std::exp(-1.0), 1e-9);
-  for (int k = 0; k < 200; ++k) r->update(sample(none, 0.1));
-  EXPECT_NEAR(r->probabilities()[0], 0.5, 1e-6);
-  // 0.5 each: the top action meets the 0.5 threshold only by ties; index 0 wins ties.
-  EXPECT_EQ(r->intention(), 0u);
+  EXPECT_NEAR(std::log(p1 / (1 - p1)), std::log(p0 / (1 - p0)) * std::exp(-1.0), 1e-9);
 }
 
 TEST(Bayes, MissingEvidenceIsNeutral) {
@@ -78,9 +78,10 @@ TEST(Argmax, LeastCostWinsWithoutMemory) {
   std::vector<ActionEvidence> b{{0.3, {}}, {0.29, {}}};
   r->update(sample(b));
   EXPECT_EQ(r->intention(), 1u);  // one sample flips it: no memory
+  // No evidence: the belief of the last evidence-carrying sample stands.
   std::vector<ActionEvidence> none{{std::nullopt, {}}, {std::nullopt, {}}};
   r->update(sample(none));
-  EXPECT_FALSE(r->intention().has_value());
+  EXPECT_EQ(r->intention(), 1u);
 }
 
 TEST(Maxent, MovingTowardAGoalRaisesIt) {
@@ -91,7 +92,7 @@ TEST(Maxent, MovingTowardAGoalRaisesIt) {
                                 {std::nullopt, Eigen::Vector3d(0, 1, 0)}};
   SampleEvidence e = sample(a);
   e.p_WE = Eigen::Vector3d::Zero();
-  e.i_W = Eigen::Vector3d(0.001, 0, 0);
+  e.v_WE = Eigen::Vector3d(0.1, 0, 0);  // a step of 0.1 m/s x 10 ms = 1 mm
   r->update(e);
   // Detour toward goal 0 is 0; toward goal 1 it is |i| + d(i, g1) - 1.
   const double detour1 = 0.001 + std::sqrt(0.001 * 0.001 + 1.0) - 1.0;
@@ -103,7 +104,7 @@ TEST(Maxent, MovingTowardAGoalRaisesIt) {
 }
 
 TEST(Recognizers, SingleFeasibleActionIsRecognizedSymbolically) {
-  for (auto k : {RecognizerKind::kArgmax, RecognizerKind::kBayes, RecognizerKind::kMaxent}) {
+  for (auto k : kAllRecognizers) {
     auto r = make_recognizer(k, {});
     r->reset(1);
     std::vector<ActionEvidence> none{{std::nullopt, {}}};
@@ -115,7 +116,7 @@ TEST(Recognizers, SingleFeasibleActionIsRecognizedSymbolically) {
 TEST(Recognizers, RandomInputsKeepProbabilitiesFinite) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
-  for (auto k : {RecognizerKind::kArgmax, RecognizerKind::kBayes, RecognizerKind::kMaxent}) {
+  for (auto k : kAllRecognizers) {
     auto r = make_recognizer(k, {});
     r->reset(5);
     std::vector<ActionEvidence> a(5);
@@ -125,16 +126,91 @@ TEST(Recognizers, RandomInputsKeepProbabilitiesFinite) {
         x.goal_W = Eigen::Vector3d(u(rng), u(rng), u(rng));
       }
       SampleEvidence e = sample(a, u(rng) < 0.01 ? 1e6 : 0.01);
-      e.i_W = Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) * 0.01;
+      e.v_WE = Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
       r->update(e);
       for (double p : r->probabilities()) ASSERT_TRUE(std::isfinite(p) && p >= 0 && p <= 1);
-      ASSERT_NEAR(sum(r->probabilities()), 1.0, 1e-9);
+      ASSERT_NEAR(sum(r->probabilities()), 1.0, 1e-9) << recognizer_name(k) << " sample " << s;
     }
   }
 }
 
+TEST(Maxent, HorizonProjectsTheStep) {
+  // With a look-ahead the step is v H: a far goal straight ahead and a near one at an angle
+  // are told apart by distance, not only by angle.
+  RecognizerParams params;
+  params.horizon = 2.0;
+  auto r = make_recognizer(RecognizerKind::kMaxent, params);
+  r->reset(2);
+  std::vector<ActionEvidence> a{{std::nullopt, Eigen::Vector3d(0.2, 0, 0)},
+                                {std::nullopt, Eigen::Vector3d(0, 0.2, 0)}};
+  SampleEvidence e = sample(a);
+  e.v_WE = Eigen::Vector3d(0.1, 0, 0);
+  r->update(e);
+  const Eigen::Vector3d i(0.2, 0, 0);  // 0.1 m/s x 2 s
+  const double d0 = i.norm() + (i - Eigen::Vector3d(0.2, 0, 0)).norm() - 0.2;
+  const double d1 = i.norm() + (i - Eigen::Vector3d(0, 0.2, 0)).norm() - 0.2;
+  const double expect = 1.0 / (1.0 + std::exp(-params.maxent_beta * (d1 - d0)));
+  EXPECT_NEAR(r->probabilities()[0], std::min(expect, params.max_probability), 1e-9);
+}
+
+TEST(Fused, OneSampleMatchesTheFormula) {
+  RecognizerParams params;
+  params.beta = 2;
+  params.maxent_beta = 50;
+  params.horizon = 0.5;
+  params.switch_time = 1.0;
+  auto r = make_recognizer(RecognizerKind::kFused, params);
+  r->reset(2);
+  // Warm the belief away from uniform so that the switching step shows.
+  std::vector<ActionEvidence> a{{0.1, Eigen::Vector3d(0.3, 0, 0)}, {0.6, Eigen::Vector3d(0, 0.3, 0)}};
+  SampleEvidence e = sample(a, 0.02);
+  e.v_WE = Eigen::Vector3d(0.1, 0.02, 0);
+  r->update(e);
+  const double q0 = r->probabilities()[0];
+  r->update(e);
+  const double h = 1 - std::exp(-0.02 / 1.0);
+  const double prior0 = (1 - h) * q0 + h / 2, prior1 = (1 - h) * (1 - q0) + h / 2;
+  const Eigen::Vector3d i = e.v_WE * 0.5;
+  auto detour = [&](const Eigen::Vector3d& g) { return i.norm() + (i - g).norm() - g.norm(); };
+  const double w_path = 50 * 0.02 / 0.5, w_cost = 2 * 0.02 / 0.01;
+  const double l0 = std::log(prior0) - w_cost * 0.1 - w_path * detour(Eigen::Vector3d(0.3, 0, 0));
+  const double l1 = std::log(prior1) - w_cost * 0.6 - w_path * detour(Eigen::Vector3d(0, 0.3, 0));
+  EXPECT_NEAR(r->probabilities()[0], 1 / (1 + std::exp(l1 - l0)), 1e-12);
+}
+
+TEST(Fused, SwitchingKeepsTheBeliefAbleToChange) {
+  RecognizerParams params;
+  auto r = make_recognizer(RecognizerKind::kFused, params);
+  r->reset(2);
+  std::vector<ActionEvidence> a{{0.0, {}}, {1.0, {}}}, b{{1.0, {}}, {0.0, {}}};
+  for (int k = 0; k < 3000; ++k) r->update(sample(a));  // 30 s of motion toward action 0
+  ASSERT_EQ(r->intention(), 0u);
+  int samples = 0;
+  while (r->intention() != 1u && samples < 1000) {
+    r->update(sample(b));
+    ++samples;
+  }
+  // The switch is evidence-driven and quick: the hazard floor keeps action 1 within reach.
+  EXPECT_LT(samples, 30);
+}
+
+TEST(Recognizers, EvidenceRateDoesNotDependOnTheSampleRate) {
+  // One second of the same motion at 50 Hz and at 200 Hz: the fused belief agrees.
+  for (int rate : {50, 200}) {
+    auto r = make_recognizer(RecognizerKind::kFused, {});
+    r->reset(2);
+    std::vector<ActionEvidence> a{{0.2, Eigen::Vector3d(1, 0, 0)}, {0.3, Eigen::Vector3d(0, 1, 0)}};
+    SampleEvidence e = sample(a, 1.0 / rate);
+    e.v_WE = Eigen::Vector3d(0.1, 0.05, 0);
+    for (int k = 0; k < rate / 5; ++k) r->update(e);  // 0.2 s
+    static double first = -1;
+    if (first < 0) first = r->probabilities()[0];
+    else EXPECT_NEAR(r->probabilities()[0], first, 0.02);
+  }
+}
+
 TEST(Recognizers, NamesRoundTrip) {
-  for (auto k : {RecognizerKind::kArgmax, RecognizerKind::kBayes, RecognizerKind::kMaxent})
+  for (auto k : kAllRecognizers)
     EXPECT_EQ(parse_recognizer(recognizer_name(k)), k);
   EXPECT_FALSE(parse_recognizer("bayesian").has_value());
 }

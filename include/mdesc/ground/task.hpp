@@ -157,6 +157,10 @@ struct Task {
   /// attributes[o * attribute_names.size() + a]; nullopt where the object lacks it.
   std::vector<std::optional<descriptor::AttributeValue>> attributes;
   std::optional<world::ReachabilitySphere> reachability;
+  /// is_manipulator[o]: o is the world's manipulator, or an object of a type named
+  /// `manipulator` (or below it). A grasp or release event ends an action whose effects bind
+  /// such an object to another one, or free it (recognize::Engine::commit_event).
+  std::vector<bool> is_manipulator;
   /// Notes on what grounding ignores (action costs), for the CLI to show with --verbose.
   std::vector<std::string> remarks;
 

@@ -33,12 +33,16 @@ struct InputPoll {
   Clock::time_point last_heard{};
   bool invalid = false;  ///< data received since the last poll was non-finite or malformed
   std::vector<OperatorEvent> events;  ///< events since the last poll, in arrival order
+  std::vector<trace::ObjectUpdate> objects;  ///< attribute changes since the last poll (replay)
+  std::vector<std::string> commits;   ///< explicit commits since the last poll (replay)
   std::vector<std::string> notices;   ///< new problems since the last poll ("stdin:3: ...")
   std::string detail;                 ///< why the state is kLost / kEnded
 
   /// Clears the per-poll parts (events, notices, invalid); keeps the latch and the state.
   void begin_poll() {
     events.clear();
+    objects.clear();
+    commits.clear();
     notices.clear();
     invalid = false;
   }

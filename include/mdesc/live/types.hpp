@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include "mdesc/trace/record.hpp"
+
 namespace mdesc::live {
 
 /// The loop's clock: CLOCK_MONOTONIC on Linux, never adjusted by NTP steps.
@@ -48,6 +50,12 @@ struct CycleInput {
   Twist velocity;   ///< velocity commanded to the arm in this cycle (after clamps and safety)
   std::span<const OperatorEvent> events;  ///< operator events of this cycle, in arrival order
   bool safety_stop = false;  ///< the velocity was forced to zero by a safety rule
+  /// Object attributes that changed this cycle (a replayed trace's `objects` lines): applied
+  /// before the sample, as the trace replay does.
+  std::span<const trace::ObjectUpdate> objects;
+  /// Grounded actions committed explicitly this cycle (a replayed trace's `commit` lines):
+  /// applied after the events.
+  std::span<const std::string> commits;
 };
 
 /// The engine's answer for one cycle.

@@ -28,6 +28,7 @@
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/recognizer.hpp"
 #include "mdesc/syntax/ast.hpp"
+#include "mdesc/trace/record.hpp"
 
 namespace mdesc::recognize {
 
@@ -61,10 +62,12 @@ class MotionModel {
 };
 
 struct EngineOptions {
-  RecognizerKind recognizer = RecognizerKind::kBayes;
+  RecognizerKind recognizer = kDefaultRecognizer;
   RecognizerParams params;
   descriptor::MotionThresholds thresholds;
-  /// A time step longer than this (s) restarts the belief; the trace readers flag it too.
+  /// A time step longer than this (s) is a gap: it is reported and carries no evidence (the
+  /// sample after it stands for one usual period); the belief is kept. The trace readers flag
+  /// it too.
   double max_gap = 0.5;
 };
 
@@ -76,7 +79,7 @@ struct Sample {
   Eigen::Vector3d w_WE = Eigen::Vector3d::Zero();   ///< commanded angular velocity (rad/s)
   /// s since the previous sample; nullopt: computed from t (the first sample uses 0.01).
   std::optional<double> dt;
-  bool gap = false;  ///< restart the belief before this sample
+  bool gap = false;  ///< a gap precedes this sample (also detected from t and max_gap)
 };
 
 /// How one feasible action fared in the latest sample.
@@ -127,11 +130,26 @@ class Engine {
   /// Index of `a` in feasible(), if it is feasible now.
   std::optional<std::size_t> feasible_index(ground::ActionRef a) const;
 
-  /// Applies `a`'s effects (whether or not it is feasible: a recorded commit is a fact),
-  /// re-queries the feasible set and restarts the belief.
+  /// Applies `a`'s effects, re-queries the feasible set and restarts the belief. The caller
+  /// checks applicable() first where a wrong commit is an input error (the trace replay does).
   CommitResult commit(ground::ActionRef a);
-  /// grasp/release: commits the current intention; nullopt (nothing changes) when uncertain.
-  std::optional<CommitResult> commit_intention();
+  /// Whether `a` is applicable in the current state (types and precondition).
+  bool applicable(ground::ActionRef a) const { return grounder_.is_applicable(a); }
+  /// A grasp or release: commits what the operator was doing, the last evidence-backed
+  /// intention since the belief restarted that such an event can end (a grasp: an action whose
+  /// effects bind an object to the manipulator; a release: one that frees it) and that is still
+  /// feasible. nullopt (nothing changes) when there is none: the event is unresolved.
+  std::optional<CommitResult> commit_event(trace::EventKind event);
+  /// The action commit_event(event) would commit now, if any.
+  std::optional<ground::GroundAction> event_candidate(trace::EventKind event) const;
+  /// The last intention that an evidence-carrying sample produced since the belief restarted.
+  const std::optional<ground::GroundAction>& last_intention() const { return last_intention_; }
+  /// Whether `event` can end the feasible action `feasible_index` (see commit_event).
+  bool event_ends(std::size_t feasible_index, trace::EventKind event) const;
+  /// True when the latest step() followed a gap (more than max_gap since the previous sample).
+  bool after_gap() const { return after_gap_; }
+  /// Seconds since the previous sample at the latest step().
+  double last_dt() const { return last_dt_; }
 
   /// Object moved (a trace "objects" line): replaces object.attribute from now on. Geometric
   /// gates are re-evaluated; if that changes the feasible set the belief restarts.
@@ -139,7 +157,8 @@ class Engine {
   std::optional<std::string> update_attribute(std::string_view object, std::string_view attribute,
                                               const descriptor::AttributeValue& value);
 
-  /// Restarts the belief uniform over the current feasible set.
+  /// Restarts the belief uniform over the current feasible set (and forgets the intentions
+  /// that events could commit).
   void reset_belief();
 
   const ground::Task& task() const { return *task_; }
@@ -175,6 +194,14 @@ class Engine {
   std::optional<double> last_t_;
   std::size_t evidence_samples_ = 0;  // evidence-carrying samples since the belief restarted
   bool sample_had_evidence_ = false;
+  bool after_gap_ = false;
+  double last_dt_ = 0;
+  double nominal_dt_ = 0.01;  // the latest regular sample period: what a sample after a gap weighs
+  // Per MotionTable index: bit 0 a grasp can end the action, bit 1 a release can.
+  std::vector<std::uint8_t> table_ends_;
+  std::vector<std::uint8_t> ends_;  // parallel to feasible_
+  std::optional<ground::GroundAction> last_intention_;
+  std::optional<ground::GroundAction> last_endable_[2];  // per trace::EventKind
 };
 
 }  // namespace mdesc::recognize

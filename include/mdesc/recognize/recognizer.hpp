@@ -13,22 +13,34 @@
 
 namespace mdesc::recognize {
 
-enum class RecognizerKind : std::uint8_t { kArgmax, kBayes, kMaxent };
+enum class RecognizerKind : std::uint8_t { kArgmax, kBayes, kMaxent, kFused };
 
-/// "argmax", "bayes", "maxent".
+/// "argmax", "bayes", "maxent", "fused".
 std::string_view recognizer_name(RecognizerKind k);
 std::optional<RecognizerKind> parse_recognizer(std::string_view s);
+/// Every recognizer, in the order `--recognizer all` runs them (the default first).
+inline constexpr RecognizerKind kAllRecognizers[] = {RecognizerKind::kFused, RecognizerKind::kBayes,
+                                                     RecognizerKind::kArgmax, RecognizerKind::kMaxent};
+/// The recognizer used when none is chosen.
+inline constexpr RecognizerKind kDefaultRecognizer = RecognizerKind::kFused;
 
-/// Every tunable of the recognizers, with the documented defaults (docs/recognition.md).
+/// Every tunable of the recognizers, with the documented defaults (docs/recognition.md). The
+/// time constants count moving time: the seconds of samples that carried evidence.
 struct RecognizerParams {
-  double beta = 8.0;        ///< bayes/argmax: evidence weight per unit cost (1)
-  double tau = 0.5;         ///< bayes: belief decay time constant (s); g = exp(-dt/tau)
-  double maxent_beta = 320;  ///< maxent: rationality per metre of detour (1/m); see the sweep
-  double maxent_tau = 0;    ///< maxent: decay toward uniform (s); 0 = no decay (the baseline's)
+  double beta = 8.0;         ///< argmax/bayes/fused: evidence per unit cost, per 10 ms of motion (1)
+  double tau = 0.5;          ///< bayes: belief decay time constant, in moving time (s)
+  double maxent_beta = 320;  ///< maxent/fused: rationality per metre of detour (1/m)
+  double maxent_tau = 0;     ///< maxent: decay toward uniform in moving time (s); 0 = none
   double max_probability = 0.99;  ///< maxent: cap on any goal's probability (ada_assistance_policy)
-  double threshold = 0.5;   ///< intention needs at least this probability (bayes, maxent)
-  double lambda = 0.0;      ///< proximity term weight added to C_t (1)
-  double d0 = 0.1;          ///< proximity term scale (m)
+  /// maxent/fused: look-ahead (s): the commanded velocity is projected this far (i = v H) to
+  /// score the path toward each goal; 0 = one sample ahead (i = v dt).
+  double horizon = 0;
+  /// fused: mean moving time between changes of intention (s); the hazard of a switch in a
+  /// sample of moving time dt is 1 - exp(-dt / switch_time). 0 = the intention never changes.
+  double switch_time = 2.0;
+  double threshold = 0.5;    ///< intention needs at least this probability (bayes, maxent, fused)
+  double lambda = 0.0;       ///< proximity term weight added to C_t (1)
+  double d0 = 0.1;           ///< proximity term scale (m)
 };
 
 /// What one sample says about one feasible action.
@@ -40,11 +52,14 @@ struct ActionEvidence {
   std::optional<Eigen::Vector3d> goal_W;
 };
 
-/// One sample as the recognizers see it.
+/// One sample as the recognizers see it. The engine calls update() only for samples that carry
+/// evidence (some action has a defined cost): an idle sample changes no belief.
 struct SampleEvidence {
-  double dt = 0.01;                               ///< s since the previous sample (>= 0)
+  /// Moving time this sample stands for (s, > 0): the time since the previous sample, or the
+  /// usual period after a gap (a gap carries no evidence).
+  double dt = 0.01;
   Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();  ///< end-effector position (m)
-  Eigen::Vector3d i_W = Eigen::Vector3d::Zero();   ///< commanded step v dt (m)
+  Eigen::Vector3d v_WE = Eigen::Vector3d::Zero();  ///< commanded linear velocity (m/s)
   bool linear_idle = true;
   std::span<const ActionEvidence> actions;         ///< one per feasible action, engine order
 };
@@ -55,7 +70,8 @@ class Recognizer {
   virtual ~Recognizer() = default;
   /// Restarts uniform over `n` feasible actions (after a commit or a gap).
   virtual void reset(std::size_t n) = 0;
-  /// Folds one sample into the belief. `e.actions.size()` must equal the reset size.
+  /// Folds one evidence-carrying sample into the belief. `e.actions.size()` must equal the
+  /// reset size.
   virtual void update(const SampleEvidence& e) = 0;
   /// P(a) per feasible action, in engine order.
   std::span<const double> probabilities() const { return p_; }

@@ -1,0 +1,94 @@
+#pragma once
+// The one trace replay: applies a trace's records to a recognition engine in the order the
+// trace format defines — within a record: objects, label, sample, event, commit — and tells a
+// listener what happened. `score`, `eval`, `explain --trace`, `fit` and `live` (its replay
+// input, and the same rules for its live events) all run it, so they agree sample for sample.
+//
+// Rules (docs/recognition.md, "State updates"):
+// - An `objects` entry replaces an attribute from that record on; an unknown object or
+//   attribute is an error naming the line.
+// - A grasp/release event commits what the operator was doing (Engine::commit_event); when
+//   nothing qualifies it is unresolved and nothing changes. One event commits at most one action.
+// - A `commit` line applies that grounded action's effects; an action that is not applicable
+//   in the current state is an error naming the line, and nothing is applied.
+// - A gap is reported (Engine::after_gap()), never a reset.
+//
+// Example:
+// ```
+// recognize::Engine engine(task, model, {});
+// MyListener listener;                       // a recognize::TraceListener
+// auto outcome = recognize::replay_trace(engine, "run1.trace.ndjson", {}, listener);
+// if (!outcome.ok()) report(outcome.error->to_string());
+// ```
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "mdesc/recognize/engine.hpp"
+#include "mdesc/trace/reader.hpp"
+#include "mdesc/trace/record.hpp"
+
+namespace mdesc::recognize {
+
+/// Told what the replay did, record by record.
+class TraceListener {
+ public:
+  virtual ~TraceListener() = default;
+  /// After the engine folded in the record's sample (labels in `r` are already current).
+  virtual void on_sample(const Engine&, const trace::TraceRecord&) {}
+  /// A record without a sample (label or objects only) — eval needs label changes.
+  virtual void on_record(const Engine&, const trace::TraceRecord&) {}
+  /// A commit: from a `commit` line (`event` empty), or a grasp/release event (`commit`
+  /// empty when nothing qualified and nothing was committed).
+  virtual void on_commit(const Engine&, const trace::TraceRecord&,
+                         const std::optional<trace::EventKind>& /*event*/,
+                         const std::optional<CommitResult>& /*commit*/) {}
+  virtual void on_end(const Engine&) {}
+  /// Polled after each record: true stops the run early (explain --at).
+  virtual bool done() const { return false; }
+};
+
+/// A replay error, located in its trace.
+struct ReplayError {
+  std::string file;        ///< as shown: the path, or "<stdin>"
+  std::size_t line = 0;    ///< 1-based; 0 when not about a line
+  std::size_t column = 0;  ///< 1-based; 0 when unknown
+  std::string message;
+  /// "FILE:LINE:COL: error: MESSAGE" (GCC style; the parts that are known).
+  std::string to_string() const;
+};
+
+/// Applies records one at a time: what replay_trace does per record, for callers that get
+/// records from elsewhere (live mode's replay input and its operator events).
+class Replay {
+ public:
+  Replay(Engine& engine, TraceListener& listener) : engine_(engine), listener_(listener) {}
+  /// Applies one record. On an error nothing of the failing part is applied and the message
+  /// says why (without the location: the caller knows the line).
+  std::optional<std::string> apply(const trace::TraceRecord& r);
+
+ private:
+  Engine& engine_;
+  TraceListener& listener_;
+};
+
+struct ReplayOptions {
+  double max_gap = 0.5;  ///< s: a longer pause between samples is a gap
+  /// Called every few hundred records (streaming output); false stops (a broken pipe).
+  std::function<bool()> flush;
+};
+
+struct ReplayOutcome {
+  std::optional<ReplayError> error;  ///< set when the trace could not be replayed to its end
+  bool stopped = false;              ///< flush() asked to stop
+  std::optional<trace::TraceHeader> header;
+  bool ok() const { return !error; }
+};
+
+/// Reads `path` ("-" = standard input) and replays every record into `engine`, which is left
+/// in the state the trace ended (or stopped) in. An empty trace is an error.
+ReplayOutcome replay_trace(Engine& engine, const std::string& path, const ReplayOptions& options,
+                           TraceListener& listener);
+
+}  // namespace mdesc::recognize

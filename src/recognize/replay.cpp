@@ -1,0 +1,88 @@
+#include "mdesc/recognize/replay.hpp"
+
+#include <fmt/format.h>
+
+namespace mdesc::recognize {
+
+std::string ReplayError::to_string() const {
+  std::string where = file;
+  if (line) where += fmt::format(":{}", line);
+  if (line && column) where += fmt::format(":{}", column);
+  return fmt::format("{}: error: {}\n", where, message);
+}
+
+std::optional<std::string> Replay::apply(const trace::TraceRecord& r) {
+  for (const auto& u : r.objects)
+    if (auto e = engine_.update_attribute(u.object, u.attribute, u.value)) return e;
+  if (r.has_sample) {
+    Sample s;
+    s.t = r.t;
+    s.p_WE = r.position_W;
+    s.v_WE = r.linear_W;
+    if (r.angular_W) s.w_WE = *r.angular_W;
+    s.dt = r.dt;
+    s.gap = r.gap;
+    engine_.step(s);
+    listener_.on_sample(engine_, r);
+  } else {
+    listener_.on_record(engine_, r);
+  }
+  if (r.event) listener_.on_commit(engine_, r, r.event, engine_.commit_event(*r.event));
+  if (r.commit) {
+    auto parsed = engine_.parse_action(*r.commit);
+    if (!parsed.action) return fmt::format("commit: {}", parsed.error);
+    if (!engine_.applicable(*parsed.action))
+      return fmt::format("commit: '{}' is not applicable now (its precondition is false in the "
+                         "state the trace has reached); nothing was applied",
+                         engine_.name(*parsed.action));
+    listener_.on_commit(engine_, r, std::nullopt, engine_.commit(*parsed.action));
+  }
+  return std::nullopt;
+}
+
+ReplayOutcome replay_trace(Engine& engine, const std::string& path, const ReplayOptions& options,
+                           TraceListener& listener) {
+  ReplayOutcome out;
+  trace::TraceReaderOptions ro;
+  ro.max_gap = options.max_gap;
+  ro.resolve = trace::resolver_for(engine.geometry());
+  trace::OpenedTrace opened = trace::open_trace(path, ro);
+  const std::string shown = path == "-" ? "<stdin>" : path;
+  auto error = [&](std::size_t line, std::size_t column, std::string message) {
+    out.error = ReplayError{shown, line, column, std::move(message)};
+    return out;
+  };
+  if (!opened.reader) {
+    // open_trace's messages name the file already.
+    out.error = ReplayError{"mdesc", 0, 0, opened.error.message};
+    return out;
+  }
+  Replay replay(engine, listener);
+  trace::TraceRecord r;
+  std::size_t records = 0;
+  for (;;) {
+    const trace::ReadStatus st = opened.reader->next(r);
+    if (st == trace::ReadStatus::kEnd) break;
+    if (records == 0) out.header = opened.reader->header();
+    ++records;
+    if (st == trace::ReadStatus::kError) {
+      const trace::TraceError& e = opened.reader->error();
+      listener.on_end(engine);
+      return error(e.line, e.column, e.message);
+    }
+    if (auto e = replay.apply(r)) return error(r.line, 0, std::move(*e));
+    if (listener.done()) break;
+    if (options.flush && records % 256 == 0 && !options.flush()) {
+      out.stopped = true;
+      return out;
+    }
+  }
+  // An empty file (a recorder that died, a wrong path in a script) is an input error, not
+  // a run with nothing to say.
+  if (records == 0) return error(0, 0, "the trace holds no records (is the file empty?)");
+  out.header = opened.reader->header();
+  listener.on_end(engine);
+  return out;
+}
+
+}  // namespace mdesc::recognize
