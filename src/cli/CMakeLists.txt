@@ -17,6 +17,7 @@ add_library(mdesc_cli_impl STATIC
   score.cpp
   eval.cpp
   simulate.cpp
+  fit.cpp
   output_file.cpp
   session.cpp
   trace_runner.cpp

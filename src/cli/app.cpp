@@ -16,6 +16,7 @@ std::unique_ptr<CLI::App> make_app(RunState& state) {
   setup_score(*app, state);
   setup_explain(*app, state);
   setup_eval(*app, state);
+  setup_fit(*app, state);
   setup_simulate(*app, state);
   setup_live(*app, state);
   setup_schema(*app, state);

@@ -19,6 +19,7 @@ void setup_explain(CLI::App& app, RunState& state);   // explain.cpp
 void setup_schema(CLI::App& app, RunState& state);    // schema.cpp
 void setup_eval(CLI::App& app, RunState& state);      // eval.cpp
 void setup_simulate(CLI::App& app, RunState& state);  // simulate.cpp
+void setup_fit(CLI::App& app, RunState& state);       // fit.cpp
 void setup_live(CLI::App& app, RunState& state);      // live.cpp
 
 }  // namespace mdesc::cli

@@ -4,6 +4,8 @@
 
 #include <ostream>
 
+#include "mdesc/recognize/params.hpp"
+
 namespace mdesc::cli {
 
 extern const char kWorldSchemaText[];
@@ -12,15 +14,17 @@ extern const char kTraceSchemaText[];
 std::string_view embedded_schema(std::string_view which) {
   if (which == "world") return kWorldSchemaText;
   if (which == "trace") return kTraceSchemaText;
+  if (which == "params") return recognize::params_schema();
   return {};
 }
 
 void setup_schema(CLI::App& app, RunState& state) {
   auto opts = std::make_shared<SchemaOptions>();
-  auto* sub = app.add_subcommand("schema", "Print the JSON Schema of the world or trace format");
-  sub->add_option("FORMAT", opts->which, "world (*.world.json) or trace (*.trace.ndjson lines)")
+  auto* sub = app.add_subcommand("schema", "Print the JSON Schema of the world, trace or params format");
+  sub->add_option("FORMAT", opts->which,
+                  "world (*.world.json), trace (*.trace.ndjson lines) or params (PARAMS.json of mdesc fit)")
       ->required()
-      ->check(CLI::IsMember({"world", "trace"}));
+      ->check(CLI::IsMember({"world", "trace", "params"}));
   sub->footer(
       "Example:\n"
       "  mdesc schema world > world.schema.json\n"
@@ -31,7 +35,7 @@ void setup_schema(CLI::App& app, RunState& state) {
 int run_schema(const SchemaOptions& options, Io& io) {
   const std::string_view text = embedded_schema(options.which);
   if (text.empty()) {
-    io.err << fmt::format("mdesc: error: unknown format '{}' (world, trace)\n", options.which);
+    io.err << fmt::format("mdesc: error: unknown format '{}' (world, trace, params)\n", options.which);
     return kExitInput;
   }
   io.out << text;

@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "mdesc/diag/render.hpp"
 #include "mdesc/sema/check.hpp"
 #include "mdesc/syntax/parser.hpp"
+#include "mdesc/trace/reader.hpp"
 
 namespace mdesc::cli {
 
@@ -53,6 +56,62 @@ std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMo
   if (show_warnings) io.err << diag::render_text(s->sm, diags.diagnostics(), text);
   s->model = recognize::MotionModel::build(*s->parsed.domain, *s->task);
   return s;
+}
+
+void split_world_and_traces(std::vector<std::string>& inputs, std::string& world,
+                            std::vector<std::string>& traces) {
+  auto ends_with = [](const std::string& s, std::string_view suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  std::size_t first = 0;
+  if (world.empty() && !inputs.empty() && (ends_with(inputs[0], ".world.json") || ends_with(inputs[0], ".pddl"))) {
+    world = inputs[0];
+    first = 1;
+  }
+  traces.assign(inputs.begin() + static_cast<std::ptrdiff_t>(first), inputs.end());
+}
+
+Session* SessionSet::load(const std::string& world) {
+  for (auto& [w, s] : loaded_)
+    if (w == world) return s.get();
+  if (std::find(failed_.begin(), failed_.end(), world) != failed_.end()) return nullptr;
+  SessionPaths p = paths_;
+  p.world = world;
+  auto s = load_session(p, io_, color_);
+  if (!s) {
+    failed_.push_back(world);
+    return nullptr;
+  }
+  loaded_.emplace_back(world, std::move(s));
+  return loaded_.back().second.get();
+}
+
+Session* SessionSet::common() {
+  if (paths_.world.empty()) return nullptr;
+  return load(paths_.world);
+}
+
+Session* SessionSet::for_trace(const std::string& trace) {
+  if (!paths_.world.empty()) return load(paths_.world);
+  const std::string shown = trace == "-" ? "<stdin>" : trace;
+  if (trace == "-") {
+    io_.err << "mdesc: error: give WORLD to read a trace from standard input\n";
+    return nullptr;
+  }
+  trace::OpenedTrace opened = trace::open_trace(trace, {});
+  trace::TraceRecord r;
+  if (opened.reader) opened.reader->next(r);
+  const auto& header = opened.reader ? opened.reader->header() : std::nullopt;
+  if (!header || !header->world || header->world->empty()) {
+    io_.err << fmt::format(
+        "mdesc: error: {}: the trace names no world (a header line with \"world\"); give WORLD "
+        "(a *.world.json or *.pddl file) before the traces\n",
+        shown);
+    return nullptr;
+  }
+  const std::filesystem::path w(*header->world);
+  const std::filesystem::path resolved = w.is_absolute() ? w : std::filesystem::path(trace).parent_path() / w;
+  return load(resolved.lexically_normal().string());
 }
 
 void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all) {

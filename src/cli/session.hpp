@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common.hpp"
 #include "mdesc/diag/diagnostic.hpp"
@@ -38,6 +39,32 @@ struct SessionPaths {
 /// caller exits 2). Warnings are printed only when `show_warnings`.
 std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMode color,
                                       bool show_warnings = false);
+
+/// WORLD is optional where traces name their world: splits `inputs` (the positional
+/// arguments after DOMAIN) into the world (the first one, when it is named *.world.json or
+/// *.pddl) and the traces.
+void split_world_and_traces(std::vector<std::string>& inputs, std::string& world,
+                            std::vector<std::string>& traces);
+
+/// The sessions that a set of traces is scored in: `paths.world` for every trace when given,
+/// else the world each trace's header names ("world": "x.world.json", relative to the trace).
+/// Sessions are loaded once per world.
+class SessionSet {
+ public:
+  SessionSet(SessionPaths paths, Io& io, ColorMode color) : paths_(std::move(paths)), io_(io), color_(color) {}
+  /// The session for `trace`; null when it cannot be had (the reason is printed).
+  Session* for_trace(const std::string& trace);
+  /// The session of WORLD (paths.world), loading it on first use; null on error.
+  Session* common();
+
+ private:
+  Session* load(const std::string& world);
+  SessionPaths paths_;
+  Io& io_;
+  ColorMode color_;
+  std::vector<std::pair<std::string, std::unique_ptr<Session>>> loaded_;
+  std::vector<std::string> failed_;
+};
 
 /// Recognizer options as the command line gives them (score, explain, eval, live, fit).
 struct RecognizerCli {

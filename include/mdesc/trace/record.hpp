@@ -53,8 +53,8 @@ struct TraceRecord {
   /// For a sample: t minus the previous sample's t (s); the header's period (or 0) for the
   /// first sample.
   double dt = 0.0;
-  /// For a sample: more than max_gap seconds since the previous sample. Not an error; the
-  /// recognizer restarts its belief.
+  /// For a sample: more than max_gap seconds since the previous sample. Not an error: the gap
+  /// is reported and carries no evidence; the belief is kept.
   bool gap = false;
 
   LabelChange label_change = LabelChange::kNone;
