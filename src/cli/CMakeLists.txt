@@ -19,6 +19,7 @@ add_library(mdesc_cli_impl STATIC
   simulate.cpp
   output_file.cpp
   session.cpp
+  timeline_recorder.cpp
   trace_runner.cpp
   usage.cpp
   schema.cpp

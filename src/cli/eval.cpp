@@ -17,6 +17,7 @@
 #include "mdesc/eval/metrics.hpp"
 #include "mdesc/eval/plot.hpp"
 #include "output_file.hpp"
+#include "timeline_recorder.hpp"
 #include "trace_runner.hpp"
 
 namespace mdesc::cli {
@@ -134,17 +135,26 @@ std::vector<RunConfig> make_runs(const EvalOptions& o, const std::vector<ParamAx
 
 // ---------------------------------------------------------------- scoring one trace
 
-/// Turns every labelled sample of one trace into an eval::ScoredSample for one recognizer.
+/// Turns every labelled sample of one trace into an eval::ScoredSample for one recognizer,
+/// and every commit into a recognized-at-commit outcome.
 class EvalListener final : public TraceListener {
  public:
   EvalListener(eval::Metrics& m, eval::Timeline* timeline, std::string shown, std::string& err)
-      : acc_(m), timeline_(timeline), shown_(std::move(shown)), err_(err) {}
+      : acc_(m), shown_(std::move(shown)), err_(err) {
+    if (timeline) plot_.emplace(*timeline);
+  }
 
   void on_record(const recognize::Engine& e, const trace::TraceRecord& r) override { label(e, r); }
 
   void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override {
     label(e, r);
-    if (timeline_) plot_sample(e, r.t);
+    if (plot_) plot_->sample(e, r.t);
+    // What a commit is judged against: the intention of the last sample that carried motion
+    // evidence (or had one action feasible, recognized symbolically). Samples without
+    // evidence (a still hand before a grasp) do not overwrite it: the belief may drift or
+    // tie while the hand rests, but what was recognized is what the operator was doing.
+    if (e.sample_had_evidence() || e.feasible().size() == 1)
+      if (auto i = e.intention()) recognized_ = e.name(*i);
     if (!labelled_ || failed_) return;
     const auto scores = e.scores();
     constexpr std::size_t kNone = static_cast<std::size_t>(-1);
@@ -154,7 +164,12 @@ class EvalListener final : public TraceListener {
     eval::ScoredSample s;
     s.t = r.t;
     if (truth_) s.label = truth_name_;
-    if (auto top = e.top()) s.top = e.name(*top);
+    if (auto top = e.top()) {
+      s.top = e.name(*top);
+      s.confidence = scores[*top].p;
+    }
+    s.top_strict = e.top_is_strict();
+    s.evidence_backed = e.evidence_backed();
     if (auto i = e.intention()) s.intention = e.name(*i);
     s.p_truth = truth != kNone ? scores[truth].p : 0.0;
     double brier = truth != kNone ? 0.0 : 1.0;  // an infeasible truth: its term is (0 - 1)^2
@@ -166,15 +181,21 @@ class EvalListener final : public TraceListener {
     acc_.add(s);
   }
 
-  void on_commit(const recognize::Engine&, const trace::TraceRecord&,
+  void on_commit(const recognize::Engine& e, const trace::TraceRecord& r,
                  const std::optional<trace::EventKind>&,
-                 const std::optional<recognize::CommitResult>&) override {
-    acc_.finish();  // an action ends with its commit, whatever the labels say next
+                 const std::optional<recognize::CommitResult>& commit) override {
+    std::optional<std::string> committed;
+    if (commit) committed = e.name(commit->action);
+    if (plot_) plot_->commit(r.t, committed);
+    // Commits before the first label are not scored, like the samples there.
+    if (labelled_ && !failed_) acc_.add_commit(committed, recognized_);
+    else acc_.finish();
+    recognized_.reset();  // the next action starts unrecognized
   }
 
   void on_end(const recognize::Engine&) override {
     acc_.finish();
-    close_plot_segment();
+    if (plot_) plot_->finish();
   }
 
   bool done() const override { return failed_; }
@@ -183,7 +204,7 @@ class EvalListener final : public TraceListener {
  private:
   void label(const recognize::Engine& e, const trace::TraceRecord& r) {
     if (r.label_change == trace::LabelChange::kNone || failed_) return;
-    close_plot_segment();
+    if (plot_) plot_->label(e, r);
     labelled_ = true;
     if (r.label_change == trace::LabelChange::kNull) {
       truth_.reset();
@@ -197,38 +218,17 @@ class EvalListener final : public TraceListener {
     }
     truth_ = std::move(*parsed.action);
     truth_name_ = e.name(*truth_);
-    segment_start_ = r.t;
-  }
-
-  void plot_sample(const recognize::Engine& e, double t) {
-    const std::size_t n = timeline_->t.size();
-    timeline_->t.push_back(t);
-    last_t_ = t;
-    const auto scores = e.scores();
-    for (std::size_t k = 0; k < scores.size(); ++k) {
-      auto [it, fresh] = series_.try_emplace(e.name(k), timeline_->series.size());
-      if (fresh) timeline_->series.push_back({it->first, std::vector<double>(n, 0.0)});
-      timeline_->series[it->second].p.push_back(scores[k].p);
-    }
-    for (auto& s : timeline_->series) s.p.resize(n + 1, 0.0);  // not feasible now: 0
-  }
-
-  void close_plot_segment() {
-    if (timeline_ && truth_ && segment_start_ && last_t_ && *last_t_ >= *segment_start_)
-      timeline_->segments.push_back({*segment_start_, *last_t_, truth_name_});
-    segment_start_.reset();
   }
 
   eval::TraceAccumulator acc_;
-  eval::Timeline* timeline_;
+  std::optional<TimelineRecorder> plot_;
   std::string shown_;
   std::string& err_;
   bool labelled_ = false;  ///< a label was seen (samples before the first are not scored)
   bool failed_ = false;
   std::optional<ground::GroundAction> truth_;
   std::string truth_name_;
-  std::map<std::string, std::size_t> series_;
-  std::optional<double> segment_start_, last_t_;
+  std::optional<std::string> recognized_;  ///< see on_sample
 };
 
 // ---------------------------------------------------------------- the report
@@ -286,8 +286,17 @@ std::string metrics_json(const eval::Metrics& m) {
     }
     s += "}";
   }
-  return s + fmt::format("}},\"null_samples\":{},\"null_uncertain\":{}}}", m.null_samples,
-                         m.null_uncertain);
+  s += fmt::format("}},\"null_samples\":{},\"null_uncertain\":{},\"top_tied\":{},\"top_unbacked\":{},"
+                   "\"commits\":{},\"commits_recognized\":{},\"calibration\":{{\"count\":[",
+                   m.null_samples, m.null_uncertain, m.top_tied, m.top_unbacked, m.commits,
+                   m.commits_recognized);
+  for (std::size_t b = 0; b < eval::kCalibrationBins; ++b) s += fmt::format("{}{}", b ? "," : "", m.calibration[b].count);
+  s += "],\"sum_confidence\":[";
+  for (std::size_t b = 0; b < eval::kCalibrationBins; ++b)
+    s += fmt::format("{}{}", b ? "," : "", json_number(m.calibration[b].sum_confidence));
+  s += "],\"correct\":[";
+  for (std::size_t b = 0; b < eval::kCalibrationBins; ++b) s += fmt::format("{}{}", b ? "," : "", m.calibration[b].correct);
+  return s + "]}}";
 }
 
 std::string summary_json(const eval::Summary& s) {
@@ -301,10 +310,11 @@ std::string summary_json(const eval::Summary& s) {
                        json_number(s.checkpoint_accuracy[k]));
   out += fmt::format(
       "}},\"median_time_to_first\":{},\"median_time_to_stable\":{},\"reached_first_rate\":{},"
-      "\"reached_stable_rate\":{},\"mean_p_truth\":{},\"log_loss\":{},\"brier\":{},\"per_action\":[",
+      "\"reached_stable_rate\":{},\"mean_p_truth\":{},\"log_loss\":{},\"brier\":{},\"ece\":{},"
+      "\"recognized_at_commit\":{},\"per_action\":[",
       opt(s.median_time_to_first), opt(s.median_time_to_stable), json_number(s.reached_first_rate),
       json_number(s.reached_stable_rate), json_number(s.mean_p_truth), json_number(s.log_loss),
-      json_number(s.brier));
+      json_number(s.brier), json_number(s.ece), json_number(s.recognized_at_commit));
   for (std::size_t k = 0; k < s.per_action.size(); ++k) {
     const auto& a = s.per_action[k];
     out += fmt::format("{}{{\"action\":{},\"support\":{},\"precision\":{},\"recall\":{}}}", k ? "," : "",
@@ -336,7 +346,8 @@ std::string render_csv(const Report& r) {
   std::string s = "recognizer,";
   for (const auto& n : r.swept) s += n + ",";
   s += "trace,samples,segments,top1,intention,uncertain,acc10,acc30,acc50,acc70,acc100,"
-       "median_time_to_first,median_time_to_stable,mean_p_truth,log_loss,brier\n";
+       "median_time_to_first,median_time_to_stable,mean_p_truth,log_loss,brier,ece,commits,"
+       "commits_recognized\n";
   auto row = [&](std::size_t k, const std::string& trace, const eval::Metrics& m) {
     const eval::Summary x = eval::summarize(m);
     s += csv_field(r.runs[k].recognizer) + ",";
@@ -350,8 +361,9 @@ std::string render_csv(const Report& r) {
                      json_number(x.top1_accuracy), json_number(x.intention_accuracy),
                      json_number(x.uncertain_rate));
     for (double a : x.checkpoint_accuracy) s += "," + json_number(a);
-    s += fmt::format(",{},{},{},{},{}\n", opt(x.median_time_to_first), opt(x.median_time_to_stable),
-                     json_number(x.mean_p_truth), json_number(x.log_loss), json_number(x.brier));
+    s += fmt::format(",{},{},{},{},{},{},{},{}\n", opt(x.median_time_to_first),
+                     opt(x.median_time_to_stable), json_number(x.mean_p_truth), json_number(x.log_loss),
+                     json_number(x.brier), json_number(x.ece), m.commits, m.commits_recognized);
   };
   for (std::size_t k = 0; k < r.runs.size(); ++k) {
     row(k, "*", r.totals[k]);
@@ -387,7 +399,7 @@ std::string render_text(const Report& r) {
   s += "\n\n";
   std::vector<std::vector<std::string>> rows{{"recognizer", "top-1", "intention", "uncertain", "@10%",
                                               "@30%", "@50%", "@70%", "@100%", "t-first", "t-stable",
-                                              "p(truth)", "log-loss", "Brier"}};
+                                              "p(truth)", "log-loss", "Brier", "ECE", "at commit"}};
   for (std::size_t k = 0; k < r.runs.size(); ++k) {
     const eval::Summary x = eval::summarize(r.totals[k]);
     std::vector<std::string> row{r.runs[k].label, pct(x.top1_accuracy), pct(x.intention_accuracy),
@@ -398,11 +410,16 @@ std::string render_text(const Report& r) {
     row.push_back(fmt::format("{:.3f}", x.mean_p_truth));
     row.push_back(fmt::format("{:.3f}", x.log_loss));
     row.push_back(fmt::format("{:.3f}", x.brier));
+    row.push_back(fmt::format("{:.3f}", x.ece));
+    row.push_back(fmt::format("{} of {}", r.totals[k].commits_recognized, r.totals[k].commits));
     rows.push_back(std::move(row));
   }
   s += table(rows);
-  s += "\n@N%: top-1 accuracy at N% of each labelled segment; t-first / t-stable: median time\n"
-       "from a segment's start until the truth is ranked first / first for good.\n";
+  s += "\ntop-1: the label strictly leads on evidence (a tie at the top, or a belief no evidence\n"
+       "has moved, is a miss); @N%: top-1 at N% of each labelled segment; t-first / t-stable:\n"
+       "median time from a segment's start until the truth is top-1 / top-1 for good; ECE:\n"
+       "expected calibration error of the top probability (10 bins); at commit: commits of the\n"
+       "action last recognized on evidence before them, of all commits.\n";
   if (!r.swept.empty()) return s;  // a sweep compares rows; details: --format csv or json
 
   for (std::size_t k = 0; k < r.runs.size(); ++k) {
@@ -479,25 +496,76 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
                         params + "}"});
     }
     auto metrics = [&](const nlohmann::ordered_json& x) {
+      // A shard of an older mdesc lacks the newer fields: say so, rather than a JSON error.
+      auto field = [&](const nlohmann::ordered_json& o, const char* key) -> const nlohmann::ordered_json& {
+        if (!o.is_object() || !o.contains(key))
+          throw std::runtime_error(fmt::format(
+              "no \"{}\" (written by an older mdesc eval? re-run eval on its traces)", key));
+        return o.at(key);
+      };
+      // Counts are non-negative integers; the JSON parser keeps -1 apart from 1, so check.
+      auto count = [&](const nlohmann::ordered_json& v, const std::string& what) {
+        if (!v.is_number_unsigned())
+          throw std::runtime_error(fmt::format("{}: a non-negative integer expected", what));
+        return v.get<std::uint64_t>();
+      };
+      auto counts = [&](const nlohmann::ordered_json& v, const char* what, std::size_t n) {
+        if (!v.is_array() || v.size() != n)
+          throw std::runtime_error(fmt::format("{}: {} numbers expected", what, n));
+      };
       eval::Metrics m;
-      m.samples = x.at("samples").get<std::uint64_t>();
-      m.top1_correct = x.at("top1_correct").get<std::uint64_t>();
-      m.intention_correct = x.at("intention_correct").get<std::uint64_t>();
-      m.uncertain = x.at("uncertain").get<std::uint64_t>();
-      m.sum_p_truth = x.at("sum_p_truth").get<double>();
-      m.sum_log_loss = x.at("sum_log_loss").get<double>();
-      m.sum_brier = x.at("sum_brier").get<double>();
-      m.segments = x.at("segments").get<std::uint64_t>();
-      const auto& cp = x.at("checkpoint_correct");
-      if (cp.size() != eval::kCheckpointCount) throw std::runtime_error("checkpoint_correct: 5 counts expected");
-      for (std::size_t k = 0; k < eval::kCheckpointCount; ++k) m.checkpoint_correct[k] = cp[k].get<std::uint64_t>();
-      m.time_to_first = x.at("time_to_first").get<std::vector<double>>();
-      m.time_to_stable = x.at("time_to_stable").get<std::vector<double>>();
-      for (const auto& [truth, row] : x.at("confusion").items())
-        for (const auto& [pred, n] : row.items()) m.confusion[truth][pred] = n.get<std::uint64_t>();
-      m.null_samples = x.at("null_samples").get<std::uint64_t>();
-      m.null_uncertain = x.at("null_uncertain").get<std::uint64_t>();
+      m.samples = count(field(x, "samples"), "samples");
+      m.top1_correct = count(field(x, "top1_correct"), "top1_correct");
+      m.intention_correct = count(field(x, "intention_correct"), "intention_correct");
+      m.uncertain = count(field(x, "uncertain"), "uncertain");
+      m.sum_p_truth = field(x, "sum_p_truth").get<double>();
+      m.sum_log_loss = field(x, "sum_log_loss").get<double>();
+      m.sum_brier = field(x, "sum_brier").get<double>();
+      m.segments = count(field(x, "segments"), "segments");
+      const auto& cp = field(x, "checkpoint_correct");
+      counts(cp, "checkpoint_correct", eval::kCheckpointCount);
+      for (std::size_t k = 0; k < eval::kCheckpointCount; ++k) {
+        m.checkpoint_correct[k] = count(cp[k], "checkpoint_correct");
+        if (m.checkpoint_correct[k] > m.segments) throw std::runtime_error("checkpoint_correct > segments");
+      }
+      m.time_to_first = field(x, "time_to_first").get<std::vector<double>>();
+      m.time_to_stable = field(x, "time_to_stable").get<std::vector<double>>();
+      for (const auto& [truth, row] : field(x, "confusion").items())
+        for (const auto& [pred, n] : row.items()) m.confusion[truth][pred] = count(n, "confusion");
+      m.null_samples = count(field(x, "null_samples"), "null_samples");
+      m.null_uncertain = count(field(x, "null_uncertain"), "null_uncertain");
+      m.top_tied = count(field(x, "top_tied"), "top_tied");
+      m.top_unbacked = count(field(x, "top_unbacked"), "top_unbacked");
+      m.commits = count(field(x, "commits"), "commits");
+      m.commits_recognized = count(field(x, "commits_recognized"), "commits_recognized");
+      const auto& cal = field(x, "calibration");
+      const auto& bin_count = field(cal, "count");
+      const auto& bin_sum = field(cal, "sum_confidence");
+      const auto& bin_correct = field(cal, "correct");
+      counts(bin_count, "calibration.count", eval::kCalibrationBins);
+      counts(bin_sum, "calibration.sum_confidence", eval::kCalibrationBins);
+      counts(bin_correct, "calibration.correct", eval::kCalibrationBins);
+      std::uint64_t binned = 0, binned_correct = 0;
+      for (std::size_t b = 0; b < eval::kCalibrationBins; ++b) {
+        auto& bin = m.calibration[b];
+        bin.count = count(bin_count[b], "calibration.count");
+        bin.correct = count(bin_correct[b], "calibration.correct");
+        bin.sum_confidence = bin_sum[b].get<double>();
+        // Each confidence lies in its bin's interval, so their sum lies in count times it.
+        constexpr double kBins = static_cast<double>(eval::kCalibrationBins);
+        const double lo = static_cast<double>(b) / kBins;
+        const double hi = static_cast<double>(b + 1) / kBins;
+        const double n = static_cast<double>(bin.count);
+        const double slack = 1e-9 * (n + 1);
+        if (bin.correct > bin.count || !std::isfinite(bin.sum_confidence) ||
+            bin.sum_confidence < lo * n - slack || bin.sum_confidence > hi * n + slack)
+          throw std::runtime_error(fmt::format("calibration bin {}: inconsistent", b));
+        binned += bin.count;
+        binned_correct += bin.correct;
+      }
       if (m.top1_correct > m.samples || m.intention_correct > m.samples || m.uncertain > m.samples ||
+          m.top_tied > m.samples || m.top_unbacked > m.samples || m.null_uncertain > m.null_samples ||
+          m.commits_recognized > m.commits || binned > m.samples || binned_correct != m.top1_correct ||
           m.time_to_first.size() != m.segments || m.time_to_stable.size() != m.segments ||
           !std::isfinite(m.sum_p_truth) || !std::isfinite(m.sum_log_loss) || !std::isfinite(m.sum_brier))
         throw std::runtime_error("inconsistent counts");
@@ -533,26 +601,24 @@ int emit(const EvalOptions& o, const Report& r, const eval::Timeline* timeline, 
   }
   io.out.flush();
   if (!o.plot.empty()) {
-    if (auto e = write_file_atomically(o.plot, eval::confusion_svg(r.totals.front(),
-                                                                   "Confusion: " + r.runs.front().label));
-        !e.empty()) {
-      io.err << "mdesc: error: " << e << "\n";
-      return kExitInput;
-    }
-    if (timeline) {
-      std::string path = o.plot;
-      if (path.size() > 4 && path.compare(path.size() - 4, 4, ".svg") == 0) path.resize(path.size() - 4);
-      path += "-timeline.svg";
-      if (auto e = write_file_atomically(path, eval::timeline_svg(*timeline)); !e.empty()) {
+    // FILE.svg: the confusion matrix; FILE-reliability.svg beside it; FILE-timeline.svg for
+    // one trace. Each is written whole or not at all.
+    std::string stem = o.plot;
+    if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".svg") == 0) stem.resize(stem.size() - 4);
+    std::vector<std::pair<std::string, std::string>> files{
+        {o.plot, eval::confusion_svg(r.totals.front(), "Confusion: " + r.runs.front().label)},
+        {stem + "-reliability.svg", eval::reliability_svg(r.totals.front(), "Reliability: " + r.runs.front().label)}};
+    if (timeline) files.emplace_back(stem + "-timeline.svg", eval::timeline_svg(*timeline));
+    for (const auto& [path, svg] : files)
+      if (auto e = write_file_atomically(path, svg); !e.empty()) {
         io.err << "mdesc: error: " << e << "\n";
         return kExitInput;
       }
-    }
   }
   if (o.min_accuracy) {
     const double a = eval::summarize(r.totals.front()).top1_accuracy;
     if (a < *o.min_accuracy) {
-      io.err << fmt::format("mdesc: eval: top-1 accuracy {:.4f} of {} is below --min-accuracy {}\n", a,
+      io.err << fmt::format("mdesc: eval: evidence-backed top-1 accuracy {:.4f} of {} is below --min-accuracy {}\n", a,
                             r.runs.front().label, *o.min_accuracy);
       return kExitFindings;
     }
@@ -607,7 +673,7 @@ void setup_eval(CLI::App& app, RunState& state) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sub->add_option("--min-accuracy", o->min_accuracy,
-                  "Exit 1 when the (first) recognizer's top-1 accuracy is below this")
+                  "Exit 1 when the (first) recognizer's evidence-backed top-1 accuracy is below this")
       ->check(finite_range(0.0, 1.0));
   const std::map<std::string, EvalFormat> formats{
       {"text", EvalFormat::kText}, {"json", EvalFormat::kJson}, {"csv", EvalFormat::kCsv}};
@@ -615,7 +681,8 @@ void setup_eval(CLI::App& app, RunState& state) {
       ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
       ->default_str("text");
   sub->add_option("--plot", o->plot,
-                  "Write the confusion matrix to FILE.svg (one trace: also FILE-timeline.svg)")
+                  "Write the confusion matrix to FILE.svg, the reliability diagram to "
+                  "FILE-reliability.svg (one trace: also FILE-timeline.svg)")
       ->type_name("SVG");
   sub->add_option("--merge", o->merge, "Merge eval --format json outputs instead of reading traces")
       ->type_name("JSON")
@@ -631,8 +698,9 @@ void setup_eval(CLI::App& app, RunState& state) {
       "\n"
       "Traces carry the truth as 'label' lines (formats.md): a label holds until the next one;\n"
       "null means no action intended. Shard a corpus with --format json and combine with\n"
-      "'mdesc eval --merge a.json b.json'. Exit status: 0 success, 1 below --min-accuracy,\n"
-      "2 usage or input error.");
+      "'mdesc eval --merge a.json b.json'. top-1 credits a sample only when the label strictly\n"
+      "leads on evidence: a tie at the top is a miss. Exit status: 0 success, 1 below\n"
+      "--min-accuracy, 2 usage or input error.");
   sub->final_callback([o, &state] { state.exit_code = run_eval(*o, state.io); });
 }
 

@@ -10,6 +10,7 @@
 #include "mdesc/diag/suggest.hpp"
 #include "mdesc/ground/grounder.hpp"
 #include "mdesc/ground/task.hpp"
+#include "mdesc/recognize/engine.hpp"
 #include "mdesc/sema/check.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "mdesc/world/world.hpp"
@@ -194,8 +195,19 @@ int run_ground(const GroundOptions& o, Io& io) {
       return kExitInput;
     }
   }
-  ground::Grounder grounder(*task);
-  ground::GroundActionList list = o.reachable ? grounder.reachable() : grounder.applicable();
+  ground::GroundActionList list;
+  if (o.reachable) {
+    // The relaxed set ignores the `reachable` gates of :motion: objects move (a trace's
+    // objects lines), so an action out of reach now may come within reach later.
+    list = ground::Grounder(*task).reachable();
+  } else {
+    // Applicable now means what the recognizer chooses among: an action whose :motion has a
+    // `reachable` gate that is closed in this world is excluded, as score, explain and eval
+    // exclude it. The engine decides, so that ground cannot disagree with them.
+    const recognize::MotionModel model = recognize::MotionModel::build(*parsed.domain, *task);
+    const recognize::Engine engine(*task, model, recognize::EngineOptions{});
+    list = engine.feasible();
+  }
   if (only) {
     ground::GroundActionList filtered;
     for (auto a : list)

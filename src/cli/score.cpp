@@ -11,7 +11,10 @@
 #include <sstream>
 #include <thread>
 
+#include "mdesc/eval/plot.hpp"
 #include "mdesc/trace/reader.hpp"
+#include "output_file.hpp"
+#include "timeline_recorder.hpp"
 #include "trace_runner.hpp"
 
 namespace mdesc::cli {
@@ -217,6 +220,37 @@ class ScoreWriter final : public TraceListener {
   std::size_t seg_samples_ = 0;
 };
 
+/// score --plot: records the timeline while another listener writes the output.
+class PlotListener final : public TraceListener {
+ public:
+  PlotListener(TraceListener& inner, eval::Timeline& into) : inner_(inner), rec_(into) {}
+
+  void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override {
+    rec_.label(e, r);
+    rec_.sample(e, r.t);
+    inner_.on_sample(e, r);
+  }
+  void on_record(const recognize::Engine& e, const trace::TraceRecord& r) override {
+    rec_.label(e, r);
+    inner_.on_record(e, r);
+  }
+  void on_commit(const recognize::Engine& e, const trace::TraceRecord& r,
+                 const std::optional<trace::EventKind>& event,
+                 const std::optional<recognize::CommitResult>& commit) override {
+    rec_.commit(r.t, commit ? std::optional<std::string>(e.name(commit->action)) : std::nullopt);
+    inner_.on_commit(e, r, event, commit);
+  }
+  void on_end(const recognize::Engine& e) override {
+    rec_.finish();
+    inner_.on_end(e);
+  }
+  bool done() const override { return inner_.done(); }
+
+ private:
+  TraceListener& inner_;
+  TimelineRecorder rec_;
+};
+
 }  // namespace
 
 void setup_score(CLI::App& app, RunState& state) {
@@ -235,6 +269,9 @@ void setup_score(CLI::App& app, RunState& state) {
       ->default_str("text");
   sub->add_flag("--summary", o->summary,
                 "Print segments of stable intention (start, end, intention) instead of every sample");
+  sub->add_option("--plot", o->plot,
+                  "Draw the trace's action probabilities over time to FILE.svg (one trace only)")
+      ->type_name("SVG");
   sub->add_option("-j,--jobs", o->jobs, "Score this many traces at once")
       ->check(CLI::Range(1u, 256u))->default_val(1);
   add_world_options(sub, o->paths, o->color);
@@ -245,11 +282,17 @@ void setup_score(CLI::App& app, RunState& state) {
       "\n"
       "Each sample's line echoes its t. A trace's 'commit' lines, and 'grasp'/'release' events\n"
       "(which commit the current intention), apply the action's effects and restart the belief\n"
-      "over the new feasible set. Exit status: 0 success, 2 usage or input error.");
+      "over the new feasible set. --plot draws what eval --plot draws for one trace: every\n"
+      "feasible action's probability, commits as dashed lines, labelled segments shaded.\n"
+      "Exit status: 0 success, 2 usage or input error.");
   sub->final_callback([o, &state] { state.exit_code = run_score(*o, state.io); });
 }
 
 int run_score(const ScoreOptions& o, Io& io) {
+  if (!o.plot.empty() && o.traces.size() != 1) {
+    io.err << fmt::format("mdesc: error: --plot draws one trace; {} were given\n", o.traces.size());
+    return kExitInput;
+  }
   auto session = load_session(o.paths, io, o.color);
   if (!session) return kExitInput;
   auto kind = recognize::parse_recognizer(o.recognizer.recognizer).value_or(recognize::RecognizerKind::kBayes);
@@ -266,8 +309,10 @@ int run_score(const ScoreOptions& o, Io& io) {
     int code = kExitOk;
     bool done = false;
   };
+  eval::Timeline timeline;
   auto run_one = [&](const std::string& path, Result& res, bool stream_to_io) {
     ScoreWriter writer(o, path, many, res.out);
+    PlotListener plotter(writer, timeline);
     TraceRunOptions ro;
     ro.max_gap = o.recognizer.max_gap;
     if (stream_to_io) {
@@ -278,7 +323,8 @@ int run_score(const ScoreOptions& o, Io& io) {
       };
     }
     recognize::Engine engine(*session->task, *session->model, eo);
-    res.code = run_trace(engine, path, ro, writer, res.err);
+    TraceListener& listener = o.plot.empty() ? static_cast<TraceListener&>(writer) : plotter;
+    res.code = run_trace(engine, path, ro, listener, res.err);
   };
 
   int code = kExitOk;
@@ -293,6 +339,14 @@ int run_score(const ScoreOptions& o, Io& io) {
       if (!io.out) return code;  // broken pipe: stop quietly
     }
     io.out.flush();
+    if (!o.plot.empty() && code == kExitOk) {
+      const std::string& path = o.traces.front();
+      timeline.title = fmt::format("{} ({})", path == "-" ? "<stdin>" : path, o.recognizer.recognizer);
+      if (auto e = write_file_atomically(o.plot, eval::timeline_svg(timeline)); !e.empty()) {
+        io.err << "mdesc: error: " << e << "\n";
+        return kExitInput;
+      }
+    }
     return code;
   }
   // Several at once: each trace's output is kept until the traces before it are printed, so

@@ -17,6 +17,7 @@ struct ScoreOptions {
   std::size_t top = 3;  ///< ranked actions per sample; 0 = all feasible
   ScoreFormat format = ScoreFormat::kText;
   bool summary = false;
+  std::string plot;  ///< --plot: the probability timeline of the one trace, as SVG
   unsigned jobs = 1;
   ColorMode color = ColorMode::kAuto;
 };

@@ -6,9 +6,31 @@
 
 namespace mdesc::eval {
 
+bool top1_correct(const ScoredSample& s) {
+  return s.label && s.top && *s.top == *s.label && s.top_strict && s.evidence_backed;
+}
+
+std::size_t calibration_bin(double confidence) {
+  if (!(confidence > 0)) return 0;  // also NaN
+  const double scaled = std::floor(confidence * static_cast<double>(kCalibrationBins));
+  return std::min(kCalibrationBins - 1, static_cast<std::size_t>(std::min(scaled, 1e9)));
+}
+
+double expected_calibration_error(const CalibrationBin (&bins)[kCalibrationBins]) {
+  std::uint64_t n = 0;
+  double gap = 0;
+  for (const auto& b : bins) {
+    n += b.count;
+    gap += std::abs(static_cast<double>(b.correct) - b.sum_confidence);
+  }
+  return n ? gap / static_cast<double>(n) : 0.0;
+}
+
 void Metrics::merge(const Metrics& o) {
   samples += o.samples;
   top1_correct += o.top1_correct;
+  top_tied += o.top_tied;
+  top_unbacked += o.top_unbacked;
   intention_correct += o.intention_correct;
   uncertain += o.uncertain;
   sum_p_truth += o.sum_p_truth;
@@ -22,6 +44,13 @@ void Metrics::merge(const Metrics& o) {
     for (const auto& [pred, n] : row) confusion[truth][pred] += n;
   null_samples += o.null_samples;
   null_uncertain += o.null_uncertain;
+  commits += o.commits;
+  commits_recognized += o.commits_recognized;
+  for (std::size_t b = 0; b < kCalibrationBins; ++b) {
+    calibration[b].count += o.calibration[b].count;
+    calibration[b].sum_confidence += o.calibration[b].sum_confidence;
+    calibration[b].correct += o.calibration[b].correct;
+  }
 }
 
 namespace {
@@ -53,6 +82,9 @@ Summary summarize(const Metrics& m) {
   s.mean_p_truth = ratio(m.sum_p_truth, n);
   s.log_loss = ratio(m.sum_log_loss, n);
   s.brier = ratio(m.sum_brier, n);
+  s.ece = expected_calibration_error(m.calibration);
+  s.recognized_at_commit =
+      ratio(static_cast<double>(m.commits_recognized), static_cast<double>(m.commits));
   for (std::size_t k = 0; k < kCheckpointCount; ++k)
     s.checkpoint_accuracy[k] =
         ratio(static_cast<double>(m.checkpoint_correct[k]), static_cast<double>(m.segments));
@@ -92,7 +124,7 @@ void TraceAccumulator::add(const ScoredSample& s) {
     open_ = true;
     label_ = s.label;
   }
-  const bool ok = s.label && s.top && *s.top == *s.label;
+  const bool ok = top1_correct(s);
   segment_.push_back({s.t, ok});
   if (!s.label) {
     ++m_.null_samples;
@@ -101,6 +133,16 @@ void TraceAccumulator::add(const ScoredSample& s) {
   }
   ++m_.samples;
   if (ok) ++m_.top1_correct;
+  if (s.top && !s.top_strict) ++m_.top_tied;
+  if (s.top && !s.evidence_backed) ++m_.top_unbacked;
+  if (s.top) {
+    // Samples with nothing feasible have no top probability to calibrate.
+    const double c = std::clamp(std::isfinite(s.confidence) ? s.confidence : 0.0, 0.0, 1.0);
+    CalibrationBin& bin = m_.calibration[calibration_bin(c)];
+    ++bin.count;
+    bin.sum_confidence += c;
+    if (ok) ++bin.correct;
+  }
   if (s.intention && *s.intention == *s.label) ++m_.intention_correct;
   if (!s.intention) ++m_.uncertain;
   const double p = std::clamp(std::isfinite(s.p_truth) ? s.p_truth : 0.0, 0.0, 1.0);
@@ -108,6 +150,13 @@ void TraceAccumulator::add(const ScoredSample& s) {
   m_.sum_log_loss += -std::log(std::max(p, kMinProbability));
   m_.sum_brier += std::isfinite(s.brier) ? std::clamp(s.brier, 0.0, 2.0) : 2.0;
   m_.confusion[*s.label][s.intention ? *s.intention : "uncertain"] += 1;
+}
+
+void TraceAccumulator::add_commit(const std::optional<std::string>& committed,
+                                  const std::optional<std::string>& recognized) {
+  close_segment();
+  ++m_.commits;
+  if (committed && recognized && *committed == *recognized) ++m_.commits_recognized;
 }
 
 void TraceAccumulator::finish() { close_segment(); }

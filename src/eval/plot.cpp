@@ -170,6 +170,17 @@ std::string timeline_svg(const Timeline& tl) {
       "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">P(action)</text>\n",
       left, top, plot_w, plot_h, left + plot_w / 2, top + plot_h + 34, top + plot_h / 2,
       top + plot_h / 2);
+  // Commits: under the series, with the action as a tooltip (the plot stays readable when
+  // commits are close together).
+  for (const auto& c : tl.commits) {
+    if (c.t < t0 || c.t > t1) continue;
+    svg += fmt::format(
+        "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"{3}\" "
+        "stroke-width=\"1.2\" stroke-dasharray=\"4 3\"><title>{4}</title></line>\n",
+        X(c.t), top, top + plot_h, c.action.empty() ? "#d00000" : "#555555",
+        xml_escape(c.action.empty() ? std::string("nothing committed (uncertain)")
+                                    : "commit " + c.action));
+  }
   // Series.
   for (std::size_t k = 0; k < tl.series.size(); ++k) {
     const auto& s = tl.series[k];
@@ -187,6 +198,57 @@ std::string timeline_svg(const Timeline& tl) {
         "<text x=\"{}\" y=\"{}\">{}</text>\n",
         left, ly - 4, left + 24, ly - 4, colour, left + 32, ly, xml_escape(s.action));
   }
+  svg += "</svg>\n";
+  return svg;
+}
+
+std::string reliability_svg(const Metrics& m, const std::string& title) {
+  const int side = 320, left = 60, top = 64;
+  const std::string footer =
+      "bars: share top-1 correct per confidence bin; red: the bin's mean confidence;";
+  const std::string footer2 = "dashed: perfect calibration; above the bars: samples per bin";
+  const int w = std::max(left + side + 30, text_width(footer) + 30);
+  const int h = top + side + 90;
+  auto X = [&](double c) { return left + clamp01(c) * side; };
+  auto Y = [&](double a) { return top + (1.0 - clamp01(a)) * side; };
+  std::string svg = header(w, h);
+  svg += fmt::format("<text x=\"10\" y=\"22\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
+                     xml_escape(fmt::format("{} (ECE {:.3f})", title, expected_calibration_error(m.calibration))));
+  for (int q = 0; q <= 5; ++q) {
+    const double v = q / 5.0;
+    svg += fmt::format(
+        "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#ccc\" stroke-width=\"0.5\"/>\n"
+        "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\" font-size=\"11\">{5:.1f}</text>\n"
+        "<text x=\"{6:.1f}\" y=\"{7}\" text-anchor=\"middle\" font-size=\"11\">{5:.1f}</text>\n",
+        left, Y(v), left + side, left - 6, Y(v) + 4, v, X(v), top + side + 16);
+  }
+  const double bin_w = static_cast<double>(side) / static_cast<double>(kCalibrationBins);
+  for (std::size_t b = 0; b < kCalibrationBins; ++b) {
+    const CalibrationBin& bin = m.calibration[b];
+    const double x = left + static_cast<double>(b) * bin_w;
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"10\" fill=\"#444\">{}</text>\n",
+                       x + bin_w / 2, top - 6, bin.count);
+    if (!bin.count) continue;
+    const double n = static_cast<double>(bin.count);
+    const double accuracy = static_cast<double>(bin.correct) / n;
+    const double confidence = bin.sum_confidence / n;
+    svg += fmt::format(
+        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#0072B2\" "
+        "fill-opacity=\"0.75\" stroke=\"#004b75\" stroke-width=\"0.5\"/>\n",
+        x + 1, Y(accuracy), bin_w - 2, Y(0) - Y(accuracy));
+    svg += fmt::format(
+        "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#D55E00\" stroke-width=\"2\"/>\n",
+        x + 1, Y(confidence), x + bin_w - 1, Y(confidence));
+  }
+  svg += fmt::format(
+      "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#333\" stroke-dasharray=\"5 4\"/>\n"
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#333\"/>\n"
+      "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">confidence (p of the top action)</text>\n"
+      "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">top-1 accuracy</text>\n",
+      left, top + side, left + side, top, left, top, side, side, left + side / 2, top + side + 34,
+      top + side / 2, top + side / 2);
+  svg += fmt::format("<text x=\"10\" y=\"{}\" fill=\"#444\">{}</text>\n", top + side + 60, footer);
+  svg += fmt::format("<text x=\"10\" y=\"{}\" fill=\"#444\">{}</text>\n", top + side + 76, footer2);
   svg += "</svg>\n";
   return svg;
 }

@@ -64,6 +64,24 @@ class EvalCli : public ::testing::Test {
     return p.string();
   }
 
+  /// `n` samples at 100 Hz from `t0` on, the hand still above the table (no motion
+  /// evidence); the first labelled `label` when that is not empty.
+  static std::string still(double t0, int n, const std::string& label = "") {
+    std::ostringstream s;
+    for (int k = 0; k < n; ++k) {
+      s << "{\"t\": " << t0 + k / 100.0 << ", \"position\": [0.55, 0.25, 0.28], \"linear\": [0, 0, 0]";
+      if (k == 0 && !label.empty()) s << ", \"label\": \"" << label << "\"";
+      s << "}\n";
+    }
+    return s.str();
+  }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    write_text(p, text);
+    return p.string();
+  }
+
   fs::path dir_;
 };
 
@@ -124,6 +142,67 @@ TEST_F(EvalCli, AnInfeasibleLabelGetsProbabilityZeroAndBrierAboveOne) {
   EXPECT_NEAR(m["sum_log_loss"].get<double>() / 20.0, -std::log(1e-6), 1e-9);
 }
 
+TEST_F(EvalCli, ATraceWhereEveryActionTiesHasTopOneZero) {
+  // A still hand: no motion evidence, the belief stays uniform over the three picks and top()
+  // is the first of them, pick bottle1. Crediting that tie would give 100%.
+  const std::string t = write("tie.ndjson", "{\"mdesc_trace\": 1, \"period\": 0.01}\n" +
+                                                still(0, 40, "pick bottle1 table1 jaco"));
+  for (const char* rec : {"bayes", "argmax", "maxent"}) {
+    auto j = run_json({"--recognizer", rec, t});
+    const auto& m = j["runs"][0]["metrics"];
+    EXPECT_EQ(m["samples"], 40) << rec;
+    EXPECT_EQ(m["top1_correct"], 0) << rec;
+    EXPECT_EQ(m["top_tied"], 40) << rec;
+    EXPECT_EQ(m["top_unbacked"], 40) << rec;
+    EXPECT_EQ(m["time_to_first"][0], -1.0) << rec;
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(m["checkpoint_correct"][k], 0) << rec;
+    EXPECT_EQ(m["confusion"]["pick bottle1 table1 jaco"]["uncertain"], 40) << rec;
+    EXPECT_EQ(m["calibration"]["count"][3], 40) << rec;  // p = 1/3 each
+    EXPECT_EQ(j["runs"][0]["summary"]["top1_accuracy"], 0.0) << rec;
+  }
+}
+
+TEST_F(EvalCli, ACommitAfterAStillHandIsRecognizedWhenTheIntentionBeforeItWasRight) {
+  // Down onto the sponge, then 3 s still: bayes forgets toward uniform (tau 0.5 s), so at the
+  // commit the intention is uncertain; what was recognized on evidence is what counts.
+  std::string head = "{\"mdesc_trace\": 1, \"period\": 0.01}\n";
+  std::ostringstream move;
+  for (int k = 0; k < 30; ++k)
+    move << "{\"t\": " << k / 100.0 << ", \"position\": [0.55, 0.25, " << 0.30 - 0.0005 * k
+         << "], \"linear\": [0, 0, -0.05]" << (k == 0 ? ", \"label\": \"" + kPickSponge + "\"" : "") << "}\n";
+  const std::string rest = still(0.30, 300);
+  const std::string right = write("right.ndjson", head + move.str() + rest + "{\"t\": 3.3, \"commit\": \"" + kPickSponge + "\"}\n");
+  const std::string wrong = write("wrong.ndjson", head + move.str() + rest + "{\"t\": 3.3, \"commit\": \"" + kPickCup + "\"}\n");
+  // A grasp while nothing was ever recognized commits nothing: counted, not recognized.
+  const std::string unresolved = write("unresolved.ndjson", head + still(0, 20, kPickSponge) + "{\"t\": 0.2, \"event\": \"grasp\"}\n");
+  // A grasp right after the motion commits the intention: recognized.
+  const std::string grasp = write("grasp.ndjson", head + move.str() + "{\"t\": 0.3, \"event\": \"grasp\"}\n");
+  auto j = run_json({right, wrong, unresolved, grasp});
+  const auto& traces = j["traces"];
+  ASSERT_EQ(traces.size(), 4u);
+  EXPECT_EQ(traces[0]["metrics"][0]["commits"], 1);
+  EXPECT_EQ(traces[0]["metrics"][0]["commits_recognized"], 1);
+  EXPECT_EQ(traces[1]["metrics"][0]["commits_recognized"], 0);
+  EXPECT_EQ(traces[2]["metrics"][0]["commits"], 1);
+  EXPECT_EQ(traces[2]["metrics"][0]["commits_recognized"], 0);
+  EXPECT_EQ(traces[3]["metrics"][0]["commits_recognized"], 1);
+  EXPECT_EQ(j["runs"][0]["metrics"]["commits"], 4);
+  EXPECT_EQ(j["runs"][0]["metrics"]["commits_recognized"], 2);
+  EXPECT_DOUBLE_EQ(j["runs"][0]["summary"]["recognized_at_commit"].get<double>(), 0.5);
+  // The still hand really did leave the intention uncertain at the commit (else the test
+  // would not tell the last evidence-backed intention from the one at the commit).
+  ProcessResult score = mdesc({"score", "--format", "ndjson", kDomain, kWorld, right});
+  ASSERT_EQ(score.exit_code, 0) << score.err;
+  const std::string before_commit = score.out.substr(0, score.out.find("{\"t\":3.3,\"commit\""));
+  const std::string last = before_commit.substr(before_commit.rfind("{\"t\":3.29,"));
+  EXPECT_NE(last.find("\"intention\":null"), std::string::npos) << last;
+  ProcessResult text = mdesc({"eval", kDomain, kWorld, right, wrong, unresolved, grasp});
+  EXPECT_NE(text.out.find("2 of 4"), std::string::npos) << text.out;
+  ProcessResult csv = mdesc({"eval", "--format", "csv", kDomain, kWorld, right});
+  EXPECT_NE(csv.out.find(",commits,commits_recognized\n"), std::string::npos) << csv.out;
+  EXPECT_NE(csv.out.find(",1,1\n"), std::string::npos) << csv.out;
+}
+
 TEST_F(EvalCli, MinAccuracyFailsOnlyBelowTheBar) {
   const std::string right = down_onto_sponge("right.ndjson", kPickSponge, 30);
   const std::string wrong = down_onto_sponge("wrong.ndjson", kPickCup, 30);
@@ -172,6 +251,41 @@ TEST_F(EvalCli, MergeRefusesOutputsOfOtherRunsAndBrokenFiles) {
   r = mdesc({"eval", "--merge", (dir_ / "broken.json").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/runs/0"), std::string::npos) << r.err;
+}
+
+TEST_F(EvalCli, MergeRejectsShardsWithImpossibleOrMissingCounts) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 20);
+  ProcessResult good = mdesc({"eval", "--format", "json", kDomain, kWorld, a});
+  ASSERT_EQ(good.exit_code, 0) << good.err;
+  auto shard = nlohmann::ordered_json::parse(good.out);
+  auto broken = [&](const std::string& name, auto change) {
+    auto j = shard;
+    change(j["traces"][0]["metrics"][0]);
+    write_text(dir_ / name, j.dump());
+    return mdesc({"eval", "--merge", (dir_ / name).string()});
+  };
+  ProcessResult r = broken("top1.json", [](auto& m) { m["top1_correct"] = m["samples"].template get<int>() + 1; });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/traces/0/metrics/0"), std::string::npos) << r.err;
+  r = broken("commits.json", [](auto& m) { m["commits_recognized"] = m["commits"].template get<int>() + 1; });
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  r = broken("negative.json", [](auto& m) { m["commits"] = -1; });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("commits: a non-negative integer expected"), std::string::npos) << r.err;
+  r = broken("bins.json", [](auto& m) { m["calibration"]["correct"][9] = 1000; });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("calibration bin 9"), std::string::npos) << r.err;
+  r = broken("binsum.json", [](auto& m) { m["calibration"]["sum_confidence"][9] = 0.0; });
+  EXPECT_EQ(r.exit_code, 2) << "a bin's confidences must lie in it";
+  r = broken("bincount.json", [](auto& m) { m["calibration"]["count"] = nlohmann::json::array({1, 2}); });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("calibration.count: 10 numbers expected"), std::string::npos) << r.err;
+  r = broken("old.json", [](auto& m) { m.erase("calibration"); });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no \"calibration\" (written by an older mdesc eval?"), std::string::npos) << r.err;
+  // Untouched, it merges.
+  write_text(dir_ / "good.json", shard.dump());
+  EXPECT_EQ(mdesc({"eval", "--merge", (dir_ / "good.json").string()}).exit_code, 0);
 }
 
 TEST_F(EvalCli, RecognizerAllComparesTheThreeOnTheSameSamples) {
@@ -263,10 +377,58 @@ TEST_F(EvalCli, PlotWritesTheConfusionAndForOneTraceTheTimeline) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto confusion = read_text(svg);
   auto timeline = read_text(dir_ / "plot-timeline.svg");
-  ASSERT_TRUE(confusion && timeline);
+  auto reliability = read_text(dir_ / "plot-reliability.svg");
+  ASSERT_TRUE(confusion && timeline && reliability);
   EXPECT_EQ(confusion->rfind("<svg", 0), 0u);
   EXPECT_NE(confusion->find(kPickSponge), std::string::npos);
   EXPECT_NE(timeline->find(kPickSponge), std::string::npos);
+  EXPECT_NE(reliability->find("Reliability: bayes (ECE "), std::string::npos);
+  // Two traces: no timeline, the reliability diagram all the same; the same bytes each run.
+  fs::remove(dir_ / "plot-timeline.svg");
+  ProcessResult two = mdesc({"eval", kDomain, kWorld, a, a, "--plot", svg.string()});
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_FALSE(fs::exists(dir_ / "plot-timeline.svg"));
+  auto again = read_text(dir_ / "plot-reliability.svg");
+  ASSERT_TRUE(again);
+  ProcessResult three = mdesc({"eval", kDomain, kWorld, a, a, "--plot", svg.string()});
+  EXPECT_EQ(read_text(dir_ / "plot-reliability.svg"), again);
+}
+
+TEST_F(EvalCli, ScorePlotDrawsOneTraceWithItsCommitsAndLabels) {
+  std::ostringstream t;
+  t << "{\"mdesc_trace\": 1, \"period\": 0.01}\n";
+  for (int k = 0; k < 30; ++k)
+    t << "{\"t\": " << k / 100.0 << ", \"position\": [0.55, 0.25, " << 0.30 - 0.0005 * k
+      << "], \"linear\": [0, 0, -0.05]" << (k == 0 ? ", \"label\": \"(PICK sponge1 table1 jaco)\"" : "") << "}\n";
+  t << "{\"t\": 0.3, \"event\": \"grasp\"}\n";
+  t << still(0.31, 10, "place sponge1 table1 jaco");
+  const std::string trace = write("one.ndjson", t.str());
+  const fs::path svg = dir_ / "score.svg";
+  ProcessResult r = mdesc({"score", "--summary", kDomain, kWorld, trace, "--plot", svg.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("grasp: commit pick sponge1 table1 jaco"), std::string::npos) << "the output is unchanged";
+  auto text = read_text(svg);
+  ASSERT_TRUE(text);
+  EXPECT_EQ(text->rfind("<svg ", 0), 0u);
+  EXPECT_NE(text->find("<title>commit pick sponge1 table1 jaco</title>"), std::string::npos);
+  EXPECT_NE(text->find(">pick sponge1 table1 jaco</text>"), std::string::npos) << "the label, as the engine spells it";
+  EXPECT_NE(text->find(">place sponge1 table1 jaco</text>"), std::string::npos);
+  EXPECT_NE(text->find("one.ndjson (bayes)"), std::string::npos);
+  // The same drawing as eval's timeline of the trace (the title aside).
+  ASSERT_EQ(mdesc({"eval", kDomain, kWorld, trace, "--plot", (dir_ / "eval.svg").string()}).exit_code, 0);
+  auto timeline = read_text(dir_ / "eval-timeline.svg");
+  ASSERT_TRUE(timeline);
+  EXPECT_EQ(text->substr(text->find("</text>")), timeline->substr(timeline->find("</text>")));
+  // More than one trace: a usage error, and nothing written.
+  fs::remove(svg);
+  r = mdesc({"score", kDomain, kWorld, trace, trace, "--plot", svg.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--plot draws one trace; 2 were given"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(svg));
+  // An unwritable place: an error, exit 2.
+  r = mdesc({"score", kDomain, kWorld, trace, "--plot", (dir_ / "no" / "such" / "dir.svg").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("mdesc: error: "), std::string::npos) << r.err;
 }
 
 TEST_F(EvalCli, BadInputsAreUsageErrorsNamingThePlace) {

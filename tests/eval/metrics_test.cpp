@@ -7,9 +7,20 @@
 namespace mdesc::eval {
 namespace {
 
+/// A sample whose top strictly leads on evidence (what counts for top-1).
 ScoredSample s(double t, std::optional<std::string> label, std::optional<std::string> top,
                std::optional<std::string> intention, double p_truth, double brier = 0) {
-  return {t, std::move(label), std::move(top), std::move(intention), p_truth, brier};
+  ScoredSample x{t, std::move(label), std::move(top), std::move(intention), p_truth, brier};
+  x.top_strict = true;
+  x.evidence_backed = true;
+  return x;
+}
+
+/// A labelled sample for the calibration statistics: top `top` with probability `confidence`.
+ScoredSample calibrated(double t, const std::string& label, const std::string& top, double confidence) {
+  ScoredSample x = s(t, label, top, top, label == top ? confidence : 0.0);
+  x.confidence = confidence;
+  return x;
 }
 
 // One trace, two segments:
@@ -111,10 +122,134 @@ TEST(Metrics, MergeEqualsOneRun) {
   EXPECT_EQ(a.samples, 18u);
 }
 
+TEST(Metrics, ATieAtTheTopIsAMissWhateverTheTieBreaking) {
+  // The engine's top() is the first of the tied actions; an alphabetical accident is not a
+  // recognition. Every sample below would have counted before ties were misses.
+  Metrics m;
+  TraceAccumulator acc(m);
+  for (int k = 0; k < 4; ++k) {
+    ScoredSample x = s(k * 0.1, "A", "A", std::nullopt, 0.5);
+    x.top_strict = false;  // A and B at 0.5 each
+    x.confidence = 0.5;
+    acc.add(x);
+  }
+  acc.finish();
+  EXPECT_EQ(m.top1_correct, 0u);
+  EXPECT_EQ(m.top_tied, 4u);
+  for (auto c : m.checkpoint_correct) EXPECT_EQ(c, 0u);
+  ASSERT_EQ(m.time_to_first.size(), 1u);
+  EXPECT_EQ(m.time_to_first[0], -1.0);
+  EXPECT_EQ(m.time_to_stable[0], -1.0);
+  EXPECT_EQ(m.calibration[5].count, 4u);
+  EXPECT_EQ(m.calibration[5].correct, 0u);
+}
+
+TEST(Metrics, ATopNoEvidenceHasMovedIsAMissAndAnUnmarkedSampleIsNotCredited) {
+  Metrics m;
+  TraceAccumulator acc(m);
+  ScoredSample unbacked = s(0, "A", "A", std::nullopt, 0.6);
+  unbacked.evidence_backed = false;
+  acc.add(unbacked);
+  ScoredSample plain;  // says nothing about ties or evidence: not credited
+  plain.t = 0.1;
+  plain.label = "A";
+  plain.top = "A";
+  acc.add(plain);
+  acc.add(s(0.2, "A", "A", "A", 0.9));
+  acc.finish();
+  EXPECT_EQ(m.top1_correct, 1u);
+  EXPECT_EQ(m.top_unbacked, 2u);
+  EXPECT_NEAR(m.time_to_first[0], 0.2, 1e-12);
+}
+
+TEST(Metrics, CalibrationBinsAreEqualWidthWithOneInTheLast) {
+  EXPECT_EQ(calibration_bin(0.0), 0u);
+  EXPECT_EQ(calibration_bin(0.05), 0u);
+  EXPECT_EQ(calibration_bin(0.1), 1u);
+  EXPECT_EQ(calibration_bin(0.55), 5u);
+  EXPECT_EQ(calibration_bin(0.99), 9u);
+  EXPECT_EQ(calibration_bin(1.0), 9u);
+  EXPECT_EQ(calibration_bin(-0.5), 0u);
+  EXPECT_EQ(calibration_bin(std::nan("")), 0u);
+}
+
+TEST(Metrics, APerfectlyCalibratedAccumulationHasEceZero) {
+  // Bin 7: four samples at 0.75, three right. Bin 5: two at 0.5, one right.
+  Metrics m;
+  TraceAccumulator acc(m);
+  const char* tops[] = {"A", "A", "A", "B"};
+  for (int k = 0; k < 4; ++k) acc.add(calibrated(k * 0.1, "A", tops[k], 0.75));
+  acc.add(calibrated(0.4, "A", "A", 0.5));
+  acc.add(calibrated(0.5, "A", "B", 0.5));
+  acc.finish();
+  EXPECT_EQ(m.calibration[7], (CalibrationBin{4, 3.0, 3}));
+  EXPECT_EQ(m.calibration[5], (CalibrationBin{2, 1.0, 1}));
+  EXPECT_EQ(summarize(m).ece, 0.0);
+}
+
+TEST(Metrics, AnOverConfidentAccumulationHasTheKnownEce) {
+  // Ten samples at 0.9, half right: accuracy 0.5 against confidence 0.9, ECE 0.4.
+  Metrics m;
+  TraceAccumulator acc(m);
+  for (int k = 0; k < 10; ++k) acc.add(calibrated(k * 0.1, "A", k % 2 ? "A" : "B", 0.9));
+  acc.finish();
+  EXPECT_NEAR(summarize(m).ece, 0.4, 1e-12);
+  // Two bins: 4 at 0.95 with 2 right (gap 1.8) and 6 at 0.35 with 3 right (gap 0.9): 2.7 / 10.
+  Metrics two;
+  TraceAccumulator acc2(two);
+  for (int k = 0; k < 4; ++k) acc2.add(calibrated(k, "A", k < 2 ? "A" : "B", 0.95));
+  for (int k = 0; k < 6; ++k) acc2.add(calibrated(10 + k, "A", k < 3 ? "A" : "B", 0.35));
+  acc2.finish();
+  EXPECT_NEAR(summarize(two).ece, 0.27, 1e-12);
+  // A sample with nothing feasible has no top probability and stays out of the bins.
+  acc2.add(s(20, "A", std::nullopt, std::nullopt, 0.0));
+  acc2.finish();
+  EXPECT_NEAR(summarize(two).ece, 0.27, 1e-12);
+  EXPECT_EQ(two.samples, 11u);
+}
+
+TEST(Metrics, CommitsCountTheRecognizedAndAnUnresolvedEventIsAMiss) {
+  Metrics m;
+  TraceAccumulator acc(m);
+  acc.add(s(0.0, "A", "A", "A", 0.9));
+  acc.add_commit("A", "A");          // recognized
+  acc.add(s(0.1, "B", "A", "A", 0.1));
+  acc.add_commit("B", "A");          // committed B, had recognized A
+  acc.add_commit(std::nullopt, "B");  // grasp with an uncertain intention: nothing committed
+  acc.add_commit("C", std::nullopt);  // nothing recognized on evidence before it
+  acc.finish();
+  EXPECT_EQ(m.commits, 4u);
+  EXPECT_EQ(m.commits_recognized, 1u);
+  EXPECT_EQ(m.segments, 2u);  // each commit closed the segment before it
+  EXPECT_NEAR(summarize(m).recognized_at_commit, 0.25, 1e-12);
+}
+
+TEST(Metrics, MergeAddsCommitsAndCalibrationBinsExactly) {
+  auto one = [](Metrics& m) {
+    TraceAccumulator acc(m);
+    acc.add(calibrated(0, "A", "A", 0.8));
+    acc.add(calibrated(0.1, "A", "B", 0.3));
+    acc.add_commit("A", "A");
+    acc.finish();
+  };
+  Metrics both, a, b;
+  one(both);
+  one(both);
+  one(a);
+  one(b);
+  a.merge(b);
+  EXPECT_EQ(a.commits, both.commits);
+  EXPECT_EQ(a.commits_recognized, both.commits_recognized);
+  for (std::size_t k = 0; k < kCalibrationBins; ++k) EXPECT_EQ(a.calibration[k], both.calibration[k]) << k;
+  EXPECT_EQ(summarize(a).ece, summarize(both).ece);
+}
+
 TEST(Metrics, EmptyInputGivesFiniteZeros) {
   Summary sum = summarize(Metrics{});
   EXPECT_EQ(sum.top1_accuracy, 0.0);
   EXPECT_EQ(sum.log_loss, 0.0);
+  EXPECT_EQ(sum.ece, 0.0);
+  EXPECT_EQ(sum.recognized_at_commit, 0.0);
   EXPECT_TRUE(sum.per_action.empty());
 }
 

@@ -59,8 +59,36 @@ TEST(Plot, TimelineDrawsSeriesAndSegmentsWithoutNaN) {
   }
 }
 
+TEST(Plot, TimelineMarksCommitsAndUnresolvedEvents) {
+  Timeline tl;
+  tl.t = {0, 1, 2};
+  tl.series = {{"pick sponge1 table1 jaco", {0.2, 0.6, 0.9}}};
+  tl.commits = {{1.5, "pick sponge1 table1 jaco"}, {2, ""}};
+  std::string svg = timeline_svg(tl);
+  EXPECT_EQ(count(svg, "stroke-dasharray"), 2u);
+  EXPECT_NE(svg.find("<title>commit pick sponge1 table1 jaco</title>"), std::string::npos);
+  EXPECT_NE(svg.find("nothing committed"), std::string::npos);
+  EXPECT_EQ(svg, timeline_svg(tl));
+}
+
+TEST(Plot, ReliabilityDiagramHasABarPerNonEmptyBinAndTheEce) {
+  Metrics m;
+  m.calibration[9] = {10, 9.5, 5};  // over-confident
+  m.calibration[3] = {4, 1.4, 1};
+  std::string svg = reliability_svg(m, "bayes <x>");
+  EXPECT_EQ(svg.rfind("<svg ", 0), 0u);
+  // Background, two bars, the plot frame.
+  EXPECT_EQ(count(svg, "<rect "), 4u);
+  EXPECT_NE(svg.find("bayes &lt;x&gt; (ECE 0.350)"), std::string::npos) << svg;  // (4.5 + 0.4) / 14
+  EXPECT_NE(svg.find(">10</text>"), std::string::npos);
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+  EXPECT_EQ(svg, reliability_svg(m, "bayes <x>"));
+  if (const char* out = std::getenv("MDESC_PLOT_OUT")) std::ofstream(std::string(out) + "/reliability.svg") << svg;
+}
+
 TEST(Plot, EmptyInputsStillGiveValidSvg) {
   EXPECT_NE(confusion_svg(Metrics{}, "").find("</svg>"), std::string::npos);
+  EXPECT_NE(reliability_svg(Metrics{}, "").find("</svg>"), std::string::npos);
   std::string svg = timeline_svg(Timeline{});
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   EXPECT_EQ(svg.find("nan"), std::string::npos);

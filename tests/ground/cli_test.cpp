@@ -60,6 +60,24 @@ TEST(GroundCli, KitchenExamplesInEveryFormat) {
   EXPECT_EQ(r.out.size(), 78u);
 }
 
+TEST(GroundCli, AClosedReachableGateInMotionExcludesTheAction) {
+  // `touch far` is applicable symbolically, but its :motion gate (reachable ?c top) is closed:
+  // the cup stands 2 m away, outside the 0.9 m sphere. score, explain and eval exclude it;
+  // ground must agree. --reachable keeps it: the cup may be moved within reach later.
+  const std::string domain = "tests/ground/data/motion-gate/gate.pddl";
+  const std::string world = "tests/ground/data/motion-gate/gate.world.json";
+  auto r = mdesc({"ground", domain, world});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "(touch near jaco)\n");
+  r = mdesc({"ground", domain, world, "--count"});
+  EXPECT_EQ(r.out, "1\n");
+  r = mdesc({"ground", domain, world, "--reachable"});
+  EXPECT_EQ(r.out, "(touch far jaco)\n(touch near jaco)\n");
+  // What the engine chooses among: explain says the same of `far`.
+  r = mdesc({"explain", domain, world, "touch far jaco"});
+  EXPECT_NE(r.out.find("out of the arm's reach"), std::string::npos) << r.out << r.err;
+}
+
 TEST(GroundCli, InputErrorsExitTwoWithALocation) {
   auto r = mdesc({"ground", kDomain, kWorld, "--action", "pik"});
   EXPECT_EQ(r.exit_code, 2);
