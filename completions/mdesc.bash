@@ -95,19 +95,20 @@ _mdesc() {
         --max-gap) :; return ;;
         --top) :; return ;;
         --format) :; return ;;
+        --plot) _mdesc_files svg; return ;;
         -j|--jobs) :; return ;;
         --geometry) :; return ;;
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --top --format --summary -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--top|--format|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac

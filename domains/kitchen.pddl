@@ -2,6 +2,19 @@
 ; as mdesc expects it: typed parameters, declared attributes and one :motion clause per action.
 ; The world that goes with it (objects bottle1 cup1 sponge1 table1 jaco, their geometry) is
 ; examples/kitchen/.
+;
+; Where it departs from the listings (domains/paper-listings.pddl has them verbatim):
+;   all      typed parameters instead of the unary type predicates (sponge ?s), (table ?t).
+;   pick     any graspable, not only the sponge; precondition (on ?o ?s) added, and the
+;            listing's not(bound ?s ?_m) left out (a held object is not (on ?o ?s)).
+;   place    any graspable; the effects of Listing 1 (on, free, not bound) with the :motion of
+;            Listing 3, whose place has the effect (on ?s ?t) alone.
+;   wipe     precondition (not (clean ?t)) added: wiping a clean table is not an action here.
+;   pour     Listings 3 and 5 are two pours; this one joins them: (contains ?b ?l) from 3 and
+;            (empty ?c) from 5 in the precondition, effect (not (empty ?c)) added, and both
+;            motions in one :motion: direction-of the pouring frame (3) and the gate
+;            (reachable ?c top) (5), which excludes pour while the cup's rim is out of reach.
+;   stir     Listing 4 is left out: the kitchen has no pot or ladle.
 (define (domain kitchen)
   (:requirements :strips :typing :negative-preconditions :motion-descriptors)
 
