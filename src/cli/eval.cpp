@@ -500,7 +500,7 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
       auto field = [&](const nlohmann::ordered_json& o, const char* key) -> const nlohmann::ordered_json& {
         if (!o.is_object() || !o.contains(key))
           throw std::runtime_error(fmt::format(
-              "no \"{}\" (written by an older mdesc eval? re-run eval on its traces)", key));
+              "no \"{}\"; written by an older mdesc eval? re-run eval on its traces", key));
         return o.at(key);
       };
       // Counts are non-negative integers; the JSON parser keeps -1 apart from 1, so check.

@@ -282,7 +282,7 @@ TEST_F(EvalCli, MergeRejectsShardsWithImpossibleOrMissingCounts) {
   EXPECT_NE(r.err.find("calibration.count: 10 numbers expected"), std::string::npos) << r.err;
   r = broken("old.json", [](auto& m) { m.erase("calibration"); });
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("no \"calibration\" (written by an older mdesc eval?"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no \"calibration\"; written by an older mdesc eval?"), std::string::npos) << r.err;
   // Untouched, it merges.
   write_text(dir_ / "good.json", shard.dump());
   EXPECT_EQ(mdesc({"eval", "--merge", (dir_ / "good.json").string()}).exit_code, 0);
