@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "mdesc/recognize/explain.hpp"
@@ -203,7 +204,12 @@ TEST(Explain, PreconditionsAreListedWithTheirValues) {
   EXPECT_FALSE(conds[0].value);
   EXPECT_EQ(conds[1].text, "(on cup1 table1)");
   EXPECT_TRUE(conds[1].value);
-  EXPECT_EQ(k.sm.line_col(conds[0].range.start()).line, 28u);
+  // The line of pick's precondition, found in the file: the header comment may grow.
+  const std::string text = slurp(testing::source_dir() / "domains/kitchen.pddl");
+  const auto at = text.find(":precondition (and (free ?m) (on ?o ?s))");
+  ASSERT_NE(at, std::string::npos);
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  EXPECT_EQ(static_cast<std::ptrdiff_t>(k.sm.line_col(conds[0].range.start()).line), line);
 }
 
 TEST(Explain, MotionCallsCarryCostsAndGeometry) {
