@@ -20,6 +20,7 @@ add_library(mdesc_cli_impl STATIC
   fit.cpp
   output_file.cpp
   session.cpp
+  timeline_recorder.cpp
   trace_runner.cpp
   usage.cpp
   schema.cpp
