@@ -65,6 +65,30 @@ void setup_simulate(CLI::App& app, RunState& state) {
       ->default_val(op->full_scale)->group(g);
   sub->add_option("--full-scale-angular", op->full_scale_angular, "Angular speed at full deflection (rad/s)")
       ->check(positive)->default_val(op->full_scale_angular)->group(g);
+  const char* r = "Realistic operator (off by default; see man mdesc-simulate)";
+  sub->add_option("--rest-fraction", op->rest_fraction,
+                  "Fraction of samples after the first input with the hand off the device (0 = off)")
+      ->check(finite_range(0.0, 0.99))->default_val(op->rest_fraction)->group(r);
+  sub->add_option("--burst", op->burst_median, "Median duration of a burst of command between rests (s)")
+      ->check(finite_range(0.001, 60.0))->default_val(op->burst_median)->group(r);
+  sub->add_flag("--saturate", op->saturate,
+                "Joystick-like: every axis at -full, 0 or +full (directions quantised to axes and diagonals)")
+      ->group(r);
+  sub->add_option("--hesitate-switches", op->hesitate_switches,
+                  "A hesitating grasp switches back and forth to the closest similar object N more times")
+      ->check(CLI::Range(0, 20))->default_val(op->hesitate_switches)->group(r);
+  sub->add_option("--autonomy", op->autonomy,
+                  "Shared control: weight of the assistance in the arm's velocity (0 = off, 1 = the arm's own)")
+      ->check(finite_range(0.0, 1.0))->default_val(op->autonomy)->group(r);
+  sub->add_option("--assist-error", op->assist_error,
+                  "Probability that the assistance heads for a wrong goal in a movement (with --autonomy)")
+      ->check(finite_range(0.0, 1.0))->default_val(op->assist_error)->group(r);
+  sub->add_option("--correction-rate", op->correction_rate,
+                  "Corrections per second of the operator under shared control (with --autonomy)")
+      ->check(finite_range(0.001, 100.0))->default_val(op->correction_rate)->group(r);
+  sub->add_flag("--events", op->events,
+                "A grasp or release event instead of the commit of an action that binds or frees an object")
+      ->group(r);
   add_world_options(sub, o->paths, o->color);
   sub->footer(
       "Example:\n"
@@ -74,6 +98,8 @@ void setup_simulate(CLI::App& app, RunState& state) {
       "\n"
       "Each action is labelled from its first sample and followed by a 'commit' line, so the\n"
       "state follows the truth; a placed object's new position follows as an 'objects' line.\n"
+      "A realistic operator (resting hand, joystick, shared control, events):\n"
+      "  ... --rest-fraction 0.87 --saturate --hesitation 0.5 --hesitate-switches 1 --events\n"
       "The same seed and options give the same bytes. Exit status: 0 success, 2 usage or\n"
       "input error.");
   sub->final_callback([o, &state] { state.exit_code = run_simulate(*o, state.io); });
@@ -86,6 +112,10 @@ int run_simulate(const SimulateOptions& o, Io& io) {
   }
   if (o.op.reaim_max < o.op.reaim_min) {
     io.err << "mdesc: error: --reaim-max is less than --reaim-min\n";
+    return kExitInput;
+  }
+  if (std::string e = eval::validate(o.op); !e.empty()) {  // the checks above cover it; API users too
+    io.err << "mdesc: error: " << e << "\n";
     return kExitInput;
   }
   auto session = load_session(o.paths, io, o.color);

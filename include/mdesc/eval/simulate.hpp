@@ -7,6 +7,13 @@
 // the device's dead zone and quantisation. The simulated arm integrates the command,
 // p_WE(t + dt) = p_WE(t) + v dt. Same inputs and seed: the same records, bit for bit.
 //
+// Held-out joystick trials (issue 12, item 6) showed what that operator lacks; each of these
+// is an option, off by default so that the default traces stay as they were: a resting hand
+// (short bursts of command, long rests of exactly zero), joystick-like saturated commands,
+// switching back and forth between the target and the closest distractor, shared control
+// (the arm moves by itself, the operator only corrects now and then), and grasp / release
+// events in place of commits.
+//
 // Example:
 // ```
 // eval::SimulationSpec spec;
@@ -19,7 +26,9 @@
 // ```
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mdesc/ground/grounder.hpp"
@@ -57,7 +66,44 @@ struct OperatorModel {
   double full_scale_angular = 1.0;  ///< angular speed at full deflection (rad/s)
   /// Multiplies heading_noise, pause_rate, hesitation and crosstalk (0: a steady operator).
   double noise = 1.0;
+
+  // ---- the realistic behaviours (issue 12, item 6); the defaults turn them off
+
+  /// Target fraction of the samples after the first input whose command is exactly zero, in
+  /// [0, 0.99). Above 0 the operator moves in bursts and takes the hand off the device
+  /// between them (holds and pauses read exactly 0 too); each rest is sized from the
+  /// fraction so far (see burst_median).
+  double rest_fraction = 0;
+  /// Median duration of a burst of command (s) when rest_fraction > 0: log-normal, log std
+  /// 0.5, cut to [burst_median / 4, 4 burst_median].
+  double burst_median = 0.4;
+  /// Joystick-like commands: every axis reads -full, 0 or +full (the stick at its stop or
+  /// centred), so the direction is quantised to the axes and their diagonals and the speed
+  /// per axis is full_scale (full_scale_angular when tilting).
+  bool saturate = false;
+  /// A hesitating grasp (see hesitation) turns from the distractor back toward the true
+  /// target and again to the distractor this many more times; above 0 the distractor is the
+  /// similar object closest to the target. 0: one detour toward a random similar object.
+  int hesitate_switches = 0;
+  /// Shared control, in [0, 1]: the arm's velocity blends the operator's command with the
+  /// assistance's, v = (1 - autonomy) v_command + autonomy v_assist, where the assistance
+  /// heads for the goal it believes in. The operator's command is zero but for corrections.
+  double autonomy = 0;
+  /// With autonomy > 0: probability that the assistance believes in a wrong goal for a
+  /// movement (the target displaced horizontally by 5 to 15 cm, as by a neighbouring object).
+  double assist_error = 0.5;
+  /// With autonomy > 0: corrections per second (Poisson), each a burst toward the true target
+  /// that halves the assistance's error.
+  double correction_rate = 0.5;
+  /// Write a grasp or release event instead of the commit of an action whose effect binds an
+  /// object to the manipulator or frees it (see binding_event), after a few samples of a still
+  /// hand.
+  bool events = false;
 };
+
+/// Whether the operator model's parameters are in range (finite, within their bounds); the
+/// error names the first one that is not. Empty: valid.
+std::string validate(const OperatorModel& op);
 
 struct SimulatedAction {
   ground::GroundAction action;
@@ -73,11 +119,18 @@ struct SimulationSpec {
 
 struct Simulation {
   trace::TraceHeader header;
-  /// Samples with labels, then a `commit` record after each action (and an `objects` record
-  /// where a placed object moved), in time order.
+  /// Samples with labels, then a `commit` record (or with OperatorModel::events, a grasp or
+  /// release event) after each action, and an `objects` record where a placed object moved,
+  /// in time order.
   std::vector<trace::TraceRecord> records;
   std::string error;  ///< non-empty: the spec cannot be simulated (which action and why)
 };
+
+/// The event an action's effect means to the hand: kGrasp when it adds an atom whose
+/// arguments hold `manipulator` and another object (pick: `(bound ?o ?m)`), kRelease when it
+/// deletes one (place); none when it does neither, or both.
+std::optional<trace::EventKind> binding_event(const ground::StateChange& change,
+                                              ground::ObjectId manipulator);
 
 /// Plays the actions in order from the world's initial state and manipulator pose. Each
 /// action must be applicable when its turn comes (its precondition is checked).
