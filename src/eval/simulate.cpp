@@ -591,7 +591,7 @@ class Planner {
   }
 
   /// Toward the similar object closest to the target, back toward the target,
-  /// hesitate_switches times, and a last time toward that object; each leg 0.4 to 1 s and
+  /// hesitate_switches times, and a last time toward that object; each leg a short reach
   /// aimed above the object (as a grasp from above would be), a short stop between legs.
   void switch_between(const descriptor::LineAttr& line, ground::AttributeId attr,
                       const std::vector<ground::ObjectId>& pool) {
@@ -602,10 +602,17 @@ class Planner {
       const double dist = (descriptor::closest_W(*attribute(x, attr), g_W) - g_W).norm();
       if (dist < best) best = dist, d = x;
     }
+    // A leg ends when the operator thinks again, after 0.6 to 1.2 s: it is a reach sized to
+    // end by then (a bell toward the object itself would barely leave the dead zone so soon).
     auto leg = [&](const Vector3d& p_W) {
-      Phase ph = move_to(p_W + kPreGraspOffset * kUp_W);
-      ph.time_limit = rng_.uniform(0.4, 1.0);
-      hand_.run(ph);
+      const Vector3d d_W = p_W + kPreGraspOffset * kUp_W - hand_.position();
+      const double T = rng_.uniform(0.6, 1.2);
+      const double reach = std::min(d_W.norm(), spec_.op.max_speed * T / 1.875);  // min-jerk
+      if (reach > 1e-3) {
+        Phase ph = move_to(hand_.position() + reach / d_W.norm() * d_W, 0.3 * reach);
+        ph.time_limit = 1.5 * T;
+        hand_.run(ph);
+      }
       hand_.run(hold(rng_.uniform(0.1, 0.3)));  // noticing
     };
     for (int k = 0; k < spec_.op.hesitate_switches; ++k) {
