@@ -74,8 +74,8 @@ struct OperatorModel {
   /// between them (holds and pauses read exactly 0 too); each rest is sized from the
   /// fraction so far (see burst_median).
   double rest_fraction = 0;
-  /// Median duration of a burst of command (s) when rest_fraction > 0: log-normal, log std
-  /// 0.5, cut to [burst_median / 4, 4 burst_median].
+  /// Median duration of a burst of command (s) when rest_fraction > 0, and of a correction
+  /// when autonomy > 0: log-normal, log std 0.5, cut to [burst_median / 4, 4 burst_median].
   double burst_median = 0.4;
   /// Joystick-like commands: every axis reads -full, 0 or +full (the stick at its stop or
   /// centred), so the direction is quantised to the axes and their diagonals and the speed
