@@ -98,7 +98,7 @@ void setup_simulate(CLI::App& app, RunState& state) {
       "\n"
       "Each action is labelled from its first sample and followed by a 'commit' line, so the\n"
       "state follows the truth; a placed object's new position follows as an 'objects' line.\n"
-      "A realistic operator (resting hand, joystick, shared control, events):\n"
+      "A realistic operator (a resting hand on a joystick, hesitating, with events):\n"
       "  ... --rest-fraction 0.87 --saturate --hesitation 0.5 --hesitate-switches 1 --events\n"
       "The same seed and options give the same bytes. Exit status: 0 success, 2 usage or\n"
       "input error.");
