@@ -21,12 +21,12 @@ _mdesc() {
   local cmd="" start=1 i n skip
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
-      lint|ground|score|explain|eval|simulate|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
+      lint|ground|score|explain|eval|fit|simulate|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
     esac
   done
   case "$cmd" in
     "")
-      COMPREPLY=($(compgen -W 'lint ground score explain eval simulate live schema help -h --help --version' -- "$cur"))
+      COMPREPLY=($(compgen -W 'lint ground score explain eval fit simulate live schema help -h --help --version' -- "$cur"))
       ;;
     lint)
       case "$prev" in
@@ -81,11 +81,13 @@ _mdesc() {
       ;;
     score)
       case "$prev" in
-        --recognizer) COMPREPLY=($(compgen -W 'bayes argmax maxent' -- "$cur")); return ;;
+        --recognizer) COMPREPLY=($(compgen -W 'fused bayes argmax maxent' -- "$cur")); return ;;
         --beta) :; return ;;
         --tau) :; return ;;
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
+        --horizon) :; return ;;
+        --switch-time) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -93,6 +95,7 @@ _mdesc() {
         --eps-w) :; return ;;
         --eps-d) :; return ;;
         --max-gap) :; return ;;
+        --params) :; return ;;
         --top) :; return ;;
         --format) :; return ;;
         --plot) _mdesc_files svg; return ;;
@@ -101,14 +104,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -126,11 +129,13 @@ _mdesc() {
         --position) :; return ;;
         --trace) :; return ;;
         --at) :; return ;;
-        --recognizer) COMPREPLY=($(compgen -W 'bayes argmax maxent' -- "$cur")); return ;;
+        --recognizer) COMPREPLY=($(compgen -W 'fused bayes argmax maxent' -- "$cur")); return ;;
         --beta) :; return ;;
         --tau) :; return ;;
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
+        --horizon) :; return ;;
+        --switch-time) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -138,19 +143,20 @@ _mdesc() {
         --eps-w) :; return ;;
         --eps-d) :; return ;;
         --max-gap) :; return ;;
+        --params) :; return ;;
         --format) :; return ;;
         --geometry) :; return ;;
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --format --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--format|--geometry|--color) skip=1 ;;
+          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--format|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -163,11 +169,13 @@ _mdesc() {
       ;;
     eval)
       case "$prev" in
-        --recognizer) COMPREPLY=($(compgen -W 'bayes argmax maxent all' -- "$cur")); return ;;
+        --recognizer) COMPREPLY=($(compgen -W 'fused bayes argmax maxent all' -- "$cur")); return ;;
         --beta) :; return ;;
         --tau) :; return ;;
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
+        --horizon) :; return ;;
+        --switch-time) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -175,6 +183,7 @@ _mdesc() {
         --eps-w) :; return ;;
         --eps-d) :; return ;;
         --max-gap) :; return ;;
+        --params) :; return ;;
         --param) :; return ;;
         --min-accuracy) :; return ;;
         --format) :; return ;;
@@ -185,14 +194,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -201,6 +210,48 @@ _mdesc() {
         0) _mdesc_files pddl ;;
         1) _mdesc_files json pddl ;;
         *) _mdesc_files ndjson csv ;;
+      esac
+      ;;
+    fit)
+      case "$prev" in
+        --recognizer) COMPREPLY=($(compgen -W 'fused bayes argmax maxent all' -- "$cur")); return ;;
+        --beta) :; return ;;
+        --tau) :; return ;;
+        --maxent-beta) :; return ;;
+        --maxent-tau) :; return ;;
+        --horizon) :; return ;;
+        --switch-time) :; return ;;
+        --threshold) :; return ;;
+        --lambda) :; return ;;
+        --d0) :; return ;;
+        --eps-v) :; return ;;
+        --eps-w) :; return ;;
+        --eps-d) :; return ;;
+        --max-gap) :; return ;;
+        --params) :; return ;;
+        --objective) :; return ;;
+        --folds) :; return ;;
+        -j|--jobs) :; return ;;
+        -o|--output) :; return ;;
+        --geometry) :; return ;;
+        --color) :; return ;;
+      esac
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --objective --folds -j --jobs -o --output --geometry --color' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--objective|--folds|-j|--jobs|-o|--output|--geometry|--color) skip=1 ;;
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) : ;;
+        *) : ;;
       esac
       ;;
     simulate)
@@ -259,11 +310,13 @@ _mdesc() {
         --record) _mdesc_files ndjson; return ;;
         --record-bag) _mdesc_files bag; return ;;
         --format) :; return ;;
-        --recognizer) COMPREPLY=($(compgen -W 'bayes argmax maxent' -- "$cur")); return ;;
+        --recognizer) COMPREPLY=($(compgen -W 'fused bayes argmax maxent' -- "$cur")); return ;;
         --beta) :; return ;;
         --tau) :; return ;;
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
+        --horizon) :; return ;;
+        --switch-time) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -271,6 +324,7 @@ _mdesc() {
         --eps-w) :; return ;;
         --eps-d) :; return ;;
         --max-gap) :; return ;;
+        --params) :; return ;;
         --max-linear) :; return ;;
         --max-angular) :; return ;;
         --input-timeout) :; return ;;
@@ -287,14 +341,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
+          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -318,7 +372,7 @@ _mdesc() {
         esac
       done
       case $n in
-        0) COMPREPLY=($(compgen -W 'world trace' -- "$cur")) ;;
+        0) COMPREPLY=($(compgen -W 'world trace params' -- "$cur")) ;;
       esac
       ;;
     help)
@@ -335,7 +389,7 @@ _mdesc() {
         esac
       done
       case $n in
-        0) COMPREPLY=($(compgen -W 'lint ground score explain eval simulate live schema help' -- "$cur")) ;;
+        0) COMPREPLY=($(compgen -W 'lint ground score explain eval fit simulate live schema help' -- "$cur")) ;;
       esac
       ;;
   esac

@@ -22,6 +22,10 @@
 # all, BASE_DIR/study, BASE_DIR/study-SETTING (BASE_DIR defaults to examples/kitchen). Only
 # study/ and study-realistic/ are committed.
 #
+# SEED_OFFSET=N shifts every task's seeds: the same study with other draws of the operators
+# (docs/recognition.md fits the default parameters on SEED_OFFSET=1000 and reports them on the
+# committed seeds).
+#
 # Usage: examples/kitchen/make-study.sh [STUDY_DIR [DEMO_TRACE]]   (MDESC=path/to/mdesc)
 #        examples/kitchen/make-study.sh --setting SETTING [STUDY_DIR]
 #        examples/kitchen/make-study.sh --setting all [BASE_DIR]
@@ -81,7 +85,7 @@ simulate() {
 task() {
   name=$1 base=$2
   shift 2
-  for op in 1 2 3; do simulate "$name" $((base + op)) "$op" "$@"; done
+  for op in 1 2 3; do simulate "$name" $((base + op + ${SEED_OFFSET:-0})) "$op" "$@"; done
 }
 
 study() {  # the tasks of setting $1 into directory $2

@@ -65,8 +65,8 @@ struct Axis {
 
 Axis axis_of(const recognize::ParamSpec* p) {
   // Look-ahead and switching time are seconds whose useful range starts near zero.
-  const bool seconds = p->name == "horizon" || p->name == "switch-time";
-  return {p, seconds ? 0.05 : 1e-3};
+  const bool seconds = p->name == "horizon" || p->name == "fused-horizon" || p->name == "switch-time";
+  return {p, seconds ? 0.05 : p->name == "fused-floor" ? 1e-4 : 1e-3};
 }
 
 LabelScore score_all(const std::vector<FitTrace>& traces, const std::vector<std::size_t>& which,
@@ -118,7 +118,7 @@ FitResult fit_on(const std::vector<FitTrace>& traces, const std::vector<std::siz
   // Compass search: try a step up and down each coordinate, keep any improvement, halve the
   // step when none helps. Derivative-free, so the same search serves log-loss and top-1.
   double step = std::log(4.0);
-  while (step > std::log(1.04) && r.evaluations < options.max_evaluations && best_score.error.empty()) {
+  while (step > std::log(1.1) && r.evaluations < options.max_evaluations && best_score.error.empty()) {
     bool improved = false;
     for (std::size_t k = 0; k < axes.size() && r.evaluations < options.max_evaluations; ++k) {
       for (const double dir : {+1.0, -1.0}) {
@@ -179,6 +179,14 @@ unsigned effective_folds(std::size_t count, unsigned folds) {
   return static_cast<unsigned>(std::min<std::size_t>(folds, count));
 }
 
+std::vector<CvSplit> cv_splits(std::size_t count, unsigned folds) {
+  const unsigned k = effective_folds(count, folds);
+  std::vector<CvSplit> splits(k);
+  for (std::size_t i = 0; i < count && k; ++i)
+    for (unsigned f = 0; f < k; ++f) (fold_of(i, k) == f ? splits[f].test : splits[f].train).push_back(i);
+  return splits;
+}
+
 FitResult fit_params(const std::vector<FitTrace>& traces, const FitOptions& options) {
   std::vector<std::size_t> all(traces.size());
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
@@ -201,12 +209,11 @@ FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options, co
     rep.error = rep.defaults.error;
     return rep;
   }
-  for (unsigned f = 0; f < rep.folds; ++f) {
-    std::vector<std::size_t> train, test;
-    for (std::size_t k = 0; k < traces.size(); ++k) (fold_of(k, rep.folds) == f ? test : train).push_back(k);
-    const FitResult fr = fit_on(traces, train, options);
+  const std::vector<CvSplit> splits = cv_splits(traces.size(), options.folds);
+  for (std::size_t f = 0; f < splits.size(); ++f) {
+    const FitResult fr = fit_on(traces, splits[f].train, options);
     rep.evaluations += fr.evaluations;
-    rep.cv.add(score_all(traces, test, fr.params, options.jobs));
+    rep.cv.add(score_all(traces, splits[f].test, fr.params, options.jobs));
     if (progress) progress(what, f + 1, steps);
   }
   const FitResult final_fit = fit_on(traces, all, options);

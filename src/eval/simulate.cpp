@@ -487,9 +487,12 @@ class Planner {
       const double t_end = hand_.last_t();
       c.t = t_end;
       const auto event = spec_.op.events && manipulator_ ? binding_event(change, *manipulator_) : std::nullopt;
+      // With events the trace holds what a gripper tells and nothing more: an action no event
+      // can end (a wipe, a pour) is not committed at all. A commit line after a grasp that the
+      // recognizer resolved differently could name an action that is not applicable then.
       if (event) c.event = *event;
       else c.commit = text;
-      sim_.records.push_back(std::move(c));
+      if (event || !spec_.op.events) sim_.records.push_back(std::move(c));
       if (moved_) {
         moved_->t = t_end;  // the hand may have stayed still after letting go (events)
         sim_.records.push_back(std::move(*moved_));

@@ -184,7 +184,8 @@ class MaxentRecognizer final : public Recognizer {
 /// The default (docs/recognition.md, "fused"): a hidden Markov model over the feasible actions,
 /// filtered forward on evidence only. Each evidence-carrying sample of moving time dt:
 ///   predict: P(a) <- (1 - h) P(a) + h / N,  h = 1 - exp(-dt / switch_time)
-///   update:  log P(a) += -beta (dt / 10 ms) C(a) - beta_g (dt / H) detour_H(a)
+///   update:  log P(a) += -beta_f (dt / 10 ms) C(a) - beta_g,f (dt / H) detour_H(a)
+///   report:  (1 - floor) P(a) + floor / N
 /// with C the descriptor cost (angles) and detour_H the max-ent path term of the step v H
 /// projected toward the action's goal. Both terms are rates per second of motion, so a trace
 /// sampled at 50 Hz says as much per second as one at 100 Hz.
@@ -194,32 +195,38 @@ class FusedRecognizer final : public Recognizer {
   void reset(std::size_t n) override {
     log_.assign(n, n ? -std::log(static_cast<double>(n)) : 0.0);
     p_.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
+    q_ = p_;
   }
   void update(const SampleEvidence& e) override {
     const std::size_t n = log_.size();
     if (n == 0) return;
     const bool costs = fill_costs(e, cost_);
-    const bool path = !e.linear_idle && params_.maxent_beta > 0 && fill_detours(e);
+    const bool path = !e.linear_idle && params_.fused_beta_g > 0 && fill_detours(e);
     if (!costs && !path) return;
     if (params_.switch_time > 0) {
       const double h = -std::expm1(-e.dt / params_.switch_time);
       const double floor = h / static_cast<double>(n);
-      for (std::size_t k = 0; k < n; ++k) log_[k] = std::log((1.0 - h) * p_[k] + floor);
+      for (std::size_t k = 0; k < n; ++k) log_[k] = std::log((1.0 - h) * q_[k] + floor);
     }
-    const double w_cost = params_.beta * e.dt / 0.01;
-    const double w_path = params_.maxent_beta * e.dt / std::max(params_.horizon, e.dt);
+    const double w_cost = params_.fused_beta * e.dt / 0.01;
+    const double w_path = params_.fused_beta_g * e.dt / std::max(params_.fused_horizon, e.dt);
     for (std::size_t k = 0; k < n; ++k) {
       if (costs) log_[k] -= w_cost * cost_[k];
       if (path) log_[k] -= w_path * detour_[k];
     }
-    normalize_log(log_, p_);
+    normalize_log(log_, q_);
+    // What is reported keeps a floor of `fused_floor / N` for every action: evidence that
+    // points the wrong way for long (a wrong commit, an operator who changes their mind) is
+    // then never certain. The ranking is the filter's.
+    const double eps = std::clamp(params_.fused_floor, 0.0, 1.0);
+    for (std::size_t k = 0; k < n; ++k) p_[k] = (1.0 - eps) * q_[k] + eps / static_cast<double>(n);
   }
 
  private:
   // The detour of every action with a goal; the others get the mean (no evidence either way).
   bool fill_detours(const SampleEvidence& e) {
     detour_.resize(e.actions.size());
-    const Eigen::Vector3d i_W = step_W(e, params_.horizon);
+    const Eigen::Vector3d i_W = step_W(e, params_.fused_horizon);
     double sum = 0;
     std::size_t with = 0;
     for (std::size_t k = 0; k < e.actions.size(); ++k) {
@@ -238,6 +245,7 @@ class FusedRecognizer final : public Recognizer {
     return true;
   }
   std::vector<double> cost_, detour_, log_;
+  std::vector<double> q_;  // the filter's own belief; p_ is what it reports
 };
 
 }  // namespace

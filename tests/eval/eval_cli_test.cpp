@@ -189,13 +189,13 @@ TEST_F(EvalCli, ACommitAfterAStillHandIsRecognizedWhenTheIntentionBeforeItWasRig
   EXPECT_EQ(j["runs"][0]["metrics"]["commits"], 4);
   EXPECT_EQ(j["runs"][0]["metrics"]["commits_recognized"], 2);
   EXPECT_DOUBLE_EQ(j["runs"][0]["summary"]["recognized_at_commit"].get<double>(), 0.5);
-  // The still hand really did leave the intention uncertain at the commit (else the test
-  // would not tell the last evidence-backed intention from the one at the commit).
+  // The still hand carries no evidence: the intention it leaves is the one the motion before
+  // it had, three seconds earlier (no recognizer fades while the hand rests).
   ProcessResult score = mdesc({"score", "--format", "ndjson", kDomain, kWorld, right});
   ASSERT_EQ(score.exit_code, 0) << score.err;
   const std::string before_commit = score.out.substr(0, score.out.find("{\"t\":3.3,\"commit\""));
   const std::string last = before_commit.substr(before_commit.rfind("{\"t\":3.29,"));
-  EXPECT_NE(last.find("\"intention\":null"), std::string::npos) << last;
+  EXPECT_NE(last.find("\"intention\":\"pick sponge1 table1 jaco\""), std::string::npos) << last;
   ProcessResult text = mdesc({"eval", kDomain, kWorld, right, wrong, unresolved, grasp});
   EXPECT_NE(text.out.find("2 of 4"), std::string::npos) << text.out;
   ProcessResult csv = mdesc({"eval", "--format", "csv", kDomain, kWorld, right});
@@ -302,8 +302,8 @@ TEST_F(EvalCli, RecognizerAllComparesEveryOneOnTheSameSamples) {
 TEST_F(EvalCli, ASweepHasOneRowPerCombinationInOrder) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 30);
   const std::string b = down_onto_sponge("b.ndjson", kPickCup, 30);
-  ProcessResult r = mdesc({"eval", "--format", "csv", "--param", "beta=4,16", "--param", "tau=0.25,1",
-                           kDomain, kWorld, a, b});
+  ProcessResult r = mdesc({"eval", "--format", "csv", "--recognizer", "bayes", "--param", "beta=4,16",
+                           "--param", "tau=0.25,1", kDomain, kWorld, a, b});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(r.out);
   std::string line;
@@ -383,7 +383,7 @@ TEST_F(EvalCli, PlotWritesTheConfusionAndForOneTraceTheTimeline) {
   EXPECT_EQ(confusion->rfind("<svg", 0), 0u);
   EXPECT_NE(confusion->find(kPickSponge), std::string::npos);
   EXPECT_NE(timeline->find(kPickSponge), std::string::npos);
-  EXPECT_NE(reliability->find("Reliability: bayes (ECE "), std::string::npos);
+  EXPECT_NE(reliability->find("Reliability: fused (ECE "), std::string::npos);
   // Two traces: no timeline, the reliability diagram all the same; the same bytes each run.
   fs::remove(dir_ / "plot-timeline.svg");
   ProcessResult two = mdesc({"eval", kDomain, kWorld, a, a, "--plot", svg.string()});
@@ -414,7 +414,7 @@ TEST_F(EvalCli, ScorePlotDrawsOneTraceWithItsCommitsAndLabels) {
   EXPECT_NE(text->find("<title>commit pick sponge1 table1 jaco</title>"), std::string::npos);
   EXPECT_NE(text->find(">pick sponge1 table1 jaco</text>"), std::string::npos) << "the label, as the engine spells it";
   EXPECT_NE(text->find(">place sponge1 table1 jaco</text>"), std::string::npos);
-  EXPECT_NE(text->find("one.ndjson (bayes)"), std::string::npos);
+  EXPECT_NE(text->find("one.ndjson (fused)"), std::string::npos);
   // The same drawing as eval's timeline of the trace (the title aside).
   ASSERT_EQ(mdesc({"eval", kDomain, kWorld, trace, "--plot", (dir_ / "eval.svg").string()}).exit_code, 0);
   auto timeline = read_text(dir_ / "eval-timeline.svg");

@@ -155,9 +155,9 @@ TEST(Maxent, HorizonProjectsTheStep) {
 
 TEST(Fused, OneSampleMatchesTheFormula) {
   RecognizerParams params;
-  params.beta = 2;
-  params.maxent_beta = 50;
-  params.horizon = 0.5;
+  params.fused_beta = 2;
+  params.fused_beta_g = 50;
+  params.fused_horizon = 0.5;
   params.switch_time = 1.0;
   auto r = make_recognizer(RecognizerKind::kFused, params);
   r->reset(2);

@@ -75,6 +75,14 @@ unsigned fold_of(std::size_t index, unsigned folds);
 /// The number of folds actually used for `count` traces (at most one per trace; 0: no CV).
 unsigned effective_folds(std::size_t count, unsigned folds);
 
+/// One fold of the cross-validation: the traces a fit sees and those it is scored on.
+struct CvSplit {
+  std::vector<std::size_t> train, test;
+};
+/// The splits fit() uses for `count` traces: every trace is in exactly one test set and in
+/// no training set of its own fold.
+std::vector<CvSplit> cv_splits(std::size_t count, unsigned folds);
+
 /// Progress: (what, done, total) — called from the calling thread.
 using FitProgress = std::function<void(std::string_view, std::size_t, std::size_t)>;
 

@@ -97,7 +97,7 @@ struct OperatorModel {
   double correction_rate = 0.5;
   /// Write a grasp or release event instead of the commit of an action whose effect binds an
   /// object to the manipulator or frees it (see binding_event), after a few samples of a still
-  /// hand.
+  /// hand; other actions are then not committed at all (the trace holds what a gripper tells).
   bool events = false;
 };
 

@@ -27,17 +27,26 @@ inline constexpr RecognizerKind kDefaultRecognizer = RecognizerKind::kFused;
 /// Every tunable of the recognizers, with the documented defaults (docs/recognition.md). The
 /// time constants count moving time: the seconds of samples that carried evidence.
 struct RecognizerParams {
-  double beta = 8.0;         ///< argmax/bayes/fused: evidence per unit cost, per 10 ms of motion (1)
+  double beta = 8.0;         ///< argmax/bayes: evidence per unit cost, per sample (1)
   double tau = 0.5;          ///< bayes: belief decay time constant, in moving time (s)
-  double maxent_beta = 320;  ///< maxent/fused: rationality per metre of detour (1/m)
+  double maxent_beta = 320;  ///< maxent: rationality per metre of detour (1/m)
   double maxent_tau = 0;     ///< maxent: decay toward uniform in moving time (s); 0 = none
   double max_probability = 0.99;  ///< maxent: cap on any goal's probability (ada_assistance_policy)
-  /// maxent/fused: look-ahead (s): the commanded velocity is projected this far (i = v H) to
-  /// score the path toward each goal; 0 = one sample ahead (i = v dt).
+  /// maxent: look-ahead (s): the commanded velocity is projected this far (i = v H) to score
+  /// the path toward each goal; 0 = one sample ahead (i = v dt).
   double horizon = 0;
+  /// fused: evidence per unit descriptor cost, per 10 ms of motion (1).
+  double fused_beta = 8.0;
+  /// fused: rationality per metre of detour of the projected step (1/m), per 10 ms of motion.
+  double fused_beta_g = 320;
+  /// fused: look-ahead of its path term (s); 0 = one sample.
+  double fused_horizon = 0;
   /// fused: mean moving time between changes of intention (s); the hazard of a switch in a
   /// sample of moving time dt is 1 - exp(-dt / switch_time). 0 = the intention never changes.
   double switch_time = 2.0;
+  /// fused: share of probability spread evenly over the feasible actions in what it reports
+  /// (calibration: a long run of misleading evidence never makes it certain), in [0, 1).
+  double fused_floor = 0.0;
   double threshold = 0.5;    ///< intention needs at least this probability (bayes, maxent, fused)
   double lambda = 0.0;       ///< proximity term weight added to C_t (1)
   double d0 = 0.1;           ///< proximity term scale (m)
