@@ -162,7 +162,7 @@ const std::vector<EventOutcome>& cycle_outcomes(const live::CycleRecord& c, cons
 /// One cycle as the JSON object of `--format ndjson` (no newline), appended to `buf`; the bag
 /// recording carries the same text.
 void format_cycle_json(const live::CycleRecord& c, const std::vector<EventOutcome>& out,
-                       fmt::memory_buffer& buf) {
+                       const RecognizerEngine& engine, fmt::memory_buffer& buf) {
   auto it = std::back_inserter(buf);
   const auto& v = c.input.velocity;
   fmt::format_to(it, "{{\"t\":{},\"intention\":{},\"p\":{},\"linear\":{},\"angular\":{},\"faults\":[",
@@ -189,6 +189,14 @@ void format_cycle_json(const live::CycleRecord& c, const std::vector<EventOutcom
     }
     fmt::format_to(it, "]");
   }
+  // Explicit commits of the cycle (a replayed trace's commit lines), after its events.
+  if (c.pose_valid && !engine.commits().empty()) {
+    fmt::format_to(it, ",\"commits\":[");
+    for (std::size_t i = 0; i < engine.commits().size(); ++i)
+      fmt::format_to(it, "{}{{\"commit\":{},\"feasible\":{}}}", i ? "," : "",
+                     json_string(engine.commits()[i].first), engine.commits()[i].second);
+    fmt::format_to(it, "]");
+  }
   fmt::format_to(it, "}}");
 }
 
@@ -199,7 +207,7 @@ class LiveBagRecorder final : public live::CycleSink {
       : bag_(bag), engine_(engine), path_(std::move(path)) {}
   bool on_cycle(const live::CycleRecord& c) override {
     buf_.clear();
-    format_cycle_json(c, cycle_outcomes(c, engine_), buf_);
+    format_cycle_json(c, cycle_outcomes(c, engine_), engine_, buf_);
     return bag_.record(c, std::string_view(buf_.data(), buf_.size()));
   }
   std::string error() const override { return fmt::format("writing '{}': {}", path_, bag_.error()); }
@@ -253,7 +261,7 @@ class LivePrinter final : public live::CycleSink {
   }
 
   void ndjson(const live::CycleRecord& c) {
-    format_cycle_json(c, outcomes(c), buf_);
+    format_cycle_json(c, outcomes(c), engine_, buf_);
     buf_.push_back('\n');
   }
 
@@ -266,11 +274,17 @@ class LivePrinter final : public live::CycleSink {
       const std::string what =
           i >= out.size() ? std::string("ignored (no arm pose yet)")
           : out[i].commit ? fmt::format("commit {} ({} feasible now)", *out[i].commit, out[i].feasible_after)
-                          : std::string("unresolved (intention uncertain), nothing committed");
+                          : std::string("unresolved (nothing recognized that it ends), nothing committed");
       fmt::format_to(it, "{}{:>8.3f}  {}: {}\n", tty_ && printed_ ? "\r\x1b[K" : "", c.input.t,
                      live::to_string(c.input.events[i]), what);
       printed_ = false;
     }
+    if (c.pose_valid)
+      for (const auto& [action, feasible] : engine_.commits()) {
+        fmt::format_to(it, "{}{:>8.3f}  commit {} ({} feasible now)\n", tty_ && printed_ ? "\r\x1b[K" : "",
+                       c.input.t, action, feasible);
+        printed_ = false;
+      }
     if (tty_) {
       // At most ~20 redraws a second: a terminal cannot show more and each write costs.
       if (c.input.events.empty() && printed_ && c.input.t - last_draw_ < 0.05) return;
@@ -450,6 +464,18 @@ int run_live(const LiveOptions& options, Io& io) {
   }
   if (!resolve_recognizer(o.recognizer, io)) return kExitInput;
   recognize::Engine engine(*session->task, *session->model, o.recognizer.engine);
+  if (input_spec.kind == live::InputSpec::Kind::kReplay) {
+    // The replay read through once before the arm moves, by the replay of `score`: a commit
+    // that is not applicable, or an object the world lacks, is an input error naming its line.
+    recognize::Engine dry(*session->task, *session->model, o.recognizer.engine);
+    recognize::TraceListener quiet;
+    recognize::ReplayOptions ro;
+    ro.max_gap = o.recognizer.engine.max_gap;
+    if (auto out = recognize::replay_trace(dry, input_spec.argument, ro, quiet); out.error) {
+      io.err << out.error->to_string();
+      return kExitInput;
+    }
+  }
 
   std::FILE* record = nullptr;
   if (!o.record.empty()) {

@@ -31,6 +31,12 @@ class ScoreWriter final : public TraceListener {
   void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override {
     const auto scores = e.scores();
     const auto intention = e.intention();
+    // A gap is reported, never a reset: the pause carried no evidence and the belief is kept.
+    if (e.after_gap() && o_.format == ScoreFormat::kText) {
+      if (o_.summary) close_segment();
+      fmt::format_to(std::back_inserter(out_), "{:>8.3f}  gap: {:.3f} s without samples (no evidence; the belief is kept)\n",
+                     r.t, e.last_dt());
+    }
     if (o_.summary) {
       summarize(e, r.t, intention);
       return;
@@ -43,8 +49,10 @@ class ScoreWriter final : public TraceListener {
         auto it = std::back_inserter(out_);
         fmt::format_to(it, "{{");
         if (many_) fmt::format_to(it, "\"trace\":{},", json_string(trace_));
-        fmt::format_to(it, "\"t\":{},\"intention\":{},\"p\":{},\"ranking\":[", json_number(r.t),
-                       intention ? json_string(name) : "null", json_value(p));
+        fmt::format_to(it, "\"t\":{},", json_number(r.t));
+        if (e.after_gap()) fmt::format_to(it, "\"gap\":{},", json_number(e.last_dt()));
+        fmt::format_to(it, "\"intention\":{},\"p\":{},\"ranking\":[", intention ? json_string(name) : "null",
+                       json_value(p));
         for (std::size_t k = 0; k < order_.size(); ++k) {
           const auto& s = scores[order_[k]];
           fmt::format_to(it, "{}{{\"action\":{},\"cost\":{},\"p\":{}}}", k ? "," : "",
@@ -123,7 +131,7 @@ class ScoreWriter final : public TraceListener {
         fmt::format_to(it, "{:>8.3f}  {}{}\n", r.t,
                        event ? fmt::format("{}: ", trace::event_name(*event)) : std::string(),
                        commit ? fmt::format("commit {} ({} feasible now)", what, commit->feasible_after)
-                              : std::string("unresolved (intention uncertain), nothing committed"));
+                              : std::string("unresolved (nothing recognized that it ends), nothing committed"));
         break;
     }
   }

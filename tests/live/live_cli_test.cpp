@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <fstream>
 #include <sstream>
 
 #include "live_cli_support.hpp"
@@ -85,6 +86,56 @@ TEST(LiveCli, ReplaysATraceThroughTheSimArmAndTheRecordingScoresTheSame) {
   }
 }
 
+TEST(LiveCli, ReplayAppliesCommitAndObjectsLinesAsScoreDoes) {
+  // A replay with an objects line (the cup moves out of the way) and a commit line: live must
+  // apply both, record both, and score must read the recording to the same intentions.
+  TempDir dir;
+  const auto base = short_trace(dir, 80);
+  auto lines = testing::read_lines(base);
+  lines.pop_back();  // the grasp: the explicit commit below does its work
+  const auto trace = dir.path / "commit.trace.ndjson";
+  {
+    std::ofstream out(trace);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      out << lines[i] << '\n';
+      if (i == 10)
+        out << R"({"t": 0.095, "objects": {"cup1": {"top": {"point": [0.45, -0.1, 0.12]}}}})" << '\n';
+      if (i == 60) out << R"({"t": 0.595, "commit": "pick sponge1 table1 jaco"})" << '\n';
+    }
+  }
+  const auto rec = dir.path / "rec.trace.ndjson";
+  Child live = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:" + trace.string(), "--format",
+                                 "ndjson", "--record", rec.string()});
+  ASSERT_EQ(exit_code(live, 30s), 0) << testing::slurp(dir.path / "err");
+  const auto out = json_lines(dir.path / "out");
+  bool committed = false;
+  for (const auto& j : out)
+    if (j.contains("commits")) committed = committed || (j["commits"][0]["commit"] == kPick && j["commits"][0]["feasible"] == 2);
+  EXPECT_TRUE(committed) << "the replayed commit line is applied";
+  std::size_t rec_commits = 0, rec_objects = 0;
+  for (const auto& j : json_lines(rec)) {
+    rec_commits += j.contains("commit") ? 1 : 0;
+    rec_objects += j.contains("objects") ? 1 : 0;
+  }
+  EXPECT_EQ(rec_commits, 1u);
+  EXPECT_EQ(rec_objects, 1u);
+  Child score = spawn_mdesc(dir, {"score", kDomain, kWorld, rec.string(), "--format", "ndjson", "--top", "1"});
+  ASSERT_EQ(exit_code(score, 30s), 0) << testing::slurp(dir.path / "err");
+  std::vector<nlohmann::json> scored, live_samples;
+  for (auto& j : json_lines(dir.path / "out"))
+    if (j.contains("ranking")) scored.push_back(std::move(j));
+  for (const auto& j : out) {
+    const auto& f = j["faults"];
+    if (std::find(f.begin(), f.end(), "arm-waiting") == f.end()) live_samples.push_back(j);
+  }
+  ASSERT_EQ(scored.size(), live_samples.size());
+  for (std::size_t i = 0; i < scored.size(); ++i) {
+    EXPECT_EQ(scored[i]["t"], live_samples[i]["t"]);
+    EXPECT_EQ(scored[i]["intention"], live_samples[i]["intention"]) << "t = " << scored[i]["t"];
+    EXPECT_NEAR(scored[i]["p"].get<double>(), live_samples[i]["p"].get<double>(), 1e-6);
+  }
+}
+
 TEST(LiveCli, SigintStopsTheArmAndExits130) {
   TempDir dir;
   testing::Pipe commands;
@@ -124,6 +175,16 @@ TEST(LiveCli, UnopenableInputOrArmIsAnInputError) {
   EXPECT_EQ(exit_code(a, 20s), 2);
   const std::string err_a = testing::slurp(dir.path / "err");
   EXPECT_NE(err_a.find("cannot open input 'replay:/nonexistent/x.trace.ndjson'"), std::string::npos) << err_a;
+  // A replay whose commit is not applicable is refused before the arm moves, naming the line.
+  const auto bad = dir.path / "bad.trace.ndjson";
+  std::ofstream(bad) << "{\"t\":0,\"position\":[0.5,0.25,0.3],\"linear\":[0,0,-0.1]}\n"
+                        "{\"t\":0.01,\"commit\":\"place sponge1 table1 jaco\"}\n";
+  Child c = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:" + bad.string()});
+  EXPECT_EQ(exit_code(c, 20s), 2);
+  const std::string err_c = testing::slurp(dir.path / "err");
+  EXPECT_NE(err_c.find("bad.trace.ndjson:2: error: commit: 'place sponge1 table1 jaco' is not applicable"),
+            std::string::npos)
+      << err_c;
   Child b = spawn_mdesc(dir, {"live", kDomain, kWorld, "--arm", "robot"});
   EXPECT_EQ(exit_code(b, 20s), 2);
   const std::string err_b = testing::slurp(dir.path / "err");

@@ -36,17 +36,17 @@ struct RecognizerParams {
   /// the path toward each goal; 0 = one sample ahead (i = v dt).
   double horizon = 0;
   /// fused: evidence per unit descriptor cost, per 10 ms of motion (1).
-  double fused_beta = 8.0;
+  double fused_beta = 0.025;
   /// fused: rationality per metre of detour of the projected step (1/m), per 10 ms of motion.
   double fused_beta_g = 320;
   /// fused: look-ahead of its path term (s); 0 = one sample.
-  double fused_horizon = 0;
+  double fused_horizon = 0.02;
   /// fused: mean moving time between changes of intention (s); the hazard of a switch in a
   /// sample of moving time dt is 1 - exp(-dt / switch_time). 0 = the intention never changes.
-  double switch_time = 2.0;
+  double switch_time = 2.8;
   /// fused: share of probability spread evenly over the feasible actions in what it reports
   /// (calibration: a long run of misleading evidence never makes it certain), in [0, 1).
-  double fused_floor = 0.0;
+  double fused_floor = 0.03;
   double threshold = 0.5;    ///< intention needs at least this probability (bayes, maxent, fused)
   double lambda = 0.0;       ///< proximity term weight added to C_t (1)
   double d0 = 0.1;           ///< proximity term scale (m)
