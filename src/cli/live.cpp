@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -464,7 +465,8 @@ int run_live(const LiveOptions& options, Io& io) {
   }
   if (!resolve_recognizer(o.recognizer, io)) return kExitInput;
   recognize::Engine engine(*session->task, *session->model, o.recognizer.engine);
-  if (input_spec.kind == live::InputSpec::Kind::kReplay) {
+  // (A file that cannot be opened is left to open_input, which names the input.)
+  if (input_spec.kind == live::InputSpec::Kind::kReplay && std::ifstream(input_spec.argument).good()) {
     // The replay read through once before the arm moves, by the replay of `score`: a commit
     // that is not applicable, or an object the world lacks, is an input error naming its line.
     recognize::Engine dry(*session->task, *session->model, o.recognizer.engine);
