@@ -639,7 +639,8 @@ void setup_eval(CLI::App& app, RunState& state) {
   auto o = std::make_shared<EvalOptions>();
   auto* sub = app.add_subcommand("eval", "Measure how well the recognizers find the labelled actions of traces");
   sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->type_name("PDDL");
-  sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")
+  sub->add_option("WORLD", o->paths.world,
+                  "World: a *.world.json file or a PDDL problem (optional when every trace's header names one)")
       ->type_name("JSON|PDDL");
   sub->add_option("TRACE", o->traces, "Labelled traces (*.ndjson, *.csv; '-' reads standard input)")
       ->type_name("NDJSON|CSV");
@@ -690,12 +691,15 @@ int run_eval(const EvalOptions& o, Io& io) {
     }
     return run_merge(o, io);
   }
-  if (o.paths.domain.empty() || o.paths.world.empty() || o.traces.empty()) {
+  SessionPaths paths = o.paths;
+  std::vector<std::string> traces = o.traces;
+  world_may_be_a_trace(paths, traces);
+  if (paths.domain.empty() || traces.empty()) {
     io.err << "mdesc: error: eval needs DOMAIN WORLD TRACE... (or --merge FILE.json...)\n"
               "Run 'mdesc eval --help' for more information.\n";
     return kExitInput;
   }
-  if (std::count(o.traces.begin(), o.traces.end(), "-") > 1) {
+  if (std::count(traces.begin(), traces.end(), "-") > 1) {
     io.err << "mdesc: error: standard input ('-') can be read only once\n";
     return kExitInput;
   }
@@ -714,8 +718,12 @@ int run_eval(const EvalOptions& o, Io& io) {
       }
     axes.push_back(std::move(*axis));
   }
-  auto session = load_session(o.paths, io, o.color);
-  if (!session) return kExitInput;
+  SessionSet sessions(paths, io, o.color);
+  std::vector<Session*> session_of;  // per trace, resolved before any thread starts
+  for (const auto& t : traces) {
+    session_of.push_back(sessions.for_trace(t));
+    if (!session_of.back()) return kExitInput;
+  }
 
   Report report;
   for (const auto& a : axes) report.swept.emplace_back(a.def->name);
@@ -724,7 +732,7 @@ int run_eval(const EvalOptions& o, Io& io) {
   const std::vector<RunConfig> runs = make_runs(resolved, axes);
   for (const auto& c : runs) report.runs.push_back({c.recognizer, c.label(), c.params_json()});
 
-  const bool want_timeline = !o.plot.empty() && o.traces.size() == 1;
+  const bool want_timeline = !o.plot.empty() && traces.size() == 1;
   eval::Timeline timeline;
   struct Slot {
     TraceResult result;
@@ -732,16 +740,16 @@ int run_eval(const EvalOptions& o, Io& io) {
     int code = kExitOk;
     bool done = false;
   };
-  std::vector<Slot> slots(o.traces.size());
+  std::vector<Slot> slots(traces.size());
   auto evaluate = [&](std::size_t i) {
     Slot& slot = slots[i];
-    const std::string& path = o.traces[i];
+    const std::string& path = traces[i];
     slot.result.trace = path;
     slot.result.metrics.resize(runs.size());
     const std::string shown = path == "-" ? "<stdin>" : path;
     for (std::size_t k = 0; k < runs.size() && slot.code == kExitOk; ++k) {
       const auto kind = recognize::parse_recognizer(runs[k].recognizer).value_or(recognize::kDefaultRecognizer);
-      recognize::Engine engine(*session->task, *session->model, engine_options(runs[k].cli, kind));
+      recognize::Engine engine(*session_of[i]->task, *session_of[i]->model, engine_options(runs[k].cli, kind));
       EvalListener listener(slot.result.metrics[k], want_timeline && k == 0 ? &timeline : nullptr, shown,
                             slot.err);
       TraceRunOptions ro;
@@ -756,16 +764,16 @@ int run_eval(const EvalOptions& o, Io& io) {
   };
 
   // Progress only for people watching: a TTY on stderr and enough files to wait for.
-  const bool progress = io.err_is_tty && o.traces.size() >= 8;
+  const bool progress = io.err_is_tty && traces.size() >= 8;
   auto show_progress = [&](std::size_t done) {
     if (!progress) return;
     constexpr std::size_t kWidth = 30;
-    const std::size_t filled = done * kWidth / o.traces.size();
+    const std::size_t filled = done * kWidth / traces.size();
     io.err << fmt::format("\r[{}{}] {}/{} traces", std::string(filled, '#'), std::string(kWidth - filled, '.'),
-                          done, o.traces.size())
-           << (done == o.traces.size() ? "\r\033[K" : "") << std::flush;
+                          done, traces.size())
+           << (done == traces.size() ? "\r\033[K" : "") << std::flush;
   };
-  const unsigned jobs = std::min<unsigned>(o.jobs, static_cast<unsigned>(o.traces.size()));
+  const unsigned jobs = std::min<unsigned>(o.jobs, static_cast<unsigned>(traces.size()));
   if (jobs <= 1) {
     for (std::size_t i = 0; i < slots.size(); ++i) {
       evaluate(i);
@@ -803,7 +811,7 @@ int run_eval(const EvalOptions& o, Io& io) {
   }
   if (code != kExitOk) return code;
   report.recompute_totals();
-  if (want_timeline) timeline.title = fmt::format("{} ({})", o.traces.front(), runs.front().label());
+  if (want_timeline) timeline.title = fmt::format("{} ({})", traces.front(), runs.front().label());
   return emit(o, report, want_timeline ? &timeline : nullptr, io);
 }
 

@@ -29,10 +29,10 @@ void setup_fit(CLI::App& app, RunState& state) {
   auto o = std::make_shared<FitCliOptions>();
   auto* sub = app.add_subcommand("fit", "Fit a recognizer's parameters to labelled traces (cross-validated)");
   sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required();
-  sub->add_option("INPUTS", o->inputs,
-                  "[WORLD] TRACE...: the world (*.world.json or *.pddl; optional when every trace's "
-                  "header names one) and labelled traces")
+  sub->add_option("WORLD", o->paths.world,
+                  "World: a *.world.json file or a PDDL problem (optional when every trace's header names one)")
       ->required();
+  sub->add_option("TRACE", o->inputs, "Labelled traces (*.ndjson, *.csv)");
   add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);
   const std::map<std::string, eval::FitObjective> objectives{{"log-loss", eval::FitObjective::kLogLoss},
                                                               {"top1", eval::FitObjective::kTop1}};
@@ -61,8 +61,8 @@ void setup_fit(CLI::App& app, RunState& state) {
 }
 
 int run_fit(FitCliOptions o, Io& io) {
-  std::vector<std::string> traces;
-  split_world_and_traces(o.inputs, o.paths.world, traces);
+  std::vector<std::string> traces = o.inputs;
+  world_may_be_a_trace(o.paths, traces);
   if (traces.empty()) {
     io.err << "mdesc: error: fit needs labelled traces after DOMAIN [WORLD]\n";
     return kExitInput;

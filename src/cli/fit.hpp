@@ -14,7 +14,7 @@ namespace mdesc::cli {
 
 struct FitCliOptions {
   SessionPaths paths;
-  std::vector<std::string> inputs;  ///< [WORLD] TRACE...
+  std::vector<std::string> inputs;  ///< TRACE... (WORLD may hold the first: world_may_be_a_trace)
   RecognizerCli recognizer;
   eval::FitObjective objective = eval::FitObjective::kLogLoss;
   unsigned folds = 5;

@@ -265,8 +265,10 @@ void setup_score(CLI::App& app, RunState& state) {
   auto o = std::make_shared<ScoreOptions>();
   auto* sub = app.add_subcommand("score", "Rank the feasible actions for every sample of recorded traces");
   sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required();
-  sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")->required();
-  sub->add_option("TRACE", o->traces, "Traces (*.ndjson, *.csv; '-' reads standard input)")->required();
+  sub->add_option("WORLD", o->paths.world,
+                  "World: a *.world.json file or a PDDL problem (optional when every trace's header names one)")
+      ->required();
+  sub->add_option("TRACE", o->traces, "Traces (*.ndjson, *.csv; '-' reads standard input)");
   add_recognizer_options(sub, o->recognizer);
   sub->add_option("--top", o->top, "Ranked actions shown per sample (0 = all feasible)")
       ->default_val(3);
@@ -297,17 +299,28 @@ void setup_score(CLI::App& app, RunState& state) {
 }
 
 int run_score(const ScoreOptions& o, Io& io) {
-  if (!o.plot.empty() && o.traces.size() != 1) {
-    io.err << fmt::format("mdesc: error: --plot draws one trace; {} were given\n", o.traces.size());
+  SessionPaths paths = o.paths;
+  std::vector<std::string> traces = o.traces;
+  world_may_be_a_trace(paths, traces);
+  if (!o.plot.empty() && traces.size() != 1) {
+    io.err << fmt::format("mdesc: error: --plot draws one trace; {} were given\n", traces.size());
     return kExitInput;
   }
-  auto session = load_session(o.paths, io, o.color);
-  if (!session) return kExitInput;
+  if (traces.empty()) {
+    io.err << "mdesc: error: score needs DOMAIN WORLD TRACE... (or DOMAIN TRACE... whose headers name their world)\n";
+    return kExitInput;
+  }
+  SessionSet sessions(paths, io, o.color);
+  std::vector<Session*> session_of;  // per trace, resolved before any thread starts
+  for (const auto& t : traces) {
+    session_of.push_back(sessions.for_trace(t));
+    if (!session_of.back()) return kExitInput;
+  }
   RecognizerCli rec = o.recognizer;
   if (!resolve_recognizer(rec, io)) return kExitInput;
   const recognize::EngineOptions eo = rec.engine;
-  const bool many = o.traces.size() > 1;
-  if (std::count(o.traces.begin(), o.traces.end(), "-") > 1) {
+  const bool many = traces.size() > 1;
+  if (std::count(traces.begin(), traces.end(), "-") > 1) {
     io.err << "mdesc: error: standard input ('-') can be read only once\n";
     return kExitInput;
   }
@@ -319,7 +332,9 @@ int run_score(const ScoreOptions& o, Io& io) {
     bool done = false;
   };
   eval::Timeline timeline;
-  auto run_one = [&](const std::string& path, Result& res, bool stream_to_io) {
+  auto run_one = [&](std::size_t index, Result& res, bool stream_to_io) {
+    const std::string& path = traces[index];
+    const Session* session = session_of[index];
     ScoreWriter writer(o, path, many, res.out);
     PlotListener plotter(writer, timeline);
     TraceRunOptions ro;
@@ -337,11 +352,11 @@ int run_score(const ScoreOptions& o, Io& io) {
   };
 
   int code = kExitOk;
-  const unsigned jobs = std::min<unsigned>(o.jobs, static_cast<unsigned>(o.traces.size()));
+  const unsigned jobs = std::min<unsigned>(o.jobs, static_cast<unsigned>(traces.size()));
   if (jobs <= 1) {
-    for (const auto& path : o.traces) {
+    for (std::size_t i = 0; i < traces.size(); ++i) {
       Result res;
-      run_one(path, res, true);
+      run_one(i, res, true);
       io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
       io.err << res.err;
       code = std::max(code, res.code);
@@ -349,7 +364,7 @@ int run_score(const ScoreOptions& o, Io& io) {
     }
     io.out.flush();
     if (!o.plot.empty() && code == kExitOk) {
-      const std::string& path = o.traces.front();
+      const std::string& path = traces.front();
       timeline.title = fmt::format("{} ({})", path == "-" ? "<stdin>" : path, o.recognizer.recognizer);
       if (auto e = write_file_atomically(o.plot, eval::timeline_svg(timeline)); !e.empty()) {
         io.err << "mdesc: error: " << e << "\n";
@@ -360,15 +375,15 @@ int run_score(const ScoreOptions& o, Io& io) {
   }
   // Several at once: each trace's output is kept until the traces before it are printed, so
   // the output is the same as with -j 1.
-  std::vector<Result> results(o.traces.size());
+  std::vector<Result> results(traces.size());
   std::atomic<std::size_t> next{0};
   std::mutex m;
   std::condition_variable cv;
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < jobs; ++j)
     pool.emplace_back([&] {
-      for (std::size_t i; (i = next.fetch_add(1)) < o.traces.size();) {
-        run_one(o.traces[i], results[i], false);
+      for (std::size_t i; (i = next.fetch_add(1)) < traces.size();) {
+        run_one(i, results[i], false);
         std::lock_guard lock(m);
         results[i].done = true;
         cv.notify_all();

@@ -58,17 +58,14 @@ std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMo
   return s;
 }
 
-void split_world_and_traces(std::vector<std::string>& inputs, std::string& world,
-                            std::vector<std::string>& traces) {
+void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces) {
   auto ends_with = [](const std::string& s, std::string_view suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  std::size_t first = 0;
-  if (world.empty() && !inputs.empty() && (ends_with(inputs[0], ".world.json") || ends_with(inputs[0], ".pddl"))) {
-    world = inputs[0];
-    first = 1;
-  }
-  traces.assign(inputs.begin() + static_cast<std::ptrdiff_t>(first), inputs.end());
+  const std::string& w = paths.world;
+  if (w.empty() || !(ends_with(w, ".ndjson") || ends_with(w, ".jsonl") || ends_with(w, ".csv"))) return;
+  traces.insert(traces.begin(), w);
+  paths.world.clear();
 }
 
 Session* SessionSet::load(const std::string& world) {

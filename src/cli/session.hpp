@@ -40,11 +40,9 @@ struct SessionPaths {
 std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMode color,
                                       bool show_warnings = false);
 
-/// WORLD is optional where traces name their world: splits `inputs` (the positional
-/// arguments after DOMAIN) into the world (the first one, when it is named *.world.json or
-/// *.pddl) and the traces.
-void split_world_and_traces(std::vector<std::string>& inputs, std::string& world,
-                            std::vector<std::string>& traces);
+/// For score, eval and fit (DOMAIN WORLD TRACE...): a WORLD argument that names a trace (*.ndjson,
+/// *.jsonl, *.csv) is the first trace, and the traces' headers name their worlds.
+void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces);
 
 /// The sessions that a set of traces is scored in: `paths.world` for every trace when given,
 /// else the world each trace's header names ("world": "x.world.json", relative to the trace).

@@ -123,7 +123,19 @@ int run_simulate(const SimulateOptions& o, Io& io) {
   eval::SimulationSpec spec;
   spec.seed = o.seed;
   spec.op = o.op;
-  spec.world_name = std::filesystem::path(o.paths.world).filename().string();
+  // The header names the world so that `mdesc score DOMAIN TRACE` finds it: relative to the
+  // trace when it goes to a file, else as given.
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path world = fs::absolute(o.paths.world, ec);
+    fs::path name = o.paths.world;
+    if (!o.output.empty() && o.output != "-" && !ec) {
+      const fs::path dir = fs::absolute(fs::path(o.output), ec).parent_path();
+      if (!ec) name = world.lexically_relative(dir);
+    }
+    spec.world_name = name.generic_string();
+  }
   for (std::size_t k = 0; k < o.actions.size(); ++k) {
     auto parsed = ground::parse_action(*session->task, o.actions[k]);
     if (!parsed.action) {
