@@ -1,5 +1,6 @@
 // Per-cycle latency of the recognition engine: one Engine::step over N feasible actions, each
-// with two descriptor calls, for the three recognizers. Reports p50/p99 of single steps.
+// with two descriptor calls, for every recognizer (0 argmax, 1 bayes, 2 maxent, 3 fused).
+// Reports p50/p99 of single steps.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -91,7 +92,7 @@ void BM_EngineStep(benchmark::State& state) {
   state.SetLabel(std::string(recognize::recognizer_name(kind)));
 }
 
-BENCHMARK(BM_EngineStep)->ArgsProduct({{1000, 2000}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EngineStep)->ArgsProduct({{1000, 2000}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -77,9 +77,13 @@ int run_fit(FitCliOptions o, Io& io) {
   for (const auto& t : traces) {
     Session* s = sessions.for_trace(t);
     if (!s) return kExitInput;
-    fit_traces.push_back({&*s->task, &*s->model, t});
+    fit_traces.push_back({&*s->task, &*s->model, t, nullptr});
   }
 
+  if (auto e = eval::load_fit_traces(fit_traces, o.recognizer.engine.max_gap); !e.empty()) {
+    io.err << e;
+    return kExitInput;
+  }
   std::vector<recognize::RecognizerKind> kinds;
   if (o.recognizer.recognizer == "all") kinds.assign(std::begin(recognize::kAllRecognizers), std::end(recognize::kAllRecognizers));
   else kinds.push_back(o.recognizer.engine.recognizer);

@@ -157,10 +157,20 @@ LabelScore score_labels(const FitTrace& trace, const recognize::EngineOptions& o
   LabelScorer scorer(score);
   recognize::ReplayOptions ro;
   ro.max_gap = options.max_gap;
-  const auto out = recognize::replay_trace(engine, trace.path, ro, scorer);
+  const auto out = trace.recorded ? recognize::replay_records(engine, *trace.recorded, scorer)
+                                  : recognize::replay_trace(engine, trace.path, ro, scorer);
   if (out.error) score.error = out.error->to_string();
   else if (scorer.failed()) score.error = (trace.path == "-" ? "<stdin>" : trace.path) + scorer.error();
   return score;
+}
+
+std::string load_fit_traces(std::vector<FitTrace>& traces, double max_gap) {
+  for (auto& t : traces) {
+    auto rec = std::make_shared<recognize::RecordedTrace>();
+    if (auto e = recognize::read_trace(t.path, t.model->initial_geometry(), max_gap, *rec)) return e->to_string();
+    t.recorded = std::move(rec);
+  }
+  return {};
 }
 
 std::string_view objective_name(FitObjective o) { return o == FitObjective::kTop1 ? "top1" : "log-loss"; }

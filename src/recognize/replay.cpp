@@ -85,4 +85,43 @@ ReplayOutcome replay_trace(Engine& engine, const std::string& path, const Replay
   return out;
 }
 
+std::optional<ReplayError> read_trace(const std::string& path, const descriptor::GeometryStore& geometry,
+                                      double max_gap, RecordedTrace& out) {
+  trace::TraceReaderOptions ro;
+  ro.max_gap = max_gap;
+  ro.resolve = trace::resolver_for(geometry);
+  trace::OpenedTrace opened = trace::open_trace(path, ro);
+  out.shown = path == "-" ? "<stdin>" : path;
+  out.records.clear();
+  if (!opened.reader) return ReplayError{"mdesc", 0, 0, opened.error.message};
+  trace::TraceRecord r;
+  for (;;) {
+    const trace::ReadStatus st = opened.reader->next(r);
+    if (st == trace::ReadStatus::kEnd) break;
+    if (st == trace::ReadStatus::kError) {
+      const trace::TraceError& e = opened.reader->error();
+      return ReplayError{out.shown, e.line, e.column, e.message};
+    }
+    out.records.push_back(r);
+  }
+  if (out.records.empty()) return ReplayError{out.shown, 0, 0, "the trace holds no records (is the file empty?)"};
+  out.header = opened.reader->header();
+  return std::nullopt;
+}
+
+ReplayOutcome replay_records(Engine& engine, const RecordedTrace& trace, TraceListener& listener) {
+  ReplayOutcome out;
+  out.header = trace.header;
+  Replay replay(engine, listener);
+  for (const auto& r : trace.records) {
+    if (auto e = replay.apply(r)) {
+      out.error = ReplayError{trace.shown, r.line, 0, std::move(*e)};
+      return out;
+    }
+    if (listener.done()) break;
+  }
+  listener.on_end(engine);
+  return out;
+}
+
 }  // namespace mdesc::recognize

@@ -16,11 +16,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "mdesc/recognize/engine.hpp"
 #include "mdesc/recognize/params.hpp"
+#include "mdesc/recognize/replay.hpp"
 
 namespace mdesc::eval {
 
@@ -29,7 +31,13 @@ struct FitTrace {
   const ground::Task* task = nullptr;
   const recognize::MotionModel* model = nullptr;
   std::string path;
+  /// The records read once (load_fit_traces); null: the file is read at every replay.
+  std::shared_ptr<const recognize::RecordedTrace> recorded;
 };
+
+/// Reads every trace into memory once, so that a fit's many replays skip parsing. Returns the
+/// first error (GCC-style text), or an empty string.
+std::string load_fit_traces(std::vector<FitTrace>& traces, double max_gap);
 
 /// How well some parameters explain the labels of some traces (sums: they add up over traces).
 struct LabelScore {

@@ -91,4 +91,19 @@ struct ReplayOutcome {
 ReplayOutcome replay_trace(Engine& engine, const std::string& path, const ReplayOptions& options,
                            TraceListener& listener);
 
+/// A trace read into memory once, to be replayed many times (`mdesc fit`).
+struct RecordedTrace {
+  std::string shown;  ///< the path as messages show it
+  std::optional<trace::TraceHeader> header;
+  std::vector<trace::TraceRecord> records;
+};
+
+/// Reads and validates every record of `path` (objects entries against `geometry`); the error
+/// names the line. Memory grows with the trace: for fitting, not for streaming.
+std::optional<ReplayError> read_trace(const std::string& path, const descriptor::GeometryStore& geometry,
+                                      double max_gap, RecordedTrace& out);
+
+/// Replays records read by read_trace: the same as replay_trace on the file.
+ReplayOutcome replay_records(Engine& engine, const RecordedTrace& trace, TraceListener& listener);
+
 }  // namespace mdesc::recognize
