@@ -203,18 +203,37 @@ class FusedRecognizer final : public Recognizer {
     const bool costs = fill_costs(e, cost_);
     const bool path = !e.linear_idle && params_.fused_beta_g > 0 && fill_detours(e);
     if (!costs && !path) return;
-    if (params_.switch_time > 0) {
-      const double h = -std::expm1(-e.dt / params_.switch_time);
-      const double floor = h / static_cast<double>(n);
-      for (std::size_t k = 0; k < n; ++k) log_[k] = std::log((1.0 - h) * q_[k] + floor);
-    }
     const double w_cost = params_.fused_beta * e.dt / 0.01;
     const double w_path = params_.fused_beta_g * e.dt / std::max(params_.fused_horizon, e.dt);
+    // The sample's log-likelihood per action, shifted so that its best is 0.
+    double best = -std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < n; ++k) {
-      if (costs) log_[k] -= w_cost * cost_[k];
-      if (path) log_[k] -= w_path * detour_[k];
+      double l = 0;
+      if (costs) l -= w_cost * cost_[k];
+      if (path) l -= w_path * detour_[k];
+      log_[k] = l;
+      best = std::max(best, l);
     }
-    normalize_log(log_, q_);
+    // Predict and update in probability space: one exp per action, no log. The switching
+    // floor h/N keeps every prior positive, so the sum cannot vanish.
+    const double h = params_.switch_time > 0 ? -std::expm1(-e.dt / params_.switch_time) : 0.0;
+    const double floor = h / static_cast<double>(n);
+    double sum = 0;
+    for (std::size_t k = 0; k < n; ++k) sum += (log_[k] = ((1.0 - h) * q_[k] + floor) * std::exp(log_[k] - best));
+    if (sum > 0 && std::isfinite(sum)) {
+      const double inv = 1.0 / sum;
+      for (std::size_t k = 0; k < n; ++k) q_[k] = log_[k] * inv;
+    } else {
+      // h = 0 and every action the evidence favours already at 0 (the belief underflowed):
+      // the sample's own evidence is all that is left to go on.
+      for (std::size_t k = 0; k < n; ++k) {
+        double l = 0;
+        if (costs) l -= w_cost * cost_[k];
+        if (path) l -= w_path * detour_[k];
+        log_[k] = l;
+      }
+      normalize_log(log_, q_);
+    }
     // What is reported keeps a floor of `fused_floor / N` for every action: evidence that
     // points the wrong way for long (a wrong commit, an operator who changes their mind) is
     // then never certain. The ranking is the filter's.

@@ -159,6 +159,7 @@ TEST(Fused, OneSampleMatchesTheFormula) {
   params.fused_beta_g = 50;
   params.fused_horizon = 0.5;
   params.switch_time = 1.0;
+  params.fused_floor = 0;  // the filter's own belief (the reported floor is tested below)
   auto r = make_recognizer(RecognizerKind::kFused, params);
   r->reset(2);
   // Warm the belief away from uniform so that the switching step shows.
@@ -179,19 +180,39 @@ TEST(Fused, OneSampleMatchesTheFormula) {
 }
 
 TEST(Fused, SwitchingKeepsTheBeliefAbleToChange) {
+  auto samples_to_switch = [](double switch_time) {
+    RecognizerParams params;
+    params.fused_beta = 8;
+    params.switch_time = switch_time;
+    params.fused_floor = 0;
+    auto r = make_recognizer(RecognizerKind::kFused, params);
+    r->reset(2);
+    std::vector<ActionEvidence> a{{0.0, {}}, {1.0, {}}}, b{{1.0, {}}, {0.0, {}}};
+    for (int k = 0; k < 3000; ++k) r->update(sample(a));  // 30 s of motion toward action 0
+    EXPECT_EQ(r->intention(), 0u);
+    int samples = 0;
+    while (r->intention() != 1u && samples < 10000) {
+      r->update(sample(b));
+      ++samples;
+    }
+    return samples;
+  };
+  // The switch is evidence-driven and quick: the hazard keeps action 1 within reach; without
+  // it 30 s of evidence take about as long to undo.
+  EXPECT_LT(samples_to_switch(2.0), 30);
+  EXPECT_GT(samples_to_switch(0.0), 1000);
+}
+
+TEST(Fused, TheReportedFloorBoundsTheConfidence) {
   RecognizerParams params;
+  params.fused_floor = 0.1;
   auto r = make_recognizer(RecognizerKind::kFused, params);
-  r->reset(2);
-  std::vector<ActionEvidence> a{{0.0, {}}, {1.0, {}}}, b{{1.0, {}}, {0.0, {}}};
-  for (int k = 0; k < 3000; ++k) r->update(sample(a));  // 30 s of motion toward action 0
-  ASSERT_EQ(r->intention(), 0u);
-  int samples = 0;
-  while (r->intention() != 1u && samples < 1000) {
-    r->update(sample(b));
-    ++samples;
-  }
-  // The switch is evidence-driven and quick: the hazard floor keeps action 1 within reach.
-  EXPECT_LT(samples, 30);
+  r->reset(4);
+  std::vector<ActionEvidence> a{{0.0, {}}, {1.0, {}}, {1.0, {}}, {1.0, {}}};
+  for (int k = 0; k < 5000; ++k) r->update(sample(a));
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_GE(r->probabilities()[k], 0.1 / 4 - 1e-12);
+  EXPECT_LE(r->probabilities()[0], 0.9 + 0.1 / 4 + 1e-12);
+  EXPECT_EQ(r->intention(), 0u);
 }
 
 TEST(Recognizers, EvidenceRateDoesNotDependOnTheSampleRate) {
