@@ -39,6 +39,8 @@ const ParamSpec kSpecs[] = {
      MDESC_REF(params.switch_time), 0, false, std::nullopt, kFused, true},
     {"fused-floor", "fused: share of probability spread evenly over the actions it reports, in [0, 1)",
      MDESC_REF(params.fused_floor), 0, false, 0.5, kFused, true},
+    {"fused-lambda", "fused: weight of its proximity term fused-lambda*d/(d+d0), d the distance to the goal",
+     MDESC_REF(params.fused_lambda), 0, false, std::nullopt, kFused, true},
     {"threshold", "Probability an action needs to be the intention (else 'uncertain')",
      MDESC_REF(params.threshold), 0, false, 1.0, kBayes | kMaxent | kFused, false},
     {"lambda", "Weight of the proximity term lambda*d/(d+d0)", MDESC_REF(params.lambda), 0, false,

@@ -201,6 +201,7 @@ class FusedRecognizer final : public Recognizer {
     const std::size_t n = log_.size();
     if (n == 0) return;
     const bool costs = fill_costs(e, cost_);
+    if (costs && params_.fused_lambda > 0) add_proximity(e);
     const bool path = !e.linear_idle && params_.fused_beta_g > 0 && fill_detours(e);
     if (!costs && !path) return;
     const double w_cost = params_.fused_beta * e.dt / 0.01;
@@ -242,6 +243,26 @@ class FusedRecognizer final : public Recognizer {
   }
 
  private:
+  // lambda d/(d + d0) on the cost of every action with a goal, the mean on the others: the
+  // nearer target is the likelier one, other things equal (the paper weighs direction-of by
+  // distance for the same reason).
+  void add_proximity(const SampleEvidence& e) {
+    double sum = 0;
+    std::size_t with = 0;
+    prox_.assign(e.actions.size(), -1.0);
+    for (std::size_t k = 0; k < e.actions.size(); ++k) {
+      if (!e.actions[k].goal_W) continue;
+      const double d = (*e.actions[k].goal_W - e.p_WE).norm();
+      if (!std::isfinite(d)) continue;
+      prox_[k] = params_.fused_lambda * d / (d + params_.d0);
+      sum += prox_[k];
+      ++with;
+    }
+    if (with == 0) return;
+    const double mean = sum / static_cast<double>(with);
+    for (std::size_t k = 0; k < cost_.size(); ++k) cost_[k] += prox_[k] >= 0 ? prox_[k] : mean;
+  }
+
   // The detour of every action with a goal; the others get the mean (no evidence either way).
   bool fill_detours(const SampleEvidence& e) {
     detour_.resize(e.actions.size());
@@ -263,7 +284,7 @@ class FusedRecognizer final : public Recognizer {
       if (d < 0) d = mean;
     return true;
   }
-  std::vector<double> cost_, detour_, log_;
+  std::vector<double> cost_, detour_, log_, prox_;
   std::vector<double> q_;  // the filter's own belief; p_ is what it reports
 };
 

@@ -196,7 +196,8 @@ TEST(SimulateRealism, EventsReplaceTheCommitsOfActionsThatBindOrFreeAnObject) {
       EXPECT_GE(r["t"].get<double>(), records[i - 1]["t"].get<double>());
     }
   }
-  EXPECT_EQ(ends, (std::vector<std::string>{"grasp", "commit wipe sponge1 table1 jaco", "release", "objects"}));
+  // The wipe no event ends is not committed at all: the trace holds what a gripper tells.
+  EXPECT_EQ(ends, (std::vector<std::string>{"grasp", "release", "objects"}));
   // A trace with events replays.
   const fs::path p = fs::temp_directory_path() / "mdesc-sim-events.ndjson";
   ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", kPickSponge, "--action", kPlaceSponge,
@@ -217,7 +218,7 @@ TEST(SimulateRealism, BindingEventsComeFromTheEffectsOnTheManipulator) {
   EXPECT_EQ(eval::binding_event(pick, jaco), trace::EventKind::kGrasp);
   EXPECT_EQ(eval::binding_event(place, jaco), trace::EventKind::kRelease);
   EXPECT_EQ(eval::binding_event(wipe, jaco), std::nullopt);
-  EXPECT_EQ(eval::binding_event(swap, jaco), std::nullopt) << "both: a commit";
+  EXPECT_EQ(eval::binding_event(swap, jaco), std::nullopt) << "both: no event";
   EXPECT_EQ(eval::binding_event(pick, 7), std::nullopt) << "not the manipulator";
 }
 

@@ -47,6 +47,10 @@ struct RecognizerParams {
   /// fused: share of probability spread evenly over the feasible actions in what it reports
   /// (calibration: a long run of misleading evidence never makes it certain), in [0, 1).
   double fused_floor = 0.03;
+  /// fused: weight of its proximity term fused_lambda * d/(d + d0) added to the descriptor
+  /// cost, d the distance from the hand to the action's goal (1); the shared `lambda` adds to
+  /// every recognizer's cost instead.
+  double fused_lambda = 1.0;
   double threshold = 0.5;    ///< intention needs at least this probability (bayes, maxent, fused)
   double lambda = 0.0;       ///< proximity term weight added to C_t (1)
   double d0 = 0.1;           ///< proximity term scale (m)
