@@ -7,11 +7,13 @@ scripts/deps.sh test
 if [[ -z ${MDESC_SHARED_DIR:-} && -d ../shared/corpus ]]; then
   export MDESC_SHARED_DIR=$(cd ../shared && pwd)
 fi
-MDESC_BUILD_DIR=${MDESC_BUILD_DIR:-build} scripts/build.sh -DMDESC_WERROR=ON
-# A test that fails is run once more: the live end-to-end tests time real daemons (roscore,
-# spacenavd) on a shared 2-core machine. A second failure fails the run; the log keeps both.
+# The tests are switched on explicitly: the cache of a build dir that scripts/demo.sh configured
+# says MDESC_BUILD_TESTS=OFF, and ctest would then find nothing to run.
+MDESC_BUILD_DIR=${MDESC_BUILD_DIR:-build} scripts/build.sh -DMDESC_WERROR=ON -DMDESC_BUILD_TESTS=ON
+# Every test runs once: a failure is never retried away. --no-tests=error: a build without tests
+# fails instead of passing with "No tests were found".
 ctest --test-dir "${MDESC_BUILD_DIR:-build}" -j "${MDESC_JOBS:-2}" --output-on-failure --timeout 300 \
-  --repeat until-pass:2
+  --no-tests=error
 
 # A second build runs the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer
 # (LeakSanitizer included): every test, and every mdesc process the tests start, is instrumented.
@@ -19,10 +21,10 @@ ctest --test-dir "${MDESC_BUILD_DIR:-build}" -j "${MDESC_JOBS:-2}" --output-on-f
 if [[ ${MDESC_SANITIZERS:-on} != off ]]; then
   asan=${MDESC_ASAN_BUILD_DIR:-build-asan}
   MDESC_BUILD_DIR=$asan MDESC_BUILD_TYPE=RelWithDebInfo scripts/build.sh -DMDESC_WERROR=ON \
-    "-DMDESC_SANITIZE=address;undefined" -DMDESC_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+    -DMDESC_BUILD_TESTS=ON "-DMDESC_SANITIZE=address;undefined" -DMDESC_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
   supp=$PWD/tests/sanitizers
   ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1 \
   LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$asan" -j "${MDESC_JOBS:-2}" --output-on-failure --timeout 300 --repeat until-pass:2
+    ctest --test-dir "$asan" -j "${MDESC_JOBS:-2}" --output-on-failure --timeout 300 --no-tests=error
 fi

@@ -11,6 +11,7 @@ add_library(mdesc_cli_impl STATIC
   common.cpp
   completion.cpp
   explain.cpp
+  fd_stream.cpp
   lint.cpp
   live.cpp
   ground.cpp

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -9,6 +10,7 @@
 #include "mdesc/diag/render.hpp"
 #include "mdesc/diag/suggest.hpp"
 #include "mdesc/ground/grounder.hpp"
+#include "mdesc/ground/limits.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
 #include "mdesc/sema/check.hpp"
@@ -103,6 +105,11 @@ void setup_ground(CLI::App& app, RunState& state) {
   sub->add_option("--action", opts->action, "Only grounded actions of this action schema")
       ->type_name("NAME");
   sub->add_flag("--count", opts->count, "Print only the number of grounded actions");
+  sub->add_option("--max-actions", opts->max_actions,
+                  "Stop with an error when one action schema needs more than this many grounded "
+                  "actions or evaluation steps")
+      ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()))
+      ->default_val(opts->max_actions);
   // Strings checked with IsMember, so that completions and man pages see the choices.
   auto format = std::make_shared<std::string>("text");
   auto color = std::make_shared<std::string>("auto");
@@ -195,18 +202,24 @@ int run_ground(const GroundOptions& o, Io& io) {
       return kExitInput;
     }
   }
+  ground::set_max_work(o.max_actions);
   ground::GroundActionList list;
-  if (o.reachable) {
-    // The relaxed set ignores the `reachable` gates of :motion: objects move (a trace's
-    // objects lines), so an action out of reach now may come within reach later.
-    list = ground::Grounder(*task).reachable();
-  } else {
-    // Applicable now means what the recognizer chooses among: an action whose :motion has a
-    // `reachable` gate that is closed in this world is excluded, as score, explain and eval
-    // exclude it. The engine decides, so that ground cannot disagree with them.
-    const recognize::MotionModel model = recognize::MotionModel::build(*parsed.domain, *task);
-    const recognize::Engine engine(*task, model, recognize::EngineOptions{});
-    list = engine.feasible();
+  try {
+    if (o.reachable) {
+      // The relaxed set ignores the `reachable` gates of :motion: objects move (a trace's
+      // objects lines), so an action out of reach now may come within reach later.
+      list = ground::Grounder(*task).reachable();
+    } else {
+      // Applicable now means what the recognizer chooses among: an action whose :motion has a
+      // `reachable` gate that is closed in this world is excluded, as score, explain and eval
+      // exclude it. The engine decides, so that ground cannot disagree with them.
+      const recognize::MotionModel model = recognize::MotionModel::build(*parsed.domain, *task);
+      const recognize::Engine engine(*task, model, recognize::EngineOptions{});
+      list = engine.feasible();
+    }
+  } catch (const ground::GroundingLimitExceeded& e) {
+    io.err << "mdesc: error: " << e.what() << '\n';
+    return kExitInput;
   }
   if (only) {
     ground::GroundActionList filtered;

@@ -18,6 +18,9 @@ struct GroundOptions {
   bool reachable = false;
   std::string action;          ///< only this action schema
   bool count = false;
+  /// Work allowed per action schema (ground::Task::max_work): grounded actions, bindings tried
+  /// and quantifier steps. Past it grounding stops with exit 2 instead of exhausting memory.
+  std::uint64_t max_actions = 10'000'000;
   GroundFormat format = GroundFormat::kText;
   ColorMode color = ColorMode::kAuto;
 };

@@ -1,6 +1,8 @@
 #include "live.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -321,6 +323,35 @@ void print_report(const live::LoopReport& r, double rate, Io& io) {
   if (!faults.empty()) io.err << "mdesc live: cycles per fault: " << faults << '\n';
 }
 
+/// The first of `paths` that is the same file (device and inode) as `path`, if any.
+std::optional<std::string> same_file_as(const std::string& path, const std::vector<std::string>& paths) {
+  struct stat target {};
+  if (::stat(path.c_str(), &target) != 0) return std::nullopt;  // not there yet: nothing to lose
+  for (const std::string& p : paths) {
+    struct stat st {};
+    if (!p.empty() && p != "-" && ::stat(p.c_str(), &st) == 0 && st.st_dev == target.st_dev &&
+        st.st_ino == target.st_ino)
+      return p;
+  }
+  return std::nullopt;
+}
+
+/// Opens the --record trace for writing. Non-blocking, so that a FIFO without a reader is an
+/// error (ENXIO) rather than a loop that never starts.
+std::FILE* open_recording(const std::string& path, std::string& error) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC | O_NOCTTY, 0666);
+  if (fd < 0) {
+    error = errno == ENXIO ? std::string("it is a FIFO that no process reads") : std::strerror(errno);
+    return nullptr;
+  }
+  std::FILE* f = ::fdopen(fd, "w");
+  if (!f) {
+    error = std::strerror(errno);
+    ::close(fd);
+  }
+  return f;
+}
+
 bool parse_specs(const LiveOptions& o, live::InputSpec& input, live::ArmSpec& arm,
                  live::InputOptions& inputs, Io& io) {
   std::string error;
@@ -429,8 +460,9 @@ void setup_live(CLI::App& app, RunState& state) {
       "on standard input. A grasp or release commits the current intention. The sim arm starts\n"
       "at the world's manipulator pose; the world frame is the arm's base frame. Cycle timing\n"
       "statistics go to stderr at the end. Exit status: 0 when the input or --duration ends,\n"
-      "2 on usage or input errors (input or arm cannot be opened), 130 after SIGINT/SIGTERM\n"
-      "(the arm is stopped first).");
+      "2 on usage or input errors (input or arm cannot be opened, the input lost mid-run), 128+N\n"
+      "after signal N (130 after SIGINT; SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGALRM ... alike), the\n"
+      "arm stopped first.");
   sub->final_callback([o, &state] {
     o->stdin_is_tty = ::isatty(0) == 1;
     state.exit_code = run_live(*o, state.io);
@@ -451,35 +483,27 @@ int run_live(const LiveOptions& options, Io& io) {
   if (!resolve_recognizer(o.recognizer, io)) return kExitInput;
   recognize::Engine engine(*session->task, *session->model, o.recognizer.engine);
 
-  std::FILE* record = nullptr;
-  if (!o.record.empty()) {
-    record = std::fopen(o.record.c_str(), "w");
-    if (!record) {
-      io.err << fmt::format("mdesc: error: cannot write '{}': {}\n", o.record, std::strerror(errno));
-      return kExitInput;
-    }
-  }
-  struct FileCloser {
-    std::FILE*& f;
-    ~FileCloser() {
-      if (f) std::fclose(f);
-    }
-  } closer{record};
-  std::unique_ptr<live::BagRecorder> bag;
   if (!o.record_bag.empty() && !live::built_with_rosbag()) {
     io.err << "mdesc: error: --record-bag needs a build with ROS 1 (Debian: librosbag-storage-dev "
               "and the ROS packages of scripts/deps.sh test); this mdesc was built without it\n";
     return kExitInput;
   }
-  if (!o.record_bag.empty()) {
-    std::string error;
-    live::BagOptions bag_options;
-    bag_options.robot = arm_spec.robot.empty() ? o.arms.ros.robot : arm_spec.robot;
-    bag = live::BagRecorder::open(o.record_bag, bag_options, error);
-    if (!bag) {
-      io.err << fmt::format("mdesc: error: --record-bag: cannot write '{}': {}\n", o.record_bag, error);
+  // A recording over a file this run reads would destroy it before it is read.
+  const std::vector<std::string> read_paths{o.paths.domain, o.paths.world, o.paths.geometry,
+                                            input_spec.kind == live::InputSpec::Kind::kReplay
+                                                ? input_spec.argument
+                                                : std::string()};
+  for (const auto& [option, path] : {std::pair{"--record", o.record}, std::pair{"--record-bag", o.record_bag}}) {
+    if (path.empty()) continue;
+    if (const auto same = same_file_as(path, read_paths)) {
+      io.err << fmt::format("mdesc: error: {} '{}' is the input '{}'; recording over it would destroy it\n",
+                            option, path, *same);
       return kExitInput;
     }
+  }
+  if (!o.record.empty() && o.record == o.record_bag) {
+    io.err << fmt::format("mdesc: error: --record and --record-bag name the same file '{}'\n", o.record);
+    return kExitInput;
   }
 
   // Before the parts: a ^C during a slow ROS connect still ends cleanly.
@@ -495,11 +519,46 @@ int run_live(const LiveOptions& options, Io& io) {
     io.err << fmt::format("mdesc: error: cannot open input '{}': {}\n", o.input, input.error);
     return kExitInput;
   }
+
+  // The recordings are created (an existing one truncated) only now that the arm and the
+  // input are open: a typo in --input or a daemon that is not running leaves the last
+  // recording as it was (docs/hardening.md).
+  std::FILE* record = nullptr;
+  if (!o.record.empty()) {
+    std::string error;
+    record = open_recording(o.record, error);
+    if (!record) {
+      arm.arm->stop();
+      io.err << fmt::format("mdesc: error: cannot write '{}': {}\n", o.record, error);
+      return kExitInput;
+    }
+  }
+  struct FileCloser {
+    std::FILE*& f;
+    ~FileCloser() {
+      if (f) std::fclose(f);
+    }
+  } closer{record};
+  std::unique_ptr<live::BagRecorder> bag;
+  if (!o.record_bag.empty()) {
+    std::string error;
+    live::BagOptions bag_options;
+    bag_options.robot = arm_spec.robot.empty() ? o.arms.ros.robot : arm_spec.robot;
+    bag = live::BagRecorder::open(o.record_bag, bag_options, error);
+    if (!bag) {
+      arm.arm->stop();
+      io.err << fmt::format("mdesc: error: --record-bag: cannot write '{}': {}\n", o.record_bag, error);
+      return kExitInput;
+    }
+  }
   if (input_spec.kind == live::InputSpec::Kind::kNdjson && o.stdin_is_tty) {
     io.err << "mdesc live: reading commands from standard input, one JSON line each, e.g. "
               "{\"linear\":[0.05,0,0]} or {\"event\":\"grasp\"}; ^C stops\n";
   }
 
+  // A lost input never comes back (a read error, a dead daemon, a replay that broke): the arm
+  // is stopped and the run ends with exit 2 instead of commanding zero until ^C.
+  o.loop.stop_when_input_lost = true;
   const double period = 1.0 / o.loop.rate_hz;
   RecognizerEngine adapter(engine, period);
   LivePrinter printer(o.format, adapter, io, use_color(o.color, io.out_is_tty, io));
@@ -534,7 +593,11 @@ int run_live(const LiveOptions& options, Io& io) {
   if (!bag_closed) io.err << fmt::format("mdesc: error: closing '{}': {}\n", o.record_bag, bag->error());
   switch (report.reason) {
     case live::StopReason::kStopFlag:
-      return kExitInterrupted;
+      // 128 + the signal's number, as a shell reports a process the signal ended (SIGINT: 130).
+      return report.signal > 0 ? 128 + report.signal : kExitInterrupted;
+    case live::StopReason::kInputLost:
+      io.err << "mdesc: error: input lost: " << report.detail << '\n';
+      return kExitInput;
     case live::StopReason::kDuration:
     case live::StopReason::kInputEnded:
       if (report.reason == live::StopReason::kInputEnded && !report.detail.empty())

@@ -7,17 +7,51 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <new>
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "fd_stream.hpp"
 #include "usage.hpp"
 #include "common.hpp"
+
+namespace {
+
+/// Writes a fixed message without allocating: after std::bad_alloc nothing else may work.
+void say(const char* text) {
+  for (std::size_t left = std::strlen(text); left > 0;) {
+    const ssize_t n = ::write(2, text, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    text += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+/// The run's exit code once standard output is flushed: a failed write (a full disk, a closed
+/// descriptor) is exit 2 with a message; a closed pipe stays quiet (cli.md).
+int finish(int code, mdesc::cli::FdOutBuf& out) {
+  std::cout.flush();
+  const int e = out.error();
+  if (e == 0 || e == EPIPE) return code;
+  std::cerr << "mdesc: error: cannot write standard output: " << std::strerror(e) << '\n';
+  return mdesc::cli::kExitInput;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Broken pipe exits quietly (cli.md): writes fail with EPIPE instead of killing us,
   // and the streams' failbit stops further output.
   std::signal(SIGPIPE, SIG_IGN);
   std::ios::sync_with_stdio(false);
+  // Every write to standard output is checked, through this buffer (see finish()).
+  mdesc::cli::FdOutBuf out_buf(1);
+  std::streambuf* const old_out = std::cout.rdbuf(&out_buf);
+  struct RestoreOut {
+    std::streambuf* old;
+    ~RestoreOut() { std::cout.rdbuf(old); }
+  } restore{old_out};
 
   const char* no_color = std::getenv("NO_COLOR");
   const char* term = std::getenv("TERM");
@@ -30,16 +64,26 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e, std::cout, std::cerr);
+    return finish(app.exit(e, std::cout, std::cerr), out_buf);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e, std::cout, std::cerr);
+    return finish(app.exit(e, std::cout, std::cerr), out_buf);
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e, std::cout, std::cerr);
+    return finish(app.exit(e, std::cout, std::cerr), out_buf);
   } catch (const CLI::ParseError& e) {
     // CLI11's own parse errors are usage errors: exit 2 (cli.md), in mdesc's own words.
     std::cerr << mdesc::cli::usage_error_message(app, argc, argv, e.what());
+    return finish(mdesc::cli::kExitInput, out_buf);
+  } catch (const std::bad_alloc&) {
+    // The subcommands run inside parse(); an input too big for the memory limit ends here.
+    say("mdesc: error: out of memory (the input needs more than this process may allocate; "
+        "see ulimit -v)\n");
+    return mdesc::cli::kExitInput;
+  } catch (const std::exception& e) {
+    std::cerr << "mdesc: error: " << e.what() << '\n';
+    return finish(mdesc::cli::kExitInput, out_buf);
+  } catch (...) {
+    say("mdesc: error: unexpected exception\n");
     return mdesc::cli::kExitInput;
   }
-  std::cout.flush();
-  return state.exit_code;
+  return finish(state.exit_code, out_buf);
 }

@@ -22,10 +22,22 @@ struct Geometry {
 /// the midpoint of a line segment, the centre of a plane's parallelogram region.
 Eigen::Vector3d gate_point_W(const descriptor::AttributeValue& v);
 
+/// Steps a join may take (Task::max_work); spend() is false once they are used up.
+struct WorkBudget {
+  std::uint64_t used = 0;
+  std::uint64_t limit = 0;  ///< 0: unlimited
+  bool spend() { return limit == 0 || ++used <= limit; }
+};
+
+/// Thrown out of a join when its WorkBudget is spent; the grounder turns it into
+/// GroundingLimitExceeded with the schema's name.
+struct WorkBudgetSpent {};
+
 class Evaluator {
  public:
-  Evaluator(const Task& task, const TupleTable& atoms, const AtomSet& truth, Geometry geometry)
-      : task_(task), atoms_(atoms), truth_(truth), geometry_(geometry) {}
+  Evaluator(const Task& task, const TupleTable& atoms, const AtomSet& truth, Geometry geometry,
+            WorkBudget* budget = nullptr)
+      : task_(task), atoms_(atoms), truth_(truth), geometry_(geometry), budget_(budget) {}
 
   /// Exact truth in the state `truth`. Quantified slots of `binding` are used as scratch.
   bool holds(NodeRef node, std::uint32_t* binding) const;
@@ -49,6 +61,8 @@ class Evaluator {
     if (k == n.var_count) return test();
     const std::uint32_t slot = task_.var_slots[n.first_var + k];
     for (ObjectId o : task_.quantified_domain(n.first_var, k).objects) {
+      // Nested quantifiers multiply: each step counts, so that 20^8 steps end in an error.
+      if (budget_ && !budget_->spend()) throw WorkBudgetSpent{};
       binding[slot] = o;
       if (any_assignment(n, k + 1, binding, test)) return true;
     }
@@ -59,6 +73,7 @@ class Evaluator {
   const TupleTable& atoms_;
   const AtomSet& truth_;
   Geometry geometry_;
+  WorkBudget* budget_ = nullptr;
 };
 
 }  // namespace mdesc::ground

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "eval.hpp"
+#include "mdesc/ground/limits.hpp"
 #include "plan.hpp"
 #include "reachable.hpp"
 #include "tables.hpp"
@@ -165,9 +166,9 @@ struct Grounder::Impl {
     load(task.init);
   }
 
-  Evaluator evaluator() const {
+  Evaluator evaluator(WorkBudget* budget = nullptr) const {
     return Evaluator(task, atoms, truth,
-                     Geometry{&attributes, task.attribute_names.size(), &task.reachability});
+                     Geometry{&attributes, task.attribute_names.size(), &task.reachability}, budget);
   }
 
   AtomId intern(PredId pred, std::span<const ObjectId> args) {
@@ -195,9 +196,10 @@ struct Grounder::Impl {
 
   /// Runs one exact join; `emit(binding)` receives each satisfying binding.
   template <class Emit>
-  void run_exact(const ExactPlan& plan, Emit& emit) const {
-    const Evaluator eval = evaluator();
+  void run_exact(const ExactPlan& plan, Emit& emit, WorkBudget* budget = nullptr) const {
+    const Evaluator eval = evaluator(budget);
     auto filter = [&](std::uint32_t id, std::uint32_t* b) {
+      if (budget && !budget->spend()) throw WorkBudgetSpent{};
       for (NodeRef n : plan.filters[id])
         if (!eval.holds(n, b)) return false;
       return true;
@@ -208,8 +210,17 @@ struct Grounder::Impl {
 
   void compute_schema(SchemaId s, GroundActionList& out) const {
     const std::uint32_t n = task.schemas[s].param_count;
-    auto emit = [&](const std::uint32_t* b) { out.push(s, {b, n}); };
-    run_exact(schema_plans[s], emit);
+    WorkBudget budget{0, max_work()};
+    auto emit = [&](const std::uint32_t* b) {
+      if (!budget.spend()) throw WorkBudgetSpent{};
+      out.push(s, {b, n});
+    };
+    try {
+      run_exact(schema_plans[s], emit, budget.limit ? &budget : nullptr);
+    } catch (const WorkBudgetSpent&) {
+      out.clear();
+      throw GroundingLimitExceeded(task, s, budget.limit);
+    }
   }
 
   /// Recomputes the derived atoms (stratum by stratum, to a fixpoint) and records in

@@ -7,6 +7,9 @@
 #include "reachable.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include "mdesc/ground/limits.hpp"
 
 #include "join.hpp"
 #include "plan.hpp"
@@ -311,15 +314,31 @@ class Explorer {
     index_.reset(arity, indexed, static_cast<std::uint32_t>(task_.object_names.size()), false);
   }
 
-  Evaluator evaluator() const { return Evaluator(task_, atoms_, reached_, geometry_); }
+  Evaluator evaluator() const {
+    return Evaluator(task_, atoms_, reached_, geometry_, budget_.limit ? &budget_ : nullptr);
+  }
 
   void fire(std::uint32_t r, int trigger, AtomId atom) {
+    try {
+      fire_rule(r, trigger, atom);
+    } catch (const WorkBudgetSpent&) {
+      // The whole fixpoint shares one budget; the rule that spent it names its action.
+      const std::uint32_t head = rules_[r].head;
+      if (head >= action_tag_) throw GroundingLimitExceeded(task_, head - action_tag_, budget_.limit);
+      if (task_.schemas.empty()) throw std::length_error("the derived predicates take too many steps");
+      throw GroundingLimitExceeded(task_, current_schema_, budget_.limit);
+    }
+  }
+
+  void fire_rule(std::uint32_t r, int trigger, AtomId atom) {
     const Rule& rule = rules_[r];
     const Evaluator eval = evaluator();
     auto filter = [&](std::uint32_t id, std::uint32_t* b) {
+      if (budget_.limit && !budget_.spend()) throw WorkBudgetSpent{};
       return eval.holds(rule.filters[id].node, b) != rule.filters[id].negated;
     };
     auto emit = [&](std::uint32_t* b) {
+      if (budget_.limit && !budget_.spend()) throw WorkBudgetSpent{};
       scratch_.clear();
       for (const Term& t : rule.head_terms) scratch_.push_back(t.is_var ? b[t.value] : t.value);
       const AtomId a = atoms_.insert(rule.head, scratch_).first;
@@ -378,7 +397,8 @@ class Explorer {
 
   GroundActionList collect() {
     GroundActionList out;
-    const Evaluator eval = evaluator();
+    // Unbudgeted: the fixpoint is done, and checking what it found is linear in it.
+    const Evaluator eval(task_, atoms_, reached_, geometry_);
     for (AtomId a = 0; a < atoms_.size(); ++a) {
       const std::uint32_t tag = atoms_.tag(a);
       if (tag < action_tag_) continue;
@@ -414,6 +434,7 @@ class Explorer {
   std::vector<std::uint32_t> scratch_;
   std::size_t max_slots_ = 1;
   SchemaId current_schema_ = 0;
+  mutable WorkBudget budget_{0, max_work()};
 };
 
 }  // namespace

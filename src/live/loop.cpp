@@ -73,6 +73,7 @@ std::string_view to_string(StopReason r) {
   switch (r) {
     case StopReason::kDuration: return "duration";
     case StopReason::kInputEnded: return "input-ended";
+    case StopReason::kInputLost: return "input-lost";
     case StopReason::kStopFlag: return "interrupted";
     case StopReason::kSinkFailed: return "sink-failed";
     case StopReason::kException: return "exception";
@@ -188,6 +189,9 @@ LoopReport run_loop(Input& input, Arm& arm, IntentionEngine& engine,
         faults.set(Fault::kInputLost);
         if (poll.state == InputState::kEnded && options.stop_when_input_ends) {
           begin_stop(StopReason::kInputEnded, poll.detail);
+        }
+        if (poll.state == InputState::kLost && options.stop_when_input_lost) {
+          begin_stop(StopReason::kInputLost, poll.detail);
         }
       } else if (safety.input_timeout > 0 && seconds(now - poll.last_heard) > safety.input_timeout) {
         faults.set(Fault::kInputSilent);

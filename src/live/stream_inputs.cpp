@@ -2,6 +2,8 @@
 // NDJSON or CSV, read by the trace module and played on the loop's clock).
 #include <fmt/format.h>
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstring>
 
@@ -112,8 +114,10 @@ class ReplayInput final : public Input {
     if (!started_) {
       started_ = true;
       start_ = now;
+      out.last_heard = now;
     }
-    out.last_heard = now;
+    // Heard from only when a record falls due: a gap in the recording longer than the input
+    // timeout then zeroes the arm while it lasts, as silence from a live input would.
     const double rel = duration<double>(now - start_).count();
     std::string error;
     // Every record due by now, in order; the last sample's command wins, every event is kept.
@@ -132,6 +136,7 @@ class ReplayInput final : public Input {
       }
       if (next_.commit) out.commits.push_back(*next_.commit);
       last_t_ = next_.t;
+      out.last_heard = now;
       if (!read_next(error)) {
         out.state = InputState::kLost;
         out.detail = error;
@@ -188,6 +193,15 @@ std::unique_ptr<Input> make_replay_input(const std::string& path, std::string& e
   // otherwise leave the loop commanding zero (input lost) until ^C, the replay neither going
   // on nor ending (found by tests/badinput). Standard input can be read only once.
   if (path != "-") {
+    // Checked to its end, then opened again to play: a FIFO or a device would be read twice
+    // (the second time empty, or different). Only a regular file can be.
+    struct stat file {};
+    if (::stat(path.c_str(), &file) == 0 && !S_ISREG(file.st_mode) && !S_ISDIR(file.st_mode)) {
+      error = fmt::format("{}: a replay must be a regular file (it is read twice: checked, then "
+                          "played); use replay:- to play a pipe",
+                          path);
+      return nullptr;
+    }
     trace::OpenedTrace check = trace::open_trace(path);
     trace::TraceRecord r;
     for (trace::ReadStatus st; check.reader && (st = check.reader->next(r)) != trace::ReadStatus::kEnd;) {

@@ -5,10 +5,57 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace mdesc::source {
+namespace {
+
+/// What a pipe, a FIFO or a device may hold: no domain or world comes near it, and /dev/zero
+/// must end in an error rather than in all the memory there is.
+constexpr std::size_t kMaxStreamBytes = std::size_t{64} << 20;
+/// How long a FIFO may stay silent (no writer, or a writer that writes nothing).
+constexpr int kStreamWaitMs = 10'000;
+
+/// Reads `fd` (a pipe, a FIFO, a device; possibly non-blocking) to its end into `text`.
+/// Waits at most kStreamWaitMs for each chunk. Returns false with `r` set on failure.
+bool read_stream(int fd, std::string& text, ReadResult& r) {
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n > 0) {
+      if (text.size() + static_cast<std::size_t>(n) > kMaxStreamBytes) {
+        r.error = ReadError::kTooLarge;
+        r.message = "more than 64 MiB from a pipe or device";
+        return false;
+      }
+      text.append(buf, static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n == 0) return true;
+    if (errno == EINTR) continue;
+    if (errno == EAGAIN) {
+      // A FIFO without a writer (or a silent one): wait, but not forever.
+      pollfd p{fd, POLLIN, 0};
+      const int rc = ::poll(&p, 1, kStreamWaitMs);
+      if (rc == 0) {
+        r.error = ReadError::kIo;
+        r.message = "nothing to read for 10 s (a FIFO that no process writes?)";
+        return false;
+      }
+      if (rc < 0 && errno != EINTR) break;
+      continue;
+    }
+    break;
+  }
+  r.error = ReadError::kIo;
+  r.message = errno == EBADF ? "standard input is closed" : std::strerror(errno);
+  return false;
+}
+
+}  // namespace
 
 struct SourceManager::File {
   std::string name;
@@ -47,19 +94,7 @@ ReadResult SourceManager::read_file(const std::string& path) {
     // Straight from descriptor 0, not through std::cin, whose buffer throws std::ios_failure
     // on a read error (a closed standard input): every error must become a ReadResult.
     std::string text;
-    char buf[1 << 16];
-    for (;;) {
-      const ssize_t n = ::read(0, buf, sizeof buf);
-      if (n > 0) {
-        text.append(buf, static_cast<std::size_t>(n));
-        continue;
-      }
-      if (n == 0) break;
-      if (errno == EINTR) continue;
-      r.error = ReadError::kIo;
-      r.message = errno == EBADF ? "standard input is closed" : std::strerror(errno);
-      return r;
-    }
+    if (!read_stream(0, text, r)) return r;
     r.file = add_buffer("<stdin>", std::move(text));
     return r;
   }
@@ -72,6 +107,34 @@ ReadResult SourceManager::read_file(const std::string& path) {
   if (S_ISDIR(st.st_mode)) {
     r.error = ReadError::kIsDirectory;
     r.message = "is a directory";
+    return r;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    // A FIFO opened without O_NONBLOCK waits for a writer forever; read_stream waits a while.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) {
+      r.error = errno == EACCES ? ReadError::kPermission : ReadError::kIo;
+      r.message = std::strerror(errno);
+      return r;
+    }
+    std::string text;
+    bool ok = true;
+    if (S_ISFIFO(st.st_mode)) {
+      // No writer yet: read() would say end of file at once. Wait for data or a hang-up.
+      pollfd p{fd, POLLIN, 0};
+      int rc = 0;
+      while ((rc = ::poll(&p, 1, kStreamWaitMs)) < 0 && errno == EINTR) {
+      }
+      if (rc == 0) {
+        r.error = ReadError::kIo;
+        r.message = "a FIFO that no process writes (waited 10 s)";
+        ok = false;
+      }
+    }
+    ok = ok && read_stream(fd, text, r);
+    ::close(fd);
+    if (!ok) return r;
+    r.file = add_buffer(path, std::move(text));
     return r;
   }
   // Offsets are 32-bit; refuse files that cannot be addressed rather than wrap.

@@ -13,6 +13,9 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <poll.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "mdesc/diag/suggest.hpp"
 
@@ -800,14 +803,43 @@ OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
                              fmt::format("cannot open {}: is a directory", path)};
       return out;
     }
-    auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
-    if (!*file) {
+    // An ifstream on a FIFO without a writer waits in open() forever. Hold a non-blocking read
+    // end and wait a bounded time for data; the writer then exists and open() returns at once.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISFIFO(st.st_mode)) {
+      const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+      pollfd p{fd, POLLIN, 0};
+      int rc = -1;
+      if (fd >= 0) {
+        while ((rc = ::poll(&p, 1, 10'000)) < 0 && errno == EINTR) {
+        }
+      }
+      if (rc <= 0) {
+        if (fd >= 0) ::close(fd);
+        out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
+                               fmt::format("cannot read {}: a FIFO that no process writes (waited 10 s)", path)};
+        return out;
+      }
+      auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
+      ::close(fd);
+      if (!*file) {
+        out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
+                               fmt::format("cannot open {}: {}", path, std::strerror(errno))};
+        return out;
+      }
+      in = file.get();
+      out.owned = std::move(file);
+    }
+    auto file = out.owned ? nullptr : std::make_unique<std::ifstream>(path, std::ios::binary);
+    if (file && !*file) {
       out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
                              fmt::format("cannot open {}: {}", path, std::strerror(errno))};
       return out;
     }
-    in = file.get();
-    out.owned = std::move(file);
+    if (file) {
+      in = file.get();
+      out.owned = std::move(file);
+    }
   }
   std::optional<TraceFormat> f = force;
   if (!f && path != "-") f = format_from_extension(path);

@@ -177,7 +177,12 @@ std::string case_name(const ::testing::TestParamInfo<GoldenCase>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, GoldenCli, ::testing::ValuesIn(golden_cases()), case_name);
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GoldenCli);
+
+// A folder that yields no case (moved, renamed, a cmd file renamed) must fail, not pass with
+// zero tests: gtest reports an uninstantiated suite too, and this names the folder.
+TEST(GoldenCliCases, TheFolderHoldsCases) {
+  EXPECT_GE(golden_cases().size(), 10u) << "no golden cases (DIR/cmd) found under " << (source_dir() / "tests" / "cli");
+}
 
 }  // namespace
 }  // namespace mdesc::testing

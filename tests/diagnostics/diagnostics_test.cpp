@@ -109,7 +109,12 @@ std::string test_name(const ::testing::TestParamInfo<fs::path>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Files, InlineExpectations, ::testing::ValuesIn(expectation_files()),
                          test_name);
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(InlineExpectations);
+
+// A folder that yields no file must fail, not pass with zero tests.
+TEST(InlineExpectationFiles, TheFolderHoldsFiles) {
+  EXPECT_GE(expectation_files().size(), 10u)
+      << "no .pddl files with expectations found under " << (source_dir() / "tests" / "diagnostics");
+}
 
 }  // namespace
 }  // namespace mdesc::testing

@@ -70,6 +70,9 @@ struct LoopOptions {
   double duration = 0.0;   ///< s; 0 runs until stopped or until the input ends
   SafetyOptions safety;
   bool stop_when_input_ends = true;  ///< replay/stdin at their end finish the loop
+  /// A lost input (InputState::kLost is final) finishes the loop with kInputLost; false keeps
+  /// commanding zero until stopped.
+  bool stop_when_input_lost = false;
   int stop_cycles = 3;               ///< zero-velocity cycles sent after a stop, before the end
   bool realtime = false;             ///< try SCHED_FIFO and mlockall (needs privileges)
 };
@@ -100,6 +103,7 @@ class CycleSink {
 enum class StopReason : std::uint8_t {
   kDuration,    ///< LoopOptions::duration elapsed
   kInputEnded,  ///< the input ended (stop_when_input_ends)
+  kInputLost,   ///< the input was lost (stop_when_input_lost): a read error, a dead daemon
   kStopFlag,    ///< the stop flag was raised (a signal: LoopReport::signal)
   kSinkFailed,  ///< a sink returned false
   kException,   ///< the engine, the input or the arm threw; the arm was stopped first

@@ -1,0 +1,413 @@
+// Issue 13, "nothing lost, nothing replaced, every failure a message", against the real binary
+// (docs/hardening.md): what a failed start leaves of a recording, what a write does to device
+// nodes, FIFOs, modes, owners and hard links, exhaustion (memory, grounding), every terminating
+// signal during `live`, a lost input, output errors, and inputs that would hang.
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "live/live_cli_support.hpp"
+#include "support/files.hpp"
+#include "support/paths.hpp"
+#include "support/process.hpp"
+
+namespace mdesc::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using live::testing::TempDir;
+
+const std::string kDomain = (source_dir() / "domains/kitchen.pddl").string();
+const std::string kWorld = (source_dir() / "examples/kitchen/kitchen.world.json").string();
+const std::string kTrace = (source_dir() / "examples/kitchen/pick-sponge.trace.ndjson").string();
+const std::string kPick = "pick sponge1 table1 jaco";
+
+ProcessResult mdesc(std::vector<std::string> args, ProcessOptions options = {}) {
+  args.insert(args.begin(), mdesc_binary().string());
+  if (options.env.empty()) options.env = {{"NO_COLOR", "1"}, {"TERM", "dumb"}};
+  return run_process(args, options);
+}
+
+std::vector<std::string> simulate_to(const fs::path& out) {
+  return {"simulate", kDomain, kWorld, "--action", kPick, "-o", out.string()};
+}
+
+// ---- 2. writes never replace what is not a regular file ------------------------------------
+
+TEST(SafetyWrite, DevNullStaysACharacterDevice) {
+  const ProcessResult r = mdesc(simulate_to("/dev/null"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  EXPECT_EQ(st.st_rdev, makedev(1, 3));
+  EXPECT_EQ(st.st_mode & 0777, 0666u);
+}
+
+TEST(SafetyWrite, AFifoGetsTheBytesWhenAReaderIsThere) {
+  TempDir dir;
+  const fs::path fifo = dir.path / "out.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string got;
+  std::thread reader([&] {
+    std::ifstream in(fifo, std::ios::binary);
+    got.assign(std::istreambuf_iterator<char>(in), {});
+  });
+  const ProcessResult r = mdesc(simulate_to(fifo));
+  reader.join();
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(got.find("\"t\""), std::string::npos) << "the trace went through the FIFO";
+  struct stat st {};
+  ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+}
+
+TEST(SafetyWrite, AFifoWithoutReaderIsAnErrorInBoundedTime) {
+  TempDir dir;
+  const fs::path fifo = dir.path / "out.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ProcessOptions o;
+  o.timeout = 30s;
+  o.env = {{"NO_COLOR", "1"}};
+  const ProcessResult r = mdesc(simulate_to(fifo), o);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no process reads it"), std::string::npos) << r.err;
+}
+
+TEST(SafetyWrite, AReplacedFileKeepsModeOwnerAndGroup) {
+  TempDir dir;
+  const fs::path out = dir.path / "sim.trace.ndjson";
+  ASSERT_TRUE(write_text(out, "old\n"));
+  ASSERT_EQ(::chmod(out.c_str(), 0640), 0);
+  const bool root = ::geteuid() == 0;
+  if (root) {
+    ASSERT_EQ(::chown(out.c_str(), 4321, 4322), 0);
+  }
+  const ProcessResult r = mdesc(simulate_to(out));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  struct stat st {};
+  ASSERT_EQ(::stat(out.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0640u);
+  if (root) {
+    EXPECT_EQ(st.st_uid, 4321u);
+    EXPECT_EQ(st.st_gid, 4322u);
+  }
+  EXPECT_NE(read_text(out).value_or("").find("\"t\""), std::string::npos);
+}
+
+TEST(SafetyWrite, AHardLinkedFileKeepsItsLinksAndBothNamesSeeTheNewText) {
+  TempDir dir;
+  const fs::path a = dir.path / "a.ndjson", b = dir.path / "b.ndjson";
+  ASSERT_TRUE(write_text(a, "old\n"));
+  ASSERT_EQ(::link(a.c_str(), b.c_str()), 0);
+  const ProcessResult r = mdesc(simulate_to(a));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  struct stat sa {}, sb {};
+  ASSERT_EQ(::stat(a.c_str(), &sa), 0);
+  ASSERT_EQ(::stat(b.c_str(), &sb), 0);
+  EXPECT_EQ(sa.st_nlink, 2u);
+  EXPECT_EQ(sa.st_ino, sb.st_ino);
+  const std::string text = read_text(a).value_or("");
+  EXPECT_NE(text.find("\"t\""), std::string::npos);
+  EXPECT_EQ(read_text(b).value_or(""), text);
+}
+
+// ---- 5. output errors --------------------------------------------------------------------
+
+TEST(SafetyOutput, AFullDiskOnStandardOutputIsExit2WithAMessage) {
+  const std::vector<std::vector<std::string>> commands = {
+      {"ground", kDomain, kWorld},
+      {"score", kDomain, kWorld, kTrace},
+      {"lint", kDomain, "--format", "json"},
+      {"schema", "world"},
+  };
+  for (const auto& args : commands) {
+    // stdout is /dev/full: a shell redirect, as a user would write it.
+    std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" >/dev/full", mdesc_binary().string()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    ProcessOptions o;
+    o.env = {{"NO_COLOR", "1"}};
+    const ProcessResult r = run_process(argv, o);
+    EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("mdesc: error: cannot write standard output: No space left on device"),
+              std::string::npos)
+        << args[0] << ": " << r.err;
+  }
+}
+
+TEST(SafetyOutput, AClosedPipeStaysQuiet) {
+  std::vector<std::string> argv{"/bin/sh", "-c", "\"$0\" \"$@\" | head -c 1 >/dev/null", mdesc_binary().string(),
+                                "score", kDomain, kWorld, kTrace};
+  const ProcessResult r = run_process(argv, {});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.err.find("mdesc: error"), std::string::npos) << r.err;
+}
+
+// ---- 3. exhaustion ------------------------------------------------------------------------
+
+/// A lint-clean domain whose action `wide` has `params` parameters of type thing, and a problem
+/// with `objects` things. With `nested` > 0, `deep` has one parameter and a precondition of
+/// `nested` forall over things.
+std::pair<fs::path, fs::path> wide_domain(const TempDir& dir, int params, int objects, int nested) {
+  std::string d = "(define (domain wide)\n  (:requirements :strips :typing :universal-preconditions)\n"
+                  "  (:types thing)\n  (:predicates (mark ?x - thing) (link ?x ?y - thing))\n";
+  if (params > 0) {
+    d += "  (:action wide\n    :parameters (";
+    for (int i = 0; i < params; ++i) d += fmt::format("?p{} ", i);
+    d += "- thing)\n    :precondition (and)\n    :effect (and";
+    for (int i = 0; i < params; ++i) d += fmt::format(" (mark ?p{})", i);
+    d += "))\n";
+  }
+  if (nested > 0) {
+    d += "  (:action deep\n    :parameters (?a - thing)\n    :precondition ";
+    for (int i = 0; i < nested; ++i) d += fmt::format("(forall (?q{} - thing) ", i);
+    d += "(not (link ?a ?q0))";
+    for (int i = 0; i < nested; ++i) d += ")";
+    d += "\n    :effect (mark ?a))\n";
+  }
+  d += ")\n";
+  std::string p = "(define (problem many) (:domain wide)\n  (:objects";
+  for (int i = 0; i < objects; ++i) p += fmt::format(" o{}", i);
+  p += " - thing)\n  (:init)\n  (:goal (and)))\n";
+  const fs::path dp = dir.path / "wide.pddl", pp = dir.path / "many.problem.pddl";
+  write_text(dp, d);
+  write_text(pp, p);
+  return {dp, pp};
+}
+
+TEST(SafetyLimits, GroundingPastMaxActionsNamesTheSchemaAndTheCount) {
+  TempDir dir;
+  const auto [domain, problem] = wide_domain(dir, 12, 20, 0);
+  ProcessOptions o;
+  o.timeout = 60s;
+  const ProcessResult r = mdesc({"ground", "--count", domain.string(), problem.string()}, o);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("grounding action 'wide' takes more than 10000000 steps"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("4.096e+15 combinations"), std::string::npos) << r.err;
+  // Within the budget the same domain grounds.
+  const auto [small, small_problem] = wide_domain(dir, 3, 20, 0);
+  const ProcessResult ok = mdesc({"ground", "--count", small.string(), small_problem.string()}, o);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.out, "8000\n");
+}
+
+TEST(SafetyLimits, NestedForallInAPreconditionIsBounded) {
+  TempDir dir;
+  const auto [domain, problem] = wide_domain(dir, 0, 20, 8);
+  ProcessOptions o;
+  o.timeout = 60s;
+  const ProcessResult r = mdesc({"ground", domain.string(), problem.string(), "--max-actions", "100000"}, o);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("grounding action 'deep' takes more than 100000 steps"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("quantifies"), std::string::npos) << r.err;
+}
+
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+TEST(SafetyLimits, OutOfMemoryIsExit2WithAMessage) {
+  TempDir dir;
+  const auto [domain, problem] = wide_domain(dir, 8, 20, 0);
+  // 256 MiB of address space, and no step limit: the grounded actions outgrow the memory.
+  std::vector<std::string> argv{"/bin/sh", "-c", "ulimit -v 262144; exec \"$0\" \"$@\"", mdesc_binary().string(),
+                                "ground", "--count", "--max-actions", "18446744073709551615", domain.string(),
+                                problem.string()};
+  ProcessOptions o;
+  o.timeout = 120s;
+  const ProcessResult r = run_process(argv, o);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.signal, 0);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("mdesc: error: out of memory"), std::string::npos) << r.err;
+}
+#endif
+
+// ---- 8. inputs that would hang ------------------------------------------------------------
+
+TEST(SafetyInput, AFifoWithoutWriterIsExit2WithinSeconds) {
+  TempDir dir;
+  const fs::path fifo = dir.path / "domain.pddl";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path trace_fifo = dir.path / "t.trace.ndjson";
+  ASSERT_EQ(::mkfifo(trace_fifo.c_str(), 0600), 0);
+  ProcessOptions o;
+  o.timeout = 30s;
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"lint", fifo.string()},
+           {"ground", kDomain, fifo.string()},
+           {"score", kDomain, kWorld, trace_fifo.string()},
+           {"live", kDomain, kWorld, "--input", "replay:" + trace_fifo.string()}}) {
+    const auto start = std::chrono::steady_clock::now();
+    const ProcessResult r = mdesc(args, o);
+    EXPECT_FALSE(r.timed_out) << args[0];
+    EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 15s) << args[0];
+    EXPECT_NE(r.err.find(args[0] == "lint" || args[0] == "ground" ? fifo.filename().string()
+                                                                  : trace_fifo.filename().string()),
+              std::string::npos)
+        << args[0] << ": " << r.err;
+  }
+}
+
+TEST(SafetyInput, DevZeroEndsInAnError) {
+  ProcessOptions o;
+  o.timeout = 60s;
+  for (const auto& args : std::vector<std::vector<std::string>>{{"lint", "/dev/zero"},
+                                                                {"ground", kDomain, "/dev/zero"},
+                                                                {"score", kDomain, kWorld, "/dev/zero"}}) {
+    const ProcessResult r = mdesc(args, o);
+    EXPECT_FALSE(r.timed_out) << args[0];
+    EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("/dev/zero"), std::string::npos) << args[0] << ": " << r.err;
+  }
+}
+
+// ---- 1. a failed start keeps the recording ------------------------------------------------
+
+TEST(SafetyLive, AFailedStartLeavesAnExistingRecordingAsItWas) {
+  TempDir dir;
+  const fs::path rec = dir.path / "rec.trace.ndjson";
+  const std::string before = read_text(kTrace).value_or("");
+  ASSERT_TRUE(write_text(rec, before));
+  // A typo in --input: the input cannot be opened.
+  ProcessResult r = mdesc({"live", kDomain, kWorld, "--input", "replay:/nonexistent/x.trace.ndjson", "--record",
+                           rec.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(read_text(rec).value_or(""), before);
+  r = mdesc({"live", kDomain, kWorld, "--input", "spacenv", "--record", rec.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(read_text(rec).value_or(""), before);
+  // The recording is the replay itself.
+  r = mdesc({"live", kDomain, kWorld, "--input", "replay:" + rec.string(), "--record", rec.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("would destroy it"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(rec).value_or(""), before);
+  // ... also through another name of the same file.
+  const fs::path other = dir.path / "other.trace.ndjson";
+  ASSERT_EQ(::link(rec.c_str(), other.c_str()), 0);
+  r = mdesc({"live", kDomain, kWorld, "--input", "replay:" + other.string(), "--record", rec.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(read_text(rec).value_or(""), before);
+}
+
+// ---- 4. signals and a lost input during live ---------------------------------------------
+
+using live::testing::Child;
+
+/// `mdesc live` on the sim arm reading commands from a pipe, moving; returns when the output
+/// shows the commanded velocity.
+struct MovingLive {
+  TempDir dir;
+  live::testing::Pipe commands;
+  Child child;
+  bool moving = false;
+  MovingLive() {
+    child = live::testing::spawn_mdesc(dir, {"live", kDomain, kWorld, "--format", "ndjson", "--input-timeout", "0"},
+                                       commands.read_fd);
+    commands.write("{\"linear\":[0.05,0,0]}\n");
+    moving = live::testing::wait_until(
+        [&] {
+          std::size_t n = 0;
+          for (const auto& j : live::testing::json_lines(dir.path / "out"))
+            n += j.is_object() && j.contains("linear") && j["linear"][0] == 0.05 ? 1 : 0;
+          return n >= 10;
+        },
+        20s, 10ms);
+  }
+  nlohmann::json last_line() const {
+    const auto lines = live::testing::json_lines(dir.path / "out");
+    return lines.empty() ? nlohmann::json() : lines.back();
+  }
+};
+
+TEST(SafetyLive, EveryTerminatingSignalStopsTheArmFirst) {
+  for (const int sig : {SIGHUP, SIGQUIT, SIGUSR1, SIGALRM, SIGTERM, SIGINT}) {
+    MovingLive live;
+    ASSERT_TRUE(live.moving) << strsignal(sig) << ": " << live::testing::slurp(live.dir.path / "err");
+    live.child.signal(sig);
+    EXPECT_EQ(live::testing::exit_code(live.child, 10s), 128 + sig)
+        << strsignal(sig) << ": " << live::testing::slurp(live.dir.path / "err");
+    const nlohmann::json last = live.last_line();
+    EXPECT_EQ(last["linear"], nlohmann::json::parse("[0,0,0]")) << strsignal(sig);
+    EXPECT_EQ(last["faults"][0], "stop-requested") << strsignal(sig);
+  }
+}
+
+TEST(SafetyLive, AnUnreadableStandardInputStopsTheArmAndIsExit2) {
+  TempDir dir;
+  // Descriptor 0 closed: poll() says POLLNVAL, a read error that never goes away.
+  std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" <&- 2>\"$MDESC_TEST_ERR\"", MDESC_BINARY,
+                                "live", kDomain, kWorld, "--format", "ndjson"};
+  Child c = Child::spawn(argv, {"MDESC_TEST_ERR=" + (dir.path / "err").string(), "NO_COLOR=1"}, MDESC_SOURCE_DIR,
+                         dir.path / "out");
+  EXPECT_EQ(live::testing::exit_code(c, 20s), 2) << live::testing::slurp(dir.path / "err");
+  const std::string err = live::testing::slurp(dir.path / "err");
+  EXPECT_NE(err.find("mdesc: error: input lost: cannot read <stdin>"), std::string::npos) << err;
+  const auto lines = live::testing::json_lines(dir.path / "out");
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back()["linear"], nlohmann::json::parse("[0,0,0]"));
+}
+
+TEST(SafetyLive, TheEndOfThePipedInputEndsTheRunWithZeroVelocity) {
+  MovingLive live;
+  ASSERT_TRUE(live.moving) << live::testing::slurp(live.dir.path / "err");
+  live.commands.close_write();
+  EXPECT_EQ(live::testing::exit_code(live.child, 10s), 0) << live::testing::slurp(live.dir.path / "err");
+  EXPECT_NE(live::testing::slurp(live.dir.path / "err").find("input ended: end of <stdin>"), std::string::npos);
+  EXPECT_EQ(live.last_line()["linear"], nlohmann::json::parse("[0,0,0]"));
+}
+
+TEST(SafetyLive, AGapInAReplayZeroesTheArmAfterTheInputTimeout) {
+  TempDir dir;
+  // 0.3 s of motion, a 1 s gap, 0.3 s of motion.
+  const auto lines = live::testing::read_lines(kTrace);
+  const fs::path trace = dir.path / "gap.trace.ndjson";
+  {
+    std::ofstream out(trace);
+    out << lines.at(0) << '\n';
+    for (int i = 0; i < 60; ++i) {
+      nlohmann::json j = nlohmann::json::parse(lines.at(251 + static_cast<std::size_t>(i)));
+      j["t"] = i < 30 ? i * 0.01 : 1.3 + (i - 30) * 0.01;
+      out << j.dump() << '\n';
+    }
+  }
+  ProcessOptions o;
+  o.timeout = 30s;
+  const ProcessResult r = mdesc({"live", kDomain, kWorld, "--input", "replay:" + trace.string(), "--format",
+                                 "ndjson", "--input-timeout", "0.2"},
+                                o);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t silent_zero = 0, moving_in_gap = 0;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (!j.is_object()) continue;
+    const double t = j["t"].get<double>();
+    const bool zero = j["linear"] == nlohmann::json::parse("[0,0,0]");
+    const auto& f = j["faults"];
+    const bool silent = std::find(f.begin(), f.end(), "input-silent") != f.end();
+    if (t > 0.6 && t < 1.2) {
+      moving_in_gap += zero ? 0 : 1;
+      silent_zero += zero && silent ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(moving_in_gap, 0u) << "the arm kept the last command through the gap";
+  EXPECT_GT(silent_zero, 30u);
+}
+
+}  // namespace
+}  // namespace mdesc::testing
