@@ -58,18 +58,19 @@ _mdesc() {
       case "$prev" in
         --geometry) _mdesc_files json; return ;;
         --action) :; return ;;
+        --max-actions) :; return ;;
         --format) COMPREPLY=($(compgen -W 'text json ndjson csv' -- "$cur")); return ;;
         --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --geometry --reachable --action --count --format --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --geometry --reachable --action --count --max-actions --format --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --geometry|--action|--format|--color) skip=1 ;;
+          --geometry|--action|--max-actions|--format|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -87,7 +88,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -104,14 +109,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -135,7 +140,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -149,14 +158,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--format|--geometry|--color) skip=1 ;;
+          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--format|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -175,7 +184,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -194,14 +207,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -220,7 +233,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -237,14 +254,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --objective --folds -j --jobs -o --output --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --objective --folds -j --jobs -o --output --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--objective|--folds|-j|--jobs|-o|--output|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--objective|--folds|-j|--jobs|-o|--output|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -316,7 +333,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -341,14 +362,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
+          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac

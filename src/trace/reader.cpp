@@ -107,11 +107,20 @@ bool TraceReader::read_line() {
     if (c == Traits::eof()) return false;
     ++line_no_;
     counted = true;
+    // Consumed to the newline so that later lines keep their numbers, but not forever: a
+    // line with no end in sight (/dev/zero) is a read error of the trace.
+    std::size_t skipped = 0;
     for (; c != Traits::eof() && c != '\n'; c = buf->sbumpc()) {
-      if (line_.size() < opt_.max_line_bytes)
+      if (line_.size() < opt_.max_line_bytes) {
         line_.push_back(static_cast<char>(c));
-      else
+      } else if (++skipped > 16 * opt_.max_line_bytes) {
+        read_failed_ = true;
+        read_error_ = fmt::format("cannot read the trace: a line of more than {} bytes without an end",
+                                  16 * opt_.max_line_bytes);
+        return true;
+      } else {
         too_long_ = true;  // keep consuming to the newline, store nothing more
+      }
     }
   } catch (const std::ios_base::failure&) {
     if (!counted) ++line_no_;  // the error is about the line being read
