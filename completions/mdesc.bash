@@ -58,18 +58,19 @@ _mdesc() {
       case "$prev" in
         --geometry) _mdesc_files json; return ;;
         --action) :; return ;;
+        --max-actions) :; return ;;
         --format) COMPREPLY=($(compgen -W 'text json ndjson csv' -- "$cur")); return ;;
         --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --geometry --reachable --action --count --format --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --geometry --reachable --action --count --max-actions --format --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --geometry|--action|--format|--color) skip=1 ;;
+          --geometry|--action|--max-actions|--format|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac

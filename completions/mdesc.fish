@@ -47,6 +47,7 @@ complete -c mdesc -n '__fish_seen_subcommand_from ground' -l geometry -x -a '(__
 complete -c mdesc -n '__fish_seen_subcommand_from ground' -l reachable -d 'List the actions that can ever become applicable (relaxed reachability, the set Fast Downward\'s translator instantiates) instead of those applicable now'
 complete -c mdesc -n '__fish_seen_subcommand_from ground' -l action -x -d 'Only grounded actions of this action schema'
 complete -c mdesc -n '__fish_seen_subcommand_from ground' -l count -d 'Print only the number of grounded actions'
+complete -c mdesc -n '__fish_seen_subcommand_from ground' -l max-actions -x -d 'Stop with an error when one action schema needs more than this many grounded actions or evaluation steps'
 complete -c mdesc -n '__fish_seen_subcommand_from ground' -l format -x -a 'text json ndjson csv' -d 'Output format: text, json, ndjson or csv'
 complete -c mdesc -n '__fish_seen_subcommand_from ground' -l color -x -a 'auto always never' -d 'Colour: auto, always or never'
 complete -c mdesc -n '__fish_seen_subcommand_from ground' -x -a '(__mdesc_files pddl json)'
