@@ -93,6 +93,7 @@ _mdesc() {
         --fused-horizon) :; return ;;
         --switch-time) :; return ;;
         --fused-floor) :; return ;;
+        --fused-lambda) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -109,14 +110,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -145,6 +146,7 @@ _mdesc() {
         --fused-horizon) :; return ;;
         --switch-time) :; return ;;
         --fused-floor) :; return ;;
+        --fused-lambda) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -158,14 +160,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--format|--geometry|--color) skip=1 ;;
+          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--format|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -189,6 +191,7 @@ _mdesc() {
         --fused-horizon) :; return ;;
         --switch-time) :; return ;;
         --fused-floor) :; return ;;
+        --fused-lambda) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -207,14 +210,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -238,6 +241,7 @@ _mdesc() {
         --fused-horizon) :; return ;;
         --switch-time) :; return ;;
         --fused-floor) :; return ;;
+        --fused-lambda) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -254,14 +258,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --objective --folds -j --jobs -o --output --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --objective --folds -j --jobs -o --output --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--objective|--folds|-j|--jobs|-o|--output|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--objective|--folds|-j|--jobs|-o|--output|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -339,6 +343,7 @@ _mdesc() {
         --fused-horizon) :; return ;;
         --switch-time) :; return ;;
         --fused-floor) :; return ;;
+        --fused-lambda) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -363,14 +368,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
+          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
