@@ -472,7 +472,8 @@ void setup_live(CLI::App& app, RunState& state) {
       "      --input replay:examples/kitchen/pick-sponge.trace.ndjson\n"
       "\n"
       "The default input is ndjson:-, lines such as {\"linear\":[0.05,0,0]} or {\"event\":\"grasp\"}\n"
-      "on standard input. A grasp or release commits the current intention. The sim arm starts\n"
+      "on standard input. A grasp or release commits what you were doing (the last action\n"
+      "recognized from motion that it can end). The sim arm starts\n"
       "at the world's manipulator pose; the world frame is the arm's base frame. Cycle timing\n"
       "statistics go to stderr at the end. Exit status: 0 when the input or --duration ends,\n"
       "2 on usage or input errors (input or arm cannot be opened, the input lost mid-run), 128+N\n"
@@ -497,8 +498,11 @@ int run_live(const LiveOptions& options, Io& io) {
   }
   if (!resolve_recognizer(o.recognizer, io)) return kExitInput;
   recognize::Engine engine(*session->task, *session->model, o.recognizer.engine);
-  // (A file that cannot be opened is left to open_input, which names the input.)
-  if (input_spec.kind == live::InputSpec::Kind::kReplay && std::ifstream(input_spec.argument).good()) {
+  // (Only a regular file: anything else, or a file that cannot be opened, is left to
+  // open_input, which names the input and never blocks on a FIFO.)
+  std::error_code regular_ec;
+  if (input_spec.kind == live::InputSpec::Kind::kReplay &&
+      std::filesystem::is_regular_file(input_spec.argument, regular_ec) && std::ifstream(input_spec.argument).good()) {
     // The replay read through once before the arm moves, by the replay of `score`: a commit
     // that is not applicable, or an object the world lacks, is an input error naming its line.
     recognize::Engine dry(*session->task, *session->model, o.recognizer.engine);

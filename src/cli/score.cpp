@@ -291,7 +291,8 @@ void setup_score(CLI::App& app, RunState& state) {
       "      examples/kitchen/pick-sponge.trace.ndjson --summary\n"
       "\n"
       "Each sample's line echoes its t. A trace's 'commit' lines, and 'grasp'/'release' events\n"
-      "(which commit the current intention), apply the action's effects and restart the belief\n"
+      "(which commit the last action recognized from motion that they can end), apply the\n"
+      "action's effects and restart the belief\n"
       "over the new feasible set. --plot draws what eval --plot draws for one trace: every\n"
       "feasible action's probability, commits as dashed lines, labelled segments shaded.\n"
       "Exit status: 0 success, 2 usage or input error.");

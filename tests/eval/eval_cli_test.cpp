@@ -116,7 +116,8 @@ TEST_F(EvalCli, AMotionThatFitsOnlyTheTruthIsRecognizedAtOnce) {
 
 TEST_F(EvalCli, AMislabelledTraceIsCertainlyWrongAndTheConfusionSaysWithWhat) {
   const std::string wrong = down_onto_sponge("wrong.ndjson", kPickCup, 50);
-  auto j = run_json({wrong});
+  // bayes: certain fast on this motion (fused keeps a floor for every action, by design).
+  auto j = run_json({"--recognizer", "bayes", wrong});
   const auto& m = j["runs"][0]["metrics"];
   EXPECT_EQ(m["samples"], 50);
   EXPECT_EQ(m["top1_correct"], 0);
@@ -275,7 +276,14 @@ TEST_F(EvalCli, MergeRejectsShardsWithImpossibleOrMissingCounts) {
   r = broken("bins.json", [](auto& m) { m["calibration"]["correct"][9] = 1000; });
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("calibration bin 9"), std::string::npos) << r.err;
-  r = broken("binsum.json", [](auto& m) { m["calibration"]["sum_confidence"][9] = 0.0; });
+  // The fullest bin gets confidences of 0: they no longer lie in it.
+  std::size_t full = 0;
+  const auto& counts = shard["traces"][0]["metrics"][0]["calibration"]["count"];
+  for (std::size_t b = 0; b < counts.size(); ++b)
+    if (counts[b].get<double>() > counts[full].get<double>()) full = b;
+  ASSERT_GT(counts[full].get<double>(), 0);
+  ASSERT_GT(full, 0u);
+  r = broken("binsum.json", [&](auto& m) { m["calibration"]["sum_confidence"][full] = 0.0; });
   EXPECT_EQ(r.exit_code, 2) << "a bin's confidences must lie in it";
   r = broken("bincount.json", [](auto& m) { m["calibration"]["count"] = nlohmann::json::array({1, 2}); });
   EXPECT_EQ(r.exit_code, 2);
@@ -508,6 +516,22 @@ TEST(SimulateCli, AnInapplicableActionOrBadStyleIsAnInputError) {
   EXPECT_EQ(mdesc({"simulate", kDomain, kWorld, "--action", "pick mug1 table1 jaco"}).exit_code, 2);
 }
 
+/// A trace without its header line: the header names the world relative to where the trace
+/// was written, which differs between a temporary folder and the committed one.
+std::string without_header(const std::optional<std::string>& text) {
+  if (!text) return "<missing>";
+  const auto nl = text->find('\n');
+  return nl == std::string::npos ? std::string() : text->substr(nl + 1);
+}
+
+/// The header's world resolves beside the committed trace.
+bool header_world_exists(const fs::path& trace) {
+  const auto text = read_text(trace);
+  if (!text) return false;
+  const auto j = nlohmann::json::parse(text->substr(0, text->find('\n')), nullptr, false);
+  return j.is_object() && j.contains("world") && fs::exists(trace.parent_path() / j["world"].get<std::string>());
+}
+
 TEST(StudyScripts, TheStudyIsReproducibleAndItsEvalScriptRuns) {
   const fs::path out = fs::temp_directory_path() / "mdesc-study-test";
   fs::remove_all(out);
@@ -518,13 +542,15 @@ TEST(StudyScripts, TheStudyIsReproducibleAndItsEvalScriptRuns) {
   ProcessResult make = run_process(
       {"/bin/sh", "examples/kitchen/make-study.sh", out.string(), (out / "demo.ndjson").string()}, o);
   ASSERT_EQ(make.exit_code, 0) << make.err;
-  EXPECT_EQ(read_text(out / "demo.ndjson"), read_text(source_dir() / "examples/kitchen/pick-sponge.trace.ndjson"))
+  EXPECT_EQ(without_header(read_text(out / "demo.ndjson")),
+            without_header(read_text(source_dir() / "examples/kitchen/pick-sponge.trace.ndjson")))
       << "examples/kitchen/pick-sponge.trace.ndjson differs from what make-study.sh generates";
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(source_dir() / "examples/kitchen/study")) {
     ++files;
-    EXPECT_EQ(read_text(out / e.path().filename()), read_text(e.path()))
-        << e.path() << " differs from what make-study.sh generates";
+    EXPECT_EQ(without_header(read_text(out / e.path().filename())), without_header(read_text(e.path())))
+        << e.path() << " differs from what make-study.sh writes";
+    EXPECT_TRUE(header_world_exists(e.path())) << e.path() << ": its header's world does not resolve";
   }
   EXPECT_GE(files, 10u);
   fs::remove_all(out);
