@@ -30,10 +30,10 @@
                (contains ?c - graspable ?l - liquid))
 
   ; Geometric attributes of objects, given by the world: what the descriptors measure against.
-  (:attributes (axis ?o - graspable) - line          ; the object's long axis, for grasping
-               (roi ?s - surface) - plane            ; the region of interest on a surface
-               (top ?c - cup) - point                ; the rim's centre
-               (pouring-frame ?c - cup) - frame)     ; where a bottle's spout should go
+  (:attributes (axis ?o - graspable) - line       ; the object's long axis, for grasping
+               (roi ?s - surface) - plane         ; the region of interest on a surface
+               (top ?c - cup) - point             ; the rim's centre
+               (pouring-frame ?c - cup) - frame)  ; where a bottle's spout should go
 
   ; Grasp an object standing on a surface: approach across its axis, toward it.
   (:action pick

@@ -11,6 +11,8 @@ add_library(mdesc_cli_impl STATIC
   common.cpp
   completion.cpp
   explain.cpp
+  fmt.cpp
+  init.cpp
   lint.cpp
   live.cpp
   ground.cpp

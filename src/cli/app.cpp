@@ -12,6 +12,8 @@ std::unique_ptr<CLI::App> make_app(RunState& state) {
   app->footer("Run 'mdesc SUBCOMMAND --help' for the options and an example of each subcommand.");
   // Subcommands, in the order --help lists them.
   setup_lint(*app, state);
+  setup_fmt(*app, state);
+  setup_init(*app, state);
   setup_ground(*app, state);
   setup_score(*app, state);
   setup_explain(*app, state);

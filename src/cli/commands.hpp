@@ -21,5 +21,7 @@ void setup_eval(CLI::App& app, RunState& state);      // eval.cpp
 void setup_simulate(CLI::App& app, RunState& state);  // simulate.cpp
 void setup_fit(CLI::App& app, RunState& state);       // fit.cpp
 void setup_live(CLI::App& app, RunState& state);      // live.cpp
+void setup_fmt(CLI::App& app, RunState& state);       // fmt.cpp
+void setup_init(CLI::App& app, RunState& state);      // init.cpp
 
 }  // namespace mdesc::cli

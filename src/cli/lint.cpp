@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <ostream>
 
 #include "commands.hpp"
@@ -54,11 +55,19 @@ void keep_until_exit(LintRun run) {
   kept = new LintRun(std::move(run));
 }
 
-LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions& diag_options) {
+/// `stdin_text`, once set, is what '-' holds: standard input is read once, and a --fix pass
+/// lints its fixed text again.
+LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions& diag_options,
+                  std::optional<std::string>& stdin_text) {
   LintRun run;
   run.engine = std::make_unique<diag::DiagnosticEngine>(diag_options);
   for (const std::string& path : paths) {
+    if (path == "-" && stdin_text) {
+      run.files.emplace_back(path, run.sm->add_buffer("<stdin>", *stdin_text));
+      continue;
+    }
     source::ReadResult r = run.sm->read_file(path);
+    if (r.ok() && path == "-") stdin_text = std::string(run.sm->text(r.file));
     if (!r.ok()) {
       run.fatal += fmt::format("mdesc: error: cannot read '{}': {}\n", path, r.message);
       continue;
@@ -162,14 +171,19 @@ bool diag_options_from(const LintOptions& o, diag::DiagOptions& out, std::ostrea
   return ok;
 }
 
-/// Applies the fix-its of `run` to its files; reports each edit on `err`. Returns whether a
-/// file changed, or an error message in `failure`.
-bool apply_fixes(const LintRun& run, std::ostream& err, std::string& failure) {
+/// Applies the fix-its of `run` to its files (standard input's to `stdin_text`, which the
+/// caller writes to standard output); reports each edit on `err`. Returns whether a file
+/// changed, or an error message in `failure`.
+bool apply_fixes(const LintRun& run, std::ostream& err, std::string& failure,
+                 std::optional<std::string>& stdin_text) {
   bool changed = false;
   for (const auto& [path, file] : run.files) {
     diag::FixResult fixed = diag::apply_fixits(*run.sm, file, run.engine->diagnostics());
     if (!fixed.changed()) continue;
-    failure = write_file_atomically(path, fixed.text);
+    if (path == "-")
+      stdin_text = fixed.text;
+    else
+      failure = write_file_atomically(path, fixed.text);
     if (!failure.empty()) return changed;
     for (const diag::AppliedFix& a : fixed.applied)
       err << "mdesc: fixed " << diag::describe_fix(*run.sm, a) << '\n';
@@ -205,28 +219,34 @@ int run_lint(const LintOptions& o, Io& io) {
     io.err << "mdesc: error: standard input ('-') can be read only once\n";
     return kExitInput;
   }
-  if (o.fix && std::count(paths.begin(), paths.end(), "-") > 0) {
-    io.err << "mdesc: error: --fix rewrites files in place and cannot rewrite standard input\n";
+  // --fix of standard input writes the fixed text to standard output (a filter, for editors),
+  // so the diagnostics must go to standard error.
+  const bool fix_stdin = o.fix && std::count(paths.begin(), paths.end(), "-") > 0;
+  if (fix_stdin && o.format != "text") {
+    io.err << "mdesc: error: --fix - writes the fixed text to standard output; --format " << o.format
+           << " would write there too (use --format text, or a file)\n";
     return kExitInput;
   }
   diag::DiagOptions diag_options;
   if (!diag_options_from(o, diag_options, io.err)) return kExitInput;
 
-  LintRun run = lint_once(paths, diag_options);
+  std::optional<std::string> stdin_text;
+  LintRun run = lint_once(paths, diag_options, stdin_text);
   for (int pass = 0; o.fix && run.fatal.empty() && pass < kMaxFixPasses; ++pass) {
     std::string failure;
-    bool changed = apply_fixes(run, io.err, failure);
+    bool changed = apply_fixes(run, io.err, failure, stdin_text);
     if (!failure.empty()) {
       io.err << "mdesc: error: " << failure << '\n';
       return kExitInput;
     }
     if (!changed) break;
-    run = lint_once(paths, diag_options);  // report what is left, on the fixed text
+    run = lint_once(paths, diag_options, stdin_text);  // report what is left, on the fixed text
   }
   if (!run.fatal.empty()) {
     io.err << run.fatal;
     return kExitInput;
   }
+  if (fix_stdin && stdin_text) io.out << *stdin_text;
   report(run, o, io);
   io.out.flush();
   const int code = run.engine->has_errors() ? kExitFindings : kExitOk;
@@ -249,7 +269,8 @@ void setup_lint(CLI::App& app, RunState& state) {
   sub->add_option("--format", o->format, "text (on stderr), json or sarif (on stdout)")
       ->check(CLI::IsMember({"text", "json", "sarif"}))
       ->default_str("text");
-  sub->add_flag("--fix", o->fix, "Apply the fix-its that are certainly right, in place");
+  sub->add_flag("--fix", o->fix,
+                "Apply the fix-its that are certainly right, in place ('-': the fixed text to stdout)");
   sub->add_flag("--werror", o->werror, "Treat warnings as errors");
   sub->add_option("-W", o->warning_flags,
                   "no-X: switch warnings X off; error=X: make them errors (X: group, name or code)")
@@ -269,6 +290,7 @@ void setup_lint(CLI::App& app, RunState& state) {
       "  mdesc lint domains/kitchen.pddl problem.pddl --format sarif > lint.sarif\n"
       "  mdesc lint --fix -W no-hygiene domains/paper-listings.pddl\n"
       "  cat domain.pddl | mdesc lint -\n"
+      "  mdesc lint --fix - < domain.pddl > fixed.pddl\n"
       "\n"
       "Exit status: 0 clean (warnings allowed), 1 errors found, 2 usage error or unreadable\n"
       "input. The diagnostic codes are listed in mdesc-lint(1).");

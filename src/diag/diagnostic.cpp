@@ -93,6 +93,18 @@ Diagnostic& DiagnosticEngine::report(DiagId id, source::SourceRange range, std::
 }
 
 Diagnostic* DiagnosticEngine::keep(Diagnostic&& d) {
+  for (const std::string& g : quiet_groups_) {
+    if (info(d.id).group == g) {
+      scratch_ = std::move(d);
+      return nullptr;
+    }
+  }
+  for (const source::SourceRange& q : quiet_) {
+    if (d.range.file == q.file && d.range.begin >= q.begin && d.range.begin < q.end) {
+      scratch_ = std::move(d);
+      return nullptr;
+    }
+  }
   if (d.severity == Severity::kError && options_.error_limit && errors_ >= options_.error_limit) {
     ++dropped_;
     scratch_ = std::move(d);
@@ -111,6 +123,21 @@ void DiagnosticEngine::absorb(DiagnosticEngine&& other) {
   other.kept_.clear();
   other.errors_ = other.warnings_ = other.dropped_ = 0;
 }
+
+std::size_t DiagnosticEngine::discard_from(std::size_t index) {
+  if (index >= kept_.size()) return 0;
+  const std::size_t removed = kept_.size() - index;
+  for (std::size_t k = index; k < kept_.size(); ++k) {
+    if (kept_[k].severity == Severity::kError) --errors_;
+    if (kept_[k].severity == Severity::kWarning) --warnings_;
+  }
+  kept_.resize(index);
+  return removed;
+}
+
+void DiagnosticEngine::quiet(source::SourceRange range) { quiet_.push_back(range); }
+
+void DiagnosticEngine::quiet_group(std::string_view group) { quiet_groups_.emplace_back(group); }
 
 bool DiagnosticEngine::should_stop() const {
   return options_.error_limit && errors_ >= options_.error_limit;

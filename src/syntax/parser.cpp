@@ -92,16 +92,48 @@ class Parser final : public ElementSink {
                std::uint32_t position) override {
     sx_ = &sx;
     if (root > 0 || bad_define_ != BadDefine::kNo) return;  // trailing input and a bad head: see finish()
+    // Elements read again after a missing or extra ')': what is wrong in them follows from
+    // that one ')' (the layout could not place it exactly).
+    const Recovery& r = sx.recovery;
+    const bool recovered = r.diagnostic != Recovery::kNone && sx.node(node).begin >= r.begin &&
+                           sx.node(node).begin < r.end;
+    if (recovered && settled_ != r.diagnostic) {
+      settled_ = r.diagnostic;
+      recovery_mark_ = diags_.diagnostics().size();
+    }
     if (position == 0) {
       if (!is_atom(node) || !word_is(node, "define")) bad_define_ = BadDefine::kAtRoot;
-      return;
-    }
-    if (position == 1) {
+    } else if (position == 1) {
       start_definition(node);
-      return;
+    } else {
+      if (out_.domain) parse_domain_section(*out_.domain, node);
+      if (out_.problem) parse_problem_section(*out_.problem, node);
     }
-    if (out_.domain) parse_domain_section(*out_.domain, node);
-    if (out_.problem) parse_problem_section(*out_.problem, node);
+    if (recovered) settle_recovery(r, std::max(r.end, sx.node(node).end));
+  }
+
+  /// Drops what the parser found in the elements read again, withdraws the fix-it as not
+  /// certain, and tells later stages to say nothing there (nor about unused declarations:
+  /// the broken text may have used them).
+  void settle_recovery(const Recovery& r, std::uint32_t end) {
+    if (r.diagnostic >= recovery_mark_) return;
+    // A bad head is reported at the end (finish), but it is as much a complaint.
+    if (diags_.discard_from(recovery_mark_) == 0 && bad_define_ == BadDefine::kNo) return;
+    recovery_unsure_ = true;
+    diag::Diagnostic& d = diags_.at(r.diagnostic);
+    if (!d.fixits.empty()) {
+      d.fixits.clear();
+      d.note("the section has other mistakes if the ')' goes there: check where it belongs");
+    }
+    diags_.quiet({sx_->file, r.begin, end});
+    diags_.quiet_group("unused");
+    if (!out_.domain || out_.domain->actions.empty() || out_.problem) {
+      // Declarations (or the requirements) that could not be read for certain: what the
+      // actions, the init or the goal say about names, arities, types, attributes and
+      // flags would follow from them, so only their own kinds of mistakes are reported.
+      for (const char* group : {"references", "motion", "requirements", "declarations"})
+        diags_.quiet_group(group);
+    }
   }
 
   /// After the whole file was read: what only the whole file shows.
@@ -115,7 +147,7 @@ class Parser final : public ElementSink {
       return {};
     }
     const SNode& root = sx.node(sx.roots[0]);
-    if (sx.roots.size() > 1)
+    if (sx.roots.size() > 1 && !recovery_unsure_)
       diags_.report(DiagId::TrailingInput, range(sx.roots[1]), "text after the end of the definition")
           .note("a file holds one (define ...); check for an extra ')' earlier", range(root));
     // A root with fewer than two elements never got as far as its head.
@@ -124,7 +156,7 @@ class Parser final : public ElementSink {
     if (bad_define_ != BadDefine::kNo) {
       // (~Parser tells the observer before the domain announced so far is dropped.)
       // An unclosed file already has its diagnostic; its shape is a consequence.
-      if (root.closed)
+      if (root.closed && !recovery_unsure_)
         diags_.report(DiagId::ExpectedDefine, bad_define_ == BadDefine::kAtRoot ? range(root) : bad_head_,
                       "expected (define (domain NAME) ...) or (define (problem NAME) ...)");
       return {};
@@ -1064,6 +1096,9 @@ class Parser final : public ElementSink {
   std::vector<Name> keyword_scratch_;
   int depth_ = 0;
   bool reported_depth_ = false;
+  std::uint32_t settled_ = Recovery::kNone;  ///< the recovery recovery_mark_ belongs to
+  std::size_t recovery_mark_ = 0;  ///< diagnostics before its first element was parsed
+  bool recovery_unsure_ = false;   ///< a recovery's elements still had mistakes (settle_recovery)
 };
 
 }  // namespace

@@ -117,6 +117,17 @@ class DiagnosticEngine {
 
   /// Diagnostics in the order reported, suppressed ones excluded.
   const std::vector<Diagnostic>& diagnostics() const { return kept_; }
+  /// The kept diagnostic at `index`, to change it (e.g. withdraw a fix-it that turned out
+  /// not to be certain).
+  Diagnostic& at(std::size_t index) { return kept_.at(index); }
+  /// Removes the diagnostics kept from `index` on (an earlier diagnostics().size()); returns
+  /// how many. For a stage that finds they all follow from one already reported.
+  std::size_t discard_from(std::size_t index);
+  /// From now on, drops every diagnostic (reported or absorbed) whose primary range starts
+  /// inside `range`: the text there is known to be broken and was reported once.
+  void quiet(source::SourceRange range);
+  /// From now on, drops every diagnostic of `group` (e.g. "unused").
+  void quiet_group(std::string_view group);
   /// Sorts by file, then offset, keeping report order for ties (stable output).
   void sort_by_location();
   /// Number of diagnostics dropped because of the error limit.
@@ -129,6 +140,8 @@ class DiagnosticEngine {
   Diagnostic* keep(Diagnostic&& d);
   DiagOptions options_;
   std::vector<Diagnostic> kept_;
+  std::vector<source::SourceRange> quiet_;
+  std::vector<std::string> quiet_groups_;
   Diagnostic scratch_;
   std::size_t errors_ = 0, warnings_ = 0, dropped_ = 0;
 };

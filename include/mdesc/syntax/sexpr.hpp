@@ -20,10 +20,20 @@ struct SNode {
   Kind kind = Kind::kAtom;
   bool closed = true;            ///< list: its ')' was found
   bool tainted = false;          ///< holds bytes already reported as invalid (a list: directly)
+  /// A section read again after a missing or extra ')' was reported in it (SExprFile::recovery).
+  bool recovered = false;
   std::uint32_t begin = 0;       ///< byte range in the file
   std::uint32_t end = 0;
   std::uint32_t child_count = 0;
   std::uint32_t child_begin = 0;  ///< list: its children are child_ids[child_begin, +child_count)
+};
+
+/// The last missing or extra ')' the reader reported and read past as if it were fixed.
+struct Recovery {
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  std::uint32_t diagnostic = kNone;  ///< its index in the engine's diagnostics()
+  bool has_fixit = false;            ///< the layout placed it for certain (a fix-it is attached)
+  std::uint32_t begin = 0, end = 0;  ///< the bytes read again: every element starting there
 };
 
 /// The forms of one file.
@@ -34,6 +44,9 @@ struct SExprFile {
   std::vector<std::uint32_t> roots;   ///< top-level forms in order
   std::vector<std::uint32_t> child_ids;  ///< every list's children, contiguous per list
   std::uint32_t max_depth = 0;
+  /// Set before the elements read again are handed to the ElementSink, so that the parser
+  /// can settle what follows from it.
+  Recovery recovery;
 
   const SNode& node(std::uint32_t i) const { return nodes[i]; }
   std::string_view text_of(const SNode& n) const { return text.substr(n.begin, n.end - n.begin); }
@@ -58,6 +71,13 @@ class ElementSink {
 
 /// Reads every top-level form of a file, reporting unbalanced parentheses and bytes that
 /// cannot be part of PDDL. Comments (`;` to end of line) are skipped.
+///
+/// With a `sink`, one missing or extra ')' is recovered from by the layout: a line that starts
+/// with `(:action`, another section or `:parameters`, `:precondition`, `:effect`, `:motion`,
+/// and the indentation of the lines, say where a list was meant to end. The one ')' is
+/// reported where it is missing or where the extra one stands (with a fix-it when every line
+/// of the section then agrees with its indentation), and the section is read again as if it
+/// were fixed, so that what follows is read as written (docs/lint.md).
 ///
 /// With a `sink`, the elements of top-level forms are handed to it one by one and not kept:
 /// memory then holds one section's tree rather than the whole file's (a 3 MB domain is

@@ -1,6 +1,9 @@
-; The opener that is never closed is the error; where the input ended is a note.
+; The input ends with (define ...) still open: the ')' belongs after the last section, where
+; the error is; the '(' it closes is labelled.
 ; verify-options: no-unused
-; expect: error[MD0001]@+1:1 {{this '(' is never closed}}
+; expect: note@+3:1 {{this '(' is not closed}}
+; expect: error[MD0001]@+4 {{missing ')'}}
+; expect: note@+3 {{the input ends with it still open}}
 (define (domain d)
   (:requirements :strips)
-  (:predicates (p)) ; expect: note@+1:1 {{input ends here}}
+  (:predicates (p))
