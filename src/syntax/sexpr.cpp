@@ -294,9 +294,13 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
     const auto root = static_cast<std::uint32_t>(out.roots.size() - 1);
     for (std::uint32_t node : held) sink->element(out, node, root, elements++);
     if (out.roots.size() == 1) first_root_streamed += static_cast<std::uint32_t>(held.size());
-    // Their subtrees are the last nodes and child ids read: forget them.
-    out.nodes.resize(held.front());
-    out.child_ids.resize(held_child_ids);
+    // Their subtrees are the last nodes and child ids read: forget them, unless a list
+    // opened after them on their line is still open (`) (` between two sections); then they
+    // stay as dead entries below it, as they are never looked at again.
+    if (stack.size() <= 1) {
+      out.nodes.resize(held.front());
+      out.child_ids.resize(held_child_ids);
+    }
     held.clear();
   };
   // A streamed element (a child of a root) goes to the sink instead of `pending`.

@@ -72,6 +72,9 @@ struct Command {
   int findings_exit;  ///< exit code when a file was read but is wrong: 1 for lint, else 2
   std::vector<BadArgs> bad_args = {};
   bool same_stdout = true;  ///< an accepted input gives the good file's stdout (not live: timing)
+  /// Bad inputs this row rightly accepts (exit 0): fmt lays out a problem given for a domain,
+  /// and a long name is still a name.
+  std::vector<std::string> accepts = {};
 };
 
 const std::string kPick = "pick sponge1 table1 jaco";
@@ -91,6 +94,13 @@ const std::vector<Command> kCommands = {
     {"ground_problem", {"ground", "{domain}", "{problem}", "--geometry", "{geometry}"}, 2},
     {"ground_count", {"ground", "--count", "--reachable", "{domain}", "{world}"}, 2},
     {"schema", {"schema", "world"}, 2, {{"unknown_format", {"schema", "wrld"}, "wrld"}}},
+    {"fmt", {"fmt", "{domain}"}, 2,
+     {{"in_place_and_check", {"fmt", "-i", "--check", "{domain}"}, "--check"},
+      {"in_place_stdin", {"fmt", "-i", "-"}, "standard input"}},
+     true, {"huge_token", "problem_instead"}},
+    {"fmt_problem", {"fmt", "{problem}"}, 2, {}, true, {"huge_token", "domain_instead"}},
+    // init writes files: its good run is its help; the bad argument is a file as DIR.
+    {"init", {"init", "--help"}, 2, {{"file_as_dir", {"init", "{domain}"}, "kitchen.pddl"}}},
     {"score", {"score", "{domain}", "{world}", "{trace}"}, 2,
      {{"beta_nan", {"score", "{domain}", "{world}", "{trace}", "--beta", "nan"}, "--beta"},
       {"tau_inf", {"score", "{domain}", "{world}", "{trace}", "--tau", "inf"}, "--tau"},
@@ -361,6 +371,13 @@ TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   SCOPED_TRACE("stdout:\n" + r.out.substr(0, 2000) + "\nstderr:\n" + r.err.substr(0, 2000));
   expect_sound(r, bytes);
 
+  if (c.input.expect != Expect::kAccept &&
+      std::find(c.command->accepts.begin(), c.command->accepts.end(), c.input.name) !=
+          c.command->accepts.end()) {
+    fs::remove_all(dir);
+    EXPECT_EQ(r.exit_code, 0) << "a row that accepts this input";
+    return;
+  }
   if (c.input.expect == Expect::kAccept) {
     // The good file at the same path: outputs that name their input (explain's
     // "domain.pddl:28", eval's table of traces) then agree too.

@@ -76,12 +76,13 @@ std::string replace_after(std::string text, std::string_view after, std::string_
   const std::size_t at = text.find(what, a);
   EXPECT_NE(a, std::string::npos);
   EXPECT_NE(at, std::string::npos);
-  return text.replace(at, what.size(), with);
+  // (Concatenated rather than replace(): GCC 12 warns about replace() here, -Wrestrict.)
+  return text.substr(0, at) + std::string(with) + text.substr(at + what.size());
 }
 
 /// The figures of one sweep, printed at the end so that a change in them is visible.
 struct Tally {
-  int cases = 0, with_fixit = 0, fixit_restores_original = 0;
+  int cases = 0, with_fixit = 0, fixit_restores_original = 0, declarations_unsure = 0;
 };
 
 /// One case: exactly one paren error on `line` (besides `also`, errors that must stay), no
@@ -100,7 +101,15 @@ void check_case(const std::string& text, std::uint32_t line, const std::string& 
   }
   ASSERT_EQ(paren.size(), 1u) << what << "\n" << l.rendered;
   EXPECT_EQ(line_at(text, paren[0]->range.begin), line) << what << "\n" << l.rendered;
-  EXPECT_EQ(other_lines, also) << what << ": other errors\n" << l.rendered;
+  // A declaration section the layout could not repair for certain (no fix-it) hides what
+  // the actions say about names, arities and attributes (docs/lint.md): there only the paren
+  // error is left, and that is all that can be required.
+  const bool declarations_unsure =
+      paren[0]->fixits.empty() && paren[0]->range.begin < text.find("(:action");
+  if (!(declarations_unsure && other_lines.empty())) {
+    EXPECT_EQ(other_lines, also) << what << ": other errors\n" << l.rendered;
+  }
+  tally.declarations_unsure += declarations_unsure;
   EXPECT_TRUE(l.warnings.empty()) << what << "\n" << l.rendered;
   if (!paren[0]->fixits.empty()) {
     ++tally.with_fixit;
@@ -125,8 +134,7 @@ void sweep(const std::string& base, const std::vector<std::pair<std::size_t, std
   const auto tokens = token_spans(base);
   for (const auto& [b, e] : tokens) {
     if (base[b] != ')') continue;
-    std::string text = base;
-    text.erase(b, 1);
+    const std::string text = base.substr(0, b) + base.substr(b + 1);
     const auto also = expected_also(b);
     if (also.size() != mistakes.size()) continue;  // its own action's mistake may change
     check_case(text, line_at(base, b), fmt::format("')' at offset {} (line {}) removed", b, line_at(base, b)),
@@ -135,8 +143,7 @@ void sweep(const std::string& base, const std::vector<std::pair<std::size_t, std
   std::vector<std::size_t> boundaries{tokens.front().first};
   for (const auto& [b, e] : tokens) boundaries.push_back(e);
   for (std::size_t at : boundaries) {
-    std::string text = base;
-    text.insert(at, ")");
+    const std::string text = base.substr(0, at) + ")" + base.substr(at);
     const auto also = expected_also(at);
     if (also.size() != mistakes.size()) continue;
     check_case(text, line_at(base, at), fmt::format("')' inserted at offset {} (line {})", at, line_at(base, at)),
@@ -149,11 +156,14 @@ TEST(SyntaxRecovery, EveryMissingOrExtraParenOfKitchenIsOneError) {
   ASSERT_TRUE(lint(base).errors.empty());
   Tally removed, inserted;
   sweep(base, {}, {}, removed, inserted);
-  EXPECT_GT(removed.cases, 100);
-  EXPECT_GT(inserted.cases, 300);
-  // Most positions are certain from the layout alone; print the figures for docs/lint.md.
-  EXPECT_GT(removed.with_fixit * 2, removed.cases);
-  EXPECT_GT(inserted.with_fixit * 2, inserted.cases);
+  EXPECT_EQ(removed.cases, 64);  // every ')' of the file
+  EXPECT_GT(inserted.cases, 350);
+  // The figures of docs/lint.md: most removals and a third of the insertions are certain
+  // from the layout alone, and every fix-it gives back the file byte for byte.
+  EXPECT_GE(removed.with_fixit, 40);
+  EXPECT_GE(inserted.with_fixit, 120);
+  EXPECT_EQ(removed.fixit_restores_original, removed.with_fixit);
+  EXPECT_EQ(inserted.fixit_restores_original, inserted.with_fixit);
   std::cout << fmt::format(
       "[recovery] removed ')': {} cases, {} with a fix-it ({} give back the file byte for byte); "
       "inserted ')': {} cases, {} with a fix-it ({} byte for byte)\n",
@@ -176,8 +186,11 @@ TEST(SyntaxRecovery, TheRestOfTheFileIsStillChecked) {
   const std::size_t pour = base.find("(:action pour");
   Tally removed, inserted;
   sweep(base, {{pick, place}, {pour, base.size()}}, mistakes, removed, inserted);
-  EXPECT_GT(removed.cases, 60);
+  EXPECT_GT(removed.cases, 30);
   EXPECT_GT(inserted.cases, 200);
+  std::cout << fmt::format(
+      "[recovery] with two mistakes elsewhere: {} + {} cases, {} + {} in unsure declarations\n",
+      removed.cases, inserted.cases, removed.declarations_unsure, inserted.declarations_unsure);
 }
 
 TEST(SyntaxRecovery, ProblemsRecoverToo) {

@@ -7,7 +7,7 @@
   ; expect: note@+1:3 {{it would close this '('}}
   (:action a
     :parameters ()
-    ; expect: error[MD0002]@+2:21 {{extra ')'}}
+    ; expect: error[MD0002]@+2:22 {{extra ')'}}
     ; expect: note@+1 {{line 13 is still inside that list}}
     :precondition (p))
     :effect (and (q) (not (p))))
