@@ -21,12 +21,12 @@ _mdesc() {
   local cmd="" start=1 i n skip
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
-      lint|ground|score|explain|eval|fit|simulate|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
+      lint|fmt|init|ground|score|explain|eval|fit|simulate|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
     esac
   done
   case "$cmd" in
     "")
-      COMPREPLY=($(compgen -W 'lint ground score explain eval fit simulate live schema help -h --help --version' -- "$cur"))
+      COMPREPLY=($(compgen -W 'lint fmt init ground score explain eval fit simulate live schema help -h --help --version' -- "$cur"))
       ;;
     lint)
       case "$prev" in
@@ -52,6 +52,40 @@ _mdesc() {
       case $n in
         0) _mdesc_files pddl ;;
         *) _mdesc_files pddl json ;;
+      esac
+      ;;
+    fmt)
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help -i --in-place --check' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        *) _mdesc_files pddl ;;
+      esac
+      ;;
+    init)
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) : ;;
       esac
       ;;
     ground)
@@ -87,7 +121,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -104,14 +142,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -135,7 +173,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -149,14 +191,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--format|--geometry|--color) skip=1 ;;
+          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--format|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -175,7 +217,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -194,14 +240,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -220,7 +266,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -237,14 +287,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --objective --folds -j --jobs -o --output --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --objective --folds -j --jobs -o --output --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--objective|--folds|-j|--jobs|-o|--output|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--objective|--folds|-j|--jobs|-o|--output|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -316,7 +366,11 @@ _mdesc() {
         --maxent-beta) :; return ;;
         --maxent-tau) :; return ;;
         --horizon) :; return ;;
+        --fused-beta) :; return ;;
+        --fused-beta-g) :; return ;;
+        --fused-horizon) :; return ;;
         --switch-time) :; return ;;
+        --fused-floor) :; return ;;
         --threshold) :; return ;;
         --lambda) :; return ;;
         --d0) :; return ;;
@@ -341,14 +395,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --switch-time --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--switch-time|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
+          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -389,7 +443,7 @@ _mdesc() {
         esac
       done
       case $n in
-        0) COMPREPLY=($(compgen -W 'lint ground score explain eval fit simulate live schema help' -- "$cur")) ;;
+        0) COMPREPLY=($(compgen -W 'lint fmt init ground score explain eval fit simulate live schema help' -- "$cur")) ;;
       esac
       ;;
   esac
