@@ -21,12 +21,12 @@ _mdesc() {
   local cmd="" start=1 i n skip
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
-      lint|ground|score|explain|eval|fit|simulate|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
+      lint|fmt|init|ground|score|explain|eval|fit|simulate|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
     esac
   done
   case "$cmd" in
     "")
-      COMPREPLY=($(compgen -W 'lint ground score explain eval fit simulate live schema help -h --help --version' -- "$cur"))
+      COMPREPLY=($(compgen -W 'lint fmt init ground score explain eval fit simulate live schema help -h --help --version' -- "$cur"))
       ;;
     lint)
       case "$prev" in
@@ -52,6 +52,40 @@ _mdesc() {
       case $n in
         0) _mdesc_files pddl ;;
         *) _mdesc_files pddl json ;;
+      esac
+      ;;
+    fmt)
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help -i --in-place --check' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        *) _mdesc_files pddl ;;
+      esac
+      ;;
+    init)
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help' -- "$cur"))
+        return
+      fi
+      n=0 skip=0
+      for ((i = start; i < COMP_CWORD; i++)); do
+        if ((skip)); then skip=0; continue; fi
+        case "${COMP_WORDS[i]}" in
+          -*) ;;
+          *) ((n++)) ;;
+        esac
+      done
+      case $n in
+        0) : ;;
       esac
       ;;
     ground)
@@ -416,7 +450,7 @@ _mdesc() {
         esac
       done
       case $n in
-        0) COMPREPLY=($(compgen -W 'lint ground score explain eval fit simulate live schema help' -- "$cur")) ;;
+        0) COMPREPLY=($(compgen -W 'lint fmt init ground score explain eval fit simulate live schema help' -- "$cur")) ;;
       esac
       ;;
   esac

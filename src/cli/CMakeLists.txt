@@ -12,6 +12,8 @@ add_library(mdesc_cli_impl STATIC
   completion.cpp
   explain.cpp
   fd_stream.cpp
+  fmt.cpp
+  init.cpp
   lint.cpp
   live.cpp
   ground.cpp
