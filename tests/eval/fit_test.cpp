@@ -145,6 +145,15 @@ TEST(FitCli, RecoversArgmaxBetaFromLabelsDrawnWithIt) {
   ProcessResult with = mdesc({"score", "--params", params.string(), "--format", "ndjson", "--top", "1", kDomain, kWorld,
                               trace.string()});
   ASSERT_EQ(with.exit_code, 0) << with.err;
+  // explain names the recognizer it ran: the file's, unless --recognizer says otherwise.
+  ProcessResult from_file = mdesc({"explain", kDomain, kWorld, "pick sponge1 table1 jaco", "--linear", "0", "0", "-0.1",
+                                   "--params", params.string()});
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+  EXPECT_NE(from_file.out.find("argmax recognizer"), std::string::npos) << from_file.out;
+  ProcessResult overridden = mdesc({"explain", kDomain, kWorld, "pick sponge1 table1 jaco", "--linear", "0", "0",
+                                    "-0.1", "--params", params.string(), "--recognizer", "maxent"});
+  ASSERT_EQ(overridden.exit_code, 0) << overridden.err;
+  EXPECT_NE(overridden.out.find("maxent recognizer"), std::string::npos) << overridden.out;
   ProcessResult bad = mdesc({"score", "--params", trace.string(), kDomain, kWorld, trace.string()});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--params"), std::string::npos) << bad.err;
