@@ -275,22 +275,6 @@ TEST(SimulateRealism, TheLibraryRefusesOutOfRangeParameters) {
   EXPECT_NE(eval::validate(op).find("rest_fraction"), std::string::npos);
 }
 
-/// A trace without its header line: the header names the world relative to where the trace
-/// was written, which differs between a temporary folder and the committed one.
-std::string without_header(const std::optional<std::string>& text) {
-  if (!text) return "<missing>";
-  const auto nl = text->find('\n');
-  return nl == std::string::npos ? std::string() : text->substr(nl + 1);
-}
-
-/// The header's world resolves beside the committed trace.
-bool header_world_exists(const fs::path& trace) {
-  const auto text = read_text(trace);
-  if (!text) return false;
-  const auto j = nlohmann::json::parse(text->substr(0, text->find('\n')), nullptr, false);
-  return j.is_object() && j.contains("world") && fs::exists(trace.parent_path() / j["world"].get<std::string>());
-}
-
 TEST(StudyScripts, TheRealisticStudyIsReproducible) {
   const fs::path out = fs::temp_directory_path() / "mdesc-study-realistic-test";
   fs::remove_all(out);

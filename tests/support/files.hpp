@@ -21,6 +21,28 @@ inline std::optional<std::string> read_text(const std::filesystem::path& path) {
   return s.str();
 }
 
+/// A trace without its header line: the header names the world relative to where the trace
+/// was written, which differs between a temporary folder and the committed one.
+inline std::string without_header(const std::optional<std::string>& text) {
+  if (!text) return "<missing>";
+  const auto nl = text->find('\n');
+  return nl == std::string::npos ? std::string() : text->substr(nl + 1);
+}
+
+/// The world named by a committed trace's header exists beside the trace ("world" relative
+/// to the trace's folder). Reads the header line only.
+inline bool header_world_exists(const std::filesystem::path& trace) {
+  const auto text = read_text(trace);
+  if (!text) return false;
+  const std::string header = text->substr(0, text->find('\n'));
+  const std::string key = "\"world\":\"";
+  const auto at = header.find(key);
+  if (at == std::string::npos) return false;
+  const auto end = header.find('"', at + key.size());
+  if (end == std::string::npos) return false;
+  return std::filesystem::exists(trace.parent_path() / header.substr(at + key.size(), end - at - key.size()));
+}
+
 /// Every `.pddl` file under `dir`, recursively, in a stable order.
 inline std::vector<std::filesystem::path> pddl_files(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> files;
