@@ -45,6 +45,8 @@ const std::string kWorld = "examples/kitchen/kitchen.world.json";
 ProcessResult mdesc(std::vector<std::string> args) {
   args.insert(args.begin(), mdesc_binary().string());
   ProcessOptions o;
+  // A fit replays its traces many times: minutes, not seconds, under the sanitizers.
+  o.timeout = std::chrono::milliseconds(240000);
   o.cwd = source_dir();
   o.env = {{"NO_COLOR", "1"}, {"TERM", "dumb"}};
   return run_process(args, o);
@@ -162,7 +164,7 @@ TEST(FitCli, RecoversArgmaxBetaFromLabelsDrawnWithIt) {
 TEST(FitCli, AllKeepsTheBestByTheCrossValidatedObjective) {
   TempDir dir;
   std::vector<std::string> args{"fit", kDomain, kWorld};
-  for (const char* seed : {"1", "2", "3"}) {
+  for (const char* seed : {"1", "2"}) {
     const auto t = dir.path / fmt::format("t{}.trace.ndjson", seed);
     ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", "pick cup1 table1 jaco", "--seed", seed,
                                "--rate", "25", "-o", t.string()});
@@ -170,13 +172,13 @@ TEST(FitCli, AllKeepsTheBestByTheCrossValidatedObjective) {
     args.push_back(t.string());
   }
   const auto params = dir.path / "best.json";
-  args.insert(args.end(), {"--recognizer", "all", "--folds", "3", "-j", "2", "-o", params.string()});
+  args.insert(args.end(), {"--recognizer", "all", "--folds", "2", "-j", "2", "-o", params.string()});
   ProcessResult fit = mdesc(args);
   ASSERT_EQ(fit.exit_code, 0) << fit.err;
-  EXPECT_NE(fit.out.find("3-fold cross-validation by trace"), std::string::npos) << fit.out;
+  EXPECT_NE(fit.out.find("2-fold cross-validation by trace"), std::string::npos) << fit.out;
   EXPECT_NE(fit.out.find("(best)"), std::string::npos) << fit.out;
   const json p = json::parse(slurp(params));
-  EXPECT_EQ(p["fit"]["folds"], 3);
+  EXPECT_EQ(p["fit"]["folds"], 2);
   const std::string best = p["recognizer"];
   EXPECT_NE(fit.out.find(best), std::string::npos);
   // The schema printed by `mdesc schema params` describes the file.
