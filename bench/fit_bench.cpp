@@ -35,10 +35,13 @@ struct Kitchen {
 
   Kitchen() {
     const std::filesystem::path root = MDESC_SOURCE_DIR;
-    parsed = syntax::parse_file(sm, sm.add_buffer("kitchen.pddl", slurp(root / "domains/kitchen.pddl")), diags);
+    parsed = syntax::parse_file(
+        sm, sm.add_buffer("kitchen.pddl", slurp(root / "domains/kitchen.pddl")), diags);
     std::vector<world::WorldIssue> issues;
     world = world::read_world_json(
-        sm, sm.add_buffer("kitchen.world.json", slurp(root / "examples/kitchen/kitchen.world.json")), issues);
+        sm,
+        sm.add_buffer("kitchen.world.json", slurp(root / "examples/kitchen/kitchen.world.json")),
+        issues);
     symbols = std::make_unique<world::DomainSymbols>(*parsed.domain);
     task = ground::compile_task(*symbols, *world, diags);
     model = recognize::MotionModel::build(*parsed.domain, *task);
@@ -61,9 +64,12 @@ void BM_ScoreLabels(benchmark::State& state) {
     if (!s.error.empty()) state.SkipWithError(s.error.c_str());
     samples += s.samples;
   }
-  state.counters["traces_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
-  state.SetLabel(std::string(recognize::recognizer_name(o.recognizer)) + (state.range(1) ? " in memory" : " from the file"));
+  state.counters["traces_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(recognize::recognizer_name(o.recognizer)) +
+                 (state.range(1) ? " in memory" : " from the file"));
 }
 
 BENCHMARK(BM_ScoreLabels)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->Unit(benchmark::kMillisecond);

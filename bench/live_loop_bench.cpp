@@ -28,8 +28,8 @@ using Eigen::Vector3d;
 /// distinct objects (the worst case: no call shared), costed and folded into a Bayes belief.
 class CostingEngine : public live::IntentionEngine {
  public:
-  explicit CostingEngine(int n) : recognizer_(recognize::make_recognizer(
-                                      recognize::kDefaultRecognizer, {})) {
+  explicit CostingEngine(int n)
+      : recognizer_(recognize::make_recognizer(recognize::kDefaultRecognizer, {})) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-0.8, 0.8);
     for (int i = 0; i < n; ++i) {

@@ -41,14 +41,18 @@ struct Case {
     parsed = syntax::parse_file(sm, sm.add_buffer("bench.pddl", kDomain), diags);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> u(0.2, 0.9);
-    std::string objects = R"({"name":"table1","type":"surface","attributes":{"roi":{"plane":[[0,-1,0],[0,1,0],[1,1,0]]}}},{"name":"arm","type":"manipulator"})";
+    std::string objects =
+        R"({"name":"table1","type":"surface","attributes":{"roi":{"plane":[[0,-1,0],[0,1,0],[1,1,0]]}}},{"name":"arm","type":"manipulator"})";
     std::string init = "\"(free arm)\"";
     for (int k = 0; k < n; ++k) {
       double x = u(rng), y = u(rng) - 0.55;
-      objects += fmt::format(R"(,{{"name":"o{}","type":"item","attributes":{{"axis":{{"line":[[{},{},0],[{},{},0.05]]}}}}}})", k, x, y, x, y);
+      objects += fmt::format(
+          R"(,{{"name":"o{}","type":"item","attributes":{{"axis":{{"line":[[{},{},0],[{},{},0.05]]}}}}}})",
+          k, x, y, x, y);
       init += fmt::format(",\"(on o{} table1)\"", k);
     }
-    std::string json = fmt::format(R"({{"domain":"bench","objects":[{}],"init":[{}]}})", objects, init);
+    std::string json =
+        fmt::format(R"({{"domain":"bench","objects":[{}],"init":[{}]}})", objects, init);
     std::vector<world::WorldIssue> issues;
     world = world::read_world_json(sm, sm.add_buffer("bench.world.json", json), issues);
     symbols = std::make_unique<world::DomainSymbols>(*parsed.domain);
@@ -66,7 +70,8 @@ void BM_EngineStep(benchmark::State& state) {
   recognize::EngineOptions o;
   o.recognizer = kind;
   recognize::Engine engine(*c->task, *c->model, o);
-  if (engine.feasible().size() != static_cast<std::size_t>(n)) state.SkipWithError("feasible set size");
+  if (engine.feasible().size() != static_cast<std::size_t>(n))
+    state.SkipWithError("feasible set size");
   std::mt19937 rng(2);
   std::normal_distribution<double> g(0, 0.05);
   std::vector<double> ns;
@@ -84,11 +89,15 @@ void BM_EngineStep(benchmark::State& state) {
     ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
   }
   std::sort(ns.begin(), ns.end());
-  auto q = [&](double f) { return ns.empty() ? 0.0 : ns[static_cast<std::size_t>(f * static_cast<double>(ns.size() - 1))] / 1e3; };
+  auto q = [&](double f) {
+    return ns.empty() ? 0.0
+                      : ns[static_cast<std::size_t>(f * static_cast<double>(ns.size() - 1))] / 1e3;
+  };
   state.counters["p50_us"] = q(0.5);
   state.counters["p99_us"] = q(0.99);
   state.counters["action_samples_per_s"] =
-      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
   state.SetLabel(std::string(recognize::recognizer_name(kind)));
 }
 

@@ -19,7 +19,8 @@ nlohmann::ordered_json score_json(const eval::LabelScore& s) {
 nlohmann::ordered_json params_json(const eval::FitReport& r) {
   nlohmann::ordered_json params = nlohmann::ordered_json::object();
   recognize::EngineOptions o = r.params;
-  for (const auto* p : recognize::fitted_params(r.recognizer)) params[std::string(p->name)] = p->ref(o);
+  for (const auto* p : recognize::fitted_params(r.recognizer))
+    params[std::string(p->name)] = p->ref(o);
   return params;
 }
 
@@ -27,22 +28,27 @@ nlohmann::ordered_json params_json(const eval::FitReport& r) {
 
 void setup_fit(CLI::App& app, RunState& state) {
   auto o = std::make_shared<FitCliOptions>();
-  auto* sub = app.add_subcommand("fit", "Fit a recognizer's parameters to labelled traces (cross-validated)");
+  auto* sub = app.add_subcommand(
+      "fit", "Fit a recognizer's parameters to labelled traces (cross-validated)");
   sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required();
   sub->add_option("WORLD", o->paths.world,
-                  "World: a *.world.json file or a PDDL problem (optional when every trace's header names one)")
+                  "World: a *.world.json file or a PDDL problem (optional when every trace's "
+                  "header names one)")
       ->required();
   sub->add_option("TRACE", o->inputs, "Labelled traces (*.ndjson, *.csv)");
   add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);
-  const std::map<std::string, eval::FitObjective> objectives{{"log-loss", eval::FitObjective::kLogLoss},
-                                                              {"top1", eval::FitObjective::kTop1}};
+  const std::map<std::string, eval::FitObjective> objectives{
+      {"log-loss", eval::FitObjective::kLogLoss}, {"top1", eval::FitObjective::kTop1}};
   sub->add_option("--objective", o->objective,
                   "What the fit optimises: log-loss (likelihood of the labels) or top1")
       ->transform(CLI::CheckedTransformer(objectives, CLI::ignore_case))
       ->default_str("log-loss");
   sub->add_option("--folds", o->folds, "k of the k-fold cross-validation by trace")
-      ->check(CLI::Range(2u, 1000u))->default_val(5);
-  sub->add_option("-j,--jobs", o->jobs, "Replay this many traces at once")->check(CLI::Range(1u, 256u))->default_val(1);
+      ->check(CLI::Range(2u, 1000u))
+      ->default_val(5);
+  sub->add_option("-j,--jobs", o->jobs, "Replay this many traces at once")
+      ->check(CLI::Range(1u, 256u))
+      ->default_val(1);
   sub->add_option("-o,--output", o->output, "Write the fitted PARAMS.json here (atomically)");
   add_world_options(sub, o->paths, o->color);
   sub->footer(
@@ -53,7 +59,8 @@ void setup_fit(CLI::App& app, RunState& state) {
       "      --params fitted.json\n"
       "\n"
       "The fit maximises the likelihood of the labels (or top-1 with --objective top1) by a\n"
-      "pattern search from the current values (--params and the recognizer options set the start).\n"
+      "pattern search from the current values (--params and the recognizer options set the "
+      "start).\n"
       "Each fold's fit is scored on that fold's traces only; the report compares those held-out\n"
       "figures with the defaults'. --recognizer all fits every recognizer and keeps the best by\n"
       "the cross-validated objective. Exit status: 0 success, 2 usage or input error.");
@@ -85,8 +92,10 @@ int run_fit(FitCliOptions o, Io& io) {
     return kExitInput;
   }
   std::vector<recognize::RecognizerKind> kinds;
-  if (o.recognizer.recognizer == "all") kinds.assign(std::begin(recognize::kAllRecognizers), std::end(recognize::kAllRecognizers));
-  else kinds.push_back(o.recognizer.engine.recognizer);
+  if (o.recognizer.recognizer == "all")
+    kinds.assign(std::begin(recognize::kAllRecognizers), std::end(recognize::kAllRecognizers));
+  else
+    kinds.push_back(o.recognizer.engine.recognizer);
 
   const bool progress = io.err_is_tty;
   auto show = [&](std::string_view what, std::size_t done, std::size_t total) {
@@ -94,7 +103,8 @@ int run_fit(FitCliOptions o, Io& io) {
     constexpr std::size_t kWidth = 30;
     const std::size_t filled = total ? done * kWidth / total : kWidth;
     io.err << fmt::format("\r[{}{}] fit {}: {}/{} folds", std::string(filled, '#'),
-                          std::string(kWidth - filled, '.'), what, std::min(done, total - 1), total - 1)
+                          std::string(kWidth - filled, '.'), what, std::min(done, total - 1),
+                          total - 1)
            << (done == total ? "\r\033[K" : "") << std::flush;
   };
 
@@ -116,16 +126,19 @@ int run_fit(FitCliOptions o, Io& io) {
   std::size_t best = 0;
   auto judged = [&](const eval::FitReport& r) { return r.folds ? r.cv : r.train; };
   for (std::size_t k = 1; k < reports.size(); ++k)
-    if (eval::objective_value(judged(reports[k]), o.objective) < eval::objective_value(judged(reports[best]), o.objective))
+    if (eval::objective_value(judged(reports[k]), o.objective) <
+        eval::objective_value(judged(reports[best]), o.objective))
       best = k;
 
   const auto& first = reports.front();
-  io.out << fmt::format("{} trace{}, {} labelled samples; objective {}; {}\n\n", traces.size(),
-                        traces.size() == 1 ? "" : "s", first.defaults.samples, eval::objective_name(o.objective),
-                        first.folds ? fmt::format("{}-fold cross-validation by trace", first.folds)
-                                    : std::string("no cross-validation (one trace): figures are on the training trace"));
-  io.out << fmt::format("{:<10}  {:>10}  {:>10}  {:>10}  {:>10}  {}\n", "recognizer", "top-1", "log-loss",
-                        "CV top-1", "CV loss", "fitted parameters");
+  io.out << fmt::format(
+      "{} trace{}, {} labelled samples; objective {}; {}\n\n", traces.size(),
+      traces.size() == 1 ? "" : "s", first.defaults.samples, eval::objective_name(o.objective),
+      first.folds
+          ? fmt::format("{}-fold cross-validation by trace", first.folds)
+          : std::string("no cross-validation (one trace): figures are on the training trace"));
+  io.out << fmt::format("{:<10}  {:>10}  {:>10}  {:>10}  {:>10}  {}\n", "recognizer", "top-1",
+                        "log-loss", "CV top-1", "CV loss", "fitted parameters");
   for (std::size_t k = 0; k < reports.size(); ++k) {
     const auto& r = reports[k];
     std::string params;
@@ -134,11 +147,13 @@ int run_fit(FitCliOptions o, Io& io) {
       params += fmt::format("{}{}={:.4g}", params.empty() ? "" : " ", spec->name, spec->ref(p));
     const auto& cv = judged(r);
     io.out << fmt::format("{:<10}  {:>10}  {:>10.3f}  {:>10}  {:>10.3f}  {}{}\n",
-                          recognize::recognizer_name(r.recognizer), pct(r.defaults.top1()), r.defaults.log_loss(),
-                          pct(cv.top1()), cv.log_loss(), params, reports.size() > 1 && k == best ? "  (best)" : "");
+                          recognize::recognizer_name(r.recognizer), pct(r.defaults.top1()),
+                          r.defaults.log_loss(), pct(cv.top1()), cv.log_loss(), params,
+                          reports.size() > 1 && k == best ? "  (best)" : "");
   }
-  io.out << "\ntop-1 and log-loss: the starting (default) parameters on every trace; CV: the fitted\n"
-            "parameters on traces their fit did not see. top-1 is evidence-backed: a tie is a miss.\n";
+  io.out
+      << "\ntop-1 and log-loss: the starting (default) parameters on every trace; CV: the fitted\n"
+         "parameters on traces their fit did not see. top-1 is evidence-backed: a tie is a miss.\n";
 
   if (!o.output.empty()) {
     const auto& r = reports[best];

@@ -65,7 +65,8 @@ struct Axis {
 
 Axis axis_of(const recognize::ParamSpec* p) {
   // Look-ahead and switching time are seconds whose useful range starts near zero.
-  const bool seconds = p->name == "horizon" || p->name == "fused-horizon" || p->name == "switch-time";
+  const bool seconds =
+      p->name == "horizon" || p->name == "fused-horizon" || p->name == "switch-time";
   return {p, seconds ? 0.05 : p->name == "fused-floor" ? 1e-4 : 1e-3};
 }
 
@@ -80,7 +81,8 @@ LabelScore score_all(const std::vector<FitTrace>& traces, const std::vector<std:
     std::vector<std::thread> pool;
     for (unsigned j = 0; j < n; ++j)
       pool.emplace_back([&] {
-        for (std::size_t k; (k = next.fetch_add(1)) < which.size();) parts[k] = score_labels(traces[which[k]], o);
+        for (std::size_t k; (k = next.fetch_add(1)) < which.size();)
+          parts[k] = score_labels(traces[which[k]], o);
       });
     for (auto& t : pool) t.join();
   }
@@ -118,7 +120,8 @@ FitResult fit_on(const std::vector<FitTrace>& traces, const std::vector<std::siz
   // Compass search: try a step up and down each coordinate, keep any improvement, halve the
   // step when none helps. Derivative-free, so the same search serves log-loss and top-1.
   double step = std::log(4.0);
-  while (step > std::log(1.1) && r.evaluations < options.max_evaluations && best_score.error.empty()) {
+  while (step > std::log(1.1) && r.evaluations < options.max_evaluations &&
+         best_score.error.empty()) {
     bool improved = false;
     for (std::size_t k = 0; k < axes.size() && r.evaluations < options.max_evaluations; ++k) {
       for (const double dir : {+1.0, -1.0}) {
@@ -159,24 +162,30 @@ LabelScore score_labels(const FitTrace& trace, const recognize::EngineOptions& o
   ro.max_gap = options.max_gap;
   const auto out = trace.recorded ? recognize::replay_records(engine, *trace.recorded, scorer)
                                   : recognize::replay_trace(engine, trace.path, ro, scorer);
-  if (out.error) score.error = out.error->to_string();
-  else if (scorer.failed()) score.error = (trace.path == "-" ? "<stdin>" : trace.path) + scorer.error();
+  if (out.error)
+    score.error = out.error->to_string();
+  else if (scorer.failed())
+    score.error = (trace.path == "-" ? "<stdin>" : trace.path) + scorer.error();
   return score;
 }
 
 std::string load_fit_traces(std::vector<FitTrace>& traces, double max_gap) {
   for (auto& t : traces) {
     auto rec = std::make_shared<recognize::RecordedTrace>();
-    if (auto e = recognize::read_trace(t.path, t.model->initial_geometry(), max_gap, *rec)) return e->to_string();
+    if (auto e = recognize::read_trace(t.path, t.model->initial_geometry(), max_gap, *rec))
+      return e->to_string();
     t.recorded = std::move(rec);
   }
   return {};
 }
 
-std::string_view objective_name(FitObjective o) { return o == FitObjective::kTop1 ? "top1" : "log-loss"; }
+std::string_view objective_name(FitObjective o) {
+  return o == FitObjective::kTop1 ? "top1" : "log-loss";
+}
 
 double objective_value(const LabelScore& score, FitObjective objective) {
-  if (objective == FitObjective::kTop1) return -score.top1() + 1e-3 * score.log_loss();  // log-loss breaks ties
+  if (objective == FitObjective::kTop1)
+    return -score.top1() + 1e-3 * score.log_loss();  // log-loss breaks ties
   return score.log_loss();
 }
 
@@ -193,7 +202,8 @@ std::vector<CvSplit> cv_splits(std::size_t count, unsigned folds) {
   const unsigned k = effective_folds(count, folds);
   std::vector<CvSplit> splits(k);
   for (std::size_t i = 0; i < count && k; ++i)
-    for (unsigned f = 0; f < k; ++f) (fold_of(i, k) == f ? splits[f].test : splits[f].train).push_back(i);
+    for (unsigned f = 0; f < k; ++f)
+      (fold_of(i, k) == f ? splits[f].test : splits[f].train).push_back(i);
   return splits;
 }
 
@@ -203,7 +213,8 @@ FitResult fit_params(const std::vector<FitTrace>& traces, const FitOptions& opti
   return fit_on(traces, all, options);
 }
 
-FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options, const FitProgress& progress) {
+FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options,
+              const FitProgress& progress) {
   FitReport rep;
   rep.recognizer = options.recognizer;
   rep.folds = effective_folds(traces.size(), options.folds);

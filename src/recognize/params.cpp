@@ -19,37 +19,40 @@ constexpr std::uint8_t kAll = kArgmax | kBayes | kMaxent | kFused;
 #define MDESC_REF(expr) [](EngineOptions& o) -> double& { return o.expr; }
 
 const ParamSpec kSpecs[] = {
-    {"beta", "argmax/bayes: evidence weight per unit cost, per sample", MDESC_REF(params.beta), 0, false,
-     std::nullopt, kArgmax | kBayes, true},
+    {"beta", "argmax/bayes: evidence weight per unit cost, per sample", MDESC_REF(params.beta), 0,
+     false, std::nullopt, kArgmax | kBayes, true},
     {"tau", "bayes: belief decay time constant, in moving time (s)", MDESC_REF(params.tau), 0, true,
      std::nullopt, kBayes, true},
-    {"maxent-beta", "maxent: rationality per metre of detour (1/m)", MDESC_REF(params.maxent_beta), 0,
-     false, std::nullopt, kMaxent, true},
-    {"maxent-tau", "maxent: decay time constant in moving time (s), 0 = none", MDESC_REF(params.maxent_tau),
-     0, false, std::nullopt, kMaxent, false},
+    {"maxent-beta", "maxent: rationality per metre of detour (1/m)", MDESC_REF(params.maxent_beta),
+     0, false, std::nullopt, kMaxent, true},
+    {"maxent-tau", "maxent: decay time constant in moving time (s), 0 = none",
+     MDESC_REF(params.maxent_tau), 0, false, std::nullopt, kMaxent, false},
     {"horizon", "maxent: look-ahead (s) the command is projected over, 0 = one sample",
      MDESC_REF(params.horizon), 0, false, std::nullopt, kMaxent, true},
-    {"fused-beta", "fused: evidence per unit descriptor cost, per 10 ms of motion", MDESC_REF(params.fused_beta),
-     0, false, std::nullopt, kFused, true},
+    {"fused-beta", "fused: evidence per unit descriptor cost, per 10 ms of motion",
+     MDESC_REF(params.fused_beta), 0, false, std::nullopt, kFused, true},
     {"fused-beta-g", "fused: rationality per metre of detour of the projected step (1/m)",
      MDESC_REF(params.fused_beta_g), 0, false, std::nullopt, kFused, true},
-    {"fused-horizon", "fused: look-ahead (s) of its path term, 0 = one sample", MDESC_REF(params.fused_horizon),
-     0, false, std::nullopt, kFused, true},
+    {"fused-horizon", "fused: look-ahead (s) of its path term, 0 = one sample",
+     MDESC_REF(params.fused_horizon), 0, false, std::nullopt, kFused, true},
     {"switch-time", "fused: mean moving time between changes of intention (s), 0 = never",
      MDESC_REF(params.switch_time), 0, false, std::nullopt, kFused, true},
-    {"fused-floor", "fused: share of probability spread evenly over the actions it reports, in [0, 1)",
+    {"fused-floor",
+     "fused: share of probability spread evenly over the actions it reports, in [0, 1)",
      MDESC_REF(params.fused_floor), 0, false, 0.5, kFused, true},
-    {"fused-lambda", "fused: weight of its proximity term fused-lambda*d/(d+d0), d the distance to the goal",
+    {"fused-lambda",
+     "fused: weight of its proximity term fused-lambda*d/(d+d0), d the distance to the goal",
      MDESC_REF(params.fused_lambda), 0, false, std::nullopt, kFused, true},
     {"threshold", "Probability an action needs to be the intention (else 'uncertain')",
      MDESC_REF(params.threshold), 0, false, 1.0, kBayes | kMaxent | kFused, false},
     {"lambda", "Weight of the proximity term lambda*d/(d+d0)", MDESC_REF(params.lambda), 0, false,
      std::nullopt, kAll, false},
-    {"d0", "Distance scale of the proximity term (m)", MDESC_REF(params.d0), 0, true, std::nullopt, kAll,
-     false},
-    {"eps-v", "Linear idle threshold (m/s)", MDESC_REF(thresholds.eps_v), 0, false, std::nullopt, kAll, false},
-    {"eps-w", "Angular idle threshold (rad/s)", MDESC_REF(thresholds.eps_w), 0, false, std::nullopt, kAll,
-     false},
+    {"d0", "Distance scale of the proximity term (m)", MDESC_REF(params.d0), 0, true, std::nullopt,
+     kAll, false},
+    {"eps-v", "Linear idle threshold (m/s)", MDESC_REF(thresholds.eps_v), 0, false, std::nullopt,
+     kAll, false},
+    {"eps-w", "Angular idle threshold (rad/s)", MDESC_REF(thresholds.eps_w), 0, false, std::nullopt,
+     kAll, false},
     {"eps-d", "'Already there' distance of direction-of (m)", MDESC_REF(thresholds.eps_d), 0, false,
      std::nullopt, kAll, false},
     {"max-gap", "A pause longer than this (s) is reported as a gap (it carries no evidence)",
@@ -99,7 +102,8 @@ ParamsFile read_params_file(const std::string& path) {
     return f;
   };
   if (!j.is_object()) return fail("/", "a PARAMS.json file is one JSON object");
-  if (!j.contains("mdesc_params") || !j["mdesc_params"].is_number_integer() || j["mdesc_params"] != 1)
+  if (!j.contains("mdesc_params") || !j["mdesc_params"].is_number_integer() ||
+      j["mdesc_params"] != 1)
     return fail("/mdesc_params", "must be 1 (the version of the format)");
   if (j.contains("recognizer")) {
     const auto& r = j["recognizer"];
@@ -114,7 +118,8 @@ ParamsFile read_params_file(const std::string& path) {
       const ParamSpec* spec = find_param(name);
       if (!spec) return fail(fmt::format("/params/{}", name), "unknown parameter");
       if (!v.is_number() || !spec->accepts(v.get<double>()))
-        return fail(fmt::format("/params/{}", name), fmt::format("{} is not a valid value", v.dump()));
+        return fail(fmt::format("/params/{}", name),
+                    fmt::format("{} is not a valid value", v.dump()));
       f.params.emplace_back(name, v.get<double>());
     }
   }
@@ -134,8 +139,10 @@ std::string_view params_schema() {
     nlohmann::ordered_json props = nlohmann::ordered_json::object();
     for (const auto& p : kSpecs) {
       nlohmann::ordered_json s{{"type", "number"}, {"description", std::string(p.help)}};
-      if (p.strictly_positive) s["exclusiveMinimum"] = p.min;
-      else s["minimum"] = p.min;
+      if (p.strictly_positive)
+        s["exclusiveMinimum"] = p.min;
+      else
+        s["minimum"] = p.min;
       if (p.max) s["maximum"] = *p.max;
       props[std::string(p.name)] = s;
     }
@@ -150,7 +157,8 @@ std::string_view params_schema() {
          {{"mdesc_params", {{"const", 1}}},
           {"recognizer", {{"enum", names}}},
           {"params", {{"type", "object"}, {"additionalProperties", false}, {"properties", props}}},
-          {"fit", {{"type", "object"}, {"description", "what mdesc fit measured (informative)"}}}}}};
+          {"fit",
+           {{"type", "object"}, {"description", "what mdesc fit measured (informative)"}}}}}};
     return j.dump(2) + "\n";
   }();
   return schema;

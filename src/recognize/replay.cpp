@@ -32,9 +32,10 @@ std::optional<std::string> Replay::apply(const trace::TraceRecord& r) {
     auto parsed = engine_.parse_action(*r.commit);
     if (!parsed.action) return fmt::format("commit: {}", parsed.error);
     if (!engine_.applicable(*parsed.action))
-      return fmt::format("commit: '{}' is not applicable now (its precondition is false in the "
-                         "state the trace has reached); nothing was applied",
-                         engine_.name(*parsed.action));
+      return fmt::format(
+          "commit: '{}' is not applicable now (its precondition is false in the "
+          "state the trace has reached); nothing was applied",
+          engine_.name(*parsed.action));
     listener_.on_commit(engine_, r, std::nullopt, engine_.commit(*parsed.action));
   }
   return std::nullopt;
@@ -85,8 +86,9 @@ ReplayOutcome replay_trace(Engine& engine, const std::string& path, const Replay
   return out;
 }
 
-std::optional<ReplayError> read_trace(const std::string& path, const descriptor::GeometryStore& geometry,
-                                      double max_gap, RecordedTrace& out) {
+std::optional<ReplayError> read_trace(const std::string& path,
+                                      const descriptor::GeometryStore& geometry, double max_gap,
+                                      RecordedTrace& out) {
   trace::TraceReaderOptions ro;
   ro.max_gap = max_gap;
   ro.resolve = trace::resolver_for(geometry);
@@ -104,7 +106,8 @@ std::optional<ReplayError> read_trace(const std::string& path, const descriptor:
     }
     out.records.push_back(r);
   }
-  if (out.records.empty()) return ReplayError{out.shown, 0, 0, "the trace holds no records (is the file empty?)"};
+  if (out.records.empty())
+    return ReplayError{out.shown, 0, 0, "the trace holds no records (is the file empty?)"};
   out.header = opened.reader->header();
   return std::nullopt;
 }

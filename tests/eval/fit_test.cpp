@@ -6,13 +6,13 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
-#include <stdlib.h>
 #include <sstream>
 
 #include "support/files.hpp"
@@ -74,7 +74,8 @@ TEST(FitCv, NoFoldTrainsOnItsTestTraces) {
         ASSERT_FALSE(s.test.empty());
         EXPECT_EQ(s.train.size() + s.test.size(), count);
         for (auto t : s.test) {
-          EXPECT_EQ(std::count(s.train.begin(), s.train.end(), t), 0) << "fold trains on its test trace " << t;
+          EXPECT_EQ(std::count(s.train.begin(), s.train.end(), t), 0)
+              << "fold trains on its test trace " << t;
           tested.insert(t);
         }
       }
@@ -88,12 +89,13 @@ TEST(FitCv, NoFoldTrainsOnItsTestTraces) {
 TEST(FitCli, RecoversArgmaxBetaFromLabelsDrawnWithIt) {
   TempDir dir;
   const auto trace = dir.path / "sim.trace.ndjson";
-  ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", "pick sponge1 table1 jaco", "--action",
-                             "place sponge1 table1 jaco", "--seed", "3", "-o", trace.string()});
+  ProcessResult sim =
+      mdesc({"simulate", kDomain, kWorld, "--action", "pick sponge1 table1 jaco", "--action",
+             "place sponge1 table1 jaco", "--seed", "3", "-o", trace.string()});
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   // Every sample's costs, as argmax sees them.
-  ProcessResult scored = mdesc({"score", "--recognizer", "argmax", "--top", "0", "--format", "ndjson", kDomain,
-                                kWorld, trace.string()});
+  ProcessResult scored = mdesc({"score", "--recognizer", "argmax", "--top", "0", "--format",
+                                "ndjson", kDomain, kWorld, trace.string()});
   ASSERT_EQ(scored.exit_code, 0) << scored.err;
   std::vector<json> rankings;
   for (const auto& l : lines_of(scored.out)) {
@@ -126,7 +128,9 @@ TEST(FitCli, RecoversArgmaxBetaFromLabelsDrawnWithIt) {
       j["label"] = nullptr;
     } else {
       std::vector<double> w;
-      for (const auto& a : ranking) w.push_back(std::exp(-beta * (a["cost"].is_null() ? sum / static_cast<double>(defined) : a["cost"].get<double>())));
+      for (const auto& a : ranking)
+        w.push_back(std::exp(-beta * (a["cost"].is_null() ? sum / static_cast<double>(defined)
+                                                          : a["cost"].get<double>())));
       std::discrete_distribution<std::size_t> pick(w.begin(), w.end());
       j["label"] = ranking[pick(rng)]["action"];
       ++labelled;
@@ -136,24 +140,25 @@ TEST(FitCli, RecoversArgmaxBetaFromLabelsDrawnWithIt) {
   out.close();
   ASSERT_GT(labelled, 1000u);
   const auto params = dir.path / "params.json";
-  ProcessResult fit = mdesc({"fit", kDomain, kWorld, (dir.path / "labelled.trace.ndjson").string(), "--recognizer",
-                             "argmax", "-o", params.string()});
+  ProcessResult fit = mdesc({"fit", kDomain, kWorld, (dir.path / "labelled.trace.ndjson").string(),
+                             "--recognizer", "argmax", "-o", params.string()});
   ASSERT_EQ(fit.exit_code, 0) << fit.err;
   const json p = json::parse(slurp(params));
   EXPECT_EQ(p["recognizer"], "argmax");
   const double fitted = p["params"]["beta"].get<double>();
   EXPECT_NEAR(fitted, beta, 0.15 * beta) << fit.out;
   // The fitted file is applied by --params, and an option given explicitly wins over it.
-  ProcessResult with = mdesc({"score", "--params", params.string(), "--format", "ndjson", "--top", "1", kDomain, kWorld,
-                              trace.string()});
+  ProcessResult with = mdesc({"score", "--params", params.string(), "--format", "ndjson", "--top",
+                              "1", kDomain, kWorld, trace.string()});
   ASSERT_EQ(with.exit_code, 0) << with.err;
   // explain names the recognizer it ran: the file's, unless --recognizer says otherwise.
-  ProcessResult from_file = mdesc({"explain", kDomain, kWorld, "pick sponge1 table1 jaco", "--linear", "0", "0", "-0.1",
-                                   "--params", params.string()});
+  ProcessResult from_file = mdesc({"explain", kDomain, kWorld, "pick sponge1 table1 jaco",
+                                   "--linear", "0", "0", "-0.1", "--params", params.string()});
   ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
   EXPECT_NE(from_file.out.find("argmax recognizer"), std::string::npos) << from_file.out;
-  ProcessResult overridden = mdesc({"explain", kDomain, kWorld, "pick sponge1 table1 jaco", "--linear", "0", "0",
-                                    "-0.1", "--params", params.string(), "--recognizer", "maxent"});
+  ProcessResult overridden =
+      mdesc({"explain", kDomain, kWorld, "pick sponge1 table1 jaco", "--linear", "0", "0", "-0.1",
+             "--params", params.string(), "--recognizer", "maxent"});
   ASSERT_EQ(overridden.exit_code, 0) << overridden.err;
   EXPECT_NE(overridden.out.find("maxent recognizer"), std::string::npos) << overridden.out;
   ProcessResult bad = mdesc({"score", "--params", trace.string(), kDomain, kWorld, trace.string()});
@@ -166,13 +171,14 @@ TEST(FitCli, AllKeepsTheBestByTheCrossValidatedObjective) {
   std::vector<std::string> args{"fit", kDomain, kWorld};
   for (const char* seed : {"1", "2"}) {
     const auto t = dir.path / fmt::format("t{}.trace.ndjson", seed);
-    ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", "pick cup1 table1 jaco", "--seed", seed,
-                               "--rate", "25", "-o", t.string()});
+    ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", "pick cup1 table1 jaco",
+                               "--seed", seed, "--rate", "25", "-o", t.string()});
     ASSERT_EQ(sim.exit_code, 0) << sim.err;
     args.push_back(t.string());
   }
   const auto params = dir.path / "best.json";
-  args.insert(args.end(), {"--recognizer", "all", "--folds", "2", "-j", "2", "-o", params.string()});
+  args.insert(args.end(),
+              {"--recognizer", "all", "--folds", "2", "-j", "2", "-o", params.string()});
   ProcessResult fit = mdesc(args);
   ASSERT_EQ(fit.exit_code, 0) << fit.err;
   EXPECT_NE(fit.out.find("2-fold cross-validation by trace"), std::string::npos) << fit.out;
@@ -192,8 +198,8 @@ TEST(FitCli, AllKeepsTheBestByTheCrossValidatedObjective) {
 TEST(FitCli, WorldComesFromTheTraceHeaderWhenNotGiven) {
   TempDir dir;
   const auto t = dir.path / "t.trace.ndjson";
-  ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", "pick cup1 table1 jaco", "--rate", "25", "-o",
-                             t.string()});
+  ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", "pick cup1 table1 jaco",
+                             "--rate", "25", "-o", t.string()});
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   // Point the header at the world, relative to the trace.
   auto lines = lines_of(slurp(t));

@@ -41,13 +41,15 @@ std::string load_fit_traces(std::vector<FitTrace>& traces, double max_gap);
 
 /// How well some parameters explain the labels of some traces (sums: they add up over traces).
 struct LabelScore {
-  std::uint64_t samples = 0;      ///< samples with an action label
+  std::uint64_t samples = 0;       ///< samples with an action label
   std::uint64_t top1_correct = 0;  ///< evidence-backed, strict top action == label
-  double sum_log_loss = 0;        ///< -ln max(p(label), 1e-6)
-  std::string error;              ///< a trace could not be replayed (GCC-style text)
+  double sum_log_loss = 0;         ///< -ln max(p(label), 1e-6)
+  std::string error;               ///< a trace could not be replayed (GCC-style text)
   void add(const LabelScore& o);
   double log_loss() const { return samples ? sum_log_loss / static_cast<double>(samples) : 0.0; }
-  double top1() const { return samples ? static_cast<double>(top1_correct) / static_cast<double>(samples) : 0.0; }
+  double top1() const {
+    return samples ? static_cast<double>(top1_correct) / static_cast<double>(samples) : 0.0;
+  }
 };
 
 /// Replays one trace with `options` and scores its labels. Samples before the first label and
@@ -62,8 +64,8 @@ struct FitOptions {
   /// The starting point, and the values of the parameters that are not fitted.
   recognize::EngineOptions start;
   FitObjective objective = FitObjective::kLogLoss;
-  unsigned folds = 5;      ///< k of k-fold cross-validation by trace (fewer traces: one per fold)
-  unsigned jobs = 1;       ///< traces replayed at once
+  unsigned folds = 5;  ///< k of k-fold cross-validation by trace (fewer traces: one per fold)
+  unsigned jobs = 1;   ///< traces replayed at once
   unsigned max_evaluations = 400;  ///< per fit: replays of the training traces
 };
 
@@ -107,7 +109,8 @@ struct FitReport {
 
 /// Cross-validates (one fit per fold, scored on that fold's traces only) and fits once more on
 /// every trace for the parameters reported.
-FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options, const FitProgress& progress);
+FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options,
+              const FitProgress& progress);
 
 /// The objective a fit minimises for `score` (lower is better).
 double objective_value(const LabelScore& score, FitObjective objective);

@@ -22,16 +22,18 @@
 namespace mdesc::recognize {
 
 /// Bit of a recognizer in ParamSpec::used_by.
-constexpr std::uint8_t recognizer_bit(RecognizerKind k) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(k)); }
+constexpr std::uint8_t recognizer_bit(RecognizerKind k) {
+  return static_cast<std::uint8_t>(1u << static_cast<unsigned>(k));
+}
 
 struct ParamSpec {
   std::string_view name;  ///< "beta", "maxent-beta", "eps-v"
   std::string_view help;
   double& (*ref)(EngineOptions&);
-  double min = 0;                ///< values below are refused
+  double min = 0;                  ///< values below are refused
   bool strictly_positive = false;  ///< 0 is refused too
-  std::optional<double> max;     ///< values above are refused (threshold <= 1)
-  std::uint8_t used_by = 0;      ///< recognizer_bit()s of the recognizers that read it
+  std::optional<double> max;       ///< values above are refused (threshold <= 1)
+  std::uint8_t used_by = 0;        ///< recognizer_bit()s of the recognizers that read it
   /// `mdesc fit` tunes it (on a log scale) for the recognizers in used_by.
   bool fitted = false;
   /// The value is valid: finite and within the range.

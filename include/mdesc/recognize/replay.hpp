@@ -100,8 +100,9 @@ struct RecordedTrace {
 
 /// Reads and validates every record of `path` (objects entries against `geometry`); the error
 /// names the line. Memory grows with the trace: for fitting, not for streaming.
-std::optional<ReplayError> read_trace(const std::string& path, const descriptor::GeometryStore& geometry,
-                                      double max_gap, RecordedTrace& out);
+std::optional<ReplayError> read_trace(const std::string& path,
+                                      const descriptor::GeometryStore& geometry, double max_gap,
+                                      RecordedTrace& out);
 
 /// Replays records read by read_trace: the same as replay_trace on the file.
 ReplayOutcome replay_records(Engine& engine, const RecordedTrace& trace, TraceListener& listener);
