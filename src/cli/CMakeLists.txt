@@ -21,6 +21,7 @@ add_library(mdesc_cli_impl STATIC
   eval.cpp
   simulate.cpp
   fit.cpp
+  safe_text.cpp
   output_file.cpp
   session.cpp
   timeline_recorder.cpp

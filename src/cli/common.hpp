@@ -24,6 +24,15 @@ struct Io {
   bool out_is_tty = false;
   bool err_is_tty = false;
   bool no_color_env = false;   ///< NO_COLOR set or TERM=dumb
+  /// `out` and `err` escape every control character (safe_text.hpp); these are the same
+  /// descriptors without that filter, for mdesc's own colours and for text that must stay
+  /// byte-exact. Null (tests with string streams): out and err themselves.
+  std::ostream* raw_out_stream = nullptr;
+  std::ostream* raw_err_stream = nullptr;
+
+  /// Standard output unfiltered when `raw` (the text written must be safe already).
+  std::ostream& out_raw(bool raw = true) const { return raw && raw_out_stream ? *raw_out_stream : out; }
+  std::ostream& err_raw(bool raw = true) const { return raw && raw_err_stream ? *raw_err_stream : err; }
 };
 
 /// Colour decision of cli.md: only on a TTY, never with NO_COLOR / TERM=dumb, forced by always.

@@ -216,6 +216,9 @@ struct TraceResult {
   std::vector<eval::Metrics> metrics;  ///< one per run
 };
 
+/// The largest count an eval output may hold: 2^53, where doubles stop counting exactly.
+constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 53;
+
 struct Report {
   std::vector<std::string> swept;  ///< names of the swept parameters, in --param order
   struct Run {
@@ -227,10 +230,22 @@ struct Report {
 
   /// Totals are always the per-trace metrics folded in trace order, so that a merge of
   /// several reports gives exactly the same numbers as one run over all their traces.
-  void recompute_totals() {
+  /// False, with `error` set, when a count would pass kMaxCount.
+  bool recompute_totals(std::string& error) {
     totals.assign(runs.size(), eval::Metrics{});
-    for (const auto& t : traces)
-      for (std::size_t k = 0; k < runs.size(); ++k) totals[k].merge(t.metrics[k]);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      std::uint64_t counted = 0;
+      for (const auto& t : traces) {
+        const auto& m = t.metrics[k];
+        counted += m.samples + m.null_samples + m.commits;  // each <= kMaxCount: cannot wrap
+        if (counted > kMaxCount) {
+          error = fmt::format("more than {} samples and commits in all", kMaxCount);
+          return false;
+        }
+        totals[k].merge(m);
+      }
+    }
+    return true;
   }
 };
 
@@ -541,6 +556,25 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
         binned += bin.count;
         binned_correct += bin.correct;
       }
+      // The sums are of per-sample values in known ranges: p in [0, 1], Brier in [0, 2], the
+      // log-loss in [0, -ln(kMinProbability)]; times are -1 (never) or a non-negative time.
+      const double n = static_cast<double>(m.samples);
+      const double slack = 1e-9 * (n + 1);
+      auto within = [&](double v, double hi) { return std::isfinite(v) && v >= -slack && v <= hi * n + slack; };
+      if (!within(m.sum_p_truth, 1.0) || !within(m.sum_brier, 2.0) ||
+          !within(m.sum_log_loss, -std::log(eval::kMinProbability)))
+        throw std::runtime_error("a sum outside what that many samples can give");
+      for (const auto* times : {&m.time_to_first, &m.time_to_stable})
+        for (double v : *times)
+          if (!std::isfinite(v) || (v < 0 && v != -1.0)) throw std::runtime_error("a time that is neither -1 nor >= 0");
+      std::uint64_t confused = 0;
+      for (const auto& [truth, row] : m.confusion)
+        for (const auto& [pred, c] : row) confused += std::min(c, m.samples + 1);
+      if (confused != m.samples) throw std::runtime_error("the confusion matrix does not count every sample once");
+      // Beyond 2^53 the sums of doubles beside these counts lose exactness; no real run is
+      // near it, and a merge adds shards within it (add_checked).
+      if (m.samples > kMaxCount || m.null_samples > kMaxCount || m.commits > kMaxCount)
+        throw std::runtime_error(fmt::format("a count above {}", kMaxCount));
       if (m.top1_correct > m.samples || m.intention_correct > m.samples || m.uncertain > m.samples ||
           m.top_tied > m.samples || m.top_unbacked > m.samples || m.null_uncertain > m.null_samples ||
           m.commits_recognized > m.commits || binned > m.samples || binned_correct != m.top1_correct ||
@@ -550,9 +584,12 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
       return m;
     };
     const auto& traces = j.at("traces");
+    std::set<std::string> seen;
     for (std::size_t i = 0; i < traces.size(); ++i) {
       where = fmt::format("/traces/{}", i);
       TraceResult t{traces[i].at("trace").get<std::string>(), {}};
+      if (!seen.insert(t.trace).second)
+        throw std::runtime_error(fmt::format("trace '{}' is listed twice", t.trace));
       const auto& ms = traces[i].at("metrics");
       if (ms.size() != r.runs.size()) throw std::runtime_error("one metrics object per run expected");
       for (std::size_t k = 0; k < ms.size(); ++k) {
@@ -562,6 +599,15 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
       r.traces.push_back(std::move(t));
     }
     if (r.runs.empty()) throw std::runtime_error("no runs");
+    // The totals a shard states must be what its traces add up to: a hand-edited total
+    // would otherwise vanish silently in the merge, which recomputes them.
+    std::string overflow;
+    if (!r.recompute_totals(overflow)) throw std::runtime_error(overflow);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      where = fmt::format("/runs/{}/metrics", k);
+      if (metrics_json(metrics(runs[k].at("metrics"))) != metrics_json(r.totals[k]))
+        throw std::runtime_error("the totals are not the sum of the traces");
+    }
     return r;
   } catch (const std::exception& e) {
     error = fmt::format("{}: error: {}: not an eval --format json output ({})\n", path, where, e.what());
@@ -606,6 +652,7 @@ int emit(const EvalOptions& o, const Report& r, const eval::Timeline* timeline, 
 
 int run_merge(const EvalOptions& o, Io& io) {
   std::optional<Report> merged;
+  std::map<std::string, std::string> from;  ///< trace -> the shard it came from
   for (const auto& path : o.merge) {
     std::string error;
     auto r = read_report(path, error);
@@ -614,6 +661,7 @@ int run_merge(const EvalOptions& o, Io& io) {
       return kExitInput;
     }
     if (!merged) {
+      for (const auto& t : r->traces) from.emplace(t.trace, path);
       merged = std::move(r);
       continue;
     }
@@ -627,9 +675,22 @@ int run_merge(const EvalOptions& o, Io& io) {
           path, o.merge.front());
       return kExitInput;
     }
-    for (auto& t : r->traces) merged->traces.push_back(std::move(t));
+    for (auto& t : r->traces) {
+      if (auto it = from.find(t.trace); it != from.end()) {
+        io.err << fmt::format(
+            "mdesc: error: trace '{}' is in both '{}' and '{}'; merging it twice would count its samples "
+            "twice\n",
+            t.trace, it->second, path);
+        return kExitInput;
+      }
+      from.emplace(t.trace, path);
+      merged->traces.push_back(std::move(t));
+    }
   }
-  merged->recompute_totals();
+  if (std::string error; !merged->recompute_totals(error)) {
+    io.err << "mdesc: error: --merge: " << error << '\n';
+    return kExitInput;
+  }
   return emit(o, *merged, nullptr, io);
 }
 
@@ -718,6 +779,12 @@ int run_eval(const EvalOptions& o, Io& io) {
       }
     axes.push_back(std::move(*axis));
   }
+  // A trace given twice would count its samples twice, and its output could not be merged.
+  for (std::set<std::string> seen; const auto& t : traces)
+    if (!seen.insert(t).second) {
+      io.err << fmt::format("mdesc: error: trace '{}' is given twice\n", t);
+      return kExitInput;
+    }
   SessionSet sessions(paths, io, o.color);
   std::vector<Session*> session_of;  // per trace, resolved before any thread starts
   for (const auto& t : traces) {
@@ -769,7 +836,8 @@ int run_eval(const EvalOptions& o, Io& io) {
     if (!progress) return;
     constexpr std::size_t kWidth = 30;
     const std::size_t filled = done * kWidth / traces.size();
-    io.err << fmt::format("\r[{}{}] {}/{} traces", std::string(filled, '#'), std::string(kWidth - filled, '.'),
+    // A progress bar is mdesc's own terminal control: unfiltered (numbers and fixed words only).
+    io.err_raw() << fmt::format("\r[{}{}] {}/{} traces", std::string(filled, '#'), std::string(kWidth - filled, '.'),
                           done, traces.size())
            << (done == traces.size() ? "\r\033[K" : "") << std::flush;
   };
@@ -810,7 +878,10 @@ int run_eval(const EvalOptions& o, Io& io) {
     report.traces.push_back(std::move(slot.result));
   }
   if (code != kExitOk) return code;
-  report.recompute_totals();
+  if (std::string error; !report.recompute_totals(error)) {
+    io.err << "mdesc: error: " << error << '\n';
+    return kExitInput;
+  }
   if (want_timeline) timeline.title = fmt::format("{} ({})", traces.front(), runs.front().label());
   return emit(o, report, want_timeline ? &timeline : nullptr, io);
 }

@@ -102,7 +102,8 @@ int run_fit(FitCliOptions o, Io& io) {
     if (!progress) return;
     constexpr std::size_t kWidth = 30;
     const std::size_t filled = total ? done * kWidth / total : kWidth;
-    io.err << fmt::format("\r[{}{}] fit {}: {}/{} folds", std::string(filled, '#'),
+    // A progress bar is mdesc's own terminal control: unfiltered (numbers and fixed words only).
+    io.err_raw() << fmt::format("\r[{}{}] fit {}: {}/{} folds", std::string(filled, '#'),
                           std::string(kWidth - filled, '.'), what, std::min(done, total - 1),
                           total - 1)
            << (done == total ? "\r\033[K" : "") << std::flush;

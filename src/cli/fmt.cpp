@@ -68,7 +68,7 @@ int run_fmt(const FmtOptions& o, Io& io) {
       if (d.severity == diag::Severity::kError) errors.push_back(d);
     diag::TextOptions text;
     text.color = use_color(ColorMode::kAuto, io.err_is_tty, io);
-    io.err << diag::render_text(sm, errors, text);
+    io.err_raw(text.color) << diag::render_text(sm, errors, text);
     for (const std::string& path : broken)
       io.err << fmt::format(
           "mdesc: error: '{}' has syntax errors; fmt lays out only files that read cleanly "
@@ -91,7 +91,7 @@ int run_fmt(const FmtOptions& o, Io& io) {
         return kExitInput;
       }
     } else {
-      io.out << after;
+      io.out_raw() << after;  // the user's own text, byte-exact
     }
   }
   io.out.flush();

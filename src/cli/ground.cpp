@@ -1,4 +1,5 @@
 #include "ground.hpp"
+#include "safe_text.hpp"
 
 #include <fmt/format.h>
 
@@ -48,8 +49,9 @@ void print_actions(const ground::Task& task, const ground::GroundActionList& lis
           out << ground::spell(task, a) << '\n';
           continue;
         }
-        out << "(\033[1m" << task.schemas[a.schema].name << "\033[0m";
-        for (auto obj : a.args) out << ' ' << task.object_names[obj];
+        // Written unfiltered for the bold name: the names themselves are escaped here.
+        out << "(\033[1m" << escape_unsafe(task.schemas[a.schema].name) << "\033[0m";
+        for (auto obj : a.args) out << ' ' << escape_unsafe(task.object_names[obj]);
         out << ")\n";
       }
       return;
@@ -150,7 +152,7 @@ int run_ground(const GroundOptions& o, Io& io) {
   diag::TextOptions text;
   text.color = use_color(o.color, io.err_is_tty, io);
   auto flush = [&] {
-    io.err << diag::render_text(sm, diags.diagnostics(), text);
+    io.err_raw(text.color) << diag::render_text(sm, diags.diagnostics(), text);
     return diags.has_errors() ? kExitInput : kExitOk;
   };
 
@@ -175,7 +177,7 @@ int run_ground(const GroundOptions& o, Io& io) {
       std::vector<diag::Diagnostic> errors;
       for (const auto& d : domain_diags.diagnostics())
         if (d.severity == diag::Severity::kError) errors.push_back(d);
-      io.err << diag::render_text(sm, errors, text);
+      io.err_raw(text.color) << diag::render_text(sm, errors, text);
       return kExitInput;
     }
   }
@@ -227,7 +229,8 @@ int run_ground(const GroundOptions& o, Io& io) {
       if (a.schema == *only) filtered.push(a.schema, a.args);
     list = std::move(filtered);
   }
-  print_actions(*task, list, o, use_color(o.color, io.out_is_tty, io), io.out);
+  const bool color = use_color(o.color, io.out_is_tty, io);
+  print_actions(*task, list, o, color, io.out_raw(color));
   return kExitOk;
 }
 

@@ -201,7 +201,7 @@ void report(const LintRun& run, const LintOptions& o, Io& io) {
   } else {
     diag::TextOptions text;
     text.color = use_color(o.color, io.err_is_tty, io);
-    io.err << diag::render_text(*run.sm, diags, text);
+    io.err_raw(text.color) << diag::render_text(*run.sm, diags, text);
     if (std::size_t dropped = run.engine->dropped())
       io.err << fmt::format("mdesc: note: {} more error{} not shown (--error-limit {})\n", dropped,
                             dropped == 1 ? "" : "s", o.error_limit);
@@ -246,7 +246,7 @@ int run_lint(const LintOptions& o, Io& io) {
     io.err << run.fatal;
     return kExitInput;
   }
-  if (fix_stdin && stdin_text) io.out << *stdin_text;
+  if (fix_stdin && stdin_text) io.out_raw() << *stdin_text;  // the user's own text, byte-exact
   report(run, o, io);
   io.out.flush();
   const int code = run.engine->has_errors() ? kExitFindings : kExitOk;

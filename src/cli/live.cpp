@@ -19,6 +19,7 @@
 #include "mdesc/live/record.hpp"
 #include "mdesc/live/signal.hpp"
 #include "mdesc/recognize/replay.hpp"
+#include "safe_text.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -227,7 +228,8 @@ class LiveBagRecorder final : public live::CycleSink {
 class LivePrinter final : public live::CycleSink {
  public:
   LivePrinter(LiveFormat format, const RecognizerEngine& engine, Io& io, bool color)
-      : format_(format), engine_(engine), io_(io), color_(color), tty_(io.out_is_tty) {}
+      : format_(format), engine_(engine), io_(io), color_(color), tty_(io.out_is_tty),
+        raw_(format == LiveFormat::kText && tty_) {}
 
   bool on_cycle(const live::CycleRecord& c) override {
     for (const auto& n : c.notices) io_.err << "mdesc: warning: " << n << '\n';
@@ -240,7 +242,9 @@ class LivePrinter final : public live::CycleSink {
       text(c);
     }
     if (buf_.size() == 0) return true;
-    io_.out.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    // The status line of a terminal is mdesc's own control (\r, erase, bold): unfiltered, with
+    // the names in it escaped by text().
+    io_.out_raw(raw_).write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
     io_.out.flush();
     // A closed stdout (broken pipe) ends the run quietly (cli.md).
     if (!io_.out) broken_ = true;
@@ -270,13 +274,13 @@ class LivePrinter final : public live::CycleSink {
 
   void text(const live::CycleRecord& c) {
     auto it = std::back_inserter(buf_);
-    const std::string name = c.intention.action.value_or("uncertain");
+    const std::string name = escape_unsafe(c.intention.action.value_or("uncertain"));
     const std::string faults = fault_list(c.faults, ",");
     const auto& out = outcomes(c);
     for (std::size_t i = 0; i < c.input.events.size(); ++i) {
       const std::string what =
           i >= out.size() ? std::string("ignored (no arm pose yet)")
-          : out[i].commit ? fmt::format("commit {} ({} feasible now)", *out[i].commit, out[i].feasible_after)
+          : out[i].commit ? fmt::format("commit {} ({} feasible now)", escape_unsafe(*out[i].commit), out[i].feasible_after)
                           : std::string("unresolved (nothing recognized that it ends), nothing committed");
       fmt::format_to(it, "{}{:>8.3f}  {}: {}\n", tty_ && printed_ ? "\r\x1b[K" : "", c.input.t,
                      live::to_string(c.input.events[i]), what);
@@ -285,7 +289,7 @@ class LivePrinter final : public live::CycleSink {
     if (c.pose_valid)
       for (const auto& [action, feasible] : engine_.commits()) {
         fmt::format_to(it, "{}{:>8.3f}  commit {} ({} feasible now)\n", tty_ && printed_ ? "\r\x1b[K" : "",
-                       c.input.t, action, feasible);
+                       c.input.t, escape_unsafe(action), feasible);
         printed_ = false;
       }
     if (tty_) {
@@ -312,6 +316,7 @@ class LivePrinter final : public live::CycleSink {
   const RecognizerEngine& engine_;
   Io& io_;
   bool color_, tty_;
+  bool raw_;  ///< text on a terminal: written unfiltered, names escaped here
   fmt::memory_buffer buf_;
   bool printed_ = false, broken_ = false;
   double last_draw_ = 0;

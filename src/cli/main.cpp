@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "fd_stream.hpp"
+#include "safe_text.hpp"
 #include "usage.hpp"
 #include "common.hpp"
 
@@ -53,12 +54,30 @@ int main(int argc, char** argv) {
     ~RestoreOut() { std::cout.rdbuf(old); }
   } restore{old_out};
 
+  // Everything printed passes the control-character filter (safe_text.hpp); the raw streams
+  // write to the same buffers for mdesc's own colours and byte-exact source text.
+  std::ostream raw_out(&out_buf);
+  std::ostream raw_err(std::cerr.rdbuf());
+  raw_err.setf(std::ios::unitbuf);
+  mdesc::cli::SafeTextBuf safe_out(&out_buf);
+  mdesc::cli::SafeTextBuf safe_err(std::cerr.rdbuf());
+  std::streambuf* const old_err = std::cerr.rdbuf(&safe_err);
+  std::cout.rdbuf(&safe_out);
+  struct RestoreErr {
+    std::streambuf* old;
+    ~RestoreErr() {
+      std::cerr.flush();
+      std::cerr.rdbuf(old);
+    }
+  } restore_err{old_err};
+
   const char* no_color = std::getenv("NO_COLOR");
   const char* term = std::getenv("TERM");
   mdesc::cli::RunState state{mdesc::cli::Io{std::cout, std::cerr, ::isatty(1) == 1,
                                             ::isatty(2) == 1,
                                             (no_color && *no_color) ||
-                                                (term && std::strcmp(term, "dumb") == 0)}};
+                                                (term && std::strcmp(term, "dumb") == 0),
+                                            &raw_out, &raw_err}};
   auto app_ptr = mdesc::cli::make_app(state);
   CLI::App& app = *app_ptr;
   try {

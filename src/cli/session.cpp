@@ -21,7 +21,7 @@ std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMo
   diag::TextOptions text;
   text.color = use_color(color, io.err_is_tty, io);
   auto fail = [&]() -> std::unique_ptr<Session> {
-    io.err << diag::render_text(s->sm, diags.diagnostics(), text);
+    io.err_raw(text.color) << diag::render_text(s->sm, diags.diagnostics(), text);
     return nullptr;
   };
   const source::ReadResult r = s->sm.read_file(paths.domain);
@@ -53,7 +53,7 @@ std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMo
   s->world = std::move(loaded.world);
   s->task = ground::compile_task(*s->symbols, *s->world, diags);
   if (!s->task) return fail();
-  if (show_warnings) io.err << diag::render_text(s->sm, diags.diagnostics(), text);
+  if (show_warnings) io.err_raw(text.color) << diag::render_text(s->sm, diags.diagnostics(), text);
   s->model = recognize::MotionModel::build(*s->parsed.domain, *s->task);
   return s;
 }

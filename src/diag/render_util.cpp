@@ -26,36 +26,6 @@ std::uint32_t last_line(const source::SourceManager& sm, source::SourceRange ran
   return sm.line_col({range.file, at}).line;
 }
 
-CodePoint decode_utf8(std::string_view text, std::size_t at) {
-  auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
-  unsigned char b0 = byte(at);
-  if (b0 < 0x80) return {b0, 1};
-  std::uint32_t length = 0;
-  char32_t value = 0, min = 0;
-  if ((b0 & 0xE0) == 0xC0) {
-    length = 2, value = b0 & 0x1Fu, min = 0x80;
-  } else if ((b0 & 0xF0) == 0xE0) {
-    length = 3, value = b0 & 0x0Fu, min = 0x800;
-  } else if ((b0 & 0xF8) == 0xF0) {
-    length = 4, value = b0 & 0x07u, min = 0x10000;
-  } else {
-    return {0, 0};
-  }
-  if (at + length > text.size()) return {0, 0};
-  for (std::uint32_t i = 1; i < length; ++i) {
-    unsigned char b = byte(at + i);
-    if ((b & 0xC0) != 0x80) return {0, 0};
-    value = (value << 6) | (b & 0x3Fu);
-  }
-  if (value < min || value > 0x10FFFF || (value >= 0xD800 && value <= 0xDFFF)) return {0, 0};
-  return {value, length};
-}
-
-bool is_unsafe(char32_t c) {
-  return c < 0x20 || c == 0x7F || (c >= 0x80 && c <= 0x9F) || (c >= 0x200B && c <= 0x200F) ||
-         (c >= 0x2028 && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069) || c == 0xFEFF;
-}
-
 std::string printable(std::string_view text, std::size_t max_glyphs) {
   std::string out;
   std::size_t glyphs = 0;

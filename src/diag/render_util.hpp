@@ -7,6 +7,7 @@
 
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/source/source.hpp"
+#include "mdesc/source/utf8.hpp"
 
 namespace mdesc::diag::detail {
 
@@ -26,17 +27,9 @@ Position position(const source::SourceManager& sm, source::FileId file, std::uin
 /// ends on that newline's line), else the line of `begin`.
 std::uint32_t last_line(const source::SourceManager& sm, source::SourceRange range);
 
-/// One decoded UTF-8 sequence: `length` is 0 for a byte that does not start a valid
-/// sequence (stray continuation, overlong form, surrogate, beyond U+10FFFF, truncated).
-struct CodePoint {
-  char32_t value = 0;
-  std::uint32_t length = 0;
-};
-CodePoint decode_utf8(std::string_view text, std::size_t at);
-
-/// True for code points that must not reach a terminal as they are: C0/C1 controls, DEL,
-/// line/paragraph separators, zero-width and bidirectional controls (Trojan Source), BOM.
-bool is_unsafe(char32_t c);
+using source::CodePoint;
+using source::decode_utf8;
+using source::is_unsafe;
 
 /// Text safe to print on one terminal line: unsafe code points become `<U+XXXX>`, invalid
 /// bytes `<XX>`, newline and tab `\n` and `\t`. At most `max_glyphs` characters are kept,

@@ -1,1 +1,1 @@
-mdesc_add_module(source SOURCES source.cpp)
+mdesc_add_module(source SOURCES source.cpp utf8.cpp)

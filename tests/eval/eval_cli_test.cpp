@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <cmath>
 #include <set>
@@ -296,6 +297,101 @@ TEST_F(EvalCli, MergeRejectsShardsWithImpossibleOrMissingCounts) {
   EXPECT_EQ(mdesc({"eval", "--merge", (dir_ / "good.json").string()}).exit_code, 0);
 }
 
+// Issue 13, corrupted inputs: the same trace twice (one shard given twice, two shards that
+// share a trace, a trace listed twice in a shard), sums no samples can give, edited totals, and
+// counts whose sum would pass 2^53.
+TEST_F(EvalCli, MergeRejectsDuplicateTracesImpossibleSumsEditedTotalsAndOverflow) {
+  const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 20);
+  const std::string b = down_onto_sponge("b.ndjson", kPickSponge, 24);
+  ProcessResult ra = mdesc({"eval", "--format", "json", kDomain, kWorld, a});
+  ProcessResult rab = mdesc({"eval", "--format", "json", kDomain, kWorld, a, b});
+  ASSERT_EQ(ra.exit_code, 0) << ra.err;
+  ASSERT_EQ(rab.exit_code, 0) << rab.err;
+  const std::string sa = (dir_ / "a.json").string(), sab = (dir_ / "ab.json").string();
+  write_text(sa, ra.out);
+  write_text(sab, rab.out);
+  ProcessResult r = mdesc({"eval", "--merge", sa, sa});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is in both"), std::string::npos) << r.err;
+  r = mdesc({"eval", "--merge", sab, sa});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("trace '" + a + "' is in both"), std::string::npos) << r.err;
+  // eval itself refuses a trace given twice, so its output can always be merged.
+  r = mdesc({"eval", kDomain, kWorld, a, a});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is given twice"), std::string::npos) << r.err;
+
+  const auto shard = nlohmann::ordered_json::parse(rab.out);
+  auto merge_of = [&](const std::string& name, auto change) {
+    auto j = shard;
+    change(j);
+    write_text(dir_ / name, j.dump());
+    return mdesc({"eval", "--merge", (dir_ / name).string()});
+  };
+  r = merge_of("twice.json", [](auto& j) { j["traces"][1]["trace"] = j["traces"][0]["trace"]; });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("listed twice"), std::string::npos) << r.err;
+  r = merge_of("ptruth.json", [](auto& j) {
+    auto& m = j["traces"][0]["metrics"][0];
+    m["sum_p_truth"] = m["samples"].template get<double>() + 5;
+  });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("a sum outside"), std::string::npos) << r.err;
+  r = merge_of("time.json", [](auto& j) { j["traces"][0]["metrics"][0]["time_to_first"][0] = -3; });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("neither -1 nor >= 0"), std::string::npos) << r.err;
+  r = merge_of("confusion.json", [](auto& j) {
+    auto& row = j["traces"][0]["metrics"][0]["confusion"].begin().value();
+    row.begin().value() = row.begin().value().template get<std::uint64_t>() + 1;
+  });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("confusion matrix"), std::string::npos) << r.err;
+  r = merge_of("totals.json", [](auto& j) {
+    auto& m = j["runs"][0]["metrics"];
+    m["sum_brier"] = m["sum_brier"].template get<double>() + 0.5;
+  });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/runs/0/metrics: not an eval --format json output (the totals are not the sum"),
+            std::string::npos)
+      << r.err;
+  r = merge_of("huge.json", [](auto& j) { j["traces"][0]["metrics"][0]["samples"] = 1e30; });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("samples: a non-negative integer expected"), std::string::npos) << r.err;
+
+  // Two shards each within the limit whose sum is not: the samples of a trace all uncertain,
+  // 2^52 + 1 of them each, consistent in every other count.
+  const std::uint64_t big = (std::uint64_t{1} << 52) + 1;
+  auto synthetic = [&](const std::string& name, const std::string& trace) {
+    auto j = nlohmann::ordered_json::parse(ra.out);
+    auto& m = j["traces"][0]["metrics"][0];
+    for (const char* key : {"top1_correct", "intention_correct", "segments", "null_samples", "null_uncertain",
+                            "top_tied", "top_unbacked", "commits", "commits_recognized"})
+      m[key] = 0;
+    m["samples"] = big;
+    m["uncertain"] = big;
+    m["sum_p_truth"] = 0.0;
+    m["sum_log_loss"] = 0.0;
+    m["sum_brier"] = 0.0;
+    m["checkpoint_correct"] = nlohmann::json::array({0, 0, 0, 0, 0});
+    m["time_to_first"] = nlohmann::json::array();
+    m["time_to_stable"] = nlohmann::json::array();
+    m["confusion"] = {{"pick x", {{"uncertain", big}}}};
+    m["calibration"]["count"] = nlohmann::json::array({0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    m["calibration"]["sum_confidence"] = nlohmann::json::array({0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    m["calibration"]["correct"] = nlohmann::json::array({0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    j["traces"][0]["trace"] = trace;
+    j["runs"][0]["metrics"] = m;
+    write_text(dir_ / name, j.dump());
+    return (dir_ / name).string();
+  };
+  const std::string x = synthetic("x.json", "x.ndjson"), y = synthetic("y.json", "y.ndjson");
+  r = mdesc({"eval", "--merge", x});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = mdesc({"eval", "--merge", x, y});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("more than 9007199254740992 samples"), std::string::npos) << r.err;
+}
+
 TEST_F(EvalCli, RecognizerAllComparesEveryOneOnTheSameSamples) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 30);
   auto j = run_json({"--recognizer", "all", a});
@@ -337,8 +433,10 @@ TEST_F(EvalCli, ASweepHasOneRowPerCombinationInOrder) {
 TEST_F(EvalCli, JobsDoNotChangeTheResult) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 40);
   const std::string b = down_onto_sponge("b.ndjson", kPickCup, 30);
-  ProcessResult one = mdesc({"eval", "--format", "json", kDomain, kWorld, a, b, a, b});
-  ProcessResult two = mdesc({"eval", "--format", "json", "-j", "3", kDomain, kWorld, a, b, a, b});
+  const std::string c = down_onto_sponge("c.ndjson", kPickSponge, 40);
+  const std::string d = down_onto_sponge("d.ndjson", kPickCup, 30);
+  ProcessResult one = mdesc({"eval", "--format", "json", kDomain, kWorld, a, b, c, d});
+  ProcessResult two = mdesc({"eval", "--format", "json", "-j", "3", kDomain, kWorld, a, b, c, d});
   EXPECT_EQ(one.exit_code, 0) << one.err;
   EXPECT_EQ(one.out, two.out);
 }
@@ -348,7 +446,7 @@ TEST_F(EvalCli, JobsDoNotChangeTheResult) {
 TEST_F(EvalCli, AProgressBarOnATerminalForManyFilesAndNowhereElse) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 20);
   std::vector<std::string> args{mdesc_binary().string(), "eval", "--format", "json", kDomain, kWorld};
-  for (int k = 0; k < 8; ++k) args.push_back(a);
+  for (int k = 0; k < 8; ++k) args.push_back(down_onto_sponge(fmt::format("a{}.ndjson", k), kPickSponge, 20));
   ProcessOptions tty;
   tty.cwd = source_dir();
   tty.env = {{"NO_COLOR", "1"}, {"TERM", "dumb"}};
@@ -374,7 +472,7 @@ TEST_F(EvalCli, AProgressBarOnATerminalForManyFilesAndNowhereElse) {
   ProcessResult piped = mdesc(std::vector<std::string>(args.begin() + 1, args.end()));
   ASSERT_EQ(piped.exit_code, 0) << piped.err;
   EXPECT_EQ(piped.err.find("traces"), std::string::npos) << piped.err;
-  ProcessResult few = run_process({args[0], "eval", kDomain, kWorld, a, a}, tty);
+  ProcessResult few = run_process({args[0], "eval", kDomain, kWorld, a, args.back()}, tty);
   ASSERT_EQ(few.exit_code, 0) << few.err;
   EXPECT_EQ(few.err.find("traces"), std::string::npos) << few.err;
 }
@@ -394,12 +492,13 @@ TEST_F(EvalCli, PlotWritesTheConfusionAndForOneTraceTheTimeline) {
   EXPECT_NE(reliability->find("Reliability: fused (ECE "), std::string::npos);
   // Two traces: no timeline, the reliability diagram all the same; the same bytes each run.
   fs::remove(dir_ / "plot-timeline.svg");
-  ProcessResult two = mdesc({"eval", kDomain, kWorld, a, a, "--plot", svg.string()});
+  const std::string a2 = down_onto_sponge("a2.ndjson", kPickSponge, 40);
+  ProcessResult two = mdesc({"eval", kDomain, kWorld, a, a2, "--plot", svg.string()});
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_FALSE(fs::exists(dir_ / "plot-timeline.svg"));
   auto again = read_text(dir_ / "plot-reliability.svg");
   ASSERT_TRUE(again);
-  ProcessResult three = mdesc({"eval", kDomain, kWorld, a, a, "--plot", svg.string()});
+  ProcessResult three = mdesc({"eval", kDomain, kWorld, a, a2, "--plot", svg.string()});
   EXPECT_EQ(read_text(dir_ / "plot-reliability.svg"), again);
 }
 

@@ -411,3 +411,113 @@ TEST(SafetyLive, AGapInAReplayZeroesTheArmAfterTheInputTimeout) {
 
 }  // namespace
 }  // namespace mdesc::testing
+
+namespace mdesc::testing {
+namespace {
+
+// ---- 6. untrusted text never reaches the terminal raw --------------------------------------
+
+/// Where `s` holds a byte sequence a terminal would act on: a C0 control other than newline
+/// and tab, DEL, a C1 control (UTF-8 or a lone 8-bit byte), a bidi override; npos when none.
+std::size_t raw_control_at(const std::string& s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    const auto next = i + 1 < s.size() ? static_cast<unsigned char>(s[i + 1]) : 0;
+    if ((b < 0x20 && b != '\n' && b != '\t') || b == 0x7f) return i;
+    if (b == 0xc2 && next >= 0x80 && next <= 0x9f) return i;
+    if (b >= 0x80 && b <= 0x9f && (i == 0 || static_cast<unsigned char>(s[i - 1]) < 0x80)) return i;
+    if (b == 0xe2 && next == 0x80 && i + 2 < s.size() && static_cast<unsigned char>(s[i + 2]) == 0xae) return i;
+  }
+  return std::string::npos;
+}
+
+std::string shown(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) out += (c < 0x20 || c >= 0x7f) && c != '\n' ? fmt::format("<{:02x}>", c) : std::string(1, char(c));
+  return out;
+}
+
+// An object name, a label and a file name that would each take over a terminal: an SGR
+// colour, an OSC window title ended by BEL, a C1 CSI, a bidi override and a carriage return.
+const std::string kEvilName = "sponge\x1b[31m\xc2\x9b" "2J\xe2\x80\xae";
+const std::string kEvilJson = "sponge\\u001b[31m\\u009b2J\\u202e";
+
+struct EvilInputs {
+  TempDir dir;
+  fs::path world, trace, missing;
+  EvilInputs() {
+    std::string w = read_text(kWorld).value_or("");
+    for (std::size_t at; (at = w.find("sponge1")) != std::string::npos;) w.replace(at, 7, kEvilJson);
+    world = dir.path / "evil.world.json";
+    EXPECT_TRUE(write_text(world, w));
+    // The kitchen trace, its world the evil one and its first label an escape sequence.
+    std::string t = read_text(kTrace).value_or("");
+    for (std::size_t at; (at = t.find("sponge1")) != std::string::npos;) t.replace(at, 7, kEvilJson);
+    t.replace(0, t.find('\n'), "{\"mdesc_trace\":1,\"world\":\"evil.world.json\",\"period\":0.01}");
+    const auto label = t.find("\"label\":null");
+    if (label != std::string::npos) t.replace(label, 12, "\"label\":\"\\u001b]0;owned\\u0007\"");
+    trace = dir.path / "evil.trace.ndjson";
+    EXPECT_TRUE(write_text(trace, t));
+    missing = dir.path / ("no\x1b[2J" "file\x9b.pddl");
+  }
+};
+
+void expect_escaped(const ProcessResult& r, const std::string& what) {
+  const std::string both = r.out + r.err;
+  const auto at = raw_control_at(both);
+  EXPECT_EQ(at, std::string::npos) << what << ": raw control at byte " << at << ":\n" << shown(both);
+  EXPECT_NE(both.find("\\u001b"), std::string::npos) << what << ": the escape is not shown at all:\n" << shown(both);
+  EXPECT_EQ(r.signal, 0) << what;
+  EXPECT_FALSE(r.timed_out) << what;
+}
+
+TEST(SafetyText, NamesLabelsAndPathsAreEscapedInEveryRenderer) {
+  EvilInputs in;
+  const std::string world = in.world.string(), trace = in.trace.string();
+  const std::string pick = "pick " + kEvilName + " table1 jaco";
+  const std::vector<std::vector<std::string>> commands = {
+      {"ground", kDomain, world},
+      {"ground", kDomain, world, "--format", "json"},
+      {"score", kDomain, world, trace},
+      {"score", kDomain, world, trace, "--format", "ndjson"},
+      {"score", kDomain, world, trace, "--format", "csv"},
+      {"explain", kDomain, world, pick},
+      {"explain", kDomain, world, pick, "--format", "json"},
+      {"explain", kDomain, world, pick, "--trace", trace, "--at", "1.0"},
+      {"eval", kDomain, world, trace},
+      {"eval", kDomain, world, trace, "--format", "csv"},
+      {"eval", kDomain, world, trace, "--format", "json"},
+      {"simulate", kDomain, world, "--action", pick},
+      {"live", kDomain, world, "--input", "replay:" + trace, "--rate", "1000"},
+  };
+  for (const auto& c : commands) {
+    std::string line;
+    for (const auto& a : c) line += a + " ";
+    expect_escaped(mdesc(c), line);
+  }
+  // A file name: every subcommand that reads one names it in its message.
+  const std::string missing = in.missing.string();
+  for (const std::vector<std::string>& c : std::vector<std::vector<std::string>>{
+           {"lint", missing}, {"fmt", missing}, {"ground", missing, world}, {"score", kDomain, world, missing},
+           {"eval", kDomain, world, missing}, {"explain", missing, world, "x"},
+           {"simulate", missing, world, "--action", "x"}, {"fit", kDomain, world, missing}}) {
+    const ProcessResult r = mdesc(c);
+    EXPECT_EQ(r.exit_code, 2) << c.front() << ": " << shown(r.err);
+    EXPECT_EQ(raw_control_at(r.out + r.err), std::string::npos) << c.front() << ":\n" << shown(r.out + r.err);
+    EXPECT_NE(r.err.find("\\u001b[2J"), std::string::npos) << c.front() << ":\n" << shown(r.err);
+  }
+}
+
+TEST(SafetyText, FmtAndFixKeepTheUsersOwnBytes) {
+  // Source text printed back (fmt, lint --fix -) is the user's own file: byte-exact, a tab
+  // and a form feed in a comment included.
+  const std::string domain = "(define (domain d) ; a\tcom\fment\n  (:predicates (p)))\n";
+  ProcessOptions options;
+  options.stdin_text = domain;
+  const ProcessResult f = mdesc({"fmt", "-"}, options);
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  EXPECT_NE(f.out.find("a\tcom\fment"), std::string::npos) << shown(f.out);
+}
+
+}  // namespace
+}  // namespace mdesc::testing
