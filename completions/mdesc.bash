@@ -316,6 +316,7 @@ _mdesc() {
         --style) COMPREPLY=($(compgen -W 'auto above side' -- "$cur")); return ;;
         --seed) :; return ;;
         -o|--output) _mdesc_files ndjson; return ;;
+        --max-samples) :; return ;;
         --rate) :; return ;;
         --max-speed) :; return ;;
         --noise) :; return ;;
@@ -340,14 +341,14 @@ _mdesc() {
         --color) :; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --action --style --seed -o --output --rate --max-speed --noise --heading-noise --reaim-min --reaim-max --pause-rate --pause-max --hesitation --dead-zone --levels --crosstalk --full-scale --full-scale-angular --rest-fraction --burst --saturate --hesitate-switches --autonomy --assist-error --correction-rate --events --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --action --style --seed -o --output --max-samples --rate --max-speed --noise --heading-noise --reaim-min --reaim-max --pause-rate --pause-max --hesitation --dead-zone --levels --crosstalk --full-scale --full-scale-angular --rest-fraction --burst --saturate --hesitate-switches --autonomy --assist-error --correction-rate --events --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --action|--style|--seed|-o|--output|--rate|--max-speed|--noise|--heading-noise|--reaim-min|--reaim-max|--pause-rate|--pause-max|--hesitation|--dead-zone|--levels|--crosstalk|--full-scale|--full-scale-angular|--rest-fraction|--burst|--hesitate-switches|--autonomy|--assist-error|--correction-rate|--geometry|--color) skip=1 ;;
+          --action|--style|--seed|-o|--output|--max-samples|--rate|--max-speed|--noise|--heading-noise|--reaim-min|--reaim-max|--pause-rate|--pause-max|--hesitation|--dead-zone|--levels|--crosstalk|--full-scale|--full-scale-angular|--rest-fraction|--burst|--hesitate-switches|--autonomy|--assist-error|--correction-rate|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac

@@ -181,6 +181,7 @@ complete -c mdesc -n '__fish_seen_subcommand_from simulate' -l action -x -d 'A g
 complete -c mdesc -n '__fish_seen_subcommand_from simulate' -l style -x -a 'auto above side' -d 'Approach of the k-th --action\'s grasp: auto, above or side (repeatable)'
 complete -c mdesc -n '__fish_seen_subcommand_from simulate' -l seed -x -d 'Seed of the operator\'s randomness'
 complete -c mdesc -n '__fish_seen_subcommand_from simulate' -s o -l output -x -a '(__mdesc_files ndjson)' -d 'Write the trace here (atomically) instead of stdout'
+complete -c mdesc -n '__fish_seen_subcommand_from simulate' -l max-samples -x -d 'Stop with an error when the trace would pass this many samples (a motion that never ends)'
 complete -c mdesc -n '__fish_seen_subcommand_from simulate' -l rate -x -d 'Samples per second (Hz)'
 complete -c mdesc -n '__fish_seen_subcommand_from simulate' -l max-speed -x -d 'Peak speed of a sub-movement (m/s)'
 complete -c mdesc -n '__fish_seen_subcommand_from simulate' -l noise -x -d 'Scales heading noise, pause rate, hesitation and cross-talk (0 = steady)'

@@ -216,6 +216,9 @@ struct TraceResult {
   std::vector<eval::Metrics> metrics;  ///< one per run
 };
 
+/// The most runs (recognizer x parameter combinations) one eval makes per trace.
+constexpr std::uint64_t kMaxRuns = 10'000;
+
 /// The largest count an eval output may hold: 2^53, where doubles stop counting exactly.
 constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 53;
 
@@ -796,6 +799,16 @@ int run_eval(const EvalOptions& o, Io& io) {
   for (const auto& a : axes) report.swept.emplace_back(a.def->name);
   EvalOptions resolved = o;
   if (!resolve_recognizer(resolved.recognizer, io)) return kExitInput;
+  // A sweep is a product: three --param of 200 values are 8 million runs per trace. Counted
+  // before anything is built, and refused past the budget with the count it would reach.
+  std::uint64_t combinations = resolved.recognizer.recognizer == "all" ? std::size(recognize::kAllRecognizers) : 1;
+  for (const auto& a : axes) combinations = std::min<std::uint64_t>(combinations * a.values.size(), kMaxRuns + 1);
+  if (combinations > kMaxRuns) {
+    io.err << fmt::format("mdesc: error: --param: the sweep has more than {} combinations (the product of the "
+                          "values of each --param{}); sweep fewer values\n",
+                          kMaxRuns, resolved.recognizer.recognizer == "all" ? ", times 4 recognizers" : "");
+    return kExitInput;
+  }
   const std::vector<RunConfig> runs = make_runs(resolved, axes);
   for (const auto& c : runs) report.runs.push_back({c.recognizer, c.label(), c.params_json()});
 

@@ -31,6 +31,10 @@ void setup_simulate(CLI::App& app, RunState& state) {
   sub->add_option("--seed", o->seed, "Seed of the operator's randomness")->default_val(1);
   sub->add_option("-o,--output", o->output, "Write the trace here (atomically) instead of stdout")
       ->type_name("NDJSON");
+  sub->add_option("--max-samples", o->max_samples,
+                  "Stop with an error when the trace would pass this many samples (a motion that never ends)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100'000'000}))
+      ->default_val(o->max_samples);
   auto* op = &o->op;
   const char* g = "Operator model";
   const CLI::Validator positive = finite_positive();
@@ -122,6 +126,7 @@ int run_simulate(const SimulateOptions& o, Io& io) {
   if (!session) return kExitInput;
   eval::SimulationSpec spec;
   spec.seed = o.seed;
+  spec.max_samples = o.max_samples;
   spec.op = o.op;
   // The header names the world so that `mdesc score DOMAIN TRACE` finds it: relative to the
   // trace when it goes to a file, else as given.

@@ -16,6 +16,7 @@ struct SimulateOptions {
   std::vector<std::string> actions;  ///< "pick sponge1 table1 jaco", in order
   std::vector<std::string> styles;   ///< the k-th applies to the k-th action; missing: auto
   std::uint64_t seed = 1;
+  std::uint64_t max_samples = eval::SimulationSpec::kDefaultMaxSamples;
   eval::OperatorModel op;
   std::string output;  ///< empty or "-": standard output
   ColorMode color = ColorMode::kAuto;

@@ -101,11 +101,15 @@ Phase still(double seconds) {
   return ph;
 }
 
+/// Thrown by Operator::emit past SimulationSpec::max_samples; simulate() turns it into an error.
+struct SampleBudgetSpent {};
+
 /// The operator's hand on the device and the arm that integrates the command.
 class Operator {
  public:
-  Operator(const OperatorModel& op, Rng& rng, const Vector3d& p_WE, std::vector<trace::TraceRecord>& out)
-      : op_(op), rng_(rng), p_WE_(p_WE), out_(out), dt_(1.0 / op.rate) {}
+  Operator(const OperatorModel& op, Rng& rng, const Vector3d& p_WE, std::vector<trace::TraceRecord>& out,
+           std::uint64_t max_samples)
+      : op_(op), rng_(rng), p_WE_(p_WE), out_(out), dt_(1.0 / op.rate), max_samples_(max_samples) {}
 
   const Vector3d& position() const { return p_WE_; }
   double now() const { return static_cast<double>(k_) / op_.rate; }
@@ -368,6 +372,7 @@ class Operator {
   /// One sample: the command as the device reads it (`hand_on` false: the hand is off the
   /// device, exactly 0), and the arm moved by it (and by the assistance under shared control).
   void emit(const Vector3d& v_intended_W, const Vector3d& w_intended_W, bool hand_on = true) {
+    if (k_ >= max_samples_) throw SampleBudgetSpent{};
     trace::TraceRecord r;
     r.t = now();
     r.has_sample = true;
@@ -412,6 +417,7 @@ class Operator {
   Vector3d p_WE_;
   std::vector<trace::TraceRecord>& out_;
   double dt_;
+  std::uint64_t max_samples_;
   std::uint64_t k_ = 0;
   bool pending_label_ = false;
   std::optional<std::string> label_;
@@ -461,7 +467,8 @@ class Planner {
           const SimulationSpec& spec, Simulation& sim)
       : task_(task), model_(model), world_(world), spec_(spec), sim_(sim), rng_(spec.seed),
         attributes_(task.attributes),
-        hand_(spec.op, rng_, world.manipulator ? world.manipulator->p_WE : Vector3d(0.3, 0, 0.4), sim.records) {
+        hand_(spec.op, rng_, world.manipulator ? world.manipulator->p_WE : Vector3d(0.3, 0, 0.4), sim.records,
+              spec.max_samples) {
     if (world.manipulator) manipulator_ = task.find_object(world.manipulator->name);
   }
 
@@ -478,7 +485,16 @@ class Planner {
         return;
       }
       hand_.set_label(text);
-      if (auto e = play(a); !e.empty()) {
+      std::string e;
+      try {
+        e = play(a);
+      } catch (const SampleBudgetSpent&) {
+        e = fmt::format(
+            "its motion did not end within {} samples ({:g} s of the trace); the operator model's options "
+            "never let it finish (a --max-samples budget guards against that)",
+            spec_.max_samples, static_cast<double>(spec_.max_samples) / spec_.op.rate);
+      }
+      if (!e.empty()) {
         sim_.error = fmt::format("action {} '{}': {}", i + 1, text, e);
         return;
       }
@@ -765,7 +781,12 @@ Simulation simulate(const ground::Task& task, const recognize::MotionModel& mode
     sim.error = "no actions to simulate";
     return sim;
   }
-  Planner(task, model, world, spec, sim).run();
+  try {
+    Planner(task, model, world, spec, sim).run();
+  } catch (const SampleBudgetSpent&) {  // spent before the first action (its approach)
+    sim.error = fmt::format("the trace would pass {} samples before its first action", spec.max_samples);
+  }
+  if (!sim.error.empty()) sim.records.clear();
   return sim;
 }
 

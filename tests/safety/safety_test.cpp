@@ -13,7 +13,9 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <future>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -41,89 +43,193 @@ ProcessResult mdesc(std::vector<std::string> args, ProcessOptions options = {}) 
   return run_process(args, options);
 }
 
-std::vector<std::string> simulate_to(const fs::path& out) {
-  return {"simulate", kDomain, kWorld, "--action", kPick, "-o", out.string()};
-}
 
 // ---- 2. writes never replace what is not a regular file ------------------------------------
 
+/// Every subcommand option that writes a result file, as the arguments that write to `target`.
+/// Each goes through the same atomic writer; live --record streams through its own.
+struct Writer {
+  std::string name;
+  std::vector<std::string> (*argv)(const std::string& target);
+  /// It writes further files beside the target (eval --plot: FILE-reliability.svg), so it is
+  /// not aimed at /dev/null, where those would land in /dev.
+  bool writes_siblings = false;
+};
+
+/// The first three seconds of the kitchen trace: labelled, short enough for every writer.
+std::string short_trace() {
+  static const std::string path = [] {
+    const fs::path p = fs::temp_directory_path() / fmt::format("mdesc-safety-short-{}.trace.ndjson", ::getpid());
+    std::istringstream in(read_text(kTrace).value_or(""));
+    std::string line, text;
+    for (int k = 0; std::getline(in, line) && k < 300; ++k) {
+      if (k == 0) line = "{\"mdesc_trace\":1,\"period\":0.01}";
+      text += line + "\n";
+    }
+    write_text(p, text);
+    return p.string();
+  }();
+  return path;
+}
+
+const std::vector<Writer>& writers() {
+  static const std::vector<Writer> all = {
+      {"simulate -o", [](const std::string& t) { return std::vector<std::string>{"simulate", kDomain, kWorld, "--action", kPick, "-o", t}; }},
+      {"fit -o", [](const std::string& t) { return std::vector<std::string>{"fit", kDomain, kWorld, short_trace(), "--recognizer", "argmax", "-o", t}; }},
+      {"score --plot", [](const std::string& t) { return std::vector<std::string>{"score", kDomain, kWorld, short_trace(), "--plot", t}; }},
+      {"eval --plot", [](const std::string& t) { return std::vector<std::string>{"eval", kDomain, kWorld, short_trace(), "--plot", t}; }, true},
+      {"live --record", [](const std::string& t) { return std::vector<std::string>{"live", kDomain, kWorld, "--input", "replay:" + short_trace(), "--rate", "1000", "--record", t}; }},
+  };
+  return all;
+}
+
+/// What each writer puts in its file, to check the bytes arrived.
+bool looks_written(const std::string& text) {
+  return text.find("\"t\"") != std::string::npos || text.find("<svg") != std::string::npos ||
+         text.find("\"recognizer\"") != std::string::npos;
+}
+
 TEST(SafetyWrite, DevNullStaysACharacterDevice) {
-  const ProcessResult r = mdesc(simulate_to("/dev/null"));
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  struct stat st {};
-  ASSERT_EQ(::stat("/dev/null", &st), 0);
-  EXPECT_TRUE(S_ISCHR(st.st_mode));
-  EXPECT_EQ(st.st_rdev, makedev(1, 3));
-  EXPECT_EQ(st.st_mode & 0777, 0666u);
+  for (const Writer& w : writers()) {
+    if (w.writes_siblings) continue;
+    const ProcessResult r = mdesc(w.argv("/dev/null"));
+    EXPECT_EQ(r.exit_code, 0) << w.name << ": " << r.err;
+    struct stat st {};
+    ASSERT_EQ(::stat("/dev/null", &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode)) << w.name;
+    EXPECT_EQ(st.st_rdev, makedev(1, 3)) << w.name;
+    EXPECT_EQ(st.st_mode & 0777, 0666u) << w.name;
+  }
 }
 
 TEST(SafetyWrite, AFifoGetsTheBytesWhenAReaderIsThere) {
-  TempDir dir;
-  const fs::path fifo = dir.path / "out.fifo";
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  std::string got;
-  std::thread reader([&] {
-    std::ifstream in(fifo, std::ios::binary);
-    got.assign(std::istreambuf_iterator<char>(in), {});
-  });
-  const ProcessResult r = mdesc(simulate_to(fifo));
-  reader.join();
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(got.find("\"t\""), std::string::npos) << "the trace went through the FIFO";
-  struct stat st {};
-  ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
-  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  for (const Writer& w : writers()) {
+    TempDir dir;
+    const fs::path fifo = dir.path / "out.fifo";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    std::string got;
+    std::thread reader([&] {
+      std::ifstream in(fifo, std::ios::binary);
+      got.assign(std::istreambuf_iterator<char>(in), {});
+    });
+    const ProcessResult r = mdesc(w.argv(fifo.string()));
+    if (r.exit_code != 0) {  // never leave the reader blocked on a FIFO nobody opens
+      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd >= 0) ::close(fd);
+    }
+    reader.join();
+    EXPECT_EQ(r.exit_code, 0) << w.name << ": " << r.err;
+    EXPECT_TRUE(looks_written(got)) << w.name << ": the result went through the FIFO";
+    struct stat st {};
+    ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISFIFO(st.st_mode)) << w.name;
+  }
 }
 
 TEST(SafetyWrite, AFifoWithoutReaderIsAnErrorInBoundedTime) {
+  // Each writer waits a while for a reader before it gives up: all of them at once.
   TempDir dir;
-  const fs::path fifo = dir.path / "out.fifo";
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  ProcessOptions o;
-  o.timeout = 30s;
-  o.env = {{"NO_COLOR", "1"}};
-  const ProcessResult r = mdesc(simulate_to(fifo), o);
-  EXPECT_FALSE(r.timed_out);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("no process reads it"), std::string::npos) << r.err;
+  std::vector<std::future<ProcessResult>> runs;
+  for (std::size_t k = 0; k < writers().size(); ++k) {
+    const fs::path fifo = dir.path / fmt::format("out{}.fifo", k);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    ProcessOptions o;
+    o.timeout = 30s;
+    o.env = {{"NO_COLOR", "1"}};
+    runs.push_back(std::async(std::launch::async, [argv = writers()[k].argv(fifo.string()), o] { return mdesc(argv, o); }));
+  }
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const ProcessResult r = runs[k].get();
+    const std::string& name = writers()[k].name;
+    EXPECT_FALSE(r.timed_out) << name;
+    EXPECT_EQ(r.exit_code, 2) << name;
+    EXPECT_NE(r.err.find("no process reads"), std::string::npos) << name << ": " << r.err;
+  }
 }
 
 TEST(SafetyWrite, AReplacedFileKeepsModeOwnerAndGroup) {
-  TempDir dir;
-  const fs::path out = dir.path / "sim.trace.ndjson";
-  ASSERT_TRUE(write_text(out, "old\n"));
-  ASSERT_EQ(::chmod(out.c_str(), 0640), 0);
-  const bool root = ::geteuid() == 0;
-  if (root) {
-    ASSERT_EQ(::chown(out.c_str(), 4321, 4322), 0);
+  for (const Writer& w : writers()) {
+    TempDir dir;
+    const fs::path out = dir.path / "result.out";
+    ASSERT_TRUE(write_text(out, "old\n"));
+    ASSERT_EQ(::chmod(out.c_str(), 0640), 0);
+    const bool root = ::geteuid() == 0;
+    if (root) {
+      ASSERT_EQ(::chown(out.c_str(), 4321, 4322), 0);
+    }
+    const ProcessResult r = mdesc(w.argv(out.string()));
+    EXPECT_EQ(r.exit_code, 0) << w.name << ": " << r.err;
+    struct stat st {};
+    ASSERT_EQ(::stat(out.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 07777, 0640u) << w.name;
+    if (root) {
+      EXPECT_EQ(st.st_uid, 4321u) << w.name;
+      EXPECT_EQ(st.st_gid, 4322u) << w.name;
+    }
+    EXPECT_TRUE(looks_written(read_text(out).value_or(""))) << w.name;
   }
-  const ProcessResult r = mdesc(simulate_to(out));
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  struct stat st {};
-  ASSERT_EQ(::stat(out.c_str(), &st), 0);
-  EXPECT_EQ(st.st_mode & 07777, 0640u);
-  if (root) {
-    EXPECT_EQ(st.st_uid, 4321u);
-    EXPECT_EQ(st.st_gid, 4322u);
-  }
-  EXPECT_NE(read_text(out).value_or("").find("\"t\""), std::string::npos);
 }
 
 TEST(SafetyWrite, AHardLinkedFileKeepsItsLinksAndBothNamesSeeTheNewText) {
-  TempDir dir;
-  const fs::path a = dir.path / "a.ndjson", b = dir.path / "b.ndjson";
-  ASSERT_TRUE(write_text(a, "old\n"));
-  ASSERT_EQ(::link(a.c_str(), b.c_str()), 0);
-  const ProcessResult r = mdesc(simulate_to(a));
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  struct stat sa {}, sb {};
-  ASSERT_EQ(::stat(a.c_str(), &sa), 0);
-  ASSERT_EQ(::stat(b.c_str(), &sb), 0);
-  EXPECT_EQ(sa.st_nlink, 2u);
-  EXPECT_EQ(sa.st_ino, sb.st_ino);
-  const std::string text = read_text(a).value_or("");
-  EXPECT_NE(text.find("\"t\""), std::string::npos);
-  EXPECT_EQ(read_text(b).value_or(""), text);
+  for (const Writer& w : writers()) {
+    TempDir dir;
+    const fs::path a = dir.path / "a.out", b = dir.path / "b.out";
+    ASSERT_TRUE(write_text(a, "old\n"));
+    ASSERT_EQ(::link(a.c_str(), b.c_str()), 0);
+    const ProcessResult r = mdesc(w.argv(a.string()));
+    EXPECT_EQ(r.exit_code, 0) << w.name << ": " << r.err;
+    struct stat sa {}, sb {};
+    ASSERT_EQ(::stat(a.c_str(), &sa), 0);
+    ASSERT_EQ(::stat(b.c_str(), &sb), 0);
+    EXPECT_EQ(sa.st_nlink, 2u) << w.name;
+    EXPECT_EQ(sa.st_ino, sb.st_ino) << w.name;
+    const std::string text = read_text(a).value_or("");
+    EXPECT_TRUE(looks_written(text)) << w.name;
+    EXPECT_EQ(read_text(b).value_or(""), text) << w.name;
+  }
+}
+
+/// The rewriters in place (lint --fix, fmt -i) replace the user's own file: its mode, owner,
+/// group and hard links stay, and both names see the new text.
+TEST(SafetyWrite, RewritingInPlaceKeepsModeOwnerAndLinks) {
+  const std::string fixable = "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p))\n"
+                              "  (:action a :parameters () :precondition (p) :effect (not (p)))\n  (:action a2 :paramters () :effect (p)))\n";
+  const std::string unformatted = "(define (domain d) (:requirements :strips) (:predicates (p))\n"
+                                  "(:action a :parameters () :precondition (p) :effect (not (p))))\n";
+  struct Rewriter {
+    std::string name;
+    std::vector<std::string> args;
+    std::string before;
+  };
+  const std::vector<Rewriter> rewriters = {{"lint --fix", {"lint", "--fix"}, fixable},
+                                           {"fmt -i", {"fmt", "-i"}, unformatted}};
+  for (const auto& [name, args, before] : rewriters) {
+    TempDir dir;
+    const fs::path a = dir.path / "d.pddl", b = dir.path / "link.pddl";
+    ASSERT_TRUE(write_text(a, before));
+    ASSERT_EQ(::chmod(a.c_str(), 0604), 0);
+    ASSERT_EQ(::link(a.c_str(), b.c_str()), 0);
+    const bool root = ::geteuid() == 0;
+    if (root) {
+      ASSERT_EQ(::chown(a.c_str(), 4321, 4322), 0);
+    }
+    std::vector<std::string> argv = args;
+    argv.push_back(a.string());
+    const ProcessResult r = mdesc(argv);
+    const std::string text = read_text(a).value_or("");
+    EXPECT_NE(text, before) << name << " changed nothing: " << r.err;
+    struct stat sa {}, sb {};
+    ASSERT_EQ(::stat(a.c_str(), &sa), 0);
+    ASSERT_EQ(::stat(b.c_str(), &sb), 0);
+    EXPECT_EQ(sa.st_mode & 07777, 0604u) << name;
+    EXPECT_EQ(sa.st_nlink, 2u) << name;
+    EXPECT_EQ(sa.st_ino, sb.st_ino) << name;
+    if (root) {
+      EXPECT_EQ(sa.st_uid, 4321u) << name;
+      EXPECT_EQ(sa.st_gid, 4322u) << name;
+    }
+    EXPECT_EQ(read_text(b).value_or(""), text) << name;
+  }
 }
 
 // ---- 5. output errors --------------------------------------------------------------------
@@ -134,6 +240,12 @@ TEST(SafetyOutput, AFullDiskOnStandardOutputIsExit2WithAMessage) {
       {"score", kDomain, kWorld, kTrace},
       {"lint", kDomain, "--format", "json"},
       {"schema", "world"},
+      {"explain", kDomain, kWorld, kPick},
+      {"eval", kDomain, kWorld, kTrace},
+      {"fit", kDomain, kWorld, short_trace(), "--recognizer", "argmax"},
+      {"simulate", kDomain, kWorld, "--action", kPick},
+      {"fmt", kDomain},
+      {"live", kDomain, kWorld, "--input", "replay:" + short_trace(), "--rate", "1000", "--format", "ndjson"},
   };
   for (const auto& args : commands) {
     // stdout is /dev/full: a shell redirect, as a user would write it.
@@ -218,6 +330,42 @@ TEST(SafetyLimits, NestedForallInAPreconditionIsBounded) {
   EXPECT_NE(r.err.find("quantifies"), std::string::npos) << r.err;
 }
 
+TEST(SafetyLimits, SimulateWithMotionThatNeverEndsStopsAtItsSampleBudget) {
+  ProcessOptions o;
+  o.timeout = 60s;
+  for (const auto& extreme : std::vector<std::vector<std::string>>{
+           {"--max-speed", "1e-300"}, {"--pause-rate", "1e300", "--pause-max", "1e300"}}) {
+    std::vector<std::string> args{"simulate", kDomain, kWorld, "--action", kPick, "--max-samples", "200000"};
+    args.insert(args.end(), extreme.begin(), extreme.end());
+    const ProcessResult r = mdesc(args, o);
+    EXPECT_FALSE(r.timed_out) << extreme[0];
+    EXPECT_EQ(r.exit_code, 2) << extreme[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("action 1 '" + kPick + "': its motion did not end within 200000 samples"), std::string::npos)
+        << extreme[0] << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << "nothing half-written";
+  }
+  // The budget is on by default.
+  const ProcessResult help = mdesc({"simulate", "--help"});
+  EXPECT_NE(help.out.find("--max-samples UINT:UINT in [1 - 100000000]=1000000"), std::string::npos) << help.out;
+}
+
+TEST(SafetyLimits, AnEvalSweepPastTheRunBudgetIsRefusedBeforeItStarts) {
+  std::string values;
+  for (int k = 1; k <= 200; ++k) {
+    if (k > 1) values += ',';
+    values += std::to_string(k);
+  }
+  ProcessOptions o;
+  o.timeout = 20s;
+  const ProcessResult r = mdesc({"eval", kDomain, kWorld, kTrace, "--param", "beta=" + values, "--param",
+                                 "tau=" + values, "--param", "lambda=" + values},
+                                o);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("the sweep has more than 10000 combinations"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 TEST(SafetyLimits, OutOfMemoryIsExit2WithAMessage) {
   TempDir dir;
@@ -238,41 +386,71 @@ TEST(SafetyLimits, OutOfMemoryIsExit2WithAMessage) {
 
 // ---- 8. inputs that would hang ------------------------------------------------------------
 
+/// Every subcommand that reads a file, with `bad` in the place of the file it reads; the
+/// kind says which argument it is (domain, world or trace).
+std::vector<std::vector<std::string>> readers_of(const std::string& bad) {
+  return {{"lint", bad},
+          {"fmt", bad},
+          {"ground", kDomain, bad},
+          {"explain", kDomain, bad, kPick},
+          {"simulate", kDomain, bad, "--action", kPick},
+          {"score", kDomain, kWorld, bad},
+          {"eval", kDomain, kWorld, bad},
+          {"fit", kDomain, kWorld, bad},
+          {"explain", kDomain, kWorld, kPick, "--trace", bad, "--at", "0"},
+          {"live", kDomain, kWorld, "--input", "replay:" + bad}};
+}
+
+/// The readers run side by side (each may wait a few seconds before it gives up).
+std::vector<ProcessResult> run_all(const std::vector<std::vector<std::string>>& commands, ProcessOptions o) {
+  std::vector<std::future<ProcessResult>> runs;
+  for (const auto& args : commands)
+    runs.push_back(std::async(std::launch::async, [args, o] { return mdesc(args, o); }));
+  std::vector<ProcessResult> results;
+  for (auto& r : runs) results.push_back(r.get());
+  return results;
+}
+
+std::string joined(const std::vector<std::string>& args) {
+  std::string s;
+  for (const auto& a : args) s += a + " ";
+  return s;
+}
+
 TEST(SafetyInput, AFifoWithoutWriterIsExit2WithinSeconds) {
   TempDir dir;
-  const fs::path fifo = dir.path / "domain.pddl";
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  const fs::path trace_fifo = dir.path / "t.trace.ndjson";
-  ASSERT_EQ(::mkfifo(trace_fifo.c_str(), 0600), 0);
+  std::vector<std::vector<std::string>> commands;
+  std::vector<std::string> fifos;
+  for (std::size_t k = 0; k < readers_of("").size(); ++k) {
+    const fs::path fifo = dir.path / fmt::format("input{}.fifo", k);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    fifos.push_back(fifo.string());
+    commands.push_back(readers_of(fifo.string())[k]);
+  }
   ProcessOptions o;
   o.timeout = 30s;
-  for (const auto& args : std::vector<std::vector<std::string>>{
-           {"lint", fifo.string()},
-           {"ground", kDomain, fifo.string()},
-           {"score", kDomain, kWorld, trace_fifo.string()},
-           {"live", kDomain, kWorld, "--input", "replay:" + trace_fifo.string()}}) {
-    const auto start = std::chrono::steady_clock::now();
-    const ProcessResult r = mdesc(args, o);
-    EXPECT_FALSE(r.timed_out) << args[0];
-    EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
-    EXPECT_LT(std::chrono::steady_clock::now() - start, 15s) << args[0];
-    EXPECT_NE(r.err.find(args[0] == "lint" || args[0] == "ground" ? fifo.filename().string()
-                                                                  : trace_fifo.filename().string()),
-              std::string::npos)
-        << args[0] << ": " << r.err;
+  const auto start = std::chrono::steady_clock::now();
+  const auto results = run_all(commands, o);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 20s);
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const ProcessResult& r = results[k];
+    EXPECT_FALSE(r.timed_out) << joined(commands[k]);
+    EXPECT_EQ(r.exit_code, 2) << joined(commands[k]) << ": " << r.err;
+    EXPECT_NE(r.err.find(fs::path(fifos[k]).filename().string()), std::string::npos)
+        << joined(commands[k]) << ": " << r.err;
   }
 }
 
 TEST(SafetyInput, DevZeroEndsInAnError) {
   ProcessOptions o;
   o.timeout = 60s;
-  for (const auto& args : std::vector<std::vector<std::string>>{{"lint", "/dev/zero"},
-                                                                {"ground", kDomain, "/dev/zero"},
-                                                                {"score", kDomain, kWorld, "/dev/zero"}}) {
-    const ProcessResult r = mdesc(args, o);
-    EXPECT_FALSE(r.timed_out) << args[0];
-    EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
-    EXPECT_NE(r.err.find("/dev/zero"), std::string::npos) << args[0] << ": " << r.err;
+  const auto commands = readers_of("/dev/zero");
+  const auto results = run_all(commands, o);
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const ProcessResult& r = results[k];
+    EXPECT_FALSE(r.timed_out) << joined(commands[k]);
+    EXPECT_EQ(r.exit_code, 2) << joined(commands[k]) << ": " << r.err;
+    EXPECT_NE(r.err.find("/dev/zero"), std::string::npos) << joined(commands[k]) << ": " << r.err;
   }
 }
 

@@ -115,6 +115,11 @@ struct SimulationSpec {
   std::uint64_t seed = 1;
   OperatorModel op;
   std::string world_name;  ///< for the trace header ("kitchen.world.json"); empty: none
+  /// The budget of samples of the whole trace. Options can ask for motion that never ends (a
+  /// speed of 1e-300 m/s, pauses of 1e300 s): past the budget the simulation stops with an
+  /// error naming the action, instead of filling memory.
+  std::uint64_t max_samples = kDefaultMaxSamples;
+  static constexpr std::uint64_t kDefaultMaxSamples = 1'000'000;
 };
 
 struct Simulation {
