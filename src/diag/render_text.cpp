@@ -54,16 +54,20 @@ std::uint32_t code_point_width(char32_t c) {
   return 1;
 }
 
-/// One character of a source line as the terminal shows it.
+/// One character of a source line as the terminal shows it. Its text is made only when the
+/// glyph is printed (glyph_text): a line of megabytes is laid out, but only its window shown.
 struct Glyph {
+  enum class Kind : std::uint8_t { kText, kTab, kBadByte, kUnsafe };
   std::uint32_t byte = 0;    ///< offset in the line
   std::uint32_t column = 0;  ///< display column, 0-based
   std::uint32_t width = 0;
-  std::string text;
+  std::uint8_t length = 1;   ///< bytes of the line it takes
+  Kind kind = Kind::kText;
 };
 
 /// A source line laid out in display columns.
 struct Layout {
+  std::string_view line;  ///< the laid-out text; it outlives the layout
   std::vector<Glyph> glyphs;
   std::uint32_t width = 0;
   std::uint32_t bytes = 0;
@@ -72,40 +76,62 @@ struct Layout {
   /// the column after the last character.
   std::uint32_t column_of(std::uint32_t b) const {
     if (b >= bytes) return width;
+    if (glyphs.empty()) return b;  // plain ASCII: one column per byte
     auto it = std::upper_bound(glyphs.begin(), glyphs.end(), b,
                                [](std::uint32_t x, const Glyph& g) { return x < g.byte; });
     return std::prev(it)->column;
   }
 };
 
+void append_glyph_text(std::string& out, const Layout& line, const Glyph& g) {
+  switch (g.kind) {
+    case Glyph::Kind::kText: out.append(line.line.substr(g.byte, g.length)); return;
+    case Glyph::Kind::kTab: out.append(g.width, ' '); return;
+    case Glyph::Kind::kBadByte:
+      out += fmt::format("<{:02X}>", static_cast<unsigned char>(line.line[g.byte]));
+      return;
+    case Glyph::Kind::kUnsafe:
+      out += fmt::format("<U+{:04X}>", static_cast<std::uint32_t>(detail::decode_utf8(line.line, g.byte).value));
+      return;
+  }
+}
+
 Layout layout(std::string_view line, unsigned tab_width) {
   Layout out;
+  out.line = line;
   out.bytes = static_cast<std::uint32_t>(line.size());
+  // Most lines are printable ASCII: a column per byte, and no glyphs to keep (a line of
+  // megabytes then costs one scan).
+  if (std::all_of(line.begin(), line.end(), [](char c) { return c >= 0x20 && c < 0x7F; })) {
+    out.width = out.bytes;
+    return out;
+  }
+  out.glyphs.reserve(line.size());
   const std::uint32_t tab = std::max(1u, tab_width);
   for (std::size_t i = 0; i < line.size();) {
     Glyph g;
     g.byte = static_cast<std::uint32_t>(i);
     g.column = out.width;
-    std::size_t length = 1;
-    detail::CodePoint cp = detail::decode_utf8(line, i);
-    if (line[i] == '\t') {
+    const auto b = static_cast<unsigned char>(line[i]);
+    if (b >= 0x20 && b < 0x7F) {  // the common case: one printable ASCII byte
+      g.width = 1;
+    } else if (b == '\t') {
+      g.kind = Glyph::Kind::kTab;
       g.width = tab - out.width % tab;
-      g.text.assign(g.width, ' ');
-    } else if (cp.length == 0) {
-      g.text = fmt::format("<{:02X}>", static_cast<unsigned char>(line[i]));
-      g.width = static_cast<std::uint32_t>(g.text.size());
+    } else if (detail::CodePoint cp = detail::decode_utf8(line, i); cp.length == 0) {
+      g.kind = Glyph::Kind::kBadByte;
+      g.width = 4;  // <XX>
     } else if (detail::is_unsafe(cp.value)) {
-      g.text = fmt::format("<U+{:04X}>", static_cast<std::uint32_t>(cp.value));
-      g.width = static_cast<std::uint32_t>(g.text.size());
-      length = cp.length;
+      g.kind = Glyph::Kind::kUnsafe;
+      g.width = cp.value > 0xFFFF ? 9 : 8;  // <U+XXXX> or <U+XXXXX>
+      g.length = static_cast<std::uint8_t>(cp.length);
     } else {
-      g.text.assign(line.substr(i, cp.length));
       g.width = code_point_width(cp.value);
-      length = cp.length;
+      g.length = static_cast<std::uint8_t>(cp.length);
     }
     out.width += g.width;
-    out.glyphs.push_back(std::move(g));
-    i += length;
+    out.glyphs.push_back(g);
+    i += g.length;
   }
   return out;
 }
@@ -134,6 +160,15 @@ Shown show(const Layout& line, std::uint32_t focus, unsigned max_width) {
     stop = std::min(line.width, start + max_width);
     start = stop > max_width ? stop - max_width : 0;
   }
+  if (line.glyphs.empty()) {  // plain ASCII (or empty): the window is a substring
+    out.first = start;
+    out.last = stop;
+    if (start > 0) out.text = "...";
+    out.shift = static_cast<std::uint32_t>(out.text.size());
+    out.text.append(line.line.substr(start, stop - start));
+    if (stop < line.width) out.text += "...";
+    return out;
+  }
   bool any = false;
   // Only the glyphs of the window are visited (columns only grow along the line), so a long
   // line costs its window, not its length, per diagnostic.
@@ -148,7 +183,7 @@ Shown show(const Layout& line, std::uint32_t focus, unsigned max_width) {
       out.shift = static_cast<std::uint32_t>(out.text.size());
       any = true;
     }
-    out.text += g.text;
+    append_glyph_text(out.text, line, g);
     out.last = g.column + g.width;
   }
   if (!any) out.first = out.last = start;
