@@ -15,6 +15,7 @@
 // its own bad inputs.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -352,7 +353,7 @@ class BadInputTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   const Case& c = GetParam();
-  const fs::path dir = fs::temp_directory_path() / ("mdesc-badinput-" + c.label);
+  const fs::path dir = fs::temp_directory_path() / ("mdesc-badinput-" + std::to_string(::getpid()) + "-" + c.label);
   fs::remove_all(dir);
   fs::create_directories(dir);
   // Named as the good file, so that outputs that name their input by file name compare equal.

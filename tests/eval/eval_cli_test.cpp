@@ -3,6 +3,7 @@
 // simulator's determinism and label/commit structure.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fmt/format.h>
@@ -42,7 +43,10 @@ class EvalCli : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  static std::string fmt_name(const std::string& test) { return "mdesc-eval-test-" + test; }
+  /// The process id keeps two test runs at once (two checkouts, ctest -j) out of each other's way.
+  static std::string fmt_name(const std::string& test) {
+    return "mdesc-eval-test-" + std::to_string(::getpid()) + "-" + test;
+  }
 
   /// Straight down onto the sponge from 28 cm above it, at 5 cm/s, `n` samples at 100 Hz,
   /// labelled `label` (after `null_samples` samples labelled null). Nothing but pick sponge
