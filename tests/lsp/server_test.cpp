@@ -1,0 +1,432 @@
+// The language server in process: framing, positions, the lifecycle and every method.
+
+#include <gtest/gtest.h>
+
+#include "lsp/lsp_client.hpp"
+#include "mdesc/lsp/document.hpp"
+#include "mdesc/lsp/framing.hpp"
+
+namespace mdesc::testing {
+namespace {
+
+using lsp::Position;
+using lsp::TextBuffer;
+
+const std::string kUri = "file:///work/demo.pddl";
+
+/// Line and UTF-16 column of the `nth` occurrence of `needle` (ASCII text before it).
+json pos_of(const std::string& text, const std::string& needle, int nth = 0) {
+  std::size_t at = text.find(needle);
+  for (int k = 0; k < nth && at != std::string::npos; ++k) at = text.find(needle, at + 1);
+  EXPECT_NE(at, std::string::npos) << needle;
+  TextBuffer b(text);
+  Position p = b.position_of(static_cast<std::uint32_t>(at));
+  return {{"line", p.line}, {"character", p.character}};
+}
+
+json at_text(const std::string& needle, int nth = 0, const std::string& text = kLspDomainFixed) {
+  return {{"textDocument", {{"uri", kUri}}}, {"position", pos_of(text, needle, nth)}};
+}
+
+// ---- framing --------------------------------------------------------------------------------
+
+TEST(LspFraming, CutsMessagesFedOneByteAtATime) {
+  lsp::Framer f;
+  const std::string stream = lsp::frame_message("{\"a\":1}") + lsp::frame_message("{\"b\":2}");
+  std::vector<std::string> bodies;
+  for (char c : stream) {
+    f.feed(std::string_view(&c, 1));
+    while (auto frame = f.next()) bodies.push_back(frame->body);
+  }
+  EXPECT_EQ(bodies, (std::vector<std::string>{"{\"a\":1}", "{\"b\":2}"}));
+  EXPECT_EQ(f.pending(), 0u);
+}
+
+TEST(LspFraming, ABadLengthIsAnErrorAndTheNextMessageStillArrives) {
+  lsp::Framer f;
+  f.feed("Content-Length: abc\r\n\r\n{}" + lsp::frame_message("{\"ok\":true}"));
+  auto first = f.next();
+  ASSERT_TRUE(first);
+  EXPECT_NE(first->error.find("not a number"), std::string::npos);
+  EXPECT_FALSE(first->fatal);
+  auto second = f.next();
+  ASSERT_TRUE(second);
+  EXPECT_EQ(second->body, "{\"ok\":true}");
+}
+
+TEST(LspFraming, AMissingLengthIsAnError) {
+  lsp::Framer f;
+  f.feed("Content-Type: x\r\n\r\n");
+  auto frame = f.next();
+  ASSERT_TRUE(frame);
+  EXPECT_NE(frame->error.find("without a Content-Length"), std::string::npos);
+}
+
+TEST(LspFraming, ALengthAboveTheLimitIsFatal) {
+  lsp::Framer f(1000);
+  f.feed("Content-Length: 1001\r\n\r\n");
+  auto frame = f.next();
+  ASSERT_TRUE(frame);
+  EXPECT_TRUE(frame->fatal);
+}
+
+// ---- positions ------------------------------------------------------------------------------
+
+TEST(LspPositions, CountUtf16CodeUnits) {
+  // "é" is 2 bytes and 1 unit; "😀" is 4 bytes and 2 units (a surrogate pair).
+  TextBuffer b("a\xC3\xA9\xF0\x9F\x98\x80z\nline2\r\nx");
+  EXPECT_EQ(b.position_of(7), (Position{0, 4}));  // 'z'
+  EXPECT_EQ(b.offset_of({0, 4}), 7u);
+  EXPECT_EQ(b.offset_of({0, 2}), 3u);    // before the emoji
+  EXPECT_EQ(b.offset_of({0, 3}), 3u);    // inside the pair: stays before it
+  EXPECT_EQ(b.offset_of({0, 99}), 8u);   // clamped to the line's end
+  EXPECT_EQ(b.offset_of({1, 99}), 14u);  // before "\r\n"
+  EXPECT_EQ(b.offset_of({99, 0}), 17u);  // past the last line: the end
+  EXPECT_EQ(b.position_of(16), (Position{2, 0}));
+  EXPECT_EQ(TextBuffer::utf16_length("\xF0\x9F\x98\x80\xFF"), 3u);  // an invalid byte is one unit
+}
+
+TEST(LspPositions, ReplaceClampsAndReindexes) {
+  TextBuffer b("ab\ncd");
+  b.replace(1, 100, "X\nY");
+  EXPECT_EQ(b.text(), "aX\nY");
+  EXPECT_EQ(b.line_count(), 2u);
+}
+
+// ---- lifecycle ------------------------------------------------------------------------------
+
+TEST(LspLifecycle, RequestsBeforeInitializeAreRefused) {
+  LspClient c;
+  json r = c.request("textDocument/hover", at(kUri, 0, 0));
+  EXPECT_EQ(r["error"]["code"], -32002);
+  c.initialize();
+  r = c.request("initialize", json::object());
+  EXPECT_EQ(r["error"]["code"], -32600);  // only once
+}
+
+TEST(LspLifecycle, UnknownMethodsMalformedJsonAndInvalidRequests) {
+  LspClient c;
+  c.initialize();
+  EXPECT_EQ(c.request("mdesc/noSuchMethod")["error"]["code"], -32601);
+  c.raw("{not json");
+  EXPECT_EQ(c.sent.back()["error"]["code"], -32700);
+  EXPECT_TRUE(c.sent.back()["id"].is_null());
+  c.raw("[1, 2]");
+  EXPECT_EQ(c.sent.back()["error"]["code"], -32600);
+  c.raw(R"({"jsonrpc":"2.0","id":{"x":1},"method":"shutdown"})");
+  EXPECT_EQ(c.sent.back()["error"]["code"], -32600);
+  // Wrong parameter types are an error response, not a crash.
+  json r = c.request("textDocument/hover", {{"textDocument", 3}, {"position", "x"}});
+  EXPECT_EQ(r["error"]["code"], -32602);
+  r = c.request("textDocument/hover", at("file:///not/open.pddl", 0, 0));
+  EXPECT_EQ(r["error"]["code"], -32602);
+  const std::size_t before = c.sent.size();
+  c.notify("$/cancelRequest", {{"id", 1}});
+  c.notify("mdesc/unknownNotification");
+  EXPECT_EQ(c.sent.size(), before);  // notifications are never answered
+}
+
+TEST(LspLifecycle, ShutdownThenExitIsZeroAndExitAloneIsOne) {
+  LspClient a;
+  a.initialize();
+  EXPECT_TRUE(a.request("shutdown").contains("result"));
+  EXPECT_EQ(a.request("textDocument/hover", at(kUri, 0, 0))["error"]["code"], -32600);
+  EXPECT_FALSE(a.server().exit_requested());
+  a.notify("exit");
+  EXPECT_TRUE(a.server().exit_requested());
+  EXPECT_EQ(a.server().exit_code(), 0);
+
+  LspClient b;
+  b.initialize();
+  b.notify("exit");
+  EXPECT_TRUE(b.server().exit_requested());
+  EXPECT_EQ(b.server().exit_code(), 1);
+}
+
+// ---- diagnostics and code actions -----------------------------------------------------------
+
+TEST(LspDiagnostics, AreThoseOfLintAndWaitForTheDebounce) {
+  LspClient c(lsp::ServerOptions{std::chrono::milliseconds(50)});
+  c.initialize();
+  const auto t0 = lsp::Clock::now();
+  c.open(kUri, kLspDomain);
+  c.server().tick(t0 - std::chrono::seconds(1));
+  EXPECT_TRUE(c.sent.size() == 1);  // not yet: only the initialize answer
+  json d = c.diagnostics(kUri);
+  ASSERT_TRUE(d.is_array());
+  ASSERT_EQ(d.size(), 1u) << d.dump(2);
+  EXPECT_EQ(d[0]["code"], "MD0304");
+  EXPECT_EQ(d[0]["severity"], 1);
+  EXPECT_EQ(d[0]["range"]["start"], pos_of(kLspDomain, "?axis"));
+  EXPECT_EQ(d[0]["range"]["end"]["character"], d[0]["range"]["start"]["character"].get<int>() + 5);
+  EXPECT_NE(d[0]["message"].get<std::string>().find("did you mean the attribute 'axis'"),
+            std::string::npos)
+      << d[0].dump();
+  EXPECT_EQ(d[0]["source"], "mdesc");
+  // An edit schedules the next lint for the debounce time after it.
+  const auto t1 = lsp::Clock::now();
+  c.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 2}}},
+                                      {"contentChanges", {{{"text", kLspDomain}}}}});
+  auto due = c.server().next_deadline();
+  ASSERT_TRUE(due);
+  EXPECT_GE(*due, t1 + std::chrono::milliseconds(50));
+}
+
+TEST(LspDiagnostics, TheQuickFixRepairsTheDomain) {
+  LspClient c;
+  c.initialize();
+  c.open(kUri, kLspDomain);
+  json d = c.diagnostics(kUri);
+  ASSERT_EQ(d.size(), 1u);
+  json actions = c.result("textDocument/codeAction", {{"textDocument", {{"uri", kUri}}},
+                                                      {"range", d[0]["range"]},
+                                                      {"context", {{"diagnostics", d}}}});
+  ASSERT_TRUE(actions.is_array());
+  ASSERT_GE(actions.size(), 1u) << actions.dump(2);
+  EXPECT_EQ(actions[0]["kind"], "quickfix");
+  EXPECT_EQ(actions[0]["title"], "Replace '?axis' with 'axis'");
+  json edit = actions[0]["edit"]["changes"][kUri][0];
+  EXPECT_EQ(edit["newText"], "axis");
+  // Applied as an incremental change: the diagnostic goes.
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", kUri}, {"version", 2}}},
+            {"contentChanges", {{{"range", edit["range"]}, {"text", "axis"}}}}});
+  EXPECT_EQ(c.diagnostics(kUri), json::array());
+  // fixAll only when asked for by kind.
+  json only =
+      c.result("textDocument/codeAction",
+               {{"textDocument", {{"uri", kUri}}},
+                {"range", d[0]["range"]},
+                {"context", {{"diagnostics", json::array()}, {"only", {"source.fixAll"}}}}});
+  EXPECT_EQ(only, json::array());
+}
+
+TEST(LspDiagnostics, PositionsCountUtf16AfterNonAscii) {
+  LspClient c;
+  c.initialize();
+  // "é" is 2 bytes and 1 UTF-16 unit, "😀" 4 bytes and 2 units: the last bad byte of the line,
+  // the "é" after "p", is at byte column 27 and UTF-16 column 24.
+  c.open(kUri, "(define (domain d)\n  (:predicates (\xC3\xA9\xF0\x9F\x98\x80x) (p\xC3\xA9)))\n");
+  json d = c.diagnostics(kUri);
+  ASSERT_TRUE(d.is_array());
+  json last;
+  for (const json& x : d)
+    if (x["code"] == "MD0004" && x["range"]["start"]["line"] == 1) last = x;
+  ASSERT_FALSE(last.is_null()) << d.dump(2);
+  EXPECT_EQ(last["range"]["start"]["character"], 24) << d.dump(2);
+  EXPECT_EQ(last["range"]["end"]["character"], 25) << d.dump(2);
+}
+
+// ---- the features ---------------------------------------------------------------------------
+
+class LspFeatures : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    c.initialize();
+    c.open(kUri, kLspDomainFixed);
+  }
+  LspClient c;
+};
+
+TEST_F(LspFeatures, HoverExplainsDescriptorsAndDeclarations) {
+  json h = c.result("textDocument/hover", at_text("perpendicular-to"));
+  const std::string md = h["contents"]["value"];
+  EXPECT_NE(md.find("motion descriptor"), std::string::npos) << md;
+  EXPECT_NE(md.find("kind line, plane or frame"), std::string::npos) << md;
+  h = c.result("textDocument/hover", at_text("(on ?b ?s)", 0));
+  EXPECT_TRUE(h.is_null());  // the parenthesis is no name
+  json p = at_text("on ?b ?s)");
+  h = c.result("textDocument/hover", p);
+  EXPECT_NE(h["contents"]["value"].get<std::string>().find("(on ?b - block ?s - surface)"),
+            std::string::npos)
+      << h.dump();
+  h = c.result("textDocument/hover", at_text("axis)", 0));
+  EXPECT_NE(h["contents"]["value"].get<std::string>().find("(axis ?b - block) - line"),
+            std::string::npos)
+      << h.dump();
+  h = c.result("textDocument/hover", at_text("?s))", 0));
+  EXPECT_NE(h["contents"]["value"].get<std::string>().find("parameter of action pick"),
+            std::string::npos)
+      << h.dump();
+  // Out of range: clamped, no error.
+  h = c.request("textDocument/hover", at(kUri, 100000, 100000));
+  EXPECT_TRUE(h.contains("result"));
+}
+
+TEST_F(LspFeatures, CompletionFollowsTheContext) {
+  auto labels = [](const json& items) {
+    std::set<std::string> out;
+    for (const json& i : items) out.insert(i["label"].get<std::string>());
+    return out;
+  };
+  // At the head of a list in :motion: the descriptors.
+  json p = at_text("perpendicular-to");
+  auto l = labels(c.result("textDocument/completion", p));
+  EXPECT_TRUE(l.count("tilt") && l.count("reachable") && l.count("and"))
+      << ::testing::PrintToString(l);
+  EXPECT_FALSE(l.count("on"));
+  // The attribute of perpendicular-to (line, plane or frame): both attributes.
+  l = labels(c.result("textDocument/completion", at_text("axis) (direction-of")));
+  EXPECT_TRUE(l.count("axis") && l.count("roi")) << ::testing::PrintToString(l);
+  // reachable accepts points and frames only: neither.
+  std::string text = kLspDomainFixed;
+  text.replace(text.find("(direction-of ?b axis)"), 22, "(reachable ?b axis)");
+  c.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 2}}},
+                                      {"contentChanges", {{{"text", text}}}}});
+  l = labels(c.result("textDocument/completion", at_text("axis))", 0, text)));
+  EXPECT_TRUE(l.empty()) << ::testing::PrintToString(l);
+  // The head of a precondition: predicates and connectives.
+  l = labels(c.result("textDocument/completion", at_text("on ?b ?s)", 0, text)));
+  EXPECT_TRUE(l.count("on") && l.count("held") && l.count("not")) << ::testing::PrintToString(l);
+  // After '-': types; after '?': the action's parameters; after ':': keywords.
+  l = labels(c.result("textDocument/completion", at_text("block ?s - surface)", 1, text)));
+  EXPECT_TRUE(l.count("block") && l.count("surface") && l.count("object"))
+      << ::testing::PrintToString(l);
+  json q = at_text("?b ?s)", 0, text);
+  q["position"]["character"] = q["position"]["character"].get<int>() + 1;
+  l = labels(c.result("textDocument/completion", q));
+  EXPECT_EQ(l, (std::set<std::string>{"?b", "?s"}));  // pick's, not place's
+  json k = at_text(":effect", 0, text);
+  k["position"]["character"] = k["position"]["character"].get<int>() + 2;
+  l = labels(c.result("textDocument/completion", k));
+  EXPECT_TRUE(l.count(":effect") && !l.count(":motion")) << ::testing::PrintToString(l);
+}
+
+TEST_F(LspFeatures, DefinitionAndReferences) {
+  json d = c.result("textDocument/definition", at_text("on ?b ?s)"));
+  EXPECT_EQ(d["uri"], kUri);
+  EXPECT_EQ(d["range"]["start"], pos_of(kLspDomainFixed, "on ?b - block"));
+  json refs =
+      c.result("textDocument/references", at_text("?b - block ?s - surface)\n    :precondition"));
+  EXPECT_EQ(refs.size(), 6u) << refs.dump();  // pick's ?b: declared, 5 uses
+  json p = at_text("?b - block ?s - surface)\n    :precondition");
+  p["context"] = {{"includeDeclaration", false}};
+  EXPECT_EQ(c.result("textDocument/references", p).size(), 5u);
+  EXPECT_TRUE(c.result("textDocument/definition", at_text("perpendicular-to")).is_null());
+}
+
+TEST_F(LspFeatures, RenameAParameterPredicateAndAttribute) {
+  json p = at_text("?b - block ?s - surface)\n    :precondition");
+  json prep = c.result("textDocument/prepareRename", p);
+  EXPECT_EQ(prep["placeholder"], "?b");
+  p["newName"] = "?blk";
+  json edit = c.result("textDocument/rename", p);
+  EXPECT_EQ(edit["changes"][kUri].size(), 6u) << edit.dump();  // place's ?b is another one
+  p["newName"] = "blk";
+  EXPECT_EQ(c.request("textDocument/rename", p)["error"]["code"], -32602);
+  p["newName"] = "?s";  // already a parameter of pick
+  EXPECT_EQ(c.request("textDocument/rename", p)["error"]["code"], -32803);
+
+  json q = at_text("held ?b)");
+  q["newName"] = "holding";
+  edit = c.result("textDocument/rename", q);
+  EXPECT_EQ(edit["changes"][kUri].size(), 4u) << edit.dump();
+  q["newName"] = "on";
+  EXPECT_EQ(c.request("textDocument/rename", q)["error"]["code"], -32803);
+
+  json r = at_text("axis ?b - block");
+  r["newName"] = "long-axis";
+  EXPECT_EQ(c.result("textDocument/rename", r)["changes"][kUri].size(), 3u);
+  json t = at_text("block - object");
+  t["newName"] = "brick";
+  EXPECT_EQ(c.result("textDocument/rename", t)["changes"][kUri].size(), 6u);
+
+  json s = at_text("perpendicular-to");
+  EXPECT_TRUE(c.result("textDocument/prepareRename", s).is_null());
+  s["newName"] = "x";
+  EXPECT_EQ(c.request("textDocument/rename", s)["error"]["code"], -32803);
+}
+
+TEST_F(LspFeatures, DocumentSymbolsOutlineTheActions) {
+  json s = c.result("textDocument/documentSymbol", {{"textDocument", {{"uri", kUri}}}});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0]["name"], "domain demo");
+  std::vector<std::string> actions;
+  for (const json& child : s[0]["children"])
+    if (child["kind"] == 6) {
+      actions.push_back(child["name"]);
+      EXPECT_EQ(child["children"].size(), 2u);
+    }
+  EXPECT_EQ(actions, (std::vector<std::string>{"pick", "place"}));
+}
+
+TEST_F(LspFeatures, FormattingIsThatOfFmtAndRefusesBrokenFiles) {
+  const std::string messy =
+      "(define (domain demo)\n(:requirements :strips)\n   (:predicates (p)))\n";
+  c.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 2}}},
+                                      {"contentChanges", {{{"text", messy}}}}});
+  json edits = c.result(
+      "textDocument/formatting",
+      {{"textDocument", {{"uri", kUri}}}, {"options", {{"tabSize", 2}, {"insertSpaces", true}}}});
+  ASSERT_EQ(edits.size(), 1u);
+  EXPECT_EQ(edits[0]["newText"],
+            "(define (domain demo)\n  (:requirements :strips)\n\n  (:predicates (p)))\n");
+  c.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 3}}},
+                                      {"contentChanges", {{{"text", edits[0]["newText"]}}}}});
+  EXPECT_EQ(c.result("textDocument/formatting", {{"textDocument", {{"uri", kUri}}}}),
+            json::array());
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", kUri}, {"version", 4}}},
+            {"contentChanges", {{{"text", "(define (domain demo)\n  (:predicates (p)"}}}}});
+  EXPECT_EQ(
+      c.request("textDocument/formatting", {{"textDocument", {{"uri", kUri}}}})["error"]["code"],
+      -32803);
+}
+
+TEST_F(LspFeatures, SemanticTokensClassifyNames) {
+  json t = c.result("textDocument/semanticTokens/full", {{"textDocument", {{"uri", kUri}}}});
+  const json& data = t["data"];
+  ASSERT_EQ(data.size() % 5, 0u);
+  ASSERT_GT(data.size(), 50u);
+  // Decode and find 'perpendicular-to' (a macro, type 7) on line 12.
+  int line = 0, ch = 0;
+  bool found = false;
+  for (std::size_t i = 0; i < data.size(); i += 5) {
+    line += data[i].get<int>();
+    ch = data[i].get<int>() == 0 ? ch + data[i + 1].get<int>() : data[i + 1].get<int>();
+    if (line == pos_of(kLspDomainFixed, "perpendicular-to")["line"] &&
+        ch == pos_of(kLspDomainFixed, "perpendicular-to")["character"]) {
+      EXPECT_EQ(data[i + 2], 16);
+      EXPECT_EQ(data[i + 3], 7);
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(LspWorlds, AreCheckedAgainstTheDomainOpenBesideThem) {
+  LspClient c;
+  c.initialize();
+  c.open(kUri, kLspDomainFixed);
+  const std::string world_uri = "file:///work/demo.world.json";
+  const std::string world =
+      R"({"domain": "demo", "objects": [{"name": "b1", "type": "brick"}], "init": []})";
+  c.open(world_uri, world);
+  json d = c.diagnostics(world_uri);
+  ASSERT_TRUE(d.is_array());
+  bool unknown_type = false;
+  for (const json& x : d)
+    unknown_type =
+        unknown_type || x["message"].get<std::string>().find("brick") != std::string::npos;
+  EXPECT_TRUE(unknown_type) << d.dump(2);
+  json items = c.result("textDocument/completion", at(world_uri, 0, 0));
+  std::set<std::string> labels;
+  for (const json& i : items) labels.insert(i["label"]);
+  EXPECT_TRUE(labels.count("b1") && labels.count("held") && labels.count("block")) << items.dump();
+}
+
+TEST(LspWorlds, WithoutTheirDomainGetANote) {
+  LspClient c;
+  c.initialize();
+  const std::string world_uri = "file:///nowhere/x.world.json";
+  c.open(world_uri, R"({"domain": "nosuch", "objects": []})");
+  json d = c.diagnostics(world_uri);
+  bool note = false;
+  for (const json& x : d)
+    note = note || (x["severity"] == 3 && x["message"].get<std::string>().find(
+                                              "no domain 'nosuch'") != std::string::npos);
+  EXPECT_TRUE(note) << d.dump(2);
+}
+
+}  // namespace
+}  // namespace mdesc::testing
