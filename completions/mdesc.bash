@@ -21,12 +21,12 @@ _mdesc() {
   local cmd="" start=1 i n skip
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
-      lint|fmt|init|ground|score|explain|eval|fit|simulate|live|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
+      lint|fmt|init|ground|score|explain|eval|fit|simulate|live|lsp|schema|help) cmd="${COMP_WORDS[i]}"; start=$((i + 1)); break ;;
     esac
   done
   case "$cmd" in
     "")
-      COMPREPLY=($(compgen -W 'lint fmt init ground score explain eval fit simulate live schema help -h --help --version' -- "$cur"))
+      COMPREPLY=($(compgen -W 'lint fmt init ground score explain eval fit simulate live lsp schema help -h --help --version' -- "$cur"))
       ;;
     lint)
       case "$prev" in
@@ -419,6 +419,16 @@ _mdesc() {
         1) _mdesc_files json pddl ;;
       esac
       ;;
+    lsp)
+      case "$prev" in
+        --debounce-ms) :; return ;;
+        --max-message-mib) :; return ;;
+      esac
+      if [[ $cur == -* ]]; then
+        COMPREPLY=($(compgen -W '-h --help --stdio --debounce-ms --max-message-mib' -- "$cur"))
+        return
+      fi
+      ;;
     schema)
       if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W '-h --help' -- "$cur"))
@@ -450,7 +460,7 @@ _mdesc() {
         esac
       done
       case $n in
-        0) COMPREPLY=($(compgen -W 'lint fmt init ground score explain eval fit simulate live schema help' -- "$cur")) ;;
+        0) COMPREPLY=($(compgen -W 'lint fmt init ground score explain eval fit simulate live lsp schema help' -- "$cur")) ;;
       esac
       ;;
   esac

@@ -18,6 +18,9 @@ if [[ $level == test || $level == live ]]; then
   pkgs+=(bash zsh fish groff-base)
   # The package test (tests/install) builds the .deb with CPack, which runs dpkg-shlibdeps.
   pkgs+=(dpkg-dev file)
+  # The language server's end-to-end test (tests/lsp/neovim_test.cpp) drives it from
+  # Neovim's built-in LSP client, headless.
+  pkgs+=(neovim)
 fi
 if [[ $level == fuzz ]]; then
   # fuzz/run.sh: libFuzzer comes with clang's runtime libraries.

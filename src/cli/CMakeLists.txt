@@ -16,6 +16,7 @@ add_library(mdesc_cli_impl STATIC
   init.cpp
   lint.cpp
   live.cpp
+  lsp.cpp
   ground.cpp
   score.cpp
   eval.cpp

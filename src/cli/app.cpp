@@ -21,6 +21,7 @@ std::unique_ptr<CLI::App> make_app(RunState& state) {
   setup_fit(*app, state);
   setup_simulate(*app, state);
   setup_live(*app, state);
+  setup_lsp(*app, state);
   setup_schema(*app, state);
   setup_help(*app, state);
   setup_complete(*app, state);

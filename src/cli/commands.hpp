@@ -23,5 +23,6 @@ void setup_fit(CLI::App& app, RunState& state);       // fit.cpp
 void setup_live(CLI::App& app, RunState& state);      // live.cpp
 void setup_fmt(CLI::App& app, RunState& state);       // fmt.cpp
 void setup_init(CLI::App& app, RunState& state);      // init.cpp
+void setup_lsp(CLI::App& app, RunState& state);       // lsp.cpp
 
 }  // namespace mdesc::cli

@@ -195,7 +195,7 @@ TEST_F(DocsCompletionRuns, BashCompletesSubcommandsValuesAndFileKinds) {
             (Words{"a.pddl", "b.json", "sub"}));
   EXPECT_EQ(bash_complete({"mdesc", "lint", "--world", ""}, dir_), (Words{"a.pddl", "b.json", "sub"}));
   Words help = bash_complete({"mdesc", "help", "l"}, dir_);
-  EXPECT_EQ(help, (Words{"lint", "live"}));
+  EXPECT_EQ(help, (Words{"lint", "live", "lsp"}));
   EXPECT_EQ(bash_complete({"mdesc", "help", "lin"}, dir_), (Words{"lint"}));
 }
 

@@ -1,3 +1,6 @@
-# The language server: in process (framing, positions, every method).
+# The language server: in process (framing, positions, every method), over stdio against the
+# real binary (protocol errors, exit codes), and end to end with Neovim as the client.
 target_sources(mdesc_tests PRIVATE
-  ${CMAKE_CURRENT_LIST_DIR}/server_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/server_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stdio_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/neovim_test.cpp)
