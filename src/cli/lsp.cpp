@@ -27,7 +27,7 @@ namespace {
 
 struct LspOptions {
   bool stdio = false;  ///< accepted for editors that pass --stdio; stdio is the only transport
-  int debounce_ms = 10;
+  int debounce_ms = 5;
   std::size_t max_message_mib = 64;
 };
 
@@ -100,7 +100,7 @@ void setup_lsp(CLI::App& app, RunState& state) {
                   "Lint a changed document once no change came for this long (ms)")
       ->type_name("MS")
       ->check(CLI::Range(0, 5000).description(""))
-      ->default_str("10");
+      ->default_str("5");
   sub->add_option("--max-message-mib", o->max_message_mib,
                   "Refuse messages above this size and stop (exit 1)")
       ->type_name("MIB")

@@ -22,7 +22,7 @@ using Clock = std::chrono::steady_clock;
 
 struct ServerOptions {
   /// A changed document is linted once no change to it arrived for this long.
-  std::chrono::milliseconds debounce{10};
+  std::chrono::milliseconds debounce{5};
 };
 
 /// Receives each outgoing message body (JSON text, not yet framed).
