@@ -6,7 +6,7 @@ type hierarchy, typed predicates, attributes of every kind on inner types (so th
 inherit them), and actions whose preconditions, effects and :motion calls use all of them,
 so that `mdesc lint` reports nothing and the benchmark measures the normal path.
 
-Usage: gen_motion_domain.py [--mb 3.0] [--seed 1] OUT.pddl
+Usage: gen_motion_domain.py [--mb 3.0] [--seed 1] [--groups 40] OUT.pddl
 """
 
 import argparse
@@ -28,9 +28,8 @@ def predicate_line(name, types):
     return f"    ({name} {params})\n"
 
 
-def build(target_bytes: int, seed: int) -> str:
+def build(target_bytes: int, seed: int, groups: int = 40) -> str:
     rng = random.Random(seed)
-    groups = 40
     kinds_per_group = 6
     subtypes_per_kind = 4
 
@@ -122,8 +121,10 @@ def main() -> None:
     ap.add_argument("out")
     ap.add_argument("--mb", type=float, default=3.0, help="approximate size in MB (10^6 bytes)")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--groups", type=int, default=40,
+                    help="type groups (6 inner types and 24 leaves each); fewer for small domains")
     args = ap.parse_args()
-    text = build(int(args.mb * 1_000_000), args.seed)
+    text = build(int(args.mb * 1_000_000), args.seed, args.groups)
     with open(args.out, "w", encoding="ascii") as f:
         f.write(text)
 
