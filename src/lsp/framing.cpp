@@ -34,16 +34,20 @@ std::size_t find_length_field(std::string_view text, std::size_t from) {
 }  // namespace
 
 std::optional<Frame> Framer::resync(std::string message) {
-  // Skip past the broken header to the next Content-Length field (or keep the last few bytes,
-  // which may be the start of one).
-  std::string_view rest(buffer_);
-  std::size_t next = find_length_field(rest, start_ + 1);
-  if (next == std::string_view::npos)
-    start_ =
-        std::max(start_, buffer_.size() > kLengthField.size() ? buffer_.size() - kLengthField.size()
-                                                              : start_);
-  else
-    start_ = next;
+  // Skip past the broken header to the next Content-Length field. Without one, drop all but
+  // a tail that may be the start of one ("Conte"): that tail holds no blank line, so the
+  // next call waits for more bytes instead of finding the same broken header again.
+  std::size_t next = find_length_field(buffer_, start_ + 1);
+  if (next == std::string_view::npos) {
+    next = buffer_.size();
+    for (std::size_t k = std::min(kLengthField.size() - 1, buffer_.size() - start_); k > 0; --k)
+      if (iequals_prefix(std::string_view(buffer_).substr(buffer_.size() - k),
+                         kLengthField.substr(0, k))) {
+        next = buffer_.size() - k;
+        break;
+      }
+  }
+  start_ = next;
   Frame f;
   f.error = std::move(message);
   return f;

@@ -99,6 +99,10 @@ const std::vector<Command> kCommands = {
       {"in_place_stdin", {"fmt", "-i", "-"}, "standard input"}},
      true, {"huge_token", "problem_instead"}},
     {"fmt_problem", {"fmt", "{problem}"}, 2, {}, true, {"huge_token", "domain_instead"}},
+    // lsp reads no file: standard input is the client (empty: the session ends, exit 1).
+    {"lsp", {"lsp"}, 2,
+     {{"debounce_negative", {"lsp", "--debounce-ms", "-1"}, "--debounce-ms"},
+      {"max_message_zero", {"lsp", "--max-message-mib", "0"}, "--max-message-mib"}}},
     // init writes files: its good run is its help; the bad argument is a file as DIR.
     {"init", {"init", "--help"}, 2, {{"file_as_dir", {"init", "{domain}"}, "kitchen.pddl"}}},
     {"score", {"score", "{domain}", "{world}", "{trace}"}, 2,

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "lsp/lsp_client.hpp"
 #include "mdesc/lsp/document.hpp"
 #include "mdesc/lsp/framing.hpp"
+#include "support/files.hpp"
+#include "support/paths.hpp"
 
 namespace mdesc::testing {
 namespace {
@@ -60,6 +64,25 @@ TEST(LspFraming, AMissingLengthIsAnError) {
   auto frame = f.next();
   ASSERT_TRUE(frame);
   EXPECT_NE(frame->error.find("without a Content-Length"), std::string::npos);
+}
+
+TEST(LspFraming, ABrokenHeaderAtTheEndIsReportedOnceAndTheRestWaits) {
+  lsp::Framer f;
+  f.feed("Content-Type: x\r\n\r\nConte");
+  auto frame = f.next();
+  ASSERT_TRUE(frame);
+  EXPECT_FALSE(frame->error.empty());
+  EXPECT_FALSE(f.next());      // not the same error again and again
+  EXPECT_EQ(f.pending(), 5u);  // "Conte" may be the start of the next header
+  f.feed("nt-Length: 2\r\n\r\n{}");
+  frame = f.next();
+  ASSERT_TRUE(frame);
+  EXPECT_EQ(frame->body, "{}");
+  f.feed(std::string(9000, 'x'));  // no header ever: dropped, with one error
+  frame = f.next();
+  ASSERT_TRUE(frame);
+  EXPECT_FALSE(frame->error.empty());
+  EXPECT_FALSE(f.next());
 }
 
 TEST(LspFraming, ALengthAboveTheLimitIsFatal) {
@@ -426,6 +449,95 @@ TEST(LspWorlds, WithoutTheirDomainGetANote) {
     note = note || (x["severity"] == 3 && x["message"].get<std::string>().find(
                                               "no domain 'nosuch'") != std::string::npos);
   EXPECT_TRUE(note) << d.dump(2);
+}
+
+}  // namespace
+}  // namespace mdesc::testing
+
+namespace mdesc::testing {
+namespace {
+
+std::string uri_of(const std::filesystem::path& p) { return "file://" + p.string(); }
+
+TEST(LspWorlds, FindTheirDomainOnDiskWhenNoneIsOpen) {
+  // examples/kitchen/kitchen.world.json names "kitchen": domains/kitchen.pddl, two folders up.
+  LspClient c;
+  c.initialize();
+  const auto path = source_dir() / "examples/kitchen/kitchen.world.json";
+  std::string world = *read_text(path);
+  c.open(uri_of(path), world);
+  EXPECT_EQ(c.diagnostics(uri_of(path)), json::array());
+  // An object of a type the domain lacks is reported, so the domain was really read.
+  world.replace(world.find("\"type\": \"sponge\""), 16, "\"type\": \"spoon\"");
+  c.notify("textDocument/didChange", {{"textDocument", {{"uri", uri_of(path)}, {"version", 2}}},
+                                      {"contentChanges", {{{"text", world}}}}});
+  json d = c.diagnostics(uri_of(path));
+  bool spoon = false;
+  for (const json& x : d)
+    spoon = spoon || (x["code"] == "MD0604" &&
+                      x["message"].get<std::string>().find("'spoon'") != std::string::npos);
+  EXPECT_TRUE(spoon) << d.dump(2);
+}
+
+TEST(LspProblems, AreCheckedAgainstTheOpenDomainAndAgainWhenItChanges) {
+  LspClient c;
+  c.initialize();
+  const std::string domain_uri = "file:///work/k/kitchen.pddl",
+                    problem_uri = "file:///work/k/p.pddl";
+  std::string domain = *read_text(source_dir() / "domains/kitchen.pddl");
+  std::string problem = *read_text(source_dir() / "examples/kitchen/kitchen.problem.pddl");
+  problem.replace(problem.find("(empty cup1)"), 12, "(empty cup1) (shiny cup1)");
+  c.open(domain_uri, domain);
+  c.open(problem_uri, problem);
+  json d = c.diagnostics(problem_uri);
+  bool unknown = false;
+  for (const json& x : d)
+    unknown = unknown || x["message"].get<std::string>().find("shiny") != std::string::npos;
+  EXPECT_TRUE(unknown) << d.dump(2);
+  // The domain gains the predicate: the problem is clean once the domain changed.
+  domain.replace(domain.find("(empty ?c - cup)"), 16, "(empty ?c - cup) (shiny ?c - cup)");
+  c.notify("textDocument/didChange", {{"textDocument", {{"uri", domain_uri}, {"version", 2}}},
+                                      {"contentChanges", {{{"text", domain}}}}});
+  EXPECT_EQ(c.diagnostics(problem_uri), json::array());
+}
+
+TEST(LspRobustness, EveryMethodAnswersParametersOfAnyShape) {
+  LspClient c;
+  c.initialize();
+  c.open("file:///work/demo.pddl", kLspDomain);
+  const char* methods[] = {"textDocument/hover",          "textDocument/completion",
+                           "textDocument/definition",     "textDocument/references",
+                           "textDocument/prepareRename",  "textDocument/rename",
+                           "textDocument/documentSymbol", "textDocument/formatting",
+                           "textDocument/codeAction",     "textDocument/semanticTokens/full"};
+  const json shapes[] = {
+      nullptr,
+      7,
+      "x",
+      json::array({1, 2}),
+      json::object(),
+      {{"textDocument", {{"uri", 5}}}},
+      {{"textDocument", {{"uri", "file:///work/demo.pddl"}}}, {"position", {{"line", "a"}}}},
+      {{"textDocument", {{"uri", "file:///work/demo.pddl"}}},
+       {"position", {{"line", 1e12}, {"character", -5}}},
+       {"range", {{"start", 1}}},
+       {"newName", 3},
+       {"context", {{"only", 4}, {"includeDeclaration", "yes"}}}}};
+  for (const char* m : methods)
+    for (const json& params : shapes) {
+      json r = c.request(m, params);
+      EXPECT_TRUE(r.contains("result") || r.contains("error")) << m << " " << params.dump();
+      if (r.contains("error")) {
+        EXPECT_TRUE(r["error"]["code"].is_number_integer());
+      }
+    }
+  // Notifications of the wrong shape are logged, not answered, and change nothing.
+  for (const json& params : shapes) {
+    c.notify("textDocument/didChange", params);
+    c.notify("textDocument/didOpen", params);
+    c.notify("textDocument/didClose", params);
+  }
+  EXPECT_TRUE(c.request("shutdown").contains("result"));
 }
 
 }  // namespace
