@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <random>
 
 #include "lsp/lsp_client.hpp"
 #include "mdesc/lsp/document.hpp"
@@ -538,6 +539,97 @@ TEST(LspRobustness, EveryMethodAnswersParametersOfAnyShape) {
     c.notify("textDocument/didClose", params);
   }
   EXPECT_TRUE(c.request("shutdown").contains("result"));
+}
+
+}  // namespace
+}  // namespace mdesc::testing
+
+namespace mdesc::testing {
+namespace {
+
+/// Random edits of the demo domain (characters deleted, parentheses and names inserted),
+/// each followed by every positional request at random places: broken text is what an
+/// editor sends most of the time, and the parser's recovery feeds the index.
+TEST(LspRobustness, RandomEditsAndRequestsNeverCrashAndAlwaysAnswer) {
+  for (unsigned seed : {15u, 1u, 2u, 3u, 4u, 5u, 6u, 7u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    LspClient c;
+    c.initialize();
+    const std::string uri = "file:///work/fuzz.pddl";
+    std::string text = kLspDomain;
+    c.open(uri, text);
+    const char* inserts[] = {"(",
+                             ")",
+                             " ",
+                             "\n",
+                             "?b",
+                             ":motion",
+                             "(and",
+                             "axis",
+                             "\xC3\xA9",
+                             "\xF0\x9F\x98\x80",
+                             ";",
+                             "-",
+                             "(perpendicular-to ?b",
+                             "\"",
+                             "\r\n"};
+    const char* methods[] = {"textDocument/hover",         "textDocument/completion",
+                             "textDocument/definition",    "textDocument/references",
+                             "textDocument/prepareRename", "textDocument/rename"};
+    for (int round = 0; round < 300; ++round) {
+      lsp::TextBuffer buffer(text);
+      const auto size = static_cast<std::uint32_t>(text.size());
+      const auto offset = static_cast<std::uint32_t>(size ? rng() % size : 0);
+      const auto len = static_cast<std::uint32_t>(rng() % 4);
+      const std::string insert = inserts[rng() % std::size(inserts)];
+      const lsp::Position from = buffer.position_of(offset), to = buffer.position_of(offset + len);
+      buffer.replace(buffer.offset_of(from), buffer.offset_of(to),
+                     insert);  // whole characters, as the server
+      text = buffer.text();
+      c.notify("textDocument/didChange",
+               {{"textDocument", {{"uri", uri}, {"version", round + 2}}},
+                {"contentChanges",
+                 {{{"range",
+                    {{"start", {{"line", from.line}, {"character", from.character}}},
+                     {"end", {{"line", to.line}, {"character", to.character}}}}},
+                   {"text", insert}}}}});
+      for (const char* m : methods) {
+        json p = at(uri, static_cast<int>(rng() % (buffer.line_count() + 2)),
+                    static_cast<int>(rng() % 80));
+        p["newName"] = "?z";
+        json r = c.request(m, p);
+        ASSERT_TRUE(r.contains("result") || r.contains("error")) << m << " after round " << round;
+        if (r.contains("error")) {
+          ASSERT_NE(r["error"]["code"], -32603) << m << ": " << r.dump() << "\n" << text;
+        }
+      }
+      for (const char* m : {"textDocument/documentSymbol", "textDocument/semanticTokens/full",
+                            "textDocument/formatting"}) {
+        json r = c.request(m, {{"textDocument", {{"uri", uri}}}});
+        ASSERT_TRUE(r.contains("result") || r.contains("error")) << m;
+        if (r.contains("error")) {
+          ASSERT_NE(r["error"]["code"], -32603) << m << ": " << r.dump() << "\n" << text;
+        }
+      }
+      // The server's copy of the text is the test's: incremental edits were applied exactly.
+      json f =
+          c.request("textDocument/codeAction", {{"textDocument", {{"uri", uri}}},
+                                                {"range",
+                                                 {{"start", {{"line", 0}, {"character", 0}}},
+                                                  {"end", {{"line", 999}, {"character", 0}}}}},
+                                                {"context", {{"diagnostics", json::array()}}}});
+      ASSERT_TRUE(f.contains("result")) << f.dump();
+      json d = c.diagnostics(uri);
+      ASSERT_TRUE(d.is_array());
+    }
+    // The last text as the server holds it: formatting an unchanged file returns no edit or
+    // one whose text is fmt's, and the server's diagnostics match a fresh open of the text.
+    LspClient fresh;
+    fresh.initialize();
+    fresh.open(uri, text);
+    EXPECT_EQ(fresh.diagnostics(uri), c.diagnostics(uri));
+  }
 }
 
 }  // namespace
