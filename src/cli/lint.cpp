@@ -78,6 +78,11 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
 
   const source::SourceManager& sm = *run.sm;
   diag::DiagnosticEngine& engine = *run.engine;
+  if (world::is_json_world(sm.text(run.files[0].second))) {
+    run.fatal += fmt::format(
+        "mdesc: error: '{}' holds a JSON world, not a domain: give the domain first\n", paths[0]);
+    return run;
+  }
   // Parsed and checked (unless the error limit is reached while parsing: checking what the
   // parser got would report every declaration after that point as missing or unused).
   syntax::ParsedFile domain = sema::parse_and_check(sm, run.files[0].second, engine);
@@ -86,19 +91,24 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
         "mdesc: error: '{}' holds a problem, not a domain: give the domain first\n", paths[0]);
     return run;
   }
+  // Every file is checked in its turn, whatever an earlier one reported: the files were read
+  // in the order given, so sorting by location reports them in that order too.
   for (std::size_t i = 1; i < run.files.size(); ++i) {
-    if (is_world_json(run.files[i].first)) {
-      // A JSON world: validated against the domain by the world module (types, facts,
-      // geometry, attributes the descriptors need, actions that can never apply).
-      if (domain.domain && !engine.has_errors() && !engine.should_stop())
-        world::check_world(*run.sm, *domain.domain, run.files[i].first, engine);
+    const auto& [path, file] = run.files[i];
+    if (is_world_json(path) || world::is_json_world(sm.text(file))) {
+      // A JSON world (by its name, or by its text as `ground` tells them apart, which is how
+      // one on standard input is recognised): validated against the domain by the world
+      // module (types, facts, geometry, attributes the descriptors need, actions that can
+      // never apply).
+      if (domain.domain && !engine.should_stop())
+        world::check_world(*run.sm, *domain.domain, file, engine);
       continue;
     }
-    syntax::ParsedFile input = syntax::parse_file(sm, run.files[i].second, engine);
+    syntax::ParsedFile input = syntax::parse_file(sm, file, engine);
     if (input.domain) {
       run.fatal += fmt::format(
           "mdesc: error: '{}' holds a domain: lint takes one domain, then problems or worlds\n",
-          run.files[i].first);
+          path);
       continue;
     }
     if (input.problem && domain.domain && !engine.should_stop())

@@ -6,7 +6,50 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "render_util.hpp"
+
 namespace mdesc::diag {
+
+bool has_control_character(std::string_view name) {
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c < 0x20 || c == 0x7f) return true;
+    // U+0080-U+009F: 0xc2 followed by 0x80-0x9f.
+    if (c == 0xc2 && i + 1 < name.size() &&
+        (static_cast<unsigned char>(name[i + 1]) & 0xe0) == 0x80)
+      return true;
+  }
+  return false;
+}
+
+std::string escape_name(std::string_view name) {
+  std::string out;
+  for (std::size_t i = 0; i < name.size();) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c < 0x20 || c == 0x7f) {
+      out += fmt::format("\\x{:02x}", c);
+      ++i;
+      continue;
+    }
+    if (c < 0x80) {
+      out += name[i++];
+      continue;
+    }
+    const detail::CodePoint cp = detail::decode_utf8(name, i);
+    if (cp.length == 0) {
+      out += fmt::format("\\x{:02x}", c);
+      ++i;
+    } else if (cp.value < 0xa0) {
+      out += fmt::format("\\u{:04x}", static_cast<std::uint32_t>(cp.value));
+      i += cp.length;
+    } else {
+      out.append(name.substr(i, cp.length));
+      i += cp.length;
+    }
+  }
+  return out;
+}
+
 namespace {
 
 constexpr DiagInfo kTable[] = {

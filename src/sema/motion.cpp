@@ -180,11 +180,14 @@ void Checker::check_call(const CallView& call) {
           attribute_used_[t_.attribute_index(attr)] = 1;
       }
     }
-    diags_
-        .report(DiagId::UnknownDescriptor, name.range,
-                fmt::format("unknown motion descriptor '{}'{}", name.text(),
-                            suggest_.did_you_mean(name.key(), names)))
-        .note(fmt::format("the descriptors are {}", all));
+    const auto meant = suggest_.closest(name.key(), names);
+    auto& diag = diags_.report(
+        DiagId::UnknownDescriptor, name.range,
+        meant ? fmt::format("unknown motion descriptor '{}'; did you mean '{}'?", name.text(),
+                            *meant)
+              : fmt::format("unknown motion descriptor '{}'", name.text()));
+    diag.note(fmt::format("the descriptors are {}", all));
+    if (meant) diag.fixit(name.range, std::string(*meant));
     return;
   }
   const std::size_t arity = static_cast<std::size_t>(descriptor::arity(*d));

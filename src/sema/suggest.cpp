@@ -41,11 +41,20 @@ std::string Suggester::did_you_mean(std::string_view word, NameKind kind) {
 
 std::string Suggester::did_you_mean(std::string_view word,
                                     std::span<const std::string_view> candidates) {
-  if (left_ == 0 || candidates.empty()) return {};
-  --left_;
-  if (auto best = diag::closest_match(word, candidates))
-    return fmt::format("; did you mean '{}'?", *best);
+  if (auto best = closest(word, candidates)) return fmt::format("; did you mean '{}'?", *best);
   return {};
+}
+
+std::optional<std::string_view> Suggester::closest(std::string_view word, NameKind kind) {
+  if (left_ == 0) return std::nullopt;
+  return closest(word, names(kind));
+}
+
+std::optional<std::string_view> Suggester::closest(std::string_view word,
+                                                   std::span<const std::string_view> candidates) {
+  if (left_ == 0 || candidates.empty()) return std::nullopt;
+  --left_;
+  return diag::closest_match(word, candidates);
 }
 
 std::string Suggester::did_you_mean_variable(std::string_view word,

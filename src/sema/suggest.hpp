@@ -32,6 +32,11 @@ class Suggester {
   std::string did_you_mean(std::string_view word, NameKind kind);
   /// The same among explicit candidates.
   std::string did_you_mean(std::string_view word, std::span<const std::string_view> candidates);
+  /// The name behind a did-you-mean, for the fix-it that writes it: the declared name of
+  /// `kind` (or the candidate) closest to `word`, within the same budget.
+  std::optional<std::string_view> closest(std::string_view word, NameKind kind);
+  std::optional<std::string_view> closest(std::string_view word,
+                                          std::span<const std::string_view> candidates);
   /// For ?variables: none for one-letter names, where every other one-letter variable is
   /// "close" and the suggestion would be noise.
   std::string did_you_mean_variable(std::string_view word,

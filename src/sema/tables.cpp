@@ -18,9 +18,17 @@ using syntax::TypedName;
 
 void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
                          diag::DiagnosticEngine& diags, Suggester& suggest) {
-  auto& d = diags.report(DiagId::UndeclaredType, name.range,
-                         fmt::format("unknown type '{}'{}", name.text(),
-                                     suggest.did_you_mean(name.key(), NameKind::kType)));
+  const auto meant = suggest.closest(name.key(), NameKind::kType);
+  std::string fix;
+  if (meant) {
+    const TypeInfo& t = tables.type(*tables.find_type(*meant));
+    fix = std::string(t.decl ? t.decl->text() : t.name);
+  }
+  auto& d = diags.report(
+      DiagId::UndeclaredType, name.range,
+      meant ? fmt::format("unknown type '{}'; did you mean '{}'?", name.text(), fix)
+            : fmt::format("unknown type '{}'", name.text()));
+  if (meant) d.fixit(name.range, fix);
   if (tables.type_count() == 1)
     d.note("the domain declares no types; declare them in (:types ...)");
 }
@@ -254,7 +262,7 @@ class DomainTables::Builder {
 
  private:
   void declare_types() {
-    t_.types_.push_back(TypeInfo{"object", nullptr, {}, false});
+    t_.types_.push_back(TypeInfo{"object", nullptr, {}, false, false});
     t_.type_index_.reserve(d_.types.size() + 1);
     t_.type_index_.emplace("object", kObjectType);
     for (const auto& entry : d_.types) {
@@ -262,11 +270,51 @@ class DomainTables::Builder {
       auto [id, inserted] =
           t_.type_index_.emplace(entry.name.key(), static_cast<TypeId>(t_.types_.size()));
       if (inserted) {
-        t_.types_.push_back(TypeInfo{entry.name.key(), &entry.name, {}, false});
+        t_.types_.push_back(TypeInfo{entry.name.key(), &entry.name, {}, false, false});
         entries_.emplace_back();
       }
       entries_[id - 1].push_back(&entry);
     }
+    declare_implicit_parents();
+  }
+
+  // A parent that is never declared itself (`truck - vehicle` with no `vehicle` of its own) is
+  // a type all the same, a subtype of object, as Fast Downward and the other planners take it.
+  // Each is reported once, as a warning; one close to a declared type is a typo, reported at
+  // every place it is written with the fix-it, and its subtypes' ancestry is not trusted.
+  void declare_implicit_parents() {
+    const std::size_t declared = t_.types_.size();
+    for (std::size_t i = 0; i + 1 < declared; ++i)
+      for (const TypedName* entry : entries_[i])
+        for (const auto& p : entry->types)
+          if (t_.type_index_.emplace(p.key(), static_cast<TypeId>(t_.types_.size())).second)
+            t_.types_.push_back(TypeInfo{p.key(), &p, {kObjectType}, false, true});
+    entries_.resize(t_.types_.size() - 1);  // an implicit type has no declaration of its own
+    declared_type_names_.clear();
+    for (std::size_t k = 0; k < declared; ++k) declared_type_names_.push_back(t_.types_[k].name);
+  }
+
+  /// Reports the use `p` (a parent of `child`) of the implicit type `id`; one that looks like
+  /// a typo of a declared type marks `id`'s ancestry as unknown.
+  void report_implicit_parent(const syntax::Name& p, const TypedName& child, TypeId id) {
+    TypeInfo& parent = t_.types_[id];
+    const auto meant = suggest_.closest(p.key(), declared_type_names_);
+    if (meant) parent.unresolved_ancestry = true;
+    if (!diags_ || (!meant && parent.decl != &p)) return;
+    auto& d = diags_->report(
+        DiagId::UnknownParentType, p.range,
+        fmt::format("parent type '{}' of '{}' is not declared{}", p.text(), child.name.text(),
+                    meant ? fmt::format("; did you mean '{}'?", spelling(*meant))
+                          : std::string("; it is taken as a type of its own, below object")));
+    if (meant)
+      d.fixit(p.range, std::string(spelling(*meant)));
+    else
+      d.note(fmt::format("declare it, e.g. '{} - object' in (:types ...)", p.text()));
+  }
+
+  std::string_view spelling(std::string_view key) const {
+    const TypeInfo& t = t_.types_[*t_.find_type(key)];
+    return t.decl ? t.decl->text() : t.name;
   }
 
   // A type declared again with another parent gains that parent (`area - object` and later
@@ -281,17 +329,13 @@ class DomainTables::Builder {
         bool adds = e == 0;
         for (const auto& p : entry.types) {
           auto id = t_.find_type(p.key());
-          if (!id) {
-            info.unresolved_ancestry = true;
-            adds = true;
-            if (diags_ && p.range.begin != last_reported) {
-              last_reported = p.range.begin;
-              diags_->report(
-                  DiagId::UnknownParentType, p.range,
-                  fmt::format("unknown parent type '{}' of '{}'{}", p.text(), entry.name.text(),
-                              suggest_.did_you_mean(p.key(), NameKind::kType)));
+          if (!id) continue;  // every parent is declared, explicitly or implicitly
+          if (t_.types_[*id].implicit) {
+            if (p.range.begin != last_reported) {
+              last_reported = p.range.begin;  // `a b - t`: `t` is written once
+              report_implicit_parent(p, entry, *id);
             }
-            continue;
+            if (t_.types_[*id].unresolved_ancestry) info.unresolved_ancestry = true;
           }
           if (std::find(info.parents.begin(), info.parents.end(), *id) == info.parents.end()) {
             info.parents.push_back(*id);
@@ -541,6 +585,7 @@ class DomainTables::Builder {
   diag::DiagnosticEngine* diags_;
   Suggester suggest_;  // only type and kind names: the other tables are still being built
   std::vector<std::vector<const TypedName*>> entries_;  // per type (index = TypeId - 1)
+  std::vector<std::string_view> declared_type_names_;   // the types not implicit, for typos
 };
 
 DomainTables DomainTables::build(const syntax::Domain& domain, diag::DiagnosticEngine* diags) {

@@ -572,6 +572,11 @@ class Parser final : public ElementSink {
     Action act;
     act.durative = durative;
     act.range = range(sec);
+    action_ = &act;  // for meant_parameter, while its effect is read
+    struct Reset {
+      const Action*& ptr;
+      ~Reset() { ptr = nullptr; }
+    } reset{action_};
     std::size_t k = 1;
     if (k < items.size() && is_atom(items[k]) && !is_keyword(items[k]) && !is_variable(items[k])) {
       act.name = make_name(items[k]);
@@ -780,13 +785,35 @@ class Parser final : public ElementSink {
                             fmt::format("'{}' is a list, but arguments are ?variables or object names",
                                         text(it)));
     if (all_atoms) {
+      // Dropping the parentheses is right for ?variables and declared constants. A bare name
+      // in a domain that is no constant is the paper's way to name a parameter by its type,
+      // (free (manip)) for ?m, a (manipulator ?m): then the fix-it writes that parameter,
+      // when exactly one fits; otherwise no fix-it, since it would write an undeclared name.
       std::string inner;
+      bool certain = true;
       for (auto c : e) {
         if (!inner.empty()) inner += ' ';
-        inner += text(c);
+        if (is_variable(c) || !out_.domain || is_constant(*out_.domain, c)) {
+          inner += text(c);
+          continue;
+        }
+        const TypedName* meant = meant_parameter(c);
+        if (!meant) {
+          d.note(fmt::format("'{}' is neither a constant of the domain nor a parameter: write a "
+                             "?parameter of the action or declare it in (:constants ...)",
+                             text(c)));
+          certain = false;
+          break;
+        }
+        inner += meant->name.text();
+        d.note(fmt::format("'{}' is no constant of the domain; it names the parameter {}",
+                           text(c), meant->name.text()),
+               meant->name.range);
       }
-      d.message += fmt::format("; write '{}'", inner);
-      d.fixit(range(it), inner);
+      if (certain) {
+        d.message += fmt::format("; write '{}'", inner);
+        d.fixit(range(it), inner);
+      }
       const std::size_t mark = open_terms();
       for (auto c : e) term_stack_.push_back(parse_term(c, false));
       t.args = close_terms(mark);
@@ -794,6 +821,47 @@ class Parser final : public ElementSink {
       d.note("remove the inner parentheses");
     }
     return t;
+  }
+
+  bool is_constant(const Domain& dom, std::uint32_t atom) const {
+    const std::string key = lower_copy(text(atom));
+    return std::any_of(dom.constants.begin(), dom.constants.end(),
+                       [&](const TypedName& c) { return c.name.key() == key; });
+  }
+
+  /// The one parameter of the action being parsed that the bare name `atom` stands for: the
+  /// name is (the start of) the parameter's declared type or of a unary predicate on it in the
+  /// precondition's top-level conjunction (`manip` for `(manipulator ?m)`), or the
+  /// parameter's own name without '?'. Null when no parameter, or more than one, fits.
+  const TypedName* meant_parameter(std::uint32_t atom) const {
+    if (!action_) return nullptr;
+    const std::string key = lower_copy(text(atom));
+    auto names_it = [&](std::string_view word) { return key.size() >= 3 && word.starts_with(key); };
+    const TypedName* found = nullptr;
+    for (const TypedName& p : action_->params) {
+      bool fits = p.name.key().substr(1) == key;
+      for (const Name& t : p.types) fits = fits || names_it(t.key());
+      for (const Formula* f : top_level_conjuncts(action_->precondition))
+        fits = fits || (f->kind == FormulaKind::kAtom && f->args.size() == 1 &&
+                        f->args[0].kind == Term::Kind::kVariable &&
+                        f->args[0].name.key() == p.name.key() && names_it(f->head.key()));
+      if (!fits) continue;
+      if (found) return nullptr;
+      found = &p;
+    }
+    return found;
+  }
+
+  static std::vector<const Formula*> top_level_conjuncts(const Formula* f) {
+    if (!f) return {};
+    if (f->kind != FormulaKind::kAnd) return {f};
+    return std::vector<const Formula*>(f->children.begin(), f->children.end());
+  }
+
+  static std::string lower_copy(std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
   }
 
   const Formula* parse_formula(std::uint32_t it) {
@@ -1094,6 +1162,7 @@ class Parser final : public ElementSink {
   std::vector<MotionCall> call_scratch_;
   std::vector<MotionArg> arg_scratch_;
   std::vector<Name> keyword_scratch_;
+  const Action* action_ = nullptr;  ///< the action being parsed, if any
   int depth_ = 0;
   bool reported_depth_ = false;
   std::uint32_t settled_ = Recovery::kNone;  ///< the recovery recovery_mark_ belongs to

@@ -5,6 +5,8 @@
 #include <array>
 #include <limits>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace mdesc::syntax {
 namespace {
@@ -458,6 +460,34 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
   // Skip a UTF-8 byte-order mark: editors on Windows write one.
   if (n >= 3 && t.substr(0, 3) == "\xEF\xBB\xBF") i = 3;
   std::size_t bad_runs = 0;
+  // Reports the invalid bytes [b, e) (at most a few diagnostics per file, so that binary
+  // garbage gives a readable answer); `name`, when not empty, is the word they make a name
+  // with a control character.
+  auto report_bad = [&](std::uint32_t b, std::uint32_t e, std::string_view name) {
+    ++bad_runs;
+    if (bad_runs > 4) return;
+    if (bad_runs == 4) {
+      diags.report(diag::DiagId::InvalidCharacter, {file, b, e},
+                   "more invalid bytes follow; is this a PDDL text file?");
+      return;
+    }
+    if (!name.empty()) {
+      diags
+          .report(diag::DiagId::ControlCharacterInName, {file, b, e},
+                  fmt::format("the name '{}' holds a control character", diag::escape_name(name)))
+          .note("names are printable ASCII; remove it, or end the name before it with a space");
+      return;
+    }
+    const auto first = static_cast<unsigned char>(t[b]);
+    std::string what = first == 0 ? "a NUL byte"
+                       : first < 0x20 || first == 0x7F
+                           ? fmt::format("control character 0x{:02X}", first)
+                           : fmt::format("non-ASCII byte 0x{:02X}", first);
+    auto& d = diags.report(diag::DiagId::InvalidCharacter, {file, b, e},
+                           fmt::format("{} cannot appear in PDDL outside a comment", what));
+    if (first >= 0x80) d.note("names in PDDL are ASCII; non-ASCII text is fine after ';'");
+  };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> fresh_runs;  // of the current word
   for (;;) {
     if (correction && correction->kind == Correction::Kind::kInsert && i == correction->at) {
       correction.reset();
@@ -556,6 +586,7 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
         SNode node;
         node.begin = i;
         bool has_atom_bytes = false;
+        fresh_runs.clear();
         while (i < n) {
           const ByteClass kk = class_of(t[i]);
           if (kk == ByteClass::kAtom) {
@@ -565,23 +596,21 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
           }
           if (kk != ByteClass::kInvalid) break;
           const std::uint32_t b = i;
-          const auto first = static_cast<unsigned char>(t[i]);
           while (i < n && class_of(t[i]) == ByteClass::kInvalid) ++i;
           node.tainted = true;
           if (b < invalid_reported_to) continue;  // a span read again: reported the first time
           invalid_reported_to = i;
-          ++bad_runs;
-          if (bad_runs <= 3) {
-            std::string what = first == 0 ? "a NUL byte"
-                               : first < 0x20 || first == 0x7F
-                                   ? fmt::format("control character 0x{:02X}", first)
-                                   : fmt::format("non-ASCII byte 0x{:02X}", first);
-            auto& d = diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
-                                   fmt::format("{} cannot appear in PDDL outside a comment", what));
-            if (first >= 0x80) d.note("names in PDDL are ASCII; non-ASCII text is fine after ';'");
-          } else if (bad_runs == 4) {
-            diags.report(diag::DiagId::InvalidCharacter, {file, b, i},
-                         "more invalid bytes follow; is this a PDDL text file?");
+          fresh_runs.emplace_back(b, i);
+        }
+        // A control character in a name (`d\x1bx`, `p\0q`) is one mistake of the name, reported
+        // once with the name escaped; any other invalid byte run by itself.
+        bool name_reported = false;
+        for (const auto& [b, e] : fresh_runs) {
+          if (!has_atom_bytes || !diag::has_control_character(t.substr(b, e - b))) {
+            report_bad(b, e, {});
+          } else if (!name_reported) {
+            name_reported = true;
+            report_bad(node.begin, i, t.substr(node.begin, i - node.begin));
           }
         }
         if (!has_atom_bytes) {

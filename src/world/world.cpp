@@ -114,6 +114,7 @@ class Validator {
       : symbols_(symbols), world_(world), issues_(issues) {}
 
   void run() {
+    check_names();
     check_domain_name();
     check_objects();
     check_facts();
@@ -129,8 +130,56 @@ class Validator {
     issues_.push_back(make_issue(id, sev, where, std::move(message), std::move(notes)));
   }
 
+  /// Names with a control character (a JSON string can carry any): one error per name, shown
+  /// escaped. The later checks pass over them, so the same name is not reported again as an
+  /// unknown type, predicate or object. A problem's names were checked by the PDDL reader.
+  void check_names() {
+    if (world_.problem) return;
+    auto check = [&](const std::string& name, const Origin& where, std::string_view what) {
+      if (!diag::has_control_character(name)) return;
+      report(DiagId::ControlCharacterInName, where,
+             fmt::format("the {} name '{}' holds a control character", what,
+                         diag::escape_name(name)));
+    };
+    check(world_.domain, {world_.file, "/domain", {}}, "domain");
+    for (const auto& o : world_.objects) {
+      check(o.name, child(o.origin, "name"), "object");
+      for (const auto& t : o.types) check(t, o.type_origin, "type");
+      for (const auto& a : o.attributes) check(a.name, a.origin, "attribute");
+    }
+    for (const auto& f : world_.init) {
+      if (!fact_has_control(f)) continue;
+      report(DiagId::ControlCharacterInName, f.origin,
+             fmt::format("the init fact '({}{})' holds a control character in a name",
+                         diag::escape_name(f.predicate), escaped_args(f)));
+    }
+    if (world_.manipulator)
+      check(world_.manipulator->name, child(world_.manipulator->origin, "name"), "manipulator");
+  }
+
+  static bool fact_has_control(const WorldFact& f) {
+    return diag::has_control_character(f.predicate) ||
+           std::any_of(f.args.begin(), f.args.end(),
+                       [](const std::string& a) { return diag::has_control_character(a); });
+  }
+
+  static std::string escaped_args(const WorldFact& f) {
+    std::string s;
+    for (const auto& a : f.args) s += " " + diag::escape_name(a);
+    return s;
+  }
+
+  static bool object_has_control(const WorldObject& o) {
+    return diag::has_control_character(o.name) ||
+           std::any_of(o.attributes.begin(), o.attributes.end(), [](const WorldAttribute& a) {
+      return diag::has_control_character(a.name);
+    });
+  }
+
   void check_domain_name() {
-    if (world_.domain.empty() || lower(world_.domain) == symbols_.domain().name.key()) return;
+    if (world_.domain.empty() || lower(world_.domain) == symbols_.domain().name.key() ||
+        diag::has_control_character(world_.domain))
+      return;
     Origin where{world_.file, "/domain", {}};
     if (world_.problem) where = {world_.file, "", world_.problem->domain_name.range};
     report(DiagId::WorldDomainMismatch, where,
@@ -148,12 +197,16 @@ class Validator {
           types.push_back(*id);
           continue;
         }
+        if (diag::has_control_character(t)) continue;  // check_names reported it
         std::vector<std::string> notes;
         add_note(notes, did_you_mean(t, symbols_.type_names()));
         notes.push_back("the domain declares the types " + join(symbols_.type_names()));
         report(DiagId::WorldUnknownType, o.type_origin,
                fmt::format("object '{}' has the unknown type '{}'", o.name, t), std::move(notes));
       }
+      // An object whose type is unknown (reported above) is not checked any further against
+      // types: every fact, attribute and need of it would report the same typo again.
+      if (types.size() < o.types.size()) unknown_type_.insert(lower(o.name));
       if (types.empty()) types.push_back(kObjectType);
       object_types_[lower(o.name)] = types;
       auto [it, fresh] = seen.emplace(lower(o.name), &o.origin);
@@ -194,6 +247,7 @@ class Validator {
     for (const auto& p : symbols_.predicates()) predicate_names.push_back(p.name);
     for (std::size_t i = 0; i < world_.init.size(); ++i) {
       const WorldFact& f = world_.init[i];
+      if (fact_has_control(f)) continue;  // check_names reported it
       const PredicateInfo* p = symbols_.find_predicate(f.predicate);
       if (!p) {
         std::vector<std::string> notes;
@@ -227,7 +281,7 @@ class Validator {
                  std::move(notes));
           continue;
         }
-        if (!symbols_.fits(it->second, p->params[k]))
+        if (!symbols_.fits(it->second, p->params[k]) && !type_unknown(f.args[k]))
           report(DiagId::WorldFactTypeMismatch, f.origin,
                  fmt::format("argument {} of '{}' must be of type {}, but '{}' is of type {}",
                              k + 1, p->name, symbols_.spell(p->params[k]), f.args[k],
@@ -244,6 +298,10 @@ class Validator {
     return s + ")";
   }
 
+  bool type_unknown(const std::string& object) const {
+    return unknown_type_.count(lower(object)) > 0;
+  }
+
   const TypeUnion& types_of(const WorldObject& o) const {
     return object_types_.at(lower(o.name));
   }
@@ -253,6 +311,7 @@ class Validator {
       const TypeUnion& types = types_of(o);
       std::set<std::string> seen;
       for (const auto& a : o.attributes) {
+        if (diag::has_control_character(a.name)) continue;  // check_names reported it
         if (!seen.insert(lower(a.name)).second) {
           report(DiagId::WorldBadValue, a.origin,
                  fmt::format("the attribute '{}' of '{}' is given twice", a.name, o.name));
@@ -263,6 +322,7 @@ class Validator {
         for (TypeId t : types)
           for (const auto* x : symbols_.attributes_of(t)) available.push_back(x->name);
         if (!info || !symbols_.fits(types, info->owner)) {
+          if (info && type_unknown(o.name)) continue;
           std::vector<std::string> notes;
           add_note(notes, did_you_mean(a.name, available));
           notes.push_back(available.empty()
@@ -323,7 +383,9 @@ class Validator {
       const syntax::Action& action = actions[need.action];
       for (std::size_t i = 0; i < world_.objects.size(); ++i) {
         const WorldObject& o = world_.objects[i];
-        if (o.find_attribute(need.attribute) || !may_bind(action, need.parameter, o)) continue;
+        if (o.find_attribute(need.attribute) || type_unknown(o.name) || object_has_control(o) ||
+            !may_bind(action, need.parameter, o))
+          continue;
         // One root cause, one diagnostic: a value that was given but is unusable is
         // already reported where it stands.
         if (std::any_of(o.invalid_attributes.begin(), o.invalid_attributes.end(),
@@ -358,7 +420,9 @@ class Validator {
   }
 
   void check_manipulator() {
-    if (!world_.manipulator || world_.manipulator->name.empty()) return;
+    if (!world_.manipulator || world_.manipulator->name.empty() ||
+        diag::has_control_character(world_.manipulator->name))
+      return;
     const Manipulator& m = *world_.manipulator;
     const WorldObject* o = world_.find_object(m.name);
     const Origin where = child(m.origin, "name");
@@ -370,7 +434,8 @@ class Validator {
              std::move(notes));
       return;
     }
-    if (auto t = symbols_.find_type("manipulator"); t && !symbols_.fits(types_of(*o), {*t}))
+    if (auto t = symbols_.find_type("manipulator");
+        t && !type_unknown(o->name) && !symbols_.fits(types_of(*o), {*t}))
       report(DiagId::WorldManipulator, where,
              fmt::format("the manipulator '{}' is of type {}, not manipulator", m.name,
                          symbols_.spell(types_of(*o))));
@@ -380,9 +445,17 @@ class Validator {
   const World& world_;
   std::vector<WorldIssue>& issues_;
   std::map<std::string, TypeUnion> object_types_;
+  std::set<std::string> unknown_type_;  ///< objects (lower case) with a type the domain lacks
 };
 
-bool looks_like_json(std::string_view text) {
+WorldIssue unreadable(const std::string& path, const source::ReadResult& r) {
+  return make_issue(DiagId::WorldUnreadable, Severity::kError, {},
+                    fmt::format("cannot read '{}': {}", path, r.message));
+}
+
+}  // namespace
+
+bool is_json_world(std::string_view text) {
   // A UTF-8 byte-order mark (editors on Windows write one) is skipped, as the JSON parser does.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   for (char c : text) {
@@ -392,8 +465,6 @@ bool looks_like_json(std::string_view text) {
   return false;
 }
 
-}  // namespace
-
 void validate_world(const DomainSymbols& symbols, const World& world,
                     std::vector<WorldIssue>& issues) {
   Validator(symbols, world, issues).run();
@@ -401,30 +472,32 @@ void validate_world(const DomainSymbols& symbols, const World& world,
 
 LoadedWorld load_world(source::SourceManager& sm, const std::string& world_path,
                        const std::string& geometry_path, diag::DiagnosticEngine& diags) {
-  LoadedWorld out;
-  auto unreadable = [&](const std::string& path, const source::ReadResult& r) {
-    out.issues.push_back(make_issue(DiagId::WorldUnreadable, Severity::kError, {},
-                                    fmt::format("cannot read '{}': {}", path, r.message)));
-  };
   const source::ReadResult r = sm.read_file(world_path);
   if (!r.ok()) {
-    unreadable(world_path, r);
+    LoadedWorld out;
+    out.issues.push_back(unreadable(world_path, r));
     return out;
   }
-  if (looks_like_json(sm.text(r.file))) {
-    out.world = read_world_json(sm, r.file, out.issues);
+  return load_world(sm, r.file, geometry_path, diags);
+}
+
+LoadedWorld load_world(source::SourceManager& sm, source::FileId file,
+                       const std::string& geometry_path, diag::DiagnosticEngine& diags) {
+  LoadedWorld out;
+  if (is_json_world(sm.text(file))) {
+    out.world = read_world_json(sm, file, out.issues);
     if (out.world && !geometry_path.empty())
       out.issues.push_back(make_issue(DiagId::WorldUnknownKey, Severity::kWarning,
-                                      {r.file, "", {}},
+                                      {file, "", {}},
                                       "a geometry file is only read with a PDDL problem; a JSON "
                                       "world carries its own geometry"));
     return out;
   }
-  syntax::ParsedFile parsed = syntax::parse_file(sm, r.file, diags);
+  syntax::ParsedFile parsed = syntax::parse_file(sm, file, diags);
   if (!parsed.problem) {
     if (!diags.has_errors())
       out.issues.push_back(make_issue(
-          DiagId::WorldSyntax, Severity::kError, {r.file, "", {r.file, 0, 0}},
+          DiagId::WorldSyntax, Severity::kError, {file, "", {file, 0, 0}},
           parsed.domain ? "this is a domain, not a world (a JSON world or a PDDL problem)"
                         : "not a JSON world or a PDDL problem"));
     return out;
@@ -434,7 +507,7 @@ LoadedWorld load_world(source::SourceManager& sm, const std::string& world_path,
   if (!geometry_path.empty()) {
     const source::ReadResult g = sm.read_file(geometry_path);
     if (!g.ok())
-      unreadable(geometry_path, g);
+      out.issues.push_back(unreadable(geometry_path, g));
     else
       read_geometry_json(sm, g.file, *out.world, out.issues);
   }
@@ -448,7 +521,7 @@ void report_issues(const source::SourceManager& sm, const std::vector<WorldIssue
     std::string message = issue.message;
     if (!issue.where.path.empty() || (!range.valid() && issue.where.file != source::kNoFile)) {
       const std::string shown = issue.where.path.empty() ? "/" : issue.where.path;
-      message = shown + ": " + message;
+      message = diag::escape_name(shown) + ": " + message;  // a key may hold a control character
       if (!range.valid()) {
         if (auto span = locate_json_pointer(sm.text(issue.where.file), issue.where.path)) {
           // Unknown keys point at the key, everything else at the value.
@@ -465,16 +538,33 @@ void report_issues(const source::SourceManager& sm, const std::vector<WorldIssue
   }
 }
 
-bool check_world(source::SourceManager& sm, const syntax::Domain& domain,
-                 const std::string& world_path, diag::DiagnosticEngine& diags,
-                 const std::string& geometry_path) {
-  const std::size_t errors_before = diags.error_count();
-  LoadedWorld loaded = load_world(sm, world_path, geometry_path, diags);
+namespace {
+
+void validate_and_report(const source::SourceManager& sm, const syntax::Domain& domain,
+                         LoadedWorld& loaded, diag::DiagnosticEngine& diags) {
   if (loaded.world) {
     const DomainSymbols symbols(domain);
     validate_world(symbols, *loaded.world, loaded.issues);
   }
   report_issues(sm, loaded.issues, diags);
+}
+
+}  // namespace
+
+bool check_world(source::SourceManager& sm, const syntax::Domain& domain,
+                 const std::string& world_path, diag::DiagnosticEngine& diags,
+                 const std::string& geometry_path) {
+  const std::size_t errors_before = diags.error_count();
+  LoadedWorld loaded = load_world(sm, world_path, geometry_path, diags);
+  validate_and_report(sm, domain, loaded, diags);
+  return diags.error_count() == errors_before;
+}
+
+bool check_world(source::SourceManager& sm, const syntax::Domain& domain, source::FileId file,
+                 diag::DiagnosticEngine& diags) {
+  const std::size_t errors_before = diags.error_count();
+  LoadedWorld loaded = load_world(sm, file, {}, diags);
+  validate_and_report(sm, domain, loaded, diags);
   return diags.error_count() == errors_before;
 }
 

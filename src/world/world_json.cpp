@@ -154,7 +154,8 @@ class JsonWorldReader {
       if (!string_value(o["name"], path + "/name", object.name)) continue;
       if (object.name.empty() || object.name.find_first_of(" \t\n()?;") != std::string::npos) {
         error(DiagId::WorldBadValue, path + "/name",
-              "\"" + object.name + "\" is not a PDDL name (no spaces, parentheses, '?' or ';')");
+              "\"" + diag::escape_name(object.name) +
+                  "\" is not a PDDL name (no spaces, parentheses, '?' or ';')");
         continue;
       }
       if (o.contains("type")) {

@@ -6,7 +6,11 @@
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 
 #include "support/files.hpp"
 #include "support/paths.hpp"
@@ -118,6 +122,42 @@ TEST_F(FixTest, AnUnwritableDirectoryLeavesTheFileUntouched) {
   fs::permissions(dir_, fs::perms::owner_all);
   EXPECT_EQ(read_text(dir_ / "domain.pddl"), before);
   EXPECT_EQ(entries(), (std::vector<std::string>{"domain.pddl"}));
+}
+
+// The real binary on the IPC corpus, as a user runs it: every domain that Fast Downward's
+// translator accepts, alone and with each of its problems, lints without an error (exit 0,
+// no "error:" line); and the pairs it rejects are not silently accepted either.
+TEST(LintCorpus, FastDownwardAcceptedDomainsAndProblemsHaveNoError) {
+  auto corpus = ipc_corpus();
+  if (!corpus) GTEST_SKIP() << "MDESC_SHARED_DIR is not set or has no corpus/ipc";
+  std::ifstream tsv(*corpus / "fd-translator-reference.tsv");
+  ASSERT_TRUE(tsv) << "no fd-translator-reference.tsv in " << corpus->string();
+  std::string line;
+  std::getline(tsv, line);  // header: domain problem exit ...
+  std::set<std::string> domains_checked;
+  std::size_t problems = 0, rejected = 0;
+  while (std::getline(tsv, line)) {
+    std::istringstream row(line);
+    std::string domain, problem, fd_exit;
+    if (!std::getline(row, domain, '\t') || !std::getline(row, problem, '\t')) continue;
+    std::getline(row, fd_exit, '\t');
+    std::vector<std::vector<std::string>> runs{{"lint", domain, problem}};
+    if (domains_checked.insert(domain).second) runs.push_back({"lint", domain});
+    for (const auto& args : runs) {
+      ProcessResult r = mdesc(args, *corpus);
+      if (fd_exit != "0") {
+        EXPECT_EQ(r.exit_code, 1) << domain << " " << problem << ": Fast Downward rejects it";
+        continue;
+      }
+      EXPECT_EQ(r.exit_code, 0) << args.back() << "\n" << r.err;
+      EXPECT_EQ(r.err.find("error:"), std::string::npos) << args.back() << "\n" << r.err;
+    }
+    (fd_exit == "0" ? problems : rejected) += 1;
+  }
+  EXPECT_GE(problems, 90u);
+  EXPECT_GE(domains_checked.size(), 35u);
+  std::cout << "[ corpus   ] " << domains_checked.size() << " domain files, " << problems
+            << " accepted and " << rejected << " rejected (domain, problem) pairs\n";
 }
 
 }  // namespace

@@ -78,9 +78,30 @@ TEST(SemaDeclarations, UnknownParentTypeSuggestsAndDoesNotCascade) {
                  "(:action a :parameters (?s - sponge) :precondition (held ?s) "
                  ":effect (not (held ?s)))");
   ASSERT_EQ(l->count(DiagId::UnknownParentType), 1u) << l->dump();  // one `graspbale` written
-  EXPECT_NE(l->find(DiagId::UnknownParentType)->message.find("did you mean 'graspable'"),
-            std::string::npos);
+  const auto* d = l->find(DiagId::UnknownParentType);
+  EXPECT_NE(d->message.find("did you mean 'graspable'"), std::string::npos);
+  // A warning at most (planners take the parent as a type of its own), with the fix-it.
+  EXPECT_EQ(d->severity, Severity::kWarning);
+  ASSERT_EQ(d->fixits.size(), 1u);
+  EXPECT_EQ(l->text(d->fixits[0].range), "graspbale");
+  EXPECT_EQ(d->fixits[0].replacement, "graspable");
   EXPECT_EQ(l->count(DiagId::TypeMismatch), 0u) << l->dump();
+}
+
+TEST(SemaDeclarations, UndeclaredParentTypeIsImplicitlyDeclared) {
+  // `vehicle` is only ever a parent: a type below object, usable like any other.
+  auto l = typed("truck plane - vehicle place", "(at ?v - vehicle ?p - place)",
+                 "(:action a :parameters (?v - vehicle ?t - truck ?p - place) "
+                 ":precondition (at ?t ?p) :effect (and (at ?v ?p) (not (at ?t ?p))))");
+  EXPECT_EQ(l->ids(), std::vector<DiagId>{DiagId::UnknownParentType}) << l->dump();
+  EXPECT_EQ(l->find(DiagId::UnknownParentType)->severity, Severity::kWarning);
+  EXPECT_TRUE(l->find(DiagId::UnknownParentType)->fixits.empty());
+  EXPECT_FALSE(l->diags.has_errors());
+  // And it is a real type: a place is not a vehicle.
+  auto m = typed("truck - vehicle place", "(at ?v - vehicle ?p - place)",
+                 "(:action a :parameters (?p - place) :precondition (at ?p ?p) "
+                 ":effect (not (at ?p ?p)))");
+  EXPECT_EQ(m->count(DiagId::TypeMismatch), 2u) << m->dump();  // precondition and effect
 }
 
 TEST(SemaDeclarations, TypeCycleReportedOnceAndTerminates) {
@@ -170,8 +191,11 @@ TEST(SemaReferences, UndeclaredTypeDoesNotCascade) {
                                   "    :precondition (and (free ?m) (bound ?a ?m) (bound ?b ?m))\n"
                                   "    :effect (not (free ?m)))\n"));
   ASSERT_EQ(l->count(DiagId::UndeclaredType), 1u) << l->dump();  // one `spnge` written
-  EXPECT_NE(l->find(DiagId::UndeclaredType)->message.find("did you mean 'sponge'"),
-            std::string::npos);
+  const auto* d = l->find(DiagId::UndeclaredType);
+  EXPECT_NE(d->message.find("did you mean 'sponge'"), std::string::npos);
+  ASSERT_EQ(d->fixits.size(), 1u);  // the typo gets the fix-it that writes the suggestion
+  EXPECT_EQ(l->text(d->fixits[0].range), "spnge");
+  EXPECT_EQ(d->fixits[0].replacement, "sponge");
   EXPECT_EQ(l->count(DiagId::TypeMismatch), 0u);
 }
 
@@ -289,8 +313,15 @@ std::unique_ptr<testing::Linted> motion(const std::string& params, const std::st
 TEST(SemaMotion, UnknownDescriptorSuggests) {
   auto l = motion("?o - cup", "(rotate_around ?o axis)");
   ASSERT_EQ(l->ids(), std::vector<DiagId>{DiagId::UnknownDescriptor}) << l->dump();
-  EXPECT_NE(l->find(DiagId::UnknownDescriptor)->message.find("did you mean 'rotate-around'"),
-            std::string::npos);
+  const auto* d = l->find(DiagId::UnknownDescriptor);
+  EXPECT_NE(d->message.find("did you mean 'rotate-around'"), std::string::npos);
+  ASSERT_EQ(d->fixits.size(), 1u);
+  EXPECT_EQ(l->text(d->fixits[0].range), "rotate_around");
+  EXPECT_EQ(d->fixits[0].replacement, "rotate-around");
+  // No suggestion, no fix-it.
+  auto far = motion("?o - cup", "(spin-wildly ?o axis)");
+  ASSERT_EQ(far->ids(), std::vector<DiagId>{DiagId::UnknownDescriptor}) << far->dump();
+  EXPECT_TRUE(far->find(DiagId::UnknownDescriptor)->fixits.empty());
 }
 
 TEST(SemaMotion, MissingAttributeWithUniqueFitGetsFixit) {

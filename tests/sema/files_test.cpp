@@ -58,6 +58,18 @@ TEST(SemaFiles, PaperListingsShowEveryDialectDiagnostic) {
   EXPECT_EQ(wildcard->message, "'?_m' is not a parameter of action 'pick'");
   EXPECT_EQ(wildcard->notes[0].message, "parameters of 'pick' are ?s ?t ?m");
 
+  // (free (manip)) in Listing 1 names the parameter ?m, a (manipulator ?m): the fix-it writes
+  // it, not the undeclared constant 'manip'.
+  std::size_t manip = 0;
+  for (const auto& d : l->diags.diagnostics()) {
+    if (d.id != DiagId::NestedTerm || l->text(d.range) != "(manip)") continue;
+    ++manip;
+    ASSERT_EQ(d.fixits.size(), 1u) << d.message;
+    EXPECT_EQ(d.fixits[0].replacement, "?m");
+    EXPECT_NE(d.message.find("write '?m'"), std::string::npos) << d.message;
+  }
+  EXPECT_EQ(manip, 1u);
+
   const auto* missing = l->find(DiagId::MissingDescriptorArgument);
   ASSERT_NE(missing, nullptr);
   ASSERT_EQ(missing->fixits.size(), 1u);

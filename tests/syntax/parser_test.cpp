@@ -133,7 +133,7 @@ TEST(Parser, DuplicateSectionHasLabelAtFirst) {
 TEST(Parser, PaperDialectIsDiagnosedAndRepaired) {
   auto p = parse(R"((define (domain d)
  (:action place :parameters (?s ?t ?m)
-  :precondition (and (sponge ?s) not(bound ?s ?m))
+  :precondition (and (sponge ?s) not(bound ?s ?m) (manipulator ?m))
   :effect ((on ?s ?t) (free (manip)) not (on (?s ?t)))
   :motion ((perpendicular-to ?t roi) (direction-of ?t roi))))
 )");
@@ -146,9 +146,15 @@ TEST(Parser, PaperDialectIsDiagnosedAndRepaired) {
   EXPECT_EQ(a.effect->kind, FormulaKind::kAnd);
   EXPECT_EQ(a.effect->children.size(), 3u);
   EXPECT_EQ(a.motion->calls.size(), 2u);
-  // The nested term fix-it unwraps the list.
-  EXPECT_EQ(p->diags.diagnostics()[2].fixits.at(0).replacement, "manip");
+  // The nested term fix-it unwraps the list; 'manip', no constant, is the manipulator ?m.
+  EXPECT_EQ(p->diags.diagnostics()[2].fixits.at(0).replacement, "?m");
   EXPECT_EQ(p->diags.diagnostics()[4].fixits.at(0).replacement, "?s ?t");
+  // Without a parameter it can name, unwrapping would write an undeclared constant: no fix-it.
+  auto q = parse(R"((define (domain d)
+ (:action place :parameters (?s ?m) :precondition (sponge ?s) :effect (free (manip))))
+)");
+  ASSERT_EQ(ids(*q), std::vector<DiagId>{DiagId::NestedTerm}) << dump(*q);
+  EXPECT_TRUE(q->diags.diagnostics()[0].fixits.empty());
 }
 
 TEST(Parser, DeepNestingDoesNotOverflow) {

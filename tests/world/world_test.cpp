@@ -117,6 +117,47 @@ TEST(WorldJson, UnknownTypeSuggestsTheNearest) {
   EXPECT_EQ(i.notes[0], "did you mean 'sponge'?");
 }
 
+// One typo, one issue: the object's attributes, the facts that name it and what the
+// descriptors need of it are not checked against a type it does not have.
+TEST(WorldJson, UnknownTypeIsTheOnlyIssueOfItsObject) {
+  auto w = good_world();
+  w["objects"][2]["type"] = "cpu";  // cup1, with attributes, in (empty cup1)
+  w["init"].push_back("(on cup1 table1)");
+  const Found f = check(w.dump());
+  ASSERT_EQ(f.issues.size(), 1u) << f.rendered;
+  EXPECT_EQ(f.issues[0].id, DiagId::WorldUnknownType);
+  EXPECT_EQ(f.issues[0].where.path, "/objects/2/type");
+}
+
+// Names with control characters (a JSON string can carry any, escaped): one error per name,
+// shown escaped and never raw, and nothing more about the same name.
+TEST(WorldJson, ControlCharactersInNamesAreOneErrorEach) {
+  auto w = good_world();
+  w["domain"] = "kit\x1b" "chen";
+  w["objects"][0]["name"] = "sponge\x01";
+  w["objects"][3]["type"] = "liq\u0085uid";
+  w["objects"][1]["attributes"]["r\x7foi"] = w["objects"][1]["attributes"]["roi"];
+  w["init"] = {"(free jaco)", "(on sponge\x01 table1)", "(empty cup1)"};
+  const Found f = check(w.dump());
+  std::vector<std::string> seen;
+  for (const auto& i : f.issues) {
+    EXPECT_EQ(i.id, DiagId::ControlCharacterInName) << f.rendered;
+    EXPECT_EQ(i.severity, diag::Severity::kError);
+    EXPECT_FALSE(diag::has_control_character(i.message)) << i.message;
+    seen.push_back(i.where.path + ": " + i.message);
+  }
+  EXPECT_EQ(seen, (std::vector<std::string>{
+                      "/domain: the domain name 'kit\\x1bchen' holds a control character",
+                      "/objects/0/name: the object name 'sponge\\x01' holds a control character",
+                      "/objects/1/attributes/r\x7foi: the attribute name 'r\\x7foi' holds a "
+                      "control character",
+                      "/objects/3/type: the type name 'liq\\u0085uid' holds a control character",
+                      "/init/1: the init fact '(on sponge\\x01 table1)' holds a control "
+                      "character in a name"}))
+      << f.rendered;
+  EXPECT_EQ(diag::escape_name("a\x1b\x7f\xc2\x9f\xc3\xa9\xff"), "a\\x1b\\x7f\\u009f\xc3\xa9\\xff");
+}
+
 TEST(WorldJson, UnknownPredicateObjectArityAndTypeInFacts) {
   auto w = good_world();
   w["init"] = {"(fre jaco)", "(on sponge2 table1)", "(free jaco table1)", "(on table1 sponge1)"};

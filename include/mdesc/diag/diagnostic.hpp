@@ -44,6 +44,13 @@ std::string flag_name(DiagId id);
 /// Looks a kind up by "MD0001", "UnbalancedOpen" or "unbalanced-open"; nullopt if unknown.
 std::optional<DiagId> find_diagnostic(std::string_view code_or_name);
 
+/// True when `name` holds a control character: a byte below 0x20, DEL (0x7f), or a C1 control
+/// (U+0080-U+009F) encoded in UTF-8. Names in PDDL and in worlds may hold none.
+bool has_control_character(std::string_view name);
+/// `name` for a message: each control character escaped (`\x1b`, `\u0085`) and each byte that
+/// is not valid UTF-8 written `\xff`, so that no message ever carries them raw.
+std::string escape_name(std::string_view name);
+
 /// A secondary range with its own short message ("declared here").
 struct Label {
   source::SourceRange range;

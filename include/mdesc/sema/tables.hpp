@@ -65,7 +65,8 @@ struct TypeInfo {
   std::string_view name;               ///< lower-case
   const syntax::Name* decl = nullptr;  ///< first declaration; null for `object`
   std::vector<TypeId> parents;       ///< direct parents (several with `either`); `object` has none
-  bool unresolved_ancestry = false;  ///< a parent was unknown or part of a cycle
+  bool unresolved_ancestry = false;  ///< a parent was a typo or part of a cycle
+  bool implicit = false;  ///< never declared, only used as a parent (`decl` is that first use)
 };
 
 struct ConstantInfo {

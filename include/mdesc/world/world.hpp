@@ -132,6 +132,13 @@ struct LoadedWorld {
 };
 LoadedWorld load_world(source::SourceManager& sm, const std::string& world_path,
                        const std::string& geometry_path, diag::DiagnosticEngine& diags);
+/// The same for a file already read (standard input, or a file lint has read in its turn).
+LoadedWorld load_world(source::SourceManager& sm, source::FileId file,
+                       const std::string& geometry_path, diag::DiagnosticEngine& diags);
+
+/// True when `text` is a JSON world rather than PDDL: its first byte after white space (and a
+/// UTF-8 byte-order mark) opens a JSON object or array. How load_world tells the two apart.
+bool is_json_world(std::string_view text);
 
 /// Converts issues to diagnostics, with a source range found from the JSON pointer so that
 /// the renderer can show file:line:col and a caret. The message keeps the path in front.
@@ -143,5 +150,8 @@ void report_issues(const source::SourceManager& sm, const std::vector<WorldIssue
 bool check_world(source::SourceManager& sm, const syntax::Domain& domain,
                  const std::string& world_path, diag::DiagnosticEngine& diags,
                  const std::string& geometry_path = {});
+/// The same for a world (JSON or PDDL problem) already read as `file`.
+bool check_world(source::SourceManager& sm, const syntax::Domain& domain, source::FileId file,
+                 diag::DiagnosticEngine& diags);
 
 }  // namespace mdesc::world
