@@ -839,7 +839,8 @@ class Parser final : public ElementSink {
     auto names_it = [&](std::string_view word) { return key.size() >= 3 && word.starts_with(key); };
     const TypedName* found = nullptr;
     for (const TypedName& p : action_->params) {
-      bool fits = p.name.key().substr(1) == key;
+      const std::string_view name = p.name.key();
+      bool fits = name.size() > 1 && name.substr(1) == key;
       for (const Name& t : p.types) fits = fits || names_it(t.key());
       for (const Formula* f : top_level_conjuncts(action_->precondition))
         fits = fits || (f->kind == FormulaKind::kAtom && f->args.size() == 1 &&
