@@ -615,74 +615,90 @@ std::string shown(const std::string& s) {
   return out;
 }
 
-// An object name, a label and a file name that would each take over a terminal: an SGR
-// colour, an OSC window title ended by BEL, a C1 CSI, a bidi override and a carriage return.
-const std::string kEvilName = "sponge\x1b[31m\xc2\x9b" "2J\xe2\x80\xae";
-const std::string kEvilJson = "sponge\\u001b[31m\\u009b2J\\u202e";
+// Text that would take over a terminal: an SGR colour, an OSC window title ended by BEL, a C1
+// CSI, a bidi override. Names in domains, problems and worlds cannot carry it (lint's MD0019
+// refuses them), so it reaches the renderers through what no check can refuse: file names,
+// command-line arguments, and values a trace names that turn out to be wrong.
+const std::string kEvil = "\x1b[31m\xc2\x9b" "2J\xe2\x80\xae";
+const std::string kEvilJson = "\\u001b[31m\\u009b2J\\u202e";
 
 struct EvilInputs {
   TempDir dir;
-  fs::path world, trace, missing;
+  fs::path domain, world, trace, missing, bad_world;
   EvilInputs() {
-    std::string w = read_text(kWorld).value_or("");
-    for (std::size_t at; (at = w.find("sponge1")) != std::string::npos;) w.replace(at, 7, kEvilJson);
-    world = dir.path / "evil.world.json";
-    EXPECT_TRUE(write_text(world, w));
-    // The kitchen trace, its world the evil one and its first label an escape sequence.
-    std::string t = read_text(kTrace).value_or("");
-    for (std::size_t at; (at = t.find("sponge1")) != std::string::npos;) t.replace(at, 7, kEvilJson);
-    t.replace(0, t.find('\n'), "{\"mdesc_trace\":1,\"world\":\"evil.world.json\",\"period\":0.01}");
-    const auto label = t.find("\"label\":null");
-    if (label != std::string::npos) t.replace(label, 12, "\"label\":\"\\u001b]0;owned\\u0007\"");
-    trace = dir.path / "evil.trace.ndjson";
-    EXPECT_TRUE(write_text(trace, t));
+    domain = dir.path / ("kit" + kEvil + "chen.pddl");
+    world = dir.path / ("w\x1b]0;title\x07.world.json");
+    trace = dir.path / ("t\xc2\x9b" "2J.trace.ndjson");
     missing = dir.path / ("no\x1b[2J" "file\x9b.pddl");
+    bad_world = dir.path / "bad.world.json";
+    EXPECT_TRUE(write_text(domain, read_text(kDomain).value_or("")));
+    const std::string w = read_text(kWorld).value_or("");
+    EXPECT_TRUE(write_text(world, w));
+    std::string bad = w;
+    for (std::size_t at; (at = bad.find("sponge1")) != std::string::npos;) bad.replace(at, 7, "sp" + kEvilJson);
+    EXPECT_TRUE(write_text(bad_world, bad));
+    // Three seconds of the kitchen trace: its first label and a commit at 2 s name actions
+    // that do not exist, with the escape sequences in their names.
+    std::istringstream in(read_text(kTrace).value_or(""));
+    std::string line, t = "{\"mdesc_trace\":1,\"period\":0.01}\n";
+    std::getline(in, line);
+    for (int k = 0; k < 300 && std::getline(in, line); ++k) {
+      if (k == 0) line = replace_all(line, "\"label\":null", "\"label\":\"pick sp" + kEvilJson + " table1 jaco\"");
+      t += line + "\n";
+      if (k == 200) t += "{\"t\":2.005,\"commit\":\"pick " + kEvilJson + " table1 jaco\"}\n";
+    }
+    EXPECT_TRUE(write_text(trace, t));
+  }
+  static std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+    for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size()) s.replace(at, from.size(), to);
+    return s;
   }
 };
 
-void expect_escaped(const ProcessResult& r, const std::string& what) {
+void expect_escaped(const ProcessResult& r, const std::string& what, const std::string& shows = "\\u001b") {
   const std::string both = r.out + r.err;
   const auto at = raw_control_at(both);
   EXPECT_EQ(at, std::string::npos) << what << ": raw control at byte " << at << ":\n" << shown(both);
-  EXPECT_NE(both.find("\\u001b"), std::string::npos) << what << ": the escape is not shown at all:\n" << shown(both);
+  EXPECT_NE(both.find(shows), std::string::npos) << what << ": the escape is not shown at all:\n" << shown(both);
   EXPECT_EQ(r.signal, 0) << what;
   EXPECT_FALSE(r.timed_out) << what;
 }
 
 TEST(SafetyText, NamesLabelsAndPathsAreEscapedInEveryRenderer) {
   EvilInputs in;
-  const std::string world = in.world.string(), trace = in.trace.string();
-  const std::string pick = "pick " + kEvilName + " table1 jaco";
+  const std::string d = in.domain.string(), w = in.world.string(), t = in.trace.string();
+  const std::string evil_pick = "pick sponge1" + kEvil + " table1 jaco";
   const std::vector<std::vector<std::string>> commands = {
-      {"ground", kDomain, world},
-      {"ground", kDomain, world, "--format", "json"},
-      {"score", kDomain, world, trace},
-      {"score", kDomain, world, trace, "--format", "ndjson"},
-      {"score", kDomain, world, trace, "--format", "csv"},
-      {"explain", kDomain, world, pick},
-      {"explain", kDomain, world, pick, "--format", "json"},
-      {"explain", kDomain, world, pick, "--trace", trace, "--at", "1.0"},
-      {"eval", kDomain, world, trace},
-      {"eval", kDomain, world, trace, "--format", "csv"},
-      {"eval", kDomain, world, trace, "--format", "json"},
-      {"simulate", kDomain, world, "--action", pick},
-      {"live", kDomain, world, "--input", "replay:" + trace, "--rate", "1000"},
+      {"ground", d, w, "--action", "pick" + kEvil},
+      {"ground", d, w, "--action", "pick" + kEvil, "--format", "json"},
+      {"score", d, w, t},
+      {"score", d, w, t, "--format", "ndjson"},
+      {"score", d, w, t, "--format", "csv"},
+      {"explain", d, w, evil_pick},
+      {"explain", d, w, evil_pick, "--format", "json"},
+      {"explain", d, w, kPick, "--trace", t, "--at", "1.0"},
+      {"eval", d, w, t},
+      {"eval", d, w, t, "--format", "csv"},
+      {"eval", d, w, t, "--format", "json"},
+      {"fit", d, w, t},
+      {"simulate", d, w, "--action", evil_pick},
+      {"live", d, w, "--input", "replay:" + t, "--rate", "1000"},
+      {"live", d, w, "--input", "replay:" + t, "--rate", "1000", "--format", "ndjson"},
   };
-  for (const auto& c : commands) {
-    std::string line;
-    for (const auto& a : c) line += a + " ";
-    expect_escaped(mdesc(c), line);
-  }
+  for (const auto& c : commands) expect_escaped(mdesc(c), joined(c));
+  // lint refuses such names in a world, and shows them escaped.
+  const ProcessResult lint = mdesc({"lint", kDomain, in.bad_world.string()});
+  EXPECT_EQ(lint.exit_code, 1) << lint.err;
+  expect_escaped(lint, "lint", "[MD0019]");
   // A file name: every subcommand that reads one names it in its message.
   const std::string missing = in.missing.string();
   for (const std::vector<std::string>& c : std::vector<std::vector<std::string>>{
-           {"lint", missing}, {"fmt", missing}, {"ground", missing, world}, {"score", kDomain, world, missing},
-           {"eval", kDomain, world, missing}, {"explain", missing, world, "x"},
-           {"simulate", missing, world, "--action", "x"}, {"fit", kDomain, world, missing}}) {
+           {"lint", missing}, {"fmt", missing}, {"ground", missing, kWorld}, {"score", kDomain, kWorld, missing},
+           {"eval", kDomain, kWorld, missing}, {"explain", missing, kWorld, "x"},
+           {"simulate", missing, kWorld, "--action", "x"}, {"fit", kDomain, kWorld, missing}}) {
     const ProcessResult r = mdesc(c);
     EXPECT_EQ(r.exit_code, 2) << c.front() << ": " << shown(r.err);
-    EXPECT_EQ(raw_control_at(r.out + r.err), std::string::npos) << c.front() << ":\n" << shown(r.out + r.err);
-    EXPECT_NE(r.err.find("\\u001b[2J"), std::string::npos) << c.front() << ":\n" << shown(r.err);
+    expect_escaped(r, joined(c), "\\u001b[2J");
   }
 }
 
