@@ -1,5 +1,7 @@
 // Throughput of MotionTable::cost_actions: 2,000 grounded actions with 2 descriptor calls
-// each, costed for one sample per iteration. items_per_second = action-samples per second.
+// each, costed for one sample per iteration. items_per_second = action-samples per second,
+// ns_per_action_sample its inverse. BM_CostActions_* run the batch kernels (CostPlan), BM_Scalar_*
+// the same calls one at a time (call_cost), the reference the batch path must beat.
 //   Distinct: every action has its own object (4,000 distinct calls, nothing shared): the
 //             worst case.
 //   Shared:   pick/place-like actions over 50 objects x 40 surfaces, as grounding produces
@@ -99,6 +101,15 @@ Setup shared_setup() {
   return s;
 }
 
+void count(benchmark::State& state, const Setup& s) {
+  const auto n = static_cast<double>(s.feasible.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.feasible.size()));
+  state.counters["distinct_calls"] = static_cast<double>(s.table.distinct_calls());
+  state.counters["ns_per_action_sample"] = benchmark::Counter(
+      n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The batch path: every distinct call once per kernel over columns, then one combine pass.
 void run(benchmark::State& state, Setup s) {
   std::vector<ActionCost> out(s.feasible.size());
   CostScratch scratch;
@@ -109,14 +120,42 @@ void run(benchmark::State& state, Setup s) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.feasible.size()));
-  state.counters["distinct_calls"] = static_cast<double>(s.table.distinct_calls());
+  count(state, s);
+}
+
+// The scalar reference: each call of each action costed on its own (call_cost, a switch on
+// the descriptor and the kind per call), combined as descriptors.md says.
+void run_scalar(benchmark::State& state, Setup s) {
+  std::vector<double> out(s.feasible.size());
+  std::vector<PreparedSample> prepared;
+  for (const MotionSample& m : s.samples) prepared.push_back(prepare(m));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const PreparedSample& sample = prepared[k++ % prepared.size()];
+    for (std::size_t a = 0; a < s.feasible.size(); ++a) {
+      double sum = 0, sum_w = 0;
+      for (const GroundedCall& c : s.table.calls(s.feasible[a])) {
+        if (const auto cost = call_cost(c.id, s.geo.prepared(c.geometry), c.number, sample)) {
+          sum += c.weight * *cost;
+          sum_w += c.weight;
+        }
+      }
+      out[a] = sum_w > 0 ? sum / sum_w : 0.0;
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  count(state, s);
 }
 
 void BM_CostActions_Distinct(benchmark::State& state) { run(state, distinct_setup()); }
 void BM_CostActions_Shared(benchmark::State& state) { run(state, shared_setup()); }
+void BM_Scalar_Distinct(benchmark::State& state) { run_scalar(state, distinct_setup()); }
+void BM_Scalar_Shared(benchmark::State& state) { run_scalar(state, shared_setup()); }
 BENCHMARK(BM_CostActions_Distinct);
 BENCHMARK(BM_CostActions_Shared);
+BENCHMARK(BM_Scalar_Distinct);
+BENCHMARK(BM_Scalar_Shared);
 
 }  // namespace
 

@@ -265,6 +265,7 @@ void CostPlan::lay_out(const GeometryStore& geo) {
   }
   value_.resize(n);
   distance_.resize(n);
+  for (auto& t : target_) t.resize(n);
   defined_.resize(n);
   laid_out_for_ = &geo;
   laid_out_version_ = geo.version();
@@ -290,7 +291,8 @@ void CostPlan::cost(const GeometryStore& geo, const PreparedSample& sample, cons
                                                    column_[2].data(), column_[3].data(),
                                                    column_[4].data(), column_[5].data(),
                                                    column_[6].data()};
-  const detail::BatchOut to{value, distance, defined};
+  const detail::BatchOut to{
+      value, distance, defined, {target_[0].data(), target_[1].data(), target_[2].data()}};
   {
     const auto [b, e] = range(Kernel::kAngleUnsigned);
     detail::angle_costs<detail::AngleForm::kUnsigned>(sample, col, b, e, to);
@@ -334,6 +336,10 @@ void CostPlan::cost(const GeometryStore& geo, const PreparedSample& sample, cons
       if (d.id == DescriptorId::kReachable) {
         defined[p] = geo.gate_open(d.geometry);  // a gate: "defined" means open
       } else {
+        if (d.id == DescriptorId::kDirectionOf || d.id == DescriptorId::kOppositeTo) {
+          const Eigen::Vector3d x = detail::closest_prepared(prepared[d.geometry], sample.p_WE);
+          for (int i = 0; i < 3; ++i) target_[static_cast<std::size_t>(i)][p] = x[i];
+        }
         defined[p] = detail::evaluate_kernel<false>(d.id, prepared[d.geometry], d.number, sample,
                                                     opt.thresholds, c, &distance[p],
                                                     nullptr) == Undefined::kNo;

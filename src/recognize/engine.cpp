@@ -219,10 +219,11 @@ std::span<const ActionScore> Engine::step(const Sample& s) {
       case descriptor::Evidence::kExcluded: e.cost = 1.0; break;
     }
     sample_had_evidence_ = sample_had_evidence_ || e.cost.has_value();
-    e.goal_W.reset();
+    // The closest point of the first direction-of target, which the batch kernels computed.
     if (want_goals)
-      if (auto g = table_.first_direction_target(table_ids_[k]))
-        e.goal_W = descriptor::closest_W(geometry_.prepared(*g), s.p_WE);
+      e.goal_W = plan_.goal_W(k);
+    else
+      e.goal_W.reset();
   }
   if (sample_had_evidence_) {
     // Only evidence moves a belief: an idle sample leaves every recognizer as it was.

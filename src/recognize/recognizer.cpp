@@ -200,21 +200,30 @@ class FusedRecognizer final : public Recognizer {
   void update(const SampleEvidence& e) override {
     const std::size_t n = log_.size();
     if (n == 0) return;
-    const bool costs = fill_costs(e, cost_);
-    if (costs && params_.fused_lambda > 0) add_proximity(e);
-    const bool path = !e.linear_idle && params_.fused_beta_g > 0 && fill_detours(e);
-    if (!costs && !path) return;
+    if (!gather(e)) return;
     const double w_cost = params_.fused_beta * e.dt / 0.01;
     const double w_path = params_.fused_beta_g * e.dt / std::max(params_.fused_horizon, e.dt);
-    // The sample's log-likelihood per action, shifted so that its best is 0.
+    // The sample's log-likelihood per action, shifted so that its best is 0. Actions without
+    // a cost, a goal or a detour get the mean of those with one (no evidence either way).
     double best = -std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < n; ++k) {
       double l = 0;
-      if (costs) l -= w_cost * cost_[k];
-      if (path) l -= w_path * detour_[k];
+      if (costs_) {
+        double c = has_cost_[k] ? cost_[k] : cost_mean_;
+        // lambda d/(d + d0): the nearer target is the likelier one, other things equal (the
+        // paper weighs direction-of by distance for the same reason).
+        if (proximity_) c += prox_[k] >= 0 ? prox_[k] : prox_mean_;
+        cost_[k] = c;
+        l -= w_cost * c;
+      }
+      if (path_) {
+        if (detour_[k] < 0) detour_[k] = detour_mean_;
+        l -= w_path * detour_[k];
+      }
       log_[k] = l;
       best = std::max(best, l);
     }
+    const bool costs = costs_, path = path_;
     // Predict and update in probability space: one exp per action, no log. The switching
     // floor h/N keeps every prior positive, so the sum cannot vanish.
     const double h = params_.switch_time > 0 ? -std::expm1(-e.dt / params_.switch_time) : 0.0;
@@ -243,48 +252,62 @@ class FusedRecognizer final : public Recognizer {
   }
 
  private:
-  // lambda d/(d + d0) on the cost of every action with a goal, the mean on the others: the
-  // nearer target is the likelier one, other things equal (the paper weighs direction-of by
-  // distance for the same reason).
-  void add_proximity(const SampleEvidence& e) {
-    double sum = 0;
-    std::size_t with = 0;
-    prox_.assign(e.actions.size(), -1.0);
-    for (std::size_t k = 0; k < e.actions.size(); ++k) {
-      if (!e.actions[k].goal_W) continue;
-      const double d = (*e.actions[k].goal_W - e.p_WE).norm();
-      if (!std::isfinite(d)) continue;
-      prox_[k] = params_.fused_lambda * d / (d + params_.d0);
-      sum += prox_[k];
-      ++with;
-    }
-    if (with == 0) return;
-    const double mean = sum / static_cast<double>(with);
-    for (std::size_t k = 0; k < cost_.size(); ++k) cost_[k] += prox_[k] >= 0 ? prox_[k] : mean;
-  }
-
-  // The detour of every action with a goal; the others get the mean (no evidence either way).
-  bool fill_detours(const SampleEvidence& e) {
-    detour_.resize(e.actions.size());
+  // One pass over the evidence: each action's cost, proximity term lambda d/(d + d0) and
+  // detour, and the sums of their means; false when the sample moves nothing. The operations
+  // are those of one pass per term, in the same order, so the sums are the same bits.
+  bool gather(const SampleEvidence& e) {
+    const std::size_t m = e.actions.size();
+    cost_.resize(m);
+    has_cost_.resize(m);
+    prox_.resize(m);
+    detour_.resize(m);
+    const bool want_prox = params_.fused_lambda > 0;
+    const bool want_path = !e.linear_idle && params_.fused_beta_g > 0;
     const Eigen::Vector3d i_W = step_W(e, params_.fused_horizon);
-    double sum = 0;
-    std::size_t with = 0;
-    for (std::size_t k = 0; k < e.actions.size(); ++k) {
-      std::optional<double> d;
-      if (e.actions[k].goal_W) d = detour(e, i_W, *e.actions[k].goal_W);
-      detour_[k] = d.value_or(-1.0);
-      if (d) {
-        sum += *d;
-        ++with;
+    const double step = i_W.norm();                // m
+    const Eigen::Vector3d ahead_W = e.p_WE + i_W;  // m
+    double cost_sum = 0, prox_sum = 0, detour_sum = 0;
+    std::size_t with_cost = 0, with_prox = 0, with_detour = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const ActionEvidence& a = e.actions[k];
+      has_cost_[k] = a.cost.has_value();
+      if (a.cost) {
+        cost_[k] = *a.cost;
+        cost_sum += *a.cost;
+        ++with_cost;
+      }
+      prox_[k] = -1.0;
+      detour_[k] = -1.0;
+      if (!a.goal_W) continue;
+      const double d = (*a.goal_W - e.p_WE).norm();  // m; the same bits as |p - g|
+      if (want_prox && std::isfinite(d)) {
+        prox_[k] = params_.fused_lambda * d / (d + params_.d0);
+        prox_sum += prox_[k];
+        ++with_prox;
+      }
+      if (want_path) {
+        // detour(): |i| + |p + i - g| - |p - g|, clamped at 0 when finite.
+        const double dt = step + (ahead_W - *a.goal_W).norm() - d;
+        if (std::isfinite(dt)) {
+          detour_[k] = std::max(dt, 0.0);
+          detour_sum += detour_[k];
+          ++with_detour;
+        }
       }
     }
-    if (with == 0) return false;
-    const double mean = sum / static_cast<double>(with);
-    for (double& d : detour_)
-      if (d < 0) d = mean;
+    costs_ = with_cost > 0;
+    path_ = want_path && with_detour > 0;
+    if (!costs_ && !path_) return false;
+    cost_mean_ = costs_ ? cost_sum / static_cast<double>(with_cost) : 0.0;
+    proximity_ = costs_ && want_prox && with_prox > 0;
+    prox_mean_ = proximity_ ? prox_sum / static_cast<double>(with_prox) : 0.0;
+    detour_mean_ = path_ ? detour_sum / static_cast<double>(with_detour) : 0.0;
     return true;
   }
   std::vector<double> cost_, detour_, log_, prox_;
+  std::vector<std::uint8_t> has_cost_;
+  bool costs_ = false, path_ = false, proximity_ = false;
+  double cost_mean_ = 0, prox_mean_ = 0, detour_mean_ = 0;
   std::vector<double> q_;  // the filter's own belief; p_ is what it reports
 };
 

@@ -153,6 +153,15 @@ class CostPlan {
   void cost(const GeometryStore& geo, const PreparedSample& sample, const CostOptions& opt,
             std::span<ActionCost> out);
 
+  /// After cost(): closest(X, p) (m) of action n's first direction-of target X under the
+  /// sample's p, the same bits as MotionTable::goal_W; nullopt when the action has no
+  /// direction-of call.
+  std::optional<Eigen::Vector3d> goal_W(std::size_t n) const {
+    const std::int32_t c = actions_[n].direction_call;
+    if (c < 0) return std::nullopt;
+    const std::uint32_t p = position_of_call_[static_cast<std::size_t>(c)];
+    return Eigen::Vector3d(target_[0][p], target_[1][p], target_[2][p]);
+  }
   /// The kernels of the batch loop; every distinct call is costed by exactly one. Public for
   /// tests that check each kernel is reached.
   enum class Kernel : std::uint8_t {
@@ -204,6 +213,7 @@ class CostPlan {
   std::array<std::vector<double>, kColumns> column_;
   // Per-sample results by position.
   std::vector<double> value_, distance_;
+  std::array<std::vector<double>, 3> target_;  // closest(X, p) of the direction forms (m)
   std::vector<std::uint8_t> defined_;
   // plan()'s working memory: the position of a table slot in distinct_, valid when stamped.
   std::vector<std::uint32_t> slot_stamp_, distinct_of_slot_;
