@@ -17,7 +17,9 @@ namespace mdesc::ground {
 
 void GroundActionList::push(SchemaId schema, std::span<const ObjectId> args) {
   schemas_.push_back(schema);
-  args_.insert(args_.end(), args.begin(), args.end());
+  // Element by element: a range insert calls memmove, which costs more than the copy of the
+  // two to five arguments an action has.
+  for (const ObjectId o : args) args_.push_back(o);
   starts_.push_back(static_cast<std::uint32_t>(args_.size()));
 }
 
@@ -39,18 +41,51 @@ GroundAction GroundActionList::value(std::size_t i) const {
   return {a.schema, {a.args.begin(), a.args.end()}};
 }
 
+namespace {
+
+/// Bits needed to write every value below `n`.
+unsigned bits_for(std::size_t n) {
+  unsigned b = 0;
+  while (b < 64 && (std::size_t{1} << b) < n) ++b;
+  return b;
+}
+
+}  // namespace
+
 void GroundActionList::sort(const Task& task) {
   std::vector<std::uint32_t> schema_rank(task.schemas.size());
   for (std::uint32_t r = 0; r < task.schema_order.size(); ++r) schema_rank[task.schema_order[r]] = r;
   std::vector<std::size_t> order(size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    const ActionRef a = (*this)[x], b = (*this)[y];
-    if (a.schema != b.schema) return schema_rank[a.schema] < schema_rank[b.schema];
-    for (std::size_t k = 0; k < a.args.size() && k < b.args.size(); ++k)
-      if (a.args[k] != b.args[k]) return task.object_rank[a.args[k]] < task.object_rank[b.args[k]];
-    return a.args.size() < b.args.size();
-  });
+  // The order is (schema rank, rank of argument 1, 2, ...); a schema fixes the number of
+  // arguments. When that fits in 64 bits, sort on packed keys: one integer compare instead of
+  // a walk through two rank tables per comparison.
+  std::size_t arity = 0;
+  for (std::size_t i = 0; i < size(); ++i)
+    arity = std::max<std::size_t>(arity, starts_[i + 1] - starts_[i]);
+  const unsigned schema_bits = bits_for(task.schemas.size());
+  const unsigned object_bits = std::max(1u, bits_for(task.object_names.size()));
+  if (schema_bits + arity * object_bits <= 64) {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(size());
+    for (std::size_t i = 0; i < size(); ++i) {
+      const ActionRef a = (*this)[i];
+      std::uint64_t key = schema_rank[a.schema];
+      for (std::size_t k = 0; k < arity; ++k)
+        key = (key << object_bits) | (k < a.args.size() ? task.object_rank[a.args[k]] : 0u);
+      keyed[i] = {key, static_cast<std::uint32_t>(i)};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t i = 0; i < size(); ++i) order[i] = keyed[i].second;
+  } else {
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      const ActionRef a = (*this)[x], b = (*this)[y];
+      if (a.schema != b.schema) return schema_rank[a.schema] < schema_rank[b.schema];
+      for (std::size_t k = 0; k < a.args.size() && k < b.args.size(); ++k)
+        if (a.args[k] != b.args[k])
+          return task.object_rank[a.args[k]] < task.object_rank[b.args[k]];
+      return a.args.size() < b.args.size();
+    });
+  }
   GroundActionList sorted;
   sorted.schemas_.reserve(size());
   sorted.args_.reserve(args_.size());
