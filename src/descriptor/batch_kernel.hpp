@@ -84,7 +84,7 @@ inline V atan2_nonneg(V y, V x) {
   const V in_range = _mm_and_pd(_mm_cmpge_pd(ratio, set1(0.0)), _mm_cmple_pd(ratio, set1(1.0)));
   const V t = _mm_and_pd(in_range, ratio);  // ratio, or 0.0
   const __m128i k = _mm_cvttpd_epi32(add(mul(t, set1(16.0)), set1(0.5)));
-  const V tk = div(_mm_cvtepi32_pd(k), set1(16.0));
+  const V tk = mul(_mm_cvtepi32_pd(k), set1(0.0625));  // k / 16, exactly (a power of two)
   const V z = div(sub(t, tk), add(set1(1.0), mul(t, tk)));
   const V z2 = mul(z, z);
   V poly = sub(set1(1.0 / 9), div(z2, set1(11.0)));

@@ -68,8 +68,9 @@ std::pair<std::uint32_t, bool> TupleTable::insert(std::uint32_t tag,
   const auto id = static_cast<std::uint32_t>(hashes_.size());
   slots_[i] = id + 1;
   hashes_.push_back(h);
+  // Element by element: a range insert calls memmove, dearer than copying a few values.
   data_.push_back(tag);
-  data_.insert(data_.end(), values.begin(), values.end());
+  for (const std::uint32_t v : values) data_.push_back(v);
   starts_.push_back(static_cast<std::uint32_t>(data_.size()));
   return {id, true};
 }
