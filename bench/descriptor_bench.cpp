@@ -1,7 +1,8 @@
 // Throughput of MotionTable::cost_actions: 2,000 grounded actions with 2 descriptor calls
 // each, costed for one sample per iteration. items_per_second = action-samples per second,
-// ns_per_action_sample its inverse. BM_CostActions_* run the batch kernels (CostPlan), BM_Scalar_*
-// the same calls one at a time (call_cost), the reference the batch path must beat.
+// ns_per_action_sample its inverse. BM_CostActions_* plan the list and run the batch kernels
+// every sample (MotionTable::cost_actions), BM_Batch_* run the kernels of a plan made once (as
+// the engine does), BM_Scalar_* cost the same calls one at a time (call_cost), the reference.
 //   Distinct: every action has its own object (4,000 distinct calls, nothing shared): the
 //             worst case.
 //   Shared:   pick/place-like actions over 50 objects x 40 surfaces, as grounding produces
@@ -123,6 +124,24 @@ void run(benchmark::State& state, Setup s) {
   count(state, s);
 }
 
+// The batch path as the engine runs it: the feasible set planned once, every sample costed
+// from the plan (cost_actions above plans the list again every call).
+void run_plan(benchmark::State& state, Setup s) {
+  std::vector<ActionCost> out(s.feasible.size());
+  CostPlan plan;
+  s.table.plan(s.feasible, plan);
+  std::vector<PreparedSample> prepared;
+  for (const MotionSample& m : s.samples) prepared.push_back(prepare(m));
+  const CostOptions opt;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    plan.cost(s.geo, prepared[k++ % prepared.size()], opt, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  count(state, s);
+}
+
 // The scalar reference: each call of each action costed on its own (call_cost, a switch on
 // the descriptor and the kind per call), combined as descriptors.md says.
 void run_scalar(benchmark::State& state, Setup s) {
@@ -150,10 +169,14 @@ void run_scalar(benchmark::State& state, Setup s) {
 
 void BM_CostActions_Distinct(benchmark::State& state) { run(state, distinct_setup()); }
 void BM_CostActions_Shared(benchmark::State& state) { run(state, shared_setup()); }
+void BM_Batch_Distinct(benchmark::State& state) { run_plan(state, distinct_setup()); }
+void BM_Batch_Shared(benchmark::State& state) { run_plan(state, shared_setup()); }
 void BM_Scalar_Distinct(benchmark::State& state) { run_scalar(state, distinct_setup()); }
 void BM_Scalar_Shared(benchmark::State& state) { run_scalar(state, shared_setup()); }
 BENCHMARK(BM_CostActions_Distinct);
 BENCHMARK(BM_CostActions_Shared);
+BENCHMARK(BM_Batch_Distinct);
+BENCHMARK(BM_Batch_Shared);
 BENCHMARK(BM_Scalar_Distinct);
 BENCHMARK(BM_Scalar_Shared);
 
