@@ -1,18 +1,17 @@
 # libFuzzer harnesses (MDESC_FUZZ=ON, clang). Run them with fuzz/run.sh, which also builds the
 # seed corpora. A new harness: fuzz_NAME.cpp, one mdesc_add_fuzzer() line, one entry in run.sh.
-get_property(_mdesc_modules GLOBAL PROPERTY MDESC_MODULES)
-
+# Each harness links only the modules it runs (the build then compiles only those, instrumented).
 function(mdesc_add_fuzzer name source)
+  cmake_parse_arguments(F "" "" "MODULES;DEFINES" ${ARGN})
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${_mdesc_modules} nlohmann_json::nlohmann_json
-                        mdesc_warnings)
+  target_link_libraries(${name} PRIVATE ${F_MODULES} nlohmann_json::nlohmann_json mdesc_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_compile_definitions(${name} PRIVATE ${ARGN})
+  target_compile_definitions(${name} PRIVATE ${F_DEFINES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 endfunction()
 
-mdesc_add_fuzzer(fuzz_pddl fuzz_pddl.cpp)
-mdesc_add_fuzzer(fuzz_world fuzz_world.cpp)
-mdesc_add_fuzzer(fuzz_trace_ndjson fuzz_trace.cpp)
-mdesc_add_fuzzer(fuzz_trace_csv fuzz_trace.cpp MDESC_FUZZ_TRACE_CSV)
+mdesc_add_fuzzer(fuzz_pddl fuzz_pddl.cpp MODULES mdesc::sema mdesc::trace)
+mdesc_add_fuzzer(fuzz_world fuzz_world.cpp MODULES mdesc::world mdesc::sema mdesc::trace)
+mdesc_add_fuzzer(fuzz_trace_ndjson fuzz_trace.cpp MODULES mdesc::trace)
+mdesc_add_fuzzer(fuzz_trace_csv fuzz_trace.cpp MODULES mdesc::trace DEFINES MDESC_FUZZ_TRACE_CSV)

@@ -2,9 +2,13 @@
 //
 // The input is a domain file, optionally followed by kProblemSeparator and a problem file, so
 // that the fuzzer reaches check_problem with a domain it has mutated too. Each run parses,
-// checks, sorts, renders text, JSON and SARIF, applies the fix-its and parses the fixed text
-// again. Beyond "no crash, no leak, no hang" it checks what must hold for every input:
-// the JSON and SARIF renderings are valid JSON, and applying fix-its keeps the file readable.
+// checks, sorts, renders text and JSON, applies the fix-its and parses the fixed text again.
+// Beyond "no crash, no leak, no hang" it checks what must hold for every input: the JSON
+// rendering is valid JSON, and applying fix-its keeps the file readable. One input in
+// kBesideOneIn (by hash, fuzz::sampled) is also checked beside the parser on a second thread
+// and compared with the one-thread path; one in kSarifOneIn is rendered as SARIF, which must be
+// valid JSON. They cost a thread start and a second lint, or a large document: sampled, the
+// harness runs several times as many inputs (docs/hardening.md).
 
 #include <cstddef>
 #include <cstdint>
@@ -24,22 +28,26 @@ namespace {
 
 using namespace mdesc;
 
-void lint_text(std::string_view domain_text, std::string_view problem_text, bool with_problem) {
+constexpr std::size_t kBesideOneIn = 8;
+constexpr std::size_t kSarifOneIn = 32;
+
+void lint_text(std::string_view domain_text, std::string_view problem_text, bool with_problem,
+               bool beside, bool sarif) {
   source::SourceManager sm;
   diag::DiagnosticEngine engine;
   source::FileId domain_file = sm.add_buffer("domain.pddl", std::string(domain_text));
-  // What lint runs, with the check beside the parser whatever the size of the input.
-  sema::CheckOptions beside;
-  beside.parallel_from_bytes = 0;
-  syntax::ParsedFile domain = sema::parse_and_check(sm, domain_file, engine, beside);
-  if (domain_text.size() % 4 == 0) {
-    // Now and then, against the one-thread path: the same findings in the same order.
+  // What lint runs; sampled, with the check beside the parser whatever the size of the input.
+  sema::CheckOptions options;
+  if (beside) options.parallel_from_bytes = 0;
+  syntax::ParsedFile domain = sema::parse_and_check(sm, domain_file, engine, options);
+  if (beside) {
+    // Against the one-thread path: the same findings in the same order.
     diag::DiagnosticEngine alone;
     syntax::ParsedFile again = syntax::parse_file(sm, domain_file, alone);
     if (again.domain && !alone.should_stop()) sema::check_domain(sm, *again.domain, alone);
-    fuzz::require(diag::render_json(sm, alone.diagnostics()) ==
-                      diag::render_json(sm, engine.diagnostics()),
-                  "parse_and_check found other things than parse_file + check_domain");
+    fuzz::require(
+        diag::render_json(sm, alone.diagnostics()) == diag::render_json(sm, engine.diagnostics()),
+        "parse_and_check found other things than parse_file + check_domain");
   }
   if (with_problem) {
     source::FileId problem_file = sm.add_buffer("problem.pddl", std::string(problem_text));
@@ -53,11 +61,12 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
   diag::TextOptions text;
   text.color = (domain_text.size() & 1) != 0;  // both renderings, chosen by the input
   fuzz::consume(diag::render_text(sm, diags, text));
-  // Both machine formats are for other programs: they must parse whatever the input held.
+  // The machine formats are for other programs: they must parse whatever the input held.
   fuzz::require(nlohmann::json::accept(diag::render_json(sm, diags, engine.dropped())),
                 "render_json produced invalid JSON");
-  fuzz::require(nlohmann::json::accept(diag::render_sarif(sm, diags, {"0.0.0", ""})),
-                "render_sarif produced invalid JSON");
+  if (sarif)
+    fuzz::require(nlohmann::json::accept(diag::render_sarif(sm, diags, {"0.0.0", ""})),
+                  "render_sarif produced invalid JSON");
 
   for (source::FileId file = 1; file <= sm.file_count(); ++file) {
     diag::FixResult fixed = diag::apply_fixits(sm, file, diags);
@@ -66,7 +75,8 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
     // What --fix writes is linted again; it must be as readable as the original.
     source::SourceManager sm2;
     diag::DiagnosticEngine engine2;
-    syntax::ParsedFile again = syntax::parse_file(sm2, sm2.add_buffer("fixed.pddl", fixed.text), engine2);
+    syntax::ParsedFile again =
+        syntax::parse_file(sm2, sm2.add_buffer("fixed.pddl", fixed.text), engine2);
     if (again.domain && !engine2.should_stop()) sema::check_domain(sm2, *again.domain, engine2);
     fuzz::consume(diag::render_text(sm2, engine2.diagnostics()));
   }
@@ -76,7 +86,8 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
 
 void mdesc::fuzz::one_pddl_input(std::string_view input) {
   auto [domain, problem, with_problem] = split_pair(input);
-  lint_text(domain, problem, with_problem);
+  lint_text(domain, problem, with_problem, sampled(input, kBesideOneIn),
+            sampled(input, kSarifOneIn));
 }
 
 #ifndef MDESC_FUZZ_REPLAY

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -39,6 +40,19 @@ inline void require(bool ok, const char* what) {
 #else
   std::fprintf(stderr, "mdesc fuzz: property violated: %s\n", what);
   std::abort();
+#endif
+}
+
+/// The harnesses' costly cross-checks (a second thread, a second lint, SARIF) run on one input
+/// in `one_in`, chosen by a hash of the input so that a finding reproduces; the replay in the
+/// test suite runs them on every input. See docs/hardening.md for the rates this buys.
+inline bool sampled(std::string_view input, std::size_t one_in) {
+#ifdef MDESC_FUZZ_REPLAY
+  (void)input;
+  (void)one_in;
+  return true;
+#else
+  return std::hash<std::string_view>{}(input) % one_in == 0;
 #endif
 }
 

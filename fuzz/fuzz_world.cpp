@@ -2,9 +2,10 @@
 // `mdesc ground` and `mdesc lint --world` run them, on arbitrary bytes.
 //
 // The input is a domain, kPairSeparator and a JSON world; without a separator it is a world
-// checked against domains/kitchen.pddl's text (compiled in below, so that the harness needs
-// no files). Properties: issues name a JSON pointer that is empty or starts with '/', their
-// messages are not empty, and the diagnostics they become render as valid JSON.
+// checked against a small domain compiled in below (so that the harness needs no files), parsed
+// and checked once per process: only the world is new in each such input. Properties: issues name a
+// JSON pointer that is empty or starts with '/', their messages are not empty, and the diagnostics
+// they become render as valid JSON.
 
 #include <cstddef>
 #include <cstdint>
@@ -40,36 +41,51 @@ constexpr std::string_view kDefaultDomain = R"((define (domain fuzz)
     :motion (and (perpendicular-to ?o axis) (direction-of ?o axis) (reachable ?s roi))))
 )";
 
+/// A domain parsed and checked, with the symbols a world is validated against.
+struct CheckedDomain {
+  source::SourceManager sm;
+  diag::DiagnosticEngine engine;
+  syntax::ParsedFile parsed;
+  std::optional<world::DomainSymbols> symbols;
+
+  explicit CheckedDomain(std::string_view text) {
+    parsed = syntax::parse_file(sm, sm.add_buffer("domain.pddl", std::string(text)), engine);
+    if (!parsed.domain) return;
+    sema::check_domain(sm, *parsed.domain, engine);
+    symbols.emplace(*parsed.domain);
+  }
+};
+
+void check_world(const world::DomainSymbols& symbols, std::string_view world_text) {
+  source::SourceManager sm;
+  diag::DiagnosticEngine engine;
+  std::vector<world::WorldIssue> issues;
+  const source::FileId world_file = sm.add_buffer("world.json", std::string(world_text));
+  std::optional<world::World> w = world::read_world_json(sm, world_file, issues);
+  if (w && !world::has_errors(issues)) world::validate_world(symbols, *w, issues);
+  for (const world::WorldIssue& issue : issues) {
+    fuzz::require(!issue.message.empty(), "a world issue without a message");
+    fuzz::require(issue.where.path.empty() || issue.where.path[0] == '/',
+                  "a world issue whose path is not a JSON pointer");
+  }
+  world::report_issues(sm, issues, engine);
+  engine.sort_by_location();
+  fuzz::consume(diag::render_text(sm, engine.diagnostics()));
+  fuzz::require(nlohmann::json::accept(diag::render_json(sm, engine.diagnostics())),
+                "render_json produced invalid JSON");
+}
+
 }  // namespace
 
 void mdesc::fuzz::one_world_input(std::string_view input) {
   auto [first, second, has_second] = split_pair(input);
-  const std::string_view domain_text = has_second ? first : kDefaultDomain;
-  const std::string_view world_text = has_second ? second : first;
-
-  source::SourceManager sm;
-  diag::DiagnosticEngine engine;
-  syntax::ParsedFile parsed = syntax::parse_file(sm, sm.add_buffer("domain.pddl", std::string(domain_text)), engine);
-  if (!parsed.domain) return;
-  sema::check_domain(sm, *parsed.domain, engine);
-
-  std::vector<world::WorldIssue> issues;
-  const source::FileId world_file = sm.add_buffer("world.json", std::string(world_text));
-  std::optional<world::World> w = world::read_world_json(sm, world_file, issues);
-  if (w && !world::has_errors(issues)) {
-    const world::DomainSymbols symbols(*parsed.domain);
-    world::validate_world(symbols, *w, issues);
+  if (!has_second) {
+    static const CheckedDomain kDefault(kDefaultDomain);  // never destroyed before exit
+    check_world(*kDefault.symbols, first);
+    return;
   }
-  for (const world::WorldIssue& issue : issues) {
-    require(!issue.message.empty(), "a world issue without a message");
-    require(issue.where.path.empty() || issue.where.path[0] == '/',
-            "a world issue whose path is not a JSON pointer");
-  }
-  world::report_issues(sm, issues, engine);
-  engine.sort_by_location();
-  consume(diag::render_text(sm, engine.diagnostics()));
-  require(nlohmann::json::accept(diag::render_json(sm, engine.diagnostics())),
-          "render_json produced invalid JSON");
+  const CheckedDomain domain(first);
+  if (domain.symbols) check_world(*domain.symbols, second);
 }
 
 #ifndef MDESC_FUZZ_REPLAY

@@ -4,12 +4,23 @@
 #
 #   fuzz/run.sh [SECONDS] [HARNESS...]      e.g. fuzz/run.sh 600 fuzz_pddl
 #
-# Seed corpora are made at run time (nothing is copied into the repository) from domains/,
-# examples/, tests/diagnostics/, fuzz/seeds/ and, when MDESC_SHARED_DIR (or ../shared) is
-# there, the IPC corpus. What the fuzzer adds is kept in $build/corpus/HARNESS/work and reused
-# by the next run; crashing, leaking or slow inputs go to $build/findings/HARNESS/.
-# Prints one line per harness (executions, exec/s, findings); exits 1 if any harness found
-# something.
+# Seed corpora are made at run time from domains/, examples/, tests/diagnostics/, fuzz/seeds/,
+# the checked-in corpus fuzz/corpus/HARNESS/ and, when MDESC_SHARED_DIR (or ../shared) is
+# there and MDESC_FUZZ_IPC is not 0, the IPC corpus. What the fuzzer adds is kept in
+# $build/corpus/HARNESS/work and reused by the next run; crashing, leaking or slow inputs go to
+# $build/findings/HARNESS/. Prints one line per harness (executions, exec/s, findings); exits 1
+# if any harness found something.
+#
+# A campaign (docs/hardening.md): MDESC_FUZZ_RUNS=N stops each harness after N executions (or
+# SECONDS, whichever comes first); MDESC_FUZZ_MERGE=1 then minimizes the working corpus and the
+# checked-in one into fuzz/corpus/HARNESS/ (libFuzzer's -merge=1: the fewest, smallest files
+# that keep every feature), which the test suite replays. Run campaigns with MDESC_FUZZ_IPC=0:
+# the checked-in corpus must not hold copies of the IPC domains.
+#
+# Speed (docs/hardening.md): entropic scheduling is off (its per-feature bookkeeping was 40 %
+# of the time, as every input touches thousands of features; MDESC_FUZZ_ENTROPIC=1 turns it
+# on), ASan does not fill new allocations (max_malloc_fill_size=0: ASan never reported
+# reads of uninitialised memory anyway; MSan would), and inputs are at most 4 KiB.
 #
 # A new harness: fuzz/fuzz_NAME.cpp, a mdesc_add_fuzzer() line in fuzz/CMakeLists.txt, and a
 # seeds_NAME function plus an entry in `harnesses` below.
@@ -22,22 +33,27 @@ build=${MDESC_FUZZ_BUILD_DIR:-build-fuzz}
 sep=$'\n;;@mdesc-fuzz-next-file\n'  # fuzz/fuzz_support.hpp kPairSeparator
 if [[ -z ${MDESC_SHARED_DIR:-} && -d ../shared/corpus ]]; then MDESC_SHARED_DIR=$(cd ../shared && pwd); fi
 ipc=${MDESC_SHARED_DIR:+$MDESC_SHARED_DIR/corpus/ipc}
+[[ ${MDESC_FUZZ_IPC:-1} == 0 ]] && ipc=
 
 # name:dictionary:max_len (bytes; larger seeds are cut by libFuzzer, not dropped). Trace lines
 # are read one by one, so ten lines (1 KiB) reach every cross-line rule (time order, gaps) and
-# run four times as many executions as 4 KiB.
+# run four times as many executions as 4 KiB. 4 KiB holds a kitchen-sized domain (every section
+# kind, a few actions) or a domain and its world; the parser's limits and quadratic cases are
+# the bad-input suite's (200,000 brackets, 4 MiB tokens), not the fuzzers'.
 harnesses=(
-  "fuzz_pddl:pddl.dict:8192"
-  "fuzz_world:world.dict:8192"
+  "fuzz_pddl:pddl.dict:4096"
+  "fuzz_world:world.dict:4096"
   "fuzz_trace_ndjson:trace_ndjson.dict:1024"
   "fuzz_trace_csv:trace_csv.dict:1024"
 )
 # Value profiling (libFuzzer's comparison-operand feedback) finds magic numbers but costs about
 # 30% of the executions: MDESC_FUZZ_VALUE_PROFILE=1 turns it on.
 value_profile=${MDESC_FUZZ_VALUE_PROFILE:-0}
+entropic=${MDESC_FUZZ_ENTROPIC:-0}
+asan_options=detect_leaks=1:allocator_may_return_null=1:max_malloc_fill_size=0
 
 scripts/deps.sh fuzz
-clang=$(command -v clang++ || command -v clang++-14 || true)
+clang=$(command -v clang++-14 || command -v clang++ || true)
 [[ -n $clang ]] || { echo "fuzz/run.sh: needs clang++ (scripts/deps.sh fuzz installs it)" >&2; exit 2; }
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -112,13 +128,19 @@ for entry in "${harnesses[@]}"; do
   rm -rf "$corpus/seed"
   mkdir -p "$corpus/seed" "$corpus/work" "$findings"
   "seeds_$name" "$corpus/seed"
+  if [[ -d fuzz/corpus/$name ]]; then
+    for f in fuzz/corpus/"$name"/*; do [[ -f $f ]] && cp "$f" "$corpus/seed/"; done
+  fi
   log=$build/$name.log
   echo "fuzz/run.sh: $name for ${seconds}s ($(ls "$corpus/seed" | wc -l) seeds, $(ls "$corpus/work" | wc -l) in the working corpus)" >&2
   rc=0
-  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "$build/fuzz/$name" -max_total_time="$seconds" -timeout=1 -detect_leaks=1 -rss_limit_mb=2048 \
-    -max_len="$max_len" -dict="fuzz/$dict" -artifact_prefix="$findings/" -print_final_stats=1 \
-    -use_value_profile="$value_profile" "$corpus/work" "$corpus/seed" >"$log" 2>&1 || rc=$?
+  runs=()
+  [[ -n ${MDESC_FUZZ_RUNS:-} ]] && runs=(-runs="$MDESC_FUZZ_RUNS")
+  ASAN_OPTIONS=$asan_options UBSAN_OPTIONS=print_stacktrace=1 \
+    "$build/fuzz/$name" -max_total_time="$seconds" "${runs[@]}" -timeout=1 -detect_leaks=1 \
+    -rss_limit_mb=2048 -max_len="$max_len" -dict="fuzz/$dict" -artifact_prefix="$findings/" \
+    -print_final_stats=1 -use_value_profile="$value_profile" -entropic="$entropic" \
+    "$corpus/work" "$corpus/seed" >"$log" 2>&1 || rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
@@ -129,6 +151,18 @@ for entry in "${harnesses[@]}"; do
     status=1
   elif ((found)); then
     result="clean this run; $found earlier finding(s) in $findings"
+  fi
+  if ((rc == 0)) && [[ ${MDESC_FUZZ_MERGE:-0} == 1 ]]; then
+    # Minimized into a new folder, then swapped in: the checked-in corpus stays whole if the
+    # merge is interrupted. Only what the fuzzer made and what was checked in are merged.
+    merged=$build/corpus/$name/merged
+    rm -rf "$merged"
+    mkdir -p "$merged" "fuzz/corpus/$name"
+    ASAN_OPTIONS=$asan_options "$build/fuzz/$name" -merge=1 -max_len="$max_len" -timeout=5 \
+      "$merged" "fuzz/corpus/$name" "$corpus/work" >"$build/$name.merge.log" 2>&1
+    rm -rf "fuzz/corpus/$name"
+    mv "$merged" "fuzz/corpus/$name"
+    result="$result; corpus $(ls "fuzz/corpus/$name" | wc -l) files, $(du -sk "fuzz/corpus/$name" | cut -f1) KiB"
   fi
   summary+=("$(printf '%-20s %12s execs %8s exec/s %6s MB  %s' "$name" "${execs:-?}" "${rate:-?}" "${rss:-?}" "$result")")
 done

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <optional>
@@ -285,6 +286,9 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
   bool at_line_start = true;
   std::uint32_t checks_from = 0;      // a span being read again is not checked again
   std::uint32_t last_recovery = kNowhere;
+  // Every token a recovery was made at: two of them can each undo the other's reading (a ')'
+  // with nothing open and the end of the input, one byte apart), so not only the last one.
+  std::vector<std::uint32_t> recovered_at;
   std::optional<Correction> correction;  // to make while reading a span again
   std::uint32_t mark_recovered = kNowhere;  // the list a correction lies in, read again
   std::uint32_t invalid_reported_to = 0;  // invalid bytes before this were reported already
@@ -360,7 +364,8 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
     if (kind == LineKind::kActionKey && depth < 2 && held.empty()) return p;
     const bool missing = depth > *want;
     if (missing ? depth - *want != 1 : *want - depth != 1) return p;  // more than one mistake
-    if (p == last_recovery) return p;  // read again and still wrong: leave it as it is
+    // Read again and still wrong: leave it as it is.
+    if (std::find(recovered_at.begin(), recovered_at.end(), p) != recovered_at.end()) return p;
 
     // The span to read again starts at the section the mistake is in: the open one, the one
     // held back, or (nothing of it streamed yet) the root itself.
@@ -420,6 +425,7 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
       c.layout_agrees = scan.run(&c).layout_agrees;
     }
     last_recovery = p;
+    recovered_at.push_back(p);
     const std::uint32_t evidence_line = line_of(t, c.evidence == kNowhere ? p : c.evidence) + 1;
     if (c.at != kNowhere && missing) {
       auto& d = diags.report(diag::DiagId::UnbalancedOpen, {file, c.at, c.at},
