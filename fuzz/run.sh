@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (MDESC_FUZZ=ON, clang, ASan + UBSan) and runs each one in
-# turn for SECONDS (default 60), with a 1 s timeout per input and leak detection on.
+# turn for SECONDS (default 60), with a 1 s timeout per input (MDESC_FUZZ_TIMEOUT) and leak
+# detection on.
 #
 #   fuzz/run.sh [SECONDS] [HARNESS...]      e.g. fuzz/run.sh 600 fuzz_pddl
 #
@@ -14,13 +15,14 @@
 # A campaign (docs/hardening.md): MDESC_FUZZ_RUNS=N stops each harness after N executions (or
 # SECONDS, whichever comes first); MDESC_FUZZ_MERGE=1 then minimizes the working corpus and the
 # checked-in one into fuzz/corpus/HARNESS/ (libFuzzer's -merge=1: the fewest, smallest files
-# that keep every feature), which the test suite replays. Run campaigns with MDESC_FUZZ_IPC=0:
+# that keep every covered edge), which the test suite replays. Run campaigns with MDESC_FUZZ_IPC=0:
 # the checked-in corpus must not hold copies of the IPC domains.
 #
 # Speed (docs/hardening.md): entropic scheduling is off (its per-feature bookkeeping was 40 %
 # of the time, as every input touches thousands of features; MDESC_FUZZ_ENTROPIC=1 turns it
 # on), ASan does not fill new allocations (max_malloc_fill_size=0: ASan never reported
-# reads of uninitialised memory anyway; MSan would), and inputs are at most 4 KiB.
+# reads of uninitialised memory anyway; MSan would) and keeps a smaller quarantine (below),
+# and inputs are at most 4 KiB.
 #
 # A new harness: fuzz/fuzz_NAME.cpp, a mdesc_add_fuzzer() line in fuzz/CMakeLists.txt, and a
 # seeds_NAME function plus an entry in `harnesses` below.
@@ -50,7 +52,16 @@ harnesses=(
 # 30% of the executions: MDESC_FUZZ_VALUE_PROFILE=1 turns it on.
 value_profile=${MDESC_FUZZ_VALUE_PROFILE:-0}
 entropic=${MDESC_FUZZ_ENTROPIC:-0}
-asan_options=detect_leaks=1:allocator_may_return_null=1:max_malloc_fill_size=0
+# Seconds of wall-clock time per input. Under `nice -n 19` on a busy machine one input can wait
+# longer than 1 s for a core: campaigns there set MDESC_FUZZ_TIMEOUT=10 (a hang still is one).
+timeout=${MDESC_FUZZ_TIMEOUT:-1}
+# MDESC_FUZZ_NICE=19 runs the fuzzers (not the build and the seed making) at that niceness.
+nice=${MDESC_FUZZ_NICE:-0}
+# A 16 MB quarantine still holds every block freed during one input (use after free is caught);
+# 256 MB made each input touch fresh pages, and page faults were a fifth of the time. Four
+# frames of allocation stack per malloc (30 by default): rerun a finding for the whole stack.
+asan_options=detect_leaks=1:allocator_may_return_null=1:max_malloc_fill_size=0:quarantine_size_mb=16
+asan_options+=:malloc_context_size=4:allocator_release_to_os_interval_ms=-1
 
 scripts/deps.sh fuzz
 clang=$(command -v clang++-14 || command -v clang++ || true)
@@ -136,8 +147,8 @@ for entry in "${harnesses[@]}"; do
   rc=0
   runs=()
   [[ -n ${MDESC_FUZZ_RUNS:-} ]] && runs=(-runs="$MDESC_FUZZ_RUNS")
-  ASAN_OPTIONS=$asan_options UBSAN_OPTIONS=print_stacktrace=1 \
-    "$build/fuzz/$name" -max_total_time="$seconds" "${runs[@]}" -timeout=1 -detect_leaks=1 \
+  ASAN_OPTIONS=$asan_options UBSAN_OPTIONS=print_stacktrace=1 nice -n "$nice" \
+    "$build/fuzz/$name" -max_total_time="$seconds" "${runs[@]}" -timeout="$timeout" -detect_leaks=1 \
     -rss_limit_mb=2048 -max_len="$max_len" -dict="fuzz/$dict" -artifact_prefix="$findings/" \
     -print_final_stats=1 -use_value_profile="$value_profile" -entropic="$entropic" \
     "$corpus/work" "$corpus/seed" >"$log" 2>&1 || rc=$?
@@ -155,10 +166,12 @@ for entry in "${harnesses[@]}"; do
   if ((rc == 0)) && [[ ${MDESC_FUZZ_MERGE:-0} == 1 ]]; then
     # Minimized into a new folder, then swapped in: the checked-in corpus stays whole if the
     # merge is interrupted. Only what the fuzzer made and what was checked in are merged.
+    # -use_counters=0: every edge is kept, not every hit-count bucket (a third of the files).
     merged=$build/corpus/$name/merged
     rm -rf "$merged"
     mkdir -p "$merged" "fuzz/corpus/$name"
-    ASAN_OPTIONS=$asan_options "$build/fuzz/$name" -merge=1 -max_len="$max_len" -timeout=5 \
+    ASAN_OPTIONS=$asan_options nice -n "$nice" "$build/fuzz/$name" -merge=1 -use_counters=0 \
+      -max_len="$max_len" -timeout="$timeout" \
       "$merged" "fuzz/corpus/$name" "$corpus/work" >"$build/$name.merge.log" 2>&1
     rm -rf "fuzz/corpus/$name"
     mv "$merged" "fuzz/corpus/$name"

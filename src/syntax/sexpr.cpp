@@ -100,6 +100,10 @@ bool begins_line(std::string_view t, std::uint32_t i) {
   return true;
 }
 
+/// Layout-guided recoveries per file at the most (a file has one or two mistakes of this kind
+/// when it was written by hand; many are another kind of file, or garbage).
+constexpr std::size_t kMaxRecoveries = 16;
+
 /// One correction: a ')' inserted at `at` or the ')' at `at` ignored.
 struct Correction {
   enum class Kind : std::uint8_t { kInsert, kSkip } kind = Kind::kInsert;
@@ -289,9 +293,11 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
   // Every token a recovery was made at: two of them can each undo the other's reading (a ')'
   // with nothing open and the end of the input, one byte apart), so not only the last one.
   std::vector<std::uint32_t> recovered_at;
+  std::vector<std::uint32_t> corrected_at;  // where the corrections were, reported
   std::optional<Correction> correction;  // to make while reading a span again
   std::uint32_t mark_recovered = kNowhere;  // the list a correction lies in, read again
   std::uint32_t invalid_reported_to = 0;  // invalid bytes before this were reported already
+  std::uint32_t unmatched_reported_to = 0;  // and unmatched ')' before this
 
   auto release = [&] {
     if (held.empty()) return;
@@ -364,8 +370,12 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
     if (kind == LineKind::kActionKey && depth < 2 && held.empty()) return p;
     const bool missing = depth > *want;
     if (missing ? depth - *want != 1 : *want - depth != 1) return p;  // more than one mistake
-    // Read again and still wrong: leave it as it is.
-    if (std::find(recovered_at.begin(), recovered_at.end(), p) != recovered_at.end()) return p;
+    // Read again and still wrong: leave it as it is. Past kMaxRecoveries the layout is not
+    // read any more: each recovery reads a span again, and a run of unmatched ')' would
+    // otherwise make one recovery (and one report) per ')', quadratic in the run.
+    if (recovered_at.size() >= kMaxRecoveries ||
+        std::find(recovered_at.begin(), recovered_at.end(), p) != recovered_at.end())
+      return p;
 
     // The span to read again starts at the section the mistake is in: the open one, the one
     // held back, or (nothing of it streamed yet) the root itself.
@@ -427,7 +437,11 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
     last_recovery = p;
     recovered_at.push_back(p);
     const std::uint32_t evidence_line = line_of(t, c.evidence == kNowhere ? p : c.evidence) + 1;
-    if (c.at != kNowhere && missing) {
+    // Another recovery can find the same ')' again: it is reported once.
+    const bool report = c.at != kNowhere &&
+                        std::find(corrected_at.begin(), corrected_at.end(), c.at) == corrected_at.end();
+    if (report) corrected_at.push_back(c.at);
+    if (report && missing) {
       auto& d = diags.report(diag::DiagId::UnbalancedOpen, {file, c.at, c.at},
                              "missing ')': a list opened earlier is still open here");
       if (c.list != kNowhere) d.label({file, c.list, c.list + 1}, "this '(' is not closed");
@@ -438,7 +452,7 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
       if (c.layout_agrees) d.fixit({file, c.at, c.at}, ")");
       out.recovery = {static_cast<std::uint32_t>(diags.diagnostics().size() - 1), c.layout_agrees,
                       from, p};
-    } else if (c.at != kNowhere) {
+    } else if (report) {
       auto& d = diags.report(diag::DiagId::UnbalancedClose, {file, c.at, c.at + 1},
                              "extra ')': it closes a list that goes on after it");
       if (c.list != kNowhere) d.label({file, c.list, c.list + 1}, "it would close this '('");
@@ -542,10 +556,13 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
               continue;
             }
           }
-          diags.report(diag::DiagId::UnbalancedClose, {file, i, i + 1},
-                       "this ')' has no matching '('")
-              .note("remove it, or add the '(' it was meant to close")
-              .fixit({file, i, i + 1}, "");
+          if (i >= unmatched_reported_to) {  // a span read again: reported the first time
+            unmatched_reported_to = i + 1;
+            diags.report(diag::DiagId::UnbalancedClose, {file, i, i + 1},
+                         "this ')' has no matching '('")
+                .note("remove it, or add the '(' it was meant to close")
+                .fixit({file, i, i + 1}, "");
+          }
         } else {
           out.nodes[stack.back().node].closed = true;
           close(i + 1);

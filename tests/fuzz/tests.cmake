@@ -3,6 +3,7 @@
 set(_mdesc_fuzz_dir ${PROJECT_SOURCE_DIR}/fuzz)
 set(_mdesc_fuzz_sources ${_mdesc_fuzz_dir}/fuzz_pddl.cpp ${_mdesc_fuzz_dir}/fuzz_world.cpp
     ${_mdesc_fuzz_dir}/fuzz_trace.cpp)
-target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/replay_test.cpp ${_mdesc_fuzz_sources})
+target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/replay_test.cpp ${_mdesc_fuzz_sources}
+                                   ${CMAKE_CURRENT_LIST_DIR}/recovery_bounds_test.cpp)
 set_source_files_properties(${_mdesc_fuzz_sources} ${CMAKE_CURRENT_LIST_DIR}/replay_test.cpp
   PROPERTIES COMPILE_DEFINITIONS MDESC_FUZZ_REPLAY INCLUDE_DIRECTORIES ${_mdesc_fuzz_dir})
