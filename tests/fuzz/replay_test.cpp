@@ -1,5 +1,6 @@
-// Fuzz regressions: every input a harness once failed on (tests/fuzz/regressions/HARNESS/)
-// and the hand-written seeds (fuzz/seeds/) go through the same harness code as under libFuzzer
+// Fuzz regressions: every input a harness once failed on (tests/fuzz/regressions/HARNESS/),
+// the minimized corpus of the campaigns (fuzz/corpus/HARNESS/) and the hand-written seeds
+// (fuzz/seeds/) go through the same harness code as under libFuzzer
 // (fuzz/fuzz_*.cpp, built here with MDESC_FUZZ_REPLAY so that a broken property throws).
 // In the sanitizer build the replay runs under ASan and UBSan too. A new finding: save the
 // minimised input in the harness's folder with a name that says what it broke.
@@ -64,6 +65,24 @@ TEST(FuzzReplay, Regressions) {
       ++count;
     }
   EXPECT_GT(count, 0u);
+}
+
+TEST(FuzzReplay, CheckedInCorpus) {
+  // The minimized corpus of the campaigns (fuzz/corpus/HARNESS/, docs/hardening.md), each
+  // file through its harness: what the fuzzers reached stays reached without libFuzzer.
+  const fs::path corpus = source_dir() / "fuzz/corpus";
+  for (const auto& [name, run] : harnesses()) {
+    const std::vector<fs::path> files = files_in(corpus / name);
+    EXPECT_FALSE(files.empty()) << "no corpus for " << name;
+    for (const fs::path& f : files) {
+      // Small files only: the corpus is replayed by every test run, in both builds.
+      EXPECT_LE(fs::file_size(f), 16384u) << f;
+      replay(name, f);
+    }
+  }
+  for (const auto& e : fs::directory_iterator(corpus))
+    EXPECT_TRUE(harnesses().count(e.path().filename().string()))
+        << e.path() << " is not named after a harness of fuzz/";
 }
 
 TEST(FuzzReplay, SeedsAndExamples) {
