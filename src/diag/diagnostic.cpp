@@ -6,18 +6,15 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
-#include "render_util.hpp"
+#include "mdesc/source/utf8.hpp"
 
 namespace mdesc::diag {
 
 bool has_control_character(std::string_view name) {
-  for (std::size_t i = 0; i < name.size(); ++i) {
-    const auto c = static_cast<unsigned char>(name[i]);
-    if (c < 0x20 || c == 0x7f) return true;
-    // U+0080-U+009F: 0xc2 followed by 0x80-0x9f.
-    if (c == 0xc2 && i + 1 < name.size() &&
-        (static_cast<unsigned char>(name[i + 1]) & 0xe0) == 0x80)
-      return true;
+  for (std::size_t i = 0; i < name.size();) {
+    const source::CodePoint cp = source::decode_utf8(name, i);
+    if (cp.length != 0 && source::is_control(cp.value)) return true;
+    i += std::max<std::uint32_t>(cp.length, 1);  // a byte that is not UTF-8 is no control
   }
   return false;
 }
@@ -25,27 +22,18 @@ bool has_control_character(std::string_view name) {
 std::string escape_name(std::string_view name) {
   std::string out;
   for (std::size_t i = 0; i < name.size();) {
-    const auto c = static_cast<unsigned char>(name[i]);
-    if (c < 0x20 || c == 0x7f) {
-      out += fmt::format("\\x{:02x}", c);
+    const source::CodePoint cp = source::decode_utf8(name, i);
+    if (cp.length == 0 || cp.value < 0x20 || cp.value == 0x7F) {  // C0, DEL, not UTF-8: \xNN
+      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(name[i]));
       ++i;
       continue;
     }
-    if (c < 0x80) {
-      out += name[i++];
-      continue;
-    }
-    const detail::CodePoint cp = detail::decode_utf8(name, i);
-    if (cp.length == 0) {
-      out += fmt::format("\\x{:02x}", c);
-      ++i;
-    } else if (cp.value < 0xa0) {
+    if (source::is_control(cp.value)) {  // C1
       out += fmt::format("\\u{:04x}", static_cast<std::uint32_t>(cp.value));
-      i += cp.length;
     } else {
       out.append(name.substr(i, cp.length));
-      i += cp.length;
     }
+    i += cp.length;
   }
   return out;
 }

@@ -2,18 +2,15 @@
 
 #include <algorithm>
 
+#include "mdesc/source/utf8.hpp"
+
 namespace mdesc::lsp {
 namespace {
 
 /// Length in bytes of the UTF-8 sequence starting at `s[i]` and its UTF-16 length; an invalid
 /// byte is one byte and one unit.
 std::pair<std::uint32_t, std::uint32_t> utf8_step(std::string_view s, std::size_t i) {
-  const auto b = static_cast<unsigned char>(s[i]);
-  std::uint32_t len = b < 0x80           ? 1
-                      : (b >> 5) == 0x6  ? 2
-                      : (b >> 4) == 0xE  ? 3
-                      : (b >> 3) == 0x1E ? 4
-                                         : 0;
+  const std::uint32_t len = source::utf8_sequence_length(static_cast<unsigned char>(s[i]));
   if (len == 0 || i + len > s.size()) return {1, 1};
   for (std::uint32_t k = 1; k < len; ++k)
     if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return {1, 1};

@@ -20,6 +20,10 @@ CodePoint decode_utf8(std::string_view text, std::size_t at);
 /// Bytes a sequence starting with `lead` needs (1 to 4), or 0 when `lead` cannot start one.
 std::uint32_t utf8_sequence_length(unsigned char lead);
 
+/// True for the control characters: C0 (below U+0020), DEL and C1 (U+0080 to U+009F). Names
+/// in domains, problems and worlds may hold none.
+bool is_control(char32_t c);
+
 /// True for code points that must not reach a terminal as they are: C0/C1 controls, DEL,
 /// line/paragraph separators, zero-width and bidirectional controls (Trojan Source), BOM.
 bool is_unsafe(char32_t c);
