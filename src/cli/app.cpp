@@ -5,8 +5,8 @@
 namespace mdesc::cli {
 
 std::unique_ptr<CLI::App> make_app(RunState& state) {
-  auto app = std::make_unique<CLI::App>(
-      "mdesc: author, check and run motion-descriptor domains", "mdesc");
+  auto app =
+      std::make_unique<CLI::App>("mdesc: author, check and run motion-descriptor domains", "mdesc");
   app->set_version_flag("--version", fmt::format("mdesc {}", MDESC_VERSION));
   app->require_subcommand(1);
   app->footer("Run 'mdesc SUBCOMMAND --help' for the options and an example of each subcommand.");

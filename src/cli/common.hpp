@@ -10,8 +10,8 @@ namespace mdesc::cli {
 /// Exit codes (cli.md). Stable: scripts depend on them.
 enum ExitCode : int {
   kExitOk = 0,
-  kExitFindings = 1,   ///< lint errors, eval below --min-accuracy
-  kExitInput = 2,      ///< usage or input error
+  kExitFindings = 1,  ///< lint errors, eval below --min-accuracy
+  kExitInput = 2,     ///< usage or input error
   kExitInterrupted = 130,
 };
 
@@ -23,7 +23,7 @@ struct Io {
   std::ostream& err;
   bool out_is_tty = false;
   bool err_is_tty = false;
-  bool no_color_env = false;   ///< NO_COLOR set or TERM=dumb
+  bool no_color_env = false;  ///< NO_COLOR set or TERM=dumb
   /// `out` and `err` escape every control character (safe_text.hpp); these are the same
   /// descriptors without that filter, for mdesc's own colours and for text that must stay
   /// byte-exact. Null (tests with string streams): out and err themselves.
@@ -31,8 +31,12 @@ struct Io {
   std::ostream* raw_err_stream = nullptr;
 
   /// Standard output unfiltered when `raw` (the text written must be safe already).
-  std::ostream& out_raw(bool raw = true) const { return raw && raw_out_stream ? *raw_out_stream : out; }
-  std::ostream& err_raw(bool raw = true) const { return raw && raw_err_stream ? *raw_err_stream : err; }
+  std::ostream& out_raw(bool raw = true) const {
+    return raw && raw_out_stream ? *raw_out_stream : out;
+  }
+  std::ostream& err_raw(bool raw = true) const {
+    return raw && raw_err_stream ? *raw_err_stream : err;
+  }
 };
 
 /// Colour decision of cli.md: only on a TTY, never with NO_COLOR / TERM=dumb, forced by always.

@@ -62,7 +62,8 @@ std::optional<ParamAxis> parse_axis(const std::string& text, std::string& error)
   const ParamSpec* def = find_param(name);
   if (eq == std::string::npos || !def) {
     std::string names;
-    for (const auto& p : param_specs()) names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name);
+    for (const auto& p : param_specs())
+      names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name);
     error = fmt::format("--param '{}': expected NAME=V1,V2,... with NAME one of {}", text, names);
     return std::nullopt;
   }
@@ -89,7 +90,8 @@ std::optional<ParamAxis> parse_axis(const std::string& text, std::string& error)
 std::vector<RunConfig> make_runs(const EvalOptions& o, const std::vector<ParamAxis>& axes) {
   std::vector<std::string> recognizers;
   if (o.recognizer.recognizer == "all") {
-    for (auto k : recognize::kAllRecognizers) recognizers.emplace_back(recognize::recognizer_name(k));
+    for (auto k : recognize::kAllRecognizers)
+      recognizers.emplace_back(recognize::recognizer_name(k));
   } else {
     recognizers = {o.recognizer.recognizer};
   }
@@ -166,8 +168,10 @@ class EvalListener final : public TraceListener {
     if (commit) committed = e.name(commit->action);
     if (plot_) plot_->commit(r.t, committed);
     // Commits before the first label are not scored, like the samples there.
-    if (labelled_ && !failed_) acc_.add_commit(committed, recognized_);
-    else acc_.finish();
+    if (labelled_ && !failed_)
+      acc_.add_commit(committed, recognized_);
+    else
+      acc_.finish();
     recognized_.reset();  // the next action starts unrecognized
   }
 
@@ -266,7 +270,8 @@ std::string metrics_json(const eval::Metrics& m) {
     s += fmt::format("{}{}", k ? "," : "", m.checkpoint_correct[k]);
   auto list = [&](const char* key, const std::vector<double>& v) {
     s += fmt::format("],\"{}\":[", key);
-    for (std::size_t k = 0; k < v.size(); ++k) s += fmt::format("{}{}", k ? "," : "", json_number(v[k]));
+    for (std::size_t k = 0; k < v.size(); ++k)
+      s += fmt::format("{}{}", k ? "," : "", json_number(v[k]));
   };
   list("time_to_first", m.time_to_first);
   list("time_to_stable", m.time_to_stable);
@@ -282,25 +287,31 @@ std::string metrics_json(const eval::Metrics& m) {
     }
     s += "}";
   }
-  s += fmt::format("}},\"null_samples\":{},\"null_uncertain\":{},\"top_tied\":{},\"top_unbacked\":{},"
-                   "\"commits\":{},\"commits_recognized\":{},\"calibration\":{{\"count\":[",
-                   m.null_samples, m.null_uncertain, m.top_tied, m.top_unbacked, m.commits,
-                   m.commits_recognized);
-  for (std::size_t b = 0; b < eval::kCalibrationBins; ++b) s += fmt::format("{}{}", b ? "," : "", m.calibration[b].count);
+  s += fmt::format(
+      "}},\"null_samples\":{},\"null_uncertain\":{},\"top_tied\":{},\"top_unbacked\":{},"
+      "\"commits\":{},\"commits_recognized\":{},\"calibration\":{{\"count\":[",
+      m.null_samples, m.null_uncertain, m.top_tied, m.top_unbacked, m.commits,
+      m.commits_recognized);
+  for (std::size_t b = 0; b < eval::kCalibrationBins; ++b)
+    s += fmt::format("{}{}", b ? "," : "", m.calibration[b].count);
   s += "],\"sum_confidence\":[";
   for (std::size_t b = 0; b < eval::kCalibrationBins; ++b)
     s += fmt::format("{}{}", b ? "," : "", json_number(m.calibration[b].sum_confidence));
   s += "],\"correct\":[";
-  for (std::size_t b = 0; b < eval::kCalibrationBins; ++b) s += fmt::format("{}{}", b ? "," : "", m.calibration[b].correct);
+  for (std::size_t b = 0; b < eval::kCalibrationBins; ++b)
+    s += fmt::format("{}{}", b ? "," : "", m.calibration[b].correct);
   return s + "]}}";
 }
 
 std::string summary_json(const eval::Summary& s) {
-  auto opt = [](const std::optional<double>& v) { return v ? json_number(*v) : std::string("null"); };
+  auto opt = [](const std::optional<double>& v) {
+    return v ? json_number(*v) : std::string("null");
+  };
   std::string out = fmt::format(
       "{{\"top1_accuracy\":{},\"intention_accuracy\":{},\"uncertain_rate\":{},"
       "\"accuracy_at\":{{",
-      json_number(s.top1_accuracy), json_number(s.intention_accuracy), json_number(s.uncertain_rate));
+      json_number(s.top1_accuracy), json_number(s.intention_accuracy),
+      json_number(s.uncertain_rate));
   for (std::size_t k = 0; k < eval::kCheckpointCount; ++k)
     out += fmt::format("{}\"{}%\":{}", k ? "," : "", std::lround(eval::kCheckpoints[k] * 100),
                        json_number(s.checkpoint_accuracy[k]));
@@ -313,21 +324,24 @@ std::string summary_json(const eval::Summary& s) {
       json_number(s.brier), json_number(s.ece), json_number(s.recognized_at_commit));
   for (std::size_t k = 0; k < s.per_action.size(); ++k) {
     const auto& a = s.per_action[k];
-    out += fmt::format("{}{{\"action\":{},\"support\":{},\"precision\":{},\"recall\":{}}}", k ? "," : "",
-                       json_string(a.action), a.support, json_number(a.precision), json_number(a.recall));
+    out += fmt::format("{}{{\"action\":{},\"support\":{},\"precision\":{},\"recall\":{}}}",
+                       k ? "," : "", json_string(a.action), a.support, json_number(a.precision),
+                       json_number(a.recall));
   }
   return out + "]}";
 }
 
 std::string render_json(const Report& r) {
   std::string s = "{\"mdesc_eval\":1,\"swept\":[";
-  for (std::size_t k = 0; k < r.swept.size(); ++k) s += fmt::format("{}{}", k ? "," : "", json_string(r.swept[k]));
+  for (std::size_t k = 0; k < r.swept.size(); ++k)
+    s += fmt::format("{}{}", k ? "," : "", json_string(r.swept[k]));
   s += "],\n\"runs\":[\n";
   for (std::size_t k = 0; k < r.runs.size(); ++k)
-    s += fmt::format("{{\"recognizer\":{},\"label\":{},\"params\":{},\n \"summary\":{},\n \"metrics\":{}}}{}\n",
-                     json_string(r.runs[k].recognizer), json_string(r.runs[k].label),
-                     r.runs[k].params_json, summary_json(eval::summarize(r.totals[k])),
-                     metrics_json(r.totals[k]), k + 1 < r.runs.size() ? "," : "");
+    s += fmt::format(
+        "{{\"recognizer\":{},\"label\":{},\"params\":{},\n \"summary\":{},\n \"metrics\":{}}}{}\n",
+        json_string(r.runs[k].recognizer), json_string(r.runs[k].label), r.runs[k].params_json,
+        summary_json(eval::summarize(r.totals[k])), metrics_json(r.totals[k]),
+        k + 1 < r.runs.size() ? "," : "");
   s += "],\n\"traces\":[\n";
   for (std::size_t i = 0; i < r.traces.size(); ++i) {
     s += fmt::format("{{\"trace\":{},\"metrics\":[", json_string(r.traces[i].trace));
@@ -358,8 +372,9 @@ std::string render_csv(const Report& r) {
                      json_number(x.uncertain_rate));
     for (double a : x.checkpoint_accuracy) s += "," + json_number(a);
     s += fmt::format(",{},{},{},{},{},{},{},{}\n", opt(x.median_time_to_first),
-                     opt(x.median_time_to_stable), json_number(x.mean_p_truth), json_number(x.log_loss),
-                     json_number(x.brier), json_number(x.ece), m.commits, m.commits_recognized);
+                     opt(x.median_time_to_stable), json_number(x.mean_p_truth),
+                     json_number(x.log_loss), json_number(x.brier), json_number(x.ece), m.commits,
+                     m.commits_recognized);
   };
   for (std::size_t k = 0; k < r.runs.size(); ++k) {
     row(k, "*", r.totals[k]);
@@ -393,9 +408,9 @@ std::string render_text(const Report& r) {
                               r.traces.size() == 1 ? "" : "s", m0.samples, m0.segments);
   if (m0.null_samples) s += fmt::format(", {} samples labelled null", m0.null_samples);
   s += "\n\n";
-  std::vector<std::vector<std::string>> rows{{"recognizer", "top-1", "intention", "uncertain", "@10%",
-                                              "@30%", "@50%", "@70%", "@100%", "t-first", "t-stable",
-                                              "p(truth)", "log-loss", "Brier", "ECE", "at commit"}};
+  std::vector<std::vector<std::string>> rows{
+      {"recognizer", "top-1", "intention", "uncertain", "@10%", "@30%", "@50%", "@70%", "@100%",
+       "t-first", "t-stable", "p(truth)", "log-loss", "Brier", "ECE", "at commit"}};
   for (std::size_t k = 0; k < r.runs.size(); ++k) {
     const eval::Summary x = eval::summarize(r.totals[k]);
     std::vector<std::string> row{r.runs[k].label, pct(x.top1_accuracy), pct(x.intention_accuracy),
@@ -487,13 +502,15 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
       // a merged output repeats them byte for byte.
       std::string params = "{";
       for (const auto& [name, v] : runs[k].at("params").items())
-        params += fmt::format("{}{}:{}", params.size() > 1 ? "," : "", json_string(name), json_number(v.get<double>()));
-      r.runs.push_back({runs[k].at("recognizer").get<std::string>(), runs[k].at("label").get<std::string>(),
-                        params + "}"});
+        params += fmt::format("{}{}:{}", params.size() > 1 ? "," : "", json_string(name),
+                              json_number(v.get<double>()));
+      r.runs.push_back({runs[k].at("recognizer").get<std::string>(),
+                        runs[k].at("label").get<std::string>(), params + "}"});
     }
     auto metrics = [&](const nlohmann::ordered_json& x) {
       // A shard of an older mdesc lacks the newer fields: say so, rather than a JSON error.
-      auto field = [&](const nlohmann::ordered_json& o, const char* key) -> const nlohmann::ordered_json& {
+      auto field = [&](const nlohmann::ordered_json& o,
+                       const char* key) -> const nlohmann::ordered_json& {
         if (!o.is_object() || !o.contains(key))
           throw std::runtime_error(fmt::format(
               "no \"{}\"; written by an older mdesc eval? re-run eval on its traces", key));
@@ -522,7 +539,8 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
       counts(cp, "checkpoint_correct", eval::kCheckpointCount);
       for (std::size_t k = 0; k < eval::kCheckpointCount; ++k) {
         m.checkpoint_correct[k] = count(cp[k], "checkpoint_correct");
-        if (m.checkpoint_correct[k] > m.segments) throw std::runtime_error("checkpoint_correct > segments");
+        if (m.checkpoint_correct[k] > m.segments)
+          throw std::runtime_error("checkpoint_correct > segments");
       }
       m.time_to_first = field(x, "time_to_first").get<std::vector<double>>();
       m.time_to_stable = field(x, "time_to_stable").get<std::vector<double>>();
@@ -563,26 +581,32 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
       // log-loss in [0, -ln(kMinProbability)]; times are -1 (never) or a non-negative time.
       const double n = static_cast<double>(m.samples);
       const double slack = 1e-9 * (n + 1);
-      auto within = [&](double v, double hi) { return std::isfinite(v) && v >= -slack && v <= hi * n + slack; };
+      auto within = [&](double v, double hi) {
+        return std::isfinite(v) && v >= -slack && v <= hi * n + slack;
+      };
       if (!within(m.sum_p_truth, 1.0) || !within(m.sum_brier, 2.0) ||
           !within(m.sum_log_loss, -std::log(eval::kMinProbability)))
         throw std::runtime_error("a sum outside what that many samples can give");
       for (const auto* times : {&m.time_to_first, &m.time_to_stable})
         for (double v : *times)
-          if (!std::isfinite(v) || (v < 0 && v != -1.0)) throw std::runtime_error("a time that is neither -1 nor >= 0");
+          if (!std::isfinite(v) || (v < 0 && v != -1.0))
+            throw std::runtime_error("a time that is neither -1 nor >= 0");
       std::uint64_t confused = 0;
       for (const auto& [truth, row] : m.confusion)
         for (const auto& [pred, c] : row) confused += std::min(c, m.samples + 1);
-      if (confused != m.samples) throw std::runtime_error("the confusion matrix does not count every sample once");
+      if (confused != m.samples)
+        throw std::runtime_error("the confusion matrix does not count every sample once");
       // Beyond 2^53 the sums of doubles beside these counts lose exactness; no real run is
       // near it, and a merge adds shards within it (add_checked).
       if (m.samples > kMaxCount || m.null_samples > kMaxCount || m.commits > kMaxCount)
         throw std::runtime_error(fmt::format("a count above {}", kMaxCount));
-      if (m.top1_correct > m.samples || m.intention_correct > m.samples || m.uncertain > m.samples ||
-          m.top_tied > m.samples || m.top_unbacked > m.samples || m.null_uncertain > m.null_samples ||
-          m.commits_recognized > m.commits || binned > m.samples || binned_correct != m.top1_correct ||
+      if (m.top1_correct > m.samples || m.intention_correct > m.samples ||
+          m.uncertain > m.samples || m.top_tied > m.samples || m.top_unbacked > m.samples ||
+          m.null_uncertain > m.null_samples || m.commits_recognized > m.commits ||
+          binned > m.samples || binned_correct != m.top1_correct ||
           m.time_to_first.size() != m.segments || m.time_to_stable.size() != m.segments ||
-          !std::isfinite(m.sum_p_truth) || !std::isfinite(m.sum_log_loss) || !std::isfinite(m.sum_brier))
+          !std::isfinite(m.sum_p_truth) || !std::isfinite(m.sum_log_loss) ||
+          !std::isfinite(m.sum_brier))
         throw std::runtime_error("inconsistent counts");
       return m;
     };
@@ -594,7 +618,8 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
       if (!seen.insert(t.trace).second)
         throw std::runtime_error(fmt::format("trace '{}' is listed twice", t.trace));
       const auto& ms = traces[i].at("metrics");
-      if (ms.size() != r.runs.size()) throw std::runtime_error("one metrics object per run expected");
+      if (ms.size() != r.runs.size())
+        throw std::runtime_error("one metrics object per run expected");
       for (std::size_t k = 0; k < ms.size(); ++k) {
         where = fmt::format("/traces/{}/metrics/{}", i, k);
         t.metrics.push_back(metrics(ms[k]));
@@ -613,7 +638,8 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
     }
     return r;
   } catch (const std::exception& e) {
-    error = fmt::format("{}: error: {}: not an eval --format json output ({})\n", path, where, e.what());
+    error = fmt::format("{}: error: {}: not an eval --format json output ({})\n", path, where,
+                        e.what());
     return std::nullopt;
   }
 }
@@ -622,19 +648,27 @@ std::optional<Report> read_report(const std::string& path, std::string& error) {
 
 int emit(const EvalOptions& o, const Report& r, const eval::Timeline* timeline, Io& io) {
   switch (o.format) {
-    case EvalFormat::kText: io.out << render_text(r); break;
-    case EvalFormat::kJson: io.out << render_json(r); break;
-    case EvalFormat::kCsv: io.out << render_csv(r); break;
+    case EvalFormat::kText:
+      io.out << render_text(r);
+      break;
+    case EvalFormat::kJson:
+      io.out << render_json(r);
+      break;
+    case EvalFormat::kCsv:
+      io.out << render_csv(r);
+      break;
   }
   io.out.flush();
   if (!o.plot.empty()) {
     // FILE.svg: the confusion matrix; FILE-reliability.svg beside it; FILE-timeline.svg for
     // one trace. Each is written whole or not at all.
     std::string stem = o.plot;
-    if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".svg") == 0) stem.resize(stem.size() - 4);
+    if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".svg") == 0)
+      stem.resize(stem.size() - 4);
     std::vector<std::pair<std::string, std::string>> files{
         {o.plot, eval::confusion_svg(r.totals.front(), "Confusion: " + r.runs.front().label)},
-        {stem + "-reliability.svg", eval::reliability_svg(r.totals.front(), "Reliability: " + r.runs.front().label)}};
+        {stem + "-reliability.svg",
+         eval::reliability_svg(r.totals.front(), "Reliability: " + r.runs.front().label)}};
     if (timeline) files.emplace_back(stem + "-timeline.svg", eval::timeline_svg(*timeline));
     for (const auto& [path, svg] : files)
       if (auto e = write_file_atomically(path, svg); !e.empty()) {
@@ -645,8 +679,9 @@ int emit(const EvalOptions& o, const Report& r, const eval::Timeline* timeline, 
   if (o.min_accuracy) {
     const double a = eval::summarize(r.totals.front()).top1_accuracy;
     if (a < *o.min_accuracy) {
-      io.err << fmt::format("mdesc: eval: evidence-backed top-1 accuracy {:.4f} of {} is below --min-accuracy {}\n", a,
-                            r.runs.front().label, *o.min_accuracy);
+      io.err << fmt::format(
+          "mdesc: eval: evidence-backed top-1 accuracy {:.4f} of {} is below --min-accuracy {}\n",
+          a, r.runs.front().label, *o.min_accuracy);
       return kExitFindings;
     }
   }
@@ -670,10 +705,12 @@ int run_merge(const EvalOptions& o, Io& io) {
     }
     bool same = r->runs.size() == merged->runs.size() && r->swept == merged->swept;
     for (std::size_t k = 0; same && k < r->runs.size(); ++k)
-      same = r->runs[k].label == merged->runs[k].label && r->runs[k].params_json == merged->runs[k].params_json;
+      same = r->runs[k].label == merged->runs[k].label &&
+             r->runs[k].params_json == merged->runs[k].params_json;
     if (!same) {
       io.err << fmt::format(
-          "mdesc: error: '{}' has other runs (recognizers or parameters) than '{}'; only outputs of "
+          "mdesc: error: '{}' has other runs (recognizers or parameters) than '{}'; only outputs "
+          "of "
           "the same eval command line merge\n",
           path, o.merge.front());
       return kExitInput;
@@ -681,7 +718,8 @@ int run_merge(const EvalOptions& o, Io& io) {
     for (auto& t : r->traces) {
       if (auto it = from.find(t.trace); it != from.end()) {
         io.err << fmt::format(
-            "mdesc: error: trace '{}' is in both '{}' and '{}'; merging it twice would count its samples "
+            "mdesc: error: trace '{}' is in both '{}' and '{}'; merging it twice would count its "
+            "samples "
             "twice\n",
             t.trace, it->second, path);
         return kExitInput;
@@ -701,10 +739,12 @@ int run_merge(const EvalOptions& o, Io& io) {
 
 void setup_eval(CLI::App& app, RunState& state) {
   auto o = std::make_shared<EvalOptions>();
-  auto* sub = app.add_subcommand("eval", "Measure how well the recognizers find the labelled actions of traces");
+  auto* sub = app.add_subcommand(
+      "eval", "Measure how well the recognizers find the labelled actions of traces");
   sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->type_name("PDDL");
   sub->add_option("WORLD", o->paths.world,
-                  "World: a *.world.json file or a PDDL problem (optional when every trace's header names one)")
+                  "World: a *.world.json file or a PDDL problem (optional when every trace's "
+                  "header names one)")
       ->type_name("JSON|PDDL");
   sub->add_option("TRACE", o->traces, "Labelled traces (*.ndjson, *.csv; '-' reads standard input)")
       ->type_name("NDJSON|CSV");
@@ -715,8 +755,9 @@ void setup_eval(CLI::App& app, RunState& state) {
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sub->add_option("--min-accuracy", o->min_accuracy,
-                  "Exit 1 when the (first) recognizer's evidence-backed top-1 accuracy is below this")
+  sub->add_option(
+         "--min-accuracy", o->min_accuracy,
+         "Exit 1 when the (first) recognizer's evidence-backed top-1 accuracy is below this")
       ->check(finite_range(0.0, 1.0));
   const std::map<std::string, EvalFormat> formats{
       {"text", EvalFormat::kText}, {"json", EvalFormat::kJson}, {"csv", EvalFormat::kCsv}};
@@ -730,7 +771,8 @@ void setup_eval(CLI::App& app, RunState& state) {
   sub->add_option("--merge", o->merge, "Merge eval --format json outputs instead of reading traces")
       ->type_name("JSON")
       ->take_all();
-  sub->add_option("-j,--jobs", o->jobs, "Evaluate this many traces at once (results do not depend on it)")
+  sub->add_option("-j,--jobs", o->jobs,
+                  "Evaluate this many traces at once (results do not depend on it)")
       ->check(CLI::Range(1u, 256u))
       ->default_val(1);
   add_world_options(sub, o->paths, o->color);
@@ -801,12 +843,15 @@ int run_eval(const EvalOptions& o, Io& io) {
   if (!resolve_recognizer(resolved.recognizer, io)) return kExitInput;
   // A sweep is a product: three --param of 200 values are 8 million runs per trace. Counted
   // before anything is built, and refused past the budget with the count it would reach.
-  std::uint64_t combinations = resolved.recognizer.recognizer == "all" ? std::size(recognize::kAllRecognizers) : 1;
-  for (const auto& a : axes) combinations = std::min<std::uint64_t>(combinations * a.values.size(), kMaxRuns + 1);
+  std::uint64_t combinations =
+      resolved.recognizer.recognizer == "all" ? std::size(recognize::kAllRecognizers) : 1;
+  for (const auto& a : axes)
+    combinations = std::min<std::uint64_t>(combinations * a.values.size(), kMaxRuns + 1);
   if (combinations > kMaxRuns) {
-    io.err << fmt::format("mdesc: error: --param: the sweep has more than {} combinations (the product of the "
-                          "values of each --param{}); sweep fewer values\n",
-                          kMaxRuns, resolved.recognizer.recognizer == "all" ? ", times 4 recognizers" : "");
+    io.err << fmt::format(
+        "mdesc: error: --param: the sweep has more than {} combinations (the product of the "
+        "values of each --param{}); sweep fewer values\n",
+        kMaxRuns, resolved.recognizer.recognizer == "all" ? ", times 4 recognizers" : "");
     return kExitInput;
   }
   const std::vector<RunConfig> runs = make_runs(resolved, axes);
@@ -828,16 +873,20 @@ int run_eval(const EvalOptions& o, Io& io) {
     slot.result.metrics.resize(runs.size());
     const std::string shown = path == "-" ? "<stdin>" : path;
     for (std::size_t k = 0; k < runs.size() && slot.code == kExitOk; ++k) {
-      const auto kind = recognize::parse_recognizer(runs[k].recognizer).value_or(recognize::kDefaultRecognizer);
-      recognize::Engine engine(*session_of[i]->task, *session_of[i]->model, engine_options(runs[k].cli, kind));
-      EvalListener listener(slot.result.metrics[k], want_timeline && k == 0 ? &timeline : nullptr, shown,
-                            slot.err);
+      const auto kind =
+          recognize::parse_recognizer(runs[k].recognizer).value_or(recognize::kDefaultRecognizer);
+      recognize::Engine engine(*session_of[i]->task, *session_of[i]->model,
+                               engine_options(runs[k].cli, kind));
+      EvalListener listener(slot.result.metrics[k], want_timeline && k == 0 ? &timeline : nullptr,
+                            shown, slot.err);
       TraceRunOptions ro;
       ro.max_gap = runs[k].cli.engine.max_gap;
       slot.code = run_trace(engine, path, ro, listener, slot.err);
       if (listener.failed()) slot.code = kExitInput;
       if (path == "-" && k + 1 < runs.size()) {
-        slot.err += "mdesc: error: standard input can be evaluated with one run only (not with all or --param)\n";
+        slot.err +=
+            "mdesc: error: standard input can be evaluated with one run only (not with all or "
+            "--param)\n";
         slot.code = kExitInput;
       }
     }
@@ -850,9 +899,9 @@ int run_eval(const EvalOptions& o, Io& io) {
     constexpr std::size_t kWidth = 30;
     const std::size_t filled = done * kWidth / traces.size();
     // A progress bar is mdesc's own terminal control: unfiltered (numbers and fixed words only).
-    io.err_raw() << fmt::format("\r[{}{}] {}/{} traces", std::string(filled, '#'), std::string(kWidth - filled, '.'),
-                          done, traces.size())
-           << (done == traces.size() ? "\r\033[K" : "") << std::flush;
+    io.err_raw() << fmt::format("\r[{}{}] {}/{} traces", std::string(filled, '#'),
+                                std::string(kWidth - filled, '.'), done, traces.size())
+                 << (done == traces.size() ? "\r\033[K" : "") << std::flush;
   };
   const unsigned jobs = std::min<unsigned>(o.jobs, static_cast<unsigned>(traces.size()));
   if (jobs <= 1) {

@@ -104,9 +104,9 @@ int run_fit(FitCliOptions o, Io& io) {
     const std::size_t filled = total ? done * kWidth / total : kWidth;
     // A progress bar is mdesc's own terminal control: unfiltered (numbers and fixed words only).
     io.err_raw() << fmt::format("\r[{}{}] fit {}: {}/{} folds", std::string(filled, '#'),
-                          std::string(kWidth - filled, '.'), what, std::min(done, total - 1),
-                          total - 1)
-           << (done == total ? "\r\033[K" : "") << std::flush;
+                                std::string(kWidth - filled, '.'), what, std::min(done, total - 1),
+                                total - 1)
+                 << (done == total ? "\r\033[K" : "") << std::flush;
   };
 
   std::vector<eval::FitReport> reports;

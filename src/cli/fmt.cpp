@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "output_file.hpp"
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/diag/render.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/format.hpp"
 #include "mdesc/syntax/parser.hpp"
+#include "output_file.hpp"
 
 namespace mdesc::cli {
 namespace {

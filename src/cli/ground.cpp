@@ -1,5 +1,4 @@
 #include "ground.hpp"
-#include "safe_text.hpp"
 
 #include <fmt/format.h>
 
@@ -17,6 +16,7 @@
 #include "mdesc/sema/check.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "mdesc/world/world.hpp"
+#include "safe_text.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -128,7 +128,8 @@ void setup_ground(CLI::App& app, RunState& state) {
       "  (pick cup1 table1 jaco)\n"
       "  (pick sponge1 table1 jaco)\n"
       "  mdesc ground --reachable --count domains/kitchen.pddl \\\n"
-      "      examples/kitchen/kitchen.problem.pddl --geometry examples/kitchen/kitchen.geometry.json\n"
+      "      examples/kitchen/kitchen.problem.pddl --geometry "
+      "examples/kitchen/kitchen.geometry.json\n"
       "  8\n"
       "\n"
       "Exit status: 0 success, 2 usage or input error (unreadable file, parse error, invalid\n"

@@ -9,7 +9,6 @@
 #include <ostream>
 
 #include "commands.hpp"
-#include "output_file.hpp"
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/diag/fixit.hpp"
 #include "mdesc/diag/render.hpp"
@@ -18,6 +17,7 @@
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "mdesc/world/world.hpp"
+#include "output_file.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -31,7 +31,8 @@ constexpr int kMaxFixPasses = 4;
 bool is_world_json(std::string_view path) {
   if (path.size() < 5) return false;
   std::string ext(path.substr(path.size() - 5));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".json";
 }
 
@@ -160,14 +161,16 @@ bool diag_options_from(const LintOptions& o, diag::DiagOptions& out, std::ostrea
       name = flag.substr(6), list = &out.errors;
     } else {
       err << fmt::format(
-          "mdesc: error: unknown -W flag '{}': write -W no-NAME, -W error=NAME or -W error\n", flag);
+          "mdesc: error: unknown -W flag '{}': write -W no-NAME, -W error=NAME or -W error\n",
+          flag);
       ok = false;
       continue;
     }
     bool only_errors = false;
     if (!names_something(name, &only_errors)) {
       std::string hint;
-      if (auto m = diag::closest_match(name, warning_names())) hint = fmt::format("; did you mean '{}'?", *m);
+      if (auto m = diag::closest_match(name, warning_names()))
+        hint = fmt::format("; did you mean '{}'?", *m);
       err << fmt::format(
           "mdesc: error: -W {}: no diagnostic or group is called '{}'{} (see man mdesc-lint)\n",
           flag, name, hint);
@@ -175,7 +178,8 @@ bool diag_options_from(const LintOptions& o, diag::DiagOptions& out, std::ostrea
       continue;
     }
     if (only_errors && list == &out.disabled)
-      err << fmt::format("mdesc: warning: -W {} has no effect: errors cannot be switched off\n", flag);
+      err << fmt::format("mdesc: warning: -W {} has no effect: errors cannot be switched off\n",
+                         flag);
     list->push_back(name);
   }
   return ok;
@@ -233,8 +237,8 @@ int run_lint(const LintOptions& o, Io& io) {
   // so the diagnostics must go to standard error.
   const bool fix_stdin = o.fix && std::count(paths.begin(), paths.end(), "-") > 0;
   if (fix_stdin && o.format != "text") {
-    io.err << "mdesc: error: --fix - writes the fixed text to standard output; --format " << o.format
-           << " would write there too (use --format text, or a file)\n";
+    io.err << "mdesc: error: --fix - writes the fixed text to standard output; --format "
+           << o.format << " would write there too (use --format text, or a file)\n";
     return kExitInput;
   }
   diag::DiagOptions diag_options;
@@ -271,16 +275,19 @@ void setup_lint(CLI::App& app, RunState& state) {
   sub->add_option("DOMAIN", o->domain, "Domain file (.pddl); '-' reads standard input")
       ->required()
       ->type_name("PDDL");
-  sub->add_option("FILES", o->inputs, "Problem files (.pddl) or worlds (.json) to check against the domain")
+  sub->add_option("FILES", o->inputs,
+                  "Problem files (.pddl) or worlds (.json) to check against the domain")
       ->type_name("PDDL|JSON");
-  sub->add_option("--world", o->worlds, "A world or problem to check against the domain (repeatable)")
+  sub->add_option("--world", o->worlds,
+                  "A world or problem to check against the domain (repeatable)")
       ->type_name("JSON|PDDL")
       ->allow_extra_args(false);
   sub->add_option("--format", o->format, "text (on stderr), json or sarif (on stdout)")
       ->check(CLI::IsMember({"text", "json", "sarif"}))
       ->default_str("text");
-  sub->add_flag("--fix", o->fix,
-                "Apply the fix-its that are certainly right, in place ('-': the fixed text to stdout)");
+  sub->add_flag(
+      "--fix", o->fix,
+      "Apply the fix-its that are certainly right, in place ('-': the fixed text to stdout)");
   sub->add_flag("--werror", o->werror, "Treat warnings as errors");
   sub->add_option("-W", o->warning_flags,
                   "no-X: switch warnings X off; error=X: make them errors (X: group, name or code)")
@@ -305,8 +312,9 @@ void setup_lint(CLI::App& app, RunState& state) {
       "Exit status: 0 clean (warnings allowed), 1 errors found, 2 usage error or unreadable\n"
       "input. The diagnostic codes are listed in mdesc-lint(1).");
   sub->final_callback([o, color, &state] {
-    o->color = *color == "always" ? ColorMode::kAlways : *color == "never" ? ColorMode::kNever
-                                                                           : ColorMode::kAuto;
+    o->color = *color == "always"  ? ColorMode::kAlways
+               : *color == "never" ? ColorMode::kNever
+                                   : ColorMode::kAuto;
     state.exit_code = run_lint(*o, state.io);
   });
 }

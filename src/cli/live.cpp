@@ -64,7 +64,8 @@ class RecognizerEngine final : public live::IntentionEngine, private recognize::
     for (const live::OperatorEvent e : in.events) {
       trace::TraceRecord ev;
       ev.t = in.t;
-      ev.event = e == live::OperatorEvent::kGrasp ? trace::EventKind::kGrasp : trace::EventKind::kRelease;
+      ev.event =
+          e == live::OperatorEvent::kGrasp ? trace::EventKind::kGrasp : trace::EventKind::kRelease;
       apply(ev);
     }
     for (const std::string& c : in.commits) {
@@ -104,7 +105,8 @@ class RecognizerEngine final : public live::IntentionEngine, private recognize::
       if (commit) commits_.emplace_back(e.name(commit->action), commit->feasible_after);
       return;
     }
-    EventOutcome o{*event == trace::EventKind::kGrasp ? live::OperatorEvent::kGrasp : live::OperatorEvent::kRelease,
+    EventOutcome o{*event == trace::EventKind::kGrasp ? live::OperatorEvent::kGrasp
+                                                      : live::OperatorEvent::kRelease,
                    std::nullopt, e.feasible().size()};
     if (commit) {
       o.commit = e.name(commit->action);
@@ -136,7 +138,9 @@ class LiveRecorder final : public live::CycleSink {
     copy.intention.commit.reset();
     return rec_.on_cycle(copy);
   }
-  std::string error() const override { return fmt::format("writing '{}': {}", path_, rec_.error()); }
+  std::string error() const override {
+    return fmt::format("writing '{}': {}", path_, rec_.error());
+  }
 
  private:
   live::TraceRecorder rec_;
@@ -158,7 +162,8 @@ std::string json_vec(const Eigen::Vector3d& v) {
 }
 
 /// The events of this cycle and what they did: none when the engine did not step (no pose).
-const std::vector<EventOutcome>& cycle_outcomes(const live::CycleRecord& c, const RecognizerEngine& engine) {
+const std::vector<EventOutcome>& cycle_outcomes(const live::CycleRecord& c,
+                                                const RecognizerEngine& engine) {
   static const std::vector<EventOutcome> kNone;
   return c.pose_valid ? engine.outcomes() : kNone;
 }
@@ -169,9 +174,10 @@ void format_cycle_json(const live::CycleRecord& c, const std::vector<EventOutcom
                        const RecognizerEngine& engine, fmt::memory_buffer& buf) {
   auto it = std::back_inserter(buf);
   const auto& v = c.input.velocity;
-  fmt::format_to(it, "{{\"t\":{},\"intention\":{},\"p\":{},\"linear\":{},\"angular\":{},\"faults\":[",
-                 json_number(c.input.t), c.intention.action ? json_string(*c.intention.action) : "null",
-                 json_number(c.intention.p), json_vec(v.v_B), json_vec(v.w_B));
+  fmt::format_to(
+      it, "{{\"t\":{},\"intention\":{},\"p\":{},\"linear\":{},\"angular\":{},\"faults\":[",
+      json_number(c.input.t), c.intention.action ? json_string(*c.intention.action) : "null",
+      json_number(c.intention.p), json_vec(v.v_B), json_vec(v.w_B));
   bool first = true;
   for (std::size_t f = 0; f < live::kFaultCount; ++f) {
     if (!c.faults.has(static_cast<live::Fault>(f))) continue;
@@ -184,7 +190,8 @@ void format_cycle_json(const live::CycleRecord& c, const std::vector<EventOutcom
     for (std::size_t i = 0; i < c.input.events.size(); ++i) {
       fmt::format_to(it, "{}{{\"event\":\"{}\"", i ? "," : "", live::to_string(c.input.events[i]));
       if (i < out.size() && out[i].commit) {
-        fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}", json_string(*out[i].commit), out[i].feasible_after);
+        fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}", json_string(*out[i].commit),
+                       out[i].feasible_after);
       } else if (i < out.size()) {
         fmt::format_to(it, ",\"unresolved\":true}}");
       } else {
@@ -214,7 +221,9 @@ class LiveBagRecorder final : public live::CycleSink {
     format_cycle_json(c, cycle_outcomes(c, engine_), engine_, buf_);
     return bag_.record(c, std::string_view(buf_.data(), buf_.size()));
   }
-  std::string error() const override { return fmt::format("writing '{}': {}", path_, bag_.error()); }
+  std::string error() const override {
+    return fmt::format("writing '{}': {}", path_, bag_.error());
+  }
 
  private:
   live::BagRecorder& bag_;
@@ -228,7 +237,11 @@ class LiveBagRecorder final : public live::CycleSink {
 class LivePrinter final : public live::CycleSink {
  public:
   LivePrinter(LiveFormat format, const RecognizerEngine& engine, Io& io, bool color)
-      : format_(format), engine_(engine), io_(io), color_(color), tty_(io.out_is_tty),
+      : format_(format),
+        engine_(engine),
+        io_(io),
+        color_(color),
+        tty_(io.out_is_tty),
         raw_(format == LiveFormat::kText && tty_) {}
 
   bool on_cycle(const live::CycleRecord& c) override {
@@ -280,16 +293,19 @@ class LivePrinter final : public live::CycleSink {
     for (std::size_t i = 0; i < c.input.events.size(); ++i) {
       const std::string what =
           i >= out.size() ? std::string("ignored (no arm pose yet)")
-          : out[i].commit ? fmt::format("commit {} ({} feasible now)", escape_unsafe(*out[i].commit), out[i].feasible_after)
-                          : std::string("unresolved (nothing recognized that it ends), nothing committed");
+          : out[i].commit
+              ? fmt::format("commit {} ({} feasible now)", escape_unsafe(*out[i].commit),
+                            out[i].feasible_after)
+              : std::string("unresolved (nothing recognized that it ends), nothing committed");
       fmt::format_to(it, "{}{:>8.3f}  {}: {}\n", tty_ && printed_ ? "\r\x1b[K" : "", c.input.t,
                      live::to_string(c.input.events[i]), what);
       printed_ = false;
     }
     if (c.pose_valid)
       for (const auto& [action, feasible] : engine_.commits()) {
-        fmt::format_to(it, "{}{:>8.3f}  commit {} ({} feasible now)\n", tty_ && printed_ ? "\r\x1b[K" : "",
-                       c.input.t, escape_unsafe(action), feasible);
+        fmt::format_to(it, "{}{:>8.3f}  commit {} ({} feasible now)\n",
+                       tty_ && printed_ ? "\r\x1b[K" : "", c.input.t, escape_unsafe(action),
+                       feasible);
         printed_ = false;
       }
     if (tty_) {
@@ -299,8 +315,9 @@ class LivePrinter final : public live::CycleSink {
       const bool paint = color_;
       fmt::format_to(it, "\r{:>8.3f}  {}{}{}  p {:.2f}  |v| {:.3f} m/s{}{}{}{}\x1b[K", c.input.t,
                      paint ? "\x1b[1m" : "", name, paint ? "\x1b[0m" : "", c.intention.p,
-                     c.input.velocity.v_B.norm(), faults.empty() ? "" : "  ", paint && !faults.empty() ? "\x1b[31m" : "",
-                     faults, paint && !faults.empty() ? "\x1b[0m" : "");
+                     c.input.velocity.v_B.norm(), faults.empty() ? "" : "  ",
+                     paint && !faults.empty() ? "\x1b[31m" : "", faults,
+                     paint && !faults.empty() ? "\x1b[0m" : "");
       printed_ = true;
       return;
     }
@@ -344,7 +361,8 @@ void print_report(const live::LoopReport& r, double rate, Io& io) {
 }
 
 /// The first of `paths` that is the same file (device and inode) as `path`, if any.
-std::optional<std::string> same_file_as(const std::string& path, const std::vector<std::string>& paths) {
+std::optional<std::string> same_file_as(const std::string& path,
+                                        const std::vector<std::string>& paths) {
   struct stat target {};
   if (::stat(path.c_str(), &target) != 0) return std::nullopt;  // not there yet: nothing to lose
   for (const std::string& p : paths) {
@@ -359,9 +377,11 @@ std::optional<std::string> same_file_as(const std::string& path, const std::vect
 /// Opens the --record trace for writing. Non-blocking, so that a FIFO without a reader is an
 /// error (ENXIO) rather than a loop that never starts.
 std::FILE* open_recording(const std::string& path, std::string& error) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC | O_NOCTTY, 0666);
+  const int fd =
+      ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC | O_NOCTTY, 0666);
   if (fd < 0) {
-    error = errno == ENXIO ? std::string("it is a FIFO that no process reads") : std::strerror(errno);
+    error =
+        errno == ENXIO ? std::string("it is a FIFO that no process reads") : std::strerror(errno);
     return nullptr;
   }
   std::FILE* f = ::fdopen(fd, "w");
@@ -393,60 +413,84 @@ bool parse_specs(const LiveOptions& o, live::InputSpec& input, live::ArmSpec& ar
 void setup_live(CLI::App& app, RunState& state) {
   auto o = std::make_shared<LiveOptions>();
   auto* sub = app.add_subcommand(
-      "live", "Recognize intentions live: operator input in, arm velocity out, on a fixed-rate loop");
+      "live",
+      "Recognize intentions live: operator input in, arm velocity out, on a fixed-rate loop");
   sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required()->type_name("PDDL");
   sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")
-      ->required()->type_name("JSON|PDDL");
+      ->required()
+      ->type_name("JSON|PDDL");
   sub->add_option("--input", o->input,
                   "Operator input: spacenav, ros (/spacenav/twist), ndjson:- (standard input) or "
                   "replay:FILE (a recorded trace, in real time)")
-      ->default_str("ndjson:-")->type_name("SPEC");
+      ->default_str("ndjson:-")
+      ->type_name("SPEC");
   sub->add_option("--arm", o->arm,
                   "Arm: sim (a simulated JACO-like arm), ros[:ROBOT] (kinova-ros, default robot "
                   "j2n6s300) or none")
-      ->default_str("sim")->type_name("SPEC");
+      ->default_str("sim")
+      ->type_name("SPEC");
   sub->add_option("--rate", o->loop.rate_hz, "Loop rate (Hz); kinova-ros needs 100")
-      ->check(finite_range(1.0, 1000.0))->default_val(100.0);
-  sub->add_option("--duration", o->loop.duration, "Stop after this many seconds (0 = until the input ends or ^C)")
-      ->check(finite_nonnegative())->default_val(0.0);
-  sub->add_option("--record", o->record, "Write every cycle to this trace (NDJSON; score and eval read it)")
+      ->check(finite_range(1.0, 1000.0))
+      ->default_val(100.0);
+  sub->add_option("--duration", o->loop.duration,
+                  "Stop after this many seconds (0 = until the input ends or ^C)")
+      ->check(finite_nonnegative())
+      ->default_val(0.0);
+  sub->add_option("--record", o->record,
+                  "Write every cycle to this trace (NDJSON; score and eval read it)")
       ->type_name("NDJSON");
-  sub->add_option("--record-bag", o->record_bag,
-                  "Also write every cycle to this ROS 1 bag: command, arm velocity, pose, intention "
-                  "(builds with ROS)")
+  sub->add_option(
+         "--record-bag", o->record_bag,
+         "Also write every cycle to this ROS 1 bag: command, arm velocity, pose, intention "
+         "(builds with ROS)")
       ->type_name("BAG");
   const std::map<std::string, LiveFormat> formats{{"text", LiveFormat::kText},
-                                                 {"ndjson", LiveFormat::kNdjson}};
+                                                  {"ndjson", LiveFormat::kNdjson}};
   sub->add_option("--format", o->format,
                   "Output: text (a live line on a TTY) or ndjson (one line per cycle)")
       ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
       ->default_str("text");
-  sub->add_flag("--realtime", o->loop.realtime,
-                "Run the loop with SCHED_FIFO and locked memory (needs CAP_SYS_NICE or an rtprio limit)");
+  sub->add_flag(
+      "--realtime", o->loop.realtime,
+      "Run the loop with SCHED_FIFO and locked memory (needs CAP_SYS_NICE or an rtprio limit)");
   add_recognizer_options(sub, o->recognizer);
 
   const char* safety = "Safety";
   const CLI::Validator nonneg = finite_nonnegative();
-  sub->add_option("--max-linear", o->loop.safety.max_linear, "Clamp on the commanded linear speed (m/s)")
-      ->check(nonneg)->default_val(o->loop.safety.max_linear)->group(safety);
-  sub->add_option("--max-angular", o->loop.safety.max_angular, "Clamp on the commanded angular speed (rad/s)")
-      ->check(nonneg)->default_val(o->loop.safety.max_angular)->group(safety);
+  sub->add_option("--max-linear", o->loop.safety.max_linear,
+                  "Clamp on the commanded linear speed (m/s)")
+      ->check(nonneg)
+      ->default_val(o->loop.safety.max_linear)
+      ->group(safety);
+  sub->add_option("--max-angular", o->loop.safety.max_angular,
+                  "Clamp on the commanded angular speed (rad/s)")
+      ->check(nonneg)
+      ->default_val(o->loop.safety.max_angular)
+      ->group(safety);
   sub->add_option("--input-timeout", o->loop.safety.input_timeout,
                   "Zero velocity after this long without word from the input (s, 0 = never)")
-      ->check(nonneg)->default_val(o->loop.safety.input_timeout)->group(safety);
+      ->check(nonneg)
+      ->default_val(o->loop.safety.input_timeout)
+      ->group(safety);
   sub->add_option("--arm-timeout", o->loop.safety.arm_timeout,
                   "Zero velocity after this long without a fresh arm pose (s, 0 = never)")
-      ->check(nonneg)->default_val(o->loop.safety.arm_timeout)->group(safety);
+      ->check(nonneg)
+      ->default_val(o->loop.safety.arm_timeout)
+      ->group(safety);
   sub->add_option("--max-lateness", o->loop.safety.max_lateness,
                   "Zero velocity in a cycle that wakes this late after its deadline (s)")
-      ->check(nonneg)->default_val(o->loop.safety.max_lateness)->group(safety);
+      ->check(nonneg)
+      ->default_val(o->loop.safety.max_lateness)
+      ->group(safety);
   sub->add_option("--connect-timeout", o->arms.ros.connect_timeout,
                   "ros arm: time to wait for the ROS master and the driver (s)")
-      ->check(nonneg)->default_val(o->arms.ros.connect_timeout)->group(safety);
+      ->check(nonneg)
+      ->default_val(o->arms.ros.connect_timeout)
+      ->group(safety);
 
   const char* shaping = "Input shaping";
-  auto add_shaping = [&](const std::string& name, double live::CommandShaping::*field, const std::string& what,
-                         CLI::Validator check) {
+  auto add_shaping = [&](const std::string& name, double live::CommandShaping::*field,
+                         const std::string& what, CLI::Validator check) {
     sub->add_option_function<double>(
            name,
            [o, field](double v) {
@@ -454,35 +498,47 @@ void setup_live(CLI::App& app, RunState& state) {
              o->inputs.ros.shaping.*field = v;
            },
            what)
-        ->check(check)->default_val(o->inputs.spacenav.shaping.*field)->group(shaping);
+        ->check(check)
+        ->default_val(o->inputs.spacenav.shaping.*field)
+        ->group(shaping);
   };
   add_shaping("--dead-zone", &live::CommandShaping::dead_zone,
-              "Fraction of full deflection ignored around zero (spacenav, ros)", finite_range(0.0, 0.95));
+              "Fraction of full deflection ignored around zero (spacenav, ros)",
+              finite_range(0.0, 0.95));
   add_shaping("--linear-scale", &live::CommandShaping::linear_scale,
               "Linear speed at full deflection (m/s; spacenav, ros)", nonneg);
   add_shaping("--angular-scale", &live::CommandShaping::angular_scale,
               "Angular speed at full deflection (rad/s; spacenav, ros)", nonneg);
-  sub->add_option("--axis-map", o->axis_map,
-                  "spacenav: device axis behind vx,vy,vz,wx,wy,wz, each of x y z rx ry rz, '-' negates")
-      ->default_str(o->axis_map)->group(shaping)->type_name("MAP");
+  sub->add_option(
+         "--axis-map", o->axis_map,
+         "spacenav: device axis behind vx,vy,vz,wx,wy,wz, each of x y z rx ry rz, '-' negates")
+      ->default_str(o->axis_map)
+      ->group(shaping)
+      ->type_name("MAP");
   sub->add_option("--full-scale", o->inputs.spacenav.full_scale,
                   "spacenav: device units at full deflection (350 to 512 by model)")
-      ->check(finite_positive())->default_val(o->inputs.spacenav.full_scale)->group(shaping);
+      ->check(finite_positive())
+      ->default_val(o->inputs.spacenav.full_scale)
+      ->group(shaping);
   sub->add_option("--twist-topic", o->inputs.ros.topic, "ros input: the geometry_msgs/Twist topic")
-      ->default_str(o->inputs.ros.topic)->group(shaping)->type_name("TOPIC");
+      ->default_str(o->inputs.ros.topic)
+      ->group(shaping)
+      ->type_name("TOPIC");
   add_world_options(sub, o->paths, o->color);
   sub->footer(
       "Example (no hardware: the simulated arm follows a recorded trace):\n"
       "  mdesc live domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
       "      --input replay:examples/kitchen/pick-sponge.trace.ndjson\n"
       "\n"
-      "The default input is ndjson:-, lines such as {\"linear\":[0.05,0,0]} or {\"event\":\"grasp\"}\n"
+      "The default input is ndjson:-, lines such as {\"linear\":[0.05,0,0]} or "
+      "{\"event\":\"grasp\"}\n"
       "on standard input. A grasp or release commits what you were doing (the last action\n"
       "recognized from motion that it can end). The sim arm starts\n"
       "at the world's manipulator pose; the world frame is the arm's base frame. Cycle timing\n"
       "statistics go to stderr at the end. Exit status: 0 when the input or --duration ends,\n"
       "2 on usage or input errors (input or arm cannot be opened, the input lost mid-run), 128+N\n"
-      "after signal N (130 after SIGINT; SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGALRM ... alike), the\n"
+      "after signal N (130 after SIGINT; SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGALRM ... alike), "
+      "the\n"
       "arm stopped first.");
   sub->final_callback([o, &state] {
     o->stdin_is_tty = ::isatty(0) == 1;
@@ -507,7 +563,8 @@ int run_live(const LiveOptions& options, Io& io) {
   // open_input, which names the input and never blocks on a FIFO.)
   std::error_code regular_ec;
   if (input_spec.kind == live::InputSpec::Kind::kReplay &&
-      std::filesystem::is_regular_file(input_spec.argument, regular_ec) && std::ifstream(input_spec.argument).good()) {
+      std::filesystem::is_regular_file(input_spec.argument, regular_ec) &&
+      std::ifstream(input_spec.argument).good()) {
     // The replay read through once before the arm moves, by the replay of `score`: a commit
     // that is not applicable, or an object the world lacks, is an input error naming its line.
     recognize::Engine dry(*session->task, *session->model, o.recognizer.engine);
@@ -526,20 +583,22 @@ int run_live(const LiveOptions& options, Io& io) {
     return kExitInput;
   }
   // A recording over a file this run reads would destroy it before it is read.
-  const std::vector<std::string> read_paths{o.paths.domain, o.paths.world, o.paths.geometry,
-                                            input_spec.kind == live::InputSpec::Kind::kReplay
-                                                ? input_spec.argument
-                                                : std::string()};
-  for (const auto& [option, path] : {std::pair{"--record", o.record}, std::pair{"--record-bag", o.record_bag}}) {
+  const std::vector<std::string> read_paths{
+      o.paths.domain, o.paths.world, o.paths.geometry,
+      input_spec.kind == live::InputSpec::Kind::kReplay ? input_spec.argument : std::string()};
+  for (const auto& [option, path] :
+       {std::pair{"--record", o.record}, std::pair{"--record-bag", o.record_bag}}) {
     if (path.empty()) continue;
     if (const auto same = same_file_as(path, read_paths)) {
-      io.err << fmt::format("mdesc: error: {} '{}' is the input '{}'; recording over it would destroy it\n",
-                            option, path, *same);
+      io.err << fmt::format(
+          "mdesc: error: {} '{}' is the input '{}'; recording over it would destroy it\n", option,
+          path, *same);
       return kExitInput;
     }
   }
   if (!o.record.empty() && o.record == o.record_bag) {
-    io.err << fmt::format("mdesc: error: --record and --record-bag name the same file '{}'\n", o.record);
+    io.err << fmt::format("mdesc: error: --record and --record-bag name the same file '{}'\n",
+                          o.record);
     return kExitInput;
   }
 
@@ -584,7 +643,8 @@ int run_live(const LiveOptions& options, Io& io) {
     bag = live::BagRecorder::open(o.record_bag, bag_options, error);
     if (!bag) {
       arm.arm->stop();
-      io.err << fmt::format("mdesc: error: --record-bag: cannot write '{}': {}\n", o.record_bag, error);
+      io.err << fmt::format("mdesc: error: --record-bag: cannot write '{}': {}\n", o.record_bag,
+                            error);
       return kExitInput;
     }
   }
@@ -603,8 +663,9 @@ int run_live(const LiveOptions& options, Io& io) {
   std::optional<LiveBagRecorder> bag_recorder;
   std::vector<live::CycleSink*> sinks{&printer};
   if (record) {
-    recorder.emplace(record, live::TraceHeader{period, std::filesystem::path(o.paths.world).filename().string()},
-                     o.record);
+    recorder.emplace(
+        record, live::TraceHeader{period, std::filesystem::path(o.paths.world).filename().string()},
+        o.record);
     sinks.push_back(&*recorder);
   }
   if (bag) {
@@ -627,7 +688,8 @@ int run_live(const LiveOptions& options, Io& io) {
   print_report(report, o.loop.rate_hz, io);
   // The index is written last: until then a kill leaves a bag that `rosbag reindex` repairs.
   const bool bag_closed = !bag || bag->close() || report.reason == live::StopReason::kSinkFailed;
-  if (!bag_closed) io.err << fmt::format("mdesc: error: closing '{}': {}\n", o.record_bag, bag->error());
+  if (!bag_closed)
+    io.err << fmt::format("mdesc: error: closing '{}': {}\n", o.record_bag, bag->error());
   switch (report.reason) {
     case live::StopReason::kStopFlag:
       // 128 + the signal's number, as a shell reports a process the signal ended (SIGINT: 130).

@@ -1,6 +1,8 @@
 // mdesc: a thin driver. Each subcommand lives in src/cli/<cmd>.cpp as
 // setup_<cmd>(CLI::App&, RunState&), which parses into its options and runs run_<cmd>().
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <csignal>
@@ -8,13 +10,12 @@
 #include <cstring>
 #include <iostream>
 #include <new>
-#include <unistd.h>
 
 #include "commands.hpp"
+#include "common.hpp"
 #include "fd_stream.hpp"
 #include "safe_text.hpp"
 #include "usage.hpp"
-#include "common.hpp"
 
 namespace {
 
@@ -73,11 +74,9 @@ int main(int argc, char** argv) {
 
   const char* no_color = std::getenv("NO_COLOR");
   const char* term = std::getenv("TERM");
-  mdesc::cli::RunState state{mdesc::cli::Io{std::cout, std::cerr, ::isatty(1) == 1,
-                                            ::isatty(2) == 1,
-                                            (no_color && *no_color) ||
-                                                (term && std::strcmp(term, "dumb") == 0),
-                                            &raw_out, &raw_err}};
+  mdesc::cli::RunState state{mdesc::cli::Io{
+      std::cout, std::cerr, ::isatty(1) == 1, ::isatty(2) == 1,
+      (no_color && *no_color) || (term && std::strcmp(term, "dumb") == 0), &raw_out, &raw_err}};
   auto app_ptr = mdesc::cli::make_app(state);
   CLI::App& app = *app_ptr;
   try {

@@ -60,10 +60,12 @@ std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMo
 
 void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces) {
   auto ends_with = [](const std::string& s, std::string_view suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   const std::string& w = paths.world;
-  if (w.empty() || !(ends_with(w, ".ndjson") || ends_with(w, ".jsonl") || ends_with(w, ".csv"))) return;
+  if (w.empty() || !(ends_with(w, ".ndjson") || ends_with(w, ".jsonl") || ends_with(w, ".csv")))
+    return;
   traces.insert(traces.begin(), w);
   paths.world.clear();
 }
@@ -107,7 +109,8 @@ Session* SessionSet::for_trace(const std::string& trace) {
     return nullptr;
   }
   const std::filesystem::path w(*header->world);
-  const std::filesystem::path resolved = w.is_absolute() ? w : std::filesystem::path(trace).parent_path() / w;
+  const std::filesystem::path resolved =
+      w.is_absolute() ? w : std::filesystem::path(trace).parent_path() / w;
   return load(resolved.lexically_normal().string());
 }
 
@@ -118,9 +121,10 @@ void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all) {
   r.recognizer = std::string(recognize::recognizer_name(recognize::kDefaultRecognizer));
   r.recognizer_option =
       sub->add_option("--recognizer", r.recognizer,
-                      allow_all ? "Recognizer: fused (the default), bayes, argmax (the paper), maxent, "
-                                  "or all (side by side)"
-                                : "Recognizer: fused (the default), bayes, argmax (the paper) or maxent")
+                      allow_all
+                          ? "Recognizer: fused (the default), bayes, argmax (the paper), maxent, "
+                            "or all (side by side)"
+                          : "Recognizer: fused (the default), bayes, argmax (the paper) or maxent")
           ->check(CLI::IsMember(names))
           ->default_str(r.recognizer);
   const CLI::Validator positive = finite_positive();
@@ -198,13 +202,23 @@ std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", c);
-        else out += c;
+        if (static_cast<unsigned char>(c) < 0x20)
+          out += fmt::format("\\u{:04x}", c);
+        else
+          out += c;
     }
   }
   return out + "\"";

@@ -11,7 +11,8 @@ namespace mdesc::cli {
 
 void setup_simulate(CLI::App& app, RunState& state) {
   auto o = std::make_shared<SimulateOptions>();
-  auto* sub = app.add_subcommand("simulate", "Write a labelled trace of a synthetic SpaceMouse operator");
+  auto* sub =
+      app.add_subcommand("simulate", "Write a labelled trace of a synthetic SpaceMouse operator");
   sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required()->type_name("PDDL");
   sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")
       ->required()
@@ -32,66 +33,118 @@ void setup_simulate(CLI::App& app, RunState& state) {
   sub->add_option("-o,--output", o->output, "Write the trace here (atomically) instead of stdout")
       ->type_name("NDJSON");
   sub->add_option("--max-samples", o->max_samples,
-                  "Stop with an error when the trace would pass this many samples (a motion that never ends)")
+                  "Stop with an error when the trace would pass this many samples (a motion that "
+                  "never ends)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100'000'000}))
       ->default_val(o->max_samples);
   auto* op = &o->op;
   const char* g = "Operator model";
   const CLI::Validator positive = finite_positive();
   const CLI::Validator nonneg = finite_nonnegative();
-  sub->add_option("--rate", op->rate, "Samples per second (Hz)")->check(finite_range(1.0, 10000.0))
-      ->default_val(op->rate)->group(g);
-  sub->add_option("--max-speed", op->max_speed, "Peak speed of a sub-movement (m/s)")->check(positive)
-      ->default_val(op->max_speed)->group(g);
+  sub->add_option("--rate", op->rate, "Samples per second (Hz)")
+      ->check(finite_range(1.0, 10000.0))
+      ->default_val(op->rate)
+      ->group(g);
+  sub->add_option("--max-speed", op->max_speed, "Peak speed of a sub-movement (m/s)")
+      ->check(positive)
+      ->default_val(op->max_speed)
+      ->group(g);
   sub->add_option("--noise", op->noise,
                   "Scales heading noise, pause rate, hesitation and cross-talk (0 = steady)")
-      ->check(nonneg)->default_val(op->noise)->group(g);
-  sub->add_option("--heading-noise", op->heading_noise, "Aiming error at each re-aim, std dev (rad)")
-      ->check(nonneg)->default_val(op->heading_noise)->group(g);
-  sub->add_option("--reaim-min", op->reaim_min, "Shortest interval between re-aims (s)")->check(positive)
-      ->default_val(op->reaim_min)->group(g);
-  sub->add_option("--reaim-max", op->reaim_max, "Longest interval between re-aims (s)")->check(positive)
-      ->default_val(op->reaim_max)->group(g);
-  sub->add_option("--pause-rate", op->pause_rate, "Pauses per second of movement")->check(nonneg)
-      ->default_val(op->pause_rate)->group(g);
+      ->check(nonneg)
+      ->default_val(op->noise)
+      ->group(g);
+  sub->add_option("--heading-noise", op->heading_noise,
+                  "Aiming error at each re-aim, std dev (rad)")
+      ->check(nonneg)
+      ->default_val(op->heading_noise)
+      ->group(g);
+  sub->add_option("--reaim-min", op->reaim_min, "Shortest interval between re-aims (s)")
+      ->check(positive)
+      ->default_val(op->reaim_min)
+      ->group(g);
+  sub->add_option("--reaim-max", op->reaim_max, "Longest interval between re-aims (s)")
+      ->check(positive)
+      ->default_val(op->reaim_max)
+      ->group(g);
+  sub->add_option("--pause-rate", op->pause_rate, "Pauses per second of movement")
+      ->check(nonneg)
+      ->default_val(op->pause_rate)
+      ->group(g);
   sub->add_option("--pause-max", op->pause_max, "Longest pause (s); pauses last 0.2 s or more")
-      ->check(nonneg)->default_val(op->pause_max)->group(g);
+      ->check(nonneg)
+      ->default_val(op->pause_max)
+      ->group(g);
   sub->add_option("--hesitation", op->hesitation,
                   "Probability that a grasp first heads for a similar object")
-      ->check(finite_range(0.0, 1.0))->default_val(op->hesitation)->group(g);
-  sub->add_option("--dead-zone", op->dead_zone, "Device dead zone per axis (fraction of full scale)")
-      ->check(finite_range(0.0, 0.99))->default_val(op->dead_zone)->group(g);
+      ->check(finite_range(0.0, 1.0))
+      ->default_val(op->hesitation)
+      ->group(g);
+  sub->add_option("--dead-zone", op->dead_zone,
+                  "Device dead zone per axis (fraction of full scale)")
+      ->check(finite_range(0.0, 0.99))
+      ->default_val(op->dead_zone)
+      ->group(g);
   sub->add_option("--levels", op->levels, "Device counts per direction (quantisation)")
-      ->check(CLI::Range(1, 100000))->default_val(op->levels)->group(g);
-  sub->add_option("--crosstalk", op->crosstalk, "Per-axis device noise, std dev (fraction of full scale)")
-      ->check(nonneg)->default_val(op->crosstalk)->group(g);
-  sub->add_option("--full-scale", op->full_scale, "Linear speed at full deflection (m/s)")->check(positive)
-      ->default_val(op->full_scale)->group(g);
-  sub->add_option("--full-scale-angular", op->full_scale_angular, "Angular speed at full deflection (rad/s)")
-      ->check(positive)->default_val(op->full_scale_angular)->group(g);
+      ->check(CLI::Range(1, 100000))
+      ->default_val(op->levels)
+      ->group(g);
+  sub->add_option("--crosstalk", op->crosstalk,
+                  "Per-axis device noise, std dev (fraction of full scale)")
+      ->check(nonneg)
+      ->default_val(op->crosstalk)
+      ->group(g);
+  sub->add_option("--full-scale", op->full_scale, "Linear speed at full deflection (m/s)")
+      ->check(positive)
+      ->default_val(op->full_scale)
+      ->group(g);
+  sub->add_option("--full-scale-angular", op->full_scale_angular,
+                  "Angular speed at full deflection (rad/s)")
+      ->check(positive)
+      ->default_val(op->full_scale_angular)
+      ->group(g);
   const char* r = "Realistic operator (off by default; see man mdesc-simulate)";
-  sub->add_option("--rest-fraction", op->rest_fraction,
-                  "Fraction of samples after the first input with the hand off the device (0 = off)")
-      ->check(finite_range(0.0, 0.99))->default_val(op->rest_fraction)->group(r);
-  sub->add_option("--burst", op->burst_median, "Median duration of a burst of command between rests (s)")
-      ->check(finite_range(0.001, 60.0))->default_val(op->burst_median)->group(r);
-  sub->add_flag("--saturate", op->saturate,
-                "Joystick-like: every axis at -full, 0 or +full (directions quantised to axes and diagonals)")
+  sub->add_option(
+         "--rest-fraction", op->rest_fraction,
+         "Fraction of samples after the first input with the hand off the device (0 = off)")
+      ->check(finite_range(0.0, 0.99))
+      ->default_val(op->rest_fraction)
       ->group(r);
-  sub->add_option("--hesitate-switches", op->hesitate_switches,
-                  "A hesitating grasp switches back and forth to the closest similar object N more times")
-      ->check(CLI::Range(0, 20))->default_val(op->hesitate_switches)->group(r);
+  sub->add_option("--burst", op->burst_median,
+                  "Median duration of a burst of command between rests (s)")
+      ->check(finite_range(0.001, 60.0))
+      ->default_val(op->burst_median)
+      ->group(r);
+  sub->add_flag("--saturate", op->saturate,
+                "Joystick-like: every axis at -full, 0 or +full (directions quantised to axes and "
+                "diagonals)")
+      ->group(r);
+  sub->add_option(
+         "--hesitate-switches", op->hesitate_switches,
+         "A hesitating grasp switches back and forth to the closest similar object N more times")
+      ->check(CLI::Range(0, 20))
+      ->default_val(op->hesitate_switches)
+      ->group(r);
   sub->add_option("--autonomy", op->autonomy,
-                  "Shared control: weight of the assistance in the arm's velocity (0 = off, 1 = the arm's own)")
-      ->check(finite_range(0.0, 1.0))->default_val(op->autonomy)->group(r);
-  sub->add_option("--assist-error", op->assist_error,
-                  "Probability that the assistance heads for a wrong goal in a movement (with --autonomy)")
-      ->check(finite_range(0.0, 1.0))->default_val(op->assist_error)->group(r);
+                  "Shared control: weight of the assistance in the arm's velocity (0 = off, 1 = "
+                  "the arm's own)")
+      ->check(finite_range(0.0, 1.0))
+      ->default_val(op->autonomy)
+      ->group(r);
+  sub->add_option(
+         "--assist-error", op->assist_error,
+         "Probability that the assistance heads for a wrong goal in a movement (with --autonomy)")
+      ->check(finite_range(0.0, 1.0))
+      ->default_val(op->assist_error)
+      ->group(r);
   sub->add_option("--correction-rate", op->correction_rate,
                   "Corrections per second of the operator under shared control (with --autonomy)")
-      ->check(finite_range(0.001, 100.0))->default_val(op->correction_rate)->group(r);
+      ->check(finite_range(0.001, 100.0))
+      ->default_val(op->correction_rate)
+      ->group(r);
   sub->add_flag("--events", op->events,
-                "A grasp or release event instead of the commit of an action that binds or frees an object")
+                "A grasp or release event instead of the commit of an action that binds or frees "
+                "an object")
       ->group(r);
   add_world_options(sub, o->paths, o->color);
   sub->footer(
@@ -111,14 +164,16 @@ void setup_simulate(CLI::App& app, RunState& state) {
 
 int run_simulate(const SimulateOptions& o, Io& io) {
   if (o.styles.size() > o.actions.size()) {
-    io.err << fmt::format("mdesc: error: {} --style given for {} --action\n", o.styles.size(), o.actions.size());
+    io.err << fmt::format("mdesc: error: {} --style given for {} --action\n", o.styles.size(),
+                          o.actions.size());
     return kExitInput;
   }
   if (o.op.reaim_max < o.op.reaim_min) {
     io.err << "mdesc: error: --reaim-max is less than --reaim-min\n";
     return kExitInput;
   }
-  if (std::string e = eval::validate(o.op); !e.empty()) {  // the checks above cover it; API users too
+  if (std::string e = eval::validate(o.op);
+      !e.empty()) {  // the checks above cover it; API users too
     io.err << "mdesc: error: " << e << "\n";
     return kExitInput;
   }
@@ -148,10 +203,12 @@ int run_simulate(const SimulateOptions& o, Io& io) {
       return kExitInput;
     }
     eval::SimulatedAction a{std::move(*parsed.action), eval::ApproachStyle::kAuto};
-    if (k < o.styles.size()) a.style = eval::parse_approach_style(o.styles[k]).value_or(eval::ApproachStyle::kAuto);
+    if (k < o.styles.size())
+      a.style = eval::parse_approach_style(o.styles[k]).value_or(eval::ApproachStyle::kAuto);
     spec.actions.push_back(std::move(a));
   }
-  const eval::Simulation sim = eval::simulate(*session->task, *session->model, *session->world, spec);
+  const eval::Simulation sim =
+      eval::simulate(*session->task, *session->model, *session->world, spec);
   if (!sim.error.empty()) {
     io.err << "mdesc: error: " << sim.error << "\n";
     return kExitInput;

@@ -229,8 +229,7 @@ void toward_costs(const PreparedSample& s, double eps_d, const Columns& col, std
     double tx = ax[p], ty = ay[p], tz = az[p];  // closest(X, p) (m)
     if constexpr (kLine) {
       // s = (p - a).e / |e|^2 clamped to [0, 1]; target a + s e.
-      const double along =
-          (px - ax[p]) * ex[p] + (py - ay[p]) * ey[p] + (pz - az[p]) * ez[p];
+      const double along = (px - ax[p]) * ex[p] + (py - ay[p]) * ey[p] + (pz - az[p]) * ez[p];
       const double f = clamp_value(along * inv11[p], 0.0, 1.0);
       tx = ax[p] + f * ex[p];
       ty = ay[p] + f * ey[p];

@@ -198,9 +198,13 @@ Kernel kernel_of(DescriptorId id, AttributeKind kind) {
   const bool plane = kind == K::kPlane;
   switch (id) {
     case D::kParallelTo:
-      return line_like ? Kernel::kAngleUnsigned : plane ? Kernel::kAngleFromNormal : Kernel::kOneByOne;
+      return line_like ? Kernel::kAngleUnsigned
+             : plane   ? Kernel::kAngleFromNormal
+                       : Kernel::kOneByOne;
     case D::kPerpendicularTo:
-      return line_like ? Kernel::kAngleFromNormal : plane ? Kernel::kAngleUnsigned : Kernel::kOneByOne;
+      return line_like ? Kernel::kAngleFromNormal
+             : plane   ? Kernel::kAngleUnsigned
+                       : Kernel::kOneByOne;
     case D::kAngleBetween:
       return line_like ? Kernel::kAngleToLine : plane ? Kernel::kAngleToPlane : Kernel::kOneByOne;
     case D::kDirectionOf:
@@ -239,7 +243,8 @@ void CostPlan::lay_out(const GeometryStore& geo) {
   kernel_begin_ = count;
   order_.resize(n);
   for (std::uint32_t d = 0; d < n; ++d) {
-    const auto k = static_cast<std::size_t>(kernel_of(distinct_[d].id, geo.kind(distinct_[d].geometry)));
+    const auto k =
+        static_cast<std::size_t>(kernel_of(distinct_[d].id, geo.kind(distinct_[d].geometry)));
     position_of_distinct_[d] = count[k]++;
     order_[position_of_distinct_[d]] = d;
   }
@@ -287,10 +292,9 @@ void CostPlan::cost(const GeometryStore& geo, const PreparedSample& sample, cons
     const auto i = static_cast<std::size_t>(k);
     return std::pair<std::size_t, std::size_t>{kernel_begin_[i], kernel_begin_[i + 1]};
   };
-  const std::array<const double*, kColumns> col = {column_[0].data(), column_[1].data(),
-                                                   column_[2].data(), column_[3].data(),
-                                                   column_[4].data(), column_[5].data(),
-                                                   column_[6].data()};
+  const std::array<const double*, kColumns> col = {
+      column_[0].data(), column_[1].data(), column_[2].data(), column_[3].data(),
+      column_[4].data(), column_[5].data(), column_[6].data()};
   const detail::BatchOut to{
       value, distance, defined, {target_[0].data(), target_[1].data(), target_[2].data()}};
   {

@@ -1,9 +1,10 @@
 #include "mdesc/diag/diagnostic.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <fmt/format.h>
 #include <stdexcept>
 
 #include "mdesc/source/utf8.hpp"
@@ -74,9 +75,12 @@ std::span<const DiagInfo> all_diagnostics() { return kTable; }
 
 std::string_view severity_name(Severity severity) {
   switch (severity) {
-    case Severity::kError: return "error";
-    case Severity::kWarning: return "warning";
-    case Severity::kNote: return "note";
+    case Severity::kError:
+      return "error";
+    case Severity::kWarning:
+      return "warning";
+    case Severity::kNote:
+      return "note";
   }
   return "error";
 }

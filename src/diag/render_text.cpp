@@ -13,8 +13,9 @@
 // Columns in the location are 1-based bytes (as GCC and clang); carets are placed by display
 // column, with tabs expanded and unprintable bytes shown as <U+XXXX> or <XX>.
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -61,7 +62,7 @@ struct Glyph {
   std::uint32_t byte = 0;    ///< offset in the line
   std::uint32_t column = 0;  ///< display column, 0-based
   std::uint32_t width = 0;
-  std::uint8_t length = 1;   ///< bytes of the line it takes
+  std::uint8_t length = 1;  ///< bytes of the line it takes
   Kind kind = Kind::kText;
 };
 
@@ -85,13 +86,18 @@ struct Layout {
 
 void append_glyph_text(std::string& out, const Layout& line, const Glyph& g) {
   switch (g.kind) {
-    case Glyph::Kind::kText: out.append(line.line.substr(g.byte, g.length)); return;
-    case Glyph::Kind::kTab: out.append(g.width, ' '); return;
+    case Glyph::Kind::kText:
+      out.append(line.line.substr(g.byte, g.length));
+      return;
+    case Glyph::Kind::kTab:
+      out.append(g.width, ' ');
+      return;
     case Glyph::Kind::kBadByte:
       out += fmt::format("<{:02X}>", static_cast<unsigned char>(line.line[g.byte]));
       return;
     case Glyph::Kind::kUnsafe:
-      out += fmt::format("<U+{:04X}>", static_cast<std::uint32_t>(detail::decode_utf8(line.line, g.byte).value));
+      out += fmt::format("<U+{:04X}>",
+                         static_cast<std::uint32_t>(detail::decode_utf8(line.line, g.byte).value));
       return;
   }
 }
@@ -249,9 +255,12 @@ class TextRenderer {
 
   static std::string_view severity_style(Severity s) {
     switch (s) {
-      case Severity::kError: return kRed;
-      case Severity::kWarning: return kMagenta;
-      case Severity::kNote: return kCyan;
+      case Severity::kError:
+        return kRed;
+      case Severity::kWarning:
+        return kMagenta;
+      case Severity::kNote:
+        return kCyan;
     }
     return kRed;
   }
@@ -331,13 +340,15 @@ class TextRenderer {
       std::string_view text = sm_.line_text(r.file, n);
       const std::uint32_t start = line_start(sm_, r.file, n);
       const auto size = static_cast<std::uint32_t>(text.size());
-      std::uint32_t b = n == first_line ? r.begin - start : static_cast<std::uint32_t>(first_non_blank(text));
+      std::uint32_t b =
+          n == first_line ? r.begin - start : static_cast<std::uint32_t>(first_non_blank(text));
       std::uint32_t e = n == end_line ? std::min(r.end - start, size) : size;
       const Layout& lay = line_layout(r.file, n, text);
       const std::uint32_t bc = lay.column_of(b), ec = std::max(lay.column_of(e), bc);
       Shown shown = show(lay, bc, options_.max_line_width);
       source_line(n, shown);
-      if (n == first_line || b < e) marks_line(shown, {{bc, ec, n == first_line ? '^' : '~'}}, kGreen);
+      if (n == first_line || b < e)
+        marks_line(shown, {{bc, ec, n == first_line ? '^' : '~'}}, kGreen);
       for (std::size_t i = 0; shown_labels && i < labels.size(); ++i) {
         source::SourceRange lr = clamp(sm_, labels[i].range);
         if ((*shown_labels)[i] || lr.file != r.file) continue;
@@ -364,7 +375,8 @@ class TextRenderer {
     if (with_location || first.file != d.range.file) out_ += paint(kBold, location(first)) + ' ';
     std::string words, last_verb;
     for (std::size_t i = 0; i < edits.size(); ++i) {
-      std::string w = detail::edit_words(sm_.text(edits[i].first), edits[i].second, false, kMaxQuoted);
+      std::string w =
+          detail::edit_words(sm_.text(edits[i].first), edits[i].second, false, kMaxQuoted);
       std::string verb = w.substr(0, w.find(' '));
       if (i > 0) words += i + 1 == edits.size() ? " and " : ", ";
       words += verb == last_verb ? w.substr(verb.size() + 1) : w;
@@ -391,9 +403,8 @@ class TextRenderer {
         fix_header(d, {&edit, 1}, true);
         continue;
       }
-      auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) {
-        return x.file == r.file && x.line == line;
-      });
+      auto g = std::find_if(groups.begin(), groups.end(),
+                            [&](const Group& x) { return x.file == r.file && x.line == line; });
       if (g == groups.end()) g = groups.insert(groups.end(), Group{r.file, line, {}});
       g->edits.emplace_back(r, f.replacement);
     }
@@ -407,8 +418,10 @@ class TextRenderer {
       std::vector<std::pair<std::uint32_t, std::uint32_t>> inserted;  // byte spans in `fixed`
       std::uint32_t at = 0;
       for (const auto& [r, text] : g.edits) {
-        const std::uint32_t b = std::min<std::uint32_t>(r.begin - start, static_cast<std::uint32_t>(old_text.size()));
-        const std::uint32_t e = std::min<std::uint32_t>(r.end - start, static_cast<std::uint32_t>(old_text.size()));
+        const std::uint32_t b =
+            std::min<std::uint32_t>(r.begin - start, static_cast<std::uint32_t>(old_text.size()));
+        const std::uint32_t e =
+            std::min<std::uint32_t>(r.end - start, static_cast<std::uint32_t>(old_text.size()));
         if (b < at) continue;  // overlapping fix-its: show the first only
         fixed.append(old_text.substr(at, b - at));
         const auto ib = static_cast<std::uint32_t>(fixed.size());
@@ -473,7 +486,8 @@ std::string summary_line(std::size_t errors, std::size_t warnings) {
     return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s");
   };
   if (errors && warnings)
-    return fmt::format("{} and {} generated.\n", count(errors, "error"), count(warnings, "warning"));
+    return fmt::format("{} and {} generated.\n", count(errors, "error"),
+                       count(warnings, "warning"));
   if (errors) return count(errors, "error") + " generated.\n";
   if (warnings) return count(warnings, "warning") + " generated.\n";
   return {};

@@ -1,7 +1,8 @@
 #include "render_util.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 namespace mdesc::diag::detail {
 

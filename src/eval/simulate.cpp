@@ -21,12 +21,12 @@ std::optional<ApproachStyle> parse_approach_style(std::string_view s) {
 
 namespace {
 
-using Eigen::Vector3d;
 using descriptor::AttributeValue;
+using Eigen::Vector3d;
 
 const Vector3d kUp_W = Vector3d::UnitZ();
-constexpr double kPreGraspOffset = 0.12;  ///< m: where an approach's last straight leg starts
-constexpr double kFinalTolerance = 0.008;  ///< m: close enough to grasp or set down
+constexpr double kPreGraspOffset = 0.12;     ///< m: where an approach's last straight leg starts
+constexpr double kFinalTolerance = 0.008;    ///< m: close enough to grasp or set down
 constexpr double kWaypointTolerance = 0.02;  ///< m: close enough to an intermediate waypoint
 /// s: a movement of the bursting or assisted operator gives up after this, so that no
 /// combination of options can loop for ever (a movement takes seconds).
@@ -69,7 +69,7 @@ class Rng {
 /// One piece of the operator's plan.
 struct Phase {
   enum class Kind { kMove, kHold, kTilt } kind = Kind::kMove;
-  Vector3d target_W = Vector3d::Zero();  ///< move: where to (m)
+  Vector3d target_W = Vector3d::Zero();   ///< move: where to (m)
   double tolerance = kWaypointTolerance;  ///< move: done within this (m)
   double speed_scale = 1.0;               ///< move: fraction of the operator's max speed
   double time_limit = 0;                  ///< move: give up after this (s); 0 = none
@@ -107,8 +107,8 @@ struct SampleBudgetSpent {};
 /// The operator's hand on the device and the arm that integrates the command.
 class Operator {
  public:
-  Operator(const OperatorModel& op, Rng& rng, const Vector3d& p_WE, std::vector<trace::TraceRecord>& out,
-           std::uint64_t max_samples)
+  Operator(const OperatorModel& op, Rng& rng, const Vector3d& p_WE,
+           std::vector<trace::TraceRecord>& out, std::uint64_t max_samples)
       : op_(op), rng_(rng), p_WE_(p_WE), out_(out), dt_(1.0 / op.rate), max_samples_(max_samples) {}
 
   const Vector3d& position() const { return p_WE_; }
@@ -134,12 +134,15 @@ class Operator {
           break;
         }
         const double seconds = ph.angle / ph.angular_speed;
-        for (double t = 0; t < seconds; t += dt_) emit(Vector3d::Zero(), ph.axis_W * ph.angular_speed);
+        for (double t = 0; t < seconds; t += dt_)
+          emit(Vector3d::Zero(), ph.axis_W * ph.angular_speed);
         break;
       }
       case Phase::Kind::kMove:
-        if (op_.rest_fraction > 0 || op_.saturate || op_.autonomy > 0) move_bursts(ph);
-        else move(ph);
+        if (op_.rest_fraction > 0 || op_.saturate || op_.autonomy > 0)
+          move_bursts(ph);
+        else
+          move(ph);
         break;
     }
   }
@@ -164,10 +167,13 @@ class Operator {
       if ((ph.target_W - p_WE_).norm() <= ph.tolerance) return;
       // Without rests a burst lasts until the next re-aim: the stick is held, its direction
       // changes.
-      const double T = op_.rest_fraction > 0 ? burst_duration() : rng_.uniform(op_.reaim_min, op_.reaim_max);
+      const double T =
+          op_.rest_fraction > 0 ? burst_duration() : rng_.uniform(op_.reaim_min, op_.reaim_max);
       if (burst(ph, T, elapsed)) ++reaching;
-      if (op_.rest_fraction > 0) elapsed += rest();
-      else if (rng_.chance(noise(op_.pause_rate) * T)) elapsed += pause();
+      if (op_.rest_fraction > 0)
+        elapsed += rest();
+      else if (rng_.chance(noise(op_.pause_rate) * T))
+        elapsed += pause();
     }
   }
 
@@ -261,7 +267,8 @@ class Operator {
   /// holds on average and does not drift. Returns its duration (s).
   double rest() {
     const double f = op_.rest_fraction;
-    const double deficit = f / (1 - f) * static_cast<double>(inputs_) - static_cast<double>(rests_);  // samples
+    const double deficit =
+        f / (1 - f) * static_cast<double>(inputs_) - static_cast<double>(rests_);  // samples
     const double n = std::round(std::max(0.0, deficit) * rng_.uniform(0.5, 1.5));
     for (double k = 0; k < n; ++k) emit(Vector3d::Zero(), Vector3d::Zero(), false);
     return n * dt_;
@@ -389,7 +396,8 @@ class Operator {
     } else {
       for (int i = 0; i < 3; ++i)
         r.linear_W[i] = std::round(device(v_intended_W[i], op_.full_scale) * 1e6) / 1e6;
-      for (int i = 0; i < 3; ++i) w_W[i] = std::round(device(w_intended_W[i], op_.full_scale_angular) * 1e6) / 1e6;
+      for (int i = 0; i < 3; ++i)
+        w_W[i] = std::round(device(w_intended_W[i], op_.full_scale_angular) * 1e6) / 1e6;
     }
     if (!w_W.isZero()) r.angular_W = w_W;  // absent reads as 0: smaller traces
     // The rest fraction counts exact zeros from the first input on.
@@ -421,8 +429,8 @@ class Operator {
   std::uint64_t k_ = 0;
   bool pending_label_ = false;
   std::optional<std::string> label_;
-  std::uint64_t inputs_ = 0;  ///< samples with a non-zero command
-  std::uint64_t rests_ = 0;   ///< samples with a zero command after the first input
+  std::uint64_t inputs_ = 0;               ///< samples with a non-zero command
+  std::uint64_t rests_ = 0;                ///< samples with a zero command after the first input
   std::optional<Vector3d> assist_goal_W_;  ///< shared control: where the assistance heads
   double assist_speed_ = 0;                ///< its top speed (m/s)
 };
@@ -433,10 +441,14 @@ AttributeValue translated(const AttributeValue& v, const Vector3d& d_W) {
       [&](const auto& x) -> AttributeValue {
         using T = std::decay_t<decltype(x)>;
         T y = x;
-        if constexpr (std::is_same_v<T, descriptor::PointAttr>) y.p_W += d_W;
-        else if constexpr (std::is_same_v<T, descriptor::LineAttr>) y.a_W += d_W, y.b_W += d_W;
-        else if constexpr (std::is_same_v<T, descriptor::PlaneAttr>) y.a_W += d_W, y.b_W += d_W, y.c_W += d_W;
-        else y.o_W += d_W;
+        if constexpr (std::is_same_v<T, descriptor::PointAttr>)
+          y.p_W += d_W;
+        else if constexpr (std::is_same_v<T, descriptor::LineAttr>)
+          y.a_W += d_W, y.b_W += d_W;
+        else if constexpr (std::is_same_v<T, descriptor::PlaneAttr>)
+          y.a_W += d_W, y.b_W += d_W, y.c_W += d_W;
+        else
+          y.o_W += d_W;
         return y;
       },
       v);
@@ -465,10 +477,15 @@ class Planner {
  public:
   Planner(const ground::Task& task, const recognize::MotionModel& model, const world::World& world,
           const SimulationSpec& spec, Simulation& sim)
-      : task_(task), model_(model), world_(world), spec_(spec), sim_(sim), rng_(spec.seed),
+      : task_(task),
+        model_(model),
+        world_(world),
+        spec_(spec),
+        sim_(sim),
+        rng_(spec.seed),
         attributes_(task.attributes),
-        hand_(spec.op, rng_, world.manipulator ? world.manipulator->p_WE : Vector3d(0.3, 0, 0.4), sim.records,
-              spec.max_samples) {
+        hand_(spec.op, rng_, world.manipulator ? world.manipulator->p_WE : Vector3d(0.3, 0, 0.4),
+              sim.records, spec.max_samples) {
     if (world.manipulator) manipulator_ = task.find_object(world.manipulator->name);
   }
 
@@ -490,7 +507,8 @@ class Planner {
         e = play(a);
       } catch (const SampleBudgetSpent&) {
         e = fmt::format(
-            "its motion did not end within {} samples ({:g} s of the trace); the operator model's options "
+            "its motion did not end within {} samples ({:g} s of the trace); the operator model's "
+            "options "
             "never let it finish (a --max-samples budget guards against that)",
             spec_.max_samples, static_cast<double>(spec_.max_samples) / spec_.op.rate);
       }
@@ -502,12 +520,15 @@ class Planner {
       trace::TraceRecord c;
       const double t_end = hand_.last_t();
       c.t = t_end;
-      const auto event = spec_.op.events && manipulator_ ? binding_event(change, *manipulator_) : std::nullopt;
+      const auto event =
+          spec_.op.events && manipulator_ ? binding_event(change, *manipulator_) : std::nullopt;
       // With events the trace holds what a gripper tells and nothing more: an action no event
       // can end (a wipe, a pour) is not committed at all. A commit line after a grasp that the
       // recognizer resolved differently could name an action that is not applicable then.
-      if (event) c.event = *event;
-      else c.commit = text;
+      if (event)
+        c.event = *event;
+      else
+        c.commit = text;
       if (event || !spec_.op.events) sim_.records.push_back(std::move(c));
       if (moved_) {
         moved_->t = t_end;  // the hand may have stayed still after letting go (events)
@@ -537,15 +558,20 @@ class Planner {
     const ground::GroundAction& a = sa.action;
     const auto* dir = find_call(a.schema, descriptor::DescriptorId::kDirectionOf);
     const auto* rot = find_call(a.schema, descriptor::DescriptorId::kRotateAround);
-    if (!dir && !rot) return "its :motion has no direction-of or rotate-around target to steer toward";
+    if (!dir && !rot)
+      return "its :motion has no direction-of or rotate-around target to steer toward";
     if (dir) {
       const ground::ObjectId o = a.args[dir->parameter];
       const AttributeValue* target = attribute(o, dir->attribute);
-      if (!target) return fmt::format("{} has no attribute {}", task_.object_names[o], task_.attribute_names[dir->attribute]);
+      if (!target)
+        return fmt::format("{} has no attribute {}", task_.object_names[o],
+                           task_.attribute_names[dir->attribute]);
       const auto* par = find_call(a.schema, descriptor::DescriptorId::kParallelTo);
       if (const auto* plane = std::get_if<descriptor::PlaneAttr>(target)) {
-        if (par) wipe(*plane);
-        else place(*plane);
+        if (par)
+          wipe(*plane);
+        else
+          place(*plane);
       } else if (const auto* frame = std::get_if<descriptor::FrameAttr>(target)) {
         pour(*frame);
       } else if (const auto* line = std::get_if<descriptor::LineAttr>(target)) {
@@ -565,11 +591,13 @@ class Planner {
     return {};
   }
 
-  void grasp(ground::ObjectId o, ground::AttributeId attr, const descriptor::LineAttr& line, ApproachStyle style) {
+  void grasp(ground::ObjectId o, ground::AttributeId attr, const descriptor::LineAttr& line,
+             ApproachStyle style) {
     maybe_hesitate(o, attr, line);
     const Vector3d u = descriptor::line_direction_W(line).normalized();
     const bool standing = std::abs(u.z()) > std::cos(std::numbers::pi / 4);
-    if (style == ApproachStyle::kAuto) style = standing ? ApproachStyle::kSide : ApproachStyle::kAbove;
+    if (style == ApproachStyle::kAuto)
+      style = standing ? ApproachStyle::kSide : ApproachStyle::kAbove;
     const Vector3d g_W = descriptor::closest_on_segment_W(line.a_W, line.b_W, hand_.position());
     hand_.run(move_to(pre_grasp(g_W, style)));
     hand_.run(move_to(g_W, kFinalTolerance, 0.6));
@@ -585,7 +613,8 @@ class Planner {
   /// People sometimes head for a similar object first (same type if any, else one with the
   /// same attribute), then notice and switch; with hesitate_switches, back and forth between
   /// the closest such object and the target before they commit.
-  void maybe_hesitate(ground::ObjectId o, ground::AttributeId attr, const descriptor::LineAttr& line) {
+  void maybe_hesitate(ground::ObjectId o, ground::AttributeId attr,
+                      const descriptor::LineAttr& line) {
     if (!rng_.chance(std::min(1.0, spec_.op.hesitation * spec_.op.noise))) return;
     const world::WorldObject* self = world_.find_object(task_.object_names[o]);
     std::vector<ground::ObjectId> same_type, same_attribute;
@@ -601,7 +630,8 @@ class Planner {
       switch_between(line, attr, pool);
       return;
     }
-    const ground::ObjectId d = pool[static_cast<std::size_t>(rng_.uniform() * static_cast<double>(pool.size()))];
+    const ground::ObjectId d =
+        pool[static_cast<std::size_t>(rng_.uniform() * static_cast<double>(pool.size()))];
     const AttributeValue* v = attribute(d, attr);
     Phase ph = move_to(descriptor::closest_W(*v, hand_.position()) + kPreGraspOffset * kUp_W);
     ph.time_limit = rng_.uniform(0.4, 1.0);
@@ -742,25 +772,30 @@ class Planner {
 }  // namespace
 
 std::string validate(const OperatorModel& op) {
-  const bool valid = std::isfinite(op.rate) && op.rate > 0 && op.max_speed > 0 && op.reaim_min > 0 &&
-                     op.reaim_max >= op.reaim_min && op.full_scale > 0 && op.full_scale_angular > 0 &&
-                     op.levels > 0 && op.dead_zone >= 0 && op.dead_zone < 1 && op.noise >= 0;
+  const bool valid = std::isfinite(op.rate) && op.rate > 0 && op.max_speed > 0 &&
+                     op.reaim_min > 0 && op.reaim_max >= op.reaim_min && op.full_scale > 0 &&
+                     op.full_scale_angular > 0 && op.levels > 0 && op.dead_zone >= 0 &&
+                     op.dead_zone < 1 && op.noise >= 0;
   if (!valid) return "the operator model's parameters are out of range";
   auto in = [](double x, double lo, double hi) { return std::isfinite(x) && x >= lo && x <= hi; };
   if (!in(op.rest_fraction, 0, 0.99)) return "rest_fraction must be in [0, 0.99]";
   if (!in(op.burst_median, 1e-3, 60)) return "burst_median must be in [0.001, 60] s";
-  if (op.hesitate_switches < 0 || op.hesitate_switches > 20) return "hesitate_switches must be in [0, 20]";
+  if (op.hesitate_switches < 0 || op.hesitate_switches > 20)
+    return "hesitate_switches must be in [0, 20]";
   if (!in(op.autonomy, 0, 1)) return "autonomy must be in [0, 1]";
   if (!in(op.assist_error, 0, 1)) return "assist_error must be in [0, 1]";
-  if (!in(op.correction_rate, 1e-3, 100)) return "correction_rate must be in [0.001, 100] per second";
+  if (!in(op.correction_rate, 1e-3, 100))
+    return "correction_rate must be in [0.001, 100] per second";
   return {};
 }
 
-std::optional<trace::EventKind> binding_event(const ground::StateChange& change, ground::ObjectId manipulator) {
+std::optional<trace::EventKind> binding_event(const ground::StateChange& change,
+                                              ground::ObjectId manipulator) {
   auto binds = [&](const std::vector<ground::GroundAtom>& atoms) {
     return std::any_of(atoms.begin(), atoms.end(), [&](const ground::GroundAtom& a) {
       const bool hand = std::find(a.args.begin(), a.args.end(), manipulator) != a.args.end();
-      return hand && std::any_of(a.args.begin(), a.args.end(), [&](ground::ObjectId o) { return o != manipulator; });
+      return hand && std::any_of(a.args.begin(), a.args.end(),
+                                 [&](ground::ObjectId o) { return o != manipulator; });
     });
   };
   const bool grasp = binds(change.added), release = binds(change.deleted);
@@ -768,8 +803,8 @@ std::optional<trace::EventKind> binding_event(const ground::StateChange& change,
   return grasp ? trace::EventKind::kGrasp : trace::EventKind::kRelease;
 }
 
-Simulation simulate(const ground::Task& task, const recognize::MotionModel& model, const world::World& world,
-                    const SimulationSpec& spec) {
+Simulation simulate(const ground::Task& task, const recognize::MotionModel& model,
+                    const world::World& world, const SimulationSpec& spec) {
   Simulation sim;
   sim.header.period = 1.0 / spec.op.rate;
   if (!spec.world_name.empty()) sim.header.world = spec.world_name;
@@ -784,7 +819,8 @@ Simulation simulate(const ground::Task& task, const recognize::MotionModel& mode
   try {
     Planner(task, model, world, spec, sim).run();
   } catch (const SampleBudgetSpent&) {  // spent before the first action (its approach)
-    sim.error = fmt::format("the trace would pass {} samples before its first action", spec.max_samples);
+    sim.error =
+        fmt::format("the trace would pass {} samples before its first action", spec.max_samples);
   }
   if (!sim.error.empty()) sim.records.clear();
   return sim;

@@ -54,7 +54,8 @@ unsigned bits_for(std::size_t n) {
 
 void GroundActionList::sort(const Task& task) {
   std::vector<std::uint32_t> schema_rank(task.schemas.size());
-  for (std::uint32_t r = 0; r < task.schema_order.size(); ++r) schema_rank[task.schema_order[r]] = r;
+  for (std::uint32_t r = 0; r < task.schema_order.size(); ++r)
+    schema_rank[task.schema_order[r]] = r;
   std::vector<std::size_t> order(size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   // The order is (schema rank, rank of argument 1, 2, ...); a schema fixes the number of
@@ -180,17 +181,17 @@ struct Grounder::Impl {
     feeds_derived.assign(task.predicates.size(), false);
     for (SchemaId s = 0; s < task.schemas.size(); ++s) {
       const Schema& schema = task.schemas[s];
-      const std::uint64_t params =
-          schema.param_count >= 64 ? ~std::uint64_t{0}
-                                   : (std::uint64_t{1} << schema.param_count) - 1;
+      const std::uint64_t params = schema.param_count >= 64
+                                       ? ~std::uint64_t{0}
+                                       : (std::uint64_t{1} << schema.param_count) - 1;
       schema_plans.push_back(plan_exact(task, schema.vars, params, schema.precondition));
       for (PredId p : schema.reads) readers[p].push_back(s);
       slots = std::max(slots, schema.vars.size());
     }
     for (const auto& r : task.derived) {
       const std::uint32_t arity_of_head = task.predicates[r.head].arity;
-      const std::uint64_t head = arity_of_head >= 64 ? ~std::uint64_t{0}
-                                                     : (std::uint64_t{1} << arity_of_head) - 1;
+      const std::uint64_t head =
+          arity_of_head >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << arity_of_head) - 1;
       derived_plans.push_back(plan_exact(task, r.vars, head, r.body));
       for (PredId p : r.reads) feeds_derived[p] = true;
       slots = std::max(slots, r.vars.size());
@@ -203,7 +204,8 @@ struct Grounder::Impl {
 
   Evaluator evaluator(WorkBudget* budget = nullptr) const {
     return Evaluator(task, atoms, truth,
-                     Geometry{&attributes, task.attribute_names.size(), &task.reachability}, budget);
+                     Geometry{&attributes, task.attribute_names.size(), &task.reachability},
+                     budget);
   }
 
   AtomId intern(PredId pred, std::span<const ObjectId> args) {
@@ -316,7 +318,8 @@ struct Grounder::Impl {
                std::vector<AtomId>& deletes) {
     const EffNode& n = task.effects[ref];
     switch (n.kind) {
-      case EffKind::kNone: return;
+      case EffKind::kNone:
+        return;
       case EffKind::kAdd:
       case EffKind::kDelete: {
         std::vector<ObjectId> args;
@@ -334,7 +337,9 @@ struct Grounder::Impl {
       case EffKind::kWhen:
         if (evaluator().holds(n.cond, b)) collect(task.children[n.first_child], b, adds, deletes);
         return;
-      case EffKind::kForall: forall(n, 0, b, adds, deletes); return;
+      case EffKind::kForall:
+        forall(n, 0, b, adds, deletes);
+        return;
     }
   }
 

@@ -23,9 +23,8 @@ bool TupleTable::equal(std::uint32_t id, std::uint32_t tag,
                        std::span<const std::uint32_t> values) const {
   const std::uint32_t s = starts_[id];
   if (data_[s] != tag || starts_[id + 1] - s - 1 != values.size()) return false;
-  return values.empty() ||
-         std::memcmp(data_.data() + s + 1, values.data(), values.size() * sizeof(std::uint32_t)) ==
-             0;
+  return values.empty() || std::memcmp(data_.data() + s + 1, values.data(),
+                                       values.size() * sizeof(std::uint32_t)) == 0;
 }
 
 void TupleTable::reserve(std::size_t tuples, std::size_t values) {

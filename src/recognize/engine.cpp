@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 
 #include "mdesc/descriptor/registry.hpp"
 
@@ -44,8 +44,8 @@ std::uint8_t event_ends_of(const ground::Task& task, ground::ActionRef a) {
         for (const ground::Term& t : task.terms_of(n)) {
           // A quantified variable is some object: never the manipulator itself.
           const bool param = t.is_var && t.value < a.args.size();
-          const bool is_m = (param || !t.is_var) &&
-                            task.is_manipulator[param ? a.args[t.value] : t.value];
+          const bool is_m =
+              (param || !t.is_var) && task.is_manipulator[param ? a.args[t.value] : t.value];
           (is_m ? manipulator : other) = true;
         }
         if (manipulator && other) ends |= n.kind == ground::EffKind::kAdd ? 1 : 2;
@@ -55,8 +55,11 @@ std::uint8_t event_ends_of(const ground::Task& task, ground::ActionRef a) {
         for (auto c : task.children_of(n)) stack.push_back(c);
         break;
       case ground::EffKind::kWhen:
-      case ground::EffKind::kForall: stack.push_back(task.children[n.first_child]); break;
-      case ground::EffKind::kNone: break;
+      case ground::EffKind::kForall:
+        stack.push_back(task.children[n.first_child]);
+        break;
+      case ground::EffKind::kNone:
+        break;
     }
   }
   return ends;
@@ -149,7 +152,8 @@ descriptor::ActionIndex Engine::table_action(ground::ActionRef a) {
 
 bool Engine::gates_open(descriptor::ActionIndex a) const {
   for (const auto& c : table_.calls(a))
-    if (c.id == descriptor::DescriptorId::kReachable && !geometry_.gate_open(c.geometry)) return false;
+    if (c.id == descriptor::DescriptorId::kReachable && !geometry_.gate_open(c.geometry))
+      return false;
   return true;
 }
 
@@ -191,8 +195,10 @@ std::span<const ActionScore> Engine::step(const Sample& s) {
   // one usual period (the operator's command is evidence, the pause before it is not).
   after_gap_ = s.gap || (last_t_ && dt > options_.max_gap);
   double dt_evidence = dt;
-  if (after_gap_ || dt <= 0) dt_evidence = nominal_dt_;
-  else nominal_dt_ = dt;
+  if (after_gap_ || dt <= 0)
+    dt_evidence = nominal_dt_;
+  else
+    nominal_dt_ = dt;
   last_t_ = s.t;
   sample_had_evidence_ = false;
   if (feasible_.empty()) return scores_;
@@ -209,14 +215,20 @@ std::span<const ActionScore> Engine::step(const Sample& s) {
   copt.d0 = options_.params.d0;
   plan_.cost(geometry_, prepared, copt, costs_);
 
-  const bool want_goals =
-      options_.recognizer == RecognizerKind::kMaxent || options_.recognizer == RecognizerKind::kFused;
+  const bool want_goals = options_.recognizer == RecognizerKind::kMaxent ||
+                          options_.recognizer == RecognizerKind::kFused;
   for (std::size_t k = 0; k < costs_.size(); ++k) {
     ActionEvidence& e = evidence_[k];
     switch (costs_[k].evidence) {
-      case descriptor::Evidence::kCost: e.cost = costs_[k].cost; break;
-      case descriptor::Evidence::kNone: e.cost.reset(); break;
-      case descriptor::Evidence::kExcluded: e.cost = 1.0; break;
+      case descriptor::Evidence::kCost:
+        e.cost = costs_[k].cost;
+        break;
+      case descriptor::Evidence::kNone:
+        e.cost.reset();
+        break;
+      case descriptor::Evidence::kExcluded:
+        e.cost = 1.0;
+        break;
     }
     sample_had_evidence_ = sample_had_evidence_ || e.cost.has_value();
     // The closest point of the first direction-of target, which the batch kernels computed.
@@ -303,7 +315,9 @@ std::string Engine::name(ground::ActionRef a) const {
   return out;
 }
 
-std::string Engine::name(std::size_t feasible_index) const { return name(feasible_[feasible_index]); }
+std::string Engine::name(std::size_t feasible_index) const {
+  return name(feasible_[feasible_index]);
+}
 
 ground::ParsedAction Engine::parse_action(std::string_view text) const {
   return ground::parse_action(*task_, text);
@@ -312,7 +326,8 @@ ground::ParsedAction Engine::parse_action(std::string_view text) const {
 std::optional<std::size_t> Engine::feasible_index(ground::ActionRef a) const {
   for (std::size_t k = 0; k < feasible_.size(); ++k) {
     auto f = feasible_[k];
-    if (f.schema == a.schema && std::equal(f.args.begin(), f.args.end(), a.args.begin(), a.args.end()))
+    if (f.schema == a.schema &&
+        std::equal(f.args.begin(), f.args.end(), a.args.begin(), a.args.end()))
       return k;
   }
   return std::nullopt;
@@ -347,7 +362,8 @@ std::optional<std::string> Engine::update_attribute(std::string_view object,
   std::size_t k = 0;
   for (auto a : applicable) {
     if (!gates_open(table_action(a))) continue;
-    if (k >= before.size() || !(before.value(k) == ground::GroundAction{a.schema, {a.args.begin(), a.args.end()}})) {
+    if (k >= before.size() ||
+        !(before.value(k) == ground::GroundAction{a.schema, {a.args.begin(), a.args.end()}})) {
       same = false;
       break;
     }

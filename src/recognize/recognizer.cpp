@@ -8,10 +8,14 @@ namespace mdesc::recognize {
 
 std::string_view recognizer_name(RecognizerKind k) {
   switch (k) {
-    case RecognizerKind::kArgmax: return "argmax";
-    case RecognizerKind::kBayes: return "bayes";
-    case RecognizerKind::kMaxent: return "maxent";
-    case RecognizerKind::kFused: return "fused";
+    case RecognizerKind::kArgmax:
+      return "argmax";
+    case RecognizerKind::kBayes:
+      return "bayes";
+    case RecognizerKind::kMaxent:
+      return "maxent";
+    case RecognizerKind::kFused:
+      return "fused";
   }
   return "?";
 }
@@ -81,7 +85,8 @@ Eigen::Vector3d step_W(const SampleEvidence& e, double horizon) {
 
 // Detour of the step i from the straight line to g (m), in [0, 2|i|]: how much longer the path
 // p -> p+i -> g is than p -> g. nullopt when not finite.
-std::optional<double> detour(const SampleEvidence& e, const Eigen::Vector3d& i_W, const Eigen::Vector3d& g_W) {
+std::optional<double> detour(const SampleEvidence& e, const Eigen::Vector3d& i_W,
+                             const Eigen::Vector3d& g_W) {
   const double d = i_W.norm() + (e.p_WE + i_W - g_W).norm() - (e.p_WE - g_W).norm();
   if (!std::isfinite(d)) return std::nullopt;
   return std::max(d, 0.0);
@@ -172,8 +177,7 @@ class MaxentRecognizer final : public Recognizer {
     const double want_rest = 1.0 - params_.max_probability;
     for (std::size_t k = 0; k < p_.size(); ++k) {
       if (k == *t) continue;
-      p_[k] = rest > 0 ? p_[k] * want_rest / rest
-                       : want_rest / static_cast<double>(p_.size() - 1);
+      p_[k] = rest > 0 ? p_[k] * want_rest / rest : want_rest / static_cast<double>(p_.size() - 1);
     }
     p_[*t] = params_.max_probability;
     for (std::size_t k = 0; k < p_.size(); ++k) log_[k] = std::log(p_[k]);
@@ -229,7 +233,8 @@ class FusedRecognizer final : public Recognizer {
     const double h = params_.switch_time > 0 ? -std::expm1(-e.dt / params_.switch_time) : 0.0;
     const double floor = h / static_cast<double>(n);
     double sum = 0;
-    for (std::size_t k = 0; k < n; ++k) sum += (log_[k] = ((1.0 - h) * q_[k] + floor) * std::exp(log_[k] - best));
+    for (std::size_t k = 0; k < n; ++k)
+      sum += (log_[k] = ((1.0 - h) * q_[k] + floor) * std::exp(log_[k] - best));
     if (sum > 0 && std::isfinite(sum)) {
       const double inv = 1.0 / sum;
       for (std::size_t k = 0; k < n; ++k) q_[k] = log_[k] * inv;
@@ -315,10 +320,14 @@ class FusedRecognizer final : public Recognizer {
 
 std::unique_ptr<Recognizer> make_recognizer(RecognizerKind kind, const RecognizerParams& params) {
   switch (kind) {
-    case RecognizerKind::kArgmax: return std::make_unique<ArgmaxRecognizer>(params);
-    case RecognizerKind::kBayes: return std::make_unique<BayesRecognizer>(params);
-    case RecognizerKind::kMaxent: return std::make_unique<MaxentRecognizer>(params);
-    case RecognizerKind::kFused: return std::make_unique<FusedRecognizer>(params);
+    case RecognizerKind::kArgmax:
+      return std::make_unique<ArgmaxRecognizer>(params);
+    case RecognizerKind::kBayes:
+      return std::make_unique<BayesRecognizer>(params);
+    case RecognizerKind::kMaxent:
+      return std::make_unique<MaxentRecognizer>(params);
+    case RecognizerKind::kFused:
+      return std::make_unique<FusedRecognizer>(params);
   }
   return nullptr;
 }

@@ -183,9 +183,9 @@ void Checker::check_call(const CallView& call) {
     const auto meant = suggest_.closest(name.key(), names);
     auto& diag = diags_.report(
         DiagId::UnknownDescriptor, name.range,
-        meant ? fmt::format("unknown motion descriptor '{}'; did you mean '{}'?", name.text(),
-                            *meant)
-              : fmt::format("unknown motion descriptor '{}'", name.text()));
+        meant
+            ? fmt::format("unknown motion descriptor '{}'; did you mean '{}'?", name.text(), *meant)
+            : fmt::format("unknown motion descriptor '{}'", name.text()));
     diag.note(fmt::format("the descriptors are {}", all));
     if (meant) diag.fixit(name.range, std::string(*meant));
     return;
@@ -203,10 +203,11 @@ void Checker::check_call(const CallView& call) {
         object = nullptr;
         std::vector<std::string_view> names;
         for (const auto& p : action_.action->params) names.push_back(p.name.key());
-        auto& diag = diags_.report(DiagId::UndeclaredVariable, a.range,
-                                   fmt::format("'{}' is not a parameter of action '{}'{}",
-                                               a.name->text(), action_.action->name.text(),
-                                               suggest_.did_you_mean_variable(a.name->key(), names)));
+        auto& diag =
+            diags_.report(DiagId::UndeclaredVariable, a.range,
+                          fmt::format("'{}' is not a parameter of action '{}'{}", a.name->text(),
+                                      action_.action->name.text(),
+                                      suggest_.did_you_mean_variable(a.name->key(), names)));
         note_scope(diag);
       } else {
         action_.used[static_cast<std::size_t>(object->param)] = 1;
@@ -324,12 +325,13 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
                  : fmt::format("'{}' is not a parameter of action '{}'", a.name->text(),
                                action_.action->name.text()));
     if (is_param) action_.used[static_cast<std::size_t>(b->param)] = 1;
-    diag.note(fmt::format("{}; {} takes an object and one of its attributes",
-                          action_.action->params.empty()
-                              ? std::string("the action has no parameters")
-                              : fmt::format("parameters of '{}' are {}", action_.action->name.text(),
-                                            list_names(action_.action->params)),
-                          d.name));
+    diag.note(
+        fmt::format("{}; {} takes an object and one of its attributes",
+                    action_.action->params.empty()
+                        ? std::string("the action has no parameters")
+                        : fmt::format("parameters of '{}' are {}", action_.action->name.text(),
+                                      list_names(action_.action->params)),
+                    d.name));
     // `?frame` where the object has an attribute `frame` of a kind that fits: drop the '?'.
     const std::string_view bare = std::string_view(a.name->key()).substr(1);
     const auto attrs = available();
@@ -377,9 +379,9 @@ void Checker::check_attribute_argument(const DescriptorInfo& d, const CallArg& o
           std::find(attr->types.begin(), attr->types.end(), kUnresolvedType) != attr->types.end())
         found = attr;
     if (!found) {
-      auto& diag =
-          diags_.report(DiagId::AttributeNotForType, a.range,
-                        fmt::format("'{}' is not an attribute of {}", a.name->text(), object_text()));
+      auto& diag = diags_.report(
+          DiagId::AttributeNotForType, a.range,
+          fmt::format("'{}' is not an attribute of {}", a.name->text(), object_text()));
       diag.note(fmt::format("{} has {}", object_text(), describe_attributes(available())));
       diag.note(fmt::format("'{}' is declared for {}", named[0]->decl->name.text(),
                             t_.describe(named[0]->types)),

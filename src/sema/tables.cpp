@@ -24,10 +24,10 @@ void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
     const TypeInfo& t = tables.type(*tables.find_type(*meant));
     fix = std::string(t.decl ? t.decl->text() : t.name);
   }
-  auto& d = diags.report(
-      DiagId::UndeclaredType, name.range,
-      meant ? fmt::format("unknown type '{}'; did you mean '{}'?", name.text(), fix)
-            : fmt::format("unknown type '{}'", name.text()));
+  auto& d =
+      diags.report(DiagId::UndeclaredType, name.range,
+                   meant ? fmt::format("unknown type '{}'; did you mean '{}'?", name.text(), fix)
+                         : fmt::format("unknown type '{}'", name.text()));
   if (meant) d.fixit(name.range, fix);
   if (tables.type_count() == 1)
     d.note("the domain declares no types; declare them in (:types ...)");
@@ -252,8 +252,8 @@ class DomainTables::Builder {
     cut_cycles();
     number_tree();
     declare_constants();
-    declare_signatures(d_.predicates, t_.predicates_, t_.predicate_param_types_, t_.predicate_index_,
-                       DiagId::DuplicatePredicate, "predicate");
+    declare_signatures(d_.predicates, t_.predicates_, t_.predicate_param_types_,
+                       t_.predicate_index_, DiagId::DuplicatePredicate, "predicate");
     declare_functions();
     declare_attributes();
     for (const auto& dd : d_.derived)
@@ -344,8 +344,9 @@ class DomainTables::Builder {
         }
         if (!adds && diags_)
           diags_
-              ->report(DiagId::DuplicateType, entry.name.range,
-                       fmt::format("type '{}' is declared again with nothing new", entry.name.text()))
+              ->report(
+                  DiagId::DuplicateType, entry.name.range,
+                  fmt::format("type '{}' is declared again with nothing new", entry.name.text()))
               .note("first declared here", entries_[i][0]->name.range);
       }
       // `object` is everyone's ancestor: as an explicit parent next to others it only slows
@@ -471,7 +472,8 @@ class DomainTables::Builder {
     for (const auto& decl : decls) {
       const std::size_t begin = pool.size();
       resolve_typed_list_into(pool, t_, decl.params, diags_, &suggest_,
-                              DiagId::DuplicateParameterName, {"parameter", what, decl.name.text()});
+                              DiagId::DuplicateParameterName,
+                              {"parameter", what, decl.name.text()});
       SignatureInfo info;
       info.name = &decl.name;
       info.params = decl.params;
@@ -490,7 +492,8 @@ class DomainTables::Builder {
       }
     }
     for (std::size_t k = 0; k < table.size(); ++k)
-      table[k].param_types = std::span<const TypeSet>(pool).subspan(first_type[k], table[k].params.size());
+      table[k].param_types =
+          std::span<const TypeSet>(pool).subspan(first_type[k], table[k].params.size());
   }
 
   static std::string count_params(const SignatureInfo& s) {
@@ -500,8 +503,7 @@ class DomainTables::Builder {
 
   void declare_functions() {
     declare_signatures(d_.functions, t_.functions_, t_.function_param_types_, t_.function_index_,
-                       DiagId::DuplicateFunction,
-                       "function");
+                       DiagId::DuplicateFunction, "function");
     if (!diags_) return;
     for (const auto& f : d_.functions) {
       if (!f.type || f.type->key() == "number") continue;
@@ -516,9 +518,9 @@ class DomainTables::Builder {
     for (const auto& decl : d_.attributes) {
       AttributeInfo info;
       info.decl = &decl;
-      auto types = resolve_typed_list(t_, decl.params, diags_, &suggest_,
-                                      DiagId::DuplicateParameterName,
-                                      {"parameter", "attribute", decl.name.text()});
+      auto types =
+          resolve_typed_list(t_, decl.params, diags_, &suggest_, DiagId::DuplicateParameterName,
+                             {"parameter", "attribute", decl.name.text()});
       if (decl.params.size() == 1) {
         info.types = std::move(types[0]);
       } else {
@@ -536,11 +538,12 @@ class DomainTables::Builder {
         info.kind = kind;
       } else if (diags_) {
         const SourceRange where = decl.kind.range.valid() ? decl.kind.range : decl.range;
-        auto& d = diags_->report(DiagId::UnknownAttributeKind, where,
-                                 decl.kind.text().empty()
-                                     ? fmt::format("attribute '{}' has no kind", decl.name.text())
-                                     : fmt::format("unknown attribute kind '{}'{}", decl.kind.text(),
-                                                   suggest_.did_you_mean(decl.kind.key(), kinds)));
+        auto& d =
+            diags_->report(DiagId::UnknownAttributeKind, where,
+                           decl.kind.text().empty()
+                               ? fmt::format("attribute '{}' has no kind", decl.name.text())
+                               : fmt::format("unknown attribute kind '{}'{}", decl.kind.text(),
+                                             suggest_.did_you_mean(decl.kind.key(), kinds)));
         d.note("the kinds are point, line, plane and frame: (NAME ?x - TYPE) - KIND");
       }
       t_.attributes_.push_back(std::move(info));

@@ -15,8 +15,8 @@
 #include <cmath>
 #include <string>
 
-#include "mdesc/syntax/sexpr.hpp"
 #include "mdesc/diag/suggest.hpp"
+#include "mdesc/syntax/sexpr.hpp"
 
 namespace mdesc::syntax {
 namespace {
@@ -31,16 +31,44 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-constexpr std::array kRequirements = std::to_array<std::string_view>({
-    ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
-    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
-    ":conditional-effects", ":fluents", ":numeric-fluents", ":object-fluents", ":adl",
-    ":durative-actions", ":duration-inequalities", ":continuous-effects", ":derived-predicates",
-    ":timed-initial-literals", ":preferences", ":constraints", ":action-costs",
-    ":motion-descriptors", ":domain-axioms", ":action-expansions", ":foreach-expansions",
-    ":dag-expansions", ":subgoals-through-axioms", ":safety-constraints", ":expression-evaluation",
-    ":open-world", ":true-negation", ":ucpop", ":non-deterministic", ":probabilistic-effects",
-    ":rewards", ":mdp", ":time", ":numbers"});
+constexpr std::array kRequirements = std::to_array<std::string_view>({":strips",
+                                                                      ":typing",
+                                                                      ":negative-preconditions",
+                                                                      ":disjunctive-preconditions",
+                                                                      ":equality",
+                                                                      ":existential-preconditions",
+                                                                      ":universal-preconditions",
+                                                                      ":quantified-preconditions",
+                                                                      ":conditional-effects",
+                                                                      ":fluents",
+                                                                      ":numeric-fluents",
+                                                                      ":object-fluents",
+                                                                      ":adl",
+                                                                      ":durative-actions",
+                                                                      ":duration-inequalities",
+                                                                      ":continuous-effects",
+                                                                      ":derived-predicates",
+                                                                      ":timed-initial-literals",
+                                                                      ":preferences",
+                                                                      ":constraints",
+                                                                      ":action-costs",
+                                                                      ":motion-descriptors",
+                                                                      ":domain-axioms",
+                                                                      ":action-expansions",
+                                                                      ":foreach-expansions",
+                                                                      ":dag-expansions",
+                                                                      ":subgoals-through-axioms",
+                                                                      ":safety-constraints",
+                                                                      ":expression-evaluation",
+                                                                      ":open-world",
+                                                                      ":true-negation",
+                                                                      ":ucpop",
+                                                                      ":non-deterministic",
+                                                                      ":probabilistic-effects",
+                                                                      ":rewards",
+                                                                      ":mdp",
+                                                                      ":time",
+                                                                      ":numbers"});
 
 constexpr std::array kDomainSections = std::to_array<std::string_view>(
     {":requirements", ":types", ":constants", ":predicates", ":functions", ":attributes",
@@ -62,7 +90,8 @@ struct ListWhat {
   std::string_view name = {};
   bool quoted = false;
   ListWhat(const char* fixed) : prefix(fixed) {}  // NOLINT: a literal is the common case
-  ListWhat(std::string_view p, std::string_view n, bool q = false) : prefix(p), name(n), quoted(q) {}
+  ListWhat(std::string_view p, std::string_view n, bool q = false)
+      : prefix(p), name(n), quoted(q) {}
   std::string str() const {
     if (name.empty() && !quoted) return std::string(prefix);
     return quoted ? fmt::format("{} '{}'", prefix, name) : fmt::format("{} {}", prefix, name);
@@ -91,7 +120,8 @@ class Parser final : public ElementSink {
   void element(const SExprFile& sx, std::uint32_t node, std::uint32_t root,
                std::uint32_t position) override {
     sx_ = &sx;
-    if (root > 0 || bad_define_ != BadDefine::kNo) return;  // trailing input and a bad head: see finish()
+    if (root > 0 || bad_define_ != BadDefine::kNo)
+      return;  // trailing input and a bad head: see finish()
     // Elements read again after a missing or extra ')': what is wrong in them follows from
     // that one ')' (the layout could not place it exactly).
     const Recovery& r = sx.recovery;
@@ -148,16 +178,19 @@ class Parser final : public ElementSink {
     }
     const SNode& root = sx.node(sx.roots[0]);
     if (sx.roots.size() > 1 && !recovery_unsure_)
-      diags_.report(DiagId::TrailingInput, range(sx.roots[1]), "text after the end of the definition")
+      diags_
+          .report(DiagId::TrailingInput, range(sx.roots[1]), "text after the end of the definition")
           .note("a file holds one (define ...); check for an extra ')' earlier", range(root));
     // A root with fewer than two elements never got as far as its head.
-    if (root.kind != SNode::Kind::kList || (bad_define_ == BadDefine::kNo && !out_.domain && !out_.problem))
+    if (root.kind != SNode::Kind::kList ||
+        (bad_define_ == BadDefine::kNo && !out_.domain && !out_.problem))
       bad_define_ = BadDefine::kAtRoot;
     if (bad_define_ != BadDefine::kNo) {
       // (~Parser tells the observer before the domain announced so far is dropped.)
       // An unclosed file already has its diagnostic; its shape is a consequence.
       if (root.closed && !recovery_unsure_)
-        diags_.report(DiagId::ExpectedDefine, bad_define_ == BadDefine::kAtRoot ? range(root) : bad_head_,
+        diags_.report(DiagId::ExpectedDefine,
+                      bad_define_ == BadDefine::kAtRoot ? range(root) : bad_head_,
                       "expected (define (domain NAME) ...) or (define (problem NAME) ...)");
       return {};
     }
@@ -280,8 +313,9 @@ class Parser final : public ElementSink {
     if (depth_ <= kMaxNesting) return false;
     if (!reported_depth_) {
       reported_depth_ = true;
-      diags_.report(DiagId::NestingTooDeep, {sx_->file, node(at).begin, node(at).begin + 1},
-                    fmt::format("formulas nested more than {} levels deep", kMaxNesting))
+      diags_
+          .report(DiagId::NestingTooDeep, {sx_->file, node(at).begin, node(at).begin + 1},
+                  fmt::format("formulas nested more than {} levels deep", kMaxNesting))
           .note("mdesc skips what is inside; no real domain nests this deep");
     }
     return true;
@@ -316,10 +350,12 @@ class Parser final : public ElementSink {
               if (is_atom(e[j]) && !is_variable(e[j]))
                 types.push_back(make_name(e[j]));
               else
-                diags_.report(DiagId::ExpectedName, range(e[j]), "expected a type name in (either ...)");
+                diags_.report(DiagId::ExpectedName, range(e[j]),
+                              "expected a type name in (either ...)");
             }
             if (e.size() == 1)
-              diags_.report(DiagId::MalformedSection, range(ty), "(either) needs at least one type");
+              diags_.report(DiagId::MalformedSection, range(ty),
+                            "(either) needs at least one type");
           } else {
             diags_.report(DiagId::ExpectedName, range(ty),
                           "expected a type name or (either TYPE...) after '-'");
@@ -348,8 +384,9 @@ class Parser final : public ElementSink {
         continue;
       }
       if (want_variables && !is_variable(it)) {
-        diags_.report(DiagId::ExpectedName, range(it),
-                      fmt::format("expected a ?variable in {}, got '{}'", what.str(), text(it)))
+        diags_
+            .report(DiagId::ExpectedName, range(it),
+                    fmt::format("expected a ?variable in {}, got '{}'", what.str(), text(it)))
             .fixit({sx_->file, node(it).begin, node(it).begin}, "?");
         // Keep it as a variable so references to ?name resolve; the fix-it adds the '?'.
         TypedName tn;
@@ -376,8 +413,9 @@ class Parser final : public ElementSink {
   bool check_duplicate(std::vector<Section>& seen, const Name& kw, std::uint32_t sec) {
     for (const auto& s : seen) {
       if (s.keyword.key() == kw.key()) {
-        diags_.report(DiagId::DuplicateSection, kw.range,
-                      fmt::format("duplicate '{}' section", kw.text()))
+        diags_
+            .report(DiagId::DuplicateSection, kw.range,
+                    fmt::format("duplicate '{}' section", kw.text()))
             .label(s.keyword.range, "first defined here")
             .note("merge the two into one section");
         return true;
@@ -392,13 +430,15 @@ class Parser final : public ElementSink {
     for (std::size_t k = 1; k < items.size(); ++k) {
       std::uint32_t it = items[k];
       if (!is_atom(it)) {
-        diags_.report(DiagId::UnexpectedToken, range(it), "expected a requirement flag like :typing");
+        diags_.report(DiagId::UnexpectedToken, range(it),
+                      "expected a requirement flag like :typing");
         continue;
       }
       std::string kk = key(it);
       if (!kk.empty() && kk[0] != ':' && contains(kRequirements, ":" + kk)) {
-        diags_.report(DiagId::UnknownRequirement, range(it),
-                      fmt::format("requirement '{}' must start with ':'", text(it)))
+        diags_
+            .report(DiagId::UnknownRequirement, range(it),
+                    fmt::format("requirement '{}' must start with ':'", text(it)))
             .fixit({sx_->file, node(it).begin, node(it).begin}, ":");
         out.push_back(make_prefixed_name(':', it));
         continue;
@@ -455,7 +495,8 @@ class Parser final : public ElementSink {
     } else if (kw.key() == ":predicates") {
       dom.predicates.reserve(dom.predicates.size() + items.size() - 1);
       for (std::size_t k = 1; k < items.size(); ++k)
-        if (auto p = parse_predicate_decl(items[k], "(:predicates ...)")) dom.predicates.push_back(std::move(*p));
+        if (auto p = parse_predicate_decl(items[k], "(:predicates ...)"))
+          dom.predicates.push_back(std::move(*p));
     } else if (kw.key() == ":functions") {
       parse_functions(dom, items);
     } else if (kw.key() == ":attributes") {
@@ -490,7 +531,8 @@ class Parser final : public ElementSink {
       if (is_atom(it) && text(it) == "-") {
         if (k + 1 < items.size() && is_atom(items[k + 1])) {
           Name ty = make_name(items[++k]);
-          for (auto f = dom.functions.rbegin(); f != dom.functions.rend() && !f->type; ++f) f->type = ty;
+          for (auto f = dom.functions.rbegin(); f != dom.functions.rend() && !f->type; ++f)
+            f->type = ty;
         } else {
           diags_.report(DiagId::MissingTypeAfterDash, range(it), "'-' must be followed by a type");
         }
@@ -514,7 +556,8 @@ class Parser final : public ElementSink {
         if (k + 1 < items.size() && is_atom(items[k + 1]) && !is_variable(items[k + 1])) {
           Name kind = make_name(items[++k]);
           if (first_untyped == dom.attributes.size())
-            diags_.report(DiagId::UnexpectedToken, range(it), "'- KIND' with no attribute before it");
+            diags_.report(DiagId::UnexpectedToken, range(it),
+                          "'- KIND' with no attribute before it");
           for (std::size_t j = first_untyped; j < dom.attributes.size(); ++j) {
             dom.attributes[j].kind = kind;
             dom.attributes[j].range = source::join(dom.attributes[j].range, kind.range);
@@ -539,7 +582,8 @@ class Parser final : public ElementSink {
 
   void parse_derived(Domain& dom, std::uint32_t sec, std::span<const std::uint32_t> items) {
     if (items.size() < 3) {
-      diags_.report(DiagId::MalformedSection, range(sec), "expected (:derived (PRED ?x ...) FORMULA)");
+      diags_.report(DiagId::MalformedSection, range(sec),
+                    "expected (:derived (PRED ?x ...) FORMULA)");
       return;
     }
     auto head = parse_predicate_decl(items[1], "(:derived ...)");
@@ -592,10 +636,11 @@ class Parser final : public ElementSink {
     while (k < items.size()) {
       std::uint32_t it = items[k];
       if (!is_keyword(it)) {
-        diags_.report(DiagId::UnexpectedToken, range(it),
-                      fmt::format("expected an action keyword (:parameters, :precondition, "
-                                  ":effect, :motion), got '{}'",
-                                  is_list(it) ? "(...)" : text(it)))
+        diags_
+            .report(DiagId::UnexpectedToken, range(it),
+                    fmt::format("expected an action keyword (:parameters, :precondition, "
+                                ":effect, :motion), got '{}'",
+                                is_list(it) ? "(...)" : text(it)))
             .note("a missing ')' earlier can also cause this");
         ++k;
         continue;
@@ -623,8 +668,9 @@ class Parser final : public ElementSink {
       bool dup = false;
       for (const auto& s : seen)
         if (s.key() == kw.key()) {
-          diags_.report(DiagId::DuplicateSection, kw.range,
-                        fmt::format("'{}' given twice in action '{}'", kw.text(), act.name.text()))
+          diags_
+              .report(DiagId::DuplicateSection, kw.range,
+                      fmt::format("'{}' given twice in action '{}'", kw.text(), act.name.text()))
               .label(s.range, "first given here");
           dup = true;
         }
@@ -636,7 +682,8 @@ class Parser final : public ElementSink {
       if (kw.key() == ":parameters" || kw.key() == ":vars") {
         std::uint32_t v = items[k++];
         if (!is_list(v)) {
-          diags_.report(DiagId::ExpectedList, range(v), "expected (?param - type ...) after :parameters");
+          diags_.report(DiagId::ExpectedList, range(v),
+                        "expected (?param - type ...) after :parameters");
           continue;
         }
         if (!dup) {
@@ -723,8 +770,9 @@ class Parser final : public ElementSink {
         continue;
       }
       if (is_atom(e[k])) {
-        diags_.report(DiagId::UnexpectedToken, range(e[k]),
-                      fmt::format("expected a formula in parentheses, got '{}'", text(e[k])))
+        diags_
+            .report(DiagId::UnexpectedToken, range(e[k]),
+                    fmt::format("expected a formula in parentheses, got '{}'", text(e[k])))
             .note(is_keyword(e[k]) ? "a missing ')' before this keyword can also cause this"
                                    : "atoms are written (predicate arg ...)");
         ++k;
@@ -737,7 +785,8 @@ class Parser final : public ElementSink {
 
   Seq<TypedName> parse_quantified_vars(std::uint32_t it, std::string_view what) {
     if (!is_list(it)) {
-      diags_.report(DiagId::ExpectedList, range(it), fmt::format("expected (?x - type ...) after {}", what));
+      diags_.report(DiagId::ExpectedList, range(it),
+                    fmt::format("expected (?x - type ...) after {}", what));
       return {};
     }
     return parse_typed_list(kids(it), 0, true, ListWhat{"the variables of", what});
@@ -764,7 +813,8 @@ class Parser final : public ElementSink {
       // (f args) or an arithmetic expression (+ a b).
       t.kind = Term::Kind::kFunction;
       if (e.empty() || !is_atom(e[0])) {
-        diags_.report(DiagId::ExpectedName, range(it), "expected (FUNCTION ARG...) or an arithmetic expression");
+        diags_.report(DiagId::ExpectedName, range(it),
+                      "expected (FUNCTION ARG...) or an arithmetic expression");
         return t;
       }
       DepthGuard g(depth_);
@@ -781,9 +831,9 @@ class Parser final : public ElementSink {
     t.kind = Term::Kind::kNested;
     bool all_atoms = !e.empty();
     for (auto c : e) all_atoms = all_atoms && is_atom(c);
-    auto& d = diags_.report(DiagId::NestedTerm, range(it),
-                            fmt::format("'{}' is a list, but arguments are ?variables or object names",
-                                        text(it)));
+    auto& d = diags_.report(
+        DiagId::NestedTerm, range(it),
+        fmt::format("'{}' is a list, but arguments are ?variables or object names", text(it)));
     if (all_atoms) {
       // Dropping the parentheses is right for ?variables and declared constants. A bare name
       // in a domain that is no constant is the paper's way to name a parameter by its type,
@@ -799,15 +849,16 @@ class Parser final : public ElementSink {
         }
         const TypedName* meant = meant_parameter(c);
         if (!meant) {
-          d.note(fmt::format("'{}' is neither a constant of the domain nor a parameter: write a "
-                             "?parameter of the action or declare it in (:constants ...)",
-                             text(c)));
+          d.note(
+              fmt::format("'{}' is neither a constant of the domain nor a parameter: write a "
+                          "?parameter of the action or declare it in (:constants ...)",
+                          text(c)));
           certain = false;
           break;
         }
         inner += meant->name.text();
-        d.note(fmt::format("'{}' is no constant of the domain; it names the parameter {}",
-                           text(c), meant->name.text()),
+        d.note(fmt::format("'{}' is no constant of the domain; it names the parameter {}", text(c),
+                           meant->name.text()),
                meant->name.range);
       }
       if (certain) {
@@ -880,15 +931,17 @@ class Parser final : public ElementSink {
     if (is_list(e[0]) && (node(e[0]).child_count == 0 || is_list(kids(e[0])[0]))) {
       // `((( ...` is not the paper's dialect but stray parentheses: one diagnostic for the
       // whole thing, without descending (that would repeat it at every level).
-      diags_.report(DiagId::UnexpectedToken, {sx_->file, node(it).begin, node(e[0]).begin + 1},
-                    "too many parentheses: a formula starts with a predicate or an operator")
+      diags_
+          .report(DiagId::UnexpectedToken, {sx_->file, node(it).begin, node(e[0]).begin + 1},
+                  "too many parentheses: a formula starts with a predicate or an operator")
           .note("remove the extra '('");
       return unreadable(it);
     }
     if (is_list(e[0])) {
       // Bare list ((a) (b)): the paper's conjunction without `and`.
-      diags_.report(DiagId::BareList, {sx_->file, node(it).begin, node(it).begin + 1},
-                    "a list of formulas needs 'and': write (and (...) (...))")
+      diags_
+          .report(DiagId::BareList, {sx_->file, node(it).begin, node(it).begin + 1},
+                  "a list of formulas needs 'and': write (and (...) (...))")
           .fixit({sx_->file, node(it).begin + 1, node(it).begin + 1}, "and ");
       Formula* f = make(FormulaKind::kAnd, it);
       f->recovered = true;
@@ -903,8 +956,7 @@ class Parser final : public ElementSink {
     std::string_view head;
     if (text(e[0]).size() < sizeof head_buf) {
       std::string_view t = text(e[0]);
-      for (std::size_t k = 0; k < t.size(); ++k)
-        head_buf[k] = fold_case(t[k]);
+      for (std::size_t k = 0; k < t.size(); ++k) head_buf[k] = fold_case(t[k]);
       head = std::string_view(head_buf, t.size());
     } else {
       head_long = key(e[0]);
@@ -925,8 +977,9 @@ class Parser final : public ElementSink {
     const std::size_t term_mark = open_terms();
     auto expect_count = [&](std::size_t n, std::string_view shape) {
       if (e.size() - 1 != n)
-        diags_.report(DiagId::MalformedSection, range(it),
-                      fmt::format("'{}' takes {} argument{}: {}", text(e[0]), n, n == 1 ? "" : "s", shape));
+        diags_.report(
+            DiagId::MalformedSection, range(it),
+            fmt::format("'{}' takes {} argument{}: {}", text(e[0]), n, n == 1 ? "" : "s", shape));
     };
     if (head == "and" || head == "or") {
       f->kind = head == "and" ? FormulaKind::kAnd : FormulaKind::kOr;
@@ -943,7 +996,8 @@ class Parser final : public ElementSink {
     } else if (head == "imply") {
       f->kind = FormulaKind::kImply;
       expect_count(2, "(imply CONDITION CONSEQUENCE)");
-      for (std::size_t k = 1; k < e.size() && k <= 2; ++k) child_stack_.push_back(parse_formula(e[k]));
+      for (std::size_t k = 1; k < e.size() && k <= 2; ++k)
+        child_stack_.push_back(parse_formula(e[k]));
     } else if (head == "exists" || head == "forall") {
       f->kind = head == "exists" ? FormulaKind::kExists : FormulaKind::kForall;
       expect_count(2, fmt::format("({} (?x - type) FORMULA)", head));
@@ -952,7 +1006,8 @@ class Parser final : public ElementSink {
     } else if (head == "when") {
       f->kind = FormulaKind::kWhen;
       expect_count(2, "(when CONDITION EFFECT)");
-      for (std::size_t k = 1; k < e.size() && k <= 2; ++k) child_stack_.push_back(parse_formula(e[k]));
+      for (std::size_t k = 1; k < e.size() && k <= 2; ++k)
+        child_stack_.push_back(parse_formula(e[k]));
     } else if (head == "at" && e.size() >= 2 && is_atom(e[1]) &&
                (word_is(e[1], "start") || word_is(e[1], "end")) && e.size() == 3 && is_list(e[2])) {
       f->kind = FormulaKind::kTimed;
@@ -966,9 +1021,9 @@ class Parser final : public ElementSink {
       f->kind = FormulaKind::kPreference;
       if (e.size() >= 2) child_stack_.push_back(parse_formula(e.back()));
     } else if (head == "<" || head == "<=" || head == ">" || head == ">=" ||
-               (head == "=" && (e.size() == 3 && (is_list(e[1]) || is_list(e[2]) ||
-                                                   looks_numeric(text(e[1])) ||
-                                                   looks_numeric(text(e[2])))))) {
+               (head == "=" &&
+                (e.size() == 3 && (is_list(e[1]) || is_list(e[2]) || looks_numeric(text(e[1])) ||
+                                   looks_numeric(text(e[2])))))) {
       f->kind = FormulaKind::kCompare;
       expect_count(2, fmt::format("({} EXPRESSION EXPRESSION)", head));
       for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], true));
@@ -976,14 +1031,15 @@ class Parser final : public ElementSink {
       f->kind = FormulaKind::kEquals;
       expect_count(2, "(= TERM TERM)");
       for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], false));
-    } else if (head == "increase" || head == "decrease" || head == "assign" ||
-               head == "scale-up" || head == "scale-down") {
+    } else if (head == "increase" || head == "decrease" || head == "assign" || head == "scale-up" ||
+               head == "scale-down") {
       f->kind = FormulaKind::kAssign;
       expect_count(2, fmt::format("({} (FUNCTION ...) EXPRESSION)", head));
       for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], true));
     } else if (is_keyword(e[0])) {
-      diags_.report(DiagId::UnknownFormula, range(e[0]),
-                    fmt::format("'{}' cannot start a formula; is a ')' missing before it?", text(e[0])));
+      diags_.report(
+          DiagId::UnknownFormula, range(e[0]),
+          fmt::format("'{}' cannot start a formula; is a ')' missing before it?", text(e[0])));
       f->kind = FormulaKind::kEmpty;
     } else {
       f->kind = FormulaKind::kAtom;
@@ -1016,8 +1072,9 @@ class Parser final : public ElementSink {
     if (e.empty()) return m;  // empty :motion: sema reports it
     call_scratch_.clear();
     if (is_list(e[0])) {
-      diags_.report(DiagId::BareList, {sx_->file, node(it).begin, node(it).begin + 1},
-                    "several descriptor calls need 'and': write (and (...) (...))")
+      diags_
+          .report(DiagId::BareList, {sx_->file, node(it).begin, node(it).begin + 1},
+                  "several descriptor calls need 'and': write (and (...) (...))")
           .fixit({sx_->file, node(it).begin + 1, node(it).begin + 1}, "and ");
       for (auto c : e) parse_motion_call(c);
     } else if (is_atom(e[0]) && word_is(e[0], "and")) {
@@ -1083,7 +1140,8 @@ class Parser final : public ElementSink {
       } else if (looks_numeric(text(e[j]))) {
         a.kind = MotionArg::Kind::kNumber;
         if (!parse_number(text(e[j]), a.number) || !std::isfinite(a.number))
-          diags_.report(DiagId::BadNumber, range(e[j]), fmt::format("'{}' is not a valid number", text(e[j])));
+          diags_.report(DiagId::BadNumber, range(e[j]),
+                        fmt::format("'{}' is not a valid number", text(e[j])));
       } else {
         a.kind = MotionArg::Kind::kName;
       }
@@ -1125,8 +1183,9 @@ class Parser final : public ElementSink {
     } else if (kw.key() == ":init") {
       for (std::size_t k = 1; k < items.size(); ++k) {
         if (is_atom(items[k])) {
-          diags_.report(DiagId::UnexpectedToken, range(items[k]),
-                        fmt::format("expected a fact like (on a b) in :init, got '{}'", text(items[k])));
+          diags_.report(
+              DiagId::UnexpectedToken, range(items[k]),
+              fmt::format("expected a fact like (on a b) in :init, got '{}'", text(items[k])));
           continue;
         }
         InitFact fact;
@@ -1154,7 +1213,7 @@ class Parser final : public ElementSink {
   enum class BadDefine : std::uint8_t { kNo, kAtRoot, kAtHead };
   BadDefine bad_define_ = BadDefine::kNo;  ///< not (define (domain|problem ...) ...)
   SourceRange bad_head_;                   ///< kAtHead: the head that is wrong
-  AstArena arena_;  ///< moved into the Domain or Problem at the end
+  AstArena arena_;                         ///< moved into the Domain or Problem at the end
   // Scratch space reused across the file (see open_children, parse_typed_list, parse_motion).
   std::vector<const Formula*> child_stack_;
   std::vector<Term> term_stack_;
@@ -1167,8 +1226,8 @@ class Parser final : public ElementSink {
   int depth_ = 0;
   bool reported_depth_ = false;
   std::uint32_t settled_ = Recovery::kNone;  ///< the recovery recovery_mark_ belongs to
-  std::size_t recovery_mark_ = 0;  ///< diagnostics before its first element was parsed
-  bool recovery_unsure_ = false;   ///< a recovery's elements still had mistakes (settle_recovery)
+  std::size_t recovery_mark_ = 0;            ///< diagnostics before its first element was parsed
+  bool recovery_unsure_ = false;  ///< a recovery's elements still had mistakes (settle_recovery)
 };
 
 }  // namespace

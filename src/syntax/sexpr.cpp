@@ -40,10 +40,10 @@ constexpr std::uint32_t kNowhere = std::numeric_limits<std::uint32_t>::max();
 
 /// What a token that begins a line says about the lists open before it.
 enum class LineKind : std::uint8_t {
-  kSection,  ///< `(:action`, `(:predicates`, `(:init`, ...: directly inside (define ...)
+  kSection,    ///< `(:action`, `(:predicates`, `(:init`, ...: directly inside (define ...)
   kActionKey,  ///< `:parameters`, `:precondition`, `:effect`, `:motion`: directly in an action
-  kPlain,    ///< anything else: inside whatever list its column is inside
-  kEnd,      ///< the end of the input: nothing is open
+  kPlain,      ///< anything else: inside whatever list its column is inside
+  kEnd,        ///< the end of the input: nothing is open
 };
 
 bool iequal(std::string_view a, std::string_view b) {
@@ -76,7 +76,8 @@ bool one_of(const std::array<std::string_view, N>& words, std::string_view w) {
 
 LineKind line_kind(std::string_view t, std::uint32_t i) {
   if (i >= t.size()) return LineKind::kEnd;
-  if (t[i] == '(' && i + 1 < t.size() && t[i + 1] == ':' && one_of(kSectionWords, atom_at(t, i + 1)))
+  if (t[i] == '(' && i + 1 < t.size() && t[i + 1] == ':' &&
+      one_of(kSectionWords, atom_at(t, i + 1)))
     return LineKind::kSection;
   if (t[i] == ':' && one_of(kActionWords, atom_at(t, i))) return LineKind::kActionKey;
   return LineKind::kPlain;
@@ -110,9 +111,10 @@ constexpr std::size_t kMaxRecoveries = 16;
 struct Correction {
   enum class Kind : std::uint8_t { kInsert, kSkip } kind = Kind::kInsert;
   std::uint32_t at = kNowhere;
-  std::uint32_t list = kNowhere;  ///< the '(' the inserted ')' closes, or the skipped one would have
+  std::uint32_t list =
+      kNowhere;  ///< the '(' the inserted ')' closes, or the skipped one would have
   std::uint32_t evidence = kNowhere;  ///< the line-first token that shows it, or the input's end
-  bool layout_agrees = false;     ///< with it, every line of the span is where its column says
+  bool layout_agrees = false;         ///< with it, every line of the span is where its column says
 };
 
 /// A list open during the scan of a span.
@@ -153,11 +155,10 @@ struct SpanScan {
       const std::uint32_t c = kind == LineKind::kEnd ? 0 : i - line_start;
       // A list closed on the line before, though this line is still inside it.
       for (const Closed& x : closed_since) {
-        const bool premature =
-            kind == LineKind::kSection ? x.depth == 0
-            : kind == LineKind::kActionKey ? x.depth <= 1
-            : kind == LineKind::kPlain ? x.list.col < c
-                                       : false;
+        const bool premature = kind == LineKind::kSection     ? x.depth == 0
+                               : kind == LineKind::kActionKey ? x.depth <= 1
+                               : kind == LineKind::kPlain     ? x.list.col < c
+                                                              : false;
         if (!premature) continue;
         contradiction = true;
         if (!want_insert && found.at == kNowhere && !apply) {
@@ -166,10 +167,10 @@ struct SpanScan {
       }
       closed_since.clear();
       // A list still open, though this line is outside it.
-      const std::size_t keep = kind == LineKind::kSection ? 1
+      const std::size_t keep = kind == LineKind::kSection     ? 1
                                : kind == LineKind::kActionKey ? 2
-                               : kind == LineKind::kEnd ? 0
-                                                         : 2;
+                               : kind == LineKind::kEnd       ? 0
+                                                              : 2;
       for (std::size_t k = st.size(); k-- > keep;) {
         const bool outside = kind != LineKind::kPlain || st[k].col >= c;
         if (!outside || st[k].line_start == line_start) continue;
@@ -225,7 +226,9 @@ struct SpanScan {
         }
         last_end = ++i;
       } else {
-        while (i < n && (class_of(t[i]) == ByteClass::kAtom || class_of(t[i]) == ByteClass::kInvalid)) ++i;
+        while (i < n &&
+               (class_of(t[i]) == ByteClass::kAtom || class_of(t[i]) == ByteClass::kInvalid))
+          ++i;
         last_end = i;
       }
     }
@@ -284,21 +287,21 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
   // and child ids read, in order, from the first one's on.
   std::vector<std::uint32_t> held;
   std::uint32_t held_child_ids = 0;  // child_ids.size() when the first held element began
-  std::uint32_t elements = 0;  // elements of the current root handed to the sink
+  std::uint32_t elements = 0;        // elements of the current root handed to the sink
   // Elements of the first root the sink has seen: with only `define` among them, the root
   // can still be read again from its '('.
   std::uint32_t first_root_streamed = 0;
-  Open root_open{};            // the last root when it opened, to open it again
+  Open root_open{};  // the last root when it opened, to open it again
   bool at_line_start = true;
-  std::uint32_t checks_from = 0;      // a span being read again is not checked again
+  std::uint32_t checks_from = 0;  // a span being read again is not checked again
   std::uint32_t last_recovery = kNowhere;
   // Every token a recovery was made at: two of them can each undo the other's reading (a ')'
   // with nothing open and the end of the input, one byte apart), so not only the last one.
   std::vector<std::uint32_t> recovered_at;
   std::vector<std::uint32_t> corrected_at;  // where the corrections were, reported
-  std::optional<Correction> correction;  // to make while reading a span again
+  std::optional<Correction> correction;     // to make while reading a span again
   std::uint32_t mark_recovered = kNowhere;  // the list a correction lies in, read again
-  std::uint32_t invalid_reported_to = 0;  // invalid bytes before this were reported already
+  std::uint32_t invalid_reported_to = 0;    // invalid bytes before this were reported already
   std::uint32_t unmatched_reported_to = 0;  // and unmatched ')' before this
 
   auto release = [&] {
@@ -364,7 +367,8 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
       if (depth == 1 && !held.empty() && c > column_of(t, out.nodes[held.front()].begin) &&
           out.nodes[held.front()].kind == SNode::Kind::kList)
         want = 2;
-      else if (depth == 0 && !out.roots.empty() && out.nodes[out.roots.back()].kind == SNode::Kind::kList &&
+      else if (depth == 0 && !out.roots.empty() &&
+               out.nodes[out.roots.back()].kind == SNode::Kind::kList &&
                c > column_of(t, out.nodes[out.roots.back()].begin))
         want = 1;
     }
@@ -440,17 +444,19 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
     recovered_at.push_back(p);
     const std::uint32_t evidence_line = line_of(t, c.evidence == kNowhere ? p : c.evidence) + 1;
     // Another recovery can find the same ')' again: it is reported once.
-    const bool report = c.at != kNowhere &&
-                        std::find(corrected_at.begin(), corrected_at.end(), c.at) == corrected_at.end();
+    const bool report = c.at != kNowhere && std::find(corrected_at.begin(), corrected_at.end(),
+                                                      c.at) == corrected_at.end();
     if (report) corrected_at.push_back(c.at);
     if (report && missing) {
       auto& d = diags.report(diag::DiagId::UnbalancedOpen, {file, c.at, c.at},
                              "missing ')': a list opened earlier is still open here");
       if (c.list != kNowhere) d.label({file, c.list, c.list + 1}, "this '(' is not closed");
-      d.note(kind == LineKind::kEnd && c.evidence >= n
-                 ? std::string("the input ends with it still open")
-                 : fmt::format("line {} begins outside it, so the ')' belongs at the end of the line before",
-                               evidence_line));
+      d.note(
+          kind == LineKind::kEnd && c.evidence >= n
+              ? std::string("the input ends with it still open")
+              : fmt::format(
+                    "line {} begins outside it, so the ')' belongs at the end of the line before",
+                    evidence_line));
       if (c.layout_agrees) d.fixit({file, c.at, c.at}, ")");
       out.recovery = {static_cast<std::uint32_t>(diags.diagnostics().size() - 1), c.layout_agrees,
                       from, p};
@@ -570,7 +576,8 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
         append(idx);
         stack.push_back({idx, static_cast<std::uint32_t>(pending.size()),
                          static_cast<std::uint32_t>(out.child_ids.size()), pending_before});
-        out.max_depth = std::max<std::uint32_t>(out.max_depth, static_cast<std::uint32_t>(stack.size()));
+        out.max_depth =
+            std::max<std::uint32_t>(out.max_depth, static_cast<std::uint32_t>(stack.size()));
         ++i;
         break;
       }
@@ -588,8 +595,9 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
           }
           if (i >= unmatched_reported_to) {  // a span read again: reported the first time
             unmatched_reported_to = i + 1;
-            diags.report(diag::DiagId::UnbalancedClose, {file, i, i + 1},
-                         "this ')' has no matching '('")
+            diags
+                .report(diag::DiagId::UnbalancedClose, {file, i, i + 1},
+                        "this ')' has no matching '('")
                 .note("remove it, or add the '(' it was meant to close")
                 .fixit({file, i, i + 1}, "");
           }
@@ -661,8 +669,8 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
                            "this '(' is never closed");
     d.label({file, n, n}, "input ends here");
     if (stack.size() > 1)
-      d.note(fmt::format("{} lists are open when the input ends; add the missing ')'",
-                         stack.size()));
+      d.note(
+          fmt::format("{} lists are open when the input ends; add the missing ')'", stack.size()));
     while (!stack.empty()) close(n);
   }
   return out;

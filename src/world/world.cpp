@@ -1,8 +1,9 @@
 // PDDL problems as worlds, validation against the domain, loading and reporting.
 #include "mdesc/world/world.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -93,7 +94,8 @@ World world_from_problem(std::shared_ptr<const syntax::Problem> problem,
     bool ground = true;
     for (const auto& t : f.args) {
       if (t.kind != syntax::Term::Kind::kName) {
-        issues.push_back(make_issue(DiagId::WorldBadFact, Severity::kError, {problem->file, "", t.range},
+        issues.push_back(make_issue(DiagId::WorldBadFact, Severity::kError,
+                                    {problem->file, "", t.range},
                                     "init facts are ground: arguments must be object names"));
         ground = false;
         break;
@@ -137,9 +139,9 @@ class Validator {
     if (world_.problem) return;
     auto check = [&](const std::string& name, const Origin& where, std::string_view what) {
       if (!diag::has_control_character(name)) return;
-      report(DiagId::ControlCharacterInName, where,
-             fmt::format("the {} name '{}' holds a control character", what,
-                         diag::escape_name(name)));
+      report(
+          DiagId::ControlCharacterInName, where,
+          fmt::format("the {} name '{}' holds a control character", what, diag::escape_name(name)));
     };
     check(world_.domain, {world_.file, "/domain", {}}, "domain");
     for (const auto& o : world_.objects) {
@@ -171,9 +173,8 @@ class Validator {
 
   static bool object_has_control(const WorldObject& o) {
     return diag::has_control_character(o.name) ||
-           std::any_of(o.attributes.begin(), o.attributes.end(), [](const WorldAttribute& a) {
-      return diag::has_control_character(a.name);
-    });
+           std::any_of(o.attributes.begin(), o.attributes.end(),
+                       [](const WorldAttribute& a) { return diag::has_control_character(a.name); });
   }
 
   void check_domain_name() {
@@ -213,16 +214,16 @@ class Validator {
       if (!fresh) {
         std::vector<std::string> notes;
         if (it->second == nullptr)
-          notes.push_back("the domain declares it as a constant; a constant is an object of "
-                          "every problem already");
+          notes.push_back(
+              "the domain declares it as a constant; a constant is an object of "
+              "every problem already");
         else
           notes.push_back("first declared at " + describe(*it->second));
         report(DiagId::WorldDuplicateObject, o.origin,
                fmt::format("the object '{}' is declared twice", o.name), std::move(notes));
       }
     }
-    for (const auto& c : symbols_.constants())
-      object_types_.emplace(lower(c.name), c.types);
+    for (const auto& c : symbols_.constants()) object_types_.emplace(lower(c.name), c.types);
   }
 
   static std::string describe(const Origin& o) {
@@ -253,14 +254,14 @@ class Validator {
         std::vector<std::string> notes;
         add_note(notes, did_you_mean(f.predicate, predicate_names));
         report(DiagId::WorldUnknownPredicate, f.origin,
-               fmt::format("the domain declares no predicate '{}'", f.predicate),
-               std::move(notes));
+               fmt::format("the domain declares no predicate '{}'", f.predicate), std::move(notes));
         continue;
       }
       if (p->derived) {
         report(DiagId::WorldUnknownPredicate, f.origin,
                fmt::format("'{}' is a derived predicate: its rules compute it, init cannot set "
-                           "it", p->name));
+                           "it",
+                           p->name));
         continue;
       }
       if (f.args.size() != p->params.size()) {
@@ -302,9 +303,7 @@ class Validator {
     return unknown_type_.count(lower(object)) > 0;
   }
 
-  const TypeUnion& types_of(const WorldObject& o) const {
-    return object_types_.at(lower(o.name));
-  }
+  const TypeUnion& types_of(const WorldObject& o) const { return object_types_.at(lower(o.name)); }
 
   void check_attributes() {
     for (const auto& o : world_.objects) {
@@ -325,11 +324,10 @@ class Validator {
           if (info && type_unknown(o.name)) continue;
           std::vector<std::string> notes;
           add_note(notes, did_you_mean(a.name, available));
-          notes.push_back(available.empty()
-                              ? fmt::format("the domain declares no attributes for {}",
-                                            symbols_.spell(types))
-                              : fmt::format("attributes of {}: {}", symbols_.spell(types),
-                                            join(available)));
+          notes.push_back(
+              available.empty()
+                  ? fmt::format("the domain declares no attributes for {}", symbols_.spell(types))
+                  : fmt::format("attributes of {}: {}", symbols_.spell(types), join(available)));
           report(DiagId::WorldUnknownAttribute, a.origin,
                  info ? fmt::format("'{}' is declared for {}, not for '{}' of type {}", a.name,
                                     symbols_.spell(info->owner), o.name, symbols_.spell(types))
@@ -394,8 +392,8 @@ class Validator {
         const AttributeInfo* info = symbols_.find_attribute(need.attribute);
         if (!info || !symbols_.fits(types_of(o), info->owner)) continue;  // a domain error
         auto& uses = missing[{i, info->name}];
-        const bool known = std::any_of(uses.begin(), uses.end(),
-                                       [&](const auto& u) { return u.first == action.name.text(); });
+        const bool known = std::any_of(
+            uses.begin(), uses.end(), [&](const auto& u) { return u.first == action.name.text(); });
         if (!known)
           uses.emplace_back(action.name.text(),
                             fmt::format("({} {} {})", need.descriptor,
@@ -407,15 +405,16 @@ class Validator {
       const AttributeInfo* info = symbols_.find_attribute(key.second);
       std::string who;
       for (std::size_t k = 0; k < uses.size(); ++k)
-        who += (k == 0 ? "" : k + 1 == uses.size() ? " and " : ", ") + fmt::format("'{}' {}",
-                                                                                 uses[k].first,
-                                                                                 uses[k].second);
-      report(DiagId::WorldMissingAttribute, child(o.origin, "attributes"),
-             fmt::format("'{}' has no attribute '{}' ({}), which {} {}", o.name, key.second,
-                         descriptor::kind_name(info->kind), who,
-                         uses.size() == 1 ? "needs" : "need"),
-             {fmt::format("add \"{}\": {{\"{}\": ...}} to its attributes", key.second,
-                          descriptor::kind_name(info->kind))});
+        who += (k == 0                 ? ""
+                : k + 1 == uses.size() ? " and "
+                                       : ", ") +
+               fmt::format("'{}' {}", uses[k].first, uses[k].second);
+      report(
+          DiagId::WorldMissingAttribute, child(o.origin, "attributes"),
+          fmt::format("'{}' has no attribute '{}' ({}), which {} {}", o.name, key.second,
+                      descriptor::kind_name(info->kind), who, uses.size() == 1 ? "needs" : "need"),
+          {fmt::format("add \"{}\": {{\"{}\": ...}} to its attributes", key.second,
+                       descriptor::kind_name(info->kind))});
     }
   }
 
@@ -487,8 +486,7 @@ LoadedWorld load_world(source::SourceManager& sm, source::FileId file,
   if (is_json_world(sm.text(file))) {
     out.world = read_world_json(sm, file, out.issues);
     if (out.world && !geometry_path.empty())
-      out.issues.push_back(make_issue(DiagId::WorldUnknownKey, Severity::kWarning,
-                                      {file, "", {}},
+      out.issues.push_back(make_issue(DiagId::WorldUnknownKey, Severity::kWarning, {file, "", {}},
                                       "a geometry file is only read with a PDDL problem; a JSON "
                                       "world carries its own geometry"));
     return out;
@@ -525,7 +523,8 @@ void report_issues(const source::SourceManager& sm, const std::vector<WorldIssue
       if (!range.valid()) {
         if (auto span = locate_json_pointer(sm.text(issue.where.file), issue.where.path)) {
           // Unknown keys point at the key, everything else at the value.
-          const bool at_key = issue.id == DiagId::WorldUnknownKey && span->key_end > span->key_begin;
+          const bool at_key =
+              issue.id == DiagId::WorldUnknownKey && span->key_end > span->key_begin;
           range = {issue.where.file, at_key ? span->key_begin : span->value_begin,
                    at_key ? span->key_end : span->value_end};
         } else {

@@ -9,21 +9,28 @@
 namespace mdesc::world {
 namespace {
 
-using nlohmann::json;
 using diag::DiagId;
 using diag::Severity;
+using nlohmann::json;
 
 std::string type_word(const json& j) {
   switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
-    case json::value_t::number_float: return "a number";
-    default: return "a value of another type";
+    case json::value_t::number_float:
+      return "a number";
+    default:
+      return "a value of another type";
   }
 }
 
@@ -96,8 +103,8 @@ class JsonWorldReader {
     }
     bool good = true;
     for (std::size_t k = 0; k < 3; ++k)
-      good = number(j[k], path + "/" + std::to_string(k), out[static_cast<Eigen::Index>(k)]) &&
-             good;
+      good =
+          number(j[k], path + "/" + std::to_string(k), out[static_cast<Eigen::Index>(k)]) && good;
     return good;
   }
 
@@ -113,9 +120,9 @@ class JsonWorldReader {
 
   void attributes(const json& j, const std::string& path, WorldObject& object) {
     if (!j.is_object()) {
-      error(DiagId::WorldBadValue, path,
-            "attributes must be an object {\"NAME\": {\"point\": [...]}, ...}, got " +
-                type_word(j));
+      error(
+          DiagId::WorldBadValue, path,
+          "attributes must be an object {\"NAME\": {\"point\": [...]}, ...}, got " + type_word(j));
       return;
     }
     for (const auto& [name, value] : j.items()) {
@@ -188,8 +195,9 @@ class JsonWorldReader {
       }
       if (negated) {
         issue(DiagId::WorldIgnoredFact, Severity::kWarning, path,
-              "\"" + text + "\" is negated; init lists the true atoms only (closed world), so it "
-              "is skipped");
+              "\"" + text +
+                  "\" is negated; init lists the true atoms only (closed world), so it "
+                  "is skipped");
         continue;
       }
       world.init.push_back(std::move(fact));
@@ -201,7 +209,8 @@ class JsonWorldReader {
     if (!j.is_object()) {
       error(DiagId::WorldBadValue, path,
             "the manipulator must be {\"name\": ..., \"position\": [x, y, z], \"orientation\": "
-            "[x, y, z, w]}, got " + type_word(j));
+            "[x, y, z, w]}, got " +
+                type_word(j));
       return;
     }
     check_keys(j, path, {"name", "position", "orientation"}, "the manipulator");
@@ -215,9 +224,9 @@ class JsonWorldReader {
     }
     // The pose is a frame: let the attribute reader check finiteness and the quaternion, then
     // move its paths from /manipulator/frame/... to /manipulator/...
-    json frame = {{"position", j["position"]},
-                  {"orientation", j.contains("orientation") ? j["orientation"]
-                                                            : json::array({0, 0, 0, 1})}};
+    json frame = {
+        {"position", j["position"]},
+        {"orientation", j.contains("orientation") ? j["orientation"] : json::array({0, 0, 0, 1})}};
     std::vector<descriptor::JsonIssue> found;
     descriptor::AttributeValue v;
     good = descriptor::parse_attribute_json(json{{"frame", frame}}, path, v, found) && good;
@@ -249,7 +258,8 @@ class JsonWorldReader {
     if (!s.is_object()) {
       error(DiagId::WorldBadValue, sp,
             "a sphere must be {\"center\": [x, y, z], \"min_radius\": r, \"max_radius\": R}, "
-            "got " + type_word(s));
+            "got " +
+                type_word(s));
       return;
     }
     check_keys(s, sp, {"center", "min_radius", "max_radius"}, "a reachability sphere");
@@ -258,8 +268,8 @@ class JsonWorldReader {
     bool good = true;
     for (const char* key : {"center", "max_radius"})
       if (!s.contains(key)) {
-        error(DiagId::WorldMissingKey, sp, std::string("a reachability sphere needs \"") + key +
-                                               "\"");
+        error(DiagId::WorldMissingKey, sp,
+              std::string("a reachability sphere needs \"") + key + "\"");
         good = false;
       }
     if (!good) return;
@@ -312,7 +322,8 @@ class JsonWorldReader {
       end -= 1;
     }
     if (end - begin < 3 || tokens[begin] != "(" || tokens[end - 1] != ")") {
-      why = shown + " is not an atom; write it as \"(PREDICATE OBJECT...)\", e.g. "
+      why = shown +
+            " is not an atom; write it as \"(PREDICATE OBJECT...)\", e.g. "
             "\"(on sponge1 table1)\"";
       return false;
     }
@@ -345,9 +356,11 @@ std::optional<json> parse_json(const source::SourceManager& sm, source::FileId f
   try {
     json j = json::parse(text.begin(), text.end());
     if (!j.is_object()) {
-      issues.push_back({DiagId::WorldSyntax, Severity::kError,
+      issues.push_back({DiagId::WorldSyntax,
+                        Severity::kError,
                         Origin{file, "", {file, 0, static_cast<std::uint32_t>(text.size())}},
-                        "the top level must be a JSON object {...}, got " + type_word(j), {}});
+                        "the top level must be a JSON object {...}, got " + type_word(j),
+                        {}});
       return std::nullopt;
     }
     return j;
@@ -360,14 +373,21 @@ std::optional<json> parse_json(const source::SourceManager& sm, source::FileId f
     // parsing value - invalid literal; last read: 'tru,'": keep what follows "parsing ".
     const auto colon = what.find(": ");
     if (colon != std::string::npos) what = what.substr(colon + 2);
-    issues.push_back({DiagId::WorldSyntax, Severity::kError,
-                      Origin{file, "", {file, at, std::min<std::uint32_t>(
-                                                       at + 1, static_cast<std::uint32_t>(
-                                                                   text.size()))}},
-                      "invalid JSON: " + what, {}});
+    issues.push_back(
+        {DiagId::WorldSyntax,
+         Severity::kError,
+         Origin{
+             file,
+             "",
+             {file, at, std::min<std::uint32_t>(at + 1, static_cast<std::uint32_t>(text.size()))}},
+         "invalid JSON: " + what,
+         {}});
   } catch (const json::exception& e) {
-    issues.push_back({DiagId::WorldSyntax, Severity::kError, Origin{file, "", {file, 0, 0}},
-                      std::string("invalid JSON: ") + e.what(), {}});
+    issues.push_back({DiagId::WorldSyntax,
+                      Severity::kError,
+                      Origin{file, "", {file, 0, 0}},
+                      std::string("invalid JSON: ") + e.what(),
+                      {}});
   }
   return std::nullopt;
 }
@@ -380,8 +400,8 @@ std::optional<World> read_world_json(const source::SourceManager& sm, source::Fi
   if (!parsed) return std::nullopt;
   const json& j = *parsed;
   JsonWorldReader r(file, issues);
-  r.check_keys(j, "", {"$schema", "domain", "frame", "objects", "init", "manipulator",
-                       "reachability"},
+  r.check_keys(j, "",
+               {"$schema", "domain", "frame", "objects", "init", "manipulator", "reachability"},
                "a world");
   World world;
   world.file = file;

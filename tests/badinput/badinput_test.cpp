@@ -24,8 +24,8 @@
 #include <map>
 #include <random>
 #include <regex>
-#include <string>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "commands.hpp"
@@ -41,9 +41,9 @@ namespace fs = std::filesystem;
 enum class Kind { kDomain, kProblem, kWorld, kGeometry, kTraceNdjson, kTraceCsv };
 
 struct KindInfo {
-  const char* slot;       ///< how rows name it: "{domain}"
-  const char* good;       ///< a good file of this kind, relative to the repository
-  bool json;              ///< a JSON text (nesting is '[' instead of '(')
+  const char* slot;  ///< how rows name it: "{domain}"
+  const char* good;  ///< a good file of this kind, relative to the repository
+  bool json;         ///< a JSON text (nesting is '[' instead of '(')
 };
 
 const std::map<Kind, KindInfo>& kinds() {
@@ -83,72 +83,133 @@ const std::string kPick = "pick sponge1 table1 jaco";
 // Every subcommand that reads files, with each kind of file it reads. `schema` reads none:
 // its row checks a closed standard input and a bad argument only.
 const std::vector<Command> kCommands = {
-    {"lint", {"lint", "{domain}"}, 1,
+    {"lint",
+     {"lint", "{domain}"},
+     1,
      {{"error_limit_negative", {"lint", "{domain}", "--error-limit", "-1"}, "--error-limit"},
       {"unknown_warning", {"lint", "{domain}", "-W", "no-nosuch"}, "nosuch"}}},
     {"lint_problem", {"lint", "{domain}", "{problem}"}, 1},
     // lint --world: add {"lint_world", {"lint", "{domain}", "--world", "{world}"}, 1} once
     // lint reads worlds (it answers "world files are not supported yet" today).
-    {"ground", {"ground", "{domain}", "{world}"}, 2,
+    {"ground",
+     {"ground", "{domain}", "{world}"},
+     2,
      {{"unknown_action", {"ground", "{domain}", "{world}", "--action", "pik"}, "pik"},
       {"bad_format", {"ground", "{domain}", "{world}", "--format", "yaml"}, "--format"}}},
     {"ground_problem", {"ground", "{domain}", "{problem}", "--geometry", "{geometry}"}, 2},
     {"ground_count", {"ground", "--count", "--reachable", "{domain}", "{world}"}, 2},
     {"schema", {"schema", "world"}, 2, {{"unknown_format", {"schema", "wrld"}, "wrld"}}},
-    {"fmt", {"fmt", "{domain}"}, 2,
+    {"fmt",
+     {"fmt", "{domain}"},
+     2,
      {{"in_place_and_check", {"fmt", "-i", "--check", "{domain}"}, "--check"},
       {"in_place_stdin", {"fmt", "-i", "-"}, "standard input"}},
-     true, {"huge_token", "problem_instead"}},
+     true,
+     {"huge_token", "problem_instead"}},
     {"fmt_problem", {"fmt", "{problem}"}, 2, {}, true, {"huge_token", "domain_instead"}},
     // lsp reads no file: standard input is the client (empty: the session ends, exit 1).
-    {"lsp", {"lsp"}, 2,
+    {"lsp",
+     {"lsp"},
+     2,
      {{"debounce_negative", {"lsp", "--debounce-ms", "-1"}, "--debounce-ms"},
       {"max_message_zero", {"lsp", "--max-message-mib", "0"}, "--max-message-mib"}}},
     // init writes files: its good run is its help; the bad argument is a file as DIR.
     {"init", {"init", "--help"}, 2, {{"file_as_dir", {"init", "{domain}"}, "kitchen.pddl"}}},
-    {"score", {"score", "{domain}", "{world}", "{trace}"}, 2,
+    {"score",
+     {"score", "{domain}", "{world}", "{trace}"},
+     2,
      {{"beta_nan", {"score", "{domain}", "{world}", "{trace}", "--beta", "nan"}, "--beta"},
       {"tau_inf", {"score", "{domain}", "{world}", "{trace}", "--tau", "inf"}, "--tau"},
-      {"threshold_nan", {"score", "{domain}", "{world}", "{trace}", "--threshold", "nan"}, "--threshold"},
+      {"threshold_nan",
+       {"score", "{domain}", "{world}", "{trace}", "--threshold", "nan"},
+       "--threshold"},
       {"lambda_nan", {"score", "{domain}", "{world}", "{trace}", "--lambda", "NaN"}, "--lambda"},
-      {"max_gap_negative", {"score", "{domain}", "{world}", "{trace}", "--max-gap", "-1"}, "--max-gap"},
+      {"max_gap_negative",
+       {"score", "{domain}", "{world}", "{trace}", "--max-gap", "-1"},
+       "--max-gap"},
       {"jobs_zero", {"score", "{domain}", "{world}", "{trace}", "-j", "0"}, "--jobs"},
       {"two_stdin", {"score", "{domain}", "{world}", "-", "-"}, "-"}}},
     {"score_csv", {"score", "{domain}", "{world}", "{csv-trace}", "--summary"}, 2},
-    {"explain", {"explain", "{domain}", "{world}", kPick, "--linear", "0.05", "0.05", "-0.1"}, 2,
-     {{"linear_nan", {"explain", "{domain}", "{world}", kPick, "--linear", "nan", "0", "0"}, "--linear"},
-      {"position_inf", {"explain", "{domain}", "{world}", kPick, "--position", "inf", "0", "0"}, "--position"},
-      {"at_nan", {"explain", "{domain}", "{world}", kPick, "--trace", "{trace}", "--at", "nan"}, "--at"},
-      {"at_inf", {"explain", "{domain}", "{world}", kPick, "--trace", "{trace}", "--at", "inf"}, "--at"},
+    {"explain",
+     {"explain", "{domain}", "{world}", kPick, "--linear", "0.05", "0.05", "-0.1"},
+     2,
+     {{"linear_nan",
+       {"explain", "{domain}", "{world}", kPick, "--linear", "nan", "0", "0"},
+       "--linear"},
+      {"position_inf",
+       {"explain", "{domain}", "{world}", kPick, "--position", "inf", "0", "0"},
+       "--position"},
+      {"at_nan",
+       {"explain", "{domain}", "{world}", kPick, "--trace", "{trace}", "--at", "nan"},
+       "--at"},
+      {"at_inf",
+       {"explain", "{domain}", "{world}", kPick, "--trace", "{trace}", "--at", "inf"},
+       "--at"},
       {"unknown_action", {"explain", "{domain}", "{world}", "pik sponge1 table1 jaco"}, "pik"},
       {"wrong_arity", {"explain", "{domain}", "{world}", "pick sponge1"}, "pick"},
       {"unknown_object", {"explain", "{domain}", "{world}", "pick spnge1 table1 jaco"}, "spnge1"}}},
     {"explain_trace",
-     {"explain", "{domain}", "{world}", "place sponge1 table1 jaco", "--trace", "{trace}", "--at", "0.4"}, 2},
-    {"live", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--format", "ndjson"}, 2,
-     {{"rate_nan", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--rate", "nan"}, "--rate"},
-      {"duration_inf", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--duration", "inf"}, "--duration"},
-      {"dead_zone_nan", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--dead-zone", "nan"}, "--dead-zone"},
-      {"max_linear_nan", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--max-linear", "nan"}, "--max-linear"},
+     {"explain", "{domain}", "{world}", "place sponge1 table1 jaco", "--trace", "{trace}", "--at",
+      "0.4"},
+     2},
+    {"live",
+     {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--format", "ndjson"},
+     2,
+     {{"rate_nan",
+       {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--rate", "nan"},
+       "--rate"},
+      {"duration_inf",
+       {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--duration", "inf"},
+       "--duration"},
+      {"dead_zone_nan",
+       {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--dead-zone", "nan"},
+       "--dead-zone"},
+      {"max_linear_nan",
+       {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--max-linear", "nan"},
+       "--max-linear"},
       {"unknown_input", {"live", "{domain}", "{world}", "--input", "joystick"}, "joystick"},
-      {"unknown_arm", {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--arm", "robot"}, "robot"}},
+      {"unknown_arm",
+       {"live", "{domain}", "{world}", "--input", "replay:{trace}", "--arm", "robot"},
+       "robot"}},
      /*same_stdout=*/false},
-    {"eval", {"eval", "{domain}", "{world}", "{trace}"}, 2,
-     {{"min_accuracy_nan", {"eval", "{domain}", "{world}", "{trace}", "--min-accuracy", "nan"}, "--min-accuracy"},
+    {"eval",
+     {"eval", "{domain}", "{world}", "{trace}"},
+     2,
+     {{"min_accuracy_nan",
+       {"eval", "{domain}", "{world}", "{trace}", "--min-accuracy", "nan"},
+       "--min-accuracy"},
       {"param_inf", {"eval", "{domain}", "{world}", "{trace}", "--param", "beta=1,inf"}, "beta"},
       {"param_unknown", {"eval", "{domain}", "{world}", "{trace}", "--param", "bta=1"}, "bta"},
       {"merge_not_eval_json", {"eval", "--merge", "{world}"}, "kitchen.world.json"}}},
     {"eval_csv", {"eval", "{domain}", "{world}", "{csv-trace}"}, 2},
-    {"fit", {"fit", "{domain}", "{world}", "{trace}", "--folds", "2"}, 2,
+    {"fit",
+     {"fit", "{domain}", "{world}", "{trace}", "--folds", "2"},
+     2,
      {{"folds_one", {"fit", "{domain}", "{world}", "{trace}", "--folds", "1"}, "--folds"},
-      {"objective_unknown", {"fit", "{domain}", "{world}", "{trace}", "--objective", "loss"}, "--objective"},
-      {"params_missing", {"fit", "{domain}", "{world}", "{trace}", "--params", "/nonexistent/p.json"}, "p.json"}}},
-    {"simulate", {"simulate", "{domain}", "{world}", "--action", kPick}, 2,
-     {{"rate_nan", {"simulate", "{domain}", "{world}", "--action", kPick, "--rate", "nan"}, "--rate"},
-      {"max_speed_inf", {"simulate", "{domain}", "{world}", "--action", kPick, "--max-speed", "inf"}, "--max-speed"},
-      {"noise_nan", {"simulate", "{domain}", "{world}", "--action", kPick, "--noise", "nan"}, "--noise"},
-      {"unknown_action", {"simulate", "{domain}", "{world}", "--action", "pik sponge1 table1 jaco"}, "pik"},
-      {"output_directory", {"simulate", "{domain}", "{world}", "--action", kPick, "-o", "/tmp"}, "/tmp"}}},
+      {"objective_unknown",
+       {"fit", "{domain}", "{world}", "{trace}", "--objective", "loss"},
+       "--objective"},
+      {"params_missing",
+       {"fit", "{domain}", "{world}", "{trace}", "--params", "/nonexistent/p.json"},
+       "p.json"}}},
+    {"simulate",
+     {"simulate", "{domain}", "{world}", "--action", kPick},
+     2,
+     {{"rate_nan",
+       {"simulate", "{domain}", "{world}", "--action", kPick, "--rate", "nan"},
+       "--rate"},
+      {"max_speed_inf",
+       {"simulate", "{domain}", "{world}", "--action", kPick, "--max-speed", "inf"},
+       "--max-speed"},
+      {"noise_nan",
+       {"simulate", "{domain}", "{world}", "--action", kPick, "--noise", "nan"},
+       "--noise"},
+      {"unknown_action",
+       {"simulate", "{domain}", "{world}", "--action", "pik sponge1 table1 jaco"},
+       "pik"},
+      {"output_directory",
+       {"simulate", "{domain}", "{world}", "--action", kPick, "-o", "/tmp"},
+       "/tmp"}}},
 };
 
 enum class Expect {
@@ -219,14 +280,20 @@ std::vector<BadInput> bad_inputs(Kind kind) {
   const char close = kinds().at(kind).json ? ']' : ')';
   auto good = [kind] { return good_text(kind); };
   auto edited = [kind](std::string from, std::string to) {
-    return [kind, from = std::move(from), to = std::move(to)] { return replace_all(good_text(kind), from, to); };
+    return [kind, from = std::move(from), to = std::move(to)] {
+      return replace_all(good_text(kind), from, to);
+    };
   };
   auto text = [](std::string t) { return [t = std::move(t)] { return t; }; };
   std::vector<BadInput> v = {
       {"missing", Expect::kRejectUnread, text(""), S::kMissing},
       {"directory", Expect::kRejectUnread, text(""), S::kDirectory},
       {"empty", Expect::kRejectWhole, text("")},
-      {"truncated", Expect::kRejectRead, [good] { const std::string g = good(); return g.substr(0, g.size() / 2); }},
+      {"truncated", Expect::kRejectRead,
+       [good] {
+         const std::string g = good();
+         return g.substr(0, g.size() / 2);
+       }},
       {"garbage", Expect::kRejectRead, [] { return garbage(4096, 7); }},
       {"nul_bytes", Expect::kRejectRead, [good] { return with_nul_bytes(good()); }},
       {"nested_open", Expect::kRejectRead, [open] { return std::string(200000, open); }},
@@ -235,21 +302,31 @@ std::vector<BadInput> bad_inputs(Kind kind) {
       {"utf16", Expect::kRejectRead, [good] { return utf16le(good()); }},
       {"crlf", Expect::kAccept, edited("\n", "\r\n")},
   };
-  if (kind != Kind::kTraceCsv) v.push_back({"bom", Expect::kAccept, [good] { return "\xEF\xBB\xBF" + good(); }});
+  if (kind != Kind::kTraceCsv)
+    v.push_back({"bom", Expect::kAccept, [good] { return "\xEF\xBB\xBF" + good(); }});
   // Huge tokens: a 4 MiB name where the format has one, in a place that makes it an error.
   switch (kind) {
     case Kind::kDomain:
-      v.push_back({"huge_token", Expect::kRejectRead, [kind] { return replace_all(good_text(kind), "(free ?m)", "(" + huge_token() + " ?m)"); }});
-      v.push_back({"problem_instead", Expect::kRejectWhole, [] { return good_text(Kind::kProblem); }});
+      v.push_back({"huge_token", Expect::kRejectRead, [kind] {
+                     return replace_all(good_text(kind), "(free ?m)", "(" + huge_token() + " ?m)");
+                   }});
+      v.push_back(
+          {"problem_instead", Expect::kRejectWhole, [] { return good_text(Kind::kProblem); }});
       v.push_back({"only_comment", Expect::kRejectRead, text("; nothing here\n")});
       break;
     case Kind::kProblem:
-      v.push_back({"huge_token", Expect::kRejectRead, [kind] { return replace_all(good_text(kind), "(free jaco)", "(" + huge_token() + " jaco)"); }});
-      v.push_back({"domain_instead", Expect::kRejectWhole, [] { return good_text(Kind::kDomain); }});
+      v.push_back({"huge_token", Expect::kRejectRead, [kind] {
+                     return replace_all(good_text(kind), "(free jaco)",
+                                        "(" + huge_token() + " jaco)");
+                   }});
+      v.push_back(
+          {"domain_instead", Expect::kRejectWhole, [] { return good_text(Kind::kDomain); }});
       break;
     case Kind::kWorld:
     case Kind::kGeometry:
-      v.push_back({"huge_token", Expect::kRejectRead, [kind] { return replace_all(good_text(kind), "\"table1\"", "\"" + huge_token() + "\""); }});
+      v.push_back({"huge_token", Expect::kRejectRead, [kind] {
+                     return replace_all(good_text(kind), "\"table1\"", "\"" + huge_token() + "\"");
+                   }});
       v.push_back({"array_instead", Expect::kRejectRead, text("[]")});
       v.push_back({"wrong_types", Expect::kRejectRead, text("{\"objects\": 5, \"init\": {}}")});
       v.push_back({"number_overflow", Expect::kRejectRead, edited("0.20", "1e999")});
@@ -257,13 +334,16 @@ std::vector<BadInput> bad_inputs(Kind kind) {
       v.push_back({"domain_instead", Expect::kRejectRead, [] { return good_text(Kind::kDomain); }});
       break;
     case Kind::kTraceNdjson:
-      v.push_back({"huge_token", Expect::kRejectRead, [] { return "{\"t\": 0, \"label\": \"" + huge_token() + "\"}\n"; }});
+      v.push_back({"huge_token", Expect::kRejectRead,
+                   [] { return "{\"t\": 0, \"label\": \"" + huge_token() + "\"}\n"; }});
       v.push_back({"number_overflow", Expect::kRejectRead, edited("[0.3,", "[1e999,")});
-      v.push_back({"time_backwards", Expect::kRejectRead,
-                   [good] { return insert_after_line(good(), 20, "{\"t\": 0.001, \"label\": null}\n"); }});
+      v.push_back({"time_backwards", Expect::kRejectRead, [good] {
+                     return insert_after_line(good(), 20, "{\"t\": 0.001, \"label\": null}\n");
+                   }});
       break;
     case Kind::kTraceCsv:
-      v.push_back({"huge_token", Expect::kRejectRead, [] { return "t,x,y,z,vx,vy,vz,label\n0,,,,,,," + huge_token() + "\n"; }});
+      v.push_back({"huge_token", Expect::kRejectRead,
+                   [] { return "t,x,y,z,vx,vy,vz,label\n0,,,,,,," + huge_token() + "\n"; }});
       v.push_back({"number_overflow", Expect::kRejectRead, edited("0.2,", "1e999,")});
       break;
   }
@@ -297,13 +377,15 @@ std::vector<Case> all_cases() {
         if (c.args[i].find(info.slot) == std::string::npos) continue;
         any_slot = true;
         for (BadInput& b : bad_inputs(kind)) {
-          std::string label = std::string(c.name) + "_" + std::string(info.slot + 1, std::strlen(info.slot) - 2) + "_" + b.name;
+          std::string label = std::string(c.name) + "_" +
+                              std::string(info.slot + 1, std::strlen(info.slot) - 2) + "_" + b.name;
           std::replace(label.begin(), label.end(), '-', '_');
           cases.push_back({&c, i, kind, std::move(b), std::move(label)});
         }
       }
     if (!any_slot) {  // no file argument: a closed stdin must not matter
-      BadInput b{"stdin_closed", Expect::kAccept, [] { return std::string(); }, BadInput::Special::kClosedStdin};
+      BadInput b{"stdin_closed", Expect::kAccept, [] { return std::string(); },
+                 BadInput::Special::kClosedStdin};
       cases.push_back({&c, c.args.size(), Kind::kDomain, b, std::string(c.name) + "_stdin_closed"});
     }
   }
@@ -317,7 +399,8 @@ ProcessResult run(const std::vector<std::string>& args, std::size_t override_slo
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string a = args[i];  // a slot may be part of an argument: "replay:{trace}"
     for (const auto& [kind, info] : kinds())
-      a = replace_all(a, info.slot, i == override_slot ? override_arg : (source_dir() / info.good).string());
+      a = replace_all(a, info.slot,
+                      i == override_slot ? override_arg : (source_dir() / info.good).string());
     argv.push_back(a);
   }
   ProcessOptions o;
@@ -357,7 +440,8 @@ class BadInputTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   const Case& c = GetParam();
-  const fs::path dir = fs::temp_directory_path() / ("mdesc-badinput-" + std::to_string(::getpid()) + "-" + c.label);
+  const fs::path dir =
+      fs::temp_directory_path() / ("mdesc-badinput-" + std::to_string(::getpid()) + "-" + c.label);
   fs::remove_all(dir);
   fs::create_directories(dir);
   // Named as the good file, so that outputs that name their input by file name compare equal.
@@ -366,10 +450,17 @@ TEST_P(BadInputTest, ClearMessageRightExitNoSignalNoHangNoNonFinite) {
   const std::string bytes = c.input.make_bytes();
   using S = BadInput::Special;
   switch (c.input.special) {
-    case S::kNone: ASSERT_TRUE(write_text(file, bytes)); break;
-    case S::kMissing: break;
-    case S::kDirectory: fs::create_directories(file); break;
-    case S::kClosedStdin: arg = "-"; break;
+    case S::kNone:
+      ASSERT_TRUE(write_text(file, bytes));
+      break;
+    case S::kMissing:
+      break;
+    case S::kDirectory:
+      fs::create_directories(file);
+      break;
+    case S::kClosedStdin:
+      arg = "-";
+      break;
   }
   const bool close_stdin = c.input.special == S::kClosedStdin;
   const ProcessResult r = run(*c.command, c.slot, arg, close_stdin);

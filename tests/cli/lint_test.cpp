@@ -43,8 +43,9 @@ TEST(LintSarif, OutputIsValidSarifWithOneResultPerDiagnostic) {
   EXPECT_EQ(results[0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"],
             "tests/cli/lint-caret/domain.pddl");
   EXPECT_EQ(results[0]["locations"][0]["physicalLocation"]["region"]["startLine"], 3);
-  EXPECT_EQ(results[0]["fixes"][0]["artifactChanges"][0]["replacements"][0]["insertedContent"]["text"],
-            ":typing");
+  EXPECT_EQ(
+      results[0]["fixes"][0]["artifactChanges"][0]["replacements"][0]["insertedContent"]["text"],
+      ":typing");
   EXPECT_FALSE(log["runs"][0]["tool"]["driver"]["version"].get<std::string>().empty());
 }
 
@@ -57,7 +58,8 @@ TEST(LintSarif, CleanInputGivesAnEmptyResultList) {
 }
 
 TEST(LintSarif, TheStructureCheckRejectsBrokenLogs) {
-  auto bad = nlohmann::json::parse(R"({"version": "2.1.0", "runs": [{"tool": {"driver": {"name": "x"}},
+  auto bad =
+      nlohmann::json::parse(R"({"version": "2.1.0", "runs": [{"tool": {"driver": {"name": "x"}},
       "results": [{"message": {"text": "m"}, "level": "fatal",
                    "locations": [{"physicalLocation": {"artifactLocation": {},
                      "region": {"startLine": 1, "startColumn": 1, "endLine": 1, "endColumn": 1}}}]}]}]})");
@@ -71,8 +73,9 @@ TEST(LintSarif, TheStructureCheckRejectsBrokenLogs) {
 class FixTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mdesc-fix-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("mdesc-fix-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     fs::copy_file(source_dir() / "tests/cli/lint-fix/workdir/domain.pddl", dir_ / "domain.pddl");
@@ -84,7 +87,8 @@ class FixTest : public ::testing::Test {
   }
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(dir_))
+      names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
   }
@@ -92,11 +96,13 @@ class FixTest : public ::testing::Test {
 };
 
 TEST_F(FixTest, KeepsPermissionsFollowsSymlinksAndLeavesNoTemporaryFile) {
-  fs::permissions(dir_ / "domain.pddl", fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  fs::permissions(dir_ / "domain.pddl",
+                  fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   fs::create_symlink("domain.pddl", dir_ / "link.pddl");
   ProcessResult r = mdesc({"lint", "--fix", "link.pddl"}, dir_);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("mdesc: fixed link.pddl:3:50: replaced ':typng' with ':typing'"), std::string::npos)
+  EXPECT_NE(r.err.find("mdesc: fixed link.pddl:3:50: replaced ':typng' with ':typing'"),
+            std::string::npos)
       << r.err;
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.pddl"));
   EXPECT_EQ(fs::status(dir_ / "domain.pddl").permissions() & fs::perms::all,
@@ -117,7 +123,8 @@ TEST_F(FixTest, AnUnwritableDirectoryLeavesTheFileUntouched) {
   fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
   ProcessResult r = mdesc({"lint", "--fix", "domain.pddl"}, dir_);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("mdesc: error: cannot create a temporary file beside 'domain.pddl'"), std::string::npos)
+  EXPECT_NE(r.err.find("mdesc: error: cannot create a temporary file beside 'domain.pddl'"),
+            std::string::npos)
       << r.err;
   fs::permissions(dir_, fs::perms::owner_all);
   EXPECT_EQ(read_text(dir_ / "domain.pddl"), before);

@@ -79,7 +79,9 @@ std::string plain_roff(std::string text) {
 
 /// Whether `word` occurs in `text` delimited by characters that cannot be part of it.
 bool has_word(const std::string& text, const std::string& word) {
-  auto is_part = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'; };
+  auto is_part = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+  };
   for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
     bool left = at == 0 || !is_part(text[at - 1]);
     bool right = at + word.size() >= text.size() || !is_part(text[at + word.size()]);
@@ -122,9 +124,10 @@ TEST(DocsCompletions, AreGeneratedFromTheCliDefinition) {
       continue;
     }
     std::string diff = line_diff(read_text(path).value_or(""), generated);
-    EXPECT_TRUE(diff.empty()) << s.path << " is out of date with the CLI definition; run\n"
-                              << "  MDESC_UPDATE_GOLDEN=1 build/bin/mdesc_tests --gtest_filter='Docs*'\n"
-                              << diff;
+    EXPECT_TRUE(diff.empty())
+        << s.path << " is out of date with the CLI definition; run\n"
+        << "  MDESC_UPDATE_GOLDEN=1 build/bin/mdesc_tests --gtest_filter='Docs*'\n"
+        << diff;
   }
 }
 
@@ -142,7 +145,8 @@ TEST(DocsCompletions, MentionEverySubcommandOptionAndValue) {
           EXPECT_TRUE(has_word(script, spelled)) << s.path << " lacks " << c.name << " " << n;
         }
         for (const std::string& v : o.choices)
-          EXPECT_TRUE(has_word(script, v)) << s.path << " lacks the value " << v << " of " << c.name;
+          EXPECT_TRUE(has_word(script, v))
+              << s.path << " lacks the value " << v << " of " << c.name;
         for (const std::string& e : o.extensions) {
           if (e == "*") continue;
           EXPECT_NE(script.find(e), std::string::npos) << s.path << " lacks ." << e;
@@ -154,10 +158,11 @@ TEST(DocsCompletions, MentionEverySubcommandOptionAndValue) {
 
 /// Runs the bash completion function on `words` (the last one is being completed) in `cwd`.
 std::vector<std::string> bash_complete(const std::vector<std::string>& words, const fs::path& cwd) {
-  std::vector<std::string> argv{"/bin/bash", "--norc", "-c",
-                                "source \"$0\"; COMP_WORDS=(\"$@\"); COMP_CWORD=$(($# - 1)); _mdesc; "
-                                "printf '%s\\n' \"${COMPREPLY[@]}\" | sort",
-                                (source_dir() / "completions/mdesc.bash").string()};
+  std::vector<std::string> argv{
+      "/bin/bash", "--norc", "-c",
+      "source \"$0\"; COMP_WORDS=(\"$@\"); COMP_CWORD=$(($# - 1)); _mdesc; "
+      "printf '%s\\n' \"${COMPREPLY[@]}\" | sort",
+      (source_dir() / "completions/mdesc.bash").string()};
   argv.insert(argv.end(), words.begin(), words.end());
   ProcessOptions o;
   o.cwd = cwd;
@@ -187,13 +192,15 @@ TEST_F(DocsCompletionRuns, BashCompletesSubcommandsValuesAndFileKinds) {
   Words top = bash_complete({"mdesc", ""}, dir_);
   for (const CliCommand& c : model().commands)
     EXPECT_NE(std::find(top.begin(), top.end(), c.name), top.end()) << c.name;
-  EXPECT_EQ(bash_complete({"mdesc", "lint", "--format", ""}, dir_), (Words{"json", "sarif", "text"}));
+  EXPECT_EQ(bash_complete({"mdesc", "lint", "--format", ""}, dir_),
+            (Words{"json", "sarif", "text"}));
   EXPECT_EQ(bash_complete({"mdesc", "lint", "--col"}, dir_), (Words{"--color"}));
   // The domain is a .pddl file; after it, problems (.pddl) and worlds (.json).
   EXPECT_EQ(bash_complete({"mdesc", "lint", ""}, dir_), (Words{"a.pddl", "sub"}));
   EXPECT_EQ(bash_complete({"mdesc", "lint", "-W", "no-x", "a.pddl", ""}, dir_),
             (Words{"a.pddl", "b.json", "sub"}));
-  EXPECT_EQ(bash_complete({"mdesc", "lint", "--world", ""}, dir_), (Words{"a.pddl", "b.json", "sub"}));
+  EXPECT_EQ(bash_complete({"mdesc", "lint", "--world", ""}, dir_),
+            (Words{"a.pddl", "b.json", "sub"}));
   Words help = bash_complete({"mdesc", "help", "l"}, dir_);
   EXPECT_EQ(help, (Words{"lint", "live", "lsp"}));
   EXPECT_EQ(bash_complete({"mdesc", "help", "lin"}, dir_), (Words{"lint"}));
@@ -204,10 +211,10 @@ TEST_F(DocsCompletionRuns, FishCompletesValuesAndFileKinds) {
   auto complete = [&](const std::string& line) {
     ProcessOptions o;
     o.cwd = dir_;
-    ProcessResult r = run_process(
-        {"/usr/bin/fish", "--no-config", "-c",
-         "source " + (source_dir() / "completions/mdesc.fish").string() + "; complete -C'" + line + "'"},
-        o);
+    ProcessResult r = run_process({"/usr/bin/fish", "--no-config", "-c",
+                                   "source " + (source_dir() / "completions/mdesc.fish").string() +
+                                       "; complete -C'" + line + "'"},
+                                  o);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     Words names;
     std::istringstream in(r.out);
@@ -224,7 +231,8 @@ TEST_F(DocsCompletionRuns, FishCompletesValuesAndFileKinds) {
 
 TEST(DocsCompletions, ZshScriptParses) {
   if (!fs::exists("/usr/bin/zsh")) GTEST_SKIP() << "zsh is not installed";
-  ProcessResult r = run_process({"/usr/bin/zsh", "-n", (source_dir() / "completions/_mdesc").string()}, {});
+  ProcessResult r =
+      run_process({"/usr/bin/zsh", "-n", (source_dir() / "completions/_mdesc").string()}, {});
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
@@ -240,7 +248,8 @@ TEST(DocsManPages, OverviewListsEverySubcommandAndRootOption) {
         << "' under SUBCOMMANDS)";
   }
   for (const CliOption& o : model().root_options)
-    for (const std::string& n : o.names) EXPECT_TRUE(has_word(text, n)) << "man/mdesc.1 lacks " << n;
+    for (const std::string& n : o.names)
+      EXPECT_TRUE(has_word(text, n)) << "man/mdesc.1 lacks " << n;
 }
 
 TEST(DocsManPages, EverySubcommandHasAPageNamingEachOptionAndValue) {
@@ -249,7 +258,8 @@ TEST(DocsManPages, EverySubcommandHasAPageNamingEachOptionAndValue) {
     fs::path path = source_dir() / "man" / ("mdesc-" + c.name + ".1");
     auto page = read_text(path);
     if (!page) {
-      ADD_FAILURE() << "the subcommand " << c.name << " has no man page man/mdesc-" << c.name << ".1";
+      ADD_FAILURE() << "the subcommand " << c.name << " has no man page man/mdesc-" << c.name
+                    << ".1";
       continue;
     }
     std::string text = plain_roff(*page);
@@ -276,7 +286,8 @@ TEST(DocsManPages, RenderWithoutGroffWarnings) {
   for (const auto& e : fs::directory_iterator(source_dir() / "man")) {
     const std::string ext = e.path().extension().string();
     if (ext.size() != 2 || !std::isdigit(static_cast<unsigned char>(ext[1]))) continue;  // .1 .7
-    ProcessResult r = run_process({"/usr/bin/groff", "-man", "-Tutf8", "-ww", "-z", e.path().string()}, {});
+    ProcessResult r =
+        run_process({"/usr/bin/groff", "-man", "-Tutf8", "-ww", "-z", e.path().string()}, {});
     EXPECT_EQ(r.exit_code, 0) << e.path();
     EXPECT_EQ(r.err, "") << e.path() << " has roff warnings";
   }
@@ -307,8 +318,9 @@ std::string diagnostics_table() {
       group = d.group;
       out += ".SS " + roff_text(group) + "\n";
     }
-    out += ".TP\n.BR " + diag::code_string(d.id) + " \" " + roff_text(diag::flag_name(d.id)) + " (" +
-           std::string(diag::severity_name(d.default_severity)) + ")\"\n" + roff_text(d.summary) + "\n";
+    out += ".TP\n.BR " + diag::code_string(d.id) + " \" " + roff_text(diag::flag_name(d.id)) +
+           " (" + std::string(diag::severity_name(d.default_severity)) + ")\"\n" +
+           roff_text(d.summary) + "\n";
   }
   return out;
 }
@@ -333,12 +345,14 @@ TEST(DocsManPages, LintPageListsEveryDiagnosticCode) {
   std::string text = plain_roff(current);
   for (const diag::DiagInfo& d : diag::all_diagnostics()) {
     EXPECT_TRUE(has_word(text, diag::code_string(d.id)))
-        << "man/mdesc-lint.1 does not document " << diag::code_string(d.id) << " (" << d.name << ")";
+        << "man/mdesc-lint.1 does not document " << diag::code_string(d.id) << " (" << d.name
+        << ")";
   }
   std::string diff = line_diff(current, table);
-  EXPECT_TRUE(diff.empty()) << "the DIAGNOSTICS table of man/mdesc-lint.1 is out of date; run\n"
-                            << "  MDESC_UPDATE_GOLDEN=1 build/bin/mdesc_tests --gtest_filter='Docs*'\n"
-                            << diff;
+  EXPECT_TRUE(diff.empty())
+      << "the DIAGNOSTICS table of man/mdesc-lint.1 is out of date; run\n"
+      << "  MDESC_UPDATE_GOLDEN=1 build/bin/mdesc_tests --gtest_filter='Docs*'\n"
+      << diff;
 }
 
 }  // namespace

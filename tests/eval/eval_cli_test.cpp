@@ -2,13 +2,13 @@
 // (the motion points certainly at one action), merge exactness, sweeps, plots, and the
 // simulator's determinism and label/commit structure.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <filesystem>
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -74,7 +74,8 @@ class EvalCli : public ::testing::Test {
   static std::string still(double t0, int n, const std::string& label = "") {
     std::ostringstream s;
     for (int k = 0; k < n; ++k) {
-      s << "{\"t\": " << t0 + k / 100.0 << ", \"position\": [0.55, 0.25, 0.28], \"linear\": [0, 0, 0]";
+      s << "{\"t\": " << t0 + k / 100.0
+        << ", \"position\": [0.55, 0.25, 0.28], \"linear\": [0, 0, 0]";
       if (k == 0 && !label.empty()) s << ", \"label\": \"" << label << "\"";
       s << "}\n";
     }
@@ -175,14 +176,22 @@ TEST_F(EvalCli, ACommitAfterAStillHandIsRecognizedWhenTheIntentionBeforeItWasRig
   std::ostringstream move;
   for (int k = 0; k < 30; ++k)
     move << "{\"t\": " << k / 100.0 << ", \"position\": [0.55, 0.25, " << 0.30 - 0.0005 * k
-         << "], \"linear\": [0, 0, -0.05]" << (k == 0 ? ", \"label\": \"" + kPickSponge + "\"" : "") << "}\n";
+         << "], \"linear\": [0, 0, -0.05]" << (k == 0 ? ", \"label\": \"" + kPickSponge + "\"" : "")
+         << "}\n";
   const std::string rest = still(0.30, 300);
-  const std::string right = write("right.ndjson", head + move.str() + rest + "{\"t\": 3.3, \"commit\": \"" + kPickSponge + "\"}\n");
-  const std::string wrong = write("wrong.ndjson", head + move.str() + rest + "{\"t\": 3.3, \"commit\": \"" + kPickCup + "\"}\n");
+  const std::string right =
+      write("right.ndjson",
+            head + move.str() + rest + "{\"t\": 3.3, \"commit\": \"" + kPickSponge + "\"}\n");
+  const std::string wrong =
+      write("wrong.ndjson",
+            head + move.str() + rest + "{\"t\": 3.3, \"commit\": \"" + kPickCup + "\"}\n");
   // A grasp while nothing was ever recognized commits nothing: counted, not recognized.
-  const std::string unresolved = write("unresolved.ndjson", head + still(0, 20, kPickSponge) + "{\"t\": 0.2, \"event\": \"grasp\"}\n");
+  const std::string unresolved =
+      write("unresolved.ndjson",
+            head + still(0, 20, kPickSponge) + "{\"t\": 0.2, \"event\": \"grasp\"}\n");
   // A grasp right after the motion commits the intention: recognized.
-  const std::string grasp = write("grasp.ndjson", head + move.str() + "{\"t\": 0.3, \"event\": \"grasp\"}\n");
+  const std::string grasp =
+      write("grasp.ndjson", head + move.str() + "{\"t\": 0.3, \"event\": \"grasp\"}\n");
   auto j = run_json({right, wrong, unresolved, grasp});
   const auto& traces = j["traces"];
   ASSERT_EQ(traces.size(), 4u);
@@ -227,11 +236,13 @@ TEST_F(EvalCli, MergedShardsEqualOneRunOverAllTracesByteForByte) {
   const std::string b = down_onto_sponge("b.ndjson", kPickCup, 30);
   const std::string c = down_onto_sponge("c.ndjson", kPickSponge, 25);
   for (const std::string format : {"json", "text", "csv"}) {
-    ProcessResult whole = mdesc({"eval", "--recognizer", "all", "--format", format, kDomain, kWorld, a, b, c});
+    ProcessResult whole =
+        mdesc({"eval", "--recognizer", "all", "--format", format, kDomain, kWorld, a, b, c});
     ASSERT_EQ(whole.exit_code, 0) << whole.err;
     std::vector<std::string> shards;
     for (const auto& part : std::vector<std::vector<std::string>>{{a}, {b, c}}) {
-      std::vector<std::string> args{"eval", "--recognizer", "all", "--format", "json", kDomain, kWorld};
+      std::vector<std::string> args{"eval", "--recognizer", "all", "--format",
+                                    "json", kDomain,        kWorld};
       args.insert(args.end(), part.begin(), part.end());
       ProcessResult r = mdesc(args);
       ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -247,11 +258,13 @@ TEST_F(EvalCli, MergedShardsEqualOneRunOverAllTracesByteForByte) {
 TEST_F(EvalCli, MergeRefusesOutputsOfOtherRunsAndBrokenFiles) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 20);
   ProcessResult bayes = mdesc({"eval", "--format", "json", kDomain, kWorld, a});
-  ProcessResult all = mdesc({"eval", "--format", "json", "--recognizer", "all", kDomain, kWorld, a});
+  ProcessResult all =
+      mdesc({"eval", "--format", "json", "--recognizer", "all", kDomain, kWorld, a});
   write_text(dir_ / "bayes.json", bayes.out);
   write_text(dir_ / "all.json", all.out);
   write_text(dir_ / "broken.json", "{\"mdesc_eval\":1,\"swept\":[],\"runs\":[{}]}");
-  ProcessResult r = mdesc({"eval", "--merge", (dir_ / "bayes.json").string(), (dir_ / "all.json").string()});
+  ProcessResult r =
+      mdesc({"eval", "--merge", (dir_ / "bayes.json").string(), (dir_ / "all.json").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("other runs"), std::string::npos) << r.err;
   r = mdesc({"eval", "--merge", (dir_ / "broken.json").string()});
@@ -270,10 +283,12 @@ TEST_F(EvalCli, MergeRejectsShardsWithImpossibleOrMissingCounts) {
     write_text(dir_ / name, j.dump());
     return mdesc({"eval", "--merge", (dir_ / name).string()});
   };
-  ProcessResult r = broken("top1.json", [](auto& m) { m["top1_correct"] = m["samples"].template get<int>() + 1; });
+  ProcessResult r = broken(
+      "top1.json", [](auto& m) { m["top1_correct"] = m["samples"].template get<int>() + 1; });
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/traces/0/metrics/0"), std::string::npos) << r.err;
-  r = broken("commits.json", [](auto& m) { m["commits_recognized"] = m["commits"].template get<int>() + 1; });
+  r = broken("commits.json",
+             [](auto& m) { m["commits_recognized"] = m["commits"].template get<int>() + 1; });
   EXPECT_EQ(r.exit_code, 2) << r.err;
   r = broken("negative.json", [](auto& m) { m["commits"] = -1; });
   EXPECT_EQ(r.exit_code, 2);
@@ -290,12 +305,15 @@ TEST_F(EvalCli, MergeRejectsShardsWithImpossibleOrMissingCounts) {
   ASSERT_GT(full, 0u);
   r = broken("binsum.json", [&](auto& m) { m["calibration"]["sum_confidence"][full] = 0.0; });
   EXPECT_EQ(r.exit_code, 2) << "a bin's confidences must lie in it";
-  r = broken("bincount.json", [](auto& m) { m["calibration"]["count"] = nlohmann::json::array({1, 2}); });
+  r = broken("bincount.json", [](auto& m) {
+    m["calibration"]["count"] = nlohmann::json::array({1, 2});
+  });
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("calibration.count: 10 numbers expected"), std::string::npos) << r.err;
   r = broken("old.json", [](auto& m) { m.erase("calibration"); });
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("no \"calibration\"; written by an older mdesc eval?"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no \"calibration\"; written by an older mdesc eval?"), std::string::npos)
+      << r.err;
   // Untouched, it merges.
   write_text(dir_ / "good.json", shard.dump());
   EXPECT_EQ(mdesc({"eval", "--merge", (dir_ / "good.json").string()}).exit_code, 0);
@@ -355,8 +373,9 @@ TEST_F(EvalCli, MergeRejectsDuplicateTracesImpossibleSumsEditedTotalsAndOverflow
     m["sum_brier"] = m["sum_brier"].template get<double>() + 0.5;
   });
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("/runs/0/metrics: not an eval --format json output (the totals are not the sum"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("/runs/0/metrics: not an eval --format json output (the totals are not the sum"),
+      std::string::npos)
       << r.err;
   r = merge_of("huge.json", [](auto& j) { j["traces"][0]["metrics"][0]["samples"] = 1e30; });
   EXPECT_EQ(r.exit_code, 2);
@@ -368,8 +387,9 @@ TEST_F(EvalCli, MergeRejectsDuplicateTracesImpossibleSumsEditedTotalsAndOverflow
   auto synthetic = [&](const std::string& name, const std::string& trace) {
     auto j = nlohmann::ordered_json::parse(ra.out);
     auto& m = j["traces"][0]["metrics"][0];
-    for (const char* key : {"top1_correct", "intention_correct", "segments", "null_samples", "null_uncertain",
-                            "top_tied", "top_unbacked", "commits", "commits_recognized"})
+    for (const char* key :
+         {"top1_correct", "intention_correct", "segments", "null_samples", "null_uncertain",
+          "top_tied", "top_unbacked", "commits", "commits_recognized"})
       m[key] = 0;
     m["samples"] = big;
     m["uncertain"] = big;
@@ -410,8 +430,8 @@ TEST_F(EvalCli, RecognizerAllComparesEveryOneOnTheSameSamples) {
 TEST_F(EvalCli, ASweepHasOneRowPerCombinationInOrder) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 30);
   const std::string b = down_onto_sponge("b.ndjson", kPickCup, 30);
-  ProcessResult r = mdesc({"eval", "--format", "csv", "--recognizer", "bayes", "--param", "beta=4,16",
-                           "--param", "tau=0.25,1", kDomain, kWorld, a, b});
+  ProcessResult r = mdesc({"eval", "--format", "csv", "--recognizer", "bayes", "--param",
+                           "beta=4,16", "--param", "tau=0.25,1", kDomain, kWorld, a, b});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(r.out);
   std::string line;
@@ -428,7 +448,8 @@ TEST_F(EvalCli, ASweepHasOneRowPerCombinationInOrder) {
     totals.push_back(f[0] + " " + f[1] + " " + f[2]);
     log_losses.insert(f[18]);
   }
-  EXPECT_EQ(totals, (std::vector<std::string>{"bayes 4 0.25", "bayes 4 1", "bayes 16 0.25", "bayes 16 1"}));
+  EXPECT_EQ(totals,
+            (std::vector<std::string>{"bayes 4 0.25", "bayes 4 1", "bayes 16 0.25", "bayes 16 1"}));
   EXPECT_EQ(log_losses.size(), 4u) << "every combination should score differently";
   EXPECT_EQ(mdesc({"eval", "--param", "betta=1", kDomain, kWorld, a}).exit_code, 2);
   EXPECT_EQ(mdesc({"eval", "--param", "tau=0,1", kDomain, kWorld, a}).exit_code, 2);
@@ -449,8 +470,10 @@ TEST_F(EvalCli, JobsDoNotChangeTheResult) {
 // finished trace and wiped at the end; never in a pipe, never for a few files, never on stdout.
 TEST_F(EvalCli, AProgressBarOnATerminalForManyFilesAndNowhereElse) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 20);
-  std::vector<std::string> args{mdesc_binary().string(), "eval", "--format", "json", kDomain, kWorld};
-  for (int k = 0; k < 8; ++k) args.push_back(down_onto_sponge(fmt::format("a{}.ndjson", k), kPickSponge, 20));
+  std::vector<std::string> args{
+      mdesc_binary().string(), "eval", "--format", "json", kDomain, kWorld};
+  for (int k = 0; k < 8; ++k)
+    args.push_back(down_onto_sponge(fmt::format("a{}.ndjson", k), kPickSponge, 20));
   ProcessOptions tty;
   tty.cwd = source_dir();
   tty.env = {{"NO_COLOR", "1"}, {"TERM", "dumb"}};
@@ -461,8 +484,10 @@ TEST_F(EvalCli, AProgressBarOnATerminalForManyFilesAndNowhereElse) {
     ProcessResult r = run_process(with_jobs, tty);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(nlohmann::json::accept(r.out)) << "progress must not reach stdout: " << r.out;
-    EXPECT_NE(r.err.find("\r[##############################] 8/8 traces"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("\r\033[K"), std::string::npos) << "the bar is wiped at the end: " << r.err;
+    EXPECT_NE(r.err.find("\r[##############################] 8/8 traces"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("\r\033[K"), std::string::npos)
+        << "the bar is wiped at the end: " << r.err;
     if (std::string(jobs) == "1") {  // one redraw per finished trace, in order
       for (int done = 1; done <= 8; ++done) {
         std::string shown = "] ";  // built in steps: GCC 12 warns falsely on a chain of +
@@ -511,23 +536,27 @@ TEST_F(EvalCli, ScorePlotDrawsOneTraceWithItsCommitsAndLabels) {
   t << "{\"mdesc_trace\": 1, \"period\": 0.01}\n";
   for (int k = 0; k < 30; ++k)
     t << "{\"t\": " << k / 100.0 << ", \"position\": [0.55, 0.25, " << 0.30 - 0.0005 * k
-      << "], \"linear\": [0, 0, -0.05]" << (k == 0 ? ", \"label\": \"(PICK sponge1 table1 jaco)\"" : "") << "}\n";
+      << "], \"linear\": [0, 0, -0.05]"
+      << (k == 0 ? ", \"label\": \"(PICK sponge1 table1 jaco)\"" : "") << "}\n";
   t << "{\"t\": 0.3, \"event\": \"grasp\"}\n";
   t << still(0.31, 10, "place sponge1 table1 jaco");
   const std::string trace = write("one.ndjson", t.str());
   const fs::path svg = dir_ / "score.svg";
   ProcessResult r = mdesc({"score", "--summary", kDomain, kWorld, trace, "--plot", svg.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("grasp: commit pick sponge1 table1 jaco"), std::string::npos) << "the output is unchanged";
+  EXPECT_NE(r.out.find("grasp: commit pick sponge1 table1 jaco"), std::string::npos)
+      << "the output is unchanged";
   auto text = read_text(svg);
   ASSERT_TRUE(text);
   EXPECT_EQ(text->rfind("<svg ", 0), 0u);
   EXPECT_NE(text->find("<title>commit pick sponge1 table1 jaco</title>"), std::string::npos);
-  EXPECT_NE(text->find(">pick sponge1 table1 jaco</text>"), std::string::npos) << "the label, as the engine spells it";
+  EXPECT_NE(text->find(">pick sponge1 table1 jaco</text>"), std::string::npos)
+      << "the label, as the engine spells it";
   EXPECT_NE(text->find(">place sponge1 table1 jaco</text>"), std::string::npos);
   EXPECT_NE(text->find("one.ndjson (fused)"), std::string::npos);
   // The same drawing as eval's timeline of the trace (the title aside).
-  ASSERT_EQ(mdesc({"eval", kDomain, kWorld, trace, "--plot", (dir_ / "eval.svg").string()}).exit_code, 0);
+  ASSERT_EQ(
+      mdesc({"eval", kDomain, kWorld, trace, "--plot", (dir_ / "eval.svg").string()}).exit_code, 0);
   auto timeline = read_text(dir_ / "eval-timeline.svg");
   ASSERT_TRUE(timeline);
   EXPECT_EQ(text->substr(text->find("</text>")), timeline->substr(timeline->find("</text>")));
@@ -538,14 +567,17 @@ TEST_F(EvalCli, ScorePlotDrawsOneTraceWithItsCommitsAndLabels) {
   EXPECT_NE(r.err.find("--plot draws one trace; 2 were given"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(svg));
   // An unwritable place: an error, exit 2.
-  r = mdesc({"score", kDomain, kWorld, trace, "--plot", (dir_ / "no" / "such" / "dir.svg").string()});
+  r = mdesc(
+      {"score", kDomain, kWorld, trace, "--plot", (dir_ / "no" / "such" / "dir.svg").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("mdesc: error: "), std::string::npos) << r.err;
 }
 
 TEST_F(EvalCli, BadInputsAreUsageErrorsNamingThePlace) {
   const std::string a = down_onto_sponge("a.ndjson", kPickSponge, 5);
-  write_text(dir_ / "typo.ndjson", "{\"t\": 0, \"position\": [0.3,0,0.4], \"linear\": [0,0,0], \"label\": \"pick spong1 table1 jaco\"}\n");
+  write_text(dir_ / "typo.ndjson",
+             "{\"t\": 0, \"position\": [0.3,0,0.4], \"linear\": [0,0,0], \"label\": \"pick spong1 "
+             "table1 jaco\"}\n");
   ProcessResult r = mdesc({"eval", kDomain, kWorld, (dir_ / "typo.ndjson").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("typo.ndjson:1: error: label:"), std::string::npos) << r.err;
@@ -556,8 +588,23 @@ TEST_F(EvalCli, BadInputsAreUsageErrorsNamingThePlace) {
 // ---- simulate
 
 std::vector<std::string> simulate_args(const std::string& seed) {
-  return {"simulate", kDomain, kWorld, "--action", kPickSponge, "--action", "place sponge1 table1 jaco",
-          "--action", kPickCup, "--style", "auto", "--style", "auto", "--style", "above", "--seed", seed};
+  return {"simulate",
+          kDomain,
+          kWorld,
+          "--action",
+          kPickSponge,
+          "--action",
+          "place sponge1 table1 jaco",
+          "--action",
+          kPickCup,
+          "--style",
+          "auto",
+          "--style",
+          "auto",
+          "--style",
+          "above",
+          "--seed",
+          seed};
 }
 
 TEST(SimulateCli, TheSameSeedGivesTheSameBytesAndAnotherSeedOthers) {
@@ -587,25 +634,30 @@ TEST(SimulateCli, LabelsPrecedeEachActionAndACommitFollowsIt) {
     last_t = j["t"].get<double>();
     if (j.contains("position")) {
       ++samples;
-      for (double v : j["linear"]) EXPECT_LE(std::abs(v), 0.2 + 1e-12) << "beyond full scale: " << line;
+      for (double v : j["linear"])
+        EXPECT_LE(std::abs(v), 0.2 + 1e-12) << "beyond full scale: " << line;
     }
-    if (j.contains("label")) events.push_back(j["label"].is_null() ? "label null" : "label " + j["label"].get<std::string>());
+    if (j.contains("label"))
+      events.push_back(j["label"].is_null() ? "label null"
+                                            : "label " + j["label"].get<std::string>());
     if (j.contains("commit")) events.push_back("commit " + j["commit"].get<std::string>());
     if (j.contains("objects")) events.push_back("objects");
   }
   EXPECT_GT(samples, 200u);
   EXPECT_EQ(events, (std::vector<std::string>{
                         "label null", "label " + kPickSponge, "commit " + kPickSponge, "label null",
-                        "label place sponge1 table1 jaco", "commit place sponge1 table1 jaco", "objects",
-                        "label null", "label " + kPickCup, "commit " + kPickCup}));
+                        "label place sponge1 table1 jaco", "commit place sponge1 table1 jaco",
+                        "objects", "label null", "label " + kPickCup, "commit " + kPickCup}));
 }
 
 TEST(SimulateCli, TheTraceReplaysAndIsMostlyRecognized) {
   // A steady operator (--noise 0) picking the sponge: the recognizer should get most of it.
-  ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", kPickSponge, "--noise", "0", "-o",
-                             (fs::temp_directory_path() / "mdesc-sim-steady.ndjson").string()});
+  ProcessResult sim =
+      mdesc({"simulate", kDomain, kWorld, "--action", kPickSponge, "--noise", "0", "-o",
+             (fs::temp_directory_path() / "mdesc-sim-steady.ndjson").string()});
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
-  ProcessResult r = mdesc({"eval", kDomain, kWorld, (fs::temp_directory_path() / "mdesc-sim-steady.ndjson").string(),
+  ProcessResult r = mdesc({"eval", kDomain, kWorld,
+                           (fs::temp_directory_path() / "mdesc-sim-steady.ndjson").string(),
                            "--min-accuracy", "0.6"});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   fs::remove(fs::temp_directory_path() / "mdesc-sim-steady.ndjson");
@@ -615,7 +667,8 @@ TEST(SimulateCli, AnInapplicableActionOrBadStyleIsAnInputError) {
   ProcessResult r = mdesc({"simulate", kDomain, kWorld, "--action", "place sponge1 table1 jaco"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("not applicable in the initial state"), std::string::npos) << r.err;
-  EXPECT_EQ(mdesc({"simulate", kDomain, kWorld, "--action", kPickCup, "--style", "below"}).exit_code, 2);
+  EXPECT_EQ(
+      mdesc({"simulate", kDomain, kWorld, "--action", kPickCup, "--style", "below"}).exit_code, 2);
   EXPECT_EQ(mdesc({"simulate", kDomain, kWorld, "--action", "pick mug1 table1 jaco"}).exit_code, 2);
 }
 
@@ -627,7 +680,8 @@ TEST(StudyScripts, TheStudyIsReproducibleAndItsEvalScriptRuns) {
   o.env = {{"MDESC", mdesc_binary().string()}, {"NO_COLOR", "1"}, {"TERM", "dumb"}};
   o.timeout = std::chrono::milliseconds(120000);
   ProcessResult make = run_process(
-      {"/bin/sh", "examples/kitchen/make-study.sh", out.string(), (out / "demo.ndjson").string()}, o);
+      {"/bin/sh", "examples/kitchen/make-study.sh", out.string(), (out / "demo.ndjson").string()},
+      o);
   ASSERT_EQ(make.exit_code, 0) << make.err;
   EXPECT_EQ(without_header(read_text(out / "demo.ndjson")),
             without_header(read_text(source_dir() / "examples/kitchen/pick-sponge.trace.ndjson")))
@@ -635,9 +689,11 @@ TEST(StudyScripts, TheStudyIsReproducibleAndItsEvalScriptRuns) {
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(source_dir() / "examples/kitchen/study")) {
     ++files;
-    EXPECT_EQ(without_header(read_text(out / e.path().filename())), without_header(read_text(e.path())))
+    EXPECT_EQ(without_header(read_text(out / e.path().filename())),
+              without_header(read_text(e.path())))
         << e.path() << " differs from what make-study.sh writes";
-    EXPECT_TRUE(header_world_exists(e.path())) << e.path() << ": its header's world does not resolve";
+    EXPECT_TRUE(header_world_exists(e.path()))
+        << e.path() << ": its header's world does not resolve";
   }
   EXPECT_GE(files, 10u);
   fs::remove_all(out);

@@ -3,15 +3,15 @@
 // nodes, FIFOs, modes, owners and hard links, exhaustion (memory, grounding), every terminating
 // signal during `live`, a lost input, output errors, and inputs that would hang.
 
+#include <fcntl.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <filesystem>
-#include <fmt/format.h>
 #include <fstream>
 #include <future>
 #include <nlohmann/json.hpp>
@@ -43,7 +43,6 @@ ProcessResult mdesc(std::vector<std::string> args, ProcessOptions options = {}) 
   return run_process(args, options);
 }
 
-
 // ---- 2. writes never replace what is not a regular file ------------------------------------
 
 /// Every subcommand option that writes a result file, as the arguments that write to `target`.
@@ -59,7 +58,8 @@ struct Writer {
 /// The first three seconds of the kitchen trace: labelled, short enough for every writer.
 std::string short_trace() {
   static const std::string path = [] {
-    const fs::path p = fs::temp_directory_path() / fmt::format("mdesc-safety-short-{}.trace.ndjson", ::getpid());
+    const fs::path p =
+        fs::temp_directory_path() / fmt::format("mdesc-safety-short-{}.trace.ndjson", ::getpid());
     std::istringstream in(read_text(kTrace).value_or(""));
     std::string line, text;
     for (int k = 0; std::getline(in, line) && k < 300; ++k) {
@@ -74,11 +74,30 @@ std::string short_trace() {
 
 const std::vector<Writer>& writers() {
   static const std::vector<Writer> all = {
-      {"simulate -o", [](const std::string& t) { return std::vector<std::string>{"simulate", kDomain, kWorld, "--action", kPick, "-o", t}; }},
-      {"fit -o", [](const std::string& t) { return std::vector<std::string>{"fit", kDomain, kWorld, short_trace(), "--recognizer", "argmax", "-o", t}; }},
-      {"score --plot", [](const std::string& t) { return std::vector<std::string>{"score", kDomain, kWorld, short_trace(), "--plot", t}; }},
-      {"eval --plot", [](const std::string& t) { return std::vector<std::string>{"eval", kDomain, kWorld, short_trace(), "--plot", t}; }, true},
-      {"live --record", [](const std::string& t) { return std::vector<std::string>{"live", kDomain, kWorld, "--input", "replay:" + short_trace(), "--rate", "1000", "--record", t}; }},
+      {"simulate -o",
+       [](const std::string& t) {
+         return std::vector<std::string>{"simulate", kDomain, kWorld, "--action", kPick, "-o", t};
+       }},
+      {"fit -o",
+       [](const std::string& t) {
+         return std::vector<std::string>{"fit",          kDomain,  kWorld, short_trace(),
+                                         "--recognizer", "argmax", "-o",   t};
+       }},
+      {"score --plot",
+       [](const std::string& t) {
+         return std::vector<std::string>{"score", kDomain, kWorld, short_trace(), "--plot", t};
+       }},
+      {"eval --plot",
+       [](const std::string& t) {
+         return std::vector<std::string>{"eval", kDomain, kWorld, short_trace(), "--plot", t};
+       },
+       true},
+      {"live --record",
+       [](const std::string& t) {
+         return std::vector<std::string>{
+             "live",   kDomain, kWorld,     "--input", "replay:" + short_trace(),
+             "--rate", "1000",  "--record", t};
+       }},
   };
   return all;
 }
@@ -136,7 +155,9 @@ TEST(SafetyWrite, AFifoWithoutReaderIsAnErrorInBoundedTime) {
     ProcessOptions o;
     o.timeout = 30s;
     o.env = {{"NO_COLOR", "1"}};
-    runs.push_back(std::async(std::launch::async, [argv = writers()[k].argv(fifo.string()), o] { return mdesc(argv, o); }));
+    runs.push_back(std::async(std::launch::async, [argv = writers()[k].argv(fifo.string()), o] {
+      return mdesc(argv, o);
+    }));
   }
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const ProcessResult r = runs[k].get();
@@ -178,7 +199,8 @@ TEST(SafetyWrite, AHardLinkedFileKeepsItsLinksAndBothNamesSeeTheNewText) {
     ASSERT_EQ(::link(a.c_str(), b.c_str()), 0);
     const ProcessResult r = mdesc(w.argv(a.string()));
     EXPECT_EQ(r.exit_code, 0) << w.name << ": " << r.err;
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     ASSERT_EQ(::stat(a.c_str(), &sa), 0);
     ASSERT_EQ(::stat(b.c_str(), &sb), 0);
     EXPECT_EQ(sa.st_nlink, 2u) << w.name;
@@ -192,10 +214,13 @@ TEST(SafetyWrite, AHardLinkedFileKeepsItsLinksAndBothNamesSeeTheNewText) {
 /// The rewriters in place (lint --fix, fmt -i) replace the user's own file: its mode, owner,
 /// group and hard links stay, and both names see the new text.
 TEST(SafetyWrite, RewritingInPlaceKeepsModeOwnerAndLinks) {
-  const std::string fixable = "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p))\n"
-                              "  (:action a :parameters () :precondition (p) :effect (not (p)))\n  (:action a2 :paramters () :effect (p)))\n";
-  const std::string unformatted = "(define (domain d) (:requirements :strips) (:predicates (p))\n"
-                                  "(:action a :parameters () :precondition (p) :effect (not (p))))\n";
+  const std::string fixable =
+      "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p))\n"
+      "  (:action a :parameters () :precondition (p) :effect (not (p)))\n  (:action a2 :paramters "
+      "() :effect (p)))\n";
+  const std::string unformatted =
+      "(define (domain d) (:requirements :strips) (:predicates (p))\n"
+      "(:action a :parameters () :precondition (p) :effect (not (p))))\n";
   struct Rewriter {
     std::string name;
     std::vector<std::string> args;
@@ -218,7 +243,8 @@ TEST(SafetyWrite, RewritingInPlaceKeepsModeOwnerAndLinks) {
     const ProcessResult r = mdesc(argv);
     const std::string text = read_text(a).value_or("");
     EXPECT_NE(text, before) << name << " changed nothing: " << r.err;
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     ASSERT_EQ(::stat(a.c_str(), &sa), 0);
     ASSERT_EQ(::stat(b.c_str(), &sb), 0);
     EXPECT_EQ(sa.st_mode & 07777, 0604u) << name;
@@ -245,11 +271,13 @@ TEST(SafetyOutput, AFullDiskOnStandardOutputIsExit2WithAMessage) {
       {"fit", kDomain, kWorld, short_trace(), "--recognizer", "argmax"},
       {"simulate", kDomain, kWorld, "--action", kPick},
       {"fmt", kDomain},
-      {"live", kDomain, kWorld, "--input", "replay:" + short_trace(), "--rate", "1000", "--format", "ndjson"},
+      {"live", kDomain, kWorld, "--input", "replay:" + short_trace(), "--rate", "1000", "--format",
+       "ndjson"},
   };
   for (const auto& args : commands) {
     // stdout is /dev/full: a shell redirect, as a user would write it.
-    std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" >/dev/full", mdesc_binary().string()};
+    std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" >/dev/full",
+                                  mdesc_binary().string()};
     argv.insert(argv.end(), args.begin(), args.end());
     ProcessOptions o;
     o.env = {{"NO_COLOR", "1"}};
@@ -262,8 +290,14 @@ TEST(SafetyOutput, AFullDiskOnStandardOutputIsExit2WithAMessage) {
 }
 
 TEST(SafetyOutput, AClosedPipeStaysQuiet) {
-  std::vector<std::string> argv{"/bin/sh", "-c", "\"$0\" \"$@\" | head -c 1 >/dev/null", mdesc_binary().string(),
-                                "score", kDomain, kWorld, kTrace};
+  std::vector<std::string> argv{"/bin/sh",
+                                "-c",
+                                "\"$0\" \"$@\" | head -c 1 >/dev/null",
+                                mdesc_binary().string(),
+                                "score",
+                                kDomain,
+                                kWorld,
+                                kTrace};
   const ProcessResult r = run_process(argv, {});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.err.find("mdesc: error"), std::string::npos) << r.err;
@@ -275,8 +309,9 @@ TEST(SafetyOutput, AClosedPipeStaysQuiet) {
 /// with `objects` things. With `nested` > 0, `deep` has one parameter and a precondition of
 /// `nested` forall over things.
 std::pair<fs::path, fs::path> wide_domain(const TempDir& dir, int params, int objects, int nested) {
-  std::string d = "(define (domain wide)\n  (:requirements :strips :typing :universal-preconditions)\n"
-                  "  (:types thing)\n  (:predicates (mark ?x - thing) (link ?x ?y - thing))\n";
+  std::string d =
+      "(define (domain wide)\n  (:requirements :strips :typing :universal-preconditions)\n"
+      "  (:types thing)\n  (:predicates (mark ?x - thing) (link ?x ?y - thing))\n";
   if (params > 0) {
     d += "  (:action wide\n    :parameters (";
     for (int i = 0; i < params; ++i) d += fmt::format("?p{} ", i);
@@ -309,7 +344,8 @@ TEST(SafetyLimits, GroundingPastMaxActionsNamesTheSchemaAndTheCount) {
   const ProcessResult r = mdesc({"ground", "--count", domain.string(), problem.string()}, o);
   EXPECT_FALSE(r.timed_out);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("grounding action 'wide' takes more than 10000000 steps"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("grounding action 'wide' takes more than 10000000 steps"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("4.096e+15 combinations"), std::string::npos) << r.err;
   // Within the budget the same domain grounds.
   const auto [small, small_problem] = wide_domain(dir, 3, 20, 0);
@@ -323,10 +359,12 @@ TEST(SafetyLimits, NestedForallInAPreconditionIsBounded) {
   const auto [domain, problem] = wide_domain(dir, 0, 20, 8);
   ProcessOptions o;
   o.timeout = 60s;
-  const ProcessResult r = mdesc({"ground", domain.string(), problem.string(), "--max-actions", "100000"}, o);
+  const ProcessResult r =
+      mdesc({"ground", domain.string(), problem.string(), "--max-actions", "100000"}, o);
   EXPECT_FALSE(r.timed_out);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("grounding action 'deep' takes more than 100000 steps"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("grounding action 'deep' takes more than 100000 steps"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("quantifies"), std::string::npos) << r.err;
 }
 
@@ -335,18 +373,21 @@ TEST(SafetyLimits, SimulateWithMotionThatNeverEndsStopsAtItsSampleBudget) {
   o.timeout = 60s;
   for (const auto& extreme : std::vector<std::vector<std::string>>{
            {"--max-speed", "1e-300"}, {"--pause-rate", "1e300", "--pause-max", "1e300"}}) {
-    std::vector<std::string> args{"simulate", kDomain, kWorld, "--action", kPick, "--max-samples", "200000"};
+    std::vector<std::string> args{"simulate", kDomain,         kWorld,  "--action",
+                                  kPick,      "--max-samples", "200000"};
     args.insert(args.end(), extreme.begin(), extreme.end());
     const ProcessResult r = mdesc(args, o);
     EXPECT_FALSE(r.timed_out) << extreme[0];
     EXPECT_EQ(r.exit_code, 2) << extreme[0] << ": " << r.err;
-    EXPECT_NE(r.err.find("action 1 '" + kPick + "': its motion did not end within 200000 samples"), std::string::npos)
+    EXPECT_NE(r.err.find("action 1 '" + kPick + "': its motion did not end within 200000 samples"),
+              std::string::npos)
         << extreme[0] << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << "nothing half-written";
   }
   // The budget is on by default.
   const ProcessResult help = mdesc({"simulate", "--help"});
-  EXPECT_NE(help.out.find("--max-samples UINT:UINT in [1 - 100000000]=1000000"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--max-samples UINT:UINT in [1 - 100000000]=1000000"), std::string::npos)
+      << help.out;
 }
 
 TEST(SafetyLimits, AnEvalSweepPastTheRunBudgetIsRefusedBeforeItStarts) {
@@ -357,8 +398,8 @@ TEST(SafetyLimits, AnEvalSweepPastTheRunBudgetIsRefusedBeforeItStarts) {
   }
   ProcessOptions o;
   o.timeout = 20s;
-  const ProcessResult r = mdesc({"eval", kDomain, kWorld, kTrace, "--param", "beta=" + values, "--param",
-                                 "tau=" + values, "--param", "lambda=" + values},
+  const ProcessResult r = mdesc({"eval", kDomain, kWorld, kTrace, "--param", "beta=" + values,
+                                 "--param", "tau=" + values, "--param", "lambda=" + values},
                                 o);
   EXPECT_FALSE(r.timed_out);
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -371,8 +412,15 @@ TEST(SafetyLimits, OutOfMemoryIsExit2WithAMessage) {
   TempDir dir;
   const auto [domain, problem] = wide_domain(dir, 8, 20, 0);
   // 256 MiB of address space, and no step limit: the grounded actions outgrow the memory.
-  std::vector<std::string> argv{"/bin/sh", "-c", "ulimit -v 262144; exec \"$0\" \"$@\"", mdesc_binary().string(),
-                                "ground", "--count", "--max-actions", "18446744073709551615", domain.string(),
+  std::vector<std::string> argv{"/bin/sh",
+                                "-c",
+                                "ulimit -v 262144; exec \"$0\" \"$@\"",
+                                mdesc_binary().string(),
+                                "ground",
+                                "--count",
+                                "--max-actions",
+                                "18446744073709551615",
+                                domain.string(),
                                 problem.string()};
   ProcessOptions o;
   o.timeout = 120s;
@@ -402,7 +450,8 @@ std::vector<std::vector<std::string>> readers_of(const std::string& bad) {
 }
 
 /// The readers run side by side (each may wait a few seconds before it gives up).
-std::vector<ProcessResult> run_all(const std::vector<std::vector<std::string>>& commands, ProcessOptions o) {
+std::vector<ProcessResult> run_all(const std::vector<std::vector<std::string>>& commands,
+                                   ProcessOptions o) {
   std::vector<std::future<ProcessResult>> runs;
   for (const auto& args : commands)
     runs.push_back(std::async(std::launch::async, [args, o] { return mdesc(args, o); }));
@@ -462,22 +511,24 @@ TEST(SafetyLive, AFailedStartLeavesAnExistingRecordingAsItWas) {
   const std::string before = read_text(kTrace).value_or("");
   ASSERT_TRUE(write_text(rec, before));
   // A typo in --input: the input cannot be opened.
-  ProcessResult r = mdesc({"live", kDomain, kWorld, "--input", "replay:/nonexistent/x.trace.ndjson", "--record",
-                           rec.string()});
+  ProcessResult r = mdesc({"live", kDomain, kWorld, "--input", "replay:/nonexistent/x.trace.ndjson",
+                           "--record", rec.string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(read_text(rec).value_or(""), before);
   r = mdesc({"live", kDomain, kWorld, "--input", "spacenv", "--record", rec.string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(read_text(rec).value_or(""), before);
   // The recording is the replay itself.
-  r = mdesc({"live", kDomain, kWorld, "--input", "replay:" + rec.string(), "--record", rec.string()});
+  r = mdesc(
+      {"live", kDomain, kWorld, "--input", "replay:" + rec.string(), "--record", rec.string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("would destroy it"), std::string::npos) << r.err;
   EXPECT_EQ(read_text(rec).value_or(""), before);
   // ... also through another name of the same file.
   const fs::path other = dir.path / "other.trace.ndjson";
   ASSERT_EQ(::link(rec.c_str(), other.c_str()), 0);
-  r = mdesc({"live", kDomain, kWorld, "--input", "replay:" + other.string(), "--record", rec.string()});
+  r = mdesc(
+      {"live", kDomain, kWorld, "--input", "replay:" + other.string(), "--record", rec.string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(read_text(rec).value_or(""), before);
 }
@@ -494,8 +545,9 @@ struct MovingLive {
   Child child;
   bool moving = false;
   MovingLive() {
-    child = live::testing::spawn_mdesc(dir, {"live", kDomain, kWorld, "--format", "ndjson", "--input-timeout", "0"},
-                                       commands.read_fd);
+    child = live::testing::spawn_mdesc(
+        dir, {"live", kDomain, kWorld, "--format", "ndjson", "--input-timeout", "0"},
+        commands.read_fd);
     commands.write("{\"linear\":[0.05,0,0]}\n");
     moving = live::testing::wait_until(
         [&] {
@@ -515,7 +567,8 @@ struct MovingLive {
 TEST(SafetyLive, EveryTerminatingSignalStopsTheArmFirst) {
   for (const int sig : {SIGHUP, SIGQUIT, SIGUSR1, SIGALRM, SIGTERM, SIGINT}) {
     MovingLive live;
-    ASSERT_TRUE(live.moving) << strsignal(sig) << ": " << live::testing::slurp(live.dir.path / "err");
+    ASSERT_TRUE(live.moving) << strsignal(sig) << ": "
+                             << live::testing::slurp(live.dir.path / "err");
     live.child.signal(sig);
     EXPECT_EQ(live::testing::exit_code(live.child, 10s), 128 + sig)
         << strsignal(sig) << ": " << live::testing::slurp(live.dir.path / "err");
@@ -528,10 +581,12 @@ TEST(SafetyLive, EveryTerminatingSignalStopsTheArmFirst) {
 TEST(SafetyLive, AnUnreadableStandardInputStopsTheArmAndIsExit2) {
   TempDir dir;
   // Descriptor 0 closed: poll() says POLLNVAL, a read error that never goes away.
-  std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" <&- 2>\"$MDESC_TEST_ERR\"", MDESC_BINARY,
-                                "live", kDomain, kWorld, "--format", "ndjson"};
-  Child c = Child::spawn(argv, {"MDESC_TEST_ERR=" + (dir.path / "err").string(), "NO_COLOR=1"}, MDESC_SOURCE_DIR,
-                         dir.path / "out");
+  std::vector<std::string> argv{
+      "/bin/sh",    "-c",       "exec \"$0\" \"$@\" <&- 2>\"$MDESC_TEST_ERR\"",
+      MDESC_BINARY, "live",     kDomain,
+      kWorld,       "--format", "ndjson"};
+  Child c = Child::spawn(argv, {"MDESC_TEST_ERR=" + (dir.path / "err").string(), "NO_COLOR=1"},
+                         MDESC_SOURCE_DIR, dir.path / "out");
   EXPECT_EQ(live::testing::exit_code(c, 20s), 2) << live::testing::slurp(dir.path / "err");
   const std::string err = live::testing::slurp(dir.path / "err");
   EXPECT_NE(err.find("mdesc: error: input lost: cannot read <stdin>"), std::string::npos) << err;
@@ -544,8 +599,10 @@ TEST(SafetyLive, TheEndOfThePipedInputEndsTheRunWithZeroVelocity) {
   MovingLive live;
   ASSERT_TRUE(live.moving) << live::testing::slurp(live.dir.path / "err");
   live.commands.close_write();
-  EXPECT_EQ(live::testing::exit_code(live.child, 10s), 0) << live::testing::slurp(live.dir.path / "err");
-  EXPECT_NE(live::testing::slurp(live.dir.path / "err").find("input ended: end of <stdin>"), std::string::npos);
+  EXPECT_EQ(live::testing::exit_code(live.child, 10s), 0)
+      << live::testing::slurp(live.dir.path / "err");
+  EXPECT_NE(live::testing::slurp(live.dir.path / "err").find("input ended: end of <stdin>"),
+            std::string::npos);
   EXPECT_EQ(live.last_line()["linear"], nlohmann::json::parse("[0,0,0]"));
 }
 
@@ -565,8 +622,8 @@ TEST(SafetyLive, AGapInAReplayZeroesTheArmAfterTheInputTimeout) {
   }
   ProcessOptions o;
   o.timeout = 30s;
-  const ProcessResult r = mdesc({"live", kDomain, kWorld, "--input", "replay:" + trace.string(), "--format",
-                                 "ndjson", "--input-timeout", "0.2"},
+  const ProcessResult r = mdesc({"live", kDomain, kWorld, "--input", "replay:" + trace.string(),
+                                 "--format", "ndjson", "--input-timeout", "0.2"},
                                 o);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::size_t silent_zero = 0, moving_in_gap = 0;
@@ -604,14 +661,18 @@ std::size_t raw_control_at(const std::string& s) {
     if ((b < 0x20 && b != '\n' && b != '\t') || b == 0x7f) return i;
     if (b == 0xc2 && next >= 0x80 && next <= 0x9f) return i;
     if (b >= 0x80 && b <= 0x9f && (i == 0 || static_cast<unsigned char>(s[i - 1]) < 0x80)) return i;
-    if (b == 0xe2 && next == 0x80 && i + 2 < s.size() && static_cast<unsigned char>(s[i + 2]) == 0xae) return i;
+    if (b == 0xe2 && next == 0x80 && i + 2 < s.size() &&
+        static_cast<unsigned char>(s[i + 2]) == 0xae)
+      return i;
   }
   return std::string::npos;
 }
 
 std::string shown(const std::string& s) {
   std::string out;
-  for (unsigned char c : s) out += (c < 0x20 || c >= 0x7f) && c != '\n' ? fmt::format("<{:02x}>", c) : std::string(1, char(c));
+  for (unsigned char c : s)
+    out +=
+        (c < 0x20 || c >= 0x7f) && c != '\n' ? fmt::format("<{:02x}>", c) : std::string(1, char(c));
   return out;
 }
 
@@ -619,7 +680,9 @@ std::string shown(const std::string& s) {
 // CSI, a bidi override. Names in domains, problems and worlds cannot carry it (lint's MD0019
 // refuses them), so it reaches the renderers through what no check can refuse: file names,
 // command-line arguments, and values a trace names that turn out to be wrong.
-const std::string kEvil = "\x1b[31m\xc2\x9b" "2J\xe2\x80\xae";
+const std::string kEvil =
+    "\x1b[31m\xc2\x9b"
+    "2J\xe2\x80\xae";
 const std::string kEvilJson = "\\u001b[31m\\u009b2J\\u202e";
 
 struct EvilInputs {
@@ -628,14 +691,17 @@ struct EvilInputs {
   EvilInputs() {
     domain = dir.path / ("kit" + kEvil + "chen.pddl");
     world = dir.path / ("w\x1b]0;title\x07.world.json");
-    trace = dir.path / ("t\xc2\x9b" "2J.trace.ndjson");
-    missing = dir.path / ("no\x1b[2J" "file\x9b.pddl");
+    trace = dir.path / ("t\xc2\x9b"
+                        "2J.trace.ndjson");
+    missing = dir.path / ("no\x1b[2J"
+                          "file\x9b.pddl");
     bad_world = dir.path / "bad.world.json";
     EXPECT_TRUE(write_text(domain, read_text(kDomain).value_or("")));
     const std::string w = read_text(kWorld).value_or("");
     EXPECT_TRUE(write_text(world, w));
     std::string bad = w;
-    for (std::size_t at; (at = bad.find("sponge1")) != std::string::npos;) bad.replace(at, 7, "sp" + kEvilJson);
+    for (std::size_t at; (at = bad.find("sponge1")) != std::string::npos;)
+      bad.replace(at, 7, "sp" + kEvilJson);
     EXPECT_TRUE(write_text(bad_world, bad));
     // Three seconds of the kitchen trace: its first label and a commit at 2 s name actions
     // that do not exist, with the escape sequences in their names.
@@ -643,23 +709,29 @@ struct EvilInputs {
     std::string line, t = "{\"mdesc_trace\":1,\"period\":0.01}\n";
     std::getline(in, line);
     for (int k = 0; k < 300 && std::getline(in, line); ++k) {
-      if (k == 0) line = replace_all(line, "\"label\":null", "\"label\":\"pick sp" + kEvilJson + " table1 jaco\"");
+      if (k == 0)
+        line = replace_all(line, "\"label\":null",
+                           "\"label\":\"pick sp" + kEvilJson + " table1 jaco\"");
       t += line + "\n";
       if (k == 200) t += "{\"t\":2.005,\"commit\":\"pick " + kEvilJson + " table1 jaco\"}\n";
     }
     EXPECT_TRUE(write_text(trace, t));
   }
   static std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-    for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size()) s.replace(at, from.size(), to);
+    for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size())
+      s.replace(at, from.size(), to);
     return s;
   }
 };
 
-void expect_escaped(const ProcessResult& r, const std::string& what, const std::string& shows = "\\u001b") {
+void expect_escaped(const ProcessResult& r, const std::string& what,
+                    const std::string& shows = "\\u001b") {
   const std::string both = r.out + r.err;
   const auto at = raw_control_at(both);
-  EXPECT_EQ(at, std::string::npos) << what << ": raw control at byte " << at << ":\n" << shown(both);
-  EXPECT_NE(both.find(shows), std::string::npos) << what << ": the escape is not shown at all:\n" << shown(both);
+  EXPECT_EQ(at, std::string::npos) << what << ": raw control at byte " << at << ":\n"
+                                   << shown(both);
+  EXPECT_NE(both.find(shows), std::string::npos) << what << ": the escape is not shown at all:\n"
+                                                 << shown(both);
   EXPECT_EQ(r.signal, 0) << what;
   EXPECT_FALSE(r.timed_out) << what;
 }
@@ -692,10 +764,15 @@ TEST(SafetyText, NamesLabelsAndPathsAreEscapedInEveryRenderer) {
   expect_escaped(lint, "lint", "[MD0019]");
   // A file name: every subcommand that reads one names it in its message.
   const std::string missing = in.missing.string();
-  for (const std::vector<std::string>& c : std::vector<std::vector<std::string>>{
-           {"lint", missing}, {"fmt", missing}, {"ground", missing, kWorld}, {"score", kDomain, kWorld, missing},
-           {"eval", kDomain, kWorld, missing}, {"explain", missing, kWorld, "x"},
-           {"simulate", missing, kWorld, "--action", "x"}, {"fit", kDomain, kWorld, missing}}) {
+  for (const std::vector<std::string>& c :
+       std::vector<std::vector<std::string>>{{"lint", missing},
+                                             {"fmt", missing},
+                                             {"ground", missing, kWorld},
+                                             {"score", kDomain, kWorld, missing},
+                                             {"eval", kDomain, kWorld, missing},
+                                             {"explain", missing, kWorld, "x"},
+                                             {"simulate", missing, kWorld, "--action", "x"},
+                                             {"fit", kDomain, kWorld, missing}}) {
     const ProcessResult r = mdesc(c);
     EXPECT_EQ(r.exit_code, 2) << c.front() << ": " << shown(r.err);
     expect_escaped(r, joined(c), "\\u001b[2J");

@@ -133,7 +133,9 @@ TEST(WorldJson, UnknownTypeIsTheOnlyIssueOfItsObject) {
 // shown escaped and never raw, and nothing more about the same name.
 TEST(WorldJson, ControlCharactersInNamesAreOneErrorEach) {
   auto w = good_world();
-  w["domain"] = "kit\x1b" "chen";
+  w["domain"] =
+      "kit\x1b"
+      "chen";
   w["objects"][0]["name"] = "sponge\x01";
   w["objects"][3]["type"] = "liq\u0085uid";
   w["objects"][1]["attributes"]["r\x7foi"] = w["objects"][1]["attributes"]["roi"];
@@ -175,8 +177,9 @@ TEST(WorldJson, UnknownPredicateObjectArityAndTypeInFacts) {
   bool mismatch = false;
   for (const auto& i : f.issues)
     mismatch = mismatch || (i.id == DiagId::WorldFactTypeMismatch && i.where.path == "/init/3" &&
-                            i.message == "argument 1 of 'on' must be of type graspable, but "
-                                         "'table1' is of type table");
+                            i.message ==
+                                "argument 1 of 'on' must be of type graspable, but "
+                                "'table1' is of type table");
   EXPECT_TRUE(mismatch) << f.rendered;
 }
 
@@ -209,9 +212,9 @@ TEST(WorldJson, DegenerateGeometry) {
   std::vector<std::string> paths;
   for (const auto& i : f.issues)
     if (i.id == DiagId::WorldBadGeometry) paths.push_back(i.where.path);
-  EXPECT_EQ(paths, (std::vector<std::string>{"/objects/0/attributes/axis",
-                                             "/objects/1/attributes/roi",
-                                             "/objects/2/attributes/top"}))
+  EXPECT_EQ(paths,
+            (std::vector<std::string>{"/objects/0/attributes/axis", "/objects/1/attributes/roi",
+                                      "/objects/2/attributes/top"}))
       << f.rendered;
   EXPECT_NE(f.rendered.find("the line's two points coincide"), std::string::npos);
   EXPECT_NE(f.rendered.find("collinear"), std::string::npos);
@@ -243,7 +246,8 @@ TEST(WorldJson, NonFiniteNumbers) {
   ASSERT_FALSE(f.issues.empty());
   EXPECT_EQ(f.issues[0].where.path.rfind("/manipulator/position/1", 0), 0u) << f.rendered;
   // A literal too large for a double is a syntax error at its position.
-  f = check(R"({"objects": [], "reachability": {"sphere": {"center": [0, 0, 0], "max_radius": 1e999}}})");
+  f = check(
+      R"({"objects": [], "reachability": {"sphere": {"center": [0, 0, 0], "max_radius": 1e999}}})");
   EXPECT_FALSE(f.issues.empty()) << f.rendered;
 }
 
@@ -268,9 +272,9 @@ TEST(WorldJson, AttributesMustBeDeclaredAndOfTheDeclaredKind) {
 
 TEST(WorldJson, MissingAttributesThatDescriptorsNeed) {
   auto w = good_world();
-  w["objects"][0].erase("attributes");                         // pick needs sponge1's axis
-  w["objects"][2]["attributes"].erase("top");                   // pour's (reachable ?c top)
-  w["objects"][2]["attributes"].erase("pouring-frame");         // pour's direction-of
+  w["objects"][0].erase("attributes");                   // pick needs sponge1's axis
+  w["objects"][2]["attributes"].erase("top");            // pour's (reachable ?c top)
+  w["objects"][2]["attributes"].erase("pouring-frame");  // pour's direction-of
   const Found f = check(w.dump());
   std::vector<std::string> missing;
   for (const auto& i : f.issues)
@@ -359,7 +363,7 @@ TEST(JsonPointer, LocatesValuesKeysAndTheDeepestExistingPrefix) {
   EXPECT_EQ(at("/a/1/b~0~1c"), "\"x\\\"y\"");
   EXPECT_EQ(at("/a/1/d/1"), "null");
   EXPECT_EQ(at("/e"), "{}");
-  EXPECT_EQ(at("/e/missing"), "{}");     // deepest existing prefix
+  EXPECT_EQ(at("/e/missing"), "{}");  // deepest existing prefix
   EXPECT_EQ(at("/a/9"), text.substr(6, 40));
   auto key = world::locate_json_pointer(text, "/e");
   EXPECT_EQ(text.substr(key->key_begin, key->key_end - key->key_begin), "\"e\"");
@@ -387,7 +391,8 @@ TEST(WorldPddl, ProblemWithGeometryFile) {
             diag::Severity::kWarning);
 
   auto g = good_world();
-  nlohmann::json geometry = {{"objects", g["objects"]}, {"manipulator", g["manipulator"]},
+  nlohmann::json geometry = {{"objects", g["objects"]},
+                             {"manipulator", g["manipulator"]},
                              {"reachability", g["reachability"]}};
   geometry["objects"].push_back({{"name", "bottle9"}, {"attributes", nlohmann::json::object()}});
   for (auto& o : geometry["objects"]) o.erase("type");
@@ -437,8 +442,8 @@ TEST(WorldExamples, KitchenWorldAndProblemAreValidAndAgree) {
   auto domain = syntax::parse_file(sm, d.file, diags);
   ASSERT_TRUE(domain.domain);
   const world::DomainSymbols symbols(*domain.domain);
-  auto json = world::load_world(sm, (root / "examples/kitchen/kitchen.world.json").string(), "",
-                                diags);
+  auto json =
+      world::load_world(sm, (root / "examples/kitchen/kitchen.world.json").string(), "", diags);
   auto pddl = world::load_world(sm, (root / "examples/kitchen/kitchen.problem.pddl").string(),
                                 (root / "examples/kitchen/kitchen.geometry.json").string(), diags);
   ASSERT_TRUE(json.world && pddl.world);

@@ -165,15 +165,15 @@ class CostPlan {
   /// The kernels of the batch loop; every distinct call is costed by exactly one. Public for
   /// tests that check each kernel is reached.
   enum class Kernel : std::uint8_t {
-    kAngleUnsigned,     ///< parallel-to line/frame, perpendicular-to plane: uang(i, u)
-    kAngleFromNormal,   ///< perpendicular-to line/frame, parallel-to plane: |pi/2 - ang(i, u)|
-    kAngleToLine,       ///< angle-between line/frame
-    kAngleToPlane,      ///< angle-between plane
-    kTowardAnchor,      ///< direction-of point/frame
-    kAwayFromAnchor,    ///< opposite-to point/frame
-    kTowardLine,        ///< direction-of line
-    kAwayFromLine,      ///< opposite-to line
-    kOneByOne,          ///< the rest (planes as targets, rotate-around, tilt, gates): per call
+    kAngleUnsigned,    ///< parallel-to line/frame, perpendicular-to plane: uang(i, u)
+    kAngleFromNormal,  ///< perpendicular-to line/frame, parallel-to plane: |pi/2 - ang(i, u)|
+    kAngleToLine,      ///< angle-between line/frame
+    kAngleToPlane,     ///< angle-between plane
+    kTowardAnchor,     ///< direction-of point/frame
+    kAwayFromAnchor,   ///< opposite-to point/frame
+    kTowardLine,       ///< direction-of line
+    kAwayFromLine,     ///< opposite-to line
+    kOneByOne,         ///< the rest (planes as targets, rotate-around, tilt, gates): per call
   };
   static constexpr std::size_t kKernelCount = 9;
   /// How many distinct calls each kernel costs under the geometry of the last cost() call.
@@ -207,7 +207,7 @@ class CostPlan {
   std::uint64_t laid_out_version_ = 0;
   std::vector<std::uint32_t> order_;                 // distinct index at position p
   std::vector<std::uint32_t> position_of_distinct_;  // its inverse
-  std::vector<std::uint32_t> position_of_call_;  // parallel to calls_
+  std::vector<std::uint32_t> position_of_call_;      // parallel to calls_
   std::array<std::uint32_t, kKernelCount + 1> kernel_begin_{};
   static constexpr std::size_t kColumns = 7;
   std::array<std::vector<double>, kColumns> column_;

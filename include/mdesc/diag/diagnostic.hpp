@@ -28,10 +28,10 @@ enum class DiagId : std::uint16_t {
 /// Static facts about a kind.
 struct DiagInfo {
   DiagId id;
-  std::string_view name;      ///< e.g. "UnbalancedOpen"
+  std::string_view name;  ///< e.g. "UnbalancedOpen"
   Severity default_severity;
-  std::string_view group;     ///< e.g. "syntax", "hygiene"; what -W no-GROUP switches off
-  std::string_view summary;   ///< one line for the man page table
+  std::string_view group;    ///< e.g. "syntax", "hygiene"; what -W no-GROUP switches off
+  std::string_view summary;  ///< one line for the man page table
 };
 
 /// The whole table, sorted by code.

@@ -51,18 +51,18 @@ std::optional<ApproachStyle> parse_approach_style(std::string_view s);
 
 /// The operator and device model. Defaults are the documented ones (man mdesc-simulate).
 struct OperatorModel {
-  double rate = 100;             ///< samples per second (Hz)
-  double max_speed = 0.10;       ///< peak speed of a sub-movement (m/s), varied +-20 %
-  double heading_noise = 0.25;   ///< std dev of the aiming error at each re-aim (rad)
-  double reaim_min = 0.2;        ///< the operator re-aims after a uniform interval (s) ...
-  double reaim_max = 0.5;        ///< ... between these
-  double pause_rate = 0.15;      ///< pauses per second of movement (Poisson)
-  double pause_max = 0.8;        ///< pause length, uniform in [0.2, pause_max] (s)
-  double hesitation = 0.3;       ///< probability that a grasp starts toward a distractor
-  double dead_zone = 0.08;       ///< per axis, fraction of full scale reading as 0
-  int levels = 350;              ///< device counts per direction (quantisation)
-  double crosstalk = 0.03;       ///< per-axis noise, std dev as a fraction of full scale
-  double full_scale = 0.2;       ///< linear speed at full deflection (m/s)
+  double rate = 100;                ///< samples per second (Hz)
+  double max_speed = 0.10;          ///< peak speed of a sub-movement (m/s), varied +-20 %
+  double heading_noise = 0.25;      ///< std dev of the aiming error at each re-aim (rad)
+  double reaim_min = 0.2;           ///< the operator re-aims after a uniform interval (s) ...
+  double reaim_max = 0.5;           ///< ... between these
+  double pause_rate = 0.15;         ///< pauses per second of movement (Poisson)
+  double pause_max = 0.8;           ///< pause length, uniform in [0.2, pause_max] (s)
+  double hesitation = 0.3;          ///< probability that a grasp starts toward a distractor
+  double dead_zone = 0.08;          ///< per axis, fraction of full scale reading as 0
+  int levels = 350;                 ///< device counts per direction (quantisation)
+  double crosstalk = 0.03;          ///< per-axis noise, std dev as a fraction of full scale
+  double full_scale = 0.2;          ///< linear speed at full deflection (m/s)
   double full_scale_angular = 1.0;  ///< angular speed at full deflection (rad/s)
   /// Multiplies heading_noise, pause_rate, hesitation and crosstalk (0: a steady operator).
   double noise = 1.0;

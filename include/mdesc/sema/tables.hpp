@@ -79,7 +79,7 @@ struct SignatureInfo {
   const syntax::Name* name = nullptr;
   std::span<const syntax::TypedName> params;
   std::span<const TypeSet> param_types;  ///< into the tables' pool, one per parameter
-  SourceRange range;  ///< the whole declaration
+  SourceRange range;                     ///< the whole declaration
   bool derived = false;
 };
 

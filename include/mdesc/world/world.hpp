@@ -23,8 +23,8 @@ namespace mdesc::world {
 /// files) and/or a source range (PDDL problems). Either may be empty.
 struct Origin {
   source::FileId file = source::kNoFile;
-  std::string path;            ///< JSON pointer, e.g. "/objects/2/attributes/roi"
-  source::SourceRange range;   ///< PDDL source range
+  std::string path;           ///< JSON pointer, e.g. "/objects/2/attributes/roi"
+  source::SourceRange range;  ///< PDDL source range
 };
 
 /// One problem with a world: a 06xx diagnostic kind, the place and a plain message.
@@ -37,7 +37,7 @@ struct WorldIssue {
 };
 
 struct WorldAttribute {
-  std::string name;                ///< as written
+  std::string name;  ///< as written
   descriptor::AttributeValue value;
   Origin origin;
 };
@@ -48,8 +48,8 @@ struct WorldObject {
   std::vector<WorldAttribute> attributes;
   /// Attributes given but unusable (bad geometry, already reported): not reported missing too.
   std::vector<std::string> invalid_attributes;
-  Origin origin;                   ///< the object entry
-  Origin type_origin;              ///< its "type" (or the PDDL type name)
+  Origin origin;       ///< the object entry
+  Origin type_origin;  ///< its "type" (or the PDDL type name)
   const WorldAttribute* find_attribute(std::string_view name) const;
 };
 
@@ -83,14 +83,14 @@ struct Reachability {
 };
 
 struct World {
-  std::string domain;              ///< the domain it is for (may be empty)
-  std::string frame;               ///< name of W, e.g. "base_link"
+  std::string domain;  ///< the domain it is for (may be empty)
+  std::string frame;   ///< name of W, e.g. "base_link"
   std::vector<WorldObject> objects;
   std::vector<WorldFact> init;
   std::optional<Manipulator> manipulator;
   std::optional<Reachability> reachability;
-  source::FileId file = source::kNoFile;          ///< the world (JSON or PDDL problem)
-  source::FileId geometry_file = source::kNoFile; ///< the geometry JSON of a PDDL world
+  source::FileId file = source::kNoFile;           ///< the world (JSON or PDDL problem)
+  source::FileId geometry_file = source::kNoFile;  ///< the geometry JSON of a PDDL world
   /// For a PDDL world: the parsed problem (its goal, metric); null for JSON worlds.
   std::shared_ptr<const syntax::Problem> problem;
 
