@@ -9,9 +9,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "fuzz_support.hpp"
@@ -75,6 +78,24 @@ void check_world(const world::DomainSymbols& symbols, std::string_view world_tex
                 "render_json produced invalid JSON");
 }
 
+/// The domain of a pair input, parsed and checked once per distinct text. Most mutations of a
+/// pair change its world, not its domain: checking the same domain again for each of them was
+/// half of this harness's time, and the domain reader has a harness of its own (fuzz_pddl).
+/// The last kCachedDomains texts are kept (about as many as a merged corpus has inputs, as
+/// libFuzzer picks the input to mutate at random); the result does not depend on the cache.
+const CheckedDomain& checked_domain(std::string_view text) {
+  constexpr std::size_t kCachedDomains = 1024;
+  static std::unordered_map<std::string, std::unique_ptr<CheckedDomain>> cache;
+  static std::deque<std::string> order;  // oldest first
+  if (auto it = cache.find(std::string(text)); it != cache.end()) return *it->second;
+  if (order.size() == kCachedDomains) {
+    cache.erase(order.front());
+    order.pop_front();
+  }
+  order.emplace_back(text);
+  return *cache.emplace(order.back(), std::make_unique<CheckedDomain>(text)).first->second;
+}
+
 }  // namespace
 
 void mdesc::fuzz::one_world_input(std::string_view input) {
@@ -84,7 +105,7 @@ void mdesc::fuzz::one_world_input(std::string_view input) {
     check_world(*kDefault.symbols, first);
     return;
   }
-  const CheckedDomain domain(first);
+  const CheckedDomain& domain = checked_domain(first);
   if (domain.symbols) check_world(*domain.symbols, second);
 }
 
@@ -92,5 +113,22 @@ void mdesc::fuzz::one_world_input(std::string_view input) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   mdesc::fuzz::one_world_input(std::string_view(reinterpret_cast<const char*>(data), size));
   return 0;
+}
+
+extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size, std::size_t max_size);
+
+/// Mutations of a domain + world pair go to the world, which is what this harness is for (the
+/// domain reader has fuzz_pddl): seven in eight mutate only the bytes after the separator, so
+/// the domain's check comes from checked_domain()'s cache; one in eight mutates the whole input,
+/// domain and separator included, so that worlds still meet changed domains. Inputs without a
+/// separator are mutated whole.
+extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size,
+                                               std::size_t max_size, unsigned int seed) {
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  const std::size_t at = input.find(mdesc::fuzz::kPairSeparator);
+  if (at == std::string_view::npos || seed % 8 == 0) return LLVMFuzzerMutate(data, size, max_size);
+  const std::size_t world = at + mdesc::fuzz::kPairSeparator.size();
+  if (world >= max_size) return LLVMFuzzerMutate(data, size, max_size);
+  return world + LLVMFuzzerMutate(data + world, size - world, max_size - world);
 }
 #endif

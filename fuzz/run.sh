@@ -31,7 +31,17 @@ cd "$(dirname "$0")/.."
 root=$PWD
 seconds=${1:-60}
 shift || true
-build=${MDESC_FUZZ_BUILD_DIR:-build-fuzz}
+# MDESC_FUZZ_SANITIZE: the sanitizers of the harnesses (MDESC_SANITIZE's syntax), by default
+# ASan + UBSan. A long campaign can run with "undefined;float-divide-by-zero" alone (several
+# times the executions per second; ASan's allocator and shadow checks are most of the cost):
+# crashes, UB, hangs and memory blow-ups are still found, and the merged corpus it leaves is
+# replayed under ASan by the test suite's sanitizer build. Each set has its own build folder.
+sanitize=${MDESC_FUZZ_SANITIZE:-address;undefined;float-divide-by-zero}
+if [[ $sanitize == "address;undefined;float-divide-by-zero" ]]; then
+  build=${MDESC_FUZZ_BUILD_DIR:-build-fuzz}
+else
+  build=${MDESC_FUZZ_BUILD_DIR:-build-fuzz-$(tr -c 'a-z0-9\n' - <<<"$sanitize" | cut -c1-40)}
+fi
 sep=$'\n;;@mdesc-fuzz-next-file\n'  # fuzz/fuzz_support.hpp kPairSeparator
 if [[ -z ${MDESC_SHARED_DIR:-} && -d ../shared/corpus ]]; then MDESC_SHARED_DIR=$(cd ../shared && pwd); fi
 ipc=${MDESC_SHARED_DIR:+$MDESC_SHARED_DIR/corpus/ipc}
@@ -70,7 +80,7 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$clang" \
-  -DMDESC_FUZZ=ON -DMDESC_BUILD_TESTS=OFF -DMDESC_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+  -DMDESC_FUZZ=ON "-DMDESC_SANITIZE=$sanitize" -DMDESC_BUILD_TESTS=OFF -DMDESC_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
 
 # ---- seed corpora (one file per seed, named by content hash so reruns do not duplicate) ----
 put_seed() {  # put_seed DIR < content
