@@ -143,7 +143,7 @@ void run_plan(benchmark::State& state, Setup s) {
 }
 
 // The scalar reference: each call of each action costed on its own (call_cost, a switch on
-// the descriptor and the kind per call), combined as descriptors.md says.
+// the descriptor and the kind per call), combined as man/mdesc-descriptors.7 says.
 void run_scalar(benchmark::State& state, Setup s) {
   std::vector<double> out(s.feasible.size());
   std::vector<PreparedSample> prepared;

@@ -12,7 +12,7 @@ Usage: gen_motion_domain.py [--mb 3.0] [--seed 1] [--groups 40] OUT.pddl
 import argparse
 import random
 
-# Attribute kinds and the descriptors that accept each (descriptors.md).
+# Attribute kinds and the descriptors that accept each (man/mdesc-descriptors.7).
 ACCEPTING = {
     "point": ["direction-of", "opposite-to", "reachable"],
     "line": ["parallel-to", "perpendicular-to", "direction-of", "opposite-to", "rotate-around",

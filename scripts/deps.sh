@@ -6,7 +6,7 @@ level=${1:-build}
 pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev)
 if [[ $level == test || $level == live ]]; then
   pkgs+=(libgtest-dev libgmock-dev googletest libbenchmark-dev ccache python3)
-  # Live mode (live.md): libspnav and a real spacenavd, ROS 1 (roscpp, roscore, gencpp for the
+  # Live mode (docs/live.md): libspnav and a real spacenavd, ROS 1 (roscpp, roscore, gencpp for the
   # kinova_msgs headers, rostopic). The test level has them so that CI runs the end-to-end
   # tests; about 25 s to install on a fresh Debian 12.
   pkgs+=(spacenavd libspnav-dev libx11-dev ros-core libroscpp-dev libgeometry-msgs-dev

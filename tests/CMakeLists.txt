@@ -1,4 +1,4 @@
-# One test binary (style.md); each tests/<module>/tests.cmake adds its sources.
+# One test binary (one link, one gtest_discover_tests); each tests/<module>/tests.cmake adds its sources.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

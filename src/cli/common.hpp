@@ -7,7 +7,7 @@
 
 namespace mdesc::cli {
 
-/// Exit codes (cli.md). Stable: scripts depend on them.
+/// Exit codes (man/mdesc.1, EXIT STATUS). Stable: scripts depend on them.
 enum ExitCode : int {
   kExitOk = 0,
   kExitFindings = 1,  ///< lint errors, eval below --min-accuracy
@@ -39,7 +39,8 @@ struct Io {
   }
 };
 
-/// Colour decision of cli.md: only on a TTY, never with NO_COLOR / TERM=dumb, forced by always.
+/// Colour decision (man/mdesc.1, CONVENTIONS): only on a TTY, never with NO_COLOR / TERM=dumb,
+/// forced by always.
 bool use_color(ColorMode mode, bool is_tty, const Io& io);
 
 /// File arguments say their formats in CLI11's type_name, as upper-case extensions joined

@@ -781,10 +781,10 @@ void setup_eval(CLI::App& app, RunState& state) {
       "  mdesc eval domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
       "      examples/kitchen/study/*.trace.ndjson --recognizer all\n"
       "\n"
-      "Traces carry the truth as 'label' lines (formats.md): a label holds until the next one;\n"
-      "null means no action intended. Shard a corpus with --format json and combine with\n"
-      "'mdesc eval --merge a.json b.json'. top-1 credits a sample only when the label strictly\n"
-      "leads on evidence: a tie at the top is a miss. Exit status: 0 success, 1 below\n"
+      "Traces carry the truth as 'label' lines (docs/formats.md): a label holds until the\n"
+      "next one; null means no action intended. Shard a corpus with --format json and combine\n"
+      "with 'mdesc eval --merge a.json b.json'. top-1 credits a sample only when the label\n"
+      "strictly leads on evidence: a tie at the top is a miss. Exit status: 0 success, 1 below\n"
       "--min-accuracy, 2 usage or input error.");
   sub->final_callback([o, &state] { state.exit_code = run_eval(*o, state.io); });
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Standard output as a stream buffer that remembers why a write failed: std::cout's own buffer
 // only sets badbit, and by the time main() looks errno says something else. main() needs the
-// reason to tell a closed pipe (quiet, cli.md) from a full disk (exit 2 with a message).
+// reason to tell a closed pipe (quiet, man/mdesc.1) from a full disk (exit 2 with a message).
 
 #include <streambuf>
 #include <vector>

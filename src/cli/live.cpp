@@ -259,7 +259,7 @@ class LivePrinter final : public live::CycleSink {
     // the names in it escaped by text().
     io_.out_raw(raw_).write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
     io_.out.flush();
-    // A closed stdout (broken pipe) ends the run quietly (cli.md).
+    // A closed stdout (broken pipe) ends the run quietly (man/mdesc.1, CONVENTIONS).
     if (!io_.out) broken_ = true;
     return !broken_;
   }

@@ -31,7 +31,7 @@ void say(const char* text) {
 }
 
 /// The run's exit code once standard output is flushed: a failed write (a full disk, a closed
-/// descriptor) is exit 2 with a message; a closed pipe stays quiet (cli.md).
+/// descriptor) is exit 2 with a message; a closed pipe stays quiet (man/mdesc.1, CONVENTIONS).
 int finish(int code, mdesc::cli::FdOutBuf& out) {
   std::cout.flush();
   const int e = out.error();
@@ -43,7 +43,7 @@ int finish(int code, mdesc::cli::FdOutBuf& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Broken pipe exits quietly (cli.md): writes fail with EPIPE instead of killing us,
+  // Broken pipe exits quietly (man/mdesc.1): writes fail with EPIPE instead of killing us,
   // and the streams' failbit stops further output.
   std::signal(SIGPIPE, SIG_IGN);
   std::ios::sync_with_stdio(false);
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return finish(app.exit(e, std::cout, std::cerr), out_buf);
   } catch (const CLI::ParseError& e) {
-    // CLI11's own parse errors are usage errors: exit 2 (cli.md), in mdesc's own words.
+    // CLI11's own parse errors are usage errors: exit 2 (man/mdesc.1), in mdesc's own words.
     std::cerr << mdesc::cli::usage_error_message(app, argc, argv, e.what());
     return finish(mdesc::cli::kExitInput, out_buf);
   } catch (const std::bad_alloc&) {

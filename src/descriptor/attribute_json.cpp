@@ -1,4 +1,4 @@
-// Reading and writing attribute values as JSON (formats.md, world files and trace "objects"
+// Reading and writing attribute values as JSON (docs/formats.md: world files and trace "objects"
 // lines). Every problem is reported with the JSON pointer of the value at fault.
 #include <cmath>
 #include <cstdio>

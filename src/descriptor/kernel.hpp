@@ -1,7 +1,7 @@
 #pragma once
-// The one implementation of every descriptor cost (descriptors.md), shared by the single-call
-// API (cost.cpp: explain, tests) and the batch path (motion_table.cpp: score), so the two can
-// never disagree. Header-only so the batch loop can inline it.
+// The one implementation of every descriptor cost (man/mdesc-descriptors.7), shared by the
+// single-call API (cost.cpp: explain, tests) and the batch path (motion_table.cpp: score), so the
+// two can never disagree. Header-only so the batch loop can inline it.
 //
 // Notation: all vectors in the world frame W. î = v/|v| (unitless), ŵ = w/|w|, û the unit
 // direction of the attribute (line u/|u|, frame z, plane normal n/|n|). For unit vectors

@@ -1,4 +1,4 @@
-# Live mode: the fixed-rate loop, its inputs and arms (live.md). The spacenav and ROS backends
+# Live mode: the fixed-rate loop, its inputs and arms (docs/live.md). The spacenav and ROS backends
 # are built when their packages are found (scripts/deps.sh live installs them).
 option(MDESC_WITH_SPACENAV "Build the spacenav input (libspnav) when found" ON)
 option(MDESC_WITH_ROS "Build the ROS 1 input and arm (kinova-ros) when found" ON)
@@ -21,7 +21,7 @@ mdesc_add_module(live SOURCES ${_live_sources}
   DEPS fmt::fmt nlohmann_json::nlohmann_json)
 
 if(_live_spacenav)
-  # spnav.h includes Xlib.h (libspnav is built with X11 support); -lm per live.md.
+  # spnav.h includes Xlib.h (libspnav is built with X11 support); libspnav also needs -lm.
   target_include_directories(mdesc_live PRIVATE ${MDESC_SPNAV_INCLUDE_DIR} ${MDESC_X11_INCLUDE_DIR})
   target_link_libraries(mdesc_live PRIVATE ${MDESC_SPNAV_LIBRARY} m)
   target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_SPACENAV)

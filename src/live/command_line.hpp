@@ -1,6 +1,6 @@
 #pragma once
 // Private to the live module: one NDJSON command or trace line, as read by ndjson:- and
-// replay:FILE. Both accept trace lines (formats.md) so a recorded trace can be piped in.
+// replay:FILE. Both accept trace lines (docs/formats.md) so a recorded trace can be piped in.
 
 #include <Eigen/Core>
 #include <optional>

@@ -27,7 +27,7 @@ TraceRecorder::TraceRecorder(std::FILE* file, const TraceHeader& header) : write
 bool TraceRecorder::on_cycle(const CycleRecord& cycle) {
   if (!writer_.error().empty()) return false;
   if (!cycle.pose_valid) return true;  // no position yet: a sample would be invalid
-  // Objects, the sample, its events, then commits, one line each (formats.md), each flushed.
+  // Objects, the sample, its events, then commits, one line each (docs/formats.md), each flushed.
   bool ok = true;
   if (!cycle.input.objects.empty()) {
     trace::TraceRecord r;

@@ -1,4 +1,4 @@
-// ROS 1 backends (live.md): the kinova-ros arm (PoseVelocity at the loop rate on
+// ROS 1 backends (docs/live.md): the kinova-ros arm (PoseVelocity at the loop rate on
 // /<robot>_driver/in/cartesian_velocity, pose from out/tool_pose, fingers through
 // in/cartesian_velocity_with_fingers) and the /spacenav/twist input, on ros_bridge (made by the
 // ROS plugin, loaded here the first time).

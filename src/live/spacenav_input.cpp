@@ -1,5 +1,5 @@
-// The SpaceMouse through spacenavd and libspnav (live.md). spacenavd sends an event only when a
-// value changes, so the last deflection is latched and the connection itself is the proof of
+// The SpaceMouse through spacenavd and libspnav (docs/live.md). spacenavd sends an event only when
+// a value changes, so the last deflection is latched and the connection itself is the proof of
 // life; a hang-up of the daemon's socket makes the input kLost at once.
 #include <fcntl.h>
 #include <fmt/format.h>

@@ -155,7 +155,7 @@ class ReplayInput final : public Input {
   }
 
  private:
-  // The trace module's reader: the same validation as `score` (formats.md).
+  // The trace module's reader: the same validation as `score` (docs/formats.md).
   bool read_next(std::string& error) {
     switch (trace_.reader->next(next_)) {
       case trace::ReadStatus::kRecord:

@@ -27,8 +27,8 @@ std::string action_key(ground::ActionRef a) {
 }
 
 // Which events can end `a`: a grasp one whose effects add an atom binding a manipulator to
-// another object, a release one whose effects delete such an atom (descriptors.md, state
-// updates). Conditional effects count: the event may end the action when they apply.
+// another object, a release one whose effects delete such an atom (docs/recognition.md,
+// "State updates"). Conditional effects count: the event may end the action when they apply.
 std::uint8_t event_ends_of(const ground::Task& task, ground::ActionRef a) {
   const ground::Schema& s = task.schemas[a.schema];
   if (s.effect == ground::kNoNode || task.is_manipulator.empty()) return 0;

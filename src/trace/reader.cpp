@@ -519,7 +519,7 @@ class CsvReader final : public TraceReader {
   ReadStatus next(TraceRecord& r) override {
     for (;;) {
       if (!read_line()) {
-        // Even an empty CSV trace has its header row (formats.md: "Header row required").
+        // Even an empty CSV trace has its header row (docs/formats.md: the header row is required).
         if (!have_header_ && !header_error_reported_ && !read_failed_) {
           header_error_reported_ = true;
           return fail(TraceErrorKind::kCsvHeader, 0, "",

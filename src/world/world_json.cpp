@@ -1,4 +1,4 @@
-// Reading JSON worlds and geometry files (formats.md). Shape only; validate.cpp checks the
+// Reading JSON worlds and geometry files (docs/formats.md). Shape only; validate.cpp checks the
 // world against its domain.
 #include <cctype>
 #include <cmath>

@@ -169,7 +169,7 @@ TEST(CostPlan, AgreesWithTheSpanEntryPointOnSharedWeightedCalls) {
     for (std::size_t a = 0; a < actions.size(); ++a) {
       EXPECT_EQ(by_plan[a].evidence, by_span[a].evidence);
       EXPECT_EQ(by_plan[a].cost, by_span[a].cost);
-      // ... and the weighted mean of the reference costs, as descriptors.md defines it.
+      // ... and the weighted mean of the reference costs, as man/mdesc-descriptors.7 defines it.
       double sum = 0, sum_w = 0;
       for (const GroundedCall& c : table.calls(actions[a]))
         if (auto e = evaluate_call(c.id, w.geo.value(c.geometry), c.number, ms).cost) {

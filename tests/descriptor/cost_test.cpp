@@ -1,4 +1,4 @@
-// Each descriptor against hand-computed values (descriptors.md), then symmetry, degenerate
+// Each descriptor against hand-computed values (man/mdesc-descriptors.7), then symmetry, degenerate
 // and idle cases, then seeded random checks that nothing ever leaves [0, 1] or becomes NaN.
 #include "mdesc/descriptor/cost.hpp"
 
@@ -123,7 +123,7 @@ TEST(OppositeTo, IsOneMinusDirectionOf) {
   EXPECT_NEAR(cost(D::kOppositeTo, kCupTop, linear({-1, 0, 0})), 0.0, kTol);
   EXPECT_NEAR(cost(D::kOppositeTo, kCupTop, linear({1, 0, 0})), 1.0, kTol);
   EXPECT_NEAR(cost(D::kOppositeTo, kCupTop, linear({1, kSqrt3, 0})), 0.75, kTol);
-  // At the target direction-of is 0, so opposite-to is 1 (descriptors.md, literally).
+  // At the target direction-of is 0, so opposite-to is 1 (1 - direction-of, literally).
   EXPECT_EQ(cost(D::kOppositeTo, kCupTop, linear({-1, 0, 0}, {0.995, 0, 0})), 1.0);
 }
 

@@ -261,7 +261,7 @@ TEST(LiveSpacenavMapping, DefaultIsSpacenavNodeConvention) {
   o.shaping.dead_zone = 0;
   o.shaping.linear_scale = 1;
   o.shaping.angular_scale = 1;
-  // Device: x right, y up, z away from the user (live.md).
+  // Device: x right, y up, z away from the user (docs/live.md).
   const Twist v = map_spacenav_motion({100, -200, 300, 40, -80, 120}, o);
   // vx = z, vy = -x, vz = y, wx = rz, wy = -rx, wz = ry (all / full scale).
   EXPECT_TRUE(v.v_B.isApprox(Eigen::Vector3d(0.75, -0.25, -0.5)));

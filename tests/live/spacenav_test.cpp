@@ -1,5 +1,5 @@
 // End to end through a real spacenavd (Debian package) fed by an emulated serial Magellan
-// SpaceMouse on a pseudo-terminal (protocol in live.md): pty -> spacenavd -> libspnav -> the
+// SpaceMouse on a pseudo-terminal (protocol: MagellanEmulator): pty -> spacenavd -> libspnav -> the
 // loop -> the sim arm. Skips when spacenavd or the libspnav backend is missing.
 #include <fcntl.h>
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// The checks of language.md section 3, one or more tests per check: the diagnostic kind, where
+// The checks of docs/lint.md, one or more tests per check: the diagnostic kind, where
 // it points, what it says, and that one root cause gives one diagnostic.
 #include <gtest/gtest.h>
 

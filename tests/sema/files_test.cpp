@@ -22,7 +22,7 @@ TEST(SemaFiles, KitchenDomainIsClean) {
   EXPECT_EQ(l->domain.domain->actions.size(), 4u);
 }
 
-// Every construct of the paper's dialect (language.md section 4) on the verbatim listings,
+// Every construct of the paper's dialect (docs/language.md) on the verbatim listings,
 // each diagnosed exactly once, with the fix-it that repairs it.
 TEST(SemaFiles, PaperListingsShowEveryDialectDiagnostic) {
   auto l =

@@ -1,7 +1,7 @@
 #pragma once
-// Descriptor costs (descriptors.md, "Descriptors"): how far one sample's command is from the
-// motion a descriptor call describes. Each cost is in [0, 1] (0 = perfect match) or
-// undefined; undefined is a state, never NaN or Inf.
+// Descriptor costs (man/mdesc-descriptors.7, THE DESCRIPTORS): how far one sample's command is from
+// the motion a descriptor call describes. Each cost is in [0, 1] (0 = perfect match) or undefined;
+// undefined is a state, never NaN or Inf.
 //
 // This header is the readable, one-call-at-a-time entry point (explain, tests). Scoring many
 // actions per sample goes through MotionTable (motion_table.hpp), which runs the same kernel.
@@ -18,7 +18,7 @@
 
 namespace mdesc::descriptor {
 
-/// Idle and "already there" thresholds (descriptors.md, "Inputs of one sample").
+/// Idle and "already there" thresholds (man/mdesc-descriptors.7, WHAT A DESCRIPTOR LOOKS AT).
 struct MotionThresholds {
   double eps_v = 0.005;  ///< m/s: |v| < eps_v is linearly idle
   double eps_w = 0.02;   ///< rad/s: |w| < eps_w is angularly idle
@@ -99,7 +99,7 @@ CallEvaluation evaluate_prepared(DescriptorId id, const PreparedGeometry& g, dou
 
 // ---- reachability ----------------------------------------------------------------------
 
-/// The world's reachability model (formats.md `"reachability"`). Without one every position
+/// The world's reachability model (docs/formats.md, `"reachability"`). Without one every position
 /// counts as reachable.
 struct ReachabilityModel {
   /// {"sphere": {"center", "min_radius", "max_radius"}}: reachable when

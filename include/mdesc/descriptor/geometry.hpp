@@ -1,5 +1,5 @@
 #pragma once
-// Attribute geometry (descriptors.md, "Attribute kinds"). All quantities are in the world
+// Attribute geometry (man/mdesc-descriptors.7, ATTRIBUTES). All quantities are in the world
 // frame W (the world file's "frame", e.g. base_link), metres and unit quaternions.
 
 #include <Eigen/Core>
@@ -110,8 +110,8 @@ Eigen::Vector3d closest_on_segment_W(const Eigen::Vector3d& a_W, const Eigen::Ve
 /// The point of the parallelogram b + s(a-b) + t(c-b), s,t in [0,1], nearest to p (m).
 Eigen::Vector3d closest_on_region_W(const PlaneAttr& s, const Eigen::Vector3d& p_W);
 
-/// closest(X, p) of descriptors.md: point q; line: on the segment; plane: on the region;
-/// frame: its origin o (m).
+/// The nearest point of X to p (man/mdesc-descriptors.7): point q; line: on the segment; plane: on
+/// the region; frame: its origin o (m).
 Eigen::Vector3d closest_W(const AttributeValue& x, const Eigen::Vector3d& p_W);
 
 /// The axis of a line-like attribute as (point on it, unit direction): line (a, u/|u|),

@@ -1,6 +1,6 @@
 #pragma once
 // The compiled form of the grounded actions' :motion sections, for scoring every feasible
-// action every sample (descriptors.md, "From descriptors to a recognized action").
+// action every sample (man/mdesc-descriptors.7, FROM DESCRIPTORS TO AN ACTION'S COST).
 //
 //   GeometryStore   attribute values by (object, attribute), each with its precomputed kernel
 //                   values; a trace "objects" line updates one entry and re-prepares only it.
@@ -94,7 +94,7 @@ class GeometryStore {
 /// One descriptor call of one grounded action: `(* weight (id ?obj attr [number]))`.
 struct GroundedCall {
   DescriptorId id = DescriptorId::kDirectionOf;
-  double weight = 1.0;      ///< w_k >= 0 (descriptors.md; default 1)
+  double weight = 1.0;      ///< w_k >= 0 (man/mdesc-descriptors.7; default 1)
   GeometryId geometry = 0;  ///< the attribute value in the GeometryStore
   double number = 0.0;      ///< angle-between's degrees; 0 for the others
 };
@@ -147,7 +147,7 @@ class CostPlan {
 
   /// Costs the planned actions for one sample into out[k] (out.size() >= action_count()), the
   /// same numbers, bit for bit, as costing each call with call_cost and combining them as
-  /// descriptors.md says. Reads the current geometry of `geo`: when the store has changed
+  /// man/mdesc-descriptors.7 says. Reads the current geometry of `geo`: when the store has changed
   /// since the last call (object updates) the columns are gathered again first; that, and the
   /// first call, are the only times it may allocate.
   void cost(const GeometryStore& geo, const PreparedSample& sample, const CostOptions& opt,

@@ -1,5 +1,5 @@
 #pragma once
-// The one registry of motion descriptors (descriptors.md): names, argument shapes and the
+// The one registry of motion descriptors (man/mdesc-descriptors.7): names, argument shapes and the
 // attribute kinds each accepts. lint, scoring, docs and completions all read this table.
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
-// Recognition metrics over labelled traces (issue 5; anchors.md lists what a serious
-// evaluation reports). Everything is kept as sufficient statistics (counts, sums, the list of
+// Recognition metrics over labelled traces (issue 5; docs/evaluation.md, "What is
+// measured"). Everything is kept as sufficient statistics (counts, sums, the list of
 // per-segment times) so that results of separate runs merge exactly: merge(a, b) equals the
 // result of one run over both inputs.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Arms behind one interface (live.md): sim (a kinematic JACO-like end effector, the default),
+// Arms behind one interface (docs/live.md): sim (a kinematic JACO-like end effector, the default),
 // ros[:ROBOT] (kinova-ros over ROS 1) and none (nothing is commanded; the pose is dead-reckoned
 // from the commands so the recognizer still has a position).
 

@@ -1,5 +1,5 @@
 #pragma once
-// Operator inputs behind one interface (live.md): spacenav (libspnav + spacenavd), ros
+// Operator inputs behind one interface (docs/live.md): spacenav (libspnav + spacenavd), ros
 // (/spacenav/twist), ndjson:- (standard input) and replay:FILE (a recorded trace in real time).
 // Every input is polled once per cycle, never blocks, drains everything pending and latches
 // the last command: the loop samples it on its own clock, whatever the input's event rate.

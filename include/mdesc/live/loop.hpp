@@ -56,7 +56,7 @@ class FaultSet {
   std::uint8_t bits_ = 0;
 };
 
-/// The safety rules (live.md). Any fault zeroes the velocity of that cycle.
+/// The safety rules (docs/live.md, "Safety"). Any fault zeroes the velocity of that cycle.
 struct SafetyOptions {
   double max_linear = 0.20;    ///< m/s; a faster command is scaled down along its direction
   double max_angular = 0.60;   ///< rad/s; likewise

@@ -1,5 +1,5 @@
 #pragma once
-// Records every cycle as NDJSON trace lines (formats.md, written by trace::TraceWriter): a
+// Records every cycle as NDJSON trace lines (docs/formats.md, written by trace::TraceWriter): a
 // header, then per cycle one sample
 // {"t","position","linear","angular","orientation"}, one {"t","event"} line per operator event
 // and a {"t","commit"} line when the engine commits. Each cycle is flushed to the kernel, so

@@ -1,5 +1,5 @@
 #pragma once
-// Live mode (live.md): the values that flow through one cycle of the fixed-rate loop, and
+// Live mode (docs/live.md): the values that flow through one cycle of the fixed-rate loop, and
 // the interface of the engine that turns them into an intention. Frames: B is the robot
 // base frame (the world frame of the trace), E the end effector, O the operator's frame.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Recognizers (descriptors.md, "From descriptors to a recognized action"): turn each sample's
+// Recognizers (docs/recognition.md): turn each sample's
 // per-action motion costs into a belief over the feasible actions. They see only numbers, not
 // geometry or PDDL: the engine (engine.hpp) computes the costs and keeps the feasible set.
 

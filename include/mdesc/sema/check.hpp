@@ -1,5 +1,5 @@
 #pragma once
-// Semantic checks of parsed domains and problems (language.md section 3): declarations,
+// Semantic checks of parsed domains and problems (docs/lint.md): declarations,
 // references, motion clauses and hygiene. Produces diagnostics only; never prints.
 
 #include "mdesc/diag/diagnostic.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Streaming trace readers (formats.md): NDJSON (`*.trace.ndjson`, `*.jsonl`) and CSV
+// Streaming trace readers (docs/formats.md): NDJSON (`*.trace.ndjson`, `*.jsonl`) and CSV
 // (`*.trace.csv`). A pull API, one record per call, in memory bounded by the longest line
 // (max_line_bytes) whatever the trace's length. Validation is strict and every problem is a
 // TraceError value with its line (and column or field); nothing is printed.

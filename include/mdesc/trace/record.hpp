@@ -1,5 +1,5 @@
 #pragma once
-// One line of a trace (formats.md, "Trace"): what the readers produce and the writer writes.
+// One line of a trace (docs/formats.md, "Traces"): what the readers produce and the writer writes.
 // All vectors are in the world frame W of the trace's world file; metres, seconds, radians.
 
 #include <Eigen/Core>
@@ -21,7 +21,7 @@ struct TraceHeader {
   std::optional<double> period;      ///< nominal sample period (s), > 0
 };
 
-/// An operator event (formats.md): commits the current intention.
+/// An operator event (docs/formats.md): commits the current intention.
 enum class EventKind : std::uint8_t { kGrasp, kRelease };
 std::string_view event_name(EventKind e);  ///< "grasp", "release"
 

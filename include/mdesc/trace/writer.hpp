@@ -1,5 +1,5 @@
 #pragma once
-// Writes traces as NDJSON, exactly in the form the reader reads (formats.md), one record per
+// Writes traces as NDJSON, exactly in the form the reader reads (docs/formats.md), one record per
 // line, each line flushed at once so that a killed process loses at most the line being
 // written (live --record, simulate).
 //

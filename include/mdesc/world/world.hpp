@@ -1,5 +1,5 @@
 #pragma once
-// Worlds (formats.md): the objects, their geometry, the initial facts, the manipulator and an
+// Worlds (docs/formats.md): the objects, their geometry, the initial facts, the manipulator and an
 // optional reachability model. Read from a JSON world file, or from a PDDL problem plus an
 // optional geometry JSON file; validated against a domain. Never prints: every problem becomes
 // a WorldIssue that names its JSON path (or PDDL source range) and says what is wrong.
@@ -100,7 +100,7 @@ struct World {
 /// True when an issue list holds an error.
 bool has_errors(const std::vector<WorldIssue>& issues);
 
-/// Reads a JSON world (formats.md). Syntax errors are reported at line:col; shape problems
+/// Reads a JSON world (docs/formats.md). Syntax errors are reported at line:col; shape problems
 /// (wrong types of values, bad geometry, unknown keys) by JSON path. Returns nullopt when the
 /// text is not JSON or not an object; otherwise the world as far as it could be read.
 std::optional<World> read_world_json(const source::SourceManager& sm, source::FileId file,

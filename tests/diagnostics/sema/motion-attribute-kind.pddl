@@ -1,4 +1,4 @@
-; Each descriptor accepts some attribute kinds (descriptors.md): a line cannot be reached,
+; Each descriptor accepts some attribute kinds (man/mdesc-descriptors.7): a line cannot be reached,
 ; a point has no direction to move parallel to.
 (define (domain k)
   (:requirements :strips :typing :motion-descriptors)
