@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Times the whole `mdesc ground --reachable --count` process on the three large IPC pairs of
-# docs/anchors (depot pfile22, rovers p40, satellite p36-HC) with bench/time_process.py (wall
+# docs/grounding.md (depot pfile22, rovers p40, satellite p36-HC) with bench/time_process.py (wall
 # and child CPU, median and best), shows the peak memory from /usr/bin/time -v, and compares
 # with Fast Downward's grounding phase (1.23 s, 9.54 s, 12.4 s). Target: >= 20x faster.
 # Then runs the in-process benchmark of the applicable-in-state query on the kitchen world
