@@ -1,7 +1,8 @@
 # Install and packaging tests (docs/hardening.md): shell scripts run by ctest, not gtest cases.
 # Not in a sanitizer build: its libraries need the sanitizer runtime in every consumer, and the
-# package is made from the Release build.
-if(NOT MDESC_SANITIZE)
+# package is made from the Release build. Nor in scripts/coverage.sh's build: its objects need
+# libgcov in every consumer.
+if(NOT MDESC_SANITIZE AND NOT CMAKE_CXX_FLAGS MATCHES "--coverage")
   add_test(NAME Install.PrefixHasEveryPartAndAConsumerBuilds
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
