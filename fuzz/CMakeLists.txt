@@ -3,13 +3,16 @@
 # Each harness links only the modules it runs (the build then compiles only those, instrumented).
 function(mdesc_add_fuzzer name source)
   cmake_parse_arguments(F "" "" "MODULES;DEFINES" ${ARGN})
-  add_executable(${name} ${source})
+  add_executable(${name} ${source} json_check.cpp)
   target_link_libraries(${name} PRIVATE ${F_MODULES} nlohmann_json::nlohmann_json mdesc_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${name} PRIVATE ${F_DEFINES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 endfunction()
+
+# The harnesses' own JSON check is not code under test: no coverage feedback from it.
+set_source_files_properties(json_check.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=fuzzer-no-link)
 
 mdesc_add_fuzzer(fuzz_pddl fuzz_pddl.cpp MODULES mdesc::sema mdesc::trace)
 mdesc_add_fuzzer(fuzz_world fuzz_world.cpp MODULES mdesc::world mdesc::sema mdesc::trace)

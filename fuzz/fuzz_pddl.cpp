@@ -12,7 +12,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
@@ -30,11 +29,19 @@ using namespace mdesc;
 
 constexpr std::size_t kBesideOneIn = 8;
 constexpr std::size_t kSarifOneIn = 32;
+// A mutated domain can hold hundreds of errors, and rendering them (text and JSON, 40 times
+// the input's size) was most of the harness's time. Three inputs in four are linted as
+// `mdesc lint --error-limit 32` does, which also reaches the limit's own paths (should_stop,
+// the dropped count); one in kUnlimitedOneIn reports everything.
+constexpr std::size_t kUnlimitedOneIn = 4;
+constexpr std::size_t kErrorLimit = 32;
 
 void lint_text(std::string_view domain_text, std::string_view problem_text, bool with_problem,
-               bool beside, bool sarif) {
+               bool beside, bool sarif, bool unlimited) {
   source::SourceManager sm;
-  diag::DiagnosticEngine engine;
+  diag::DiagOptions diag_options;
+  if (!unlimited) diag_options.error_limit = kErrorLimit;
+  diag::DiagnosticEngine engine(diag_options);
   source::FileId domain_file = sm.add_buffer("domain.pddl", std::string(domain_text));
   // What lint runs; sampled, with the check beside the parser whatever the size of the input.
   sema::CheckOptions options;
@@ -42,7 +49,7 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
   syntax::ParsedFile domain = sema::parse_and_check(sm, domain_file, engine, options);
   if (beside) {
     // Against the one-thread path: the same findings in the same order.
-    diag::DiagnosticEngine alone;
+    diag::DiagnosticEngine alone(diag_options);
     syntax::ParsedFile again = syntax::parse_file(sm, domain_file, alone);
     if (again.domain && !alone.should_stop()) sema::check_domain(sm, *again.domain, alone);
     fuzz::require(
@@ -62,10 +69,10 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
   text.color = (domain_text.size() & 1) != 0;  // both renderings, chosen by the input
   fuzz::consume(diag::render_text(sm, diags, text));
   // The machine formats are for other programs: they must parse whatever the input held.
-  fuzz::require(nlohmann::json::accept(diag::render_json(sm, diags, engine.dropped())),
+  fuzz::require(fuzz::is_valid_json(diag::render_json(sm, diags, engine.dropped())),
                 "render_json produced invalid JSON");
   if (sarif)
-    fuzz::require(nlohmann::json::accept(diag::render_sarif(sm, diags, {"0.0.0", ""})),
+    fuzz::require(fuzz::is_valid_json(diag::render_sarif(sm, diags, {"0.0.0", ""})),
                   "render_sarif produced invalid JSON");
 
   for (source::FileId file = 1; file <= sm.file_count(); ++file) {
@@ -87,7 +94,7 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
 void mdesc::fuzz::one_pddl_input(std::string_view input) {
   auto [domain, problem, with_problem] = split_pair(input);
   lint_text(domain, problem, with_problem, sampled(input, kBesideOneIn),
-            sampled(input, kSarifOneIn));
+            sampled(input, kSarifOneIn), sampled(input, kUnlimitedOneIn, 1));
 }
 
 #ifndef MDESC_FUZZ_REPLAY

@@ -2,6 +2,7 @@
 // What the fuzz harnesses share: splitting one input into two files, and the checks that turn
 // a broken property into a crash that libFuzzer reports and saves.
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -46,13 +47,16 @@ inline void require(bool ok, const char* what) {
 /// The harnesses' costly cross-checks (a second thread, a second lint, SARIF) run on one input
 /// in `one_in`, chosen by a hash of the input so that a finding reproduces; the replay in the
 /// test suite runs them on every input. See docs/hardening.md for the rates this buys.
-inline bool sampled(std::string_view input, std::size_t one_in) {
+inline bool sampled(std::string_view input, std::size_t one_in, std::uint64_t salt = 0) {
 #ifdef MDESC_FUZZ_REPLAY
   (void)input;
   (void)one_in;
+  (void)salt;
   return true;
 #else
-  return std::hash<std::string_view>{}(input) % one_in == 0;
+  // Mixed with the salt (Fibonacci hashing), so that samples with other salts are independent.
+  const std::uint64_t h = (std::hash<std::string_view>{}(input) ^ salt) * 0x9E3779B97F4A7C15ull;
+  return (h >> 32) % one_in == 0;
 #endif
 }
 
@@ -61,6 +65,9 @@ inline void consume(const std::string& s) {
   static volatile std::size_t sink = 0;
   sink = sink + s.size();
 }
+
+/// Whether `text` is one valid JSON document (fuzz/json_check.cpp, built uninstrumented).
+bool is_valid_json(std::string_view text);
 
 // One input through each harness (fuzz/fuzz_*.cpp). libFuzzer's entry points call these; so
 // does the regression replay in tests/fuzz/.

@@ -55,7 +55,8 @@ std::vector<trace::TraceRecord> read_all(std::string_view text, trace::TraceForm
                                          std::size_t& errors) {
   std::istringstream in{std::string(text)};
   auto reader = trace::make_reader(in, format, std::move(options));
-  const std::size_t lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  const std::size_t lines =
+      static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
   std::vector<trace::TraceRecord> records;
   trace::TraceRecord r;
   errors = 0;
@@ -84,9 +85,9 @@ void check_record(const trace::TraceRecord& r, const trace::TraceRecord* previou
   mdesc::fuzz::require(finite(r.position_W) && finite(r.linear_W), "non-finite sample");
   mdesc::fuzz::require(!r.angular_W || finite(*r.angular_W), "non-finite angular");
   if (r.orientation_W) {
-    mdesc::fuzz::require(r.orientation_W->coeffs().allFinite() &&
-                             std::abs(r.orientation_W->norm() - 1.0) < 1e-9,
-                         "orientation not unit");
+    mdesc::fuzz::require(
+        r.orientation_W->coeffs().allFinite() && std::abs(r.orientation_W->norm() - 1.0) < 1e-9,
+        "orientation not unit");
   }
   mdesc::fuzz::require(!previous || r.t >= previous->t, "accepted records out of time order");
   mdesc::fuzz::require(r.dt >= 0.0, "negative dt");
@@ -145,8 +146,9 @@ void mdesc::fuzz::one_trace_input(std::string_view text, trace::TraceFormat form
     const json b = json::parse(trace::format_record(again[i]));
     mdesc::fuzz::require(same_json(a, b), "round trip changed a record");
     mdesc::fuzz::require(records[i].gap == again[i].gap, "round trip changed a gap");
-    mdesc::fuzz::require(std::abs(records[i].dt - again[i].dt) <= 1e-9 * std::max(1.0, std::abs(records[i].dt)),
-                         "round trip changed dt");
+    mdesc::fuzz::require(
+        std::abs(records[i].dt - again[i].dt) <= 1e-9 * std::max(1.0, std::abs(records[i].dt)),
+        "round trip changed dt");
   }
 }
 
@@ -157,7 +159,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 #else
   constexpr auto kFormat = mdesc::trace::TraceFormat::kNdjson;
 #endif
-  mdesc::fuzz::one_trace_input(std::string_view(reinterpret_cast<const char*>(data), size), kFormat);
+  mdesc::fuzz::one_trace_input(std::string_view(reinterpret_cast<const char*>(data), size),
+                               kFormat);
   return 0;
 }
 #endif

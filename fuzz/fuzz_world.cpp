@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -74,7 +73,7 @@ void check_world(const world::DomainSymbols& symbols, std::string_view world_tex
   world::report_issues(sm, issues, engine);
   engine.sort_by_location();
   fuzz::consume(diag::render_text(sm, engine.diagnostics()));
-  fuzz::require(nlohmann::json::accept(diag::render_json(sm, engine.diagnostics())),
+  fuzz::require(fuzz::is_valid_json(diag::render_json(sm, engine.diagnostics())),
                 "render_json produced invalid JSON");
 }
 
