@@ -1,5 +1,6 @@
 // Exact applicable sets on hand-made worlds, commits, incremental re-queries, relaxed
 // reachability, and the constructs grounding refuses.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -371,6 +372,39 @@ TEST(Unsupported, NumericFluentsAndDurativeActionsNameTheConstruct) {
     found = found || (d.id == diag::DiagId::UnsupportedConstruct &&
                       d.message.find("durative") != std::string::npos);
   EXPECT_TRUE(found) << durative->rendered();
+}
+
+// Conditions that lint accepts but grounding cannot evaluate: a PDDL3 preference (also
+// under a quantifier) and a timed condition in an instantaneous action. Each is named where
+// it is written, and no task is made.
+TEST(Unsupported, PreferencesAndTimedConditionsInAnActionAreRefused) {
+  const auto refused = [](const std::string& precondition, const char* requirement) {
+    auto f = load(fmt::format(R"(
+(define (domain d)
+  (:requirements :adl {})
+  (:predicates (p ?x) (q ?x))
+  (:action a :parameters (?x) :precondition {} :effect (q ?x)))
+)",
+                              requirement, precondition),
+                  "(define (problem w) (:domain d) (:objects o) (:init (p o)))");
+    EXPECT_FALSE(f->task);
+    std::vector<std::string> out;
+    for (const auto& d : f->diags.diagnostics()) {
+      EXPECT_EQ(d.id, diag::DiagId::UnsupportedConstruct);
+      const auto at = f->sm.line_col(d.range.start());
+      out.push_back(fmt::format("{}:{} {}", at.line, at.column, d.message));
+    }
+    return out;
+  };
+  EXPECT_EQ(refused("(and (p ?x) (preference good (q ?x)))", ":preferences"),
+            (Strings{"5:57 preferences (PDDL3) cannot be grounded; mdesc ground evaluates hard "
+                     "conditions only"}));
+  EXPECT_EQ(refused("(forall (?y) (preference (p ?y)))", ":preferences"),
+            (Strings{"5:58 preferences (PDDL3) cannot be grounded; mdesc ground evaluates hard "
+                     "conditions only"}));
+  EXPECT_EQ(refused("(at start (p ?x))", ":durative-actions"),
+            (Strings{"5:45 durative actions: (at start ...) is a timed condition; mdesc ground "
+                     "grounds instantaneous actions only"}));
 }
 
 TEST(Unsupported, ActionCostsAreIgnoredWithARemark) {

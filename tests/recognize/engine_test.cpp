@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 
+#include "ground/fixture.hpp"
 #include "mdesc/recognize/explain.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "mdesc/world/world.hpp"
@@ -308,6 +309,81 @@ TEST(Explain, MotionCallsCarryCostsAndGeometry) {
   ASSERT_TRUE(calls[1].eval.target_W);
   EXPECT_NEAR(calls[1].eval.distance_m, 0.23, 1e-9);
   EXPECT_NEAR(*combined_cost(e, calls, s), 0.0, 1e-9);
+}
+
+// Every kind of condition `mdesc explain` can list: equality, negation, disjunction, both
+// quantifiers (bound variables keep their names), an implication, a reachability gate and an
+// empty `()` (true; lint accepts it in a conjunction).
+const char* kPackDomain = R"(
+(define (domain pack)
+  (:requirements :adl :motion-descriptors)
+  (:types box item manipulator)
+  (:predicates (in ?x - item ?b - box) (red ?x - item) (open ?b - box) (free ?m - manipulator))
+  (:attributes (top ?b - box) - point)
+  (:action pack :parameters (?b ?c - box ?m - manipulator)
+    :precondition (and (not (= ?b ?c)) (or (open ?b) (free ?m)) (exists (?x - item) (in ?x ?b))
+                       (forall (?x - item) (imply (in ?x ?b) (red ?x))) (reachable ?b top) ())
+    :effect (and (not (free ?m)) ())))
+)";
+
+std::string pack_world(bool with_model) {
+  std::string w = R"J({"domain": "pack", "objects": [
+    {"name": "b1", "type": "box", "attributes": {"top": {"point": [0.5, 0.0, 0.3]}}},
+    {"name": "b2", "type": "box", "attributes": {"top": {"point": [2.0, 0.0, 0.3]}}},
+    {"name": "i1", "type": "item"}, {"name": "i2", "type": "item"},
+    {"name": "arm", "type": "manipulator"}],
+    "init": ["(in i1 b1)", "(red i1)", "(in i2 b2)", "(free arm)"])J";
+  if (with_model)
+    w += R"J(, "reachability": {"sphere": {"center": [0, 0, 0.3], "min_radius": 0.1,
+                                          "max_radius": 0.9}})J";
+  return w + "}";
+}
+
+struct Explained {
+  std::vector<std::string> text;
+  std::vector<bool> value;
+};
+
+Explained explained(testing::Fixture& f, const std::string& action) {
+  ground::Grounder g(*f.task);
+  const auto a = ground::parse_action(*f.task, action);
+  EXPECT_TRUE(a.action) << a.error;
+  Explained out;
+  if (!a.action) return out;
+  for (const auto& c : explain_precondition(*f.task, g, *a.action)) {
+    out.text.push_back(c.text);
+    out.value.push_back(c.value);
+  }
+  return out;
+}
+
+// pack's conjuncts as explain spells them for the boxes b and c (the arm is always "arm").
+std::vector<std::string> pack_conjuncts(const std::string& b, const std::string& c) {
+  return {"(not (= " + b + " " + c + "))",   "(or (open " + b + ") (free arm))",
+          "(exists (?x) (in ?x " + b + "))", "(forall (?x) (or (not (in ?x " + b + ")) (red ?x)))",
+          "(reachable " + b + " top)",       "(and)"};
+}
+
+TEST(Explain, CompoundConditionsAreSpelledAndEvaluated) {
+  struct Case {
+    bool model;  // the world has a reachability sphere
+    const char *b, *c;
+    std::vector<bool> values;
+  };
+  const Case cases[] = {
+      {true, "b1", "b2", {true, true, true, true, true, true}},
+      // b2 = b2, b2 holds an item that is not red, and it lies outside the sphere.
+      {true, "b2", "b2", {false, true, true, false, false, true}},
+      // Without a reachability model every gate is open.
+      {false, "b2", "b1", {true, true, true, false, true, true}},
+  };
+  for (const Case& k : cases) {
+    auto f = testing::load(kPackDomain, pack_world(k.model));
+    ASSERT_TRUE(f->task) << f->rendered();
+    const auto got = explained(*f, std::string("pack ") + k.b + " " + k.c + " arm");
+    EXPECT_EQ(got.text, pack_conjuncts(k.b, k.c));
+    EXPECT_EQ(got.value, k.values) << k.b << ' ' << k.c << (k.model ? "" : " without a model");
+  }
 }
 
 }  // namespace
