@@ -10,8 +10,11 @@
 // valid JSON. They cost a thread start and a second lint, or a large document: sampled, the
 // harness runs several times as many inputs (docs/hardening.md).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -30,11 +33,35 @@ using namespace mdesc;
 constexpr std::size_t kBesideOneIn = 8;
 constexpr std::size_t kSarifOneIn = 32;
 // A mutated domain can hold hundreds of errors, and rendering them (text and JSON, 40 times
-// the input's size) was most of the harness's time. Three inputs in four are linted as
+// the input's size) was most of the harness's time. Fifteen inputs in sixteen are linted as
 // `mdesc lint --error-limit 32` does, which also reaches the limit's own paths (should_stop,
 // the dropped count); one in kUnlimitedOneIn reports everything.
-constexpr std::size_t kUnlimitedOneIn = 4;
+constexpr std::size_t kUnlimitedOneIn = 16;
 constexpr std::size_t kErrorLimit = 32;
+// Each diagnostic is rendered on its own (its snippet, labels, notes, fix-its), and rendering
+// was still half of the time with the limit: the limited inputs render a window of
+// kRenderWindow consecutive diagnostics, starting where the input's hash says, so that over
+// the mutations of one input every diagnostic of it is rendered; unlimited ones render all.
+constexpr std::size_t kRenderWindow = 6;
+
+/// Two diagnostics say the same thing at the same places (what their renderings would show).
+bool same_diagnostic(const diag::Diagnostic& a, const diag::Diagnostic& b) {
+  auto same_parts = [](const auto& x, const auto& y, auto text) {
+    return std::equal(x.begin(), x.end(), y.begin(), y.end(), [&](const auto& p, const auto& q) {
+      return p.range == q.range && text(p) == text(q);
+    });
+  };
+  return a.id == b.id && a.severity == b.severity && a.range == b.range && a.message == b.message &&
+         same_parts(a.labels, b.labels, [](const diag::Label& l) { return l.message; }) &&
+         same_parts(a.notes, b.notes, [](const diag::Note& n) { return n.message; }) &&
+         same_parts(a.fixits, b.fixits, [](const diag::FixIt& f) { return f.replacement; });
+}
+
+std::span<const diag::Diagnostic> render_window(std::span<const diag::Diagnostic> all, bool whole,
+                                                std::size_t hash) {
+  if (whole || all.size() <= kRenderWindow) return all;
+  return all.subspan(hash % (all.size() - kRenderWindow + 1), kRenderWindow);
+}
 
 void lint_text(std::string_view domain_text, std::string_view problem_text, bool with_problem,
                bool beside, bool sarif, bool unlimited) {
@@ -53,7 +80,8 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
     syntax::ParsedFile again = syntax::parse_file(sm, domain_file, alone);
     if (again.domain && !alone.should_stop()) sema::check_domain(sm, *again.domain, alone);
     fuzz::require(
-        diag::render_json(sm, alone.diagnostics()) == diag::render_json(sm, engine.diagnostics()),
+        std::equal(alone.diagnostics().begin(), alone.diagnostics().end(),
+                   engine.diagnostics().begin(), engine.diagnostics().end(), same_diagnostic),
         "parse_and_check found other things than parse_file + check_domain");
   }
   if (with_problem) {
@@ -64,15 +92,17 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
   }
   engine.sort_by_location();
   const auto& diags = engine.diagnostics();
+  const std::size_t hash = std::hash<std::string_view>{}(domain_text);
+  const std::span<const diag::Diagnostic> shown = render_window(diags, unlimited, hash);
 
   diag::TextOptions text;
   text.color = (domain_text.size() & 1) != 0;  // both renderings, chosen by the input
-  fuzz::consume(diag::render_text(sm, diags, text));
+  fuzz::consume(diag::render_text(sm, shown, text));
   // The machine formats are for other programs: they must parse whatever the input held.
-  fuzz::require(fuzz::is_valid_json(diag::render_json(sm, diags, engine.dropped())),
+  fuzz::require(fuzz::is_valid_json(diag::render_json(sm, shown, engine.dropped())),
                 "render_json produced invalid JSON");
   if (sarif)
-    fuzz::require(fuzz::is_valid_json(diag::render_sarif(sm, diags, {"0.0.0", ""})),
+    fuzz::require(fuzz::is_valid_json(diag::render_sarif(sm, shown, {"0.0.0", ""})),
                   "render_sarif produced invalid JSON");
 
   for (source::FileId file = 1; file <= sm.file_count(); ++file) {
@@ -85,7 +115,7 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
     syntax::ParsedFile again =
         syntax::parse_file(sm2, sm2.add_buffer("fixed.pddl", fixed.text), engine2);
     if (again.domain && !engine2.should_stop()) sema::check_domain(sm2, *again.domain, engine2);
-    fuzz::consume(diag::render_text(sm2, engine2.diagnostics()));
+    fuzz::consume(diag::render_text(sm2, render_window(engine2.diagnostics(), unlimited, hash)));
   }
 }
 
