@@ -420,8 +420,9 @@ void setup_live(CLI::App& app, RunState& state) {
       ->required()
       ->type_name("JSON|PDDL");
   sub->add_option("--input", o->input,
-                  "Operator input: spacenav, ros (/spacenav/twist), ndjson:- (standard input) or "
-                  "replay:FILE (a recorded trace, in real time)")
+                  "Operator input: spacenav, ros (/spacenav/twist), keyboard (the terminal; keys "
+                  "below), ndjson:- (standard input) or replay:FILE (a recorded trace, in real "
+                  "time)")
       ->default_str("ndjson:-")
       ->type_name("SPEC");
   sub->add_option("--arm", o->arm,
@@ -496,6 +497,9 @@ void setup_live(CLI::App& app, RunState& state) {
            [o, field](double v) {
              o->inputs.spacenav.shaping.*field = v;
              o->inputs.ros.shaping.*field = v;
+             if (field == &live::CommandShaping::linear_scale) o->inputs.keyboard.linear_speed = v;
+             if (field == &live::CommandShaping::angular_scale)
+               o->inputs.keyboard.angular_speed = v;
            },
            what)
         ->check(check)
@@ -506,9 +510,11 @@ void setup_live(CLI::App& app, RunState& state) {
               "Fraction of full deflection ignored around zero (spacenav, ros)",
               finite_range(0.0, 0.95));
   add_shaping("--linear-scale", &live::CommandShaping::linear_scale,
-              "Linear speed at full deflection (m/s; spacenav, ros)", nonneg);
+              "Linear speed at full deflection, or of a held key (m/s; spacenav, ros, keyboard)",
+              nonneg);
   add_shaping("--angular-scale", &live::CommandShaping::angular_scale,
-              "Angular speed at full deflection (rad/s; spacenav, ros)", nonneg);
+              "Angular speed at full deflection, or of a held key (rad/s; spacenav, ros, keyboard)",
+              nonneg);
   sub->add_option(
          "--axis-map", o->axis_map,
          "spacenav: device axis behind vx,vy,vz,wx,wy,wz, each of x y z rx ry rz, '-' negates")
@@ -532,7 +538,15 @@ void setup_live(CLI::App& app, RunState& state) {
       "\n"
       "The default input is ndjson:-, lines such as {\"linear\":[0.05,0,0]} or "
       "{\"event\":\"grasp\"}\n"
-      "on standard input. A grasp or release commits what you were doing (the last action\n"
+      "on standard input.\n"
+      "\n"
+      "--input keyboard reads keys from the terminal (raw mode, restored at the end): w/s +x/-x,\n"
+      "a/d +y/-y, r/f +z/-z (arrows: up/down x, left/right y), i/k j/l u/o turn +/- about x y z,\n"
+      "space stops, g grasp, h release, q ends the run (exit 0), ^C stops (130). A key moves its\n"
+      "axis at --linear-scale or --angular-scale for 0.6 s, each auto-repeat of a held key 0.15 s\n"
+      "more: the arm stops soon after the key is let go. An idle keyboard is not a fault.\n"
+      "\n"
+      "A grasp or release commits what you were doing (the last action\n"
       "recognized from motion that it can end). The sim arm starts\n"
       "at the world's manipulator pose; the world frame is the arm's base frame. Cycle timing\n"
       "statistics go to stderr at the end. Exit status: 0 when the input or --duration ends,\n"
@@ -647,6 +661,10 @@ int run_live(const LiveOptions& options, Io& io) {
                             error);
       return kExitInput;
     }
+  }
+  if (input_spec.kind == live::InputSpec::Kind::kKeyboard) {
+    io.err << "mdesc live: keys: w/s a/d r/f move x y z, i/k j/l u/o turn, space stops, g grasp, "
+              "h release, q quits\n";
   }
   if (input_spec.kind == live::InputSpec::Kind::kNdjson && o.stdin_is_tty) {
     io.err << "mdesc live: reading commands from standard input, one JSON line each, e.g. "

@@ -9,6 +9,9 @@
 namespace mdesc::live::detail {
 
 std::unique_ptr<Input> make_ndjson_input(int fd, std::string name);
+/// The terminal: `stdin_fd` when it is one, else /dev/tty; switched to raw mode until destroyed.
+std::unique_ptr<Input> make_keyboard_input(int stdin_fd, const KeyboardOptions& options,
+                                           std::string& error);
 std::unique_ptr<Input> make_replay_input(const std::string& path, std::string& error);
 /// Only in builds with libspnav (MDESC_HAVE_SPACENAV).
 std::unique_ptr<Input> make_spacenav_input(const SpacenavOptions& options, std::string& error);

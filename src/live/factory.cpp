@@ -33,13 +33,16 @@ std::optional<InputSpec> parse_input_spec(std::string_view text, std::string& er
     spec.kind = InputSpec::Kind::kSpacenav;
   } else if (text == "ros") {
     spec.kind = InputSpec::Kind::kRos;
+  } else if (text == "keyboard") {
+    spec.kind = InputSpec::Kind::kKeyboard;
   } else if (text == "ndjson:-" || text == "ndjson") {
     spec.kind = InputSpec::Kind::kNdjson;
   } else if (text.starts_with("replay:") && text.size() > 7) {
     spec.kind = InputSpec::Kind::kReplay;
     spec.argument = std::string(text.substr(7));
   } else {
-    error = fmt::format("unknown input '{}'; expected spacenav, ros, ndjson:- or replay:FILE", text);
+    error = fmt::format(
+        "unknown input '{}'; expected spacenav, ros, keyboard, ndjson:- or replay:FILE", text);
     return std::nullopt;
   }
   return spec;
@@ -75,6 +78,9 @@ OpenedInput open_input(const InputSpec& spec, const InputOptions& options) {
   switch (spec.kind) {
     case InputSpec::Kind::kNdjson:
       r.input = detail::make_ndjson_input(options.stdin_fd, options.stdin_name);
+      break;
+    case InputSpec::Kind::kKeyboard:
+      r.input = detail::make_keyboard_input(options.stdin_fd, options.keyboard, r.error);
       break;
     case InputSpec::Kind::kReplay:
       r.input = detail::make_replay_input(spec.argument, r.error);

@@ -82,10 +82,7 @@ class SpacenavInput final : public Input {
 
  private:
   void lose(InputPoll& out, std::string why) {
-    out.state = InputState::kLost;
-    out.detail = std::move(why);
-    out.has_command = false;
-    out.command = Twist::zero();
+    out.finish(InputState::kLost, std::move(why));
     close_connection();
   }
 

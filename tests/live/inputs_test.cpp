@@ -298,7 +298,7 @@ TEST(LiveSpecs, ParseInputAndArm) {
   EXPECT_EQ(r->argument, "a/b.ndjson");
   EXPECT_FALSE(parse_input_spec("replay:", error));
   EXPECT_FALSE(parse_input_spec("joystick", error));
-  EXPECT_EQ(error, "unknown input 'joystick'; expected spacenav, ros, ndjson:- or replay:FILE");
+  EXPECT_EQ(error, "unknown input 'joystick'; expected spacenav, ros, keyboard, ndjson:- or replay:FILE");
 
   EXPECT_EQ(parse_arm_spec("sim", error)->kind, ArmSpec::Kind::kSim);
   EXPECT_EQ(parse_arm_spec("none", error)->kind, ArmSpec::Kind::kNone);

@@ -120,6 +120,26 @@ struct Pipe {
   }
 };
 
+/// A pseudo-terminal with both sides held open: the slave too, so the master never sees EIO
+/// while a process opens and closes the slave (spacenavd reopening it, a child exiting).
+struct PtyPair {
+  int master = -1, slave = -1;
+  std::string slave_path;
+  PtyPair() {
+    master = ::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
+    if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0) return;
+    slave_path = ::ptsname(master);
+    slave = ::open(slave_path.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
+  }
+  ~PtyPair() {
+    if (slave >= 0) ::close(slave);
+    if (master >= 0) ::close(master);
+  }
+  PtyPair(const PtyPair&) = delete;
+  PtyPair& operator=(const PtyPair&) = delete;
+  bool ok() const { return slave >= 0; }
+};
+
 /// A fresh folder under the system temp dir, removed at the end.
 struct TempDir {
   std::filesystem::path path;

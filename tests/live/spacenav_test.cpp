@@ -31,27 +31,20 @@ using testing::TempDir;
 class MagellanEmulator {
  public:
   MagellanEmulator() {
-    master_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
-    if (master_ < 0 || ::grantpt(master_) != 0 || ::unlockpt(master_) != 0) return;
-    slave_path_ = ::ptsname(master_);
-    // Held open so the master never sees EIO while spacenavd reopens the device.
-    slave_ = ::open(slave_path_.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
     termios t{};
-    if (slave_ >= 0 && ::tcgetattr(slave_, &t) == 0) {
+    if (pty_.ok() && ::tcgetattr(pty_.slave, &t) == 0) {
       ::cfmakeraw(&t);
-      ::tcsetattr(slave_, TCSANOW, &t);
+      ::tcsetattr(pty_.slave, TCSANOW, &t);
     }
     thread_ = std::thread([this] { serve(); });
   }
   ~MagellanEmulator() {
     done_ = true;
     if (thread_.joinable()) thread_.join();
-    if (slave_ >= 0) ::close(slave_);
-    if (master_ >= 0) ::close(master_);
   }
 
-  bool ok() const { return slave_ >= 0; }
-  const std::string& device() const { return slave_path_; }
+  bool ok() const { return pty_.ok(); }
+  const std::string& device() const { return pty_.slave_path; }
   /// True once spacenavd has set the mode: it reads motion from now on.
   bool initialised() const { return initialised_; }
   std::string received() {
@@ -80,16 +73,16 @@ class MagellanEmulator {
 
   void write(const std::string& s) {
     std::lock_guard<std::mutex> lock(write_mu_);
-    (void)::write(master_, s.data(), s.size());
+    (void)::write(pty_.master, s.data(), s.size());
   }
 
   void serve() {
     std::string seen;
     while (!done_) {
-      pollfd p{master_, POLLIN, 0};
+      pollfd p{pty_.master, POLLIN, 0};
       if (::poll(&p, 1, 10) <= 0 || !(p.revents & POLLIN)) continue;
       char buf[256];
-      const ssize_t n = ::read(master_, buf, sizeof buf);
+      const ssize_t n = ::read(pty_.master, buf, sizeof buf);
       if (n <= 0) continue;
       seen.append(buf, static_cast<std::size_t>(n));
       {
@@ -107,8 +100,7 @@ class MagellanEmulator {
     }
   }
 
-  int master_ = -1, slave_ = -1;
-  std::string slave_path_;
+  testing::PtyPair pty_;
   std::thread thread_;
   std::atomic<bool> done_{false}, initialised_{false};
   std::mutex mu_, write_mu_;

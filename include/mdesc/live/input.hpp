@@ -1,6 +1,7 @@
 #pragma once
 // Operator inputs behind one interface (docs/live.md): spacenav (libspnav + spacenavd), ros
-// (/spacenav/twist), ndjson:- (standard input) and replay:FILE (a recorded trace in real time).
+// (/spacenav/twist), keyboard (the terminal in raw mode), ndjson:- (standard input) and
+// replay:FILE (a recorded trace in real time).
 // Every input is polled once per cycle, never blocks, drains everything pending and latches
 // the last command: the loop samples it on its own clock, whatever the input's event rate.
 
@@ -12,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mdesc/live/keyboard.hpp"
 #include "mdesc/live/types.hpp"
 
 namespace mdesc::live {
@@ -37,6 +39,14 @@ struct InputPoll {
   std::vector<std::string> commits;   ///< explicit commits since the last poll (replay)
   std::vector<std::string> notices;   ///< new problems since the last poll ("stdin:3: ...")
   std::string detail;                 ///< why the state is kLost / kEnded
+
+  /// The final state (kLost or kEnded) and why; the latch drops to "no command", zero.
+  void finish(InputState final_state, std::string why) {
+    state = final_state;
+    detail = std::move(why);
+    has_command = false;
+    command = Twist::zero();
+  }
 
   /// Clears the per-poll parts (events, notices, invalid); keeps the latch and the state.
   void begin_poll() {
@@ -115,13 +125,20 @@ struct RosInputOptions {
 struct InputOptions {
   SpacenavOptions spacenav;
   RosInputOptions ros;
+  KeyboardOptions keyboard;
   std::string stdin_name = "<stdin>";  ///< name used in messages about ndjson:- lines
-  int stdin_fd = 0;                    ///< descriptor read by ndjson:- (tests pass a pipe)
+  int stdin_fd = 0;  ///< descriptor read by ndjson:- (tests pass a pipe); keyboard uses it if a tty
 };
 
-/// --input value: "spacenav", "ros", "ndjson:-" or "replay:FILE".
+/// --input value: "spacenav", "ros", "keyboard", "ndjson:-" or "replay:FILE".
 struct InputSpec {
-  enum class Kind : std::uint8_t { kSpacenav, kRos, kNdjson, kReplay } kind = Kind::kNdjson;
+  enum class Kind : std::uint8_t {
+    kSpacenav,
+    kRos,
+    kKeyboard,
+    kNdjson,
+    kReplay
+  } kind = Kind::kNdjson;
   std::string argument;  ///< the FILE of replay:FILE
 };
 
@@ -134,7 +151,8 @@ struct OpenedInput {
   std::string error;  ///< set when `input` is null
 };
 
-/// Opens an input. Fails (never blocks for long) when the daemon, the file or ROS is missing, or
+/// Opens an input. Fails (never blocks for long) when the daemon, the file, ROS or (keyboard) a
+/// terminal is missing, or
 /// when mdesc was built without that backend (see built_with_spacenav / built_with_ros).
 OpenedInput open_input(const InputSpec& spec, const InputOptions& options);
 
