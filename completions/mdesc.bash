@@ -51,7 +51,7 @@ _mdesc() {
       done
       case $n in
         0) _mdesc_files pddl ;;
-        *) _mdesc_files pddl json ;;
+        *) _mdesc_files pddl json ndjson csv ;;
       esac
       ;;
     fmt)

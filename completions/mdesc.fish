@@ -44,7 +44,7 @@ complete -c mdesc -n '__fish_seen_subcommand_from lint' -l werror -d 'Treat warn
 complete -c mdesc -n '__fish_seen_subcommand_from lint' -s W -x -d 'no-X: switch warnings X off; error=X: make them errors (X: group, name or code)'
 complete -c mdesc -n '__fish_seen_subcommand_from lint' -l error-limit -x -d 'Stop reporting after N errors (0: no limit)'
 complete -c mdesc -n '__fish_seen_subcommand_from lint' -l color -x -a 'auto always never' -d 'Colour the text output: auto (on a terminal), always, never'
-complete -c mdesc -n '__fish_seen_subcommand_from lint' -x -a '(__mdesc_files pddl json)'
+complete -c mdesc -n '__fish_seen_subcommand_from lint' -x -a '(__mdesc_files pddl json ndjson csv)'
 complete -c mdesc -n '__fish_seen_subcommand_from fmt' -s h -l help -d 'Print this help message and exit'
 complete -c mdesc -n '__fish_seen_subcommand_from fmt' -s i -l in-place -d 'Rewrite the files in place (each atomically)'
 complete -c mdesc -n '__fish_seen_subcommand_from fmt' -l check -d 'Change nothing: list the files whose layout would change, exit 1 if any'

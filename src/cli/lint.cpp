@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <sstream>
 
 #include "commands.hpp"
 #include "mdesc/diag/diagnostic.hpp"
@@ -16,6 +17,7 @@
 #include "mdesc/sema/check.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/parser.hpp"
+#include "mdesc/trace/reader.hpp"
 #include "mdesc/world/world.hpp"
 #include "output_file.hpp"
 
@@ -28,12 +30,128 @@ namespace fs = std::filesystem;
 /// overlapped another get their turn on the fixed text; bounded in case two fixes disagree.
 constexpr int kMaxFixPasses = 4;
 
-bool is_world_json(std::string_view path) {
-  if (path.size() < 5) return false;
-  std::string ext(path.substr(path.size() - 5));
+/// Whether `path` ends with `suffix` (lower case), in any case.
+bool has_extension(std::string_view path, std::string_view suffix) {
+  if (path.size() < suffix.size()) return false;
+  std::string ext(path.substr(path.size() - suffix.size()));
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
-  return ext == ".json";
+  return ext == suffix;
+}
+
+bool is_world_json(std::string_view path) { return has_extension(path, ".json"); }
+
+/// The plausible median sample period of a trace (s): a teleoperation recording is sampled
+/// at 1 kHz to 1 Hz; outside that the times are likely in another unit.
+constexpr double kMinPlausiblePeriod = 1e-3;
+constexpr double kMaxPlausiblePeriod = 1.0;
+
+/// A trace by its name (.ndjson, .jsonl, .csv) or, for any name, by an NDJSON header line.
+bool is_trace(std::string_view path, std::string_view text) {
+  for (std::string_view ext : {".ndjson", ".jsonl", ".csv"})
+    if (has_extension(path, ext)) return true;
+  const std::string_view first = text.substr(0, text.find('\n'));
+  return first.find("\"mdesc_trace\"") != std::string_view::npos;
+}
+
+/// The source range of 1-based `line` of `file` (from byte `column`, 1-based, when known).
+source::SourceRange line_range(const source::SourceManager& sm, source::FileId file,
+                               std::size_t line, std::size_t column = 0) {
+  const std::string_view text = sm.text(file);
+  const std::string_view l = sm.line_text(file, static_cast<std::uint32_t>(line));
+  auto begin = static_cast<std::uint32_t>(l.data() - text.data());
+  auto end = static_cast<std::uint32_t>(begin + l.size());
+  if (column > 0 && column <= l.size()) begin += static_cast<std::uint32_t>(column - 1);
+  return {file, begin, std::max(end, begin)};
+}
+
+/// Checks "objects" entries of a trace against the world's objects and attributes.
+trace::AttributeResolver resolver_for_world(const world::World& w) {
+  return [&w](std::string_view object, std::string_view attribute,
+              descriptor::AttributeKind kind) -> std::optional<std::string> {
+    const world::WorldObject* o = w.find_object(object);
+    if (!o) return fmt::format("the world has no object \"{}\"", object);
+    const world::WorldAttribute* a = o->find_attribute(attribute);
+    if (!a) return fmt::format("{} has no attribute \"{}\" in the world", o->name, attribute);
+    if (descriptor::kind_of(a->value) != kind)
+      return fmt::format("{}.{} is a {} in the world, not a {}", o->name, a->name,
+                         descriptor::kind_name(descriptor::kind_of(a->value)),
+                         descriptor::kind_name(kind));
+    return std::nullopt;
+  };
+}
+
+/// `lint DOMAIN WORLD TRACE`: every line the trace reader rejects (objects the world lacks
+/// among them), hand positions far outside the arm's reach (once, with their count) and an
+/// implausible median sample period. `w` is the world given before the trace, if any.
+void lint_trace(const source::SourceManager& sm, source::FileId file, std::string_view path,
+                const world::World* w, diag::DiagnosticEngine& engine) {
+  std::istringstream in{std::string(sm.text(file))};
+  trace::TraceReaderOptions options;
+  if (w) options.resolve = resolver_for_world(*w);
+  const trace::TraceFormat format =
+      trace::format_from_extension(path).value_or(trace::format_from_content(sm.text(file)));
+  auto reader = trace::make_reader(in, format, std::move(options));
+  const world::ReachModel reach = w ? world::reach_model(*w) : world::ReachModel{};
+  trace::TraceRecord r;
+  std::size_t samples = 0, far = 0, first_sample_line = 0;
+  std::optional<trace::TraceRecord> first_far;
+  std::vector<double> dts;  // s, between consecutive samples
+  while (!engine.should_stop()) {
+    const trace::ReadStatus status = reader->next(r);
+    if (status == trace::ReadStatus::kEnd) break;
+    if (status == trace::ReadStatus::kError) {
+      const trace::TraceError& e = reader->error();
+      engine.report(
+          diag::DiagId::TraceBadRecord,
+          e.line > 0 ? line_range(sm, file, e.line, e.column) : source::SourceRange{file, 0, 0},
+          e.message);
+      if (e.kind == trace::TraceErrorKind::kIo) break;
+      continue;
+    }
+    if (!r.has_sample) continue;
+    if (samples++ == 0)
+      first_sample_line = r.line;
+    else
+      dts.push_back(r.dt);
+    if (world::judge_scale(reach, r.position_W) == world::ScaleVerdict::kPlausible) continue;
+    if (far++ == 0) first_far = r;
+  }
+  if (first_far) {
+    const double d = (first_far->position_W - reach.base_W).norm();
+    auto& diag = engine.report(
+        diag::DiagId::TraceOutOfReach, line_range(sm, file, first_far->line),
+        fmt::format("the hand is {:g} m from the arm's base, far outside its reach ({:g} m), "
+                    "at {} of the trace's {} samples, first here",
+                    d, reach.reach, far, samples));
+    switch (world::judge_scale(reach, first_far->position_W)) {
+      case world::ScaleVerdict::kCentimetres:
+        diag.note(fmt::format("it looks like centimetres ({:g}/100 = {:g} m would be within reach)",
+                              d, d / 100));
+        break;
+      case world::ScaleVerdict::kMillimetres:
+        diag.note(fmt::format(
+            "it looks like millimetres ({:g}/1000 = {:g} m would be within reach)", d, d / 1000));
+        break;
+      default:
+        diag.note("is the trace recorded in another frame than the world's?");
+    }
+  }
+  if (!dts.empty() && !engine.should_stop()) {
+    auto mid = dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2);
+    std::nth_element(dts.begin(), mid, dts.end());
+    const double median = *mid;
+    if (median < kMinPlausiblePeriod || median > kMaxPlausiblePeriod) {
+      auto& diag = engine.report(
+          diag::DiagId::TraceImplausiblePeriod, line_range(sm, file, first_sample_line),
+          fmt::format("the median time between samples is {:g} s; a teleoperation trace is "
+                      "sampled every {:g} s to {:g} s",
+                      median, kMinPlausiblePeriod, kMaxPlausiblePeriod));
+      diag.note(median > kMaxPlausiblePeriod
+                    ? "trace times are seconds: are these milliseconds?"
+                    : "trace times are seconds: are samples repeated, or the times scaled?");
+    }
+  }
 }
 
 /// Parse + check of every input once. `fatal` holds usage/input errors (exit 2).
@@ -94,15 +212,21 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
   }
   // Every file is checked in its turn, whatever an earlier one reported: the files were read
   // in the order given, so sorting by location reports them in that order too.
+  std::optional<world::World> last_world;  // the world a trace after it is checked against
   for (std::size_t i = 1; i < run.files.size(); ++i) {
     const auto& [path, file] = run.files[i];
+    if (is_trace(path, sm.text(file))) {
+      if (!engine.should_stop())
+        lint_trace(sm, file, path, last_world ? &*last_world : nullptr, engine);
+      continue;
+    }
     if (is_world_json(path) || world::is_json_world(sm.text(file))) {
       // A JSON world (by its name, or by its text as `ground` tells them apart, which is how
       // one on standard input is recognised): validated against the domain by the world
       // module (types, facts, geometry, attributes the descriptors need, actions that can
       // never apply).
       if (domain.domain && !engine.should_stop())
-        world::check_world(*run.sm, *domain.domain, file, engine);
+        world::check_world(*run.sm, *domain.domain, file, engine, &last_world);
       continue;
     }
     syntax::ParsedFile input = syntax::parse_file(sm, file, engine);
@@ -276,8 +400,9 @@ void setup_lint(CLI::App& app, RunState& state) {
       ->required()
       ->type_name("PDDL");
   sub->add_option("FILES", o->inputs,
-                  "Problem files (.pddl) or worlds (.json) to check against the domain")
-      ->type_name("PDDL|JSON");
+                  "Problem files (.pddl) or worlds (.json) to check against the domain, and "
+                  "traces (.ndjson, .jsonl, .csv) to check against the world before them")
+      ->type_name("PDDL|JSON|NDJSON|CSV");
   sub->add_option("--world", o->worlds,
                   "A world or problem to check against the domain (repeatable)")
       ->type_name("JSON|PDDL")
@@ -305,6 +430,7 @@ void setup_lint(CLI::App& app, RunState& state) {
       "Examples:\n"
       "  mdesc lint domains/kitchen.pddl\n"
       "  mdesc lint domains/kitchen.pddl problem.pddl --format sarif > lint.sarif\n"
+      "  mdesc lint domains/kitchen.pddl world.json run1.trace.ndjson\n"
       "  mdesc lint --fix -W no-hygiene domains/paper-listings.pddl\n"
       "  cat domain.pddl | mdesc lint -\n"
       "  mdesc lint --fix - < domain.pddl > fixed.pddl\n"

@@ -80,7 +80,20 @@ class Reader {
   }
 
   bool point(const json& j, const std::string& at, const std::string& items, Eigen::Vector3d& p) {
-    return numbers(j, at, items, 3, "a point", "coordinates", p.data());
+    if (!numbers(j, at, items, 3, "a point", "coordinates", p.data())) return false;
+    bool good = true;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double x = p[static_cast<Eigen::Index>(k)];
+      if (std::abs(x) <= kMaxCoordinate) continue;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%g", x);
+      error(items + "/" + std::to_string(k),
+            std::string("the coordinate ") + buf +
+                " m is astronomically large (more than 1e6 m from the base); the scene cannot "
+                "be in metres");
+      good = false;
+    }
+    return good;
   }
 
   // [[x,y,z] x n]: the count at `at`, point k (and its coordinates) at `items` + "/k".

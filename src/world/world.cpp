@@ -59,6 +59,89 @@ const WorldObject* World::find_object(std::string_view object) const {
   return nullptr;
 }
 
+ReachModel reach_model(const World& world) {
+  ReachModel m;
+  if (world.reachability) {
+    m.base_W = world.reachability->sphere.center_W;
+    m.reach = world.reachability->sphere.max_radius;
+  }
+  return m;
+}
+
+ScaleVerdict judge_scale(const ReachModel& model, const Eigen::Vector3d& p_W) {
+  const double d = (p_W - model.base_W).norm();  // m
+  if (d <= kFarReachFactor * model.reach) return ScaleVerdict::kPlausible;
+  if (d <= kUnitHintDistance) return ScaleVerdict::kFar;
+  if (d / 100 <= model.reach) return ScaleVerdict::kCentimetres;
+  if (d / 1000 <= model.reach) return ScaleVerdict::kMillimetres;
+  return ScaleVerdict::kFar;
+}
+
+namespace {
+
+/// The points of an attribute, each with the JSON pointer of its value below the attribute.
+std::vector<std::pair<Eigen::Vector3d, std::string>> points_of(
+    const descriptor::AttributeValue& v) {
+  using descriptor::FrameAttr;
+  using descriptor::LineAttr;
+  using descriptor::PlaneAttr;
+  using descriptor::PointAttr;
+  if (const auto* p = std::get_if<PointAttr>(&v)) return {{p->p_W, "point"}};
+  if (const auto* l = std::get_if<LineAttr>(&v)) return {{l->a_W, "line/0"}, {l->b_W, "line/1"}};
+  if (const auto* s = std::get_if<PlaneAttr>(&v))
+    return {{s->a_W, "plane/0"}, {s->b_W, "plane/1"}, {s->c_W, "plane/2"}};
+  return {{std::get<FrameAttr>(v).o_W, "frame/position"}};
+}
+
+/// One scale finding: `what` names the position ("'sponge1' (its attribute 'axis')").
+void report_scale(const ReachModel& model, const Eigen::Vector3d& p_W, ScaleVerdict verdict,
+                  const Origin& where, const std::string& what, std::vector<WorldIssue>& issues) {
+  const double d = (p_W - model.base_W).norm();
+  const std::string far = fmt::format(
+      "{} is {:g} m from the arm's base, far outside its reach ({:g} m)", what, d, model.reach);
+  if (verdict == ScaleVerdict::kFar) {
+    issues.push_back(make_issue(DiagId::WorldOutOfReach, Severity::kWarning, where,
+                                far + "; is the object in another frame or unit?"));
+    return;
+  }
+  const bool mm = verdict == ScaleVerdict::kMillimetres;
+  const double factor = mm ? 1000 : 100;
+  issues.push_back(
+      make_issue(DiagId::WorldLikelyUnit, Severity::kWarning, where,
+                 fmt::format("{}; it looks like {} ({:g}/{:g} = {:g} m would be within reach)", far,
+                             mm ? "millimetres" : "centimetres", d, factor, d / factor),
+                 {"world positions are metres in the arm's base frame (docs/formats.md)"}));
+}
+
+}  // namespace
+
+void check_scale(const World& world, std::vector<WorldIssue>& issues) {
+  const ReachModel model = reach_model(world);
+  if (world.manipulator) {
+    const Manipulator& m = *world.manipulator;
+    const ScaleVerdict v = judge_scale(model, m.p_WE);
+    if (v != ScaleVerdict::kPlausible)
+      report_scale(model, m.p_WE, v, child(m.origin, "position"),
+                   m.name.empty() ? std::string("the manipulator")
+                                  : fmt::format("the manipulator '{}'", m.name),
+                   issues);
+  }
+  for (const WorldObject& o : world.objects) {
+    bool reported = false;
+    for (const WorldAttribute& a : o.attributes) {
+      for (const auto& [p_W, token] : points_of(a.value)) {
+        const ScaleVerdict v = judge_scale(model, p_W);
+        if (v == ScaleVerdict::kPlausible) continue;
+        report_scale(model, p_W, v, child(a.origin, token),
+                     fmt::format("'{}' (its attribute '{}')", o.name, a.name), issues);
+        reported = true;
+        break;
+      }
+      if (reported) break;
+    }
+  }
+}
+
 bool has_errors(const std::vector<WorldIssue>& issues) {
   return std::any_of(issues.begin(), issues.end(),
                      [](const WorldIssue& i) { return i.severity == Severity::kError; });
@@ -123,6 +206,7 @@ class Validator {
     check_attributes();
     check_needs();
     check_manipulator();
+    check_scale(world_, issues_);
   }
 
  private:
@@ -560,10 +644,11 @@ bool check_world(source::SourceManager& sm, const syntax::Domain& domain,
 }
 
 bool check_world(source::SourceManager& sm, const syntax::Domain& domain, source::FileId file,
-                 diag::DiagnosticEngine& diags) {
+                 diag::DiagnosticEngine& diags, std::optional<World>* loaded) {
   const std::size_t errors_before = diags.error_count();
-  LoadedWorld loaded = load_world(sm, file, {}, diags);
-  validate_and_report(sm, domain, loaded, diags);
+  LoadedWorld read = load_world(sm, file, {}, diags);
+  validate_and_report(sm, domain, read, diags);
+  if (loaded) *loaded = std::move(read.world);
   return diags.error_count() == errors_before;
 }
 

@@ -1,5 +1,6 @@
 // `mdesc lint` behaviour that golden files cannot pin down: SARIF structure (its rule list
-// grows with diagnostics.def), and --fix writing files atomically.
+// grows with diagnostics.def), --fix writing files atomically, and every bundled trace fitting
+// its world.
 
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
@@ -134,6 +135,58 @@ TEST_F(FixTest, AnUnwritableDirectoryLeavesTheFileUntouched) {
 // The real binary on the IPC corpus, as a user runs it: every domain that Fast Downward's
 // translator accepts, alone and with each of its problems, lints without an error (exit 0,
 // no "error:" line); and the pairs it rejects are not silently accepted either.
+/// Every trace bundled with the examples, linted with the kitchen domain and the world its
+/// header names, reports nothing: no read error, no hand far outside reach, no odd period.
+TEST(LintTrace, BundledTracesFitTheirWorlds) {
+  std::size_t traces = 0;
+  for (const auto& e : fs::recursive_directory_iterator(source_dir() / "examples")) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".trace.") == std::string::npos) continue;
+    std::ifstream in(e.path());
+    std::string header;
+    std::getline(in, header);
+    std::string world = (source_dir() / "examples/kitchen/kitchen.world.json").string();
+    if (nlohmann::json::accept(header)) {
+      const auto h = nlohmann::json::parse(header);
+      if (h.contains("world")) world = (e.path().parent_path() / h["world"]).string();
+    }
+    ProcessResult r = mdesc({"lint", "domains/kitchen.pddl", world, e.path().string()});
+    EXPECT_EQ(r.exit_code, 0) << e.path() << "\n" << r.err;
+    EXPECT_EQ(r.err, "") << e.path();
+    ++traces;
+  }
+  EXPECT_GT(traces, 0u);
+}
+
+/// A trace checked against a world: an update of an object the world lacks is an error at
+/// its line, and a hand in millimetres one warning with the count and the unit.
+TEST(LintTrace, ObjectsAndReachAreCheckedAgainstTheWorld) {
+  const fs::path dir = fs::temp_directory_path() / ("mdesc-trace-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path trace = dir / "run.trace.ndjson";
+  std::ofstream(trace) << R"({"t":0,"position":[0.3,0,0.4],"linear":[0,0,0]}
+{"t":0.01,"position":[300,0,400],"linear":[0,0,0]}
+{"t":0.02,"position":[301,0,400],"linear":[0,0,0]}
+{"t":0.02,"objects":{"cup9":{"axis":{"line":[[0.5,0,0],[0.5,0,0.1]]}}}}
+{"t":0.03,"objects":{"sponge1":{"rim":{"point":[0.5,0,0]}}}}
+)";
+  ProcessResult r = mdesc(
+      {"lint", "domains/kitchen.pddl", "examples/kitchen/kitchen.world.json", trace.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("run.trace.ndjson:4:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the world has no object \"cup9\" [MD0700]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sponge1 has no attribute \"rim\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("run.trace.ndjson:2:1: warning:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("at 2 of the trace's 3 samples, first here [MD0701]"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("looks like millimetres"), std::string::npos) << r.err;
+  // Without the world, the objects are not checked (nothing to check them against).
+  r = mdesc({"lint", "domains/kitchen.pddl", trace.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("MD0700"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
 TEST(LintCorpus, FastDownwardAcceptedDomainsAndProblemsHaveNoError) {
   auto corpus = ipc_corpus();
   if (!corpus) GTEST_SKIP() << "MDESC_SHARED_DIR is not set or has no corpus/ipc";

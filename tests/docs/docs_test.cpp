@@ -195,10 +195,10 @@ TEST_F(DocsCompletionRuns, BashCompletesSubcommandsValuesAndFileKinds) {
   EXPECT_EQ(bash_complete({"mdesc", "lint", "--format", ""}, dir_),
             (Words{"json", "sarif", "text"}));
   EXPECT_EQ(bash_complete({"mdesc", "lint", "--col"}, dir_), (Words{"--color"}));
-  // The domain is a .pddl file; after it, problems (.pddl) and worlds (.json).
+  // The domain is a .pddl file; after it, problems (.pddl), worlds (.json) and traces.
   EXPECT_EQ(bash_complete({"mdesc", "lint", ""}, dir_), (Words{"a.pddl", "sub"}));
   EXPECT_EQ(bash_complete({"mdesc", "lint", "-W", "no-x", "a.pddl", ""}, dir_),
-            (Words{"a.pddl", "b.json", "sub"}));
+            (Words{"a.pddl", "b.json", "d.ndjson", "sub"}));
   EXPECT_EQ(bash_complete({"mdesc", "lint", "--world", ""}, dir_),
             (Words{"a.pddl", "b.json", "sub"}));
   Words help = bash_complete({"mdesc", "help", "l"}, dir_);
@@ -223,7 +223,7 @@ TEST_F(DocsCompletionRuns, FishCompletesValuesAndFileKinds) {
     return names;
   };
   EXPECT_EQ(complete("mdesc lint --format "), (Words{"json", "sarif", "text"}));
-  EXPECT_EQ(complete("mdesc lint "), (Words{"a.pddl", "b.json", "sub/"}));
+  EXPECT_EQ(complete("mdesc lint "), (Words{"a.pddl", "b.json", "d.ndjson", "sub/"}));
   Words top = complete("mdesc ");
   for (const CliCommand& c : model().commands)
     EXPECT_NE(std::find(top.begin(), top.end(), c.name), top.end()) << c.name;

@@ -251,6 +251,86 @@ TEST(WorldJson, NonFiniteNumbers) {
   EXPECT_FALSE(f.issues.empty()) << f.rendered;
 }
 
+TEST(WorldScale, MillimetresAreNamedWithTheObjectAndTheUnit) {
+  auto w = good_world();
+  // sponge1's axis written in millimetres: 500 mm is 0.5 m, within reach.
+  w["objects"][0]["attributes"]["axis"] = {{"line", {{500, 200, 0}, {500, 200, 40}}}};
+  const Found f = check(w.dump());
+  const auto& i = only(f, DiagId::WorldLikelyUnit);
+  EXPECT_EQ(i.severity, diag::Severity::kWarning);
+  EXPECT_EQ(i.where.path, "/objects/0/attributes/axis/line/0");
+  EXPECT_NE(i.message.find("'sponge1' (its attribute 'axis')"), std::string::npos) << i.message;
+  EXPECT_NE(i.message.find("looks like millimetres"), std::string::npos) << i.message;
+  EXPECT_NE(i.message.find("m would be within reach"), std::string::npos) << i.message;
+  EXPECT_EQ(f.issues.size(), 1u) << f.rendered;  // one warning per object, not per point
+}
+
+TEST(WorldScale, CentimetresAndTheManipulator) {
+  auto w = good_world();
+  w["objects"][2]["attributes"]["top"] = {{"point", {45, -10, 10}}};  // cm
+  w["manipulator"]["position"] = {200, 0, 400};                       // mm
+  const Found f = check(w.dump());
+  std::vector<std::string> found;
+  for (const auto& i : f.issues) {
+    ASSERT_EQ(i.id, DiagId::WorldLikelyUnit) << f.rendered;
+    found.push_back(i.where.path + " " +
+                    (i.message.find("centimetres") != std::string::npos ? "cm" : "mm"));
+  }
+  EXPECT_EQ(found, (std::vector<std::string>{"/manipulator/position mm",
+                                             "/objects/2/attributes/top/point cm"}))
+      << f.rendered;
+  EXPECT_NE(f.rendered.find("the manipulator 'jaco'"), std::string::npos) << f.rendered;
+}
+
+TEST(WorldScale, FarObjectIsNamedWithoutAUnit) {
+  auto w = good_world();
+  // 4 m away: too far for metres, too near for centimetres or millimetres.
+  w["objects"][1]["attributes"]["roi"] = {{"plane", {{4, -0.3, 0}, {4, 0.3, 0}, {4.5, 0.3, 0}}}};
+  const Found f = check(w.dump());
+  const auto& i = only(f, DiagId::WorldOutOfReach);
+  EXPECT_EQ(i.severity, diag::Severity::kWarning);
+  EXPECT_EQ(i.where.path, "/objects/1/attributes/roi/plane/0");
+  EXPECT_NE(i.message.find("'table1'"), std::string::npos) << i.message;
+  EXPECT_EQ(i.message.find("looks like"), std::string::npos) << i.message;
+}
+
+TEST(WorldScale, TheRuleUsesTheReachabilitySphereOrTheArmReach) {
+  world::ReachModel arm;  // no reachability model: the origin and kArmReach
+  EXPECT_EQ(world::judge_scale(arm, {0.5, 0.5, 0.5}), world::ScaleVerdict::kPlausible);
+  EXPECT_EQ(world::judge_scale(arm, {1.7, 0, 0}), world::ScaleVerdict::kPlausible);
+  EXPECT_EQ(world::judge_scale(arm, {3, 0, 0}), world::ScaleVerdict::kFar);
+  EXPECT_EQ(world::judge_scale(arm, {8, 0, 0}), world::ScaleVerdict::kFar);  // no unit hint yet
+  EXPECT_EQ(world::judge_scale(arm, {50, 0, 0}), world::ScaleVerdict::kCentimetres);
+  EXPECT_EQ(world::judge_scale(arm, {500, 0, 0}), world::ScaleVerdict::kMillimetres);
+  EXPECT_EQ(world::judge_scale(arm, {5000, 0, 0}), world::ScaleVerdict::kFar);
+  world::World w;
+  w.reachability = world::Reachability{{Eigen::Vector3d(10, 0, 0), 0, 2}, {}};
+  const world::ReachModel sphere = world::reach_model(w);
+  EXPECT_EQ(world::judge_scale(sphere, {13, 0, 0}), world::ScaleVerdict::kPlausible);
+  EXPECT_EQ(world::judge_scale(sphere, {15, 0, 0}), world::ScaleVerdict::kFar);
+}
+
+TEST(WorldScale, ZeroAxisAndAstronomicalValuesAreErrors) {
+  auto w = good_world();
+  w["objects"][0]["attributes"]["axis"] = {{"line", {{0.5, 0.2, 0.0}, {0.5, 0.2, 1e-12}}}};
+  w["objects"][2]["attributes"]["top"] = {{"point", {0.45, 3e9, 0.1}}};
+  w["manipulator"]["position"] = {0.2, 0, -2e7};
+  const Found f = check(w.dump());
+  std::vector<std::string> paths;
+  for (const auto& i : f.issues) {
+    EXPECT_EQ(i.severity, diag::Severity::kError) << f.rendered;
+    if (i.id == DiagId::WorldBadGeometry) paths.push_back(i.where.path);
+  }
+  EXPECT_EQ(paths, (std::vector<std::string>{"/objects/0/attributes/axis",
+                                             "/objects/2/attributes/top/point/1",
+                                             "/manipulator/position/2"}))
+      << f.rendered;
+  EXPECT_NE(f.rendered.find("astronomically large"), std::string::npos) << f.rendered;
+  // Not reported once more as far or in another unit.
+  EXPECT_EQ(f.rendered.find("MD0621"), std::string::npos) << f.rendered;
+  EXPECT_EQ(f.rendered.find("MD0622"), std::string::npos) << f.rendered;
+}
+
 TEST(WorldJson, AttributesMustBeDeclaredAndOfTheDeclaredKind) {
   auto w = good_world();
   w["objects"][0]["attributes"]["roi"] = {{"plane", {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}}};

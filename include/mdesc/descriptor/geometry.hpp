@@ -57,6 +57,9 @@ inline constexpr double kMinEdgeLength = 1e-9;
 /// A plane is rejected as collinear when |(a-b) x (c-b)| <= kMinPlaneSine * |a-b| |c-b|,
 /// i.e. when the angle at b is within ~1e-9 rad of 0 or pi.
 inline constexpr double kMinPlaneSine = 1e-9;
+/// A coordinate larger than this in magnitude (m; 1000 km) is absurd for a scene about an arm
+/// and an error: no unit slip (millimetres give 1000x) reaches it from a table-top scene.
+inline constexpr double kMaxCoordinate = 1e6;
 /// Quaternions whose norm differs from 1 by more than this are normalised with a warning
 /// (smaller deviations, from rounding in the file, are normalised silently).
 inline constexpr double kQuaternionNormTolerance = 1e-6;

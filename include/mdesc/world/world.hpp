@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -97,6 +98,38 @@ struct World {
   const WorldObject* find_object(std::string_view name) const;
 };
 
+/// The arm's reach (m) about its base, when the world has no reachability model: JACO2's is
+/// about 0.9 m (the simulated arm's workspace, live::ArmOptions::workspace, uses the same).
+inline constexpr double kArmReach = 0.9;
+/// A position farther than this many reaches from the base is far outside reach: a unit or
+/// frame mistake rather than a scene the arm works in (lint warns, MD0621/MD0622/MD0701).
+inline constexpr double kFarReachFactor = 2.0;
+
+/// Where the arm's base is and how far it reaches (m): the world's reachability sphere
+/// (center, max_radius) when it has one, else the origin of W and kArmReach.
+struct ReachModel {
+  Eigen::Vector3d base_W = Eigen::Vector3d::Zero();
+  double reach = kArmReach;
+};
+ReachModel reach_model(const World& world);
+
+/// Below this distance from the base (m) a far position gets no unit hint: 10 m read as
+/// centimetres is 10 cm, and scenes are rarely that close to the base.
+inline constexpr double kUnitHintDistance = 10.0;
+
+/// How a position in W reads against the reach: within kFarReachFactor reaches it is
+/// plausible; otherwise, with its distance d from the base, when d > kUnitHintDistance it is
+/// taken for centimetres when d/100 is within reach, else for millimetres when d/1000 is (the
+/// smallest factor that brings it within reach: a centimetre scene divided by 1000 would fit
+/// too); else it is just far.
+enum class ScaleVerdict : std::uint8_t { kPlausible, kCentimetres, kMillimetres, kFar };
+ScaleVerdict judge_scale(const ReachModel& model, const Eigen::Vector3d& p_W);
+
+/// Positions of `world` (the manipulator's, every point of every attribute) that are far
+/// outside the arm's reach: a warning per object (its first such position) naming the object,
+/// the attribute and the likely unit (MD0621), or only that it is far (MD0622).
+void check_scale(const World& world, std::vector<WorldIssue>& issues);
+
 /// True when an issue list holds an error.
 bool has_errors(const std::vector<WorldIssue>& issues);
 
@@ -151,7 +184,8 @@ bool check_world(source::SourceManager& sm, const syntax::Domain& domain,
                  const std::string& world_path, diag::DiagnosticEngine& diags,
                  const std::string& geometry_path = {});
 /// The same for a world (JSON or PDDL problem) already read as `file`.
+/// The world read is moved to `loaded` when given (lint checks traces against it).
 bool check_world(source::SourceManager& sm, const syntax::Domain& domain, source::FileId file,
-                 diag::DiagnosticEngine& diags);
+                 diag::DiagnosticEngine& diags, std::optional<World>* loaded = nullptr);
 
 }  // namespace mdesc::world
