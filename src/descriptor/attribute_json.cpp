@@ -11,27 +11,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string type_word(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::boolean:
-      return "a boolean";
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::object:
-      return "an object";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float:
-      return "a number";
-    default:
-      return "a value of another type";
-  }
-}
-
 class Reader {
  public:
   explicit Reader(std::vector<JsonIssue>& issues) : issues_(issues) {}
@@ -48,7 +27,7 @@ class Reader {
   // A finite number.
   bool number(const json& j, const std::string& path, double& out) {
     if (!j.is_number()) {
-      error(path, "expected a number, got " + type_word(j));
+      error(path, "expected a number, got " + json_type_word(j));
       return false;
     }
     out = j.get<double>();
@@ -65,7 +44,7 @@ class Reader {
                const char* what, const char* noun, double* out) {
     if (!j.is_array()) {
       error(at, std::string(what) + " must be an array of " + std::to_string(n) + " " + noun +
-                    ", got " + type_word(j));
+                    ", got " + json_type_word(j));
       return false;
     }
     if (j.size() != n) {
@@ -101,7 +80,7 @@ class Reader {
               const char* what, Eigen::Vector3d* out) {
     if (!j.is_array()) {
       error(at, std::string(what) + " must be an array of " + std::to_string(n) + " points, got " +
-                    type_word(j));
+                    json_type_word(j));
       return false;
     }
     if (j.size() != n) {
@@ -158,7 +137,7 @@ bool parse_frame(Reader& r, const json& j, const std::string& path, const std::s
     r.error(path,
             "a frame must be an object {\"position\": [x, y, z], \"orientation\": [x, y, z, w]}, "
             "got " +
-                type_word(j));
+                json_type_word(j));
     return false;
   }
   bool good = true;
@@ -203,6 +182,27 @@ bool parse_frame(Reader& r, const json& j, const std::string& path, const std::s
 
 }  // namespace
 
+std::string json_type_word(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float:
+      return "a number";
+    default:
+      return "a value of another type";
+  }
+}
+
 std::string json_pointer_append(const std::string& path, std::string_view token) {
   std::string out = path;
   out += '/';
@@ -223,7 +223,7 @@ bool parse_attribute_json(const json& j, const std::string& path, AttributeValue
   constexpr const char* kShape =
       "an attribute must be an object with one of \"point\", \"line\", \"plane\" or \"frame\"";
   if (!j.is_object()) {
-    r.error(path, std::string(kShape) + ", got " + type_word(j));
+    r.error(path, std::string(kShape) + ", got " + json_type_word(j));
     return false;
   }
   if (j.size() != 1) {

@@ -9,30 +9,10 @@
 namespace mdesc::world {
 namespace {
 
+using descriptor::json_type_word;
 using diag::DiagId;
 using diag::Severity;
 using nlohmann::json;
-
-std::string type_word(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::boolean:
-      return "a boolean";
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::object:
-      return "an object";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float:
-      return "a number";
-    default:
-      return "a value of another type";
-  }
-}
 
 /// Reads one file's JSON into a world, collecting issues with their paths.
 class JsonWorldReader {
@@ -74,7 +54,7 @@ class JsonWorldReader {
 
   bool string_value(const json& j, const std::string& path, std::string& out) {
     if (!j.is_string()) {
-      error(DiagId::WorldBadValue, path, "expected a string, got " + type_word(j));
+      error(DiagId::WorldBadValue, path, "expected a string, got " + json_type_word(j));
       return false;
     }
     out = j.get<std::string>();
@@ -83,7 +63,7 @@ class JsonWorldReader {
 
   bool number(const json& j, const std::string& path, double& out) {
     if (!j.is_number()) {
-      error(DiagId::WorldBadValue, path, "expected a number, got " + type_word(j));
+      error(DiagId::WorldBadValue, path, "expected a number, got " + json_type_word(j));
       return false;
     }
     out = j.get<double>();
@@ -98,7 +78,7 @@ class JsonWorldReader {
     if (!j.is_array() || j.size() != 3) {
       error(DiagId::WorldBadValue, path,
             "expected a point [x, y, z] (m), got " +
-                (j.is_array() ? "an array of " + std::to_string(j.size()) : type_word(j)));
+                (j.is_array() ? "an array of " + std::to_string(j.size()) : json_type_word(j)));
       return false;
     }
     bool good = true;
@@ -120,9 +100,9 @@ class JsonWorldReader {
 
   void attributes(const json& j, const std::string& path, WorldObject& object) {
     if (!j.is_object()) {
-      error(
-          DiagId::WorldBadValue, path,
-          "attributes must be an object {\"NAME\": {\"point\": [...]}, ...}, got " + type_word(j));
+      error(DiagId::WorldBadValue, path,
+            "attributes must be an object {\"NAME\": {\"point\": [...]}, ...}, got " +
+                json_type_word(j));
       return;
     }
     for (const auto& [name, value] : j.items()) {
@@ -140,7 +120,8 @@ class JsonWorldReader {
 
   void objects(const json& j, World& world) {
     if (!j.is_array()) {
-      error(DiagId::WorldBadValue, "/objects", "objects must be an array, got " + type_word(j));
+      error(DiagId::WorldBadValue, "/objects",
+            "objects must be an array, got " + json_type_word(j));
       return;
     }
     for (std::size_t i = 0; i < j.size(); ++i) {
@@ -148,7 +129,7 @@ class JsonWorldReader {
       const json& o = j[i];
       if (!o.is_object()) {
         error(DiagId::WorldBadValue, path,
-              "an object entry must be {\"name\": ..., \"type\": ...}, got " + type_word(o));
+              "an object entry must be {\"name\": ..., \"type\": ...}, got " + json_type_word(o));
         continue;
       }
       check_keys(o, path, {"name", "type", "attributes"}, "an object");
@@ -178,7 +159,8 @@ class JsonWorldReader {
   void init(const json& j, World& world) {
     if (!j.is_array()) {
       error(DiagId::WorldBadValue, "/init",
-            "init must be an array of atoms such as \"(on sponge1 table1)\", got " + type_word(j));
+            "init must be an array of atoms such as \"(on sponge1 table1)\", got " +
+                json_type_word(j));
       return;
     }
     for (std::size_t i = 0; i < j.size(); ++i) {
@@ -210,7 +192,7 @@ class JsonWorldReader {
       error(DiagId::WorldBadValue, path,
             "the manipulator must be {\"name\": ..., \"position\": [x, y, z], \"orientation\": "
             "[x, y, z, w]}, got " +
-                type_word(j));
+                json_type_word(j));
       return;
     }
     check_keys(j, path, {"name", "position", "orientation"}, "the manipulator");
@@ -245,7 +227,7 @@ class JsonWorldReader {
     const std::string path = "/reachability";
     if (!j.is_object()) {
       error(DiagId::WorldBadValue, path,
-            "reachability must be {\"sphere\": {...}}, got " + type_word(j));
+            "reachability must be {\"sphere\": {...}}, got " + json_type_word(j));
       return;
     }
     check_keys(j, path, {"sphere"}, "the reachability model (known models: sphere)");
@@ -259,7 +241,7 @@ class JsonWorldReader {
       error(DiagId::WorldBadValue, sp,
             "a sphere must be {\"center\": [x, y, z], \"min_radius\": r, \"max_radius\": R}, "
             "got " +
-                type_word(s));
+                json_type_word(s));
       return;
     }
     check_keys(s, sp, {"center", "min_radius", "max_radius"}, "a reachability sphere");
@@ -359,7 +341,7 @@ std::optional<json> parse_json(const source::SourceManager& sm, source::FileId f
       issues.push_back({DiagId::WorldSyntax,
                         Severity::kError,
                         Origin{file, "", {file, 0, static_cast<std::uint32_t>(text.size())}},
-                        "the top level must be a JSON object {...}, got " + type_word(j),
+                        "the top level must be a JSON object {...}, got " + json_type_word(j),
                         {}});
       return std::nullopt;
     }

@@ -77,6 +77,10 @@ inline constexpr double kQuaternionNormTolerance = 1e-6;
 bool parse_attribute_json(const nlohmann::json& j, const std::string& path, AttributeValue& out,
                           std::vector<JsonIssue>& issues);
 
+/// "a string", "an array", "null", ... : the JSON type of `j` as a message says it ("expected a
+/// number, got a string"). Shared by the attribute and world readers.
+std::string json_type_word(const nlohmann::json& j);
+
 /// Writes an attribute value back in the same JSON form (parse_attribute_json reads it back
 /// to the same value).
 nlohmann::json attribute_to_json(const AttributeValue& v);
