@@ -44,7 +44,7 @@ inline const std::array<double, 17> kAtanSixteenths = [] {
 inline double atan2_nonneg(double y, double x) {
   const double ax = std::abs(x);
   const double hi = y < ax ? ax : y, lo = ax < y ? ax : y;  // std::max/min, by value
-  const double ratio = lo / hi;                              // in [0, 1], or NaN (0/0, inf/inf)
+  const double ratio = lo / hi;                             // in [0, 1], or NaN (0/0, inf/inf)
   const double t = ratio >= 0.0 && ratio <= 1.0 ? ratio : 0.0;
   const int k = static_cast<int>(t * 16.0 + 0.5);
   const double tk = k / 16.0;

@@ -117,15 +117,15 @@ OpenedArm open_arm(const ArmSpec& spec, const ArmOptions& options) {
     }
     case ArmSpec::Kind::kRos:
 #ifdef MDESC_HAVE_ROS
-      {
-        RosArmOptions ros = options.ros;
-        if (!spec.robot.empty()) ros.robot = spec.robot;
-        r.arm = detail::make_ros_arm(ros, r.error);
-      }
+    {
+      RosArmOptions ros = options.ros;
+      if (!spec.robot.empty()) ros.robot = spec.robot;
+      r.arm = detail::make_ros_arm(ros, r.error);
+    }
 #else
       r.error = kNoRos;
 #endif
-      break;
+    break;
   }
   return r;
 }

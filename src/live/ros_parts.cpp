@@ -20,8 +20,7 @@ Clock::duration seconds_to_duration(double s) {
 
 class RosArm final : public Arm {
  public:
-  RosArm(const RosPluginApi& plugin, std::shared_ptr<ros_bridge::Node> node,
-         const RosArmOptions& o)
+  RosArm(const RosPluginApi& plugin, std::shared_ptr<ros_bridge::Node> node, const RosArmOptions& o)
       : node_(node), link_(plugin.make_kinova_link(std::move(node), o.robot)), options_(o) {}
 
   ~RosArm() override { stop(); }
@@ -77,9 +76,9 @@ class RosArm final : public Arm {
 
   void command(const Twist& v, double) override {
     const Twist safe = v.all_finite() ? v : Twist::zero();
-    link_->publish({safe.v_B.x(), safe.v_B.y(), safe.v_B.z(), safe.w_B.x(), safe.w_B.y(),
-                   safe.w_B.z()},
-                  Clock::now() < fingers_until_, finger_target_);
+    link_->publish(
+        {safe.v_B.x(), safe.v_B.y(), safe.v_B.z(), safe.w_B.x(), safe.w_B.y(), safe.w_B.z()},
+        Clock::now() < fingers_until_, finger_target_);
   }
 
   void gripper(GripperCommand c) override {
@@ -112,7 +111,8 @@ class RosInput final : public Input {
     const bool fresh = listener_->take(n);
     if (fresh) {
       out.has_command = true;
-      const bool finite = std::all_of(n.begin(), n.end(), [](double x) { return std::isfinite(x); });
+      const bool finite =
+          std::all_of(n.begin(), n.end(), [](double x) { return std::isfinite(x); });
       out.command = finite ? options_.shaping.shape(n) : Twist::zero();
       if (!finite) out.invalid = true;
     }

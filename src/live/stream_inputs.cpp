@@ -1,17 +1,15 @@
 // ndjson:- (commands on a descriptor, applied on arrival) and replay:FILE (a recorded trace,
 // NDJSON or CSV, read by the trace module and played on the loop's clock).
 #include <fmt/format.h>
-
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <cstring>
 
-#include "mdesc/trace/reader.hpp"
-
+#include "backends.hpp"
 #include "command_line.hpp"
 #include "line_reader.hpp"
-#include "backends.hpp"
+#include "mdesc/trace/reader.hpp"
 
 namespace mdesc::live::detail {
 namespace {
@@ -49,7 +47,8 @@ class NdjsonInput final : public Input {
       }
       if (status == FdLineReader::Status::kError) {
         out.state = InputState::kLost;
-        out.detail = fmt::format("cannot read {}: {}", name_, std::strerror(reader_.error_number()));
+        out.detail =
+            fmt::format("cannot read {}: {}", name_, std::strerror(reader_.error_number()));
         out.has_command = false;
         out.command = Twist::zero();
         return;
@@ -197,14 +196,16 @@ std::unique_ptr<Input> make_replay_input(const std::string& path, std::string& e
     // (the second time empty, or different). Only a regular file can be.
     struct stat file {};
     if (::stat(path.c_str(), &file) == 0 && !S_ISREG(file.st_mode) && !S_ISDIR(file.st_mode)) {
-      error = fmt::format("{}: a replay must be a regular file (it is read twice: checked, then "
-                          "played); use replay:- to play a pipe",
-                          path);
+      error = fmt::format(
+          "{}: a replay must be a regular file (it is read twice: checked, then "
+          "played); use replay:- to play a pipe",
+          path);
       return nullptr;
     }
     trace::OpenedTrace check = trace::open_trace(path);
     trace::TraceRecord r;
-    for (trace::ReadStatus st; check.reader && (st = check.reader->next(r)) != trace::ReadStatus::kEnd;) {
+    for (trace::ReadStatus st;
+         check.reader && (st = check.reader->next(r)) != trace::ReadStatus::kEnd;) {
       if (st == trace::ReadStatus::kError) {
         error = trace::to_string(check.reader->error(), path);
         return nullptr;

@@ -36,13 +36,13 @@ enum class DescriptorId : std::uint8_t {
 /// What a descriptor call looks like: `(NAME ?object attribute [number])`.
 struct DescriptorInfo {
   DescriptorId id;
-  std::string_view name;          ///< e.g. "perpendicular-to"
-  std::uint8_t accepted_kinds;    ///< bit set of kind_bit(AttributeKind)
-  bool takes_number;              ///< a trailing number argument (angle-between's degrees)
-  std::string_view number_name;   ///< e.g. "DEG"
-  bool uses_angular;              ///< reads the angular command first (rotate-around, tilt)
-  bool is_gate;                   ///< true/false rather than a cost (reachable)
-  std::string_view summary;       ///< one line for --help, man page and completions
+  std::string_view name;         ///< e.g. "perpendicular-to"
+  std::uint8_t accepted_kinds;   ///< bit set of kind_bit(AttributeKind)
+  bool takes_number;             ///< a trailing number argument (angle-between's degrees)
+  std::string_view number_name;  ///< e.g. "DEG"
+  bool uses_angular;             ///< reads the angular command first (rotate-around, tilt)
+  bool is_gate;                  ///< true/false rather than a cost (reachable)
+  std::string_view summary;      ///< one line for --help, man page and completions
 };
 
 /// The whole registry, in a stable order.

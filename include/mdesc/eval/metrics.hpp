@@ -14,8 +14,8 @@ namespace mdesc::eval {
 
 /// What the recognizer said at one labelled moment.
 struct ScoredSample {
-  double t = 0;                          ///< s
-  std::optional<std::string> label;      ///< ground truth; nullopt = "no action intended"
+  double t = 0;                      ///< s
+  std::optional<std::string> label;  ///< ground truth; nullopt = "no action intended"
   /// The most probable action (nullopt: none feasible). On a tie it is merely the first of the
   /// tied ones, which is why `top_strict` and `evidence_backed` decide whether it counts.
   std::optional<std::string> top;
@@ -57,16 +57,16 @@ struct CalibrationBin {
 
 /// Sufficient statistics of one recognizer over some traces.
 struct Metrics {
-  std::uint64_t samples = 0;          ///< labelled samples with an action label
-  std::uint64_t top1_correct = 0;     ///< evidence-backed top-1 correct (see top1_correct())
-  std::uint64_t top_tied = 0;         ///< samples with a tie at the top (each a top-1 miss)
-  std::uint64_t top_unbacked = 0;     ///< samples whose belief no evidence had moved yet
+  std::uint64_t samples = 0;            ///< labelled samples with an action label
+  std::uint64_t top1_correct = 0;       ///< evidence-backed top-1 correct (see top1_correct())
+  std::uint64_t top_tied = 0;           ///< samples with a tie at the top (each a top-1 miss)
+  std::uint64_t top_unbacked = 0;       ///< samples whose belief no evidence had moved yet
   std::uint64_t intention_correct = 0;  ///< intention == label (uncertain counts as wrong)
-  std::uint64_t uncertain = 0;        ///< intention uncertain
+  std::uint64_t uncertain = 0;          ///< intention uncertain
   double sum_p_truth = 0;
-  double sum_log_loss = 0;            ///< -ln(max(p_truth, kMinProbability))
+  double sum_log_loss = 0;  ///< -ln(max(p_truth, kMinProbability))
   double sum_brier = 0;
-  std::uint64_t segments = 0;         ///< labelled segments (maximal runs of one action label)
+  std::uint64_t segments = 0;  ///< labelled segments (maximal runs of one action label)
   /// evidence-backed top-1 correct at 10%..100% of each segment
   std::uint64_t checkpoint_correct[kCheckpointCount] = {};
   /// Per segment: seconds from its start until the truth is first ranked first (strictly, on
@@ -103,7 +103,8 @@ struct Summary {
   double ece = 0;
   double recognized_at_commit = 0;  ///< commits_recognized / commits
   double checkpoint_accuracy[kCheckpointCount] = {};
-  std::optional<double> median_time_to_first, median_time_to_stable;  ///< over segments that got there
+  std::optional<double> median_time_to_first,
+      median_time_to_stable;                               ///< over segments that got there
   double reached_first_rate = 0, reached_stable_rate = 0;  ///< fraction of segments
   struct PerAction {
     std::string action;
@@ -138,9 +139,9 @@ class TraceAccumulator {
     bool top_is_truth;
   };
   Metrics& m_;
-  bool open_ = false;                   ///< a segment is in progress
-  std::optional<std::string> label_;    ///< its label
-  std::vector<Point> segment_;          ///< 16 bytes a sample: long segments stay small
+  bool open_ = false;                 ///< a segment is in progress
+  std::optional<std::string> label_;  ///< its label
+  std::vector<Point> segment_;        ///< 16 bytes a sample: long segments stay small
 };
 
 }  // namespace mdesc::eval

@@ -34,11 +34,11 @@ struct InputPoll {
   /// for a connection that is known to be up (spacenavd sends nothing while the knob is still).
   Clock::time_point last_heard{};
   bool invalid = false;  ///< data received since the last poll was non-finite or malformed
-  std::vector<OperatorEvent> events;  ///< events since the last poll, in arrival order
+  std::vector<OperatorEvent> events;         ///< events since the last poll, in arrival order
   std::vector<trace::ObjectUpdate> objects;  ///< attribute changes since the last poll (replay)
-  std::vector<std::string> commits;   ///< explicit commits since the last poll (replay)
-  std::vector<std::string> notices;   ///< new problems since the last poll ("stdin:3: ...")
-  std::string detail;                 ///< why the state is kLost / kEnded
+  std::vector<std::string> commits;          ///< explicit commits since the last poll (replay)
+  std::vector<std::string> notices;          ///< new problems since the last poll ("stdin:3: ...")
+  std::string detail;                        ///< why the state is kLost / kEnded
 
   /// The final state (kLost or kEnded) and why; the latch drops to "no command", zero.
   void finish(InputState final_state, std::string why) {
@@ -106,8 +106,7 @@ struct SpacenavOptions {
   double full_scale = 350.0;  ///< device units at full deflection (350 .. 512 by model)
   CommandShaping shaping;
   /// Event of each button (index = button number); buttons beyond the list are ignored.
-  std::vector<std::optional<OperatorEvent>> buttons{OperatorEvent::kGrasp,
-                                                    OperatorEvent::kRelease};
+  std::vector<std::optional<OperatorEvent>> buttons{OperatorEvent::kGrasp, OperatorEvent::kRelease};
   int max_events_per_poll = 4096;  ///< bounds the drain; more is left for the next cycle
 };
 

@@ -14,8 +14,8 @@
 
 #include <array>
 #include <atomic>
-#include <nlohmann/json_fwd.hpp>
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <span>
 #include <string>
 #include <string_view>
@@ -73,8 +73,8 @@ struct LoopOptions {
   /// A lost input (InputState::kLost is final) finishes the loop with kInputLost; false keeps
   /// commanding zero until stopped.
   bool stop_when_input_lost = false;
-  int stop_cycles = 3;               ///< zero-velocity cycles sent after a stop, before the end
-  bool realtime = false;             ///< try SCHED_FIFO and mlockall (needs privileges)
+  int stop_cycles = 3;    ///< zero-velocity cycles sent after a stop, before the end
+  bool realtime = false;  ///< try SCHED_FIFO and mlockall (needs privileges)
 };
 
 /// One cycle, as handed to the sinks.
@@ -85,8 +85,8 @@ struct CycleRecord {
   Twist requested;          ///< the operator's command before safety and clamps
   Intention intention;      ///< the engine's answer (empty when the pose is not valid)
   FaultSet faults;
-  bool clamped = false;     ///< the command exceeded a limit and was scaled down
-  double lateness = 0;      ///< s the cycle woke after its deadline
+  bool clamped = false;                  ///< the command exceeded a limit and was scaled down
+  double lateness = 0;                   ///< s the cycle woke after its deadline
   std::span<const std::string> notices;  ///< new input problems ("stdin:3: ...")
 };
 
@@ -112,17 +112,17 @@ std::string_view to_string(StopReason r);
 
 struct LoopReport {
   StopReason reason = StopReason::kDuration;
-  int signal = 0;      ///< value of the stop flag when it stopped the loop (signal number)
-  std::string detail;  ///< sink error, exception text, input end detail
-  std::uint64_t cycles = 0;            ///< cycles run (stop cycles included)
+  int signal = 0;            ///< value of the stop flag when it stopped the loop (signal number)
+  std::string detail;        ///< sink error, exception text, input end detail
+  std::uint64_t cycles = 0;  ///< cycles run (stop cycles included)
   std::uint64_t missed_deadlines = 0;  ///< deadlines skipped because a cycle ran too late
   std::uint64_t overruns = 0;          ///< cycles whose work took longer than a period
   std::uint64_t zeroed_cycles = 0;     ///< cycles that commanded zero because of a fault
   std::uint64_t clamped_cycles = 0;
   std::array<std::uint64_t, kFaultCount> fault_cycles{};  ///< per Fault
-  TimingStats work;    ///< wake-up to end of the cycle's work (s)
-  TimingStats jitter;  ///< wake-up lateness after the deadline (s)
-  double elapsed = 0;  ///< s from the first deadline to the end
+  TimingStats work;               ///< wake-up to end of the cycle's work (s)
+  TimingStats jitter;             ///< wake-up lateness after the deadline (s)
+  double elapsed = 0;             ///< s from the first deadline to the end
   bool realtime_granted = false;  ///< SCHED_FIFO was obtained
 };
 

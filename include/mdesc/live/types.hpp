@@ -45,11 +45,11 @@ std::optional<OperatorEvent> parse_operator_event(std::string_view s);
 /// What the intention engine sees in one cycle. It is exactly the trace sample that the
 /// recorder writes for this cycle, so that `score` on the recording sees the same data.
 struct CycleInput {
-  double t = 0;     ///< s since the loop started (the cycle's nominal deadline)
-  Pose pose;        ///< end-effector pose read at the start of the cycle
-  Twist velocity;   ///< velocity commanded to the arm in this cycle (after clamps and safety)
+  double t = 0;    ///< s since the loop started (the cycle's nominal deadline)
+  Pose pose;       ///< end-effector pose read at the start of the cycle
+  Twist velocity;  ///< velocity commanded to the arm in this cycle (after clamps and safety)
   std::span<const OperatorEvent> events;  ///< operator events of this cycle, in arrival order
-  bool safety_stop = false;  ///< the velocity was forced to zero by a safety rule
+  bool safety_stop = false;               ///< the velocity was forced to zero by a safety rule
   /// Object attributes that changed this cycle (a replayed trace's `objects` lines): applied
   /// before the sample, as the trace replay does.
   std::span<const trace::ObjectUpdate> objects;
@@ -60,8 +60,9 @@ struct CycleInput {
 
 /// The engine's answer for one cycle.
 struct Intention {
-  std::optional<std::string> action;  ///< grounded action, "pick sponge1 table1 jaco"; none if unset
-  double p = 0;                       ///< probability of `action` in [0, 1]
+  std::optional<std::string>
+      action;    ///< grounded action, "pick sponge1 table1 jaco"; none if unset
+  double p = 0;  ///< probability of `action` in [0, 1]
   std::optional<std::string> commit;  ///< set in the cycle the engine commits to an action
 };
 

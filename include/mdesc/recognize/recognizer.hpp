@@ -20,17 +20,18 @@ std::string_view recognizer_name(RecognizerKind k);
 std::optional<RecognizerKind> parse_recognizer(std::string_view s);
 /// Every recognizer, in the order `--recognizer all` runs them (the default first).
 inline constexpr RecognizerKind kAllRecognizers[] = {RecognizerKind::kFused, RecognizerKind::kBayes,
-                                                     RecognizerKind::kArgmax, RecognizerKind::kMaxent};
+                                                     RecognizerKind::kArgmax,
+                                                     RecognizerKind::kMaxent};
 /// The recognizer used when none is chosen.
 inline constexpr RecognizerKind kDefaultRecognizer = RecognizerKind::kFused;
 
 /// Every tunable of the recognizers, with the documented defaults (docs/recognition.md). The
 /// time constants count moving time: the seconds of samples that carried evidence.
 struct RecognizerParams {
-  double beta = 8.0;         ///< argmax/bayes: evidence per unit cost, per sample (1)
-  double tau = 0.5;          ///< bayes: belief decay time constant, in moving time (s)
-  double maxent_beta = 320;  ///< maxent: rationality per metre of detour (1/m)
-  double maxent_tau = 0;     ///< maxent: decay toward uniform in moving time (s); 0 = none
+  double beta = 8.0;              ///< argmax/bayes: evidence per unit cost, per sample (1)
+  double tau = 0.5;               ///< bayes: belief decay time constant, in moving time (s)
+  double maxent_beta = 320;       ///< maxent: rationality per metre of detour (1/m)
+  double maxent_tau = 0;          ///< maxent: decay toward uniform in moving time (s); 0 = none
   double max_probability = 0.99;  ///< maxent: cap on any goal's probability (ada_assistance_policy)
   /// maxent: look-ahead (s): the commanded velocity is projected this far (i = v H) to score
   /// the path toward each goal; 0 = one sample ahead (i = v dt).
@@ -51,9 +52,9 @@ struct RecognizerParams {
   /// cost, d the distance from the hand to the action's goal (1); the shared `lambda` adds to
   /// every recognizer's cost instead.
   double fused_lambda = 1.0;
-  double threshold = 0.5;    ///< intention needs at least this probability (bayes, maxent, fused)
-  double lambda = 0.0;       ///< proximity term weight added to C_t (1)
-  double d0 = 0.1;           ///< proximity term scale (m)
+  double threshold = 0.5;  ///< intention needs at least this probability (bayes, maxent, fused)
+  double lambda = 0.0;     ///< proximity term weight added to C_t (1)
+  double d0 = 0.1;         ///< proximity term scale (m)
 };
 
 /// What one sample says about one feasible action.
@@ -74,7 +75,7 @@ struct SampleEvidence {
   Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();  ///< end-effector position (m)
   Eigen::Vector3d v_WE = Eigen::Vector3d::Zero();  ///< commanded linear velocity (m/s)
   bool linear_idle = true;
-  std::span<const ActionEvidence> actions;         ///< one per feasible action, engine order
+  std::span<const ActionEvidence> actions;  ///< one per feasible action, engine order
 };
 
 /// A belief over the current feasible set; probabilities sum to 1.
