@@ -10,5 +10,8 @@ if(MDESC_FUZZ)
   if(NOT MDESC_SANITIZE)
     set(MDESC_SANITIZE "address;undefined;float-divide-by-zero")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage feedback from mdesc's own code only, not from the library templates it
+  # instantiates (fuzz/coverage-ignorelist.txt says why).
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/fuzz/coverage-ignorelist.txt)
 endif()

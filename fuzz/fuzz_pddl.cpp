@@ -2,7 +2,8 @@
 //
 // The input is a domain file, optionally followed by kProblemSeparator and a problem file, so
 // that the fuzzer reaches check_problem with a domain it has mutated too. Each run parses,
-// checks, sorts, renders text and JSON, applies the fix-its and parses the fixed text again.
+// checks, sorts, renders text and JSON, applies the fix-its and (sampled) parses the fixed text
+// again.
 // Beyond "no crash, no leak, no hang" it checks what must hold for every input: the JSON
 // rendering is valid JSON, and applying fix-its keeps the file readable. One input in
 // kBesideOneIn (by hash, fuzz::sampled) is also checked beside the parser on a second thread
@@ -43,6 +44,10 @@ constexpr std::size_t kErrorLimit = 32;
 // kRenderWindow consecutive diagnostics, starting where the input's hash says, so that over
 // the mutations of one input every diagnostic of it is rendered; unlimited ones render all.
 constexpr std::size_t kRenderWindow = 6;
+// Every input's fix-its are applied and described; the fixed text is parsed and checked again
+// for one input in kRelintOneIn. That second lint is another parse of a text the mutator
+// could have made, and run on every input it was a fifth of the harness's time.
+constexpr std::size_t kRelintOneIn = 4;
 
 /// Two diagnostics say the same thing at the same places (what their renderings would show).
 bool same_diagnostic(const diag::Diagnostic& a, const diag::Diagnostic& b) {
@@ -64,7 +69,7 @@ std::span<const diag::Diagnostic> render_window(std::span<const diag::Diagnostic
 }
 
 void lint_text(std::string_view domain_text, std::string_view problem_text, bool with_problem,
-               bool beside, bool sarif, bool unlimited) {
+               bool beside, bool sarif, bool unlimited, bool relint) {
   source::SourceManager sm;
   diag::DiagOptions diag_options;
   if (!unlimited) diag_options.error_limit = kErrorLimit;
@@ -108,7 +113,7 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
   for (source::FileId file = 1; file <= sm.file_count(); ++file) {
     diag::FixResult fixed = diag::apply_fixits(sm, file, diags);
     for (const diag::AppliedFix& a : fixed.applied) fuzz::consume(diag::describe_fix(sm, a));
-    if (!fixed.changed()) continue;
+    if (!fixed.changed() || !relint) continue;
     // What --fix writes is linted again; it must be as readable as the original.
     source::SourceManager sm2;
     diag::DiagnosticEngine engine2;
@@ -124,7 +129,8 @@ void lint_text(std::string_view domain_text, std::string_view problem_text, bool
 void mdesc::fuzz::one_pddl_input(std::string_view input) {
   auto [domain, problem, with_problem] = split_pair(input);
   lint_text(domain, problem, with_problem, sampled(input, kBesideOneIn),
-            sampled(input, kSarifOneIn), sampled(input, kUnlimitedOneIn, 1));
+            sampled(input, kSarifOneIn), sampled(input, kUnlimitedOneIn, 1),
+            sampled(input, kRelintOneIn, 2));
 }
 
 #ifndef MDESC_FUZZ_REPLAY

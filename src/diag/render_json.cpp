@@ -1,7 +1,16 @@
 // The JSON renderer. The schema is documented in man/mdesc-lint.1 ("JSON OUTPUT") and is
 // stable: fields may be added, never renamed or removed, and "version" changes otherwise.
+//
+// The document is written straight into a string, with the layout of nlohmann's dump(2)
+// (two-space indent, "key": value, [] and {} when empty). Building nlohmann's DOM first and
+// dumping it was most of `mdesc lint --format json` and of the PDDL fuzzer's time, for a
+// document whose shape is fixed. DiagRenderJson.* checks the output byte for byte against a
+// DOM-built rendering of the same diagnostics.
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "mdesc/diag/render.hpp"
 #include "render_util.hpp"
@@ -9,76 +18,235 @@
 namespace mdesc::diag {
 namespace {
 
-using Json = nlohmann::ordered_json;
-
-Json position_json(const source::SourceManager& sm, source::FileId file, std::uint32_t offset) {
-  detail::Position p = detail::position(sm, file, offset);
-  return Json{{"line", p.line}, {"column", p.column}, {"offset", p.offset}};
+/// True when `text` is valid UTF-8 (the strict form: no overlong sequences, surrogates or
+/// code points beyond U+10FFFF), which is what nlohmann's serializer accepts as it is.
+bool valid_utf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    if (static_cast<unsigned char>(text[i]) < 0x80) {
+      ++i;
+      continue;
+    }
+    const source::CodePoint cp = source::decode_utf8(text, i);
+    if (cp.length == 0) return false;
+    i += cp.length;
+  }
+  return true;
 }
 
-/// Adds "file", "begin" and "end" (null for a range without location).
-void put_range(Json& j, const source::SourceManager& sm, source::SourceRange r) {
+/// Writes a JSON document with the layout of nlohmann's dump(2). Containers open with
+/// begin_*; a value inside an object follows key().
+class PrettyWriter {
+ public:
+  void begin_object() { open('{'); }
+  void end_object() { close('}'); }
+  void begin_array() { open('['); }
+  void end_array() { close(']'); }
+
+  void key(std::string_view name) {
+    element();
+    put_string(name);
+    out_ += ": ";
+    after_key_ = true;
+  }
+  void value(std::string_view s) {
+    element();
+    put_string(s);
+  }
+  void value(std::uint64_t n) {
+    element();
+    out_ += std::to_string(n);
+  }
+  void null() {
+    element();
+    out_ += "null";
+  }
+
+  std::string take() { return std::move(out_); }
+
+ private:
+  void open(char bracket) {
+    element();
+    out_ += bracket;
+    empty_.push_back(true);
+  }
+  void close(char bracket) {
+    const bool was_empty = empty_.back();
+    empty_.pop_back();
+    if (!was_empty) {
+      out_ += '\n';
+      out_.append(2 * empty_.size(), ' ');
+    }
+    out_ += bracket;
+  }
+  /// Starts a value: after a key it follows on the same line; in a container it goes on a
+  /// line of its own, after a comma unless it is the first.
+  void element() {
+    if (after_key_) {
+      after_key_ = false;
+      return;
+    }
+    if (empty_.empty()) return;  // the document itself
+    out_ += empty_.back() ? "\n" : ",\n";
+    empty_.back() = false;
+    out_.append(2 * empty_.size(), ' ');
+  }
+  void put_string(std::string_view s) {
+    if (!valid_utf8(s)) {
+      // Invalid bytes become U+FFFD the way nlohmann's error_handler_t::replace does it;
+      // rare (source text that is not UTF-8), so its serializer does the work.
+      out_ += nlohmann::json(std::string(s))
+                  .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      return;
+    }
+    out_ += '"';
+    for (char c : s) {
+      switch (c) {
+        case '"':
+          out_ += "\\\"";
+          break;
+        case '\\':
+          out_ += "\\\\";
+          break;
+        case '\b':
+          out_ += "\\b";
+          break;
+        case '\f':
+          out_ += "\\f";
+          break;
+        case '\n':
+          out_ += "\\n";
+          break;
+        case '\r':
+          out_ += "\\r";
+          break;
+        case '\t':
+          out_ += "\\t";
+          break;
+        default:
+          if (static_cast<unsigned char>(c) < 0x20) {
+            static constexpr char kHex[] = "0123456789abcdef";
+            out_ += "\\u00";
+            out_ += kHex[(c >> 4) & 0xF];
+            out_ += kHex[c & 0xF];
+          } else {
+            out_ += c;
+          }
+      }
+    }
+    out_ += '"';
+  }
+
+  std::string out_;
+  std::vector<bool> empty_;  // per open container: nothing written in it yet
+  bool after_key_ = false;
+};
+
+void put_position(PrettyWriter& w, const source::SourceManager& sm, source::FileId file,
+                  std::uint32_t offset) {
+  const detail::Position p = detail::position(sm, file, offset);
+  w.begin_object();
+  w.key("line");
+  w.value(p.line);
+  w.key("column");
+  w.value(p.column);
+  w.key("offset");
+  w.value(p.offset);
+  w.end_object();
+}
+
+/// Writes "file", "begin" and "end" (null for a range without location).
+void put_range(PrettyWriter& w, const source::SourceManager& sm, source::SourceRange r) {
   if (!r.valid()) {
-    j["file"] = nullptr;
-    j["begin"] = nullptr;
-    j["end"] = nullptr;
+    for (const char* name : {"file", "begin", "end"}) {
+      w.key(name);
+      w.null();
+    }
     return;
   }
   r = detail::clamp(sm, r);
-  j["file"] = sm.name(r.file);
-  j["begin"] = position_json(sm, r.file, r.begin);
-  j["end"] = position_json(sm, r.file, r.end);
+  w.key("file");
+  w.value(sm.name(r.file));
+  w.key("begin");
+  put_position(w, sm, r.file, r.begin);
+  w.key("end");
+  put_position(w, sm, r.file, r.end);
 }
 
-Json diagnostic_json(const source::SourceManager& sm, const Diagnostic& d) {
+void put_diagnostic(PrettyWriter& w, const source::SourceManager& sm, const Diagnostic& d) {
   const DiagInfo& kind = info(d.id);
-  Json j;
-  j["code"] = code_string(d.id);
-  j["name"] = flag_name(d.id);
-  j["group"] = kind.group;
-  j["severity"] = severity_name(d.severity);
-  j["message"] = d.message;
-  put_range(j, sm, d.range);
-  j["labels"] = Json::array();
+  w.begin_object();
+  w.key("code");
+  w.value(code_string(d.id));
+  w.key("name");
+  w.value(flag_name(d.id));
+  w.key("group");
+  w.value(kind.group);
+  w.key("severity");
+  w.value(severity_name(d.severity));
+  w.key("message");
+  w.value(d.message);
+  put_range(w, sm, d.range);
+  w.key("labels");
+  w.begin_array();
   for (const Label& l : d.labels) {
-    Json x;
-    put_range(x, sm, l.range);
-    x["message"] = l.message;
-    j["labels"].push_back(std::move(x));
+    w.begin_object();
+    put_range(w, sm, l.range);
+    w.key("message");
+    w.value(l.message);
+    w.end_object();
   }
-  j["notes"] = Json::array();
+  w.end_array();
+  w.key("notes");
+  w.begin_array();
   for (const Note& n : d.notes) {
-    Json x;
-    x["message"] = n.message;
-    put_range(x, sm, n.range);
-    j["notes"].push_back(std::move(x));
+    w.begin_object();
+    w.key("message");
+    w.value(n.message);
+    put_range(w, sm, n.range);
+    w.end_object();
   }
-  j["fixits"] = Json::array();
+  w.end_array();
+  w.key("fixits");
+  w.begin_array();
   for (const FixIt& f : d.fixits) {
-    Json x;
-    put_range(x, sm, f.range);
-    x["replacement"] = f.replacement;
-    j["fixits"].push_back(std::move(x));
+    w.begin_object();
+    put_range(w, sm, f.range);
+    w.key("replacement");
+    w.value(f.replacement);
+    w.end_object();
   }
-  return j;
+  w.end_array();
+  w.end_object();
 }
 
 }  // namespace
 
 std::string render_json(const source::SourceManager& sm, std::span<const Diagnostic> diagnostics,
                         std::size_t dropped) {
-  Json doc;
-  doc["version"] = 1;
-  doc["diagnostics"] = Json::array();
-  std::size_t errors = 0, warnings = 0;
+  PrettyWriter w;
+  std::uint64_t errors = 0, warnings = 0;
+  w.begin_object();
+  w.key("version");
+  w.value(std::uint64_t{1});
+  w.key("diagnostics");
+  w.begin_array();
   for (const Diagnostic& d : diagnostics) {
     errors += d.severity == Severity::kError;
     warnings += d.severity == Severity::kWarning;
-    doc["diagnostics"].push_back(diagnostic_json(sm, d));
+    put_diagnostic(w, sm, d);
   }
-  doc["summary"] = Json{{"errors", errors}, {"warnings", warnings}, {"dropped", dropped}};
-  // Source text may hold invalid UTF-8; replace such bytes rather than fail.
-  return doc.dump(2, ' ', false, Json::error_handler_t::replace) + '\n';
+  w.end_array();
+  w.key("summary");
+  w.begin_object();
+  w.key("errors");
+  w.value(errors);
+  w.key("warnings");
+  w.value(warnings);
+  w.key("dropped");
+  w.value(std::uint64_t{dropped});
+  w.end_object();
+  w.end_object();
+  return w.take() + '\n';
 }
 
 }  // namespace mdesc::diag

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <ctime>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -312,6 +312,110 @@ TEST(RenderJson, InvalidUtf8DoesNotThrow) {
   EXPECT_TRUE(nlohmann::json::accept(out));
 }
 
+/// The JSON rendering as it was made before the direct writer: nlohmann's ordered DOM,
+/// dumped with two-space indent and invalid UTF-8 replaced. The oracle of the byte-for-byte
+/// test below (the schema's layout must not change with the writer).
+std::string json_through_dom(const SourceManager& sm, const std::vector<Diagnostic>& all,
+                             std::size_t dropped) {
+  using Json = nlohmann::ordered_json;
+  auto put_range = [&](Json& j, SourceRange r) {
+    if (!r.valid()) {
+      j["file"] = nullptr;
+      j["begin"] = nullptr;
+      j["end"] = nullptr;
+      return;
+    }
+    const auto size = static_cast<std::uint32_t>(sm.text(r.file).size());
+    r.begin = std::min(r.begin, size);
+    r.end = std::clamp(r.end, r.begin, size);
+    auto position = [&](std::uint32_t offset) {
+      const source::LineCol lc = sm.line_col({r.file, offset});
+      return Json{{"line", lc.line}, {"column", lc.column}, {"offset", offset}};
+    };
+    j["file"] = sm.name(r.file);
+    j["begin"] = position(r.begin);
+    j["end"] = position(r.end);
+  };
+  Json doc;
+  doc["version"] = 1;
+  doc["diagnostics"] = Json::array();
+  std::size_t errors = 0, warnings = 0;
+  for (const Diagnostic& d : all) {
+    errors += d.severity == Severity::kError;
+    warnings += d.severity == Severity::kWarning;
+    Json j;
+    j["code"] = code_string(d.id);
+    j["name"] = flag_name(d.id);
+    j["group"] = info(d.id).group;
+    j["severity"] = severity_name(d.severity);
+    j["message"] = d.message;
+    put_range(j, d.range);
+    j["labels"] = Json::array();
+    for (const Label& l : d.labels) {
+      Json x;
+      put_range(x, l.range);
+      x["message"] = l.message;
+      j["labels"].push_back(std::move(x));
+    }
+    j["notes"] = Json::array();
+    for (const Note& n : d.notes) {
+      Json x;
+      x["message"] = n.message;
+      put_range(x, n.range);
+      j["notes"].push_back(std::move(x));
+    }
+    j["fixits"] = Json::array();
+    for (const FixIt& f : d.fixits) {
+      Json x;
+      put_range(x, f.range);
+      x["replacement"] = f.replacement;
+      j["fixits"].push_back(std::move(x));
+    }
+    doc["diagnostics"].push_back(std::move(j));
+  }
+  doc["summary"] = Json{{"errors", errors}, {"warnings", warnings}, {"dropped", dropped}};
+  return doc.dump(2, ' ', false, Json::error_handler_t::replace) + '\n';
+}
+
+TEST(RenderJson, ByteForByteAsTheDomRendering) {
+  SourceManager sm;
+  EXPECT_EQ(render_json(sm, {}), json_through_dom(sm, {}, 0));
+  // Every escape, control characters, valid multi-byte text, and every kind of invalid
+  // UTF-8 (stray continuation, overlong, surrogate, beyond U+10FFFF, truncated at the end
+  // and in the middle), in messages, replacements and file names.
+  const std::vector<std::string> texts = {
+      "plain",
+      "quote \" backslash \\ slash /",
+      std::string("\b\f\n\r\t \x01\x1f\x7f end"),
+      std::string("nul \0 inside", 12),
+      "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96",
+      "stray \x80 continuation",
+      "overlong \xc0\xaf and \xe0\x80\xaf",
+      "surrogate \xed\xa0\x80",
+      "beyond \xf4\x90\x80\x80",
+      "cut at the end \xe2\x82",
+      "cut \xe2\x82 in the middle",
+      "\xff\xfe",
+      "",
+  };
+  FileId f = sm.add_buffer("j\xe9.pddl", std::string(kStir) + "\xff tail\n");
+  FileId g = sm.add_buffer("other.pddl", "(define (problem p))\n");
+  std::vector<Diagnostic> all;
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    Diagnostic d = error_at(find(sm, f, "?frame"), texts[i]);
+    if (i % 3 == 1) d.severity = Severity::kWarning;
+    if (i % 3 == 2) d.range = {};
+    if (i % 2 == 0) d.label(find(sm, f, "(?l ?p ?m)"), texts[(i + 1) % texts.size()]);
+    if (i % 4 == 0) d.label({g, 0, 7}, texts[i]);
+    if (i % 2 == 1) d.note(texts[(i + 2) % texts.size()]);
+    if (i % 3 == 0) d.note(texts[i], {g, 8, 1000});  // clamped to the file
+    if (i % 2 == 0) d.fixit(find(sm, f, "?frame"), texts[(i + 3) % texts.size()]);
+    if (i % 5 == 0) d.fixit({f, 0, 0}, texts[i]);
+    all.push_back(std::move(d));
+    EXPECT_EQ(render_json(sm, all, i), json_through_dom(sm, all, i)) << "after text " << i;
+  }
+}
+
 TEST(RenderSarif, RequiredStructureRulesAndResults) {
   SourceManager sm;
   FileId f = sm.add_buffer("dir with space/s.pddl", std::string(kStir));
@@ -376,7 +480,8 @@ TEST(FixIts, AppliesNonOverlappingEditsInOffsetOrder) {
   EXPECT_EQ(r.applied[0].inserted, " :negative-preconditions");
   EXPECT_EQ(r.applied[1].removed, "not(p)");
   EXPECT_TRUE(r.skipped.empty());
-  EXPECT_EQ(describe_fix(sm, r.applied[1]), "a.pddl:2:15: replaced 'not(p)' with '(not (p))' [MD0003]");
+  EXPECT_EQ(describe_fix(sm, r.applied[1]),
+            "a.pddl:2:15: replaced 'not(p)' with '(not (p))' [MD0003]");
   EXPECT_EQ(describe_fix(sm, r.applied[0]),
             "a.pddl:1:23: inserted ' :negative-preconditions' [MD0003]");
 }
@@ -388,8 +493,8 @@ TEST(FixIts, OverlapsSkipTheWholeLaterDiagnostic) {
   Diagnostic first = error_at({f, 1, 3}, "first");
   first.fixit({f, 1, 3}, "X");
   Diagnostic second = error_at({f, 2, 4}, "second");
-  second.fixit({f, 5, 5}, "tail");   // fine on its own...
-  second.fixit({f, 2, 4}, "Y");      // ...but this one overlaps `first`
+  second.fixit({f, 5, 5}, "tail");  // fine on its own...
+  second.fixit({f, 2, 4}, "Y");     // ...but this one overlaps `first`
   Diagnostic insert_inside = error_at({f, 2, 2}, "inside");
   insert_inside.fixit({f, 2, 2}, "I");
   Diagnostic touching = error_at({f, 3, 3}, "touching");
@@ -400,7 +505,8 @@ TEST(FixIts, OverlapsSkipTheWholeLaterDiagnostic) {
   outside.fixit({f, 4, 99}, "");
   Diagnostic elsewhere = error_at({other, 0, 1}, "other file");
   elsewhere.fixit({other, 0, 1}, "Q");
-  std::vector<Diagnostic> all{first, second, insert_inside, touching, two_inserts, outside, elsewhere};
+  std::vector<Diagnostic> all{first,       second,  insert_inside, touching,
+                              two_inserts, outside, elsewhere};
   FixResult r = apply_fixits(sm, f, all);
   EXPECT_EQ(r.text, "aXTdef");
   ASSERT_EQ(r.skipped.size(), 4u);
@@ -421,7 +527,6 @@ TEST(FixIts, InsertionBeforeAReplacementAtTheSameOffset) {
   std::vector<Diagnostic> all{d};
   EXPECT_EQ(apply_fixits(sm, f, all).text, "(not q)");
 }
-
 
 // A fuzzer's timeout: thousands of errors on one long line laid the whole line out for each
 // of them (quadratic). Now the layout is kept for the next diagnostic on the same line and
