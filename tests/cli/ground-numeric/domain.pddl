@@ -1,0 +1,5 @@
+(define (domain tank)
+  (:requirements :strips :numeric-fluents)
+  (:predicates (full))
+  (:functions (level))
+  (:action fill :parameters () :precondition (< (level) 10) :effect (full)))

@@ -1,0 +1,5 @@
+(define (domain liar)
+  (:requirements :strips :derived-predicates :negative-preconditions)
+  (:predicates (done) (lie))
+  (:derived (lie) (not (lie)))
+  (:action a :parameters () :precondition (lie) :effect (done)))
