@@ -32,7 +32,9 @@ namespace {
 using namespace mdesc;
 
 constexpr std::size_t kBesideOneIn = 8;
-constexpr std::size_t kSarifOneIn = 32;
+// A SARIF document holds the whole rule table (every code of diagnostics.def): at one input in
+// 32 it was 8 % of the time under ASan.
+constexpr std::size_t kSarifOneIn = 128;
 // A mutated domain can hold hundreds of errors, and rendering them (text and JSON, 40 times
 // the input's size) was most of the harness's time. Fifteen inputs in sixteen are linted as
 // `mdesc lint --error-limit 32` does, which also reaches the limit's own paths (should_stop,

@@ -68,10 +68,12 @@ timeout=${MDESC_FUZZ_TIMEOUT:-1}
 # MDESC_FUZZ_NICE=19 runs the fuzzers (not the build and the seed making) at that niceness.
 nice=${MDESC_FUZZ_NICE:-0}
 # A 16 MB quarantine still holds every block freed during one input (use after free is caught);
-# 256 MB made each input touch fresh pages, and page faults were a fifth of the time. Four
-# frames of allocation stack per malloc (30 by default): rerun a finding for the whole stack.
+# 256 MB made each input touch fresh pages, and page faults were a fifth of the time. No
+# allocation stack is recorded per malloc (30 frames by default; recording them was a tenth of
+# fuzz_pddl's time): a use after free is still caught, and rerunning the finding with
+# ASAN_OPTIONS=malloc_context_size=30 shows where the block was allocated and freed.
 asan_options=detect_leaks=1:allocator_may_return_null=1:max_malloc_fill_size=0:quarantine_size_mb=16
-asan_options+=:malloc_context_size=4:allocator_release_to_os_interval_ms=-1
+asan_options+=:malloc_context_size=0:allocator_release_to_os_interval_ms=-1
 
 scripts/deps.sh fuzz
 clang=$(command -v clang++-14 || command -v clang++ || true)
