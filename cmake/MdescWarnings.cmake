@@ -2,7 +2,11 @@
 # they never leak into consumers of the installed package.
 add_library(mdesc_warnings INTERFACE)
 target_compile_options(mdesc_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # A class with virtual functions and a public non-virtual destructor, a function that hides
+  # a virtual one of its base instead of overriding it, and a switch case that falls into the
+  # next without [[fallthrough]]: each has been a real bug in codebases like this one.
+  -Wnon-virtual-dtor -Woverloaded-virtual -Wimplicit-fallthrough)
 if(MDESC_WERROR)
   target_compile_options(mdesc_warnings INTERFACE -Werror)
 endif()

@@ -223,8 +223,7 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
     if (is_world_json(path) || world::is_json_world(sm.text(file))) {
       // A JSON world (by its name, or by its text as `ground` tells them apart, which is how
       // one on standard input is recognised): validated against the domain by the world
-      // module (types, facts, geometry, attributes the descriptors need, actions that can
-      // never apply).
+      // module (types, facts, geometry, the attributes the descriptors need, units).
       if (domain.domain && !engine.should_stop())
         world::check_world(*run.sm, *domain.domain, file, engine, &last_world);
       continue;
