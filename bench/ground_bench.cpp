@@ -32,8 +32,8 @@ Kitchen& kitchen() {
     out.domain = syntax::parse_file(out.sm, out.sm.read_file(root + "/domains/kitchen.pddl").file,
                                     out.diags);
     out.symbols = std::make_unique<world::DomainSymbols>(*out.domain.domain);
-    auto loaded = world::load_world(out.sm, root + "/examples/kitchen/kitchen.world.json", "",
-                                    out.diags);
+    auto loaded =
+        world::load_world(out.sm, root + "/examples/kitchen/kitchen.world.json", "", out.diags);
     out.world = std::move(loaded.world);
     out.task = ground::compile_task(*out.symbols, *out.world, out.diags);
     if (!out.task) std::abort();

@@ -25,7 +25,8 @@ std::vector<std::string> split(std::string_view s, char sep) {
   std::size_t start = 0;
   while (true) {
     std::size_t at = s.find(sep, start);
-    parts.emplace_back(s.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
+    parts.emplace_back(
+        s.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
     if (at == std::string_view::npos) return parts;
     start = at + 1;
   }
@@ -44,13 +45,15 @@ CliOption describe_option(const CLI::Option& o) {
   for (std::size_t i = 1; i < parts.size(); ++i) {
     const std::string& p = parts[i];
     if (p.size() >= 2 && p.front() == '{' && p.back() == '}')
-      for (auto& v : split(std::string_view(p).substr(1, p.size() - 2), ',')) c.choices.push_back(v);
+      for (auto& v : split(std::string_view(p).substr(1, p.size() - 2), ','))
+        c.choices.push_back(v);
   }
   if (parts[0] == "SUBCOMMAND") c.subcommand_names = true;
   if (parts[0] == kAnyFile) c.extensions = {"*"};
   std::vector<std::string> kinds = split(parts[0], '|');
   if (std::all_of(kinds.begin(), kinds.end(), [](const std::string& k) {
-        return std::find(std::begin(kFileFormats), std::end(kFileFormats), k) != std::end(kFileFormats);
+        return std::find(std::begin(kFileFormats), std::end(kFileFormats), k) !=
+               std::end(kFileFormats);
       }))
     for (const auto& k : kinds) c.extensions.push_back(lower(k));
   return c;
@@ -129,9 +132,11 @@ constexpr std::string_view kGeneratedNote =
 
 /// What bash completes for one value: choices, subcommands, files or nothing.
 std::string bash_value(const CliOption& o, const CliModel& m) {
-  if (!o.choices.empty()) return fmt::format("COMPREPLY=($(compgen -W {} -- \"$cur\"))", sh_quote(join(o.choices, " ")));
+  if (!o.choices.empty())
+    return fmt::format("COMPREPLY=($(compgen -W {} -- \"$cur\"))", sh_quote(join(o.choices, " ")));
   if (o.subcommand_names)
-    return fmt::format("COMPREPLY=($(compgen -W {} -- \"$cur\"))", sh_quote(join(command_names(m), " ")));
+    return fmt::format("COMPREPLY=($(compgen -W {} -- \"$cur\"))",
+                       sh_quote(join(command_names(m), " ")));
   if (!o.extensions.empty()) return "_mdesc_files " + join(o.extensions, " ");
   return ":";
 }
@@ -158,7 +163,8 @@ _mdesc() {
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
 )";
-  s += fmt::format("      {}) cmd=\"${{COMP_WORDS[i]}}\"; start=$((i + 1)); break ;;\n", join(command_names(m), "|"));
+  s += fmt::format("      {}) cmd=\"${{COMP_WORDS[i]}}\"; start=$((i + 1)); break ;;\n",
+                   join(command_names(m), "|"));
   s += "    esac\n  done\n  case \"$cmd\" in\n";
   std::vector<std::string> root_words = command_names(m);
   for (const auto& n : option_names(m.root_options)) root_words.push_back(n);
@@ -171,12 +177,14 @@ _mdesc() {
     for (const CliOption& o : c.options) {
       if (!o.positional.empty() || !o.takes_value) continue;
       valued.push_back(join(o.names, "|"));
-      prev_cases += fmt::format("        {}) {}; return ;;\n", join(o.names, "|"), bash_value(o, m));
+      prev_cases +=
+          fmt::format("        {}) {}; return ;;\n", join(o.names, "|"), bash_value(o, m));
     }
     if (!prev_cases.empty()) s += "      case \"$prev\" in\n" + prev_cases + "      esac\n";
-    s += fmt::format("      if [[ $cur == -* ]]; then\n        COMPREPLY=($(compgen -W {} -- \"$cur\"))\n"
-                     "        return\n      fi\n",
-                     sh_quote(join(option_names(c.options), " ")));
+    s += fmt::format(
+        "      if [[ $cur == -* ]]; then\n        COMPREPLY=($(compgen -W {} -- \"$cur\"))\n"
+        "        return\n      fi\n",
+        sh_quote(join(option_names(c.options), " ")));
     auto pos = positionals(c);
     if (pos.empty()) {
       s += "      ;;\n";
@@ -206,7 +214,8 @@ std::string zsh_action(const CliOption& o, const CliModel& m) {
   if (o.subcommand_names) return "(" + join(command_names(m), " ") + ")";
   if (o.extensions == std::vector<std::string>{"*"}) return "_files";
   if (o.extensions.size() == 1) return fmt::format("_files -g \"*.{}(-.)\"", o.extensions[0]);
-  if (!o.extensions.empty()) return fmt::format("_files -g \"*.({})(-.)\"", join(o.extensions, "|"));
+  if (!o.extensions.empty())
+    return fmt::format("_files -g \"*.({})(-.)\"", join(o.extensions, "|"));
   return " ";
 }
 
@@ -230,10 +239,13 @@ std::string zsh_specs(const std::vector<CliOption>& options, const CliModel& m) 
       }
       // A value follows "-W" in the same word or the next ("+"), a long option after "=" or
       // in the next word ("=").
-      std::string suffix = !o.takes_value ? "" : o.names.size() == 1 && o.names[0].size() == 2 ? "+" : "=";
+      std::string suffix = !o.takes_value                                  ? ""
+                           : o.names.size() == 1 && o.names[0].size() == 2 ? "+"
+                                                                           : "=";
       std::string label = o.names.back().substr(o.names.back().find_first_not_of('-'));
-      std::string rest = "[" + zsh_escape(o.description) + "]" +
-                         (o.takes_value ? fmt::format(":{}:{}", lower(label), zsh_action(o, m)) : "");
+      std::string rest =
+          "[" + zsh_escape(o.description) + "]" +
+          (o.takes_value ? fmt::format(":{}:{}", lower(label), zsh_action(o, m)) : "");
       if (o.names.size() == 1) {
         spec = sh_quote(prefix + o.names[0] + suffix + rest);
       } else {
@@ -255,11 +267,14 @@ std::string function_name(const std::string& command) {
 }
 
 std::string zsh_script(const CliModel& m) {
-  std::string s = "#compdef mdesc\n# zsh completion for mdesc.\n# " + fmt::format(kGeneratedNote, "zsh") + "\n";
+  std::string s =
+      "#compdef mdesc\n# zsh completion for mdesc.\n# " + fmt::format(kGeneratedNote, "zsh") + "\n";
   for (const CliCommand& c : m.commands)
-    s += fmt::format("{}() {{\n  _arguments -s -S{}\n}}\n\n", function_name(c.name), zsh_specs(c.options, m));
+    s += fmt::format("{}() {{\n  _arguments -s -S{}\n}}\n\n", function_name(c.name),
+                     zsh_specs(c.options, m));
   s += "_mdesc() {\n  local curcontext=\"$curcontext\" state line ret=1\n  typeset -A opt_args\n";
-  s += "  _arguments -C" + zsh_specs(m.root_options, m) + " \\\n    '1: :->command' \\\n    '*:: :->args' && ret=0\n";
+  s += "  _arguments -C" + zsh_specs(m.root_options, m) +
+       " \\\n    '1: :->command' \\\n    '*:: :->args' && ret=0\n";
   s += "  case $state in\n    command)\n      local -a commands=(\n";
   for (const CliCommand& c : m.commands)
     s += "        " + sh_quote(zsh_escape(c.name) + ":" + c.description) + "\n";
@@ -275,7 +290,8 @@ std::string zsh_script(const CliModel& m) {
 
 std::string fish_option(const CliOption& o, const std::string& condition, const CliModel& m) {
   std::string s = "complete -c mdesc -n " + fish_quote(condition);
-  for (const auto& n : o.names) s += (n.size() == 2 ? " -s " : " -l ") + n.substr(n.size() == 2 ? 1 : 2);
+  for (const auto& n : o.names)
+    s += (n.size() == 2 ? " -s " : " -l ") + n.substr(n.size() == 2 ? 1 : 2);
   if (!o.choices.empty()) {
     s += " -x -a " + fish_quote(join(o.choices, " "));
   } else if (o.subcommand_names) {
@@ -314,7 +330,8 @@ complete -c mdesc -f
   const std::string top = "__fish_use_subcommand";
   for (const CliOption& o : m.root_options) s += fish_option(o, top, m);
   for (const CliCommand& c : m.commands)
-    s += "complete -c mdesc -n " + fish_quote(top) + " -a " + c.name + " -d " + fish_quote(c.description) + "\n";
+    s += "complete -c mdesc -n " + fish_quote(top) + " -a " + c.name + " -d " +
+         fish_quote(c.description) + "\n";
   for (const CliCommand& c : m.commands) {
     std::string condition = "__fish_seen_subcommand_from " + c.name;
     // fish cannot tell positionals apart: offer what any of them takes, once, with no
@@ -352,9 +369,12 @@ CliModel describe_cli(const CLI::App& app) {
 
 std::string completion_script(const CliModel& model, Shell shell) {
   switch (shell) {
-    case Shell::kBash: return bash_script(model);
-    case Shell::kZsh: return zsh_script(model);
-    case Shell::kFish: return fish_script(model);
+    case Shell::kBash:
+      return bash_script(model);
+    case Shell::kZsh:
+      return zsh_script(model);
+    case Shell::kFish:
+      return fish_script(model);
   }
   return {};
 }
@@ -363,7 +383,9 @@ void setup_complete(CLI::App& app, RunState& state) {
   auto shell = std::make_shared<std::string>();
   auto* sub = app.add_subcommand("__complete", "Print a shell completion script");
   sub->group("");  // hidden: for packagers, not listed in --help
-  sub->add_option("SHELL", *shell, "bash, zsh or fish")->required()->check(CLI::IsMember({"bash", "zsh", "fish"}));
+  sub->add_option("SHELL", *shell, "bash, zsh or fish")
+      ->required()
+      ->check(CLI::IsMember({"bash", "zsh", "fish"}));
   sub->final_callback([&app, &state, shell] {
     Shell s = *shell == "zsh" ? Shell::kZsh : *shell == "fish" ? Shell::kFish : Shell::kBash;
     state.io.out << completion_script(describe_cli(app), s);

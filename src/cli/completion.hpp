@@ -14,8 +14,8 @@ namespace mdesc::cli {
 
 /// One option, flag or positional argument.
 struct CliOption {
-  std::vector<std::string> names;       ///< "-h", "--help", "-W"; empty for positionals
-  std::string positional;               ///< "DOMAIN" for positionals, else empty
+  std::vector<std::string> names;  ///< "-h", "--help", "-W"; empty for positionals
+  std::string positional;          ///< "DOMAIN" for positionals, else empty
   std::string description;
   bool takes_value = false;             ///< false for flags
   bool repeatable = false;              ///< may be given several times / takes several values
@@ -27,12 +27,12 @@ struct CliOption {
 struct CliCommand {
   std::string name;
   std::string description;
-  std::vector<CliOption> options;       ///< flags and options, then positionals in order
+  std::vector<CliOption> options;  ///< flags and options, then positionals in order
 };
 
 struct CliModel {
   std::vector<CliOption> root_options;
-  std::vector<CliCommand> commands;     ///< visible subcommands, in definition order
+  std::vector<CliCommand> commands;  ///< visible subcommands, in definition order
 };
 
 /// Reads the model back from a CLI11 app. Hidden subcommands and options (empty group) are

@@ -14,9 +14,9 @@ enum class GroundFormat { kText, kJson, kNdjson, kCsv };
 struct GroundOptions {
   std::string domain;
   std::string world;
-  std::string geometry;        ///< geometry JSON for a PDDL problem world
+  std::string geometry;  ///< geometry JSON for a PDDL problem world
   bool reachable = false;
-  std::string action;          ///< only this action schema
+  std::string action;  ///< only this action schema
   bool count = false;
   /// Work allowed per action schema (ground::Task::max_work): grounded actions, bindings tried
   /// and quantifier steps. Past it grounding stops with exit 2 instead of exhausting memory.

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 // The world and trace formats have no comment field (`mdesc schema world`: no additional
 // properties), so the domain's header comment says what to change in all three files.
-constexpr const char* kDomain = R"pddl(; A starter motion-descriptor domain, written by `mdesc init`: one arm moves blocks between
+constexpr const char* kDomain =
+    R"pddl(; A starter motion-descriptor domain, written by `mdesc init`: one arm moves blocks between
 ; surfaces. Change it to your task:
 ;   - the types, predicates and actions below (keep one :motion per action: the descriptors
 ;     say how the arm moves while it does the action; `man mdesc-descriptors` lists them);
@@ -75,7 +76,8 @@ constexpr const char* kWorld = R"json({
 
 /// A short approach from the start pose toward block1: the pick the world allows.
 std::string starter_trace() {
-  std::string out = R"({"mdesc_trace":1,"world":"starter.world.json","period":0.1})" "\n";
+  std::string out = R"({"mdesc_trace":1,"world":"starter.world.json","period":0.1})"
+                    "\n";
   const double from[3] = {0.30, 0.00, 0.40}, to[3] = {0.50, 0.00, 0.10};
   constexpr int kSamples = 10;
   for (int k = 0; k < kSamples; ++k) {
@@ -85,9 +87,12 @@ std::string starter_trace() {
       p[a] = from[a] + f * (to[a] - from[a]);
       v[a] = (to[a] - from[a]) / (kSamples * 0.1);
     }
-    out += fmt::format(R"({{"t":{:.1f},"position":[{:.3f},{:.3f},{:.3f}],"linear":[{:.3f},{:.3f},{:.3f}])",
-                       k * 0.1, p[0], p[1], p[2], v[0], v[1], v[2]);
-    out += k == 0 ? R"(,"label":"pick block1 table1 arm"})" "\n" : "}\n";
+    out += fmt::format(
+        R"({{"t":{:.1f},"position":[{:.3f},{:.3f},{:.3f}],"linear":[{:.3f},{:.3f},{:.3f}])",
+        k * 0.1, p[0], p[1], p[2], v[0], v[1], v[2]);
+    out += k == 0 ? R"(,"label":"pick block1 table1 arm"})"
+                    "\n"
+                  : "}\n";
   }
   return out;
 }
@@ -124,9 +129,8 @@ int run_init(const InitOptions& o, Io& io) {
     }
     io.err << "mdesc: wrote " << path.string() << '\n';
   }
-  io.err << fmt::format(
-      "mdesc: next: mdesc lint {0} {1} && mdesc score {0} {1} {2}\n", files[0].first.string(),
-      files[1].first.string(), files[2].first.string());
+  io.err << fmt::format("mdesc: next: mdesc lint {0} {1} && mdesc score {0} {1} {2}\n",
+                        files[0].first.string(), files[1].first.string(), files[2].first.string());
   return kExitOk;
 }
 

@@ -11,14 +11,14 @@
 namespace mdesc::cli {
 
 struct LintOptions {
-  std::string domain;                       ///< path, or "-" for stdin
-  std::vector<std::string> inputs;          ///< problems (.pddl) and worlds (.json)
-  std::vector<std::string> worlds;          ///< --world, same kinds as `inputs`
-  std::string format = "text";              ///< text | json | sarif
+  std::string domain;               ///< path, or "-" for stdin
+  std::vector<std::string> inputs;  ///< problems (.pddl) and worlds (.json)
+  std::vector<std::string> worlds;  ///< --world, same kinds as `inputs`
+  std::string format = "text";      ///< text | json | sarif
   bool fix = false;
   bool werror = false;
-  std::vector<std::string> warning_flags;   ///< -W values: no-X, error=X, error
-  std::size_t error_limit = 0;              ///< 0: no limit
+  std::vector<std::string> warning_flags;  ///< -W values: no-X, error=X, error
+  std::size_t error_limit = 0;             ///< 0: no limit
   ColorMode color = ColorMode::kAuto;
 };
 

@@ -19,7 +19,7 @@ struct LiveOptions {
   RecognizerCli recognizer;
   std::string input = "ndjson:-";
   std::string arm = "sim";
-  std::string record;  ///< trace file written every cycle; empty: none
+  std::string record;      ///< trace file written every cycle; empty: none
   std::string record_bag;  ///< ROS 1 bag written every cycle (builds with ROS); empty: none
   std::string axis_map = "z,-x,y,rz,-rx,ry";
   LiveFormat format = LiveFormat::kText;

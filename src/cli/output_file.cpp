@@ -18,7 +18,8 @@ using Clock = std::chrono::steady_clock;
 
 /// Milliseconds left until `deadline`, at least 0.
 int ms_left(Clock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+  const auto left =
+      std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
   return left > 0 ? static_cast<int>(left) : 0;
 }
 
@@ -48,7 +49,8 @@ int write_all(int fd, const std::string& text, Clock::time_point deadline) {
 
 /// A device or a FIFO: written through, never replaced. A FIFO without a reader cannot be
 /// opened for writing without blocking (ENXIO with O_NONBLOCK): retried until `deadline`.
-std::string write_through(const std::string& path, const std::string& text, Clock::time_point deadline) {
+std::string write_through(const std::string& path, const std::string& text,
+                          Clock::time_point deadline) {
   int fd = -1;
   for (;;) {
     fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
@@ -88,7 +90,8 @@ std::string write_file_atomically(const std::string& path, const std::string& te
   const Clock::time_point deadline = Clock::now() + kPeerWait;
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
-  if (exists && S_ISDIR(st.st_mode)) return fmt::format("cannot write '{}': it is a directory", path);
+  if (exists && S_ISDIR(st.st_mode))
+    return fmt::format("cannot write '{}': it is a directory", path);
   // Renaming over /dev/null or a FIFO would replace the node itself (as root, for everyone).
   if (exists && !S_ISREG(st.st_mode)) return write_through(path, text, deadline);
   // A rename would give one name a new inode and leave the other names with the old text.
@@ -111,7 +114,8 @@ std::string write_file_atomically(const std::string& path, const std::string& te
   std::string temp = (target.parent_path() / name).string();
   const int fd = ::mkstemp(temp.data());
   if (fd < 0)
-    return fmt::format("cannot create a temporary file beside '{}': {}", path, std::strerror(errno));
+    return fmt::format("cannot create a temporary file beside '{}': {}", path,
+                       std::strerror(errno));
   // The replacement belongs to the old file's owner and group (root running mdesc must not
   // take a user's file). When that is not allowed, the file is rewritten in place instead.
   if (exists && (st.st_uid != ::geteuid() || st.st_gid != ::getegid()) &&

@@ -20,9 +20,11 @@ std::string_view embedded_schema(std::string_view which) {
 
 void setup_schema(CLI::App& app, RunState& state) {
   auto opts = std::make_shared<SchemaOptions>();
-  auto* sub = app.add_subcommand("schema", "Print the JSON Schema of the world, trace or params format");
-  sub->add_option("FORMAT", opts->which,
-                  "world (*.world.json), trace (*.trace.ndjson lines) or params (PARAMS.json of mdesc fit)")
+  auto* sub =
+      app.add_subcommand("schema", "Print the JSON Schema of the world, trace or params format");
+  sub->add_option(
+         "FORMAT", opts->which,
+         "world (*.world.json), trace (*.trace.ndjson lines) or params (PARAMS.json of mdesc fit)")
       ->required()
       ->check(CLI::IsMember({"world", "trace", "params"}));
   sub->footer(
@@ -35,7 +37,8 @@ void setup_schema(CLI::App& app, RunState& state) {
 int run_schema(const SchemaOptions& options, Io& io) {
   const std::string_view text = embedded_schema(options.which);
   if (text.empty()) {
-    io.err << fmt::format("mdesc: error: unknown format '{}' (world, trace, params)\n", options.which);
+    io.err << fmt::format("mdesc: error: unknown format '{}' (world, trace, params)\n",
+                          options.which);
     return kExitInput;
   }
   io.out << text;

@@ -34,7 +34,8 @@ class ScoreWriter final : public TraceListener {
     // A gap is reported, never a reset: the pause carried no evidence and the belief is kept.
     if (e.after_gap() && o_.format == ScoreFormat::kText) {
       if (o_.summary) close_segment();
-      fmt::format_to(std::back_inserter(out_), "{:>8.3f}  gap: {:.3f} s without samples (no evidence; the belief is kept)\n",
+      fmt::format_to(std::back_inserter(out_),
+                     "{:>8.3f}  gap: {:.3f} s without samples (no evidence; the belief is kept)\n",
                      r.t, e.last_dt());
     }
     if (o_.summary) {
@@ -43,7 +44,8 @@ class ScoreWriter final : public TraceListener {
     }
     rank(scores);
     const std::string name = intention ? e.name(*intention) : std::string();
-    const double p = intention ? scores[*intention].p : (order_.empty() ? 0.0 : scores[order_[0]].p);
+    const double p =
+        intention ? scores[*intention].p : (order_.empty() ? 0.0 : scores[order_[0]].p);
     switch (o_.format) {
       case ScoreFormat::kNdjson: {
         auto it = std::back_inserter(out_);
@@ -51,8 +53,8 @@ class ScoreWriter final : public TraceListener {
         if (many_) fmt::format_to(it, "\"trace\":{},", json_string(trace_));
         fmt::format_to(it, "\"t\":{},", json_number(r.t));
         if (e.after_gap()) fmt::format_to(it, "\"gap\":{},", json_number(e.last_dt()));
-        fmt::format_to(it, "\"intention\":{},\"p\":{},\"ranking\":[", intention ? json_string(name) : "null",
-                       json_value(p));
+        fmt::format_to(it, "\"intention\":{},\"p\":{},\"ranking\":[",
+                       intention ? json_string(name) : "null", json_value(p));
         for (std::size_t k = 0; k < order_.size(); ++k) {
           const auto& s = scores[order_[k]];
           fmt::format_to(it, "{}{{\"action\":{},\"cost\":{},\"p\":{}}}", k ? "," : "",
@@ -92,7 +94,8 @@ class ScoreWriter final : public TraceListener {
         if (!text_header_) {
           text_header_ = true;
           if (many_) fmt::format_to(it, "# {}\n", trace_);
-          fmt::format_to(it, "{:>8}  {:<{}}  {:>5}  {}\n", "t", "intention", width(e), "p", "runner-up");
+          fmt::format_to(it, "{:>8}  {:<{}}  {:>5}  {}\n", "t", "intention", width(e), "p",
+                         "runner-up");
         }
         std::string runner;
         for (std::size_t k = 0; k < order_.size(); ++k) {
@@ -120,7 +123,8 @@ class ScoreWriter final : public TraceListener {
         fmt::format_to(it, "\"t\":{}", json_number(r.t));
         if (event) fmt::format_to(it, ",\"event\":\"{}\"", trace::event_name(*event));
         if (commit)
-          fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}\n", json_string(what), commit->feasible_after);
+          fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}\n", json_string(what),
+                         commit->feasible_after);
         else
           fmt::format_to(it, ",\"unresolved\":true}}\n");
         break;
@@ -128,10 +132,12 @@ class ScoreWriter final : public TraceListener {
         if (o_.summary) break;  // the summary table has its own rows
         break;  // per-sample CSV rows only; commits show as the intention set changing
       case ScoreFormat::kText:
-        fmt::format_to(it, "{:>8.3f}  {}{}\n", r.t,
-                       event ? fmt::format("{}: ", trace::event_name(*event)) : std::string(),
-                       commit ? fmt::format("commit {} ({} feasible now)", what, commit->feasible_after)
-                              : std::string("unresolved (nothing recognized that it ends), nothing committed"));
+        fmt::format_to(
+            it, "{:>8.3f}  {}{}\n", r.t,
+            event ? fmt::format("{}: ", trace::event_name(*event)) : std::string(),
+            commit
+                ? fmt::format("commit {} ({} feasible now)", what, commit->feasible_after)
+                : std::string("unresolved (nothing recognized that it ends), nothing committed"));
         break;
     }
   }
@@ -158,7 +164,8 @@ class ScoreWriter final : public TraceListener {
     auto better = [&](std::size_t a, std::size_t b) {
       return scores[a].p != scores[b].p ? scores[a].p > scores[b].p : a < b;
     };
-    std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(k), order_.end(), better);
+    std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(k), order_.end(),
+                      better);
     order_.resize(k);
   }
 
@@ -189,9 +196,10 @@ class ScoreWriter final : public TraceListener {
       case ScoreFormat::kNdjson:
         fmt::format_to(it, "{{");
         if (many_) fmt::format_to(it, "\"trace\":{},", json_string(trace_));
-        fmt::format_to(it, "\"start\":{},\"end\":{},\"intention\":{},\"p_max\":{},\"samples\":{}}}\n",
-                       json_number(seg_start_), json_number(seg_end_),
-                       uncertain ? "null" : json_string(seg_name_), json_value(seg_pmax_), seg_samples_);
+        fmt::format_to(
+            it, "\"start\":{},\"end\":{},\"intention\":{},\"p_max\":{},\"samples\":{}}}\n",
+            json_number(seg_start_), json_number(seg_end_),
+            uncertain ? "null" : json_string(seg_name_), json_value(seg_pmax_), seg_samples_);
         break;
       case ScoreFormat::kCsv:
         if (!csv_header_) {
@@ -263,10 +271,12 @@ class PlotListener final : public TraceListener {
 
 void setup_score(CLI::App& app, RunState& state) {
   auto o = std::make_shared<ScoreOptions>();
-  auto* sub = app.add_subcommand("score", "Rank the feasible actions for every sample of recorded traces");
+  auto* sub =
+      app.add_subcommand("score", "Rank the feasible actions for every sample of recorded traces");
   sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required();
   sub->add_option("WORLD", o->paths.world,
-                  "World: a *.world.json file or a PDDL problem (optional when every trace's header names one)")
+                  "World: a *.world.json file or a PDDL problem (optional when every trace's "
+                  "header names one)")
       ->required();
   sub->add_option("TRACE", o->traces, "Traces (*.ndjson, *.csv; '-' reads standard input)");
   add_recognizer_options(sub, o->recognizer);
@@ -277,13 +287,15 @@ void setup_score(CLI::App& app, RunState& state) {
   sub->add_option("--format", o->format, "Output format: text, ndjson or csv")
       ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
       ->default_str("text");
-  sub->add_flag("--summary", o->summary,
-                "Print segments of stable intention (start, end, intention) instead of every sample");
+  sub->add_flag(
+      "--summary", o->summary,
+      "Print segments of stable intention (start, end, intention) instead of every sample");
   sub->add_option("--plot", o->plot,
                   "Draw the trace's action probabilities over time to FILE.svg (one trace only)")
       ->type_name("SVG");
   sub->add_option("-j,--jobs", o->jobs, "Score this many traces at once")
-      ->check(CLI::Range(1u, 256u))->default_val(1);
+      ->check(CLI::Range(1u, 256u))
+      ->default_val(1);
   add_world_options(sub, o->paths, o->color);
   sub->footer(
       "Example:\n"
@@ -308,7 +320,8 @@ int run_score(const ScoreOptions& o, Io& io) {
     return kExitInput;
   }
   if (traces.empty()) {
-    io.err << "mdesc: error: score needs DOMAIN WORLD TRACE... (or DOMAIN TRACE... whose headers name their world)\n";
+    io.err << "mdesc: error: score needs DOMAIN WORLD TRACE... (or DOMAIN TRACE... whose headers "
+              "name their world)\n";
     return kExitInput;
   }
   SessionSet sessions(paths, io, o.color);
@@ -366,7 +379,8 @@ int run_score(const ScoreOptions& o, Io& io) {
     io.out.flush();
     if (!o.plot.empty() && code == kExitOk) {
       const std::string& path = traces.front();
-      timeline.title = fmt::format("{} ({})", path == "-" ? "<stdin>" : path, o.recognizer.recognizer);
+      timeline.title =
+          fmt::format("{} ({})", path == "-" ? "<stdin>" : path, o.recognizer.recognizer);
       if (auto e = write_file_atomically(o.plot, eval::timeline_svg(timeline)); !e.empty()) {
         io.err << "mdesc: error: " << e << "\n";
         return kExitInput;

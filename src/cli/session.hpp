@@ -49,7 +49,8 @@ void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces)
 /// Sessions are loaded once per world.
 class SessionSet {
  public:
-  SessionSet(SessionPaths paths, Io& io, ColorMode color) : paths_(std::move(paths)), io_(io), color_(color) {}
+  SessionSet(SessionPaths paths, Io& io, ColorMode color)
+      : paths_(std::move(paths)), io_(io), color_(color) {}
   /// The session for `trace`; null when it cannot be had (the reason is printed).
   Session* for_trace(const std::string& trace);
   /// The session of WORLD (paths.world), loading it on first use; null on error.

@@ -9,7 +9,8 @@ namespace {
 
 std::vector<std::string> visible_subcommands(const CLI::App& app) {
   std::vector<std::string> names;
-  for (const auto* s : app.get_subcommands([](const CLI::App* a) { return !a->get_group().empty(); }))
+  for (const auto* s :
+       app.get_subcommands([](const CLI::App* a) { return !a->get_group().empty(); }))
     names.push_back(s->get_name());
   return names;
 }
@@ -39,8 +40,10 @@ std::string usage_error_message(const CLI::App& app, int argc, const char* const
   if (!first.empty() && !sub) {
     auto names = visible_subcommands(app);
     auto near = diag::closest_match(first, names);
-    return fmt::format("mdesc: error: unknown subcommand '{}'{}\nRun 'mdesc --help' for the list of subcommands.\n",
-                       first, near ? fmt::format("; did you mean '{}'?", *near) : std::string());
+    return fmt::format(
+        "mdesc: error: unknown subcommand '{}'{}\nRun 'mdesc --help' for the list of "
+        "subcommands.\n",
+        first, near ? fmt::format("; did you mean '{}'?", *near) : std::string());
   }
   std::string msg = what;
   // An unknown option: suggest the closest one of that subcommand.

@@ -46,10 +46,14 @@ bool iequals(std::string_view a, std::string_view b) {
 
 std::string_view kind_name(AttributeKind k) {
   switch (k) {
-    case AttributeKind::kPoint: return "point";
-    case AttributeKind::kLine: return "line";
-    case AttributeKind::kPlane: return "plane";
-    case AttributeKind::kFrame: return "frame";
+    case AttributeKind::kPoint:
+      return "point";
+    case AttributeKind::kLine:
+      return "line";
+    case AttributeKind::kPlane:
+      return "plane";
+    case AttributeKind::kFrame:
+      return "frame";
   }
   return "?";
 }

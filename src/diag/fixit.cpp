@@ -1,7 +1,8 @@
 #include "mdesc/diag/fixit.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "render_util.hpp"
 
@@ -52,7 +53,8 @@ FixResult apply_fixits(const source::SourceManager& sm, source::FileId file,
       }
       // Identical to an accepted edit (two diagnostics proposing the same insertion, say):
       // already done.
-      if (std::any_of(accepted.begin(), accepted.end(), [&](const Edit& x) { return same(x, e); }) ||
+      if (std::any_of(accepted.begin(), accepted.end(),
+                      [&](const Edit& x) { return same(x, e); }) ||
           std::any_of(mine.begin(), mine.end(), [&](const Edit& x) { return same(x, e); }))
         continue;
       auto clash = [&](const Edit& x) { return overlaps(x, e); };
@@ -81,8 +83,10 @@ FixResult apply_fixits(const source::SourceManager& sm, source::FileId file,
   for (const Edit& e : accepted) {
     result.text.append(text.substr(at, e.begin - at));
     result.text += e.replacement;
-    result.applied.push_back({e.id, {file, e.begin, e.end},
-                              std::string(text.substr(e.begin, e.end - e.begin)), e.replacement});
+    result.applied.push_back({e.id,
+                              {file, e.begin, e.end},
+                              std::string(text.substr(e.begin, e.end - e.begin)),
+                              e.replacement});
     at = e.end;
   }
   result.text.append(text.substr(at));

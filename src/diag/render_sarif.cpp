@@ -2,8 +2,9 @@
 // scanning services and editors. One run; rules come from diagnostics.def so that a result's
 // ruleIndex points into the full table whatever was reported.
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "mdesc/diag/render.hpp"
@@ -58,12 +59,9 @@ Json region(const source::SourceManager& sm, source::SourceRange r) {
   r = detail::clamp(sm, r);
   detail::Position b = detail::position(sm, r.file, r.begin);
   detail::Position e = detail::position(sm, r.file, r.end);
-  return Json{{"startLine", b.line},
-              {"startColumn", code_point_column(sm, r.file, r.begin)},
-              {"endLine", e.line},
-              {"endColumn", code_point_column(sm, r.file, r.end)},
-              {"byteOffset", r.begin},
-              {"byteLength", r.end - r.begin}};
+  return Json{{"startLine", b.line},   {"startColumn", code_point_column(sm, r.file, r.begin)},
+              {"endLine", e.line},     {"endColumn", code_point_column(sm, r.file, r.end)},
+              {"byteOffset", r.begin}, {"byteLength", r.end - r.begin}};
 }
 
 Json physical_location(const source::SourceManager& sm, source::SourceRange r) {
@@ -109,7 +107,8 @@ Json fix(const source::SourceManager& sm, const Diagnostic& d) {
     changes.push_back(Json{{"artifactLocation", artifact_location(sm, file)},
                            {"replacements", std::move(replacements)}});
   }
-  return Json{{"description", Json{{"text", description}}}, {"artifactChanges", std::move(changes)}};
+  return Json{{"description", Json{{"text", description}}},
+              {"artifactChanges", std::move(changes)}};
 }
 
 Json result(const source::SourceManager& sm, const Diagnostic& d) {
@@ -118,7 +117,8 @@ Json result(const source::SourceManager& sm, const Diagnostic& d) {
   j["ruleIndex"] = rule_index(d.id);
   j["level"] = level(d.severity);
   j["message"] = Json{{"text", d.message}};
-  if (d.range.valid()) j["locations"] = Json::array({Json{{"physicalLocation", physical_location(sm, d.range)}}});
+  if (d.range.valid())
+    j["locations"] = Json::array({Json{{"physicalLocation", physical_location(sm, d.range)}}});
   Json related = Json::array();
   Json unlocated_notes = Json::array();
   int next_id = 1;
@@ -128,12 +128,16 @@ Json result(const source::SourceManager& sm, const Diagnostic& d) {
                            {"message", Json{{"text", message}}}});
   };
   for (const Label& l : d.labels) {
-    if (l.range.valid()) relate(l.range, l.message);
-    else unlocated_notes.push_back(l.message);
+    if (l.range.valid())
+      relate(l.range, l.message);
+    else
+      unlocated_notes.push_back(l.message);
   }
   for (const Note& n : d.notes) {
-    if (n.range.valid()) relate(n.range, n.message);
-    else unlocated_notes.push_back(n.message);
+    if (n.range.valid())
+      relate(n.range, n.message);
+    else
+      unlocated_notes.push_back(n.message);
   }
   if (!related.empty()) j["relatedLocations"] = std::move(related);
   if (std::any_of(d.fixits.begin(), d.fixits.end(), [](const FixIt& f) { return f.range.valid(); }))

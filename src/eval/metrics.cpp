@@ -37,7 +37,8 @@ void Metrics::merge(const Metrics& o) {
   sum_log_loss += o.sum_log_loss;
   sum_brier += o.sum_brier;
   segments += o.segments;
-  for (std::size_t k = 0; k < kCheckpointCount; ++k) checkpoint_correct[k] += o.checkpoint_correct[k];
+  for (std::size_t k = 0; k < kCheckpointCount; ++k)
+    checkpoint_correct[k] += o.checkpoint_correct[k];
   time_to_first.insert(time_to_first.end(), o.time_to_first.begin(), o.time_to_first.end());
   time_to_stable.insert(time_to_stable.end(), o.time_to_stable.begin(), o.time_to_stable.end());
   for (const auto& [truth, row] : o.confusion)

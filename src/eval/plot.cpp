@@ -35,10 +35,18 @@ std::string xml_escape(const std::string& s) {
   out.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
       default:
         // Control bytes are not allowed in XML 1.0 text.
         if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
@@ -64,26 +72,27 @@ std::string confusion_svg(const Metrics& m, const std::string& title) {
   int label_w = 80;
   for (const auto& r : rows) label_w = std::max(label_w, text_width(r) + 16);
   int col_label_h = 80;
-  for (const auto& c : cols) col_label_h = std::max(col_label_h, static_cast<int>(text_width(c) * 0.71) + 24);
+  for (const auto& c : cols)
+    col_label_h = std::max(col_label_h, static_cast<int>(text_width(c) * 0.71) + 24);
   const int top = 40 + col_label_h;
   const std::string footer =
       "rows: labelled action; columns: recognized intention (shade: share of the row)";
   // Rotated column labels reach right of their column by about 0.71 of their length.
   int col_overhang = 0;
-  for (const auto& c : cols) col_overhang = std::max(col_overhang, static_cast<int>(text_width(c) * 0.71));
+  for (const auto& c : cols)
+    col_overhang = std::max(col_overhang, static_cast<int>(text_width(c) * 0.71));
   const int w = std::max(label_w + cell * static_cast<int>(cols.size()) + col_overhang + 20,
                          text_width(footer) + 30);
   const int h = top + cell * static_cast<int>(rows.size()) + 50;
 
   std::string svg = header(w, h);
-  svg += fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", 10,
-                     xml_escape(title));
+  svg += fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
+                     10, xml_escape(title));
   // Column labels, rotated -45 degrees.
   for (std::size_t j = 0; j < cols.size(); ++j) {
     const int x = label_w + static_cast<int>(j) * cell + cell / 2;
-    svg += fmt::format(
-        "<text x=\"{0}\" y=\"{1}\" transform=\"rotate(-45 {0} {1})\">{2}</text>\n", x, top - 6,
-        xml_escape(cols[j]));
+    svg += fmt::format("<text x=\"{0}\" y=\"{1}\" transform=\"rotate(-45 {0} {1})\">{2}</text>\n",
+                       x, top - 6, xml_escape(cols[j]));
   }
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& row = m.confusion.at(rows[i]);
@@ -106,9 +115,8 @@ std::string confusion_svg(const Metrics& m, const std::string& title) {
           "stroke=\"#999\" stroke-width=\"0.5\"/>\n",
           x, y, cell, cell, r, g, b);
       if (n)
-        svg += fmt::format(
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" fill=\"{}\">{}</text>\n", x + cell / 2,
-            y + cell / 2 + 4, frac > 0.5 ? "white" : "black", n);
+        svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" fill=\"{}\">{}</text>\n",
+                           x + cell / 2, y + cell / 2 + 4, frac > 0.5 ? "white" : "black", n);
     }
   }
   const int by = top + cell * static_cast<int>(rows.size());
@@ -137,18 +145,19 @@ std::string timeline_svg(const Timeline& tl) {
     const auto& s = tl.segments[k];
     const double x0 = X(std::max(s.start, t0)), x1 = X(std::min(s.end, t1));
     if (!(x1 > x0)) continue;
+    svg += fmt::format("<rect x=\"{:.1f}\" y=\"{}\" width=\"{:.1f}\" height=\"{}\" fill=\"{}\"/>\n",
+                       x0, top, x1 - x0, plot_h, k % 2 ? "#eeeeee" : "#e0e8f0");
     svg += fmt::format(
-        "<rect x=\"{:.1f}\" y=\"{}\" width=\"{:.1f}\" height=\"{}\" fill=\"{}\"/>\n", x0, top,
-        x1 - x0, plot_h, k % 2 ? "#eeeeee" : "#e0e8f0");
-    svg += fmt::format(
-        "<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"11\" fill=\"#333\">{}</text>\n",
+        "<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"11\" "
+        "fill=\"#333\">{}</text>\n",
         (x0 + x1) / 2, top - 6, xml_escape(s.label));
   }
   // Axes and grid.
   for (int q = 0; q <= 4; ++q) {
     const double p = q / 4.0;
     svg += fmt::format(
-        "<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"#ccc\" stroke-width=\"0.5\"/>\n"
+        "<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"#ccc\" "
+        "stroke-width=\"0.5\"/>\n"
         "<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\" font-size=\"11\">{:.2f}</text>\n",
         left, Y(p), left + plot_w, Y(p), left - 6, Y(p) + 4, p);
   }
@@ -162,12 +171,14 @@ std::string timeline_svg(const Timeline& tl) {
       break;
     }
   for (double t = std::ceil(t0 / step) * step; t <= t1 + 1e-9; t += step)
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"11\">{:g}</text>\n",
-                       X(t), top + plot_h + 16, std::round(t / step) * step);
+    svg += fmt::format(
+        "<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"11\">{:g}</text>\n", X(t),
+        top + plot_h + 16, std::round(t / step) * step);
   svg += fmt::format(
       "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#333\"/>\n"
       "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">time (s)</text>\n"
-      "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">P(action)</text>\n",
+      "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" "
+      "text-anchor=\"middle\">P(action)</text>\n",
       left, top, plot_w, plot_h, left + plot_w / 2, top + plot_h + 34, top + plot_h / 2,
       top + plot_h / 2);
   // Commits: under the series, with the action as a tooltip (the plot stays readable when
@@ -191,7 +202,8 @@ std::string timeline_svg(const Timeline& tl) {
       pts += fmt::format("{}{:.1f},{:.1f}", i ? " " : "", X(tl.t[i]), Y(s.p[i]));
     if (n)
       svg += fmt::format(
-          "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\"/>\n", pts, colour);
+          "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\"/>\n", pts,
+          colour);
     const int ly = top + plot_h + 50 + 18 * static_cast<int>(k);
     svg += fmt::format(
         "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"3\"/>\n"
@@ -212,12 +224,14 @@ std::string reliability_svg(const Metrics& m, const std::string& title) {
   auto X = [&](double c) { return left + clamp01(c) * side; };
   auto Y = [&](double a) { return top + (1.0 - clamp01(a)) * side; };
   std::string svg = header(w, h);
-  svg += fmt::format("<text x=\"10\" y=\"22\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
-                     xml_escape(fmt::format("{} (ECE {:.3f})", title, expected_calibration_error(m.calibration))));
+  svg += fmt::format(
+      "<text x=\"10\" y=\"22\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
+      xml_escape(fmt::format("{} (ECE {:.3f})", title, expected_calibration_error(m.calibration))));
   for (int q = 0; q <= 5; ++q) {
     const double v = q / 5.0;
     svg += fmt::format(
-        "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#ccc\" stroke-width=\"0.5\"/>\n"
+        "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#ccc\" "
+        "stroke-width=\"0.5\"/>\n"
         "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\" font-size=\"11\">{5:.1f}</text>\n"
         "<text x=\"{6:.1f}\" y=\"{7}\" text-anchor=\"middle\" font-size=\"11\">{5:.1f}</text>\n",
         left, Y(v), left + side, left - 6, Y(v) + 4, v, X(v), top + side + 16);
@@ -226,8 +240,10 @@ std::string reliability_svg(const Metrics& m, const std::string& title) {
   for (std::size_t b = 0; b < kCalibrationBins; ++b) {
     const CalibrationBin& bin = m.calibration[b];
     const double x = left + static_cast<double>(b) * bin_w;
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"10\" fill=\"#444\">{}</text>\n",
-                       x + bin_w / 2, top - 6, bin.count);
+    svg += fmt::format(
+        "<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"10\" "
+        "fill=\"#444\">{}</text>\n",
+        x + bin_w / 2, top - 6, bin.count);
     if (!bin.count) continue;
     const double n = static_cast<double>(bin.count);
     const double accuracy = static_cast<double>(bin.correct) / n;
@@ -237,14 +253,16 @@ std::string reliability_svg(const Metrics& m, const std::string& title) {
         "fill-opacity=\"0.75\" stroke=\"#004b75\" stroke-width=\"0.5\"/>\n",
         x + 1, Y(accuracy), bin_w - 2, Y(0) - Y(accuracy));
     svg += fmt::format(
-        "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#D55E00\" stroke-width=\"2\"/>\n",
+        "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#D55E00\" "
+        "stroke-width=\"2\"/>\n",
         x + 1, Y(confidence), x + bin_w - 1, Y(confidence));
   }
   svg += fmt::format(
       "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#333\" stroke-dasharray=\"5 4\"/>\n"
       "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#333\"/>\n"
       "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">confidence (p of the top action)</text>\n"
-      "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">top-1 accuracy</text>\n",
+      "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">top-1 "
+      "accuracy</text>\n",
       left, top + side, left + side, top, left, top, side, side, left + side / 2, top + side + 34,
       top + side / 2, top + side / 2);
   svg += fmt::format("<text x=\"10\" y=\"{}\" fill=\"#444\">{}</text>\n", top + side + 60, footer);

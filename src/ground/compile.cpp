@@ -1,7 +1,8 @@
 // Domain + world -> Task: interned objects, predicates and type domains, and the formulas of
 // every action and derived rule as flat node pools.
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <map>
 
 #include "mdesc/ground/task.hpp"
@@ -35,8 +36,8 @@ std::string Task::spell(PredId pred, std::span<const ObjectId> args) const {
 
 namespace {
 
-using syntax::FormulaKind;
 using diag::DiagId;
+using syntax::FormulaKind;
 
 class Compiler {
  public:
@@ -140,15 +141,15 @@ class Compiler {
   }
 
   void attributes() {
-    for (const auto& a : symbols_.attributes()) task_.attribute_names.push_back(world::lower(a.name));
+    for (const auto& a : symbols_.attributes())
+      task_.attribute_names.push_back(world::lower(a.name));
     const std::size_t n = task_.attribute_names.size();
     task_.attributes.assign(task_.object_names.size() * n, std::nullopt);
     for (const auto& o : world_.objects) {
       auto id = task_.find_object(o.name);
       if (!id) continue;
       for (const auto& a : o.attributes)
-        if (auto attr = task_.find_attribute(a.name))
-          task_.attributes[*id * n + *attr] = a.value;
+        if (auto attr = task_.find_attribute(a.name)) task_.attributes[*id * n + *attr] = a.value;
     }
   }
 
@@ -177,7 +178,8 @@ class Compiler {
 
   std::uint32_t new_var(Scope& scope, const syntax::TypedName& t) {
     const auto slot = static_cast<std::uint32_t>(scope.vars->size());
-    scope.vars->push_back({std::string(t.name.text()), symbols_.resolve(t), domain_of(symbols_.resolve(t))});
+    scope.vars->push_back(
+        {std::string(t.name.text()), symbols_.resolve(t), domain_of(symbols_.resolve(t))});
     scope.names.emplace_back(t.name.key(), slot);
     return slot;
   }
@@ -253,7 +255,8 @@ class Compiler {
       case FormulaKind::kEmpty:
         n.kind = CondKind::kTrue;
         return push(n);
-      case FormulaKind::kAtom: return atom(f, scope);
+      case FormulaKind::kAtom:
+        return atom(f, scope);
       case FormulaKind::kEquals:
         if (f.args.size() != 2) {
           error(DiagId::GroundUnresolved, f.range, "'=' compares exactly two terms");
@@ -265,7 +268,7 @@ class Compiler {
       case FormulaKind::kNot:
       case FormulaKind::kAnd:
       case FormulaKind::kOr: {
-        n.kind = f.kind == FormulaKind::kNot  ? CondKind::kNot
+        n.kind = f.kind == FormulaKind::kNot   ? CondKind::kNot
                  : f.kind == FormulaKind::kAnd ? CondKind::kAnd
                                                : CondKind::kOr;
         std::vector<NodeRef> kids;
@@ -390,7 +393,8 @@ class Compiler {
     EffNode n;
     n.range = f.range;
     switch (f.kind) {
-      case FormulaKind::kEmpty: return push(n);
+      case FormulaKind::kEmpty:
+        return push(n);
       case FormulaKind::kAtom:
       case FormulaKind::kNot: {
         const syntax::Formula* a = &f;
@@ -557,7 +561,9 @@ class Compiler {
   void polarity(NodeRef ref, bool negative, std::map<PredId, int>& out) const {
     const CondNode& n = task_.nodes[ref];
     switch (n.kind) {
-      case CondKind::kAtom: out[n.pred] |= negative ? 2 : 1; break;
+      case CondKind::kAtom:
+        out[n.pred] |= negative ? 2 : 1;
+        break;
       case CondKind::kNot:
         for (auto c : task_.children_of(n)) polarity(c, !negative, out);
         break;
@@ -567,7 +573,8 @@ class Compiler {
       case CondKind::kForall:
         for (auto c : task_.children_of(n)) polarity(c, negative, out);
         break;
-      default: break;
+      default:
+        break;
     }
   }
 
@@ -604,17 +611,17 @@ class Compiler {
       r.stratum = stratum[r.head];
       task_.strata = std::max(task_.strata, r.stratum + 1);
     }
-    std::stable_sort(task_.derived.begin(), task_.derived.end(),
-                     [](const DerivedRule& a, const DerivedRule& b) { return a.stratum < b.stratum; });
+    std::stable_sort(
+        task_.derived.begin(), task_.derived.end(),
+        [](const DerivedRule& a, const DerivedRule& b) { return a.stratum < b.stratum; });
   }
 
   void order_schemas() {
     task_.schema_order.resize(task_.schemas.size());
     for (SchemaId s = 0; s < task_.schemas.size(); ++s) task_.schema_order[s] = s;
-    std::stable_sort(task_.schema_order.begin(), task_.schema_order.end(),
-                     [&](SchemaId a, SchemaId b) {
-                       return task_.schemas[a].name < task_.schemas[b].name;
-                     });
+    std::stable_sort(
+        task_.schema_order.begin(), task_.schema_order.end(),
+        [&](SchemaId a, SchemaId b) { return task_.schemas[a].name < task_.schemas[b].name; });
   }
 
   const world::DomainSymbols& symbols_;

@@ -17,8 +17,7 @@ Eigen::Vector3d gate_point_W(const descriptor::AttributeValue& v) {
   return std::visit(Visitor{}, v);
 }
 
-std::optional<AtomId> Evaluator::find_atom(const CondNode& n,
-                                           const std::uint32_t* binding) const {
+std::optional<AtomId> Evaluator::find_atom(const CondNode& n, const std::uint32_t* binding) const {
   std::array<std::uint32_t, 16> small{};
   std::vector<std::uint32_t> large;
   std::uint32_t* args = small.data();
@@ -44,8 +43,10 @@ bool Evaluator::gate(const CondNode& n, const std::uint32_t* binding) const {
 bool Evaluator::holds(NodeRef ref, std::uint32_t* binding) const {
   const CondNode& n = task_.nodes[ref];
   switch (n.kind) {
-    case CondKind::kTrue: return true;
-    case CondKind::kFalse: return false;
+    case CondKind::kTrue:
+      return true;
+    case CondKind::kFalse:
+      return false;
     case CondKind::kAtom: {
       auto a = find_atom(n, binding);
       return a && truth_.test(*a);
@@ -55,8 +56,10 @@ bool Evaluator::holds(NodeRef ref, std::uint32_t* binding) const {
       const Term& y = task_.terms[n.first_term + 1];
       return (x.is_var ? binding[x.value] : x.value) == (y.is_var ? binding[y.value] : y.value);
     }
-    case CondKind::kGeometric: return gate(n, binding);
-    case CondKind::kNot: return !holds(task_.children[n.first_child], binding);
+    case CondKind::kGeometric:
+      return gate(n, binding);
+    case CondKind::kNot:
+      return !holds(task_.children[n.first_child], binding);
     case CondKind::kAnd:
       for (auto c : task_.children_of(n))
         if (!holds(c, binding)) return false;
@@ -80,16 +83,20 @@ bool Evaluator::holds(NodeRef ref, std::uint32_t* binding) const {
 bool Evaluator::possible(NodeRef ref, std::uint32_t* binding, bool negated) const {
   const CondNode& n = task_.nodes[ref];
   switch (n.kind) {
-    case CondKind::kTrue: return !negated;
-    case CondKind::kFalse: return negated;
+    case CondKind::kTrue:
+      return !negated;
+    case CondKind::kFalse:
+      return negated;
     case CondKind::kAtom: {
       if (negated && task_.predicates[n.pred].fluent) return true;  // deletes are relaxed away
       auto a = find_atom(n, binding);
       return (a && truth_.test(*a)) != negated;
     }
     case CondKind::kEquals:
-    case CondKind::kGeometric: return holds(ref, binding) != negated;
-    case CondKind::kNot: return possible(task_.children[n.first_child], binding, !negated);
+    case CondKind::kGeometric:
+      return holds(ref, binding) != negated;
+    case CondKind::kNot:
+      return possible(task_.children[n.first_child], binding, !negated);
     case CondKind::kAnd:
     case CondKind::kOr: {
       // (and ..) and (not (or ..)) need every part; (or ..) and (not (and ..)) one part.
@@ -102,7 +109,8 @@ bool Evaluator::possible(NodeRef ref, std::uint32_t* binding, bool negated) cons
     case CondKind::kForall: {
       const NodeRef body = task_.children[n.first_child];
       const bool some = (n.kind == CondKind::kExists) != negated;
-      if (some) return any_assignment(n, 0, binding, [&] { return possible(body, binding, negated); });
+      if (some)
+        return any_assignment(n, 0, binding, [&] { return possible(body, binding, negated); });
       return !any_assignment(n, 0, binding, [&] { return !possible(body, binding, negated); });
     }
   }

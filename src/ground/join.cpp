@@ -36,8 +36,8 @@ void add_conjuncts(const Task& task, NodeRef ref, std::vector<NodeRef>& out) {
   out.push_back(ref);
 }
 
-ExactPlan plan_exact(const Task& task, const std::vector<Variable>& vars,
-                     std::uint64_t required, NodeRef condition) {
+ExactPlan plan_exact(const Task& task, const std::vector<Variable>& vars, std::uint64_t required,
+                     NodeRef condition) {
   ExactPlan p;
   p.join.slot_count = static_cast<std::uint32_t>(vars.size());
   p.join.required = required;

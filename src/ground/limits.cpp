@@ -21,7 +21,8 @@ std::string limit_message(const Task& task, SchemaId s, std::uint64_t limit) {
   const Schema& schema = task.schemas[s];
   const bool quantified = schema.vars.size() > schema.param_count;
   return fmt::format(
-      "grounding action '{}' takes more than {} steps (--max-actions): its {} parameter{} range over "
+      "grounding action '{}' takes more than {} steps (--max-actions): its {} parameter{} range "
+      "over "
       "{:.4g} combinations{}",
       schema.name, limit, schema.param_count, schema.param_count == 1 ? "" : "s",
       combinations_of(task, s),
@@ -33,7 +34,8 @@ std::string limit_message(const Task& task, SchemaId s, std::uint64_t limit) {
 void set_max_work(std::uint64_t steps) { g_max_work.store(steps, std::memory_order_relaxed); }
 std::uint64_t max_work() { return g_max_work.load(std::memory_order_relaxed); }
 
-GroundingLimitExceeded::GroundingLimitExceeded(const Task& task, SchemaId schema, std::uint64_t limit)
+GroundingLimitExceeded::GroundingLimitExceeded(const Task& task, SchemaId schema,
+                                               std::uint64_t limit)
     : std::runtime_error(limit_message(task, schema, limit)),
       schema_(task.schemas[schema].name),
       combinations_(combinations_of(task, schema)) {}

@@ -9,9 +9,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "mdesc/ground/limits.hpp"
-
 #include "join.hpp"
+#include "mdesc/ground/limits.hpp"
 #include "plan.hpp"
 #include "tables.hpp"
 
@@ -44,12 +43,16 @@ class DnfBuilder {
     if (ref == kNoNode) return {Conjunct{}};
     const CondNode& n = task_.nodes[ref];
     switch (n.kind) {
-      case CondKind::kTrue: return negated ? std::vector<Conjunct>{} : std::vector{Conjunct{}};
-      case CondKind::kFalse: return negated ? std::vector{Conjunct{}} : std::vector<Conjunct>{};
+      case CondKind::kTrue:
+        return negated ? std::vector<Conjunct>{} : std::vector{Conjunct{}};
+      case CondKind::kFalse:
+        return negated ? std::vector{Conjunct{}} : std::vector<Conjunct>{};
       case CondKind::kAtom:
       case CondKind::kEquals:
-      case CondKind::kGeometric: return {Conjunct{{{ref, negated}}, {}, {}}};
-      case CondKind::kNot: return of(task_.children[n.first_child], !negated);
+      case CondKind::kGeometric:
+        return {Conjunct{{{ref, negated}}, {}, {}}};
+      case CondKind::kNot:
+        return of(task_.children[n.first_child], !negated);
       case CondKind::kAnd:
       case CondKind::kOr: {
         const bool conjunction = (n.kind == CondKind::kAnd) != negated;
@@ -58,7 +61,8 @@ class DnfBuilder {
           out.push_back({});
           for (auto c : task_.children_of(n)) {
             auto part = of(c, negated);
-            if (out.size() * part.size() > kMaxDisjuncts) return {Conjunct{{}, {}, {{ref, negated}}}};
+            if (out.size() * part.size() > kMaxDisjuncts)
+              return {Conjunct{{}, {}, {{ref, negated}}}};
             out = product(out, part);
           }
         } else {
@@ -129,7 +133,8 @@ void collect_instances(const Task& task, NodeRef ref, EffectInstance context,
   if (ref == kNoNode) return;
   const EffNode& n = task.effects[ref];
   switch (n.kind) {
-    case EffKind::kNone: return;
+    case EffKind::kNone:
+      return;
     case EffKind::kAdd:
     case EffKind::kDelete:
       context.effect = ref;
@@ -324,8 +329,10 @@ class Explorer {
     } catch (const WorkBudgetSpent&) {
       // The whole fixpoint shares one budget; the rule that spent it names its action.
       const std::uint32_t head = rules_[r].head;
-      if (head >= action_tag_) throw GroundingLimitExceeded(task_, head - action_tag_, budget_.limit);
-      if (task_.schemas.empty()) throw std::length_error("the derived predicates take too many steps");
+      if (head >= action_tag_)
+        throw GroundingLimitExceeded(task_, head - action_tag_, budget_.limit);
+      if (task_.schemas.empty())
+        throw std::length_error("the derived predicates take too many steps");
       throw GroundingLimitExceeded(task_, current_schema_, budget_.limit);
     }
   }
@@ -364,7 +371,8 @@ class Explorer {
     for (NodeRef e : direct_adds_[s]) {
       const EffNode& n = task_.effects[e];
       scratch_.clear();
-      for (const Term& t : task_.terms_of(n)) scratch_.push_back(t.is_var ? args[t.value] : t.value);
+      for (const Term& t : task_.terms_of(n))
+        scratch_.push_back(t.is_var ? args[t.value] : t.value);
       push(atoms_.insert(n.pred, scratch_).first);
     }
   }

@@ -52,7 +52,8 @@ std::unique_ptr<BagRecorder> BagRecorder::open(const std::string& path, const Ba
     return nullptr;
   }
   auto impl = std::make_unique<Impl>();
-  impl->writer = plugin->open_bag(path, {t.command, t.velocity, t.pose, t.intention, t.frame_id}, error);
+  impl->writer =
+      plugin->open_bag(path, {t.command, t.velocity, t.pose, t.intention, t.frame_id}, error);
   if (!impl->writer) return nullptr;
   return std::unique_ptr<BagRecorder>(new BagRecorder(std::move(impl)));
 }

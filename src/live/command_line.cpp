@@ -85,8 +85,8 @@ bool parse_command_line(std::string_view text, CommandLine& out, std::string& er
       if (!read_vec3(value, key, out.angular, error)) return false;
       command = true;
     } else if (key == "event") {
-      const auto e = value.is_string() ? parse_operator_event(value.get<std::string>())
-                                       : std::nullopt;
+      const auto e =
+          value.is_string() ? parse_operator_event(value.get<std::string>()) : std::nullopt;
       if (!e) {
         error = fmt::format("\"event\" must be \"grasp\" or \"release\", got {}", value.dump());
         return false;

@@ -58,25 +58,38 @@ bool pose_finite(const Pose& p) { return p.p_BE.allFinite() && p.q_BE.coeffs().a
 
 std::string_view to_string(Fault f) {
   switch (f) {
-    case Fault::kStopRequested: return "stop-requested";
-    case Fault::kInputSilent: return "input-silent";
-    case Fault::kInputLost: return "input-lost";
-    case Fault::kInputInvalid: return "input-invalid";
-    case Fault::kArmWaiting: return "arm-waiting";
-    case Fault::kArmLost: return "arm-lost";
-    case Fault::kOverrun: return "overrun";
+    case Fault::kStopRequested:
+      return "stop-requested";
+    case Fault::kInputSilent:
+      return "input-silent";
+    case Fault::kInputLost:
+      return "input-lost";
+    case Fault::kInputInvalid:
+      return "input-invalid";
+    case Fault::kArmWaiting:
+      return "arm-waiting";
+    case Fault::kArmLost:
+      return "arm-lost";
+    case Fault::kOverrun:
+      return "overrun";
   }
   return "unknown";
 }
 
 std::string_view to_string(StopReason r) {
   switch (r) {
-    case StopReason::kDuration: return "duration";
-    case StopReason::kInputEnded: return "input-ended";
-    case StopReason::kInputLost: return "input-lost";
-    case StopReason::kStopFlag: return "interrupted";
-    case StopReason::kSinkFailed: return "sink-failed";
-    case StopReason::kException: return "exception";
+    case StopReason::kDuration:
+      return "duration";
+    case StopReason::kInputEnded:
+      return "input-ended";
+    case StopReason::kInputLost:
+      return "input-lost";
+    case StopReason::kStopFlag:
+      return "interrupted";
+    case StopReason::kSinkFailed:
+      return "sink-failed";
+    case StopReason::kException:
+      return "exception";
   }
   return "unknown";
 }
@@ -193,7 +206,8 @@ LoopReport run_loop(Input& input, Arm& arm, IntentionEngine& engine,
         if (poll.state == InputState::kLost && options.stop_when_input_lost) {
           begin_stop(StopReason::kInputLost, poll.detail);
         }
-      } else if (safety.input_timeout > 0 && seconds(now - poll.last_heard) > safety.input_timeout) {
+      } else if (safety.input_timeout > 0 &&
+                 seconds(now - poll.last_heard) > safety.input_timeout) {
         faults.set(Fault::kInputSilent);
       }
       const Twist requested = poll.has_command ? poll.command : Twist::zero();
@@ -221,7 +235,8 @@ LoopReport run_loop(Input& input, Arm& arm, IntentionEngine& engine,
       }
 
       rec.index = k;
-      rec.input = CycleInput{t, arm_state.pose, commanded, poll.events, faults.any(), poll.objects, poll.commits};
+      rec.input = CycleInput{
+          t, arm_state.pose, commanded, poll.events, faults.any(), poll.objects, poll.commits};
       rec.pose_valid = pose_known;
       rec.requested = requested;
       rec.intention = pose_known ? engine.step(rec.input) : Intention{};

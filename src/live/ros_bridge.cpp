@@ -79,8 +79,8 @@ std::shared_ptr<Node> acquire_node(double timeout, std::string& error) {
                    std::chrono::milliseconds(static_cast<long>(std::max(timeout, 0.0) * 1000));
   while (!ros::master::check()) {
     if (std::chrono::steady_clock::now() >= end) {
-      error = "no ROS master at " + ros::master::getURI() +
-              " (is roscore running? see ROS_MASTER_URI)";
+      error =
+          "no ROS master at " + ros::master::getURI() + " (is roscore running? see ROS_MASTER_URI)";
       return nullptr;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -113,7 +113,8 @@ class RosKinovaLink final : public KinovaLink {
         prefix_ + "in/cartesian_velocity_with_fingers", 1);
     pose_sub_ = nh.subscribe(prefix_ + "out/tool_pose", 1, &RosKinovaLink::on_pose, this,
                              ros::TransportHints().tcpNoDelay());
-    fingers_sub_ = nh.subscribe(prefix_ + "out/finger_position", 1, &RosKinovaLink::on_fingers, this);
+    fingers_sub_ =
+        nh.subscribe(prefix_ + "out/finger_position", 1, &RosKinovaLink::on_fingers, this);
   }
 
   void publish(const std::array<double, 6>& v, bool with_fingers,

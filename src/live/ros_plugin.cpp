@@ -21,7 +21,8 @@ std::vector<std::string> plugin_candidates() {
   std::vector<std::string> paths;
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) paths.push_back((exe.parent_path() / ".." / "lib" / "mdesc" / kPluginFile).lexically_normal());
+  if (!ec)
+    paths.push_back((exe.parent_path() / ".." / "lib" / "mdesc" / kPluginFile).lexically_normal());
   const std::string installed = std::string(MDESC_PLUGIN_INSTALL_DIR) + "/" + kPluginFile;
   if (paths.empty() || paths.front() != installed) paths.push_back(installed);
   return paths;
@@ -63,8 +64,9 @@ LoadedPlugin load() {
     }
     dlclose(handle);
   }
-  r.error = fmt::format("cannot load the ROS plugin {} (set MDESC_ROS_PLUGIN to its path); tried {}",
-                        kPluginFile, tried);
+  r.error =
+      fmt::format("cannot load the ROS plugin {} (set MDESC_ROS_PLUGIN to its path); tried {}",
+                  kPluginFile, tried);
   return r;
 }
 

@@ -23,8 +23,8 @@ struct RosPluginApi {
   int abi_version;
   /// The process's node (started once a master answers within `timeout` s); null and `error`.
   std::shared_ptr<ros_bridge::Node> (*acquire_node)(double timeout, std::string& error);
-  std::unique_ptr<ros_bridge::KinovaLink> (*make_kinova_link)(std::shared_ptr<ros_bridge::Node> node,
-                                                              const std::string& robot);
+  std::unique_ptr<ros_bridge::KinovaLink> (*make_kinova_link)(
+      std::shared_ptr<ros_bridge::Node> node, const std::string& robot);
   std::unique_ptr<ros_bridge::TwistListener> (*make_twist_listener)(
       std::shared_ptr<ros_bridge::Node> node, const std::string& topic);
   /// Creates (truncates) `path` as an uncompressed bag; null and `error` on failure. Null in a

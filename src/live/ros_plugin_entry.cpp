@@ -5,10 +5,8 @@ namespace mdesc::live::detail {
 namespace {
 
 constexpr RosPluginApi kApi{
-    kRosPluginAbiVersion,
-    &ros_bridge::acquire_node,
-    &ros_bridge::make_kinova_link,
-    &ros_bridge::make_twist_listener,
+    kRosPluginAbiVersion,          &ros_bridge::acquire_node,
+    &ros_bridge::make_kinova_link, &ros_bridge::make_twist_listener,
 #ifdef MDESC_HAVE_ROSBAG
     &bag_bridge::open_bag,
 #else

@@ -1,7 +1,8 @@
 // Device axes -> operator frame (REP-103) -> base frame, and the small vocabulary types.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "mdesc/live/input.hpp"
 
@@ -28,8 +29,10 @@ double apply_dead_zone(double n, double dz) {
 
 std::string_view to_string(OperatorEvent e) {
   switch (e) {
-    case OperatorEvent::kGrasp: return "grasp";
-    case OperatorEvent::kRelease: return "release";
+    case OperatorEvent::kGrasp:
+      return "grasp";
+    case OperatorEvent::kRelease:
+      return "release";
   }
   return "grasp";
 }

@@ -20,8 +20,8 @@ extern "C" void on_stop_signal(int signo) {
 }  // namespace
 
 std::vector<int> stop_signals() {
-  std::vector<int> s{SIGHUP,  SIGINT,    SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2, SIGALRM,
-                     SIGVTALRM, SIGPROF, SIGXCPU, SIGXFSZ, SIGIO};
+  std::vector<int> s{SIGHUP,  SIGINT,    SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2,
+                     SIGALRM, SIGVTALRM, SIGPROF, SIGXCPU, SIGXFSZ, SIGIO};
 #ifdef SIGPWR
   s.push_back(SIGPWR);
 #endif

@@ -12,9 +12,7 @@ namespace {
 
 class SimArm final : public Arm {
  public:
-  explicit SimArm(const SimArmOptions& o) : options_(o), pose_(o.start) {
-    pose_.q_BE.normalize();
-  }
+  explicit SimArm(const SimArmOptions& o) : options_(o), pose_(o.start) { pose_.q_BE.normalize(); }
 
   std::string describe() const override {
     return options_.bounded ? "sim (kinematic JACO-like end effector)"

@@ -6,8 +6,7 @@
 namespace mdesc::live {
 
 LatencyHistogram::LatencyHistogram(double range, double resolution)
-    : resolution_(resolution),
-      bins_(static_cast<std::size_t>(std::ceil(range / resolution)), 0) {}
+    : resolution_(resolution), bins_(static_cast<std::size_t>(std::ceil(range / resolution)), 0) {}
 
 void LatencyHistogram::add(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) seconds = 0;

@@ -11,16 +11,21 @@ namespace {
 // Evaluates compiled conditions under a binding of variable slots to objects.
 class ConditionEvaluator {
  public:
-  ConditionEvaluator(const ground::Task& task, const ground::Grounder& g, std::vector<ground::ObjectId> binding)
+  ConditionEvaluator(const ground::Task& task, const ground::Grounder& g,
+                     std::vector<ground::ObjectId> binding)
       : task_(task), grounder_(g), binding_(std::move(binding)) {}
 
-  ground::ObjectId object(const ground::Term& t) const { return t.is_var ? binding_[t.value] : t.value; }
+  ground::ObjectId object(const ground::Term& t) const {
+    return t.is_var ? binding_[t.value] : t.value;
+  }
 
   bool eval(ground::NodeRef ref) {
     const ground::CondNode& n = task_.nodes[ref];
     switch (n.kind) {
-      case ground::CondKind::kTrue: return true;
-      case ground::CondKind::kFalse: return false;
+      case ground::CondKind::kTrue:
+        return true;
+      case ground::CondKind::kFalse:
+        return false;
       case ground::CondKind::kAtom: {
         args_.clear();
         for (const auto& t : task_.terms_of(n)) args_.push_back(object(t));
@@ -36,11 +41,14 @@ class ConditionEvaluator {
         const auto* v = task_.attribute(object(ts[0]), n.attribute);
         if (!v) return false;
         if (!task_.reachability) return true;  // no model: everything counts as reachable
-        if (const auto* p = std::get_if<descriptor::PointAttr>(v)) return task_.reachability->contains(p->p_W);
-        if (const auto* f = std::get_if<descriptor::FrameAttr>(v)) return task_.reachability->contains(f->o_W);
+        if (const auto* p = std::get_if<descriptor::PointAttr>(v))
+          return task_.reachability->contains(p->p_W);
+        if (const auto* f = std::get_if<descriptor::FrameAttr>(v))
+          return task_.reachability->contains(f->o_W);
         return false;
       }
-      case ground::CondKind::kNot: return !eval(task_.children_of(n)[0]);
+      case ground::CondKind::kNot:
+        return !eval(task_.children_of(n)[0]);
       case ground::CondKind::kAnd:
         for (auto c : task_.children_of(n))
           if (!eval(c)) return false;
@@ -75,16 +83,23 @@ class ConditionEvaluator {
       return s + ')';
     };
     switch (n.kind) {
-      case ground::CondKind::kTrue: return "(and)";
-      case ground::CondKind::kFalse: return "(or)";
-      case ground::CondKind::kAtom: return fmt::format("({}{})", task_.predicates[n.pred].name, terms());
-      case ground::CondKind::kEquals: return fmt::format("(={})", terms());
+      case ground::CondKind::kTrue:
+        return "(and)";
+      case ground::CondKind::kFalse:
+        return "(or)";
+      case ground::CondKind::kAtom:
+        return fmt::format("({}{})", task_.predicates[n.pred].name, terms());
+      case ground::CondKind::kEquals:
+        return fmt::format("(={})", terms());
       case ground::CondKind::kGeometric:
         return fmt::format("({}{} {})", descriptor::info(n.descriptor).name, terms(),
                            task_.attribute_names[n.attribute]);
-      case ground::CondKind::kNot: return kids("not");
-      case ground::CondKind::kAnd: return kids("and");
-      case ground::CondKind::kOr: return kids("or");
+      case ground::CondKind::kNot:
+        return kids("not");
+      case ground::CondKind::kAnd:
+        return kids("and");
+      case ground::CondKind::kOr:
+        return kids("or");
       case ground::CondKind::kExists:
       case ground::CondKind::kForall: {
         std::string vars;
@@ -92,8 +107,9 @@ class ConditionEvaluator {
           if (!vars.empty()) vars += ' ';
           vars += var_name(slot);
         }
-        return fmt::format("({} ({}) {})", n.kind == ground::CondKind::kExists ? "exists" : "forall",
-                           vars, spell(task_.children_of(n)[0]));
+        return fmt::format("({} ({}) {})",
+                           n.kind == ground::CondKind::kExists ? "exists" : "forall", vars,
+                           spell(task_.children_of(n)[0]));
       }
     }
     return "?";
@@ -194,7 +210,8 @@ std::optional<double> combined_cost(const Engine& engine, const std::vector<Call
   double num = 0, den = 0;
   std::optional<Eigen::Vector3d> target;
   for (const auto& c : calls) {
-    if (!target && c.id == descriptor::DescriptorId::kDirectionOf && c.eval.target_W) target = c.eval.target_W;
+    if (!target && c.id == descriptor::DescriptorId::kDirectionOf && c.eval.target_W)
+      target = c.eval.target_W;
     if (!c.eval.cost) continue;
     num += c.weight * *c.eval.cost;
     den += c.weight;

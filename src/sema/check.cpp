@@ -144,7 +144,7 @@ void Checker::check_declarations() {
   for (const auto& f : d_.functions) {
     need_typing_for(f.params);
     need(f.name.key() == "total-cost" && f.params.empty() ? Feature::kActionCosts
-                                                        : Feature::kNumericFluents,
+                                                          : Feature::kNumericFluents,
          f.name.range);
   }
   if (!d_.attributes.empty()) need(Feature::kMotionDescriptors, d_.attributes.front().name.range);

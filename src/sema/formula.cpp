@@ -122,7 +122,8 @@ void Checker::check_formula(const Formula& f, Place place) {
       if (f.children.size() > 1) check_formula(*f.children[1], Place::kEffect);
       return;
     case FormulaKind::kCompare:
-      if (!condition) return not_allowed(f, fmt::format("'{}' (a comparison)", f.head.text()), place);
+      if (!condition)
+        return not_allowed(f, fmt::format("'{}' (a comparison)", f.head.text()), place);
       need(Feature::kNumericFluents, f.head.range.valid() ? f.head.range : f.range);
       for (const Term& t : f.args) check_numeric(t);
       return;
@@ -219,10 +220,10 @@ void Checker::check_atom_arguments(const Formula& f, const SignatureInfo& sig,
     if (!actual) continue;
     const TypeSet& expected = sig.param_types[i];
     if (argument_fits(arg, *actual, expected)) continue;
-    auto& d =
-        diags_.report(DiagId::TypeMismatch, arg.range,
-                      fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1,
-                                  f.head.text(), a_type(expected), arg.name.text(), a_type(*actual)));
+    auto& d = diags_.report(
+        DiagId::TypeMismatch, arg.range,
+        fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, f.head.text(),
+                    a_type(expected), arg.name.text(), a_type(*actual)));
     d.note(fmt::format("parameter {} of '{}' is declared here", sig.params[i].name.text(),
                        sig.name->text()),
            sig.params[i].type_range.valid() ? sig.params[i].type_range : sig.params[i].name.range);
@@ -245,12 +246,12 @@ const TypeSet* Checker::check_term(const Term& t) {
         std::vector<std::string_view> names;
         for (const auto& s : scope_) names.push_back(s.key);
         const bool wildcard = t.name.key().size() > 1 && t.name.key()[1] == '_';
-        std::string message = action_.action ? fmt::format("'{}' is not a parameter of action '{}'",
-                                                           t.name.text(), action_.action->name.text())
-                              : derived_
-                                  ? fmt::format("'{}' is not a variable of derived predicate '{}'",
-                                                t.name.text(), derived_->head.name.text())
-                                  : fmt::format("'{}' is not bound by a quantifier", t.name.text());
+        std::string message =
+            action_.action ? fmt::format("'{}' is not a parameter of action '{}'", t.name.text(),
+                                         action_.action->name.text())
+            : derived_     ? fmt::format("'{}' is not a variable of derived predicate '{}'",
+                                         t.name.text(), derived_->head.name.text())
+                           : fmt::format("'{}' is not bound by a quantifier", t.name.text());
         if (!wildcard) message += suggest_.did_you_mean_variable(t.name.key(), names);
         auto& d = diags_.report(DiagId::UndeclaredVariable, t.range, std::move(message));
         note_scope(d);
@@ -364,9 +365,10 @@ void Checker::check_function_term(const Term& t) {
     const TypeSet* actual = check_term(arg);
     if (!actual) continue;
     if (argument_fits(arg, *actual, sig->param_types[i])) continue;
-    diags_.report(DiagId::TypeMismatch, arg.range,
-                  fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, t.name.text(),
-                              a_type(sig->param_types[i]), arg.name.text(), a_type(*actual)));
+    diags_.report(
+        DiagId::TypeMismatch, arg.range,
+        fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, t.name.text(),
+                    a_type(sig->param_types[i]), arg.name.text(), a_type(*actual)));
   }
 }
 

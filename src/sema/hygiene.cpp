@@ -53,8 +53,7 @@ void contradicting_literals(const Formula& root, std::vector<const Formula*>& st
     stack.pop_back();
     if (f->kind == FormulaKind::kAnd) {
       // Reverse so that the first literal of the file is met first.
-      for (auto it = f->children.rbegin(); it != f->children.rend(); ++it)
-        stack.push_back(*it);
+      for (auto it = f->children.rbegin(); it != f->children.rend(); ++it) stack.push_back(*it);
     } else if (f->kind == FormulaKind::kNot && !f->children.empty()) {
       if (plain_literal(*f->children[0])) negative.push_back(f);
     } else if (plain_literal(*f)) {
@@ -87,8 +86,8 @@ void Checker::check_action_hygiene(const syntax::Action& a) {
       repeated = repeated || (j != i && a.params[j].name.key() == a.params[i].name.key());
     if (repeated) continue;
     diags_.report(DiagId::UnusedParameter, a.params[i].name.range,
-                  fmt::format("parameter '{}' of action '{}' is never used", a.params[i].name.text(),
-                              a.name.text()));
+                  fmt::format("parameter '{}' of action '{}' is never used",
+                              a.params[i].name.text(), a.name.text()));
   }
   // An atom and its negation in one conjunction: reported at the negation.
   const auto report_pairs = [&](const Formula& root, DiagId id, auto message, const char* note) {

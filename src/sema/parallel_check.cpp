@@ -155,9 +155,9 @@ class ParallelCheck final : public syntax::DomainObserver {
 
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::vector<syntax::Action> queue_;       // published, not yet taken (under mutex_)
-  bool closed_ = false;                     // every action is published (under mutex_)
-  bool abandoned_ = false;                  // under mutex_; read unlocked only by the parser
+  std::vector<syntax::Action> queue_;  // published, not yet taken (under mutex_)
+  bool closed_ = false;                // every action is published (under mutex_)
+  bool abandoned_ = false;             // under mutex_; read unlocked only by the parser
   std::thread worker_;
 
   // The worker's, until it is joined.
@@ -174,8 +174,7 @@ syntax::ParsedFile parse_and_check(const source::SourceManager& sm, source::File
                                    bool* checked_beside) {
   if (checked_beside) *checked_beside = false;
   const bool parallel = sm.text(file).size() >= options.parallel_from_bytes &&
-                        diags.options().error_limit == 0 &&
-                        std::thread::hardware_concurrency() > 1;
+                        diags.options().error_limit == 0 && std::thread::hardware_concurrency() > 1;
   if (!parallel) {
     syntax::ParsedFile parsed = syntax::parse_file(sm, file, diags);
     if (parsed.domain && !diags.should_stop()) check_domain(sm, *parsed.domain, diags, options);

@@ -33,9 +33,9 @@ std::vector<TypeSet> resolve_typed_list(const DomainTables& tables,
                                         diag::DiagId duplicate_id, const ListContext& context);
 /// The same, appending to `out` (one vector for many lists).
 void resolve_typed_list_into(std::vector<TypeSet>& out, const DomainTables& tables,
-                             std::span<const syntax::TypedName> list,
-                             diag::DiagnosticEngine* diags, Suggester* suggest,
-                             diag::DiagId duplicate_id, const ListContext& context);
+                             std::span<const syntax::TypedName> list, diag::DiagnosticEngine* diags,
+                             Suggester* suggest, diag::DiagId duplicate_id,
+                             const ListContext& context);
 
 /// Reports `name` as an unknown type (with did-you-mean over the domain's types).
 void report_unknown_type(const DomainTables& tables, const syntax::Name& name,

@@ -10,17 +10,19 @@
 namespace mdesc::syntax {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
 bool ends_atom(char c) { return is_space(c) || c == '(' || c == ')' || c == ';'; }
 
 /// The tree the printer works on: lists, atoms and comments, in file order.
 struct Item {
   enum class Kind : std::uint8_t { kList, kAtom, kComment } kind = Kind::kAtom;
-  std::string_view text;        ///< atom or comment (from ';', trailing spaces dropped)
-  std::vector<Item> kids;       ///< list
-  bool trailing = false;        ///< comment: a token stands before it on its line
-  bool blank_before = false;    ///< an empty line precedes it (kept between top-level items)
-  bool has_comment = false;     ///< list: some comment inside, so it cannot go on one line
+  std::string_view text;      ///< atom or comment (from ';', trailing spaces dropped)
+  std::vector<Item> kids;     ///< list
+  bool trailing = false;      ///< comment: a token stands before it on its line
+  bool blank_before = false;  ///< an empty line precedes it (kept between top-level items)
+  bool has_comment = false;   ///< list: some comment inside, so it cannot go on one line
 };
 
 /// Deeper than any file the parser accepts (formulas nest at most 512 levels); deeper input
@@ -31,7 +33,7 @@ std::optional<std::vector<Item>> read_items(std::string_view t) {
   std::vector<Item> top;
   std::vector<Item> stack;  // open lists, innermost last
   bool token_on_line = false;
-  int newlines = 0;         // since the last token or comment
+  int newlines = 0;  // since the last token or comment
   auto add = [&](Item item) {
     item.blank_before = newlines >= 2;
     newlines = 0;
@@ -188,8 +190,10 @@ class Printer {
   /// after its head: `(and (a)` / `     (b))`.
   void item(const Item& it) {
     if (it.kind == Item::Kind::kComment) {
-      if (it.trailing) trailing(it);
-      else put(it.text), after_comment_ = true;
+      if (it.trailing)
+        trailing(it);
+      else
+        put(it.text), after_comment_ = true;
       return;
     }
     if (it.kind == Item::Kind::kAtom) {
@@ -304,11 +308,15 @@ class Printer {
       if (after_comment_) {
         newline(align);
       } else if (!line_start) {
-        if (col_ + 1 + word.size() > width_) newline(align);
-        else put(" ");
+        if (col_ + 1 + word.size() > width_)
+          newline(align);
+        else
+          put(" ");
       }
-      if (kid.kind == Item::Kind::kList && word.size() > room()) item(kid);
-      else put(word);
+      if (kid.kind == Item::Kind::kList && word.size() > room())
+        item(kid);
+      else
+        put(word);
       line_start = false;
       // A `- TYPE` ends its group: the next name starts a line.
       if (k >= 2 && is_atom(it.kids[k - 1], "-") && k + 1 < it.kids.size() &&
@@ -377,8 +385,10 @@ class Printer {
         }
         continue;
       }
-      if (is_keyword(kid) || after_comment_) newline(col + 2);
-      else put(" ");
+      if (is_keyword(kid) || after_comment_)
+        newline(col + 2);
+      else
+        put(" ");
       item(kid);
     }
     close();
@@ -437,7 +447,8 @@ std::string format_pddl(std::string_view text, const FormatOptions& options) {
   Printer p(options);
   p.top(*items);
   std::string out = p.finish();
-  while (out.size() >= 2 && out[out.size() - 1] == '\n' && out[out.size() - 2] == '\n') out.pop_back();
+  while (out.size() >= 2 && out[out.size() - 1] == '\n' && out[out.size() - 2] == '\n')
+    out.pop_back();
   if (out == "\n") out.clear();
   return out;
 }

@@ -1,6 +1,10 @@
 #include "mdesc/trace/reader.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <poll.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -8,14 +12,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <poll.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "mdesc/diag/suggest.hpp"
 
@@ -115,8 +115,9 @@ bool TraceReader::read_line() {
         line_.push_back(static_cast<char>(c));
       } else if (++skipped > 16 * opt_.max_line_bytes) {
         read_failed_ = true;
-        read_error_ = fmt::format("cannot read the trace: a line of more than {} bytes without an end",
-                                  16 * opt_.max_line_bytes);
+        read_error_ =
+            fmt::format("cannot read the trace: a line of more than {} bytes without an end",
+                        16 * opt_.max_line_bytes);
         return true;
       } else {
         too_long_ = true;  // keep consuming to the newline, store nothing more
@@ -125,7 +126,8 @@ bool TraceReader::read_line() {
   } catch (const std::ios_base::failure&) {
     if (!counted) ++line_no_;  // the error is about the line being read
     read_failed_ = true;
-    read_error_ = fmt::format("cannot read the trace: {}", errno ? std::strerror(errno) : "read error");
+    read_error_ =
+        fmt::format("cannot read the trace: {}", errno ? std::strerror(errno) : "read error");
     return true;
   }
   if (!line_.empty() && line_.back() == '\r') line_.pop_back();
@@ -195,10 +197,14 @@ std::optional<std::size_t> invalid_utf8_at(std::string_view s) {
     }
     std::size_t len = 0;
     unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-    if (b >= 0xC2 && b <= 0xDF) len = 2;
-    else if (b >= 0xE0 && b <= 0xEF) len = 3, lo = b == 0xE0 ? 0xA0 : 0x80, hi = b == 0xED ? 0x9F : 0xBF;
-    else if (b >= 0xF0 && b <= 0xF4) len = 4, lo = b == 0xF0 ? 0x90 : 0x80, hi = b == 0xF4 ? 0x8F : 0xBF;
-    else return i;
+    if (b >= 0xC2 && b <= 0xDF)
+      len = 2;
+    else if (b >= 0xE0 && b <= 0xEF)
+      len = 3, lo = b == 0xE0 ? 0xA0 : 0x80, hi = b == 0xED ? 0x9F : 0xBF;
+    else if (b >= 0xF0 && b <= 0xF4)
+      len = 4, lo = b == 0xF0 ? 0x90 : 0x80, hi = b == 0xF4 ? 0x8F : 0xBF;
+    else
+      return i;
     if (i + len > s.size()) return i;
     for (std::size_t k = 1; k < len; ++k) {
       const auto c = static_cast<unsigned char>(s[i + k]);
@@ -801,7 +807,8 @@ OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
                        std::optional<TraceFormat> force) {
   OpenedTrace out;
   if (path == "-" && ::fcntl(0, F_GETFD) == -1) {
-    out.error = TraceError{TraceErrorKind::kIo, 0, 0, "", "cannot read standard input: it is closed"};
+    out.error =
+        TraceError{TraceErrorKind::kIo, 0, 0, "", "cannot read standard input: it is closed"};
     return out;
   }
   std::istream* in = &std::cin;
@@ -825,8 +832,9 @@ OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
       }
       if (rc <= 0) {
         if (fd >= 0) ::close(fd);
-        out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
-                               fmt::format("cannot read {}: a FIFO that no process writes (waited 10 s)", path)};
+        out.error = TraceError{
+            TraceErrorKind::kIo, 0, 0, "",
+            fmt::format("cannot read {}: a FIFO that no process writes (waited 10 s)", path)};
         return out;
       }
       auto file = std::make_unique<std::ifstream>(path, std::ios::binary);

@@ -31,11 +31,21 @@ class Scanner {
       if (c == '\\' && pos_ < text_.size()) {
         const char e = text_[pos_++];
         switch (e) {
-          case 'n': c = '\n'; break;
-          case 't': c = '\t'; break;
-          case 'r': c = '\r'; break;
-          case 'b': c = '\b'; break;
-          case 'f': c = '\f'; break;
+          case 'n':
+            c = '\n';
+            break;
+          case 't':
+            c = '\t';
+            break;
+          case 'r':
+            c = '\r';
+            break;
+          case 'b':
+            c = '\b';
+            break;
+          case 'f':
+            c = '\f';
+            break;
           case 'u':
             if (pos_ + 4 <= text_.size()) {
               unsigned code = 0;
@@ -51,7 +61,8 @@ class Scanner {
               continue;
             }
             return false;
-          default: c = e;  // \" \\ \/
+          default:
+            c = e;  // \" \\ \/
         }
       }
       out += c;
@@ -157,9 +168,8 @@ std::optional<JsonSpan> locate_json_pointer(std::string_view text, std::string_v
       }
     } else if (s.at('[')) {
       std::size_t index = 0;
-      const bool numeric =
-          !token.empty() && token.size() < 10 &&
-          token.find_first_not_of("0123456789") == std::string::npos;
+      const bool numeric = !token.empty() && token.size() < 10 &&
+                           token.find_first_not_of("0123456789") == std::string::npos;
       if (numeric) std::from_chars(token.data(), token.data() + token.size(), index);
       s.advance();
       s.skip_ws();

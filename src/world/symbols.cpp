@@ -75,7 +75,8 @@ DomainSymbols::DomainSymbols(const syntax::Domain& domain) : domain_(&domain) {
   }
   for (const auto& a : domain.attributes) {
     if (attribute_index_.count(std::string(a.name.key()))) continue;
-    AttributeInfo info{std::string(a.name.text()), {kObjectType}, descriptor::AttributeKind::kPoint, a.range};
+    AttributeInfo info{
+        std::string(a.name.text()), {kObjectType}, descriptor::AttributeKind::kPoint, a.range};
     if (!a.params.empty()) info.owner = resolve(a.params[0]);
     descriptor::parse_kind(a.kind.key(), info.kind);
     attribute_index_[std::string(a.name.key())] = attributes_.size();

@@ -80,7 +80,8 @@ class ScratchDir {
  public:
   ScratchDir() {
     std::random_device rd;
-    path_ = fs::temp_directory_path() / ("mdesc-golden-" + std::to_string(rd()) + std::to_string(rd()));
+    path_ =
+        fs::temp_directory_path() / ("mdesc-golden-" + std::to_string(rd()) + std::to_string(rd()));
     fs::create_directories(path_);
   }
   ~ScratchDir() {
@@ -181,7 +182,8 @@ INSTANTIATE_TEST_SUITE_P(Cases, GoldenCli, ::testing::ValuesIn(golden_cases()), 
 // A folder that yields no case (moved, renamed, a cmd file renamed) must fail, not pass with
 // zero tests: gtest reports an uninstantiated suite too, and this names the folder.
 TEST(GoldenCliCases, TheFolderHoldsCases) {
-  EXPECT_GE(golden_cases().size(), 10u) << "no golden cases (DIR/cmd) found under " << (source_dir() / "tests" / "cli");
+  EXPECT_GE(golden_cases().size(), 10u)
+      << "no golden cases (DIR/cmd) found under " << (source_dir() / "tests" / "cli");
 }
 
 }  // namespace

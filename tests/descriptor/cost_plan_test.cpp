@@ -47,7 +47,8 @@ struct RandomWorld {
         default:
           ids.push_back(geo.add(
               object_name(n), "x",
-              FrameAttr{base, Eigen::Quaterniond(1.0 + u(rng), u(rng), u(rng), u(rng)).normalized()}));
+              FrameAttr{base,
+                        Eigen::Quaterniond(1.0 + u(rng), u(rng), u(rng), u(rng)).normalized()}));
       }
     }
   }
@@ -90,14 +91,17 @@ void expect_same_as_reference(const RandomWorld& w, const std::vector<GroundedCa
   const PreparedSample s = prepare(ms, opt.thresholds);
   for (std::size_t a = 0; a < calls.size(); ++a) {
     const GroundedCall& c = calls[a];
-    SCOPED_TRACE(std::string(info(c.id).name) + " " + std::string(kind_name(w.geo.kind(c.geometry))) +
-                 " #" + std::to_string(a));
+    SCOPED_TRACE(std::string(info(c.id).name) + " " +
+                 std::string(kind_name(w.geo.kind(c.geometry))) + " #" + std::to_string(a));
     if (c.id == D::kReachable) {
-      EXPECT_EQ(out[a].evidence, w.geo.gate_open(c.geometry) ? Evidence::kNone : Evidence::kExcluded);
+      EXPECT_EQ(out[a].evidence,
+                w.geo.gate_open(c.geometry) ? Evidence::kNone : Evidence::kExcluded);
       continue;
     }
-    const CallEvaluation e = evaluate_prepared(c.id, w.geo.prepared(c.geometry), c.number, s, opt.thresholds);
-    const std::optional<double> ref = call_cost(c.id, w.geo.prepared(c.geometry), c.number, s, opt.thresholds);
+    const CallEvaluation e =
+        evaluate_prepared(c.id, w.geo.prepared(c.geometry), c.number, s, opt.thresholds);
+    const std::optional<double> ref =
+        call_cost(c.id, w.geo.prepared(c.geometry), c.number, s, opt.thresholds);
     if (!ref) {
       EXPECT_EQ(out[a].evidence, Evidence::kNone);
       continue;
@@ -135,7 +139,8 @@ TEST(CostPlan, EveryKernelGivesTheReferenceBitsOnRandomGeometry) {
   }
   // Every batch kernel (and the per-call one) was part of it.
   const auto sizes = plan.kernel_sizes();
-  for (std::size_t k = 0; k < CostPlan::kKernelCount; ++k) EXPECT_GT(sizes[k], 0u) << "kernel " << k;
+  for (std::size_t k = 0; k < CostPlan::kKernelCount; ++k)
+    EXPECT_GT(sizes[k], 0u) << "kernel " << k;
 }
 
 TEST(CostPlan, AgreesWithTheSpanEntryPointOnSharedWeightedCalls) {

@@ -43,7 +43,8 @@ std::optional<std::string> directive(std::string_view text, std::string_view nam
   std::size_t at = text.find(key);
   if (at == std::string_view::npos) return std::nullopt;
   std::size_t end = text.find('\n', at);
-  std::string value(text.substr(at + key.size(), end == std::string_view::npos ? end : end - at - key.size()));
+  std::string value(
+      text.substr(at + key.size(), end == std::string_view::npos ? end : end - at - key.size()));
   while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back()))) value.pop_back();
   std::size_t first = 0;
   while (first < value.size() && std::isspace(static_cast<unsigned char>(value[first]))) ++first;
@@ -84,7 +85,8 @@ TEST_P(InlineExpectations, DiagnosticsMatchComments) {
   syntax::ParsedFile parsed = syntax::parse_file(sm, read.file, engine);
   if (parsed.problem) {
     auto domain_path = directive(text, "verify-domain");
-    ASSERT_TRUE(domain_path) << path << " is a problem: name its domain with '; verify-domain: FILE'";
+    ASSERT_TRUE(domain_path) << path
+                             << " is a problem: name its domain with '; verify-domain: FILE'";
     auto dread = sm.read_file((path.parent_path() / *domain_path).string());
     ASSERT_TRUE(dread.ok()) << *domain_path << ": " << dread.message;
     files.push_back(dread.file);
@@ -101,7 +103,8 @@ TEST_P(InlineExpectations, DiagnosticsMatchComments) {
 }
 
 std::string test_name(const ::testing::TestParamInfo<fs::path>& info) {
-  std::string name = info.param.lexically_relative("tests/diagnostics").replace_extension().string();
+  std::string name =
+      info.param.lexically_relative("tests/diagnostics").replace_extension().string();
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return name;
@@ -112,8 +115,8 @@ INSTANTIATE_TEST_SUITE_P(Files, InlineExpectations, ::testing::ValuesIn(expectat
 
 // A folder that yields no file must fail, not pass with zero tests.
 TEST(InlineExpectationFiles, TheFolderHoldsFiles) {
-  EXPECT_GE(expectation_files().size(), 10u)
-      << "no .pddl files with expectations found under " << (source_dir() / "tests" / "diagnostics");
+  EXPECT_GE(expectation_files().size(), 10u) << "no .pddl files with expectations found under "
+                                             << (source_dir() / "tests" / "diagnostics");
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ ScoredSample s(double t, std::optional<std::string> label, std::optional<std::st
 }
 
 /// A labelled sample for the calibration statistics: top `top` with probability `confidence`.
-ScoredSample calibrated(double t, const std::string& label, const std::string& top, double confidence) {
+ScoredSample calibrated(double t, const std::string& label, const std::string& top,
+                        double confidence) {
   ScoredSample x = s(t, label, top, top, label == top ? confidence : 0.0);
   x.confidence = confidence;
   return x;
@@ -77,9 +78,10 @@ TEST(Metrics, KnownTraceGivesKnownNumbers) {
   Summary sum = summarize(m);
   EXPECT_NEAR(sum.top1_accuracy, 6.0 / 9, 1e-12);
   EXPECT_NEAR(sum.mean_p_truth, (0.2 + 0.3 + 0.6 + 0.8 + 0.9 + 0.7 + 0 + 0.9 + 0.6) / 9, 1e-12);
-  const double ll = -(std::log(0.2) + std::log(0.3) + std::log(0.6) + std::log(0.8) +
-                      std::log(0.9) + std::log(0.7) + std::log(kMinProbability) + std::log(0.9) +
-                      std::log(0.6)) / 9;
+  const double ll =
+      -(std::log(0.2) + std::log(0.3) + std::log(0.6) + std::log(0.8) + std::log(0.9) +
+        std::log(0.7) + std::log(kMinProbability) + std::log(0.9) + std::log(0.6)) /
+      9;
   EXPECT_NEAR(sum.log_loss, ll, 1e-12);
   EXPECT_NEAR(sum.brier, (5 * 0.5 + 4 * 0.1) / 9, 1e-12);
   ASSERT_EQ(sum.per_action.size(), 2u);
@@ -212,9 +214,9 @@ TEST(Metrics, CommitsCountTheRecognizedAndAnUnresolvedEventIsAMiss) {
   Metrics m;
   TraceAccumulator acc(m);
   acc.add(s(0.0, "A", "A", "A", 0.9));
-  acc.add_commit("A", "A");          // recognized
+  acc.add_commit("A", "A");  // recognized
   acc.add(s(0.1, "B", "A", "A", 0.1));
-  acc.add_commit("B", "A");          // committed B, had recognized A
+  acc.add_commit("B", "A");           // committed B, had recognized A
   acc.add_commit(std::nullopt, "B");  // grasp with an uncertain intention: nothing committed
   acc.add_commit("C", std::nullopt);  // nothing recognized on evidence before it
   acc.finish();
@@ -240,7 +242,8 @@ TEST(Metrics, MergeAddsCommitsAndCalibrationBinsExactly) {
   a.merge(b);
   EXPECT_EQ(a.commits, both.commits);
   EXPECT_EQ(a.commits_recognized, both.commits_recognized);
-  for (std::size_t k = 0; k < kCalibrationBins; ++k) EXPECT_EQ(a.calibration[k], both.calibration[k]) << k;
+  for (std::size_t k = 0; k < kCalibrationBins; ++k)
+    EXPECT_EQ(a.calibration[k], both.calibration[k]) << k;
   EXPECT_EQ(summarize(a).ece, summarize(both).ece);
 }
 

@@ -32,7 +32,7 @@ TEST(Plot, ConfusionMatrixHasOneCellPerPairAndCounts) {
   EXPECT_EQ(count(svg, "<rect "), 2u * 3u + 1u);
   EXPECT_NE(svg.find(">7</text>"), std::string::npos);
   EXPECT_NE(svg.find(">9</text>"), std::string::npos);
-  EXPECT_NE(svg.find("kitchen &lt;bayes&gt;"), std::string::npos);  // escaped
+  EXPECT_NE(svg.find("kitchen &lt;bayes&gt;"), std::string::npos);     // escaped
   EXPECT_EQ(svg, confusion_svg(sample_metrics(), "kitchen <bayes>"));  // deterministic
 }
 
@@ -55,7 +55,8 @@ TEST(Plot, TimelineDrawsSeriesAndSegmentsWithoutNaN) {
   EXPECT_NE(svg.find("place sponge1 table1 jaco"), std::string::npos);
   if (const char* out = std::getenv("MDESC_PLOT_OUT")) {
     std::ofstream(std::string(out) + "/timeline.svg") << svg;
-    std::ofstream(std::string(out) + "/confusion.svg") << confusion_svg(sample_metrics(), "kitchen");
+    std::ofstream(std::string(out) + "/confusion.svg")
+        << confusion_svg(sample_metrics(), "kitchen");
   }
 }
 
@@ -83,7 +84,8 @@ TEST(Plot, ReliabilityDiagramHasABarPerNonEmptyBinAndTheEce) {
   EXPECT_NE(svg.find(">10</text>"), std::string::npos);
   EXPECT_EQ(svg.find("nan"), std::string::npos);
   EXPECT_EQ(svg, reliability_svg(m, "bayes <x>"));
-  if (const char* out = std::getenv("MDESC_PLOT_OUT")) std::ofstream(std::string(out) + "/reliability.svg") << svg;
+  if (const char* out = std::getenv("MDESC_PLOT_OUT"))
+    std::ofstream(std::string(out) + "/reliability.svg") << svg;
 }
 
 TEST(Plot, EmptyInputsStillGiveValidSvg) {

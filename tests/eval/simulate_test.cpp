@@ -4,6 +4,8 @@
 // stay deterministic, that their defaults change nothing, that bad values are usage errors,
 // and that the committed realistic study is what make-study.sh writes.
 
+#include "mdesc/eval/simulate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "mdesc/eval/simulate.hpp"
 #include "support/files.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
@@ -73,10 +74,13 @@ double rest_fraction(const std::vector<json>& samples) {
   while (k < samples.size() && zero_command(samples[k])) ++k;
   std::size_t zeros = 0;
   for (std::size_t i = k; i < samples.size(); ++i) zeros += zero_command(samples[i]);
-  return samples.size() > k ? static_cast<double>(zeros) / static_cast<double>(samples.size() - k) : 0.0;
+  return samples.size() > k ? static_cast<double>(zeros) / static_cast<double>(samples.size() - k)
+                            : 0.0;
 }
 
-Eigen::Vector3d vec(const json& a) { return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()}; }
+Eigen::Vector3d vec(const json& a) {
+  return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
+}
 
 TEST(SimulateRealism, TheRestFractionHoldsAndTheArmStaysPutWhileTheHandRests) {
   const auto plain = samples_of(simulate({"--rate", "25"}));
@@ -93,8 +97,9 @@ TEST(SimulateRealism, TheRestFractionHoldsAndTheArmStaysPutWhileTheHandRests) {
 }
 
 TEST(SimulateRealism, ASaturatedStickReadsMinusFullZeroOrFullOnEveryAxis) {
-  const auto s = samples_of(simulate({"--saturate", "--full-scale", "0.25", "--rest-fraction", "0.5"},
-                                     {"pick bottle1 table1 jaco", "pour bottle1 cup1 water1 jaco"}));
+  const auto s =
+      samples_of(simulate({"--saturate", "--full-scale", "0.25", "--rest-fraction", "0.5"},
+                          {"pick bottle1 table1 jaco", "pour bottle1 cup1 water1 jaco"}));
   std::size_t pushed = 0, tilted = 0;
   for (const auto& r : s) {
     for (double v : r["linear"]) ASSERT_TRUE(v == 0 || std::abs(v) == 0.25) << r;
@@ -124,10 +129,13 @@ std::string aims(const std::vector<json>& records) {
     if (r.contains("commit") || r.contains("event")) break;
     if (!r.contains("position") || zero_command(r)) continue;
     const Eigen::Vector3d p = vec(r["position"]), v = vec(r["linear"]).normalized();
-    const double to_cup = v.dot((cup_W - p).normalized()), to_bottle = v.dot((bottle_W - p).normalized());
+    const double to_cup = v.dot((cup_W - p).normalized()),
+                 to_bottle = v.dot((bottle_W - p).normalized());
     char c = 0;
-    if (to_bottle > 0.9 && to_bottle > to_cup + 0.05) c = 'b';
-    else if (to_cup > 0.9 && to_cup > to_bottle + 0.05) c = 'c';
+    if (to_bottle > 0.9 && to_bottle > to_cup + 0.05)
+      c = 'b';
+    else if (to_cup > 0.9 && to_cup > to_bottle + 0.05)
+      c = 'c';
     if (c && (out.empty() || out.back() != c)) out += c;
   }
   return out;
@@ -136,8 +144,8 @@ std::string aims(const std::vector<json>& records) {
 TEST(SimulateRealism, AHesitatingGraspSwitchesBetweenTheTargetAndTheClosestSimilarObject) {
   // A clean operator (no aiming error, cross-talk or pauses) who always hesitates: the cup's
   // closest similar object (by its axis) is the bottle.
-  const std::vector<std::string> clean{"--hesitation", "1", "--heading-noise", "0", "--crosstalk", "0",
-                                       "--pause-rate", "0"};
+  const std::vector<std::string> clean{"--hesitation", "1", "--heading-noise", "0",
+                                       "--crosstalk",  "0", "--pause-rate",    "0"};
   auto with = clean;
   with.insert(with.end(), {"--hesitate-switches", "2"});
   const auto once = simulate(clean, {"pick cup1 table1 jaco"});
@@ -149,7 +157,8 @@ TEST(SimulateRealism, AHesitatingGraspSwitchesBetweenTheTargetAndTheClosestSimil
   // The label is the truth throughout: one label, the pick's, from its first sample on.
   std::vector<std::string> labels;
   for (const auto& r : twice)
-    if (r.contains("label")) labels.push_back(r["label"].is_null() ? "null" : r["label"].get<std::string>());
+    if (r.contains("label"))
+      labels.push_back(r["label"].is_null() ? "null" : r["label"].get<std::string>());
   EXPECT_EQ(labels, (std::vector<std::string>{"null", "pick cup1 table1 jaco"}));
 }
 
@@ -167,8 +176,10 @@ TEST(SimulateRealism, UnderSharedControlTheArmMovesWhileTheHandIsMostlyStill) {
     ++zeros;
     moving_zeros += s[i]["position"] != s[i + 1]["position"];
   }
-  EXPECT_GT(static_cast<double>(zeros) / static_cast<double>(s.size()), 0.7) << "the hand mostly rests";
-  EXPECT_GT(static_cast<double>(moving_zeros) / static_cast<double>(zeros), 0.5) << "the arm moves on its own";
+  EXPECT_GT(static_cast<double>(zeros) / static_cast<double>(s.size()), 0.7)
+      << "the hand mostly rests";
+  EXPECT_GT(static_cast<double>(moving_zeros) / static_cast<double>(zeros), 0.5)
+      << "the arm moves on its own";
   EXPECT_GT(s.size() - zeros, 5u) << "there are corrections";
   // It gets there: the grasp ends next to the sponge's axis (y = 0.25, z = 0.02).
   std::size_t end = 0;
@@ -180,7 +191,8 @@ TEST(SimulateRealism, UnderSharedControlTheArmMovesWhileTheHandIsMostlyStill) {
 }
 
 TEST(SimulateRealism, EventsReplaceTheCommitsOfActionsThatBindOrFreeAnObject) {
-  const auto records = simulate({"--events"}, {kPickSponge, "wipe sponge1 table1 jaco", kPlaceSponge});
+  const auto records =
+      simulate({"--events"}, {kPickSponge, "wipe sponge1 table1 jaco", kPlaceSponge});
   std::vector<std::string> ends;  // "grasp", "release", "commit X", "objects"
   for (std::size_t i = 0; i < records.size(); ++i) {
     const json& r = records[i];
@@ -200,8 +212,8 @@ TEST(SimulateRealism, EventsReplaceTheCommitsOfActionsThatBindOrFreeAnObject) {
   EXPECT_EQ(ends, (std::vector<std::string>{"grasp", "release", "objects"}));
   // A trace with events replays.
   const fs::path p = fs::temp_directory_path() / "mdesc-sim-events.ndjson";
-  ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", kPickSponge, "--action", kPlaceSponge,
-                             "--events", "-o", p.string()});
+  ProcessResult sim = mdesc({"simulate", kDomain, kWorld, "--action", kPickSponge, "--action",
+                             kPlaceSponge, "--events", "-o", p.string()});
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   ProcessResult eval = mdesc({"eval", kDomain, kWorld, p.string()});
   EXPECT_EQ(eval.exit_code, 0) << eval.err;
@@ -222,14 +234,15 @@ TEST(SimulateRealism, BindingEventsComeFromTheEffectsOnTheManipulator) {
   EXPECT_EQ(eval::binding_event(pick, 7), std::nullopt) << "not the manipulator";
 }
 
-const std::vector<std::string> kEverything{"--rate", "25", "--rest-fraction", "0.85", "--saturate",
-                                           "--hesitation", "0.7", "--hesitate-switches", "1",
-                                           "--autonomy", "0.4", "--events"};
+const std::vector<std::string> kEverything{
+    "--rate",       "25",      "--rest-fraction",     "0.85", "--saturate",
+    "--hesitation", "0.7",     "--hesitate-switches", "1",    "--autonomy",
+    "0.4",          "--events"};
 
 TEST(SimulateRealism, TheSameSeedGivesTheSameBytesWithEveryBehaviourOn) {
   auto run = [](const std::string& seed) {
-    std::vector<std::string> args{"simulate", kDomain, kWorld, "--action", kPickSponge, "--action", kPlaceSponge,
-                                  "--seed", seed};
+    std::vector<std::string> args{"simulate", kDomain,      kWorld,   "--action", kPickSponge,
+                                  "--action", kPlaceSponge, "--seed", seed};
     args.insert(args.end(), kEverything.begin(), kEverything.end());
     return mdesc(args);
   };
@@ -240,29 +253,39 @@ TEST(SimulateRealism, TheSameSeedGivesTheSameBytesWithEveryBehaviourOn) {
 }
 
 TEST(SimulateRealism, TheDefaultsOfTheNewOptionsChangeNothing) {
-  const std::vector<std::string> base{"simulate", kDomain, kWorld, "--action", kPickSponge, "--action",
-                                      kPlaceSponge, "--seed", "11"};
+  const std::vector<std::string> base{"simulate", kDomain,      kWorld,   "--action", kPickSponge,
+                                      "--action", kPlaceSponge, "--seed", "11"};
   auto explicit_defaults = base;
   explicit_defaults.insert(explicit_defaults.end(),
-                           {"--rest-fraction", "0", "--burst", "0.7", "--hesitate-switches", "0", "--autonomy", "0",
-                            "--assist-error", "0.9", "--correction-rate", "2"});
+                           {"--rest-fraction", "0", "--burst", "0.7", "--hesitate-switches", "0",
+                            "--autonomy", "0", "--assist-error", "0.9", "--correction-rate", "2"});
   ProcessResult a = mdesc(base), b = mdesc(explicit_defaults);
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  EXPECT_EQ(a.out, b.out) << "--burst, --assist-error and --correction-rate only matter when their behaviour is on";
+  EXPECT_EQ(a.out, b.out)
+      << "--burst, --assist-error and --correction-rate only matter when their behaviour is on";
 }
 
 TEST(SimulateRealism, BadValuesAreUsageErrorsNamingTheOption) {
-  const std::vector<std::pair<std::string, std::string>> bad{
-      {"--rest-fraction", "1"},    {"--rest-fraction", "nan"}, {"--rest-fraction", "-0.1"},
-      {"--burst", "0"},            {"--burst", "inf"},         {"--hesitate-switches", "-1"},
-      {"--hesitate-switches", "21"}, {"--autonomy", "1.5"},    {"--autonomy", "nan"},
-      {"--assist-error", "2"},     {"--correction-rate", "0"}, {"--correction-rate", "inf"}};
+  const std::vector<std::pair<std::string, std::string>> bad{{"--rest-fraction", "1"},
+                                                             {"--rest-fraction", "nan"},
+                                                             {"--rest-fraction", "-0.1"},
+                                                             {"--burst", "0"},
+                                                             {"--burst", "inf"},
+                                                             {"--hesitate-switches", "-1"},
+                                                             {"--hesitate-switches", "21"},
+                                                             {"--autonomy", "1.5"},
+                                                             {"--autonomy", "nan"},
+                                                             {"--assist-error", "2"},
+                                                             {"--correction-rate", "0"},
+                                                             {"--correction-rate", "inf"}};
   for (const auto& [option, value] : bad) {
     ProcessResult r = mdesc({"simulate", kDomain, kWorld, "--action", kPickSponge, option, value});
     EXPECT_EQ(r.exit_code, 2) << option << " " << value;
     EXPECT_NE(r.err.find(option), std::string::npos) << option << " " << value << ": " << r.err;
   }
-  EXPECT_EQ(mdesc({"simulate", kDomain, kWorld, "--action", kPickSponge, "--saturate=maybe"}).exit_code, 2);
+  EXPECT_EQ(
+      mdesc({"simulate", kDomain, kWorld, "--action", kPickSponge, "--saturate=maybe"}).exit_code,
+      2);
 }
 
 TEST(SimulateRealism, TheLibraryRefusesOutOfRangeParameters) {
@@ -282,19 +305,22 @@ TEST(StudyScripts, TheRealisticStudyIsReproducible) {
   o.cwd = source_dir();
   o.env = {{"MDESC", mdesc_binary().string()}, {"NO_COLOR", "1"}, {"TERM", "dumb"}};
   o.timeout = std::chrono::milliseconds(120000);
-  ProcessResult make =
-      run_process({"/bin/sh", "examples/kitchen/make-study.sh", "--setting", "realistic", out.string()}, o);
+  ProcessResult make = run_process(
+      {"/bin/sh", "examples/kitchen/make-study.sh", "--setting", "realistic", out.string()}, o);
   ASSERT_EQ(make.exit_code, 0) << make.err;
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(source_dir() / "examples/kitchen/study-realistic")) {
     ++files;
-    EXPECT_EQ(without_header(read_text(out / e.path().filename())), without_header(read_text(e.path())))
+    EXPECT_EQ(without_header(read_text(out / e.path().filename())),
+              without_header(read_text(e.path())))
         << e.path() << " differs from what make-study.sh writes";
-    EXPECT_TRUE(header_world_exists(e.path())) << e.path() << ": its header's world does not resolve";
+    EXPECT_TRUE(header_world_exists(e.path()))
+        << e.path() << ": its header's world does not resolve";
   }
   EXPECT_EQ(files, 18u);
   fs::remove_all(out);
-  ProcessResult bad = run_process({"/bin/sh", "examples/kitchen/make-study.sh", "--setting", "sloppy", out.string()}, o);
+  ProcessResult bad = run_process(
+      {"/bin/sh", "examples/kitchen/make-study.sh", "--setting", "sloppy", out.string()}, o);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("unknown setting"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(out / "pick-place-bottle-op1.trace.ndjson"));

@@ -29,7 +29,8 @@ const std::string kGeometry = "examples/kitchen/kitchen.geometry.json";
 TEST(GroundCli, KitchenExamplesInEveryFormat) {
   auto r = mdesc({"ground", kDomain, kWorld});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, "(pick bottle1 table1 jaco)\n(pick cup1 table1 jaco)\n(pick sponge1 table1 jaco)\n");
+  EXPECT_EQ(r.out,
+            "(pick bottle1 table1 jaco)\n(pick cup1 table1 jaco)\n(pick sponge1 table1 jaco)\n");
   EXPECT_EQ(r.err, "");
 
   r = mdesc({"ground", kDomain, kProblem, "--geometry", kGeometry, "--reachable"});
@@ -112,7 +113,7 @@ TEST(GroundCli, NumericFluentsAreOneClearError) {
   const auto path = std::filesystem::temp_directory_path() / "mdesc-ground-fuel.pddl";
   { std::ofstream(path) << domain; }
   const auto r = mdesc({"ground", path.string(), "-"},
-            "(define (problem p) (:domain fuel) (:objects a) (:init (= (fuel) 1)))");
+                       "(define (problem p) (:domain fuel) (:objects a) (:init (= (fuel) 1)))");
   std::filesystem::remove(path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(":3:46: error: numeric fluents: the comparison (> ...) cannot be grounded"),
@@ -149,10 +150,10 @@ TEST(SchemaCli, ExamplesValidateAgainstTheSchema) {
       "    pass\n";
   const auto root = source_dir();
   ProcessOptions options;
-  const auto r = run_process({"/usr/bin/env", "python3", "-c", script,
-                              (root / "schemas/world.schema.json").string(),
-                              (root / kWorld).string(), (root / kGeometry).string()},
-                             options);
+  const auto r = run_process(
+      {"/usr/bin/env", "python3", "-c", script, (root / "schemas/world.schema.json").string(),
+       (root / kWorld).string(), (root / kGeometry).string()},
+      options);
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 

@@ -39,10 +39,11 @@ std::vector<Pair> reference_pairs(const std::filesystem::path& corpus) {
 /// add no disjunction, quantifier, conditional effect or derived predicate.
 bool is_strips(const std::string& domain_text) {
   std::string lower;
-  for (char c : domain_text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const char* adl : {":adl", ":conditional-effects", ":disjunctive-preconditions",
-                          ":existential-preconditions", ":universal-preconditions",
-                          ":quantified-preconditions", ":derived-predicates"})
+  for (char c : domain_text)
+    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* adl :
+       {":adl", ":conditional-effects", ":disjunctive-preconditions", ":existential-preconditions",
+        ":universal-preconditions", ":quantified-preconditions", ":derived-predicates"})
     if (lower.find(adl) != std::string::npos) return false;
   return true;
 }

@@ -46,9 +46,9 @@ const char* kTypedProblem = R"(
 TEST(Applicable, TypingHierarchyEitherAndConstants) {
   auto f = load(kTyped, kTypedProblem);
   ASSERT_TRUE(f->task) << f->rendered();
-  EXPECT_EQ(applicable(*f), (Strings{"(drive c1 home shop)", "(drive t1 depot home)",
-                                     "(drive t2 shop depot)", "(load t1)", "(tag c1)",
-                                     "(tag depot)", "(tag home)", "(tag shop)"}));
+  EXPECT_EQ(applicable(*f),
+            (Strings{"(drive c1 home shop)", "(drive t1 depot home)", "(drive t2 shop depot)",
+                     "(load t1)", "(tag c1)", "(tag depot)", "(tag home)", "(tag shop)"}));
 }
 
 TEST(Applicable, NegativeAndEqualityPreconditions) {
@@ -69,8 +69,8 @@ TEST(Applicable, NegativeAndEqualityPreconditions) {
   (:init (adj x y) (adj y z) (adj z z) (adj y x) (occupied x) (occupied z)))
 )");
   ASSERT_TRUE(f->task) << f->rendered();
-  EXPECT_EQ(applicable(*f), (Strings{"(move x y)", "(same x x)", "(same z z)", "(swap x z)",
-                                     "(swap z x)"}));
+  EXPECT_EQ(applicable(*f),
+            (Strings{"(move x y)", "(same x x)", "(same z z)", "(swap x z)", "(swap z x)"}));
 }
 
 TEST(Applicable, QuantifiersAndDisjunction) {
@@ -264,7 +264,8 @@ std::string walk_problem() {
   for (int i = 0; i < 6; ++i)
     for (int j : {i + 1, i + 2})
       init += " (road p" + std::to_string(i) + " p" + std::to_string(j % 6) + ")";
-  for (int t = 0; t < 3; ++t) init += " (at t" + std::to_string(t) + " p" + std::to_string(2 * t) + ")";
+  for (int t = 0; t < 3; ++t)
+    init += " (at t" + std::to_string(t) + " p" + std::to_string(2 * t) + ")";
   for (int k = 0; k < 5; ++k) init += " (at k" + std::to_string(k) + " p" + std::to_string(k) + ")";
   return "(define (problem w) (:domain walk) (:objects " + objects + ") (:init" + init + "))";
 }
@@ -302,8 +303,8 @@ TEST(Reachable, RelaxedFixpointFromTheState) {
   for (const char* v : {"c1", "t1", "t2"})
     for (const char* ab : {"depot home", "home shop", "shop depot"})
       expected.push_back(std::string("(drive ") + v + " " + ab + ")");
-  for (const char* s : {"(load t1)", "(load t2)", "(tag c1)", "(tag depot)", "(tag home)",
-                        "(tag shop)"})
+  for (const char* s :
+       {"(load t1)", "(load t2)", "(tag c1)", "(tag depot)", "(tag home)", "(tag shop)"})
     expected.push_back(s);
   EXPECT_EQ(spelled(*f->task, g.reachable()), expected);
   EXPECT_EQ(spelled(*f->task, ground::reachable_actions(*f->task)), expected);
@@ -408,14 +409,15 @@ TEST(Unsupported, PreferencesAndTimedConditionsInAnActionAreRefused) {
 }
 
 TEST(Unsupported, ActionCostsAreIgnoredWithARemark) {
-  auto f = load(R"(
+  auto f =
+      load(R"(
 (define (domain cost)
   (:requirements :strips :action-costs)
   (:predicates (p ?x))
   (:functions (total-cost) - number)
   (:action a :parameters (?x) :precondition (p ?x) :effect (and (not (p ?x)) (increase (total-cost) 2))))
 )",
-                "(define (problem q) (:domain cost) (:objects o) (:init (p o) (= (total-cost) 0)))");
+           "(define (problem q) (:domain cost) (:objects o) (:init (p o) (= (total-cost) 0)))");
   ASSERT_TRUE(f->task) << f->rendered();
   EXPECT_EQ(applicable(*f), (Strings{"(a o)"}));
   ASSERT_EQ(f->task->remarks.size(), 1u);

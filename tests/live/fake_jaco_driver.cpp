@@ -83,8 +83,8 @@ int main(int argc, char** argv) {
   int ros_argc = 1;
   ros::init(ros_argc, argv, observer ? robot + "_observer" : robot + "_driver");
   ros::NodeHandle nh("/" + robot + "_driver");
-  auto sub_v = nh.subscribe("in/cartesian_velocity", 100, on_velocity,
-                            ros::TransportHints().tcpNoDelay());
+  auto sub_v =
+      nh.subscribe("in/cartesian_velocity", 100, on_velocity, ros::TransportHints().tcpNoDelay());
   auto sub_vf = nh.subscribe("in/cartesian_velocity_with_fingers", 100, on_velocity_fingers,
                              ros::TransportHints().tcpNoDelay());
   ros::Publisher pose_pub, fingers_pub;

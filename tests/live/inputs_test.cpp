@@ -35,9 +35,10 @@ TEST(LiveNdjson, LatchesTheLastCommandAndCollectsEvents) {
   poll.begin_poll();
   in->poll(Clock::now(), poll);
   EXPECT_FALSE(poll.has_command);
-  ASSERT_TRUE(p.write("{\"linear\":[0.1,0,0]}\n{\"event\":\"grasp\"}\n"
-                      "{\"linear\":[0,0.2,0],\"angular\":[0,0,0.3]}\n"
-                      "{\"t\":1.5,\"event\":\"release\"}\n{\"linear\":[0,0,0.05"));
+  ASSERT_TRUE(
+      p.write("{\"linear\":[0.1,0,0]}\n{\"event\":\"grasp\"}\n"
+              "{\"linear\":[0,0.2,0],\"angular\":[0,0,0.3]}\n"
+              "{\"t\":1.5,\"event\":\"release\"}\n{\"linear\":[0,0,0.05"));
   const auto now = Clock::now();
   poll.begin_poll();
   in->poll(now, poll);
@@ -156,8 +157,8 @@ TEST(LiveReplay, PlaysTheTraceOnTheLoopClock) {
   const auto t0 = Clock::now();
   auto at = [&](double s) {
     poll.begin_poll();
-    r.input->poll(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)),
-                  poll);
+    r.input->poll(
+        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)), poll);
   };
   at(0.0);  // times are relative to the first timed line (t = 10.0)
   EXPECT_TRUE(poll.command.v_B.isApprox(Eigen::Vector3d(0.1, 0, 0)));
@@ -206,8 +207,9 @@ TEST(LiveReplay, ReportsBadTracesWithFileAndLine) {
     EXPECT_THAT(r.error, HasSubstr(c.words)) << r.error;
   }
   // Unusable at open: missing file, bad first line, no timed line.
-  EXPECT_THAT(open_input(InputSpec{InputSpec::Kind::kReplay, (d.path / "nope.ndjson").string()}, {}).error,
-              HasSubstr("nope.ndjson"));
+  EXPECT_THAT(
+      open_input(InputSpec{InputSpec::Kind::kReplay, (d.path / "nope.ndjson").string()}, {}).error,
+      HasSubstr("nope.ndjson"));
   const auto v2 = write_file(d, "v2.ndjson", "{\"mdesc_trace\":2}\n" + ok);
   EXPECT_THAT(open_input(InputSpec{InputSpec::Kind::kReplay, v2.string()}, {}).error,
               HasSubstr("v2.ndjson:1:"));
@@ -218,9 +220,10 @@ TEST(LiveReplay, ReportsBadTracesWithFileAndLine) {
 
 TEST(LiveReplay, ReadsCsvTraces) {
   TempDir d;
-  const auto path = write_file(d, "walk.trace.csv",
-                               "t,x,y,z,vx,vy,vz,event\n0,0,0,0,0.1,0,0,\n0.05,0,0,0,0.1,0,0,grasp\n"
-                               "0.1,0,0,0,0,0.2,0,\n");
+  const auto path =
+      write_file(d, "walk.trace.csv",
+                 "t,x,y,z,vx,vy,vz,event\n0,0,0,0,0.1,0,0,\n0.05,0,0,0,0.1,0,0,grasp\n"
+                 "0.1,0,0,0,0,0.2,0,\n");
   auto r = open_input(InputSpec{InputSpec::Kind::kReplay, path.string()}, {});
   ASSERT_TRUE(r.input) << r.error;
   InputPoll poll;
@@ -231,7 +234,8 @@ TEST(LiveReplay, ReadsCsvTraces) {
   poll.begin_poll();
   r.input->poll(t0 + 105ms, poll);
   EXPECT_EQ(poll.state, InputState::kActive) << poll.detail;
-  EXPECT_TRUE(poll.command.v_B.isApprox(Eigen::Vector3d(0, 0.2, 0))) << poll.command.v_B.transpose();
+  EXPECT_TRUE(poll.command.v_B.isApprox(Eigen::Vector3d(0, 0.2, 0)))
+      << poll.command.v_B.transpose();
   EXPECT_THAT(poll.events, ::testing::ElementsAre(OperatorEvent::kGrasp));
 }
 
@@ -298,7 +302,8 @@ TEST(LiveSpecs, ParseInputAndArm) {
   EXPECT_EQ(r->argument, "a/b.ndjson");
   EXPECT_FALSE(parse_input_spec("replay:", error));
   EXPECT_FALSE(parse_input_spec("joystick", error));
-  EXPECT_EQ(error, "unknown input 'joystick'; expected spacenav, ros, keyboard, ndjson:- or replay:FILE");
+  EXPECT_EQ(error,
+            "unknown input 'joystick'; expected spacenav, ros, keyboard, ndjson:- or replay:FILE");
 
   EXPECT_EQ(parse_arm_spec("sim", error)->kind, ArmSpec::Kind::kSim);
   EXPECT_EQ(parse_arm_spec("none", error)->kind, ArmSpec::Kind::kNone);
@@ -344,9 +349,8 @@ TEST(LiveRecorder, EveryCycleIsATraceLineFlushedAtOnce) {
   const auto lines = testing::read_lines(path);
   ASSERT_EQ(lines.size(), 1 + r.cycles + 2);  // header, samples, the grasp and its commit
   EXPECT_EQ(lines[0], R"({"mdesc_trace":1,"world":"kitchen.world.json","period":0.01})");
-  EXPECT_EQ(lines[1],
-            R"({"t":0,"position":[0.2,0,0.4],"linear":[0.1,0,0],"angular":[0,0,0],)"
-            R"("orientation":[0,0,0,1]})");
+  EXPECT_EQ(lines[1], R"({"t":0,"position":[0.2,0,0.4],"linear":[0.1,0,0],"angular":[0,0,0],)"
+                      R"("orientation":[0,0,0,1]})");
   double prev_t = -1, x = 0;
   int events = 0, commits = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -386,8 +390,9 @@ TEST(LiveRecorder, EveryCycleIsATraceLineFlushedAtOnce) {
   ASSERT_TRUE(back.reader->header());
   EXPECT_EQ(back.reader->header()->world, "kitchen.world.json");
   // 0.1 m/s until the first zero cycle (t = 0.1 s unless a deadline was missed).
-  const auto first_zero = std::find_if(check.cycles.begin(), check.cycles.end(),
-                                       [](const auto& c) { return c.rec.input.velocity.is_zero(); });
+  const auto first_zero = std::find_if(check.cycles.begin(), check.cycles.end(), [](const auto& c) {
+    return c.rec.input.velocity.is_zero();
+  });
   ASSERT_NE(first_zero, check.cycles.end());
   EXPECT_NEAR(first_zero->rec.input.t, 0.1, 0.025);
   EXPECT_NEAR(x, 0.2 + 0.1 * first_zero->rec.input.t, 1e-9);

@@ -10,16 +10,20 @@
 namespace mdesc::live::testing {
 
 inline const std::string kDomain = std::string(MDESC_SOURCE_DIR) + "/domains/kitchen.pddl";
-inline const std::string kWorld = std::string(MDESC_SOURCE_DIR) + "/examples/kitchen/kitchen.world.json";
-inline const std::string kTrace = std::string(MDESC_SOURCE_DIR) + "/examples/kitchen/pick-sponge.trace.ndjson";
+inline const std::string kWorld =
+    std::string(MDESC_SOURCE_DIR) + "/examples/kitchen/kitchen.world.json";
+inline const std::string kTrace =
+    std::string(MDESC_SOURCE_DIR) + "/examples/kitchen/pick-sponge.trace.ndjson";
 inline constexpr const char* kPick = "pick sponge1 table1 jaco";
 
 /// `mdesc ARGS...` with stdout to dir/out and stderr to dir/err; `env` adds to the environment.
-inline Child spawn_mdesc(const TempDir& dir, const std::vector<std::string>& args, int stdin_fd = -1,
-                         std::vector<std::string> env = {}) {
-  std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>\"$MDESC_TEST_ERR\"", MDESC_BINARY};
+inline Child spawn_mdesc(const TempDir& dir, const std::vector<std::string>& args,
+                         int stdin_fd = -1, std::vector<std::string> env = {}) {
+  std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>\"$MDESC_TEST_ERR\"",
+                                MDESC_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
-  env.insert(env.end(), {"MDESC_TEST_ERR=" + (dir.path / "err").string(), "NO_COLOR=1", "TERM=dumb"});
+  env.insert(env.end(),
+             {"MDESC_TEST_ERR=" + (dir.path / "err").string(), "NO_COLOR=1", "TERM=dumb"});
   return Child::spawn(argv, env, MDESC_SOURCE_DIR, dir.path / "out", stdin_fd);
 }
 
@@ -33,7 +37,8 @@ inline int exit_code(Child& c, std::chrono::milliseconds timeout) {
 /// `samples` samples of kTrace from sample `first` on, re-timed to start at t = 0, then a grasp
 /// at the last sample's time. Sample 250 on, the operator moves every cycle: with fewer moving
 /// samples one late cycle on a loaded machine could leave the replay without motion.
-inline std::filesystem::path short_trace(const TempDir& dir, std::size_t samples, std::size_t first = 250) {
+inline std::filesystem::path short_trace(const TempDir& dir, std::size_t samples,
+                                         std::size_t first = 250) {
   const auto lines = read_lines(kTrace);
   const auto path = dir.path / "short.trace.ndjson";
   std::ofstream out(path);

@@ -2,8 +2,8 @@
 // through the sim arm, the recording read back by `mdesc score`, SIGINT, and input errors.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "live_cli_support.hpp"
@@ -26,8 +26,8 @@ TEST(LiveCli, ReplaysATraceThroughTheSimArmAndTheRecordingScoresTheSame) {
   TempDir dir;
   const auto trace = short_trace(dir, 100);
   const auto rec = dir.path / "rec.trace.ndjson";
-  Child live = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:" + trace.string(), "--format",
-                                 "ndjson", "--record", rec.string()});
+  Child live = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:" + trace.string(),
+                                 "--format", "ndjson", "--record", rec.string()});
   ASSERT_EQ(exit_code(live, 30s), 0) << testing::slurp(dir.path / "err");
   const std::string err = testing::slurp(dir.path / "err");
   EXPECT_NE(err.find("work p50"), std::string::npos) << err;
@@ -47,7 +47,8 @@ TEST(LiveCli, ReplaysATraceThroughTheSimArmAndTheRecordingScoresTheSame) {
     EXPECT_NEAR(t, static_cast<double>(k) / 100, 1e-12);
     EXPECT_GT(k, prev_k);
     prev_k = k;
-    ASSERT_TRUE(j.contains("linear") && j.contains("angular") && j.contains("faults") && j.contains("p"));
+    ASSERT_TRUE(j.contains("linear") && j.contains("angular") && j.contains("faults") &&
+                j.contains("p"));
     if (!j["intention"].is_null()) ++named;
     if (j["intention"] == kPick) ++pick;
     if (j.contains("events")) {
@@ -63,7 +64,8 @@ TEST(LiveCli, ReplaysATraceThroughTheSimArmAndTheRecordingScoresTheSame) {
   EXPECT_TRUE(committed) << "the grasp commits the pick";
 
   // score reads the recording unchanged and finds the same intention in every sample.
-  Child score = spawn_mdesc(dir, {"score", kDomain, kWorld, rec.string(), "--format", "ndjson", "--top", "1"});
+  Child score = spawn_mdesc(
+      dir, {"score", kDomain, kWorld, rec.string(), "--format", "ndjson", "--top", "1"});
   ASSERT_EQ(exit_code(score, 30s), 0) << testing::slurp(dir.path / "err");
   std::vector<nlohmann::json> scored, live_samples;
   for (auto& j : json_lines(dir.path / "out")) {
@@ -99,18 +101,21 @@ TEST(LiveCli, ReplayAppliesCommitAndObjectsLinesAsScoreDoes) {
     for (std::size_t i = 0; i < lines.size(); ++i) {
       out << lines[i] << '\n';
       if (i == 10)
-        out << R"({"t": 0.095, "objects": {"cup1": {"top": {"point": [0.45, -0.1, 0.12]}}}})" << '\n';
+        out << R"({"t": 0.095, "objects": {"cup1": {"top": {"point": [0.45, -0.1, 0.12]}}}})"
+            << '\n';
       if (i == 60) out << R"({"t": 0.595, "commit": "pick sponge1 table1 jaco"})" << '\n';
     }
   }
   const auto rec = dir.path / "rec.trace.ndjson";
-  Child live = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:" + trace.string(), "--format",
-                                 "ndjson", "--record", rec.string()});
+  Child live = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:" + trace.string(),
+                                 "--format", "ndjson", "--record", rec.string()});
   ASSERT_EQ(exit_code(live, 30s), 0) << testing::slurp(dir.path / "err");
   const auto out = json_lines(dir.path / "out");
   bool committed = false;
   for (const auto& j : out)
-    if (j.contains("commits")) committed = committed || (j["commits"][0]["commit"] == kPick && j["commits"][0]["feasible"] == 2);
+    if (j.contains("commits"))
+      committed =
+          committed || (j["commits"][0]["commit"] == kPick && j["commits"][0]["feasible"] == 2);
   EXPECT_TRUE(committed) << "the replayed commit line is applied";
   std::size_t rec_commits = 0, rec_objects = 0;
   for (const auto& j : json_lines(rec)) {
@@ -119,7 +124,8 @@ TEST(LiveCli, ReplayAppliesCommitAndObjectsLinesAsScoreDoes) {
   }
   EXPECT_EQ(rec_commits, 1u);
   EXPECT_EQ(rec_objects, 1u);
-  Child score = spawn_mdesc(dir, {"score", kDomain, kWorld, rec.string(), "--format", "ndjson", "--top", "1"});
+  Child score = spawn_mdesc(
+      dir, {"score", kDomain, kWorld, rec.string(), "--format", "ndjson", "--top", "1"});
   ASSERT_EQ(exit_code(score, 30s), 0) << testing::slurp(dir.path / "err");
   std::vector<nlohmann::json> scored, live_samples;
   for (auto& j : json_lines(dir.path / "out"))
@@ -140,15 +146,17 @@ TEST(LiveCli, SigintStopsTheArmAndExits130) {
   TempDir dir;
   testing::Pipe commands;
   const auto rec = dir.path / "rec.trace.ndjson";
-  Child live = spawn_mdesc(dir, {"live", kDomain, kWorld, "--format", "ndjson", "--record", rec.string(),
-                                 "--input-timeout", "0"},
+  Child live = spawn_mdesc(dir,
+                           {"live", kDomain, kWorld, "--format", "ndjson", "--record", rec.string(),
+                            "--input-timeout", "0"},
                            commands.read_fd);
   ASSERT_TRUE(commands.write("{\"linear\":[0.05,0,0]}\n"));
   // Moving: the recording holds samples with the commanded velocity.
   const bool moving = testing::wait_until(
       [&] {
         std::size_t n = 0;
-        for (const auto& j : json_lines(rec)) n += j.contains("linear") && j["linear"][0] == 0.05 ? 1 : 0;
+        for (const auto& j : json_lines(rec))
+          n += j.contains("linear") && j["linear"][0] == 0.05 ? 1 : 0;
         return n >= 20;
       },
       20s, 10ms);
@@ -171,10 +179,12 @@ TEST(LiveCli, SigintStopsTheArmAndExits130) {
 
 TEST(LiveCli, UnopenableInputOrArmIsAnInputError) {
   TempDir dir;
-  Child a = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:/nonexistent/x.trace.ndjson"});
+  Child a =
+      spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:/nonexistent/x.trace.ndjson"});
   EXPECT_EQ(exit_code(a, 20s), 2);
   const std::string err_a = testing::slurp(dir.path / "err");
-  EXPECT_NE(err_a.find("cannot open input 'replay:/nonexistent/x.trace.ndjson'"), std::string::npos) << err_a;
+  EXPECT_NE(err_a.find("cannot open input 'replay:/nonexistent/x.trace.ndjson'"), std::string::npos)
+      << err_a;
   // A replay whose commit is not applicable is refused before the arm moves, naming the line.
   const auto bad = dir.path / "bad.trace.ndjson";
   std::ofstream(bad) << "{\"t\":0,\"position\":[0.5,0.25,0.3],\"linear\":[0,0,-0.1]}\n"
@@ -182,7 +192,8 @@ TEST(LiveCli, UnopenableInputOrArmIsAnInputError) {
   Child c = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:" + bad.string()});
   EXPECT_EQ(exit_code(c, 20s), 2);
   const std::string err_c = testing::slurp(dir.path / "err");
-  EXPECT_NE(err_c.find("bad.trace.ndjson:2: error: commit: 'place sponge1 table1 jaco' is not applicable"),
+  EXPECT_NE(err_c.find(
+                "bad.trace.ndjson:2: error: commit: 'place sponge1 table1 jaco' is not applicable"),
             std::string::npos)
       << err_c;
   Child b = spawn_mdesc(dir, {"live", kDomain, kWorld, "--arm", "robot"});

@@ -42,10 +42,12 @@ class StderrSink : public CycleSink {
       std::string names;
       for (std::size_t f = 0; f < kFaultCount; ++f) {
         if (c.faults.has(static_cast<Fault>(f))) {
-          names += std::string(names.empty() ? "" : ",") + std::string(to_string(static_cast<Fault>(f)));
+          names +=
+              std::string(names.empty() ? "" : ",") + std::string(to_string(static_cast<Fault>(f)));
         }
       }
-      std::fprintf(stderr, "faults t=%.3f: %s\n", c.input.t, names.empty() ? "none" : names.c_str());
+      std::fprintf(stderr, "faults t=%.3f: %s\n", c.input.t,
+                   names.empty() ? "none" : names.c_str());
       last_ = c.faults.bits();
     }
     return true;
@@ -127,5 +129,6 @@ int main(int argc, char** argv) {
   if (rec_file) std::fclose(rec_file);
   std::cout << to_json(report).dump() << std::endl;
   if (report.reason == StopReason::kStopFlag) return 130;
-  return report.reason == StopReason::kException || report.reason == StopReason::kSinkFailed ? 1 : 0;
+  return report.reason == StopReason::kException || report.reason == StopReason::kSinkFailed ? 1
+                                                                                             : 0;
 }

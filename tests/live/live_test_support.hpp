@@ -3,6 +3,7 @@
 // temporary folders, and bounded waiting (no fixed sleeps where polling works).
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -15,8 +16,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "mdesc/live/loop.hpp"
 
@@ -54,8 +53,11 @@ struct KeptCycle {
 class KeepingSink : public CycleSink {
  public:
   bool on_cycle(const CycleRecord& c) override {
-    KeptCycle k{c, cycles.size(), {c.input.events.begin(), c.input.events.end()},
-                {c.notices.begin(), c.notices.end()}, Clock::now()};
+    KeptCycle k{c,
+                cycles.size(),
+                {c.input.events.begin(), c.input.events.end()},
+                {c.notices.begin(), c.notices.end()},
+                Clock::now()};
     k.rec.input.events = {};
     k.rec.notices = {};
     cycles.push_back(std::move(k));

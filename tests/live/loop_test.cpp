@@ -45,8 +45,8 @@ Twist twist(double vx, double vy = 0, double vz = 0) {
   return v;
 }
 
-LoopReport run(Input& in, Arm& arm, IntentionEngine& engine, CycleSink& sink,
-               const LoopOptions& o, const std::atomic<int>& stop) {
+LoopReport run(Input& in, Arm& arm, IntentionEngine& engine, CycleSink& sink, const LoopOptions& o,
+               const std::atomic<int>& stop) {
   CycleSink* sinks[] = {&sink};
   return run_loop(in, arm, engine, sinks, o, stop);
 }
@@ -254,9 +254,8 @@ TEST(LiveLoop, BadlyOverrunCycleIsZeroedAndDeadlinesAreSkipped) {
   EXPECT_GE(r.overruns, 1u);
   EXPECT_GE(r.missed_deadlines, 3u);
   // The cycle after the stall woke > 20 ms late: zero, then normal again.
-  const auto late = std::find_if(rig.sink.cycles.begin(), rig.sink.cycles.end(), [](const auto& c) {
-    return c.rec.faults.has(Fault::kOverrun);
-  });
+  const auto late = std::find_if(rig.sink.cycles.begin(), rig.sink.cycles.end(),
+                                 [](const auto& c) { return c.rec.faults.has(Fault::kOverrun); });
   ASSERT_NE(late, rig.sink.cycles.end());
   EXPECT_GT(late->rec.lateness, 0.02);
   EXPECT_TRUE(late->rec.input.velocity.is_zero());
@@ -439,7 +438,7 @@ TEST(LiveSimArm, IntegratesInsideItsWorkspaceWithLimits) {
 TEST(LiveStats, HistogramPercentiles) {
   LatencyHistogram h(0.01, 1e-6);
   for (int i = 1; i <= 1000; ++i) h.add(i * 1e-6);  // 1 .. 1000 us
-  h.add(0.5);                                          // beyond the range
+  h.add(0.5);                                       // beyond the range
   const TimingStats s = h.summary();
   EXPECT_EQ(s.count, 1001u);
   EXPECT_NEAR(s.p50, 501e-6, 1.1e-6);

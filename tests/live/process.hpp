@@ -56,7 +56,10 @@ class Child {
     }
     return *this;
   }
-  ~Child() { kill_group(SIGKILL); reap(std::chrono::milliseconds(2000)); }
+  ~Child() {
+    kill_group(SIGKILL);
+    reap(std::chrono::milliseconds(2000));
+  }
 
   /// Starts argv[0] (a full path) with the current environment plus `env` ("K=V"; a "K=" entry
   /// removes K), in `cwd`, stdout and stderr appended to `log`.

@@ -27,13 +27,15 @@ TEST(LiveRosPlugin, TheMdescBinaryLinksNoRosLibrary) {
   ASSERT_EQ(exit_code(ldd, 20s), 0);
   const std::string libraries = testing::slurp(dir.path / "out");
   ASSERT_NE(libraries.find("libc.so"), std::string::npos) << libraries;
-  for (const char* ros : {"libros", "librosbag", "liblog4cxx", "libboost", "libicu", "libconsole_bridge"}) {
+  for (const char* ros :
+       {"libros", "librosbag", "liblog4cxx", "libboost", "libicu", "libconsole_bridge"}) {
     EXPECT_EQ(libraries.find(ros), std::string::npos) << ros << " in\n" << libraries;
   }
 }
 
 /// `mdesc live` with one ROS option and MDESC_ROS_PLUGIN set to `plugin`: its stderr.
-std::string run_with_plugin(const TempDir& dir, const std::string& plugin, std::vector<std::string> ros_option) {
+std::string run_with_plugin(const TempDir& dir, const std::string& plugin,
+                            std::vector<std::string> ros_option) {
   std::vector<std::string> args{"live", kDomain, kWorld};
   if (ros_option.front() != "--input") args.insert(args.end(), {"--input", "replay:" + kTrace});
   args.insert(args.end(), ros_option.begin(), ros_option.end());

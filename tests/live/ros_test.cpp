@@ -157,8 +157,8 @@ class RosWorld {
   const std::filesystem::path& dir() const { return dir_.path; }
 
   ::testing::AssertionResult start_master() {
-    roscore_ = Child::spawn({*testing::find_program("roscore"), "-p", std::to_string(port_)},
-                            env_, dir_.path, dir_.path / "roscore.log");
+    roscore_ = Child::spawn({*testing::find_program("roscore"), "-p", std::to_string(port_)}, env_,
+                            dir_.path, dir_.path / "roscore.log");
     if (!testing::wait_until([&] { return port_open(port_); }, 30s, 20ms)) {
       return ::testing::AssertionFailure() << "roscore did not start:\n"
                                            << testing::slurp(dir_.path / "roscore.log");
@@ -217,9 +217,9 @@ class RosWorld {
     return testing::wait_until(
         [&] {
           const auto d = read_driver_log(dir_.path / log);
-          return static_cast<std::size_t>(std::count_if(
-                     d.commands.begin(), d.commands.end(),
-                     [](const Received& r) { return !r.zero(); })) >= n;
+          return static_cast<std::size_t>(
+                     std::count_if(d.commands.begin(), d.commands.end(),
+                                   [](const Received& r) { return !r.zero(); })) >= n;
         },
         20s, 10ms);
   }
@@ -278,9 +278,9 @@ void expect_only_zeros_from(const DriverLog& log, long long from_ns) {
   EXPECT_GE(after, 1u);
 }
 
-#define SKIP_WITHOUT_ROS()                                            \
-  if (const std::string why = RosWorld::missing(); !why.empty()) {    \
-    GTEST_SKIP() << why;                                              \
+#define SKIP_WITHOUT_ROS()                                         \
+  if (const std::string why = RosWorld::missing(); !why.empty()) { \
+    GTEST_SKIP() << why;                                           \
   }
 
 /// roscore, the stand-in driver (and an observer), and the loop moving the arm with one latched
@@ -339,10 +339,12 @@ TEST(LiveRosEndToEnd, CommandsAt100HzPoseReadBackAndSigintStops) {
   harness.signal(SIGINT);
   ASSERT_TRUE(exits_130(harness, w));
   log = read_driver_log(w.dir() / "driver.log");
-  const auto first_zero = std::find_if(log.commands.begin(), log.commands.end(),
-                                       [&](const Received& r) { return r.ns >= sigint_ns && r.zero(); });
+  const auto first_zero =
+      std::find_if(log.commands.begin(), log.commands.end(),
+                   [&](const Received& r) { return r.ns >= sigint_ns && r.zero(); });
   ASSERT_NE(first_zero, log.commands.end());
-  ::testing::Test::RecordProperty("sigint_to_zero_ms", std::to_string(secs(first_zero->ns - sigint_ns) * 1e3));
+  ::testing::Test::RecordProperty("sigint_to_zero_ms",
+                                  std::to_string(secs(first_zero->ns - sigint_ns) * 1e3));
   ::testing::Test::RecordProperty("rate_hz", std::to_string(rate));
   EXPECT_LT(secs(first_zero->ns - sigint_ns), 0.05);
   expect_only_zeros_from(log, first_zero->ns);
@@ -361,10 +363,12 @@ TEST(LiveRosEndToEnd, CommandsAt100HzPoseReadBackAndSigintStops) {
     const auto j = nlohmann::json::parse(lines[i]);
     if (!j.contains("position")) continue;
     const std::array<double, 3> p{j["position"][0], j["position"][1], j["position"][2]};
-    EXPECT_TRUE(std::any_of(log.poses.begin(), log.poses.end(), [&](const auto& q) {
-      return std::abs(q[0] - p[0]) < 1e-12 && std::abs(q[1] - p[1]) < 1e-12 &&
-             std::abs(q[2] - p[2]) < 1e-12;
-    })) << "position " << lines[i] << " was never published by the driver";
+    EXPECT_TRUE(std::any_of(log.poses.begin(), log.poses.end(),
+                            [&](const auto& q) {
+                              return std::abs(q[0] - p[0]) < 1e-12 &&
+                                     std::abs(q[1] - p[1]) < 1e-12 && std::abs(q[2] - p[2]) < 1e-12;
+                            }))
+        << "position " << lines[i] << " was never published by the driver";
     if (samples++ == 0) first_x = p[0];
     last_x = p[0];
   }
@@ -386,10 +390,14 @@ TEST(LiveRosEndToEnd, DriverKilledZeroesTheCommand) {
   const auto zero = w.wait_zero_after("observer.log", kill_ns);
   ASSERT_TRUE(zero) << w.harness_log();
   // Its tool_pose (10 Hz) stops: lost after the arm's 0.25 s pose timeout, plus one cycle.
-  ::testing::Test::RecordProperty("driver_kill_to_zero_ms", std::to_string(secs(zero->ns - kill_ns) * 1e3));
+  ::testing::Test::RecordProperty("driver_kill_to_zero_ms",
+                                  std::to_string(secs(zero->ns - kill_ns) * 1e3));
   EXPECT_LT(secs(zero->ns - kill_ns), 0.4);
   ASSERT_TRUE(testing::wait_until(
-      [&] { return read_driver_log(w.dir() / "observer.log").commands.back().ns > zero->ns + 300'000'000; },
+      [&] {
+        return read_driver_log(w.dir() / "observer.log").commands.back().ns >
+               zero->ns + 300'000'000;
+      },
       5s));
   expect_only_zeros_from(read_driver_log(w.dir() / "observer.log"), zero->ns);
 
@@ -411,10 +419,13 @@ TEST(LiveRosEndToEnd, MasterKilledZeroesTheCommand) {
   // The driver keeps its peer-to-peer connection, so it sees what the loop does next.
   const auto zero = w.wait_zero_after("driver.log", kill_ns);
   ASSERT_TRUE(zero) << w.harness_log();
-  ::testing::Test::RecordProperty("master_kill_to_zero_ms", std::to_string(secs(zero->ns - kill_ns) * 1e3));
+  ::testing::Test::RecordProperty("master_kill_to_zero_ms",
+                                  std::to_string(secs(zero->ns - kill_ns) * 1e3));
   EXPECT_LT(secs(zero->ns - kill_ns), 0.3);  // watchdog period 50 ms + one cycle
   ASSERT_TRUE(testing::wait_until(
-      [&] { return read_driver_log(w.dir() / "driver.log").commands.back().ns > zero->ns + 300'000'000; },
+      [&] {
+        return read_driver_log(w.dir() / "driver.log").commands.back().ns > zero->ns + 300'000'000;
+      },
       5s));
   expect_only_zeros_from(read_driver_log(w.dir() / "driver.log"), zero->ns);
 
@@ -435,10 +446,10 @@ TEST(LiveRosEndToEnd, SpacenavTwistTopicDrivesTheLoop) {
       {"--arm", "none", "--input", "ros", "--input-timeout", "0.3", "--record", rec.string()}, -1);
   ASSERT_TRUE(w.wait_running());
   // spacenav_node's output: REP-103, normalised to [-1, 1].
-  Child publisher = Child::spawn(
-      {*rostopic, "pub", "-r", "50", "/spacenav/twist", "geometry_msgs/Twist",
-       "{linear: {x: 0.5, y: 0.0, z: 0.0}, angular: {x: 0.0, y: 0.0, z: -1.0}}"},
-      w.env(), w.dir(), w.dir() / "rostopic.log");
+  Child publisher =
+      Child::spawn({*rostopic, "pub", "-r", "50", "/spacenav/twist", "geometry_msgs/Twist",
+                    "{linear: {x: 0.5, y: 0.0, z: 0.0}, angular: {x: 0.0, y: 0.0, z: -1.0}}"},
+                   w.env(), w.dir(), w.dir() / "rostopic.log");
   auto sample_where = [&](auto pred) -> std::optional<nlohmann::json> {
     std::optional<nlohmann::json> hit;
     testing::wait_until(
@@ -456,7 +467,8 @@ TEST(LiveRosEndToEnd, SpacenavTwistTopicDrivesTheLoop) {
         30s, 20ms);
     return hit;
   };
-  const auto moving = sample_where([](const auto& j) { return j["linear"][0].template get<double>() > 0; });
+  const auto moving =
+      sample_where([](const auto& j) { return j["linear"][0].template get<double>() > 0; });
   ASSERT_TRUE(moving) << testing::slurp(w.dir() / "rostopic.log") << w.harness_log();
   // Default shaping: dead zone 0.05, 0.15 m/s and 0.5 rad/s at full deflection.
   const CommandShaping shaping;
@@ -493,7 +505,8 @@ TEST(LiveRosEndToEnd, MdescLiveDrivesTheArmAt100HzAndSigintStops) {
                              "--input", "ndjson:-", "--input-timeout", "0", "--format", "ndjson"},
                             w.env(), w.dir(), w.dir() / "live.log", commands.read_fd);
   const auto log = [&] { return testing::slurp(w.dir() / "live.log"); };
-  ASSERT_TRUE(testing::wait_until([&] { return log().find("-> ") != std::string::npos; }, 30s, 20ms))
+  ASSERT_TRUE(
+      testing::wait_until([&] { return log().find("-> ") != std::string::npos; }, 30s, 20ms))
       << log();
   ASSERT_TRUE(commands.write("{\"linear\":[0.02,0.02,-0.02]}\n"));
   ASSERT_TRUE(w.wait_moving("driver.log", 200)) << log();
@@ -521,7 +534,8 @@ TEST(LiveRosEndToEnd, MdescLiveDrivesTheArmAt100HzAndSigintStops) {
       },
       3s, 20ms);
   driven = read_driver_log(w.dir() / "driver.log");
-  const auto first_zero = std::find_if(driven.commands.begin(), driven.commands.end(), zero_after_sigint);
+  const auto first_zero =
+      std::find_if(driven.commands.begin(), driven.commands.end(), zero_after_sigint);
   ASSERT_NE(first_zero, driven.commands.end());
   EXPECT_LT(secs(first_zero->ns - sigint_ns), 0.05);
   expect_only_zeros_from(driven, first_zero->ns);

@@ -244,7 +244,8 @@ TEST(LiveSpacenavEndToEnd, RealDaemonCarriesAxesButtonsAndStopsWhenKilled) {
   ASSERT_TRUE(testing::wait_until(
       [&] {
         events.clear();
-        for (const auto& c : cycles.since(mark)) events.insert(events.end(), c.events.begin(), c.events.end());
+        for (const auto& c : cycles.since(mark))
+          events.insert(events.end(), c.events.begin(), c.events.end());
         return events.size() >= 2;
       },
       3s));
@@ -256,7 +257,8 @@ TEST(LiveSpacenavEndToEnd, RealDaemonCarriesAxesButtonsAndStopsWhenKilled) {
   spacenavd.signal(SIGKILL);
   ASSERT_TRUE(spacenavd.reap(2000ms));
   const auto dead = Clock::now();
-  auto stopped = wait_cycle(mark, [](const KeptCycle& c) { return c.rec.faults.has(Fault::kInputLost); });
+  auto stopped =
+      wait_cycle(mark, [](const KeptCycle& c) { return c.rec.faults.has(Fault::kInputLost); });
   ASSERT_TRUE(stopped);
   EXPECT_TRUE(stopped->rec.input.velocity.is_zero());
   EXPECT_LT(std::chrono::duration<double>(stopped->when - dead).count(), 0.02);

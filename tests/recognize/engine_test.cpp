@@ -129,7 +129,8 @@ TEST(Engine, CommitAppliesEffectsAndRestartsTheBelief) {
   ASSERT_TRUE(pick.action) << pick.error;
   auto r = e.commit(*pick.action);
   EXPECT_EQ(r.feasible_after, 2u);
-  EXPECT_EQ(names(e), (std::vector<std::string>{"place sponge1 table1 jaco", "wipe sponge1 table1 jaco"}));
+  EXPECT_EQ(names(e),
+            (std::vector<std::string>{"place sponge1 table1 jaco", "wipe sponge1 table1 jaco"}));
   for (const auto& s : e.scores()) EXPECT_NEAR(s.p, 0.5, 1e-12);
 }
 
@@ -167,7 +168,8 @@ TEST(Engine, ReachableGateExcludesPouringWhenTheCupMovesAway) {
   EXPECT_FALSE(err.has_value()) << *err;
   EXPECT_FALSE(has_pour());
   EXPECT_TRUE(e.update_attribute("cup9", "top", descriptor::PointAttr{{0, 0, 0}}).has_value());
-  EXPECT_TRUE(e.update_attribute("cup1", "top", descriptor::LineAttr{{0, 0, 0}, {0, 0, 1}}).has_value());
+  EXPECT_TRUE(
+      e.update_attribute("cup1", "top", descriptor::LineAttr{{0, 0, 0}, {0, 0, 1}}).has_value());
 }
 
 TEST(Engine, AGapIsReportedNotAReset) {
@@ -292,7 +294,8 @@ TEST(Explain, PreconditionsAreListedWithTheirValues) {
   const std::string text = slurp(testing::source_dir() / "domains/kitchen.pddl");
   const auto at = text.find(":precondition (and (free ?m) (on ?o ?s))");
   ASSERT_NE(at, std::string::npos);
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  const auto line =
+      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
   EXPECT_EQ(static_cast<std::ptrdiff_t>(k.sm.line_col(conds[0].range.start()).line), line);
 }
 

@@ -163,7 +163,8 @@ TEST(Fused, OneSampleMatchesTheFormula) {
   auto r = make_recognizer(RecognizerKind::kFused, params);
   r->reset(2);
   // Warm the belief away from uniform so that the switching step shows.
-  std::vector<ActionEvidence> a{{0.1, Eigen::Vector3d(0.3, 0, 0)}, {0.6, Eigen::Vector3d(0, 0.3, 0)}};
+  std::vector<ActionEvidence> a{{0.1, Eigen::Vector3d(0.3, 0, 0)},
+                                {0.6, Eigen::Vector3d(0, 0.3, 0)}};
   SampleEvidence e = sample(a, 0.02);
   e.v_WE = Eigen::Vector3d(0.1, 0.02, 0);
   r->update(e);
@@ -225,14 +226,15 @@ TEST(Recognizers, EvidenceRateDoesNotDependOnTheSampleRate) {
     e.v_WE = Eigen::Vector3d(0.1, 0.05, 0);
     for (int k = 0; k < rate / 5; ++k) r->update(e);  // 0.2 s
     static double first = -1;
-    if (first < 0) first = r->probabilities()[0];
-    else EXPECT_NEAR(r->probabilities()[0], first, 0.02);
+    if (first < 0)
+      first = r->probabilities()[0];
+    else
+      EXPECT_NEAR(r->probabilities()[0], first, 0.02);
   }
 }
 
 TEST(Recognizers, NamesRoundTrip) {
-  for (auto k : kAllRecognizers)
-    EXPECT_EQ(parse_recognizer(recognizer_name(k)), k);
+  for (auto k : kAllRecognizers) EXPECT_EQ(parse_recognizer(recognizer_name(k)), k);
   EXPECT_FALSE(parse_recognizer("bayesian").has_value());
 }
 

@@ -1,9 +1,9 @@
 // parse_and_check against parse_file + check_domain: the same findings in the same order,
 // whether the check ran beside the parser or after it.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fmt/format.h>
 #include <string>
 #include <vector>
 
@@ -56,17 +56,18 @@ std::string flawed_domain(int actions) {
   std::string s = "(define (domain flawed)\n  (:requirements :strips :typing)\n  (:types";
   for (int t = 0; t < 20; ++t) s += fmt::format(" t{}", t);
   s += " - object cup - thing)\n  (:predicates";
-  for (int p = 0; p < 400; ++p) s += fmt::format("\n    (p{} ?a - t{} ?b - t{})", p, p % 20, (p + 3) % 20);
+  for (int p = 0; p < 400; ++p)
+    s += fmt::format("\n    (p{} ?a - t{} ?b - t{})", p, p % 20, (p + 3) % 20);
   s += "\n    (p7 ?a - t1))\n  (:attributes";
   for (int t = 0; t < 20; ++t) s += fmt::format("\n    (axis-{} ?o - t{}) - line", t, t);
   s += ")\n";
   for (int a = 0; a < actions; ++a) {
     const int p = a % 400;
     std::string pre = fmt::format("(p{} ?x ?y)", p);
-    if (a % 7 == 0) pre = fmt::format("(and {} (q{} ?x))", pre, a);            // undeclared
+    if (a % 7 == 0) pre = fmt::format("(and {} (q{} ?x))", pre, a);               // undeclared
     if (a % 11 == 0) pre = fmt::format("(and {} (p{} ?x))", pre, (p + 1) % 400);  // arity
-    if (a % 17 == 0) pre = fmt::format("(and {} (p{} ?y ?x))", pre, p);        // types
-    if (a % 19 == 0) pre = fmt::format("(forall (?z - t0) {})", pre);           // requirement
+    if (a % 17 == 0) pre = fmt::format("(and {} (p{} ?y ?x))", pre, p);           // types
+    if (a % 19 == 0) pre = fmt::format("(forall (?z - t0) {})", pre);             // requirement
     std::string motion = fmt::format("(direction-of ?x axis-{})", p % 20);
     if (a % 13 == 0) motion = "(directoin-of ?x axis-0)";                       // did you mean
     if (a % 23 == 0) motion = fmt::format("(parallel-to ?w axis-{})", p % 20);  // unbound
@@ -124,8 +125,9 @@ TEST(ParseAndCheck, ALargeFlawedDomainOverlapsAndFindsTheSame) {
 TEST(ParseAndCheck, ADeclarationAfterAnActionStopsTheOverlap) {
   // The second thread has started on the first action when (:predicates ...) arrives.
   std::string text = flawed_domain(300);
-  text.insert(text.rfind(')'), "  (:constants c1 c2 - t1)\n  (:action late :parameters (?x)"
-                               " :precondition (p0 ?x c1) :effect (p0 c2 ?x))\n");
+  text.insert(text.rfind(')'),
+              "  (:constants c1 c2 - t1)\n  (:action late :parameters (?x)"
+              " :precondition (p0 ?x c1) :effect (p0 c2 ?x))\n");
   const Outcome a = one_thread(text), b = side_by_side(text);
   EXPECT_FALSE(b.checked_beside);
   EXPECT_EQ(a.json, b.json);
@@ -135,7 +137,8 @@ TEST(ParseAndCheck, ADeclarationAfterAnActionStopsTheOverlap) {
 TEST(ParseAndCheck, SmallFilesProblemsAndErrorLimitsStayOnOneThread) {
   const std::string small = flawed_domain(3);
   EXPECT_FALSE(side_by_side(small, CheckOptions{}).checked_beside);
-  const std::string problem = "(define (problem p) (:domain flawed) (:objects a - t0) (:init) (:goal (and)))";
+  const std::string problem =
+      "(define (problem p) (:domain flawed) (:objects a - t0) (:init) (:goal (and)))";
   const Outcome p = side_by_side(problem);
   EXPECT_FALSE(p.checked_beside);
   EXPECT_EQ(one_thread(problem).json, p.json);

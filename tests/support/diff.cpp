@@ -1,7 +1,8 @@
 #include "support/diff.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <vector>
 
 namespace mdesc::testing {
@@ -40,7 +41,8 @@ std::string line_diff(std::string_view expected, std::string_view actual) {
                        a.size(), b.size());
   }
   // lcs[i][j]: length of the longest common subsequence of a[i..] and b[j..].
-  std::vector<std::vector<std::uint32_t>> lcs(a.size() + 1, std::vector<std::uint32_t>(b.size() + 1, 0));
+  std::vector<std::vector<std::uint32_t>> lcs(a.size() + 1,
+                                              std::vector<std::uint32_t>(b.size() + 1, 0));
   for (std::size_t i = a.size(); i-- > 0;)
     for (std::size_t j = b.size(); j-- > 0;)
       lcs[i][j] = a[i] == b[j] ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
@@ -66,10 +68,12 @@ std::string line_diff(std::string_view expected, std::string_view actual) {
   bool printed_any = false;
   for (std::size_t k = 0; k < ops.size(); ++k) {
     bool near_change = false;
-    for (std::size_t m = k >= kContext ? k - kContext : 0; m < std::min(ops.size(), k + kContext + 1); ++m)
+    for (std::size_t m = k >= kContext ? k - kContext : 0;
+         m < std::min(ops.size(), k + kContext + 1); ++m)
       near_change = near_change || ops[m].tag != ' ';
     if (!near_change) continue;
-    if (!printed_any || k > last_printed + 1) out += fmt::format("@@ expected line {} @@\n", ops[k].a_line + 1);
+    if (!printed_any || k > last_printed + 1)
+      out += fmt::format("@@ expected line {} @@\n", ops[k].a_line + 1);
     out += fmt::format("{}{}\n", ops[k].tag, show(ops[k].line));
     last_printed = k;
     printed_any = true;

@@ -40,7 +40,8 @@ inline bool header_world_exists(const std::filesystem::path& trace) {
   if (at == std::string::npos) return false;
   const auto end = header.find('"', at + key.size());
   if (end == std::string::npos) return false;
-  return std::filesystem::exists(trace.parent_path() / header.substr(at + key.size(), end - at - key.size()));
+  return std::filesystem::exists(trace.parent_path() /
+                                 header.substr(at + key.size(), end - at - key.size()));
 }
 
 /// Every `.pddl` file under `dir`, recursively, in a stable order.

@@ -11,19 +11,19 @@
 namespace mdesc::testing {
 
 struct ProcessResult {
-  int exit_code = -1;     ///< exit status, or -1 when killed by a signal
-  int signal = 0;         ///< the signal that ended it, 0 if it exited
+  int exit_code = -1;  ///< exit status, or -1 when killed by a signal
+  int signal = 0;      ///< the signal that ended it, 0 if it exited
   bool timed_out = false;
   std::string out;
   std::string err;
 };
 
 struct ProcessOptions {
-  std::filesystem::path cwd;                    ///< empty: the current directory
-  std::string stdin_text;                       ///< fed on standard input (then EOF)
-  std::map<std::string, std::string> env;       ///< set on top of the inherited environment
-  std::chrono::milliseconds timeout{20000};     ///< killed (SIGKILL) after this
-  bool close_stdin = false;                     ///< start with fd 0 closed (stdin_text unused)
+  std::filesystem::path cwd;                 ///< empty: the current directory
+  std::string stdin_text;                    ///< fed on standard input (then EOF)
+  std::map<std::string, std::string> env;    ///< set on top of the inherited environment
+  std::chrono::milliseconds timeout{20000};  ///< killed (SIGKILL) after this
+  bool close_stdin = false;                  ///< start with fd 0 closed (stdin_text unused)
   /// Standard error is the slave side of a pseudo-terminal (isatty(2) holds in the child), read
   /// from the master side into `err`; the terminal turns "\n" into "\r\n".
   bool stderr_is_tty = false;

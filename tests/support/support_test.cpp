@@ -40,9 +40,12 @@ TEST(Verify, EveryExpectationMetAndEveryDiagnosticExpected) {
   std::vector<Diagnostic> diags;
   diags.push_back(at(f, offset_of("?frame"), offset_of("?frame") + 6, Severity::kError,
                      "'?frame' is not a parameter"));
-  diags.back().label({f, offset_of("(p ?frame)") + 3, offset_of("(p ?frame)") + 4}, "declared here");
-  diags.push_back(at(f, offset_of("(q)"), offset_of("(q)") + 3, Severity::kWarning, "unused predicate"));
-  diags.push_back(at(source::kNoFile, 0, 0, Severity::kError, "anywhere at all", DiagId::EmptyInput));
+  diags.back().label({f, offset_of("(p ?frame)") + 3, offset_of("(p ?frame)") + 4},
+                     "declared here");
+  diags.push_back(
+      at(f, offset_of("(q)"), offset_of("(q)") + 3, Severity::kWarning, "unused predicate"));
+  diags.push_back(
+      at(source::kNoFile, 0, 0, Severity::kError, "anywhere at all", DiagId::EmptyInput));
   std::vector<source::FileId> files{f};
   EXPECT_EQ(verify_diagnostics(sm, files, diags), "");
 }
@@ -52,7 +55,8 @@ TEST(Verify, ReportsBothSidesOfAMismatch) {
   source::FileId f = sm.add_buffer("v.pddl", std::string(kInput));
   std::vector<Diagnostic> diags;
   // Right text, wrong line; the note is missing; the @* one has the wrong code.
-  diags.push_back(at(f, offset_of("(q)"), offset_of("(q)") + 3, Severity::kError, "not a parameter"));
+  diags.push_back(
+      at(f, offset_of("(q)"), offset_of("(q)") + 3, Severity::kError, "not a parameter"));
   diags.push_back(at(f, offset_of("(q)"), offset_of("(q)") + 3, Severity::kWarning, "unused"));
   diags.push_back(at(f, 0, 0, Severity::kError, "anywhere", DiagId::UnexpectedToken));
   std::vector<source::FileId> files{f};
@@ -94,7 +98,8 @@ TEST(Verify, MalformedDirectivesAndMissingExpectationsFail) {
     std::string report = verify_diagnostics(sm, files, none);
     EXPECT_NE(report.find(problem), std::string::npos) << report;
   };
-  check("; expect: eror@+1 {{x}}\n(x)\n", "m.pddl:1: malformed expectation: expected error, warning or note");
+  check("; expect: eror@+1 {{x}}\n(x)\n",
+        "m.pddl:1: malformed expectation: expected error, warning or note");
   check("; expect: error@+1 {{x\n(x)\n", "'{{' without '}}'");
   check("; expect: error@-3 {{x}}\n", "before the start of the file");
   check("; expect: error[MD9999] {{x}}\n", "unknown code 'MD9999'");
@@ -126,7 +131,8 @@ TEST(Diff, ShowsChangedLinesWithContextAndInvisibleDifferences) {
   EXPECT_EQ(line_diff("a\nb\n", "a\nb\n"), "");
   EXPECT_EQ(line_diff("a\nb\nc\n", "a\nB\nc\n"),
             "--- expected\n+++ actual\n@@ expected line 1 @@\n a\n-b\n+B\n c\n");
-  EXPECT_EQ(line_diff("x\n", "x"), "--- expected\n+++ actual\n@@ expected line 1 @@\n-x\n+x<no newline at end>\n");
+  EXPECT_EQ(line_diff("x\n", "x"),
+            "--- expected\n+++ actual\n@@ expected line 1 @@\n-x\n+x<no newline at end>\n");
   EXPECT_NE(line_diff("x\n", "x \n").find("+x <trailing space>"), std::string::npos);
   EXPECT_NE(line_diff("x\n", "x\r\n").find("+x\\r"), std::string::npos);
   std::string a, b;
@@ -151,7 +157,8 @@ TEST(Process, CapturesOutputsExitCodeAndStdin) {
   o.stdin_text = "from stdin";
   o.env["MDESC_TEST_VAR"] = "v";
   o.cwd = "/tmp";
-  auto r = run_process({"/bin/sh", "-c", "cat; echo \" $MDESC_TEST_VAR $(pwd)\"; echo err >&2; exit 3"}, o);
+  auto r = run_process(
+      {"/bin/sh", "-c", "cat; echo \" $MDESC_TEST_VAR $(pwd)\"; echo err >&2; exit 3"}, o);
   EXPECT_EQ(r.out, "from stdin v /tmp\n");
   EXPECT_EQ(r.err, "err\n");
   EXPECT_EQ(r.exit_code, 3);

@@ -1,7 +1,8 @@
 #include "support/verify.hpp"
 
-#include <cctype>
 #include <fmt/format.h>
+
+#include <cctype>
 
 #include "mdesc/diag/render.hpp"
 
@@ -68,7 +69,8 @@ void parse_directive(std::string_view s, source::FileId file, std::uint32_t line
       int sign = consume(s, "+") ? 1 : consume(s, "-") ? -1 : 0;
       auto n = number(s);
       if (!n) return fail("'@' must be followed by +N, -N, N or *");
-      std::int64_t target = sign == 0 ? *n : static_cast<std::int64_t>(line) + sign * static_cast<std::int64_t>(*n);
+      std::int64_t target =
+          sign == 0 ? *n : static_cast<std::int64_t>(line) + sign * static_cast<std::int64_t>(*n);
       if (target < 1) return fail("the line it points at is before the start of the file");
       e.line = static_cast<std::uint32_t>(target);
     }
@@ -106,7 +108,8 @@ std::string describe(const source::SourceManager& sm, const Seen& s) {
   std::string where = s.file == source::kNoFile
                           ? "<no location>"
                           : fmt::format("{}:{}:{}", sm.name(s.file), s.line, s.column);
-  return fmt::format("{}: {}: {} [{}]", where, diag::severity_name(s.kind), s.text, diag::code_string(s.code));
+  return fmt::format("{}: {}: {} [{}]", where, diag::severity_name(s.kind), s.text,
+                     diag::code_string(s.code));
 }
 
 std::string describe(const source::SourceManager& sm, const Expectation& e) {
@@ -135,8 +138,9 @@ std::vector<Seen> flatten(const source::SourceManager& sm,
                 const Seen* fallback) {
     Seen s;
     if (r.valid()) {
-      auto lc = sm.line_col({r.file, std::min<std::uint32_t>(
-                                         r.begin, static_cast<std::uint32_t>(sm.text(r.file).size()))});
+      auto lc =
+          sm.line_col({r.file, std::min<std::uint32_t>(
+                                   r.begin, static_cast<std::uint32_t>(sm.text(r.file).size()))});
       s.file = r.file, s.line = lc.line, s.column = lc.column;
     } else if (fallback) {
       s.file = fallback->file, s.line = fallback->line, s.column = fallback->column;
@@ -162,9 +166,11 @@ Expectations parse_expectations(const source::SourceManager& sm, source::FileId 
   for (char c : text) lines += c == '\n';
   for (std::uint32_t n = 1; n <= lines; ++n) {
     std::string_view line = sm.line_text(file, n);
-    for (std::size_t at = line.find(';'); at != std::string_view::npos; at = line.find(';', at + 1)) {
+    for (std::size_t at = line.find(';'); at != std::string_view::npos;
+         at = line.find(';', at + 1)) {
       std::string_view rest = line.substr(at);
-      while (!rest.empty() && (rest.front() == ';' || is_space(rest.front()))) rest.remove_prefix(1);
+      while (!rest.empty() && (rest.front() == ';' || is_space(rest.front())))
+        rest.remove_prefix(1);
       std::string where = fmt::format("{}:{}", sm.name(file), n);
       if (consume(rest, "expect-no-diagnostics")) {
         out.no_diagnostics = true;
@@ -202,7 +208,8 @@ std::string verify_diagnostics(const source::SourceManager& sm,
     for (Seen& s : seen) {
       if (s.expected) continue;
       for (std::size_t i = 0; i < all.items.size(); ++i) {
-        if (met[i] || all.items[i].line.has_value() == any_line || !matches(all.items[i], s)) continue;
+        if (met[i] || all.items[i].line.has_value() == any_line || !matches(all.items[i], s))
+          continue;
         met[i] = s.expected = true;
         break;
       }
@@ -212,7 +219,8 @@ std::string verify_diagnostics(const source::SourceManager& sm,
   std::string report;
   for (std::size_t i = 0; i < all.items.size(); ++i) {
     if (met[i]) continue;
-    if (report.find("expected but not seen") == std::string::npos) report += "expected but not seen:\n";
+    if (report.find("expected but not seen") == std::string::npos)
+      report += "expected but not seen:\n";
     report += "  " + describe(sm, all.items[i]) + '\n';
   }
   bool header = false;

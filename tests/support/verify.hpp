@@ -31,8 +31,8 @@ namespace mdesc::testing {
 
 struct Expectation {
   source::FileId file = source::kNoFile;
-  std::uint32_t written_at = 0;            ///< line of the directive
-  std::optional<std::uint32_t> line;       ///< nullopt: `@*`
+  std::uint32_t written_at = 0;       ///< line of the directive
+  std::optional<std::uint32_t> line;  ///< nullopt: `@*`
   std::optional<std::uint32_t> column;
   diag::Severity kind = diag::Severity::kError;
   std::optional<diag::DiagId> code;

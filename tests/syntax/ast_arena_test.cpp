@@ -25,7 +25,8 @@ TEST(AstArena, CopiesTheSpellingAndFoldsOnlyWhenNeeded) {
   EXPECT_EQ(mixed.key(), "pick-up");
   const Name lower = store.make("place", {});
   EXPECT_EQ(lower.key(), "place");
-  EXPECT_EQ(lower.key().data(), lower.text().data()) << "an all-lower-case name needs no second copy";
+  EXPECT_EQ(lower.key().data(), lower.text().data())
+      << "an all-lower-case name needs no second copy";
   EXPECT_EQ(store.bytes_used(), 2 * 7u + 5u) << "a folded key and its spelling, then one copy";
   EXPECT_EQ(store.make("", {}).key(), "");
 }
@@ -83,7 +84,8 @@ TEST(AstArena, NodeArraysAreAlignedCopiesThatSurviveGrowthAndMoves) {
   for (int i = 0; i < 20000; ++i) {
     arena.copy("x");  // an odd byte between arrays: the next array must still be aligned
     std::vector<Term> terms(static_cast<std::size_t>(i % 5));
-    for (std::size_t k = 0; k < terms.size(); ++k) terms[k].number = i * 10.0 + static_cast<double>(k);
+    for (std::size_t k = 0; k < terms.size(); ++k)
+      terms[k].number = i * 10.0 + static_cast<double>(k);
     lists.push_back(arena.copy_of(std::span<const Term>(terms)));
     terms.assign(terms.size(), Term{});  // the arena holds a copy, not a view of `terms`
   }

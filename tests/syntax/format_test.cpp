@@ -2,13 +2,14 @@
 // is idempotent, and is the layout domains/kitchen.pddl is written in. Over the whole IPC
 // corpus too (skipped without MDESC_SHARED_DIR).
 
+#include "mdesc/syntax/format.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/source/source.hpp"
-#include "mdesc/syntax/format.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "support/files.hpp"
 #include "support/paths.hpp"
@@ -20,7 +21,8 @@ using syntax::format_pddl;
 using syntax::pddl_tokens;
 
 /// Same tokens and the same comments in the same order: the same meaning, and nothing lost.
-void expect_same_tokens(const std::string& before, const std::string& after, const std::string& what) {
+void expect_same_tokens(const std::string& before, const std::string& after,
+                        const std::string& what) {
   EXPECT_EQ(pddl_tokens(before, true), pddl_tokens(after, true)) << what;
 }
 
@@ -84,7 +86,8 @@ TEST(SyntaxFormat, LongFormulasBreakAfterTheirHead) {
   for (std::size_t nl; (nl = out.find('\n', begin)) != std::string::npos; begin = nl + 1)
     longest = std::max(longest, nl - begin);
   EXPECT_LE(longest, 100u) << out;
-  EXPECT_NE(out.find("    :precondition (and (predicate-number-0)\n                       (predicate-number-1)"),
+  EXPECT_NE(out.find("    :precondition (and (predicate-number-0)\n                       "
+                     "(predicate-number-1)"),
             std::string::npos)
       << out;
 }

@@ -4,9 +4,8 @@
 // inserted ')', a fix-it only when applying it gives a file that lints clean, and the actions
 // before and after still checked (two deliberate mistakes elsewhere are still reported).
 
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <map>
 #include <string>
@@ -137,8 +136,9 @@ void sweep(const std::string& base, const std::vector<std::pair<std::size_t, std
     const std::string text = base.substr(0, b) + base.substr(b + 1);
     const auto also = expected_also(b);
     if (also.size() != mistakes.size()) continue;  // its own action's mistake may change
-    check_case(text, line_at(base, b), fmt::format("')' at offset {} (line {}) removed", b, line_at(base, b)),
-               also, base, removed);
+    check_case(text, line_at(base, b),
+               fmt::format("')' at offset {} (line {}) removed", b, line_at(base, b)), also, base,
+               removed);
   }
   std::vector<std::size_t> boundaries{tokens.front().first};
   for (const auto& [b, e] : tokens) boundaries.push_back(e);
@@ -146,8 +146,9 @@ void sweep(const std::string& base, const std::vector<std::pair<std::size_t, std
     const std::string text = base.substr(0, at) + ")" + base.substr(at);
     const auto also = expected_also(at);
     if (also.size() != mistakes.size()) continue;
-    check_case(text, line_at(base, at), fmt::format("')' inserted at offset {} (line {})", at, line_at(base, at)),
-               also, base, inserted);
+    check_case(text, line_at(base, at),
+               fmt::format("')' inserted at offset {} (line {})", at, line_at(base, at)), also,
+               base, inserted);
   }
 }
 

@@ -438,7 +438,8 @@ TEST(CsvReader, ActionCellsMustBeUtf8) {
        "commit: byte 0xED is not valid UTF-8 text"},
   };
   for (const Case& c : cases) expect_error(c, TraceFormat::kCsv);
-  const ReadAll ok = read_all(h + "0,,,,,,,pour caf\xc3\xa9 \xf0\x9f\x8d\xb5,\n", TraceFormat::kCsv);
+  const ReadAll ok =
+      read_all(h + "0,,,,,,,pour caf\xc3\xa9 \xf0\x9f\x8d\xb5,\n", TraceFormat::kCsv);
   ASSERT_FALSE(ok.error) << ok.error->message;
   ASSERT_EQ(ok.records.size(), 1u);
   EXPECT_EQ(ok.records[0].label, "pour caf\xc3\xa9 \xf0\x9f\x8d\xb5");

@@ -14,23 +14,23 @@ namespace mdesc::diag {
 
 /// One edit that was made, in terms of the original buffer.
 struct AppliedFix {
-  DiagId id{};                 ///< the diagnostic that proposed it
-  source::SourceRange range;   ///< replaced bytes of the original text
-  std::string removed;         ///< the original text of `range`
-  std::string inserted;        ///< what replaced it
+  DiagId id{};                ///< the diagnostic that proposed it
+  source::SourceRange range;  ///< replaced bytes of the original text
+  std::string removed;        ///< the original text of `range`
+  std::string inserted;       ///< what replaced it
 };
 
 /// A diagnostic's fix-its that were left out, and why.
 struct SkippedFix {
   DiagId id{};
-  source::SourceRange range;   ///< the first fix-it of that diagnostic in this file
-  std::string reason;          ///< e.g. "overlaps another fix-it"
+  source::SourceRange range;  ///< the first fix-it of that diagnostic in this file
+  std::string reason;         ///< e.g. "overlaps another fix-it"
 };
 
 struct FixResult {
-  std::string text;                  ///< the buffer with every accepted edit applied
-  std::vector<AppliedFix> applied;   ///< sorted by offset
-  std::vector<SkippedFix> skipped;   ///< in diagnostic order
+  std::string text;                 ///< the buffer with every accepted edit applied
+  std::vector<AppliedFix> applied;  ///< sorted by offset
+  std::vector<SkippedFix> skipped;  ///< in diagnostic order
   bool changed() const { return !applied.empty(); }
 };
 

@@ -29,9 +29,9 @@ namespace mdesc::diag {
 
 /// Options of the text renderer.
 struct TextOptions {
-  bool color = false;            ///< ANSI colours (bold, red error, magenta warning, cyan note)
-  unsigned tab_width = 8;        ///< tabs in source lines expand to this tab stop
-  unsigned max_line_width = 160; ///< longer source lines are shown as a window around the caret
+  bool color = false;             ///< ANSI colours (bold, red error, magenta warning, cyan note)
+  unsigned tab_width = 8;         ///< tabs in source lines expand to this tab stop
+  unsigned max_line_width = 160;  ///< longer source lines are shown as a window around the caret
 };
 
 /// One diagnostic in GCC/Clang style: `file:line:col: error: message [MD0042]`, the source
@@ -56,8 +56,8 @@ std::string render_json(const source::SourceManager& sm, std::span<const Diagnos
 
 /// Identifies the producing tool in SARIF output.
 struct SarifOptions {
-  std::string tool_version;      ///< e.g. "0.1.0"; omitted when empty
-  std::string information_uri;   ///< omitted when empty
+  std::string tool_version;     ///< e.g. "0.1.0"; omitted when empty
+  std::string information_uri;  ///< omitted when empty
 };
 
 /// SARIF 2.1.0 log with one run: tool.driver lists every rule of diagnostics.def, results

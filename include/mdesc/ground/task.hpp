@@ -41,19 +41,23 @@ struct Term {
 };
 
 enum class CondKind : std::uint8_t {
-  kTrue, kFalse,
+  kTrue,
+  kFalse,
   kAtom,       ///< pred(terms)
   kEquals,     ///< terms[0] == terms[1]
   kGeometric,  ///< a gate descriptor on an attribute: (reachable ?c top)
-  kNot, kAnd, kOr,
-  kExists, kForall,  ///< quantified variable slots in `vars`, body = children[0]
+  kNot,
+  kAnd,
+  kOr,
+  kExists,
+  kForall,  ///< quantified variable slots in `vars`, body = children[0]
 };
 
 /// One condition node; its terms, children and variables are ranges of the Task's pools.
 struct CondNode {
   CondKind kind = CondKind::kTrue;
-  PredId pred = 0;                 ///< kAtom
-  AttributeId attribute = 0;       ///< kGeometric
+  PredId pred = 0;                                                             ///< kAtom
+  AttributeId attribute = 0;                                                   ///< kGeometric
   descriptor::DescriptorId descriptor = descriptor::DescriptorId::kReachable;  ///< kGeometric
   std::uint32_t first_term = 0, term_count = 0;
   std::uint32_t first_child = 0, child_count = 0;
@@ -62,17 +66,18 @@ struct CondNode {
 };
 
 enum class EffKind : std::uint8_t {
-  kNone,     ///< empty, or an ignored action-cost assignment
-  kAdd, kDelete,  ///< pred(terms)
+  kNone,  ///< empty, or an ignored action-cost assignment
+  kAdd,
+  kDelete,  ///< pred(terms)
   kAnd,
-  kWhen,     ///< condition `cond`, effect children[0]
-  kForall,   ///< variable slots in `vars`, effect children[0]
+  kWhen,    ///< condition `cond`, effect children[0]
+  kForall,  ///< variable slots in `vars`, effect children[0]
 };
 
 struct EffNode {
   EffKind kind = EffKind::kNone;
   PredId pred = 0;
-  NodeRef cond = kNoNode;          ///< kWhen
+  NodeRef cond = kNoNode;  ///< kWhen
   std::uint32_t first_term = 0, term_count = 0;
   std::uint32_t first_child = 0, child_count = 0;
   std::uint32_t first_var = 0, var_count = 0;
@@ -82,9 +87,9 @@ struct EffNode {
 /// A variable slot: a parameter or a quantified variable. `domain` lists the objects of its
 /// type (sorted by id); `member[o]` tests membership in O(1).
 struct Variable {
-  std::string name;                ///< "?o"
+  std::string name;  ///< "?o"
   world::TypeUnion types;
-  std::uint32_t domain = 0;        ///< index into Task::domains
+  std::uint32_t domain = 0;  ///< index into Task::domains
 };
 
 /// The objects of one type union, as a list and as a membership bitmap.
@@ -100,8 +105,8 @@ struct Schema {
   std::vector<Variable> vars;      ///< parameters, then quantified variables
   NodeRef precondition = kNoNode;  ///< kNoNode: always true
   NodeRef effect = kNoNode;
-  bool has_geometry = false;       ///< the precondition has a geometric gate
-  std::vector<PredId> reads;       ///< predicates the precondition mentions (sorted, unique)
+  bool has_geometry = false;  ///< the precondition has a geometric gate
+  std::vector<PredId> reads;  ///< predicates the precondition mentions (sorted, unique)
   source::SourceRange range;
 };
 
@@ -111,7 +116,7 @@ struct DerivedRule {
   std::vector<Variable> vars;
   NodeRef body = kNoNode;
   std::uint32_t stratum = 0;
-  bool has_geometry = false;       ///< the body has a geometric gate
+  bool has_geometry = false;  ///< the body has a geometric gate
   std::vector<PredId> reads;
   source::SourceRange range;
 };
@@ -119,7 +124,7 @@ struct DerivedRule {
 struct Predicate {
   std::string name;
   std::uint32_t arity = 0;
-  bool fluent = false;             ///< changed by an effect, or derived
+  bool fluent = false;  ///< changed by an effect, or derived
   bool derived = false;
 };
 
@@ -131,29 +136,29 @@ struct GroundAtom {
 
 struct Task {
   // ---- symbols
-  std::vector<std::string> object_names;          ///< as written; constants first
-  std::vector<std::uint32_t> object_rank;         ///< position in name order (for sorting)
+  std::vector<std::string> object_names;                   ///< as written; constants first
+  std::vector<std::uint32_t> object_rank;                  ///< position in name order (for sorting)
   std::unordered_map<std::string, ObjectId> object_index;  ///< lower-cased name -> id
   std::vector<Predicate> predicates;
   std::unordered_map<std::string, PredId> predicate_index;
   std::vector<ObjectDomain> domains;
   std::vector<Schema> schemas;
-  std::vector<SchemaId> schema_order;             ///< schemas sorted by name
+  std::vector<SchemaId> schema_order;  ///< schemas sorted by name
   std::unordered_map<std::string, SchemaId> schema_index;
-  std::vector<DerivedRule> derived;               ///< sorted by stratum
+  std::vector<DerivedRule> derived;  ///< sorted by stratum
   std::uint32_t strata = 0;
 
   // ---- formula pools
   std::vector<CondNode> nodes;
   std::vector<EffNode> effects;
   std::vector<Term> terms;
-  std::vector<std::uint32_t> children;            ///< node refs of And/Or/Not/quantifier bodies
-  std::vector<std::uint32_t> var_slots;           ///< slots bound by quantifiers
-  std::vector<std::uint32_t> var_domains;         ///< parallel to var_slots: each slot's domain
+  std::vector<std::uint32_t> children;     ///< node refs of And/Or/Not/quantifier bodies
+  std::vector<std::uint32_t> var_slots;    ///< slots bound by quantifiers
+  std::vector<std::uint32_t> var_domains;  ///< parallel to var_slots: each slot's domain
 
   // ---- world
   std::vector<GroundAtom> init;
-  std::vector<std::string> attribute_names;       ///< lower-cased
+  std::vector<std::string> attribute_names;  ///< lower-cased
   /// attributes[o * attribute_names.size() + a]; nullopt where the object lacks it.
   std::vector<std::optional<descriptor::AttributeValue>> attributes;
   std::optional<world::ReachabilitySphere> reachability;

@@ -74,9 +74,9 @@ struct EngineOptions {
 /// One sample in the world frame W.
 struct Sample {
   double t = 0;                                    ///< s
-  Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();   ///< end-effector position (m)
-  Eigen::Vector3d v_WE = Eigen::Vector3d::Zero();   ///< commanded linear velocity (m/s)
-  Eigen::Vector3d w_WE = Eigen::Vector3d::Zero();   ///< commanded angular velocity (rad/s)
+  Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();  ///< end-effector position (m)
+  Eigen::Vector3d v_WE = Eigen::Vector3d::Zero();  ///< commanded linear velocity (m/s)
+  Eigen::Vector3d w_WE = Eigen::Vector3d::Zero();  ///< commanded angular velocity (rad/s)
   /// s since the previous sample; nullopt: computed from t (the first sample uses 0.01).
   std::optional<double> dt;
   bool gap = false;  ///< a gap precedes this sample (also detected from t and max_gap)
@@ -167,7 +167,9 @@ class Engine {
   const descriptor::GeometryStore& geometry() const { return geometry_; }
   const descriptor::MotionTable& motion_table() const { return table_; }
   /// MotionTable index of a feasible action (for explain).
-  descriptor::ActionIndex table_index(std::size_t feasible_index) const { return table_ids_[feasible_index]; }
+  descriptor::ActionIndex table_index(std::size_t feasible_index) const {
+    return table_ids_[feasible_index];
+  }
   const EngineOptions& options() const { return options_; }
   const Recognizer& recognizer() const { return *recognizer_; }
 

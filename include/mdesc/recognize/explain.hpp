@@ -15,9 +15,9 @@ namespace mdesc::recognize {
 
 /// One conjunct of the precondition (or the whole precondition when it is not a conjunction).
 struct ConditionValue {
-  std::string text;            ///< grounded, e.g. "(on cup1 table1)", "(not (bound cup1 jaco))"
-  bool value = false;          ///< true in the current state
-  source::SourceRange range;   ///< where it is written in the domain
+  std::string text;           ///< grounded, e.g. "(on cup1 table1)", "(not (bound cup1 jaco))"
+  bool value = false;         ///< true in the current state
+  source::SourceRange range;  ///< where it is written in the domain
 };
 
 /// The precondition of `action`, conjunct by conjunct, evaluated in the grounder's state
@@ -33,9 +33,9 @@ struct CallExplanation {
   std::string object, attribute;
   descriptor::AttributeKind kind{};
   double weight = 1.0;
-  double number = 0.0;                 ///< angle-between's degrees
-  descriptor::CallEvaluation eval;     ///< cost (or why undefined), angle, reference, target
-  bool gate_open = true;               ///< reachable calls
+  double number = 0.0;              ///< angle-between's degrees
+  descriptor::CallEvaluation eval;  ///< cost (or why undefined), angle, reference, target
+  bool gate_open = true;            ///< reachable calls
   source::SourceRange range;
 };
 

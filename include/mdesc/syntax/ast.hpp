@@ -13,11 +13,11 @@
 
 #include <cstdint>
 #include <memory>
-#include <span>
-#include <type_traits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "mdesc/source/source.hpp"
@@ -41,7 +41,9 @@ class Name {
   Name() = default;
   /// A name whose key is its spelling: `text` has no upper-case letter (e.g. a literal).
   Name(std::string_view text, SourceRange where)
-      : text_(text.data()), size_(static_cast<std::uint32_t>(text.size()) & 0x7FFFFFFFu), range(where) {}
+      : text_(text.data()),
+        size_(static_cast<std::uint32_t>(text.size()) & 0x7FFFFFFFu),
+        range(where) {}
 
   std::string_view text() const { return {text_, size_}; }  ///< spelling as written
   /// Lower-cased, for lookups: the spelling itself unless it has upper-case letters.
@@ -97,7 +99,9 @@ class AstArena {
     return first;
   }
   template <class T>
-  T* create() { return new_array<T>(1); }
+  T* create() {
+    return new_array<T>(1);
+  }
   /// An arena copy of `items`.
   template <class T>
   Seq<T> copy_of(std::span<const T> items) {
@@ -122,43 +126,49 @@ class AstArena {
 };
 
 /// Lower-cases ASCII letters (PDDL names are ASCII; other bytes are kept).
-inline char fold_case(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+inline char fold_case(char c) {
+  return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+}
 
 /// `a b - t` or `?x - (either t u)`: one entry per name.
 struct TypedName {
   Name name;
-  Seq<Name> types;           ///< empty: untyped (implicitly `object`); >1: (either ...)
-  SourceRange type_range;    ///< the type or the whole (either ...) expression; invalid if untyped
+  Seq<Name> types;         ///< empty: untyped (implicitly `object`); >1: (either ...)
+  SourceRange type_range;  ///< the type or the whole (either ...) expression; invalid if untyped
 };
 
 /// An argument of an atom or a function term.
 struct Term {
   enum class Kind : std::uint8_t { kVariable, kName, kNumber, kFunction, kNested };
-  Name name;                  ///< variable or object name; function name for kFunction
-  double number = 0;          ///< for kNumber
-  Seq<Term> args;             ///< for kFunction (numeric expressions) and kNested (paper style)
+  Name name;          ///< variable or object name; function name for kFunction
+  double number = 0;  ///< for kNumber
+  Seq<Term> args;     ///< for kFunction (numeric expressions) and kNested (paper style)
   SourceRange range;
-  Kind kind = Kind::kName;    // after `range`, in its padding: terms are many (64 bytes)
+  Kind kind = Kind::kName;  // after `range`, in its padding: terms are many (64 bytes)
 };
 
 enum class FormulaKind : std::uint8_t {
-  kAtom,        ///< (pred t1 .. tn); `head` is the predicate
-  kEquals,      ///< (= t1 t2) on objects
-  kNot, kAnd, kOr, kImply,
-  kExists, kForall,   ///< `vars` holds the quantified variables, children[0] the body
-  kWhen,              ///< effect: children[0] condition, children[1] effect
-  kCompare,           ///< numeric (< <= > >= = on numeric expressions); `head` is the operator
-  kAssign,            ///< effect: increase/decrease/assign/scale-up/scale-down; `head` is the op
-  kEmpty,             ///< `()` where an empty formula or effect is allowed
-  kTimed,             ///< durative: (at start F) (at end F) (over all F); `head` says which
-  kPreference,        ///< PDDL3 (preference NAME F); children[0] is F
+  kAtom,    ///< (pred t1 .. tn); `head` is the predicate
+  kEquals,  ///< (= t1 t2) on objects
+  kNot,
+  kAnd,
+  kOr,
+  kImply,
+  kExists,
+  kForall,      ///< `vars` holds the quantified variables, children[0] the body
+  kWhen,        ///< effect: children[0] condition, children[1] effect
+  kCompare,     ///< numeric (< <= > >= = on numeric expressions); `head` is the operator
+  kAssign,      ///< effect: increase/decrease/assign/scale-up/scale-down; `head` is the op
+  kEmpty,       ///< `()` where an empty formula or effect is allowed
+  kTimed,       ///< durative: (at start F) (at end F) (over all F); `head` says which
+  kPreference,  ///< PDDL3 (preference NAME F); children[0] is F
 };
 
 /// A precondition, goal, effect or derived-predicate body.
 struct Formula {
-  Name head;                            ///< predicate / comparison / assignment operator / keyword
-  Seq<Term> args;                       ///< atom/equals arguments; numeric operands for compare/assign
-  Seq<TypedName> vars;                  ///< quantified variables
+  Name head;            ///< predicate / comparison / assignment operator / keyword
+  Seq<Term> args;       ///< atom/equals arguments; numeric operands for compare/assign
+  Seq<TypedName> vars;  ///< quantified variables
   Seq<const Formula*> children;
   SourceRange range;
   FormulaKind kind = FormulaKind::kAtom;  // the two small fields share range's padding
@@ -189,8 +199,8 @@ struct MotionCall {
 /// `:motion EXPR`.
 struct Motion {
   Seq<MotionCall> calls;
-  SourceRange range;        ///< the whole expression after `:motion`
-  SourceRange keyword;      ///< the `:motion` keyword
+  SourceRange range;    ///< the whole expression after `:motion`
+  SourceRange keyword;  ///< the `:motion` keyword
 };
 
 /// `(pred ?a - t ...)` in :predicates, :functions, :attributes or :derived heads.
@@ -204,7 +214,7 @@ struct PredicateDecl {
 struct AttributeDecl {
   Name name;
   Seq<TypedName> params;  ///< exactly one in well-formed files
-  Name kind;                      ///< point | line | plane | frame (checked by sema)
+  Name kind;              ///< point | line | plane | frame (checked by sema)
   SourceRange range;
 };
 
@@ -224,9 +234,9 @@ struct DerivedDecl {
 
 struct Action {
   Name name;
-  bool durative = false;          ///< :durative-action (parsed, not evaluated)
+  bool durative = false;  ///< :durative-action (parsed, not evaluated)
   Seq<TypedName> params;
-  SourceRange params_range;       ///< the parameter list, for "parameters are ..." notes
+  SourceRange params_range;               ///< the parameter list, for "parameters are ..." notes
   const Formula* precondition = nullptr;  ///< null when absent; :condition for durative
   const Formula* effect = nullptr;        ///< null when absent
   std::optional<Motion> motion;
@@ -236,8 +246,8 @@ struct Action {
 
 /// Where a section started and its keyword, for duplicate/requirement diagnostics.
 struct Section {
-  Name keyword;          ///< e.g. `:types`
-  SourceRange range;     ///< the whole `(:types ...)` list
+  Name keyword;       ///< e.g. `:types`
+  SourceRange range;  ///< the whole `(:types ...)` list
 };
 
 struct Domain {
@@ -254,7 +264,7 @@ struct Domain {
   SourceRange range;               ///< the whole (define ...)
   SourceRange requirements_range;  ///< the (:requirements ...) list; invalid if absent
   source::FileId file = source::kNoFile;
-  AstArena arena;                  ///< what every Name, Seq and Formula above points into
+  AstArena arena;  ///< what every Name, Seq and Formula above points into
 };
 
 /// An :init element: a ground atom, a negated atom (tolerated), or (= (f ..) NUMBER).
@@ -269,12 +279,12 @@ struct Problem {
   Seq<Name> requirements;
   Seq<TypedName> objects;
   std::vector<InitFact> init;
-  const Formula* goal = nullptr;   ///< optional for mdesc worlds
+  const Formula* goal = nullptr;  ///< optional for mdesc worlds
   std::optional<SourceRange> metric;
   std::vector<Section> sections;
   SourceRange range;
   source::FileId file = source::kNoFile;
-  AstArena arena;                  ///< what every Name, Seq and Formula above points into
+  AstArena arena;  ///< what every Name, Seq and Formula above points into
 };
 
 /// What a file held: a domain, a problem, or (after fatal errors) nothing.

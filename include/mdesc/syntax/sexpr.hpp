@@ -18,11 +18,11 @@ namespace mdesc::syntax {
 struct SNode {
   enum class Kind : std::uint8_t { kList, kAtom };
   Kind kind = Kind::kAtom;
-  bool closed = true;            ///< list: its ')' was found
-  bool tainted = false;          ///< holds bytes already reported as invalid (a list: directly)
+  bool closed = true;    ///< list: its ')' was found
+  bool tainted = false;  ///< holds bytes already reported as invalid (a list: directly)
   /// A section read again after a missing or extra ')' was reported in it (SExprFile::recovery).
   bool recovered = false;
-  std::uint32_t begin = 0;       ///< byte range in the file
+  std::uint32_t begin = 0;  ///< byte range in the file
   std::uint32_t end = 0;
   std::uint32_t child_count = 0;
   std::uint32_t child_begin = 0;  ///< list: its children are child_ids[child_begin, +child_count)
@@ -39,9 +39,9 @@ struct Recovery {
 /// The forms of one file.
 struct SExprFile {
   source::FileId file = source::kNoFile;
-  std::string_view text;              ///< the whole file
-  std::vector<SNode> nodes;           ///< arena
-  std::vector<std::uint32_t> roots;   ///< top-level forms in order
+  std::string_view text;                 ///< the whole file
+  std::vector<SNode> nodes;              ///< arena
+  std::vector<std::uint32_t> roots;      ///< top-level forms in order
   std::vector<std::uint32_t> child_ids;  ///< every list's children, contiguous per list
   std::uint32_t max_depth = 0;
   /// Set before the elements read again are handed to the ElementSink, so that the parser

@@ -24,16 +24,16 @@ inline constexpr TypeId kObjectType = 0;
 using TypeUnion = std::vector<TypeId>;
 
 struct TypeInfo {
-  std::string name;                ///< as first written
-  std::vector<TypeId> parents;     ///< direct parents (several with `- (either a b)`)
-  source::SourceRange range;       ///< the declaration; invalid for implicit types
+  std::string name;             ///< as first written
+  std::vector<TypeId> parents;  ///< direct parents (several with `- (either a b)`)
+  source::SourceRange range;    ///< the declaration; invalid for implicit types
 };
 
 struct PredicateInfo {
   std::string name;
   std::vector<TypeUnion> params;
-  bool derived = false;            ///< declared by a :derived rule (not only in :predicates)
-  bool fluent = false;             ///< changed by some effect, or derived; otherwise static
+  bool derived = false;  ///< declared by a :derived rule (not only in :predicates)
+  bool fluent = false;   ///< changed by some effect, or derived; otherwise static
   source::SourceRange range;
 };
 
@@ -45,7 +45,7 @@ struct ConstantInfo {
 
 struct AttributeInfo {
   std::string name;
-  TypeUnion owner;                 ///< the types the attribute is declared on
+  TypeUnion owner;  ///< the types the attribute is declared on
   descriptor::AttributeKind kind = descriptor::AttributeKind::kPoint;
   source::SourceRange range;
 };
@@ -53,11 +53,11 @@ struct AttributeInfo {
 /// One attribute an action needs from the object bound to one of its parameters, because of a
 /// descriptor call in `:motion` or a geometric precondition such as `(reachable ?c top)`.
 struct AttributeNeed {
-  std::uint32_t action = 0;        ///< index into Domain::actions
-  std::uint32_t parameter = 0;     ///< index into the action's parameters
-  std::string attribute;           ///< lower-cased attribute name
-  std::string_view descriptor;     ///< e.g. "perpendicular-to"
-  source::SourceRange range;       ///< the call
+  std::uint32_t action = 0;     ///< index into Domain::actions
+  std::uint32_t parameter = 0;  ///< index into the action's parameters
+  std::string attribute;        ///< lower-cased attribute name
+  std::string_view descriptor;  ///< e.g. "perpendicular-to"
+  source::SourceRange range;    ///< the call
 };
 
 /// Lower-cases ASCII (PDDL names are case-insensitive).

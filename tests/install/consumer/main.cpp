@@ -30,7 +30,6 @@ int main(int argc, char** argv) {
   mdesc::sema::check_domain(sm, *parsed.domain, diags);
   const mdesc::world::DomainSymbols symbols(*parsed.domain);
   std::cout << parsed.domain->name.text() << ": " << parsed.domain->actions.size() << " actions, "
-            << symbols.predicates().size() << " predicates, " << diags.error_count()
-            << " errors\n";
+            << symbols.predicates().size() << " predicates, " << diags.error_count() << " errors\n";
   return diags.has_errors() ? 1 : 0;
 }
