@@ -16,6 +16,8 @@ if [[ $level == test || $level == live ]]; then
   pkgs+=(librosbag-storage-dev python3-rosbag)
   # The docs tests run the completion scripts in each shell and render the man pages.
   pkgs+=(bash zsh fish groff-base)
+  # The style test (tests/docs/style_test.cpp) runs Debian's clang-format over the sources.
+  pkgs+=(clang-format)
   # The package test (tests/install) builds the .deb with CPack, which runs dpkg-shlibdeps.
   pkgs+=(dpkg-dev file)
   # The language server's end-to-end test (tests/lsp/neovim_test.cpp) drives it from
