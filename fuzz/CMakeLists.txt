@@ -11,10 +11,11 @@ function(mdesc_add_fuzzer name source)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 endfunction()
 
-# The harnesses' own JSON check is not code under test: no coverage feedback from it (the
-# ignorelist option then has nothing to apply to, hence the warning switched off).
+# The harnesses' own JSON check is not code under test: no coverage feedback from it and no
+# sanitizer in it (it only reads the text mdesc wrote; under ASan it was a tenth of fuzz_pddl's
+# time). The ignorelist option then has nothing to apply to, hence the warning switched off.
 set_source_files_properties(json_check.cpp PROPERTIES COMPILE_OPTIONS
-                            "-fno-sanitize=fuzzer-no-link;-Wno-unused-command-line-argument")
+                            "-fno-sanitize=all;-Wno-unused-command-line-argument")
 
 mdesc_add_fuzzer(fuzz_pddl fuzz_pddl.cpp MODULES mdesc::sema mdesc::trace)
 mdesc_add_fuzzer(fuzz_world fuzz_world.cpp MODULES mdesc::world mdesc::sema mdesc::trace)

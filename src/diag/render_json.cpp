@@ -61,6 +61,7 @@ class PrettyWriter {
     out_ += "null";
   }
 
+  void reserve(std::size_t bytes) { out_.reserve(bytes); }
   std::string take() { return std::move(out_); }
 
  private:
@@ -90,6 +91,9 @@ class PrettyWriter {
     empty_.back() = false;
     out_.append(2 * empty_.size(), ' ');
   }
+  static bool needs_escape(char c) {
+    return c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20;
+  }
   void put_string(std::string_view s) {
     if (!valid_utf8(s)) {
       // Invalid bytes become U+FFFD the way nlohmann's error_handler_t::replace does it;
@@ -99,7 +103,14 @@ class PrettyWriter {
       return;
     }
     out_ += '"';
-    for (char c : s) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      // What needs no escape is copied a run at a time.
+      std::size_t end = i;
+      while (end < s.size() && !needs_escape(s[end])) ++end;
+      out_.append(s.substr(i, end - i));
+      if (end == s.size()) break;
+      i = end;
+      const char c = s[i];
       switch (c) {
         case '"':
           out_ += "\\\"";
@@ -122,15 +133,12 @@ class PrettyWriter {
         case '\t':
           out_ += "\\t";
           break;
-        default:
-          if (static_cast<unsigned char>(c) < 0x20) {
-            static constexpr char kHex[] = "0123456789abcdef";
-            out_ += "\\u00";
-            out_ += kHex[(c >> 4) & 0xF];
-            out_ += kHex[c & 0xF];
-          } else {
-            out_ += c;
-          }
+        default: {  // the other control characters
+          static constexpr char kHex[] = "0123456789abcdef";
+          out_ += "\\u00";
+          out_ += kHex[(c >> 4) & 0xF];
+          out_ += kHex[c & 0xF];
+        }
       }
     }
     out_ += '"';
@@ -224,6 +232,7 @@ void put_diagnostic(PrettyWriter& w, const source::SourceManager& sm, const Diag
 std::string render_json(const source::SourceManager& sm, std::span<const Diagnostic> diagnostics,
                         std::size_t dropped) {
   PrettyWriter w;
+  w.reserve(1024 + 1024 * diagnostics.size());
   std::uint64_t errors = 0, warnings = 0;
   w.begin_object();
   w.key("version");

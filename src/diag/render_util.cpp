@@ -29,11 +29,26 @@ std::uint32_t last_line(const source::SourceManager& sm, source::SourceRange ran
 
 std::string printable(std::string_view text, std::size_t max_glyphs) {
   std::string out;
+  out.reserve(text.size());
   std::size_t glyphs = 0;
   for (std::size_t i = 0; i < text.size();) {
     if (max_glyphs && glyphs == max_glyphs) {
       out += "...";
       break;
+    }
+    // Printable ASCII, most of any message or name, is copied a run at a time.
+    if (const auto c = static_cast<unsigned char>(text[i]); c >= 0x20 && c < 0x7F) {
+      std::size_t end = i + 1;
+      const std::size_t budget = max_glyphs ? max_glyphs - glyphs : text.size();
+      while (end < text.size() && end - i < budget) {
+        const auto next = static_cast<unsigned char>(text[end]);
+        if (next < 0x20 || next >= 0x7F) break;
+        ++end;
+      }
+      out.append(text.substr(i, end - i));
+      glyphs += end - i;
+      i = end;
+      continue;
     }
     ++glyphs;
     CodePoint cp = decode_utf8(text, i);
