@@ -180,6 +180,18 @@ void put_range(PrettyWriter& w, const source::SourceManager& sm, source::SourceR
   put_position(w, sm, r.file, r.end);
 }
 
+/// A label, note or fix-it: its range and one text. Labels and fix-its give the range first,
+/// notes their text (the schema's key order).
+void put_part(PrettyWriter& w, const source::SourceManager& sm, source::SourceRange range,
+              std::string_view key, std::string_view text, bool range_first) {
+  w.begin_object();
+  if (range_first) put_range(w, sm, range);
+  w.key(key);
+  w.value(text);
+  if (!range_first) put_range(w, sm, range);
+  w.end_object();
+}
+
 void put_diagnostic(PrettyWriter& w, const source::SourceManager& sm, const Diagnostic& d) {
   const DiagInfo& kind = info(d.id);
   w.begin_object();
@@ -196,33 +208,15 @@ void put_diagnostic(PrettyWriter& w, const source::SourceManager& sm, const Diag
   put_range(w, sm, d.range);
   w.key("labels");
   w.begin_array();
-  for (const Label& l : d.labels) {
-    w.begin_object();
-    put_range(w, sm, l.range);
-    w.key("message");
-    w.value(l.message);
-    w.end_object();
-  }
+  for (const Label& l : d.labels) put_part(w, sm, l.range, "message", l.message, true);
   w.end_array();
   w.key("notes");
   w.begin_array();
-  for (const Note& n : d.notes) {
-    w.begin_object();
-    w.key("message");
-    w.value(n.message);
-    put_range(w, sm, n.range);
-    w.end_object();
-  }
+  for (const Note& n : d.notes) put_part(w, sm, n.range, "message", n.message, false);
   w.end_array();
   w.key("fixits");
   w.begin_array();
-  for (const FixIt& f : d.fixits) {
-    w.begin_object();
-    put_range(w, sm, f.range);
-    w.key("replacement");
-    w.value(f.replacement);
-    w.end_object();
-  }
+  for (const FixIt& f : d.fixits) put_part(w, sm, f.range, "replacement", f.replacement, true);
   w.end_array();
   w.end_object();
 }
