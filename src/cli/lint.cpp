@@ -14,6 +14,7 @@
 #include "mdesc/diag/fixit.hpp"
 #include "mdesc/diag/render.hpp"
 #include "mdesc/diag/suggest.hpp"
+#include "mdesc/ground/applicability.hpp"
 #include "mdesc/sema/check.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/parser.hpp"
@@ -224,8 +225,14 @@ LintRun lint_once(const std::vector<std::string>& paths, const diag::DiagOptions
       // A JSON world (by its name, or by its text as `ground` tells them apart, which is how
       // one on standard input is recognised): validated against the domain by the world
       // module (types, facts, geometry, the attributes the descriptors need, units).
-      if (domain.domain && !engine.should_stop())
-        world::check_world(*run.sm, *domain.domain, file, engine, &last_world);
+      if (domain.domain && !engine.should_stop()) {
+        const bool world_ok =
+            world::check_world(*run.sm, *domain.domain, file, engine, &last_world);
+        // Actions the world can never make applicable (MD0620), once the domain and the
+        // world are sound: on a broken one every action would look dead.
+        if (world_ok && last_world && !engine.has_errors())
+          ground::check_applicability(*domain.domain, *last_world, engine);
+      }
       continue;
     }
     syntax::ParsedFile input = syntax::parse_file(sm, file, engine);

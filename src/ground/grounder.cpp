@@ -494,4 +494,16 @@ GroundActionList reachable_actions(const Task& task) {
       task, task.init, Geometry{&task.attributes, task.attribute_names.size(), &task.reachability});
 }
 
+std::vector<SchemaId> never_applicable_schemas(const Task& task, std::uint64_t budget) {
+  const GroundActionList possible = relaxed_reachable(
+      task, task.init, Geometry{&task.attributes, task.attribute_names.size(), &task.reachability},
+      /*require_effect=*/false, budget);
+  std::vector<bool> seen(task.schemas.size(), false);
+  for (const ActionRef a : possible) seen[a.schema] = true;
+  std::vector<SchemaId> never;
+  for (SchemaId s = 0; s < task.schemas.size(); ++s)
+    if (!seen[s]) never.push_back(s);
+  return never;
+}
+
 }  // namespace mdesc::ground

@@ -162,7 +162,8 @@ std::uint64_t mask_of(const std::vector<std::uint32_t>& slots) {
 
 class Explorer {
  public:
-  Explorer(const Task& task, Geometry geometry) : task_(task), geometry_(geometry) {
+  Explorer(const Task& task, Geometry geometry, bool require_effect, std::uint64_t budget)
+      : task_(task), geometry_(geometry), require_effect_(require_effect), budget_{0, budget} {
     action_tag_ = static_cast<std::uint32_t>(task.predicates.size());
     for (SchemaId s = 0; s < task.schemas.size(); ++s) compile_schema(s);
     for (const auto& r : task.derived) compile_derived(r);
@@ -412,7 +413,7 @@ class Explorer {
       if (tag < action_tag_) continue;
       const SchemaId s = tag - action_tag_;
       const auto args = atoms_.values(a);
-      bool keep = valid_.test(a) && always_effective_[s];
+      bool keep = valid_.test(a) && (always_effective_[s] || !require_effect_);
       if (!keep && valid_.test(a)) {
         current_schema_ = s;
         std::copy(args.begin(), args.end(), binding_.begin());
@@ -442,14 +443,15 @@ class Explorer {
   std::vector<std::uint32_t> scratch_;
   std::size_t max_slots_ = 1;
   SchemaId current_schema_ = 0;
-  mutable WorkBudget budget_{0, max_work()};
+  bool require_effect_ = true;
+  mutable WorkBudget budget_;
 };
 
 }  // namespace
 
 GroundActionList relaxed_reachable(const Task& task, std::span<const GroundAtom> start,
-                                   Geometry geometry) {
-  Explorer explorer(task, geometry);
+                                   Geometry geometry, bool require_effect, std::uint64_t budget) {
+  Explorer explorer(task, geometry, require_effect, budget);
   return explorer.run(start);
 }
 

@@ -18,7 +18,6 @@
 #include <filesystem>
 #include <map>
 #include <regex>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -32,18 +31,6 @@ namespace mdesc::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Codes of the table that no input can make mdesc emit, each with the reason. Keep this list
-// to codes that are truly dead: every other code needs an input.
-const std::set<diag::DiagId>& unreachable_codes() {
-  static const std::set<diag::DiagId> codes = {
-      // MD0620: declared in the table, but nothing in src/ reports it (no
-      // DiagId::ActionNeverApplicable outside diagnostics.def); the grounder lists applicable
-      // and reachable actions without warning about those that never are.
-      diag::DiagId::ActionNeverApplicable,
-  };
-  return codes;
-}
 
 /// Code ("MD0301") -> the test inputs that show it emitted.
 using Evidence = std::map<std::string, std::vector<std::string>>;
@@ -122,12 +109,6 @@ TEST(DiagnosticCoverage, EveryCodeIsEmittedBySomeTestInput) {
   for (const diag::DiagInfo& d : diag::all_diagnostics()) {
     const std::string c = diag::code_string(d.id);
     const auto it = evidence.find(c);
-    if (unreachable_codes().count(d.id)) {
-      if (it != evidence.end())
-        ADD_FAILURE() << c << " (" << d.name << ") is listed as unreachable, but "
-                      << it->second.front() << " shows it emitted: take it off the list";
-      continue;
-    }
     if (it == evidence.end()) {
       ADD_FAILURE()
           << c << " (" << d.name << ", " << d.group << ": " << d.summary

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "ground/fixture.hpp"
+#include "mdesc/ground/applicability.hpp"
 
 namespace mdesc::testing {
 namespace {
@@ -452,6 +453,66 @@ TEST(ParseAction, AcceptsBothFormsAndSuggests) {
             "'drive' takes 3 arguments, got 2");
   EXPECT_EQ(ground::parse_action(*f->task, "load t3").error,
             "unknown object 't3'; did you mean 't1'?");
+}
+
+}  // namespace
+}  // namespace mdesc::testing
+
+namespace mdesc::testing {
+namespace {
+
+// Four ways an action can stand in a world: applicable now; applicable only after another
+// action's effect (relaxed reachability finds it); applicable but without effects (kept here,
+// unlike reachable()); and never (its precondition needs an atom nothing adds).
+const char* kLife = R"(
+(define (domain life)
+  (:requirements :strips :typing)
+  (:types cup)
+  (:predicates (full ?c - cup) (empty ?c - cup) (cracked ?c - cup))
+  (:action fill :parameters (?c - cup) :precondition (empty ?c) :effect (full ?c))
+  (:action drink :parameters (?c - cup) :precondition (full ?c) :effect (empty ?c))
+  (:action look :parameters (?c - cup) :precondition (empty ?c))
+  (:action glue :parameters (?c - cup) :precondition (cracked ?c) :effect (not (cracked ?c))))
+)";
+const char* kLifeProblem =
+    "(define (problem p) (:domain life) (:objects c - cup) (:init (empty c)))";
+
+TEST(NeverApplicable, OnlyWhatNoGroundingCanEverApply) {
+  auto f = load(kLife, kLifeProblem);
+  ASSERT_TRUE(f->task) << f->rendered();
+  const auto never = ground::never_applicable_schemas(*f->task, 0);
+  ASSERT_EQ(never.size(), 1u);
+  EXPECT_EQ(f->task->schemas[never[0]].name, "glue");
+  // reachable() keeps only actions with an effect: look is missing there, not dead.
+  EXPECT_EQ(spelled(*f->task, ground::reachable_actions(*f->task)),
+            (Strings{"(drink c)", "(fill c)"}));
+}
+
+TEST(NeverApplicable, LintReportsEachAtItsNameAndNothingForAWorldWithoutObjects) {
+  auto f = load(kLife, kLifeProblem, false);
+  ASSERT_TRUE(f->world) << f->rendered();
+  diag::DiagnosticEngine engine;
+  EXPECT_EQ(ground::check_applicability(*f->domain.domain, *f->world, engine), 1u);
+  ASSERT_EQ(engine.diagnostics().size(), 1u);
+  const diag::Diagnostic& d = engine.diagnostics()[0];
+  EXPECT_EQ(d.id, diag::DiagId::ActionNeverApplicable);
+  EXPECT_EQ(d.severity, diag::Severity::kWarning);
+  EXPECT_EQ(f->sm.text(d.range), "glue");
+  EXPECT_NE(d.message.find("'glue'"), std::string::npos);
+
+  // With no cup at all, every action is dead.
+  auto g = load(kLife, "(define (problem p) (:domain life) (:init))", false);
+  ASSERT_TRUE(g->world) << g->rendered();
+  diag::DiagnosticEngine all;
+  EXPECT_EQ(ground::check_applicability(*g->domain.domain, *g->world, all), 4u);
+}
+
+TEST(NeverApplicable, AWorldPastTheBudgetIsNotJudged) {
+  auto f = load(kLife, kLifeProblem, false);
+  ASSERT_TRUE(f->world) << f->rendered();
+  diag::DiagnosticEngine engine;
+  EXPECT_EQ(ground::check_applicability(*f->domain.domain, *f->world, engine, 1), 0u);
+  EXPECT_TRUE(engine.diagnostics().empty());
 }
 
 }  // namespace

@@ -155,4 +155,9 @@ class Grounder {
 /// Relaxed reachability from the task's init, without keeping a grounder.
 GroundActionList reachable_actions(const Task& task);
 
+/// The schemas that no grounding can ever make applicable from the task's init: not one of
+/// their groundings has a precondition that holds in the delete relaxation (effects or not).
+/// Sorted by id. Throws GroundingLimitExceeded past `budget` steps of work (0: unlimited).
+std::vector<SchemaId> never_applicable_schemas(const Task& task, std::uint64_t budget);
+
 }  // namespace mdesc::ground
