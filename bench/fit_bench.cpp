@@ -3,48 +3,31 @@
 // about (2 x parameters) x rounds of these per training trace; traces/s is the figure.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "mdesc/eval/fit.hpp"
 #include "mdesc/ground/task.hpp"
-#include "mdesc/syntax/parser.hpp"
-#include "mdesc/world/world.hpp"
+#include "mdesc/recognize/load.hpp"
 
 namespace {
 
 using namespace mdesc;
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 struct Kitchen {
-  source::SourceManager sm;
-  diag::DiagnosticEngine diags;
-  syntax::ParsedFile parsed;
-  std::unique_ptr<world::DomainSymbols> symbols;
-  std::optional<world::World> world;
-  std::optional<ground::Task> task;
-  std::optional<recognize::MotionModel> model;
+  std::unique_ptr<recognize::LoadedTask> loaded;
   std::vector<std::string> traces;
 
   Kitchen() {
     const std::filesystem::path root = MDESC_SOURCE_DIR;
-    parsed = syntax::parse_file(
-        sm, sm.add_buffer("kitchen.pddl", slurp(root / "domains/kitchen.pddl")), diags);
-    std::vector<world::WorldIssue> issues;
-    world = world::read_world_json(
-        sm,
-        sm.add_buffer("kitchen.world.json", slurp(root / "examples/kitchen/kitchen.world.json")),
-        issues);
-    symbols = std::make_unique<world::DomainSymbols>(*parsed.domain);
-    task = ground::compile_task(*symbols, *world, diags);
-    model = recognize::MotionModel::build(*parsed.domain, *task);
+    diag::DiagnosticEngine diags;
+    recognize::TaskInputs in;
+    in.domain_path = (root / "domains/kitchen.pddl").string();
+    in.world_path = (root / "examples/kitchen/kitchen.world.json").string();
+    auto r = recognize::load_task(in, diags);
+    if (!r.ok()) std::abort();
+    loaded = std::move(r.task);
     for (const auto& e : std::filesystem::directory_iterator(root / "examples/kitchen/study"))
       traces.push_back(e.path().string());
     std::sort(traces.begin(), traces.end());
@@ -56,7 +39,8 @@ void BM_ScoreLabels(benchmark::State& state) {
   recognize::EngineOptions o;
   o.recognizer = static_cast<recognize::RecognizerKind>(state.range(0));
   std::vector<eval::FitTrace> traces;
-  for (const auto& t : k.traces) traces.push_back({&*k.task, &*k.model, t, nullptr});
+  for (const auto& t : k.traces)
+    traces.push_back({&*k.loaded->task, &*k.loaded->model, t, nullptr});
   if (state.range(1)) eval::load_fit_traces(traces, o.max_gap);  // as mdesc fit replays them
   std::size_t i = 0, samples = 0;
   for (auto _ : state) {

@@ -8,36 +8,25 @@
 #include <memory>
 
 #include "mdesc/ground/grounder.hpp"
-#include "mdesc/syntax/parser.hpp"
-#include "mdesc/world/world.hpp"
+#include "mdesc/recognize/load.hpp"
 
 namespace {
 
 using namespace mdesc;
 
-struct Kitchen {
-  source::SourceManager sm;
-  diag::DiagnosticEngine diags;
-  syntax::ParsedFile domain;
-  std::unique_ptr<world::DomainSymbols> symbols;
-  std::optional<world::World> world;
-  std::optional<ground::Task> task;
-};
-
-Kitchen& kitchen() {
-  static Kitchen* k = [] {
-    auto* made = new Kitchen;  // lives for the whole run
-    Kitchen& out = *made;
+/// The bundled kitchen, loaded once for the whole run.
+const recognize::LoadedTask& kitchen() {
+  static const recognize::LoadedTask* k = [] {
     const std::string root = MDESC_SOURCE_DIR;
-    out.domain = syntax::parse_file(out.sm, out.sm.read_file(root + "/domains/kitchen.pddl").file,
-                                    out.diags);
-    out.symbols = std::make_unique<world::DomainSymbols>(*out.domain.domain);
-    auto loaded =
-        world::load_world(out.sm, root + "/examples/kitchen/kitchen.world.json", "", out.diags);
-    out.world = std::move(loaded.world);
-    out.task = ground::compile_task(*out.symbols, *out.world, out.diags);
-    if (!out.task) std::abort();
-    return made;
+    diag::DiagnosticEngine diags;
+    recognize::LoadOptions options;
+    options.build_model = false;
+    recognize::TaskInputs in;
+    in.domain_path = root + "/domains/kitchen.pddl";
+    in.world_path = root + "/examples/kitchen/kitchen.world.json";
+    auto r = recognize::load_task(in, diags, options);
+    if (!r.ok()) std::abort();
+    return r.task.release();  // lives for the whole run
   }();
   return *k;
 }

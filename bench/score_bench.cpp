@@ -6,12 +6,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <map>
 #include <random>
 
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
-#include "mdesc/syntax/parser.hpp"
-#include "mdesc/world/world.hpp"
+#include "mdesc/recognize/load.hpp"
 
 namespace {
 
@@ -28,45 +29,35 @@ const char* kDomain = R"((define (domain bench)
     :effect (and (held ?o) (not (on ?o ?s)) (not (free ?m)))
     :motion (and (perpendicular-to ?o axis) (direction-of ?o axis)))))";
 
-struct Case {
-  source::SourceManager sm;
-  diag::DiagnosticEngine diags;
-  syntax::ParsedFile parsed;
-  std::unique_ptr<world::DomainSymbols> symbols;
-  std::optional<world::World> world;
-  std::optional<ground::Task> task;
-  std::optional<recognize::MotionModel> model;
-
-  explicit Case(int n) {
-    parsed = syntax::parse_file(sm, sm.add_buffer("bench.pddl", kDomain), diags);
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<double> u(0.2, 0.9);
-    std::string objects =
-        R"({"name":"table1","type":"surface","attributes":{"roi":{"plane":[[0,-1,0],[0,1,0],[1,1,0]]}}},{"name":"arm","type":"manipulator"})";
-    std::string init = "\"(free arm)\"";
-    for (int k = 0; k < n; ++k) {
-      double x = u(rng), y = u(rng) - 0.55;
-      objects += fmt::format(
-          R"(,{{"name":"o{}","type":"item","attributes":{{"axis":{{"line":[[{},{},0],[{},{},0.05]]}}}}}})",
-          k, x, y, x, y);
-      init += fmt::format(",\"(on o{} table1)\"", k);
-    }
-    std::string json =
-        fmt::format(R"({{"domain":"bench","objects":[{}],"init":[{}]}})", objects, init);
-    std::vector<world::WorldIssue> issues;
-    world = world::read_world_json(sm, sm.add_buffer("bench.world.json", json), issues);
-    symbols = std::make_unique<world::DomainSymbols>(*parsed.domain);
-    task = ground::compile_task(*symbols, *world, diags);
-    model = recognize::MotionModel::build(*parsed.domain, *task);
+/// `n` items on a table, each with a vertical axis: `n` feasible picks.
+std::unique_ptr<recognize::LoadedTask> make_case(int n) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0.2, 0.9);
+  std::string objects =
+      R"({"name":"table1","type":"surface","attributes":{"roi":{"plane":[[0,-1,0],[0,1,0],[1,1,0]]}}},{"name":"arm","type":"manipulator"})";
+  std::string init = "\"(free arm)\"";
+  for (int k = 0; k < n; ++k) {
+    double x = u(rng), y = u(rng) - 0.55;
+    objects += fmt::format(
+        R"(,{{"name":"o{}","type":"item","attributes":{{"axis":{{"line":[[{},{},0],[{},{},0.05]]}}}}}})",
+        k, x, y, x, y);
+    init += fmt::format(",\"(on o{} table1)\"", k);
   }
-};
+  diag::DiagnosticEngine diags;
+  auto loaded = recognize::load_task(
+      {"bench.pddl", "bench.world.json", "", kDomain,
+       fmt::format(R"({{"domain":"bench","objects":[{}],"init":[{}]}})", objects, init)},
+      diags);
+  if (!loaded.ok()) std::abort();
+  return std::move(loaded.task);
+}
 
 void BM_EngineStep(benchmark::State& state) {
   const auto n = static_cast<int>(state.range(0));
   const auto kind = static_cast<recognize::RecognizerKind>(state.range(1));
-  static std::map<int, std::unique_ptr<Case>> cases;
+  static std::map<int, std::unique_ptr<recognize::LoadedTask>> cases;
   auto& c = cases[n];
-  if (!c) c = std::make_unique<Case>(n);
+  if (!c) c = make_case(n);
   recognize::EngineOptions o;
   o.recognizer = kind;
   recognize::Engine engine(*c->task, *c->model, o);

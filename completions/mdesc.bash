@@ -35,16 +35,17 @@ _mdesc() {
         -W) :; return ;;
         --error-limit) :; return ;;
         --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
+        -o|--output) _mdesc_files *; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --world --format --fix --werror -W --error-limit --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --world --format --fix --werror -W --error-limit --color -o --output' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --world|--format|-W|--error-limit|--color) skip=1 ;;
+          --world|--format|-W|--error-limit|--color|-o|--output) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -91,20 +92,21 @@ _mdesc() {
     ground)
       case "$prev" in
         --geometry) _mdesc_files json; return ;;
-        --action) :; return ;;
+        --schema) :; return ;;
         --max-actions) :; return ;;
         --format) COMPREPLY=($(compgen -W 'text json ndjson csv' -- "$cur")); return ;;
         --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
+        -o|--output) _mdesc_files *; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --geometry --reachable --action --count --max-actions --format --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --geometry --reachable --schema --count --max-actions --format --color -o --output' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --geometry|--action|--max-actions|--format|--color) skip=1 ;;
+          --geometry|--schema|--max-actions|--format|--color|-o|--output) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -140,18 +142,19 @@ _mdesc() {
         --format) :; return ;;
         --plot) _mdesc_files svg; return ;;
         -j|--jobs) :; return ;;
-        --geometry) :; return ;;
-        --color) :; return ;;
+        --geometry) _mdesc_files json; return ;;
+        --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
+        -o|--output) _mdesc_files *; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --top --format --summary --plot -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --top --format --summary --plot -j --jobs --geometry --color -o --output' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--top|--format|--plot|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--top|--format|--plot|-j|--jobs|--geometry|--color|-o|--output) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -190,8 +193,8 @@ _mdesc() {
         --max-gap) :; return ;;
         --params) :; return ;;
         --format) :; return ;;
-        --geometry) :; return ;;
-        --color) :; return ;;
+        --geometry) _mdesc_files json; return ;;
+        --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
       esac
       if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color' -- "$cur"))
@@ -240,8 +243,8 @@ _mdesc() {
         --plot) _mdesc_files svg; return ;;
         --merge) _mdesc_files json; return ;;
         -j|--jobs) :; return ;;
-        --geometry) :; return ;;
-        --color) :; return ;;
+        --geometry) _mdesc_files json; return ;;
+        --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
       esac
       if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
@@ -284,12 +287,12 @@ _mdesc() {
         --eps-d) :; return ;;
         --max-gap) :; return ;;
         --params) :; return ;;
-        --objective) :; return ;;
+        --objective) COMPREPLY=($(compgen -W 'log-loss top1' -- "$cur")); return ;;
         --folds) :; return ;;
         -j|--jobs) :; return ;;
         -o|--output) :; return ;;
-        --geometry) :; return ;;
-        --color) :; return ;;
+        --geometry) _mdesc_files json; return ;;
+        --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
       esac
       if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --objective --folds -j --jobs -o --output --geometry --color' -- "$cur"))
@@ -329,26 +332,26 @@ _mdesc() {
         --dead-zone) :; return ;;
         --levels) :; return ;;
         --crosstalk) :; return ;;
-        --full-scale) :; return ;;
-        --full-scale-angular) :; return ;;
+        --linear-scale) :; return ;;
+        --angular-scale) :; return ;;
         --rest-fraction) :; return ;;
         --burst) :; return ;;
         --hesitate-switches) :; return ;;
         --autonomy) :; return ;;
         --assist-error) :; return ;;
         --correction-rate) :; return ;;
-        --geometry) :; return ;;
-        --color) :; return ;;
+        --geometry) _mdesc_files json; return ;;
+        --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --action --style --seed -o --output --max-samples --rate --max-speed --noise --heading-noise --reaim-min --reaim-max --pause-rate --pause-max --hesitation --dead-zone --levels --crosstalk --full-scale --full-scale-angular --rest-fraction --burst --saturate --hesitate-switches --autonomy --assist-error --correction-rate --events --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --action --style --seed -o --output --max-samples --rate --max-speed --noise --heading-noise --reaim-min --reaim-max --pause-rate --pause-max --hesitation --dead-zone --levels --crosstalk --linear-scale --angular-scale --rest-fraction --burst --saturate --hesitate-switches --autonomy --assist-error --correction-rate --events --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --action|--style|--seed|-o|--output|--max-samples|--rate|--max-speed|--noise|--heading-noise|--reaim-min|--reaim-max|--pause-rate|--pause-max|--hesitation|--dead-zone|--levels|--crosstalk|--full-scale|--full-scale-angular|--rest-fraction|--burst|--hesitate-switches|--autonomy|--assist-error|--correction-rate|--geometry|--color) skip=1 ;;
+          --action|--style|--seed|-o|--output|--max-samples|--rate|--max-speed|--noise|--heading-noise|--reaim-min|--reaim-max|--pause-rate|--pause-max|--hesitation|--dead-zone|--levels|--crosstalk|--linear-scale|--angular-scale|--rest-fraction|--burst|--hesitate-switches|--autonomy|--assist-error|--correction-rate|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -399,8 +402,8 @@ _mdesc() {
         --axis-map) :; return ;;
         --full-scale) :; return ;;
         --twist-topic) :; return ;;
-        --geometry) :; return ;;
-        --color) :; return ;;
+        --geometry) _mdesc_files json; return ;;
+        --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
       esac
       if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
@@ -431,14 +434,18 @@ _mdesc() {
       fi
       ;;
     schema)
+      case "$prev" in
+        -o|--output) _mdesc_files *; return ;;
+      esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help -o --output' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
+          -o|--output) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac

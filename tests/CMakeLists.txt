@@ -3,7 +3,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(mdesc_tests)
-target_include_directories(mdesc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# src/ for the tests of module-private headers (sema/tables.hpp).
+target_include_directories(mdesc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 get_property(_mdesc_modules GLOBAL PROPERTY MDESC_MODULES)
 target_link_libraries(mdesc_tests PRIVATE ${_mdesc_modules} mdesc_cli_impl GTest::gtest_main
                       GTest::gmock mdesc_warnings)

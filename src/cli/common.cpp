@@ -18,6 +18,21 @@ bool use_color(ColorMode mode, bool is_tty, const Io& io) {
   return false;
 }
 
+CLI::Option* add_color_option(CLI::App* sub, ColorMode& color) {
+  return add_choice<ColorMode>(
+      sub, "--color", color,
+      {{"auto", ColorMode::kAuto}, {"always", ColorMode::kAlways}, {"never", ColorMode::kNever}},
+      "Colour: auto (on a terminal, without NO_COLOR), always or never");
+}
+
+CLI::Option* add_geometry_option(CLI::App* sub, std::string& path) {
+  return sub
+      ->add_option("--geometry", path,
+                   "Geometry JSON (objects[].attributes, manipulator, reachability) for a PDDL "
+                   "problem world")
+      ->type_name("JSON");
+}
+
 namespace {
 
 /// A finite number in [lo, hi], or (lo, hi] when `open_low`; `description` is the help text.
@@ -41,6 +56,8 @@ CLI::Validator finite_number(double lo, double hi, bool open_low, std::string de
 }
 
 }  // namespace
+
+CLI::Validator count_check() { return CLI::Validator(CLI::NonNegativeNumber).description(""); }
 
 CLI::Validator finite_positive() {
   return finite_number(0.0, std::numeric_limits<double>::max(), true, "POSITIVE");

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace mdesc::cli {
 
@@ -55,6 +57,43 @@ inline constexpr const char* kAnyFile = "FILE";
 CLI::Validator finite_positive();
 CLI::Validator finite_nonnegative();
 CLI::Validator finite_range(double lo, double hi);
+/// For unsigned options (counts, limits): CLI11 converts "-1" to the largest value of the
+/// type, so a negative count would pass as "no limit". Refused here; no help text of its own,
+/// so that the help keeps the option's type name.
+CLI::Validator count_check();
+
+/// An option whose value is one of a few words (--format, --color, --objective). The words
+/// are checked as strings, so that the help, the man pages and the completion scripts show
+/// them (CLI11's CheckedTransformer shows "{csv->2,...}" and also takes the enum's number:
+/// "--format 2"); any case is accepted; the word sets `target`, whose value on entry is the
+/// default shown.
+template <typename Enum>
+CLI::Option* add_choice(CLI::App* sub, const std::string& name, Enum& target,
+                        const std::vector<std::pair<std::string, Enum>>& choices,
+                        const std::string& help) {
+  std::vector<std::string> words;
+  std::string shown_default;
+  for (const auto& [word, value] : choices) {
+    words.push_back(word);
+    if (value == target && shown_default.empty()) shown_default = word;
+  }
+  return sub
+      ->add_option_function<std::string>(
+          name,
+          [&target, choices](const std::string& given) {
+            for (const auto& [word, value] : choices)
+              if (CLI::detail::to_lower(given) == word) target = value;
+          },
+          help)
+      ->check(CLI::IsMember(words, CLI::ignore_case))
+      ->default_str(shown_default);
+}
+
+/// --color, the same in every subcommand that has it.
+CLI::Option* add_color_option(CLI::App* sub, ColorMode& color);
+
+/// --geometry GEOMETRY.json, for a world given as a PDDL problem.
+CLI::Option* add_geometry_option(CLI::App* sub, std::string& path);
 
 /// Result slot a subcommand's callback writes its exit code into.
 struct RunState {

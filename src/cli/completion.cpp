@@ -7,18 +7,15 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mdesc/source/ascii.hpp"
 
 namespace mdesc::cli {
 namespace {
 
+using source::lower;
+
 /// Upper-case type names that stand for a file format (common.hpp); kAnyFile is any file.
 constexpr std::string_view kFileFormats[] = {"PDDL", "JSON", "NDJSON", "CSV", "SVG", "TSV", "BAG"};
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 std::vector<std::string> split(std::string_view s, char sep) {
   std::vector<std::string> parts;

@@ -37,12 +37,10 @@ void setup_fit(CLI::App& app, RunState& state) {
       ->required();
   sub->add_option("TRACE", o->inputs, "Labelled traces (*.ndjson, *.csv)");
   add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);
-  const std::map<std::string, eval::FitObjective> objectives{
-      {"log-loss", eval::FitObjective::kLogLoss}, {"top1", eval::FitObjective::kTop1}};
-  sub->add_option("--objective", o->objective,
-                  "What the fit optimises: log-loss (likelihood of the labels) or top1")
-      ->transform(CLI::CheckedTransformer(objectives, CLI::ignore_case))
-      ->default_str("log-loss");
+  add_choice<eval::FitObjective>(
+      sub, "--objective", o->objective,
+      {{"log-loss", eval::FitObjective::kLogLoss}, {"top1", eval::FitObjective::kTop1}},
+      "What the fit optimises: log-loss (likelihood of the labels) or top1");
   sub->add_option("--folds", o->folds, "k of the k-fold cross-validation by trace")
       ->check(CLI::Range(2u, 1000u))
       ->default_val(5);

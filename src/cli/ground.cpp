@@ -13,9 +13,9 @@
 #include "mdesc/ground/limits.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
-#include "mdesc/sema/check.hpp"
-#include "mdesc/syntax/parser.hpp"
+#include "mdesc/recognize/load.hpp"
 #include "mdesc/world/world.hpp"
+#include "output_file.hpp"
 #include "safe_text.hpp"
 
 namespace mdesc::cli {
@@ -97,30 +97,27 @@ void setup_ground(CLI::App& app, RunState& state) {
   sub->add_option("WORLD", opts->world, "World: a *.world.json file or a PDDL problem")
       ->required()
       ->type_name("JSON|PDDL");
-  sub->add_option("--geometry", opts->geometry,
-                  "Geometry JSON (objects[].attributes, manipulator, reachability) for a PDDL "
-                  "problem world")
-      ->type_name("JSON");
+  add_geometry_option(sub, opts->geometry);
   sub->add_flag("--reachable", opts->reachable,
                 "List the actions that can ever become applicable (relaxed reachability, the "
                 "set Fast Downward's translator instantiates) instead of those applicable now");
-  sub->add_option("--action", opts->action, "Only grounded actions of this action schema")
+  sub->add_option("--schema", opts->action,
+                  "Only grounded actions of this action schema (an action's name)")
       ->type_name("NAME");
   sub->add_flag("--count", opts->count, "Print only the number of grounded actions");
   sub->add_option("--max-actions", opts->max_actions,
                   "Stop with an error when one action schema needs more than this many grounded "
                   "actions or evaluation steps")
+      ->check(count_check())
       ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()))
       ->default_val(opts->max_actions);
-  // Strings checked with IsMember, so that completions and man pages see the choices.
-  auto format = std::make_shared<std::string>("text");
-  auto color = std::make_shared<std::string>("auto");
-  sub->add_option("--format", *format, "Output format: text, json, ndjson or csv")
-      ->check(CLI::IsMember({"text", "json", "ndjson", "csv"}, CLI::ignore_case))
-      ->default_str("text");
-  sub->add_option("--color", *color, "Colour: auto, always or never")
-      ->check(CLI::IsMember({"auto", "always", "never"}, CLI::ignore_case))
-      ->default_str("auto");
+  add_choice<GroundFormat>(sub, "--format", opts->format,
+                           {{"text", GroundFormat::kText},
+                            {"json", GroundFormat::kJson},
+                            {"ndjson", GroundFormat::kNdjson},
+                            {"csv", GroundFormat::kCsv}},
+                           "Output format: text, json, ndjson or csv");
+  add_color_option(sub, opts->color);
   sub->footer(
       "Example:\n"
       "  mdesc ground domains/kitchen.pddl examples/kitchen/kitchen.world.json\n"
@@ -134,64 +131,48 @@ void setup_ground(CLI::App& app, RunState& state) {
       "\n"
       "Exit status: 0 success, 2 usage or input error (unreadable file, parse error, invalid\n"
       "world, numeric fluents or durative actions, which grounding cannot evaluate).");
-  sub->final_callback([opts, format, color, &state] {
-    const std::map<std::string, GroundFormat> formats{{"text", GroundFormat::kText},
-                                                      {"json", GroundFormat::kJson},
-                                                      {"ndjson", GroundFormat::kNdjson},
-                                                      {"csv", GroundFormat::kCsv}};
-    const std::map<std::string, ColorMode> colors{
-        {"auto", ColorMode::kAuto}, {"always", ColorMode::kAlways}, {"never", ColorMode::kNever}};
-    opts->format = formats.at(world::lower(*format));
-    opts->color = colors.at(world::lower(*color));
-    state.exit_code = run_ground(*opts, state.io);
+  add_output_option(sub, opts->output, "the grounded actions");
+  sub->final_callback([opts, &state] {
+    state.exit_code =
+        run_with_output(opts->output, state.io, [&](Io& io) { return run_ground(*opts, io); });
   });
 }
 
 int run_ground(const GroundOptions& o, Io& io) {
-  source::SourceManager sm;
   diag::DiagnosticEngine diags;
+  recognize::LoadOptions options;
+  options.domain_warnings = false;  // lint's business, not grounding's
+  options.build_model = !o.reachable;
+  const recognize::LoadResult loaded =
+      recognize::load_task({o.domain, o.world, o.geometry, {}, {}}, diags, options);
   diag::TextOptions text;
   text.color = use_color(o.color, io.err_is_tty, io);
-  auto flush = [&] {
-    io.err_raw(text.color) << diag::render_text(sm, diags.diagnostics(), text);
-    return diags.has_errors() ? kExitInput : kExitOk;
+  auto render = [&](const std::vector<diag::Diagnostic>& list) {
+    io.err_raw(text.color) << diag::render_text(loaded.task->sm, list, text);
   };
-
-  const source::ReadResult r = sm.read_file(o.domain);
-  if (!r.ok()) {
-    io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", o.domain, r.message);
-    return kExitInput;
-  }
-  syntax::ParsedFile parsed = syntax::parse_file(sm, r.file, diags);
-  if (diags.has_errors()) return flush();
-  if (!parsed.domain) {
-    io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
-                          o.domain);
-    return kExitInput;
-  }
-  // The domain's own errors first; its warnings are lint's business, not grounding's.
-  {
-    diag::DiagnosticEngine domain_diags;
-    sema::CheckOptions checks;
-    checks.hygiene = false;
-    if (!sema::check_domain(sm, *parsed.domain, domain_diags, checks)) {
+  switch (loaded.stage) {
+    case recognize::LoadStage::kLoaded:
+      break;
+    case recognize::LoadStage::kDomainUnreadable:
+      io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", o.domain, loaded.message);
+      return kExitInput;
+    case recognize::LoadStage::kNotADomain:
+      io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
+                            o.domain);
+      return kExitInput;
+    case recognize::LoadStage::kDomainInvalid: {  // its errors only
       std::vector<diag::Diagnostic> errors;
-      for (const auto& d : domain_diags.diagnostics())
+      for (const auto& d : diags.diagnostics())
         if (d.severity == diag::Severity::kError) errors.push_back(d);
-      io.err_raw(text.color) << diag::render_text(sm, errors, text);
+      render(errors);
       return kExitInput;
     }
+    default:
+      render(diags.diagnostics());
+      return kExitInput;
   }
-  world::LoadedWorld loaded = world::load_world(sm, o.world, o.geometry, diags);
-  const world::DomainSymbols symbols(*parsed.domain);
-  if (loaded.world && !diags.has_errors() && !world::has_errors(loaded.issues))
-    world::validate_world(symbols, *loaded.world, loaded.issues);
-  world::report_issues(sm, loaded.issues, diags);
-  if (!loaded.world || diags.has_errors()) return flush();
-
-  std::optional<ground::Task> task = ground::compile_task(symbols, *loaded.world, diags);
-  if (!task) return flush();
-  flush();  // warnings
+  render(diags.diagnostics());  // warnings
+  const ground::Task* task = &*loaded.task->task;
 
   std::optional<ground::SchemaId> only;
   if (!o.action.empty()) {
@@ -216,8 +197,7 @@ int run_ground(const GroundOptions& o, Io& io) {
       // Applicable now means what the recognizer chooses among: an action whose :motion has a
       // `reachable` gate that is closed in this world is excluded, as score, explain and eval
       // exclude it. The engine decides, so that ground cannot disagree with them.
-      const recognize::MotionModel model = recognize::MotionModel::build(*parsed.domain, *task);
-      const recognize::Engine engine(*task, model, recognize::EngineOptions{});
+      const recognize::Engine engine(*task, *loaded.task->model, recognize::EngineOptions{});
       list = engine.feasible();
     }
   } catch (const ground::GroundingLimitExceeded& e) {

@@ -23,6 +23,7 @@ struct GroundOptions {
   std::uint64_t max_actions = 10'000'000;
   GroundFormat format = GroundFormat::kText;
   ColorMode color = ColorMode::kAuto;
+  std::string output;  ///< -o: the result to this file instead of standard output
 };
 
 void setup_ground(CLI::App& app, RunState& state);

@@ -400,7 +400,6 @@ int run_lint(const LintOptions& o, Io& io) {
 
 void setup_lint(CLI::App& app, RunState& state) {
   auto o = std::make_shared<LintOptions>();
-  auto color = std::make_shared<std::string>("auto");
   auto* sub = app.add_subcommand("lint", "Check a domain, and problems or worlds against it");
   sub->add_option("DOMAIN", o->domain, "Domain file (.pddl); '-' reads standard input")
       ->required()
@@ -424,14 +423,10 @@ void setup_lint(CLI::App& app, RunState& state) {
                   "no-X: switch warnings X off; error=X: make them errors (X: group, name or code)")
       ->type_name("FLAG")
       ->allow_extra_args(false);
-  // size_t would take "-1" as a huge limit; the check has no description, so that the help
-  // text stays "N".
   sub->add_option("--error-limit", o->error_limit, "Stop reporting after N errors (0: no limit)")
       ->type_name("N")
-      ->check(CLI::Validator(CLI::NonNegativeNumber).description(""));
-  sub->add_option("--color", *color, "Colour the text output: auto (on a terminal), always, never")
-      ->check(CLI::IsMember({"auto", "always", "never"}))
-      ->default_str("auto");
+      ->check(count_check());
+  add_color_option(sub, o->color);
   sub->footer(
       "Examples:\n"
       "  mdesc lint domains/kitchen.pddl\n"
@@ -443,11 +438,16 @@ void setup_lint(CLI::App& app, RunState& state) {
       "\n"
       "Exit status: 0 clean (warnings allowed), 1 errors found, 2 usage error or unreadable\n"
       "input. The diagnostic codes are listed in mdesc-lint(1).");
-  sub->final_callback([o, color, &state] {
-    o->color = *color == "always"  ? ColorMode::kAlways
-               : *color == "never" ? ColorMode::kNever
-                                   : ColorMode::kAuto;
-    state.exit_code = run_lint(*o, state.io);
+  add_output_option(sub, o->output, "the json or sarif report");
+  sub->final_callback([o, &state] {
+    if (!o->output.empty() && o->output != "-" && o->format == "text") {
+      state.io.err << "mdesc: error: -o writes the json or sarif report; the text diagnostics go "
+                      "to standard error (give --format json or --format sarif)\n";
+      state.exit_code = kExitInput;
+      return;
+    }
+    state.exit_code =
+        run_with_output(o->output, state.io, [&](Io& io) { return run_lint(*o, io); });
   });
 }
 

@@ -20,6 +20,7 @@ struct LintOptions {
   std::vector<std::string> warning_flags;  ///< -W values: no-X, error=X, error
   std::size_t error_limit = 0;             ///< 0: no limit
   ColorMode color = ColorMode::kAuto;
+  std::string output;  ///< -o: the JSON or SARIF report to this file
 };
 
 void setup_lint(CLI::App& app, RunState& state);

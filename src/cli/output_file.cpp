@@ -10,6 +10,9 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
+
+#include "safe_text.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -135,6 +138,37 @@ std::string write_file_atomically(const std::string& path, const std::string& te
     return fmt::format("cannot write '{}': {}", path, std::strerror(saved));
   }
   return {};
+}
+
+}  // namespace mdesc::cli
+
+namespace mdesc::cli {
+
+CLI::Option* add_output_option(CLI::App* sub, std::string& path, const std::string& what) {
+  return sub
+      ->add_option("-o,--output", path,
+                   fmt::format("Write {} to FILE, whole (not at all after an error)", what))
+      ->type_name(kAnyFile);
+}
+
+int run_with_output(const std::string& path, Io& io, const std::function<int(Io&)>& run) {
+  if (path.empty() || path == "-") return run(io);
+  std::ostringstream collected;
+  int code = kExitOk;
+  {
+    SafeTextBuf filter(collected.rdbuf());
+    std::ostream out(&filter);
+    Io to_file{out,        io.err,           /*out_is_tty=*/false, io.err_is_tty, io.no_color_env,
+               &collected, io.raw_err_stream};
+    code = run(to_file);
+    out.flush();
+  }
+  if (code != kExitOk && code != kExitFindings) return code;
+  if (auto e = write_file_atomically(path, collected.str()); !e.empty()) {
+    io.err << "mdesc: error: " << e << "\n";
+    return kExitInput;
+  }
+  return code;
 }
 
 }  // namespace mdesc::cli

@@ -2,8 +2,12 @@
 // Writing result files (-o, --plot, --fix, fit's PARAMS.json) so that a reader never sees half
 // a file, and so that writing never replaces what is not an ordinary file (docs/hardening.md).
 
+#include <CLI/CLI.hpp>
 #include <chrono>
+#include <functional>
 #include <string>
+
+#include "common.hpp"
 
 namespace mdesc::cli {
 
@@ -18,5 +22,14 @@ inline constexpr std::chrono::milliseconds kPeerWait{10'000};
 /// FIFO is written through, waiting at most kPeerWait for a reader. Returns an error message,
 /// empty on success.
 std::string write_file_atomically(const std::string& path, const std::string& text);
+
+/// -o/--output FILE, the same in every subcommand that writes a result to standard output.
+CLI::Option* add_output_option(CLI::App* sub, std::string& path, const std::string& what);
+
+/// Runs a subcommand with its standard output going to `path` (empty or "-": standard output
+/// itself). The result is collected, passed through the same control-character filter, and
+/// written with write_file_atomically() once the run ends with a result (exit 0 or 1); after
+/// a usage or input error (exit 2) the file is left as it was.
+int run_with_output(const std::string& path, Io& io, const std::function<int(Io&)>& run);
 
 }  // namespace mdesc::cli

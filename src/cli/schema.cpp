@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "mdesc/recognize/params.hpp"
+#include "output_file.hpp"
 
 namespace mdesc::cli {
 
@@ -31,7 +32,11 @@ void setup_schema(CLI::App& app, RunState& state) {
       "Example:\n"
       "  mdesc schema world > world.schema.json\n"
       "  (then point an editor or a JSON Schema validator at it)\n");
-  sub->final_callback([opts, &state] { state.exit_code = run_schema(*opts, state.io); });
+  add_output_option(sub, opts->output, "the schema");
+  sub->final_callback([opts, &state] {
+    state.exit_code =
+        run_with_output(opts->output, state.io, [&](Io& io) { return run_schema(*opts, io); });
+  });
 }
 
 int run_schema(const SchemaOptions& options, Io& io) {

@@ -10,7 +10,8 @@
 namespace mdesc::cli {
 
 struct SchemaOptions {
-  std::string which;  ///< "world" or "trace"
+  std::string which;   ///< "world", "trace" or "params"
+  std::string output;  ///< -o
 };
 
 /// The shipped schema text (schemas/NAME.schema.json, embedded at build time); empty if unknown.

@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "mdesc/eval/plot.hpp"
+#include "mdesc/ground/grounder.hpp"
+#include "mdesc/ground/limits.hpp"
 #include "mdesc/trace/reader.hpp"
 #include "output_file.hpp"
 #include "timeline_recorder.hpp"
@@ -22,11 +24,23 @@ namespace {
 
 std::string opt_number(const std::optional<double>& v) { return v ? json_value(*v) : "null"; }
 
+/// The one header line of `score --format csv` (all traces share it; a `trace` column first
+/// when there are several). Per sample: `csv_columns` ranked (action, cost, p) triples, empty
+/// where fewer are feasible. Commits and events are rows of their own, by `kind`.
+std::string csv_header(bool summary, bool many, std::size_t csv_columns) {
+  std::string s = many ? "trace," : "";
+  if (summary) return s + "kind,start,end,intention,p_max,samples,feasible\n";
+  s += "kind,t,intention,p,feasible";
+  for (std::size_t j = 1; j <= csv_columns; ++j) s += fmt::format(",action{0},cost{0},p{0}", j);
+  return s + "\n";
+}
+
 /// Writes the per-sample lines (or the summary) of one trace.
 class ScoreWriter final : public TraceListener {
  public:
-  ScoreWriter(const ScoreOptions& o, std::string trace, bool many, fmt::memory_buffer& out)
-      : o_(o), trace_(std::move(trace)), many_(many), out_(out) {}
+  ScoreWriter(const ScoreOptions& o, std::string trace, bool many, std::size_t csv_columns,
+              fmt::memory_buffer& out)
+      : o_(o), trace_(std::move(trace)), many_(many), csv_columns_(csv_columns), out_(out) {}
 
   void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override {
     const auto scores = e.scores();
@@ -65,18 +79,10 @@ class ScoreWriter final : public TraceListener {
       }
       case ScoreFormat::kCsv: {
         auto it = std::back_inserter(out_);
-        if (!csv_header_) {
-          csv_header_ = true;
-          if (many_) fmt::format_to(it, "trace,");
-          fmt::format_to(it, "t,intention,p");
-          const std::size_t k = o_.top ? o_.top : order_.size();
-          for (std::size_t j = 1; j <= k; ++j) fmt::format_to(it, ",action{0},cost{0},p{0}", j);
-          fmt::format_to(it, "\n");
-          csv_columns_ = k;
-        }
         if (many_) fmt::format_to(it, "{},", csv_field(trace_));
-        fmt::format_to(it, "{},{},{}", json_number(r.t), intention ? csv_field(name) : "uncertain",
-                       json_value(p));
+        fmt::format_to(it, "sample,{},{},{},{}", json_number(r.t),
+                       intention ? csv_field(name) : "uncertain", json_value(p),
+                       e.feasible().size());
         for (std::size_t k = 0; k < csv_columns_; ++k) {
           if (k < order_.size()) {
             const auto& s = scores[order_[k]];
@@ -128,9 +134,22 @@ class ScoreWriter final : public TraceListener {
         else
           fmt::format_to(it, ",\"unresolved\":true}}\n");
         break;
-      case ScoreFormat::kCsv:
-        if (o_.summary) break;  // the summary table has its own rows
-        break;  // per-sample CSV rows only; commits show as the intention set changing
+      case ScoreFormat::kCsv: {
+        // A row of its own: the event (or "commit" for a trace's commit line), the action
+        // committed ("unresolved" when none), and the number of actions feasible after it.
+        if (many_) fmt::format_to(it, "{},", csv_field(trace_));
+        const std::string_view kind = event ? trace::event_name(*event) : "commit";
+        const std::string action = commit ? csv_field(what) : std::string("unresolved");
+        const std::string feasible =
+            commit ? fmt::format("{}", commit->feasible_after) : std::string();
+        if (o_.summary)
+          fmt::format_to(it, "{},{},{},{},,,{}\n", kind, json_number(r.t), json_number(r.t), action,
+                         feasible);
+        else
+          fmt::format_to(it, "{},{},{},,{}{}\n", kind, json_number(r.t), action, feasible,
+                         std::string(3 * csv_columns_, ','));
+        break;
+      }
       case ScoreFormat::kText:
         fmt::format_to(
             it, "{:>8.3f}  {}{}\n", r.t,
@@ -202,13 +221,10 @@ class ScoreWriter final : public TraceListener {
             uncertain ? "null" : json_string(seg_name_), json_value(seg_pmax_), seg_samples_);
         break;
       case ScoreFormat::kCsv:
-        if (!csv_header_) {
-          csv_header_ = true;
-          fmt::format_to(it, "{}start,end,intention,p_max,samples\n", many_ ? "trace," : "");
-        }
         if (many_) fmt::format_to(it, "{},", csv_field(trace_));
-        fmt::format_to(it, "{},{},{},{},{}\n", json_number(seg_start_), json_number(seg_end_),
-                       csv_field(seg_name_), json_value(seg_pmax_), seg_samples_);
+        fmt::format_to(it, "segment,{},{},{},{},{},\n", json_number(seg_start_),
+                       json_number(seg_end_), csv_field(seg_name_), json_value(seg_pmax_),
+                       seg_samples_);
         break;
       case ScoreFormat::kText:
         if (!text_header_) {
@@ -225,10 +241,11 @@ class ScoreWriter final : public TraceListener {
   const ScoreOptions& o_;
   std::string trace_;
   bool many_;
+  std::size_t csv_columns_;  ///< ranked triples per CSV row (the header's)
   fmt::memory_buffer& out_;
   std::vector<std::size_t> order_;
-  bool csv_header_ = false, text_header_ = false;
-  std::size_t csv_columns_ = 0, width_ = 0;
+  bool text_header_ = false;
+  std::size_t width_ = 0;
   const void* feasible_seen_ = nullptr;
   bool seg_open_ = false;
   std::string seg_name_;
@@ -281,6 +298,7 @@ void setup_score(CLI::App& app, RunState& state) {
   sub->add_option("TRACE", o->traces, "Traces (*.ndjson, *.csv; '-' reads standard input)");
   add_recognizer_options(sub, o->recognizer);
   sub->add_option("--top", o->top, "Ranked actions shown per sample (0 = all feasible)")
+      ->check(count_check())
       ->default_val(3);
   const std::map<std::string, ScoreFormat> formats{
       {"text", ScoreFormat::kText}, {"ndjson", ScoreFormat::kNdjson}, {"csv", ScoreFormat::kCsv}};
@@ -308,7 +326,11 @@ void setup_score(CLI::App& app, RunState& state) {
       "over the new feasible set. --plot draws what eval --plot draws for one trace: every\n"
       "feasible action's probability, commits as dashed lines, labelled segments shaded.\n"
       "Exit status: 0 success, 2 usage or input error.");
-  sub->final_callback([o, &state] { state.exit_code = run_score(*o, state.io); });
+  add_output_option(sub, o->output, "the scores");
+  sub->final_callback([o, &state] {
+    state.exit_code =
+        run_with_output(o->output, state.io, [&](Io& io) { return run_score(*o, io); });
+  });
 }
 
 int run_score(const ScoreOptions& o, Io& io) {
@@ -339,6 +361,23 @@ int run_score(const ScoreOptions& o, Io& io) {
     return kExitInput;
   }
 
+  // CSV: one header for every trace. With --top 0 its width is the most actions any trace
+  // can have feasible: those reachable in its world (relaxed reachability bounds the feasible
+  // set of every state a trace's commits can lead to).
+  std::size_t csv_columns = o.top;
+  if (o.format == ScoreFormat::kCsv) {
+    try {
+      if (csv_columns == 0 && !o.summary)
+        for (const Session* s : session_of)
+          csv_columns = std::max(csv_columns, ground::Grounder(*s->task).reachable().size());
+    } catch (const ground::GroundingLimitExceeded& e) {
+      io.err << fmt::format("mdesc: error: {}; give --top N for a CSV of N ranked actions\n",
+                            e.what());
+      return kExitInput;
+    }
+    io.out << csv_header(o.summary, many, csv_columns);
+  }
+
   struct Result {
     fmt::memory_buffer out;
     std::string err;
@@ -349,7 +388,7 @@ int run_score(const ScoreOptions& o, Io& io) {
   auto run_one = [&](std::size_t index, Result& res, bool stream_to_io) {
     const std::string& path = traces[index];
     const Session* session = session_of[index];
-    ScoreWriter writer(o, path, many, res.out);
+    ScoreWriter writer(o, path, many, csv_columns, res.out);
     PlotListener plotter(writer, timeline);
     TraceRunOptions ro;
     ro.max_gap = eo.max_gap;

@@ -20,6 +20,7 @@ struct ScoreOptions {
   std::string plot;  ///< --plot: the probability timeline of the one trace, as SVG
   unsigned jobs = 1;
   ColorMode color = ColorMode::kAuto;
+  std::string output;  ///< -o: the result to this file instead of standard output
 };
 
 void setup_score(CLI::App& app, RunState& state);

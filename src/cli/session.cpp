@@ -8,54 +8,38 @@
 #include <map>
 
 #include "mdesc/diag/render.hpp"
-#include "mdesc/sema/check.hpp"
-#include "mdesc/syntax/parser.hpp"
 #include "mdesc/trace/reader.hpp"
 
 namespace mdesc::cli {
 
 std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMode color,
                                       bool show_warnings) {
-  auto s = std::make_unique<Session>();
   diag::DiagnosticEngine diags;
+  recognize::LoadOptions options;
+  options.hygiene = show_warnings;
+  recognize::LoadResult r =
+      recognize::load_task({paths.domain, paths.world, paths.geometry, {}, {}}, diags, options);
+  switch (r.stage) {
+    case recognize::LoadStage::kDomainUnreadable:
+      io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", paths.domain, r.message);
+      return nullptr;
+    case recognize::LoadStage::kNotADomain:
+      io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
+                            paths.domain);
+      return nullptr;
+    case recognize::LoadStage::kDomainInvalid:
+      io.err << fmt::format("mdesc: error: '{}' has errors; 'mdesc lint {}' lists them\n",
+                            paths.domain, paths.domain);
+      break;
+    default:
+      break;
+  }
   diag::TextOptions text;
   text.color = use_color(color, io.err_is_tty, io);
-  auto fail = [&]() -> std::unique_ptr<Session> {
-    io.err_raw(text.color) << diag::render_text(s->sm, diags.diagnostics(), text);
-    return nullptr;
-  };
-  const source::ReadResult r = s->sm.read_file(paths.domain);
-  if (!r.ok()) {
-    io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", paths.domain, r.message);
-    return nullptr;
-  }
-  s->parsed = syntax::parse_file(s->sm, r.file, diags);
-  if (diags.has_errors()) return fail();
-  if (!s->parsed.domain) {
-    io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
-                          paths.domain);
-    return nullptr;
-  }
-  sema::CheckOptions check;
-  check.hygiene = show_warnings;
-  sema::check_domain(s->sm, *s->parsed.domain, diags, check);
-  if (diags.has_errors()) {
-    io.err << fmt::format("mdesc: error: '{}' has errors; 'mdesc lint {}' lists them\n",
-                          paths.domain, paths.domain);
-    return fail();
-  }
-  world::LoadedWorld loaded = world::load_world(s->sm, paths.world, paths.geometry, diags);
-  s->symbols = std::make_unique<world::DomainSymbols>(*s->parsed.domain);
-  if (loaded.world && !diags.has_errors() && !world::has_errors(loaded.issues))
-    world::validate_world(*s->symbols, *loaded.world, loaded.issues);
-  world::report_issues(s->sm, loaded.issues, diags);
-  if (!loaded.world || diags.has_errors()) return fail();
-  s->world = std::move(loaded.world);
-  s->task = ground::compile_task(*s->symbols, *s->world, diags);
-  if (!s->task) return fail();
-  if (show_warnings) io.err_raw(text.color) << diag::render_text(s->sm, diags.diagnostics(), text);
-  s->model = recognize::MotionModel::build(*s->parsed.domain, *s->task);
-  return s;
+  if (!r.ok() || show_warnings)
+    io.err_raw(text.color) << diag::render_text(r.task->sm, diags.diagnostics(), text);
+  if (!r.ok()) return nullptr;
+  return std::move(r.task);
 }
 
 void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces) {
@@ -170,14 +154,8 @@ recognize::EngineOptions engine_options(const RecognizerCli& r, recognize::Recog
 }
 
 void add_world_options(CLI::App* sub, SessionPaths& paths, ColorMode& color) {
-  sub->add_option("--geometry", paths.geometry,
-                  "Geometry JSON (objects[].attributes, manipulator, reachability) for a PDDL "
-                  "problem world");
-  const std::map<std::string, ColorMode> colors{
-      {"auto", ColorMode::kAuto}, {"always", ColorMode::kAlways}, {"never", ColorMode::kNever}};
-  sub->add_option("--color", color, "Colour: auto, always or never")
-      ->transform(CLI::CheckedTransformer(colors, CLI::ignore_case))
-      ->default_str("auto");
+  add_geometry_option(sub, paths.geometry);
+  add_color_option(sub, color);
 }
 
 std::string json_number(double v) {

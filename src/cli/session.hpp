@@ -12,6 +12,7 @@
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
+#include "mdesc/recognize/load.hpp"
 #include "mdesc/recognize/params.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/ast.hpp"
@@ -20,16 +21,8 @@
 
 namespace mdesc::cli {
 
-/// A domain and a world, checked and compiled. Immutable once loaded; engines borrow it.
-struct Session {
-  source::SourceManager sm;
-  syntax::ParsedFile parsed;
-  std::unique_ptr<world::DomainSymbols> symbols;
-  std::optional<world::World> world;
-  std::optional<ground::Task> task;
-  std::optional<recognize::MotionModel> model;
-  const syntax::Domain& domain() const { return *parsed.domain; }
-};
+/// A domain and a world, checked and compiled (recognize::load_task). Engines borrow it.
+using Session = recognize::LoadedTask;
 
 struct SessionPaths {
   std::string domain, world, geometry;

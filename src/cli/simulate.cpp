@@ -94,12 +94,13 @@ void setup_simulate(CLI::App& app, RunState& state) {
       ->check(nonneg)
       ->default_val(op->crosstalk)
       ->group(g);
-  sub->add_option("--full-scale", op->full_scale, "Linear speed at full deflection (m/s)")
+  sub->add_option("--linear-scale", op->full_scale,
+                  "Linear speed at full deflection (m/s; live's option of the same name)")
       ->check(positive)
       ->default_val(op->full_scale)
       ->group(g);
-  sub->add_option("--full-scale-angular", op->full_scale_angular,
-                  "Angular speed at full deflection (rad/s)")
+  sub->add_option("--angular-scale", op->full_scale_angular,
+                  "Angular speed at full deflection (rad/s; live's option of the same name)")
       ->check(positive)
       ->default_val(op->full_scale_angular)
       ->group(g);

@@ -8,15 +8,12 @@
 #include <cstring>
 
 #include "mdesc/descriptor/registry.hpp"
+#include "mdesc/source/ascii.hpp"
 
 namespace mdesc::recognize {
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
+using source::lower;
 
 // The bytes of (schema, args): the MotionTable index key of a grounded action.
 std::string action_key(ground::ActionRef a) {

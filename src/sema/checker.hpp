@@ -12,9 +12,9 @@
 #include "mdesc/descriptor/registry.hpp"
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/sema/check.hpp"
-#include "mdesc/sema/tables.hpp"
 #include "requirements.hpp"
 #include "suggest.hpp"
+#include "tables.hpp"
 
 namespace mdesc::sema {
 

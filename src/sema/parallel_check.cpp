@@ -20,8 +20,8 @@
 
 #include "checker.hpp"
 #include "mdesc/sema/check.hpp"
-#include "mdesc/sema/tables.hpp"
 #include "mdesc/syntax/parser.hpp"
+#include "tables.hpp"
 
 namespace mdesc::sema {
 namespace {

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "mdesc/diag/suggest.hpp"
-#include "mdesc/sema/tables.hpp"
+#include "tables.hpp"
 
 namespace mdesc::sema {
 

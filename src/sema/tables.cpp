@@ -1,4 +1,4 @@
-#include "mdesc/sema/tables.hpp"
+#include "tables.hpp"
 
 #include <fmt/format.h>
 

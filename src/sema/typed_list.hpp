@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "mdesc/diag/diagnostic.hpp"
-#include "mdesc/sema/tables.hpp"
 #include "suggest.hpp"
+#include "tables.hpp"
 
 namespace mdesc::sema {
 

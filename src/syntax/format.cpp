@@ -279,18 +279,23 @@ class Printer {
     item(it);
   }
 
+  /// Writes `(:head ` of a section whose entries follow on aligned lines; returns the column
+  /// they align to. Its closing parenthesis comes back to the column the section opened at.
+  std::size_t open_section(const Item& it) {
+    close_indent_.push_back(col_);
+    put("(");
+    put(it.kids[0].text);
+    put(" ");
+    return col_;
+  }
+
   /// `(:types a b - t` / `        c - u)`: one line per `- TYPE` group, filled to the width.
   void typed_list(const Item& it) {
     std::size_t groups = 0;
     for (std::size_t k = 1; k < it.kids.size(); ++k) groups += is_atom(it.kids[k], "-");
     if (groups <= 1)
       if (auto f = flat(it, room())) return put(*f);
-    const std::size_t col = col_;
-    put("(");
-    close_indent_.push_back(col);
-    put(it.kids[0].text);
-    put(" ");
-    const std::size_t align = col_;
+    const std::size_t align = open_section(it);
     bool line_start = true;
     for (std::size_t k = 1; k < it.kids.size(); ++k) {
       const Item& kid = it.kids[k];
@@ -336,12 +341,7 @@ class Printer {
     for (std::size_t k = 1; k < it.kids.size(); ++k) count += it.kids[k].kind == Item::Kind::kList;
     if (count <= 1)
       if (auto f = flat(it, room())) return put(*f);
-    const std::size_t col = col_;
-    put("(");
-    close_indent_.push_back(col);
-    put(it.kids[0].text);
-    put(" ");
-    const std::size_t align = col_;
+    const std::size_t align = open_section(it);
     for (std::size_t k = 1; k < it.kids.size(); ++k) {
       const Item& kid = it.kids[k];
       if (kid.kind == Item::Kind::kComment && kid.trailing) {

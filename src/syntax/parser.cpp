@@ -16,20 +16,17 @@
 #include <string>
 
 #include "mdesc/diag/suggest.hpp"
+#include "mdesc/source/ascii.hpp"
 #include "mdesc/syntax/sexpr.hpp"
 
 namespace mdesc::syntax {
 namespace {
 
+using source::lower;
+
 using diag::closest_match;
 using diag::DiagId;
 using source::SourceRange;
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = fold_case(c);
-  return out;
-}
 
 constexpr std::array kRequirements = std::to_array<std::string_view>({":strips",
                                                                       ":typing",

@@ -386,15 +386,8 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
     // The span to read again starts at the section the mistake is in: the open one, the one
     // held back, or (nothing of it streamed yet) the root itself.
     std::uint32_t from = kNowhere;
-    if (depth >= 2) {
-      const Open s = stack[1];
-      from = out.nodes[s.node].begin;
-      stack.erase(stack.begin() + 1, stack.end());  // (not resize: it could grow)
-      out.nodes.resize(s.node);
-      out.child_ids.resize(s.child_ids_begin);
-      pending.resize(s.pending_before);
-    } else if (out.roots.size() > 1 && first_root_streamed <= 1) {
-      // An extra ')' closed the first root before its head: what followed became roots.
+    // Nothing of the first root streamed yet: everything is read again from its start.
+    auto read_all_again = [&] {
       from = out.nodes[out.roots[0]].begin;
       stack.clear();
       out.nodes.clear();
@@ -404,6 +397,17 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
       held.clear();
       elements = 0;
       first_root_streamed = 0;
+    };
+    if (depth >= 2) {
+      const Open s = stack[1];
+      from = out.nodes[s.node].begin;
+      stack.erase(stack.begin() + 1, stack.end());  // (not resize: it could grow)
+      out.nodes.resize(s.node);
+      out.child_ids.resize(s.child_ids_begin);
+      pending.resize(s.pending_before);
+    } else if (out.roots.size() > 1 && first_root_streamed <= 1) {
+      // An extra ')' closed the first root before its head: what followed became roots.
+      read_all_again();
     } else if (!held.empty() && (depth == 1 || out.roots.back() == root_open.node)) {
       from = out.nodes[held.front()].begin;
       if (depth == 0) {
@@ -416,15 +420,7 @@ SExprFile read_sexprs(const source::SourceManager& sm, source::FileId file,
       out.child_ids.resize(held_child_ids);
       held.clear();
     } else if (!out.roots.empty() && first_root_streamed <= 1) {
-      from = out.nodes[out.roots[0]].begin;
-      stack.clear();
-      out.nodes.clear();
-      out.child_ids.clear();
-      pending.clear();
-      out.roots.clear();
-      held.clear();
-      elements = 0;
-      first_root_streamed = 0;
+      read_all_again();
     } else {
       return p;
     }

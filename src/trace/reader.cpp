@@ -90,10 +90,47 @@ std::string to_string(const TraceError& e, std::string_view file) {
 
 // ---- the shared reader part ---------------------------------------------------------------
 
-TraceReader::TraceReader(std::istream& in, TraceFormat f, TraceReaderOptions opt)
+namespace {
+
+/// What the NDJSON and CSV readers share: the line buffer, the position, the header, the last
+/// error, and the checks every record passes once parsed.
+class LineReader : public TraceReader {
+ public:
+  const std::optional<TraceHeader>& header() const final { return header_; }
+  const TraceError& error() const final { return error_; }
+  TraceFormat format() const final { return format_; }
+  std::size_t line() const final { return line_no_; }
+
+ protected:
+  LineReader(std::istream& in, TraceFormat f, TraceReaderOptions opt);
+  /// Reads one physical line (without \n or \r\n) into line_; false at the end. A line over
+  /// max_line_bytes is consumed to its end and reported through error_ (returns true,
+  /// sets too_long_). A failing stream sets read_failed_ the same way.
+  bool read_line();
+  /// Shared checks once a record is parsed: time order, dt and gap. False on error.
+  bool finish(TraceRecord& r);
+  ReadStatus fail(TraceErrorKind kind, std::size_t column, std::string field, std::string message);
+
+  std::istream& in_;
+  TraceFormat format_;
+  TraceReaderOptions opt_;
+  std::string line_;
+  bool too_long_ = false;
+  /// The stream failed (a read error: EIO, a closed descriptor). read_line() then returns true
+  /// once with this set, for next() to report as kIo, and false (the end) after that.
+  bool read_failed_ = false;
+  std::string read_error_;
+  std::size_t line_no_ = 0;
+  std::optional<TraceHeader> header_;
+  TraceError error_;
+  std::optional<double> last_t_;         // last good record
+  std::optional<double> last_sample_t_;  // last good sample
+};
+
+LineReader::LineReader(std::istream& in, TraceFormat f, TraceReaderOptions opt)
     : in_(in), format_(f), opt_(std::move(opt)) {}
 
-bool TraceReader::read_line() {
+bool LineReader::read_line() {
   line_.clear();
   too_long_ = false;
   if (read_failed_) return false;  // reported once; then the trace ends
@@ -136,13 +173,13 @@ bool TraceReader::read_line() {
   return true;
 }
 
-ReadStatus TraceReader::fail(TraceErrorKind kind, std::size_t column, std::string field,
-                             std::string message) {
+ReadStatus LineReader::fail(TraceErrorKind kind, std::size_t column, std::string field,
+                            std::string message) {
   error_ = TraceError{kind, line_no_, column, std::move(field), std::move(message)};
   return ReadStatus::kError;
 }
 
-bool TraceReader::finish(TraceRecord& r) {
+bool LineReader::finish(TraceRecord& r) {
   r.line = line_no_;
   if (last_t_ && r.t < *last_t_) {
     fail(TraceErrorKind::kDecreasingTime, 0, "t",
@@ -161,8 +198,6 @@ bool TraceReader::finish(TraceRecord& r) {
   last_t_ = r.t;
   return true;
 }
-
-namespace {
 
 bool blank(std::string_view s) {
   return std::all_of(s.begin(), s.end(), [](char c) { return c == ' ' || c == '\t'; });
@@ -227,10 +262,10 @@ constexpr std::array<std::string_view, 9> kRecordKeys = {
     "t", "position", "linear", "angular", "orientation", "label", "event", "commit", "objects"};
 constexpr std::array<std::string_view, 3> kHeaderKeys = {"mdesc_trace", "world", "period"};
 
-class NdjsonReader final : public TraceReader {
+class NdjsonReader final : public LineReader {
  public:
   NdjsonReader(std::istream& in, TraceReaderOptions opt)
-      : TraceReader(in, TraceFormat::kNdjson, std::move(opt)) {}
+      : LineReader(in, TraceFormat::kNdjson, std::move(opt)) {}
 
   ReadStatus next(TraceRecord& r) override {
     for (;;) {
@@ -515,10 +550,10 @@ constexpr std::array<std::string_view, kColCount> kColumns = {
     "wz", "qx", "qy", "qz", "qw", "label", "event", "commit"};
 constexpr int kRequired = kVz + 1;  // t, x, y, z, vx, vy, vz
 
-class CsvReader final : public TraceReader {
+class CsvReader final : public LineReader {
  public:
   CsvReader(std::istream& in, TraceReaderOptions opt)
-      : TraceReader(in, TraceFormat::kCsv, std::move(opt)) {
+      : LineReader(in, TraceFormat::kCsv, std::move(opt)) {
     col_of_.fill(-1);
   }
 

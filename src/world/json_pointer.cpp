@@ -142,6 +142,23 @@ std::optional<JsonSpan> locate_json_pointer(std::string_view text, std::string_v
     cursor = next;
     bool found = false;
     std::string key;
+    // The value at the scanner becomes the span found (with its key's, for an object member).
+    auto take = [&](std::uint32_t key_begin, std::uint32_t key_end) {
+      Scanner probe = s;
+      if (!probe.skip_value()) return false;
+      span = {key_begin, key_end, static_cast<std::uint32_t>(s.pos()),
+              static_cast<std::uint32_t>(probe.pos())};
+      found = true;
+      return true;
+    };
+    // Steps over the value at the scanner and the comma after it.
+    auto skip_element = [&] {
+      if (!s.skip_value()) return false;
+      s.skip_ws();
+      if (s.at(',')) s.advance();
+      s.skip_ws();
+      return true;
+    };
     if (s.at('{')) {
       s.advance();
       s.skip_ws();
@@ -154,17 +171,10 @@ std::optional<JsonSpan> locate_json_pointer(std::string_view text, std::string_v
         s.advance();
         s.skip_ws();
         if (key == token) {
-          Scanner probe = s;
-          if (!probe.skip_value()) return span;
-          span = {key_begin, key_end, static_cast<std::uint32_t>(s.pos()),
-                  static_cast<std::uint32_t>(probe.pos())};
-          found = true;
+          if (!take(key_begin, key_end)) return span;
           break;
         }
-        if (!s.skip_value()) return span;
-        s.skip_ws();
-        if (s.at(',')) s.advance();
-        s.skip_ws();
+        if (!skip_element()) return span;
       }
     } else if (s.at('[')) {
       std::size_t index = 0;
@@ -175,17 +185,10 @@ std::optional<JsonSpan> locate_json_pointer(std::string_view text, std::string_v
       s.skip_ws();
       for (std::size_t i = 0; numeric && !s.done() && !s.at(']'); ++i) {
         if (i == index) {
-          Scanner probe = s;
-          if (!probe.skip_value()) return span;
-          span = {0, 0, static_cast<std::uint32_t>(s.pos()),
-                  static_cast<std::uint32_t>(probe.pos())};
-          found = true;
+          if (!take(0, 0)) return span;
           break;
         }
-        if (!s.skip_value()) return span;
-        s.skip_ws();
-        if (s.at(',')) s.advance();
-        s.skip_ws();
+        if (!skip_element()) return span;
       }
     }
     if (!found) return span;

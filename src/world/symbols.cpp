@@ -8,12 +8,6 @@
 
 namespace mdesc::world {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 std::string closest_name(std::string_view word, const std::vector<std::string>& candidates) {
   return diag::closest_match(word, candidates).value_or(std::string());
 }

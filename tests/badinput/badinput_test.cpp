@@ -94,7 +94,7 @@ const std::vector<Command> kCommands = {
     {"ground",
      {"ground", "{domain}", "{world}"},
      2,
-     {{"unknown_action", {"ground", "{domain}", "{world}", "--action", "pik"}, "pik"},
+     {{"unknown_action", {"ground", "{domain}", "{world}", "--schema", "pik"}, "pik"},
       {"bad_format", {"ground", "{domain}", "{world}", "--format", "yaml"}, "--format"}}},
     {"ground_problem", {"ground", "{domain}", "{problem}", "--geometry", "{geometry}"}, 2},
     {"ground_count", {"ground", "--count", "--reachable", "{domain}", "{world}"}, 2},

@@ -98,7 +98,7 @@ TEST(SimulateRealism, TheRestFractionHoldsAndTheArmStaysPutWhileTheHandRests) {
 
 TEST(SimulateRealism, ASaturatedStickReadsMinusFullZeroOrFullOnEveryAxis) {
   const auto s =
-      samples_of(simulate({"--saturate", "--full-scale", "0.25", "--rest-fraction", "0.5"},
+      samples_of(simulate({"--saturate", "--linear-scale", "0.25", "--rest-fraction", "0.5"},
                           {"pick bottle1 table1 jaco", "pour bottle1 cup1 water1 jaco"}));
   std::size_t pushed = 0, tilted = 0;
   for (const auto& r : s) {
@@ -113,7 +113,7 @@ TEST(SimulateRealism, ASaturatedStickReadsMinusFullZeroOrFullOnEveryAxis) {
   EXPECT_GT(tilted, 5u) << "the pour tilts at the stick's full angular speed";
   // The command alone still steers: the bottle's grasp is reached (within the grasp tolerance
   // plus a sample's step), though directions come only along axes and diagonals.
-  const auto plain = samples_of(simulate({"--full-scale", "0.25"}, {"pick bottle1 table1 jaco"}));
+  const auto plain = samples_of(simulate({"--linear-scale", "0.25"}, {"pick bottle1 table1 jaco"}));
   std::size_t graded = 0;
   for (const auto& r : plain)
     for (double v : r["linear"]) graded += v != 0 && std::abs(v) != 0.25;

@@ -42,11 +42,11 @@ TEST(GroundCli, KitchenExamplesInEveryFormat) {
 
   r = mdesc({"ground", kDomain, kWorld, "--reachable", "--count"});
   EXPECT_EQ(r.out, "8\n");
-  r = mdesc({"ground", kDomain, kWorld, "--reachable", "--action", "place", "--format", "csv"});
+  r = mdesc({"ground", kDomain, kWorld, "--reachable", "--schema", "place", "--format", "csv"});
   EXPECT_EQ(r.out,
             "action,arguments\nplace,bottle1 table1 jaco\nplace,cup1 table1 jaco\n"
             "place,sponge1 table1 jaco\n");
-  r = mdesc({"ground", kDomain, kWorld, "--format", "ndjson", "--action", "PICK"});
+  r = mdesc({"ground", kDomain, kWorld, "--format", "ndjson", "--schema", "PICK"});
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
             R"({"action":"pick","arguments":["bottle1","table1","jaco"]})");
   r = mdesc({"ground", kDomain, kWorld, "--format", "json"});
@@ -80,7 +80,7 @@ TEST(GroundCli, AClosedReachableGateInMotionExcludesTheAction) {
 }
 
 TEST(GroundCli, InputErrorsExitTwoWithALocation) {
-  auto r = mdesc({"ground", kDomain, kWorld, "--action", "pik"});
+  auto r = mdesc({"ground", kDomain, kWorld, "--schema", "pik"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "mdesc: error: the domain has no action 'pik'; did you mean 'pick'?\n");
 

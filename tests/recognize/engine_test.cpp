@@ -7,6 +7,7 @@
 
 #include "ground/fixture.hpp"
 #include "mdesc/recognize/explain.hpp"
+#include "mdesc/recognize/load.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "mdesc/world/world.hpp"
 #include "support/paths.hpp"
@@ -42,28 +43,23 @@ const char* kWorld = R"json({
   "reachability": {"sphere": {"center": [0, 0, 0.2755], "min_radius": 0.15, "max_radius": 0.9}}
 })json";
 
+/// The kitchen domain in a world (recognize::load_task, as the commands load it).
 struct Kitchen {
-  source::SourceManager sm;
-  diag::DiagnosticEngine diags;
-  syntax::ParsedFile parsed;
-  std::unique_ptr<world::DomainSymbols> symbols;
-  std::optional<world::World> world;
-  std::optional<ground::Task> task;
-  std::optional<MotionModel> model;
-
-  explicit Kitchen(const std::string& world_json = kWorld) {
-    auto d = sm.add_buffer("kitchen.pddl", slurp(testing::source_dir() / "domains/kitchen.pddl"));
-    parsed = syntax::parse_file(sm, d, diags);
-    auto w = sm.add_buffer("kitchen.world.json", world_json);
-    std::vector<world::WorldIssue> issues;
-    world = world::read_world_json(sm, w, issues);
-    symbols = std::make_unique<world::DomainSymbols>(*parsed.domain);
-    world::validate_world(*symbols, *world, issues);
-    EXPECT_FALSE(world::has_errors(issues));
-    task = ground::compile_task(*symbols, *world, diags);
-    EXPECT_FALSE(diags.has_errors());
-    model = MotionModel::build(*parsed.domain, *task);
+  explicit Kitchen(const std::string& world_json = kWorld)
+      : loaded(load(world_json)), sm(loaded->sm), task(loaded->task), model(loaded->model) {}
+  static std::unique_ptr<LoadedTask> load(const std::string& world_json) {
+    diag::DiagnosticEngine diags;
+    auto r = load_task({"kitchen.pddl", "kitchen.world.json", "",
+                        slurp(testing::source_dir() / "domains/kitchen.pddl"), world_json},
+                       diags);
+    EXPECT_TRUE(r.ok()) << diag::render_text(r.task->sm, diags.diagnostics());
+    return std::move(r.task);
   }
+  std::unique_ptr<LoadedTask> loaded;
+  const source::SourceManager& sm;
+  const std::optional<ground::Task>& task;
+  const std::optional<MotionModel>& model;
+
   Engine engine(RecognizerKind k = kDefaultRecognizer) const {
     EngineOptions o;
     o.recognizer = k;

@@ -741,8 +741,8 @@ TEST(SafetyText, NamesLabelsAndPathsAreEscapedInEveryRenderer) {
   const std::string d = in.domain.string(), w = in.world.string(), t = in.trace.string();
   const std::string evil_pick = "pick sponge1" + kEvil + " table1 jaco";
   const std::vector<std::vector<std::string>> commands = {
-      {"ground", d, w, "--action", "pick" + kEvil},
-      {"ground", d, w, "--action", "pick" + kEvil, "--format", "json"},
+      {"ground", d, w, "--schema", "pick" + kEvil},
+      {"ground", d, w, "--schema", "pick" + kEvil, "--format", "json"},
       {"score", d, w, t},
       {"score", d, w, t, "--format", "ndjson"},
       {"score", d, w, t, "--format", "csv"},

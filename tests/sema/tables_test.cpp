@@ -1,5 +1,5 @@
 // The declaration tables: name index, type sets, the type hierarchy and attribute lookup.
-#include "mdesc/sema/tables.hpp"
+#include "sema/tables.hpp"
 
 #include <gtest/gtest.h>
 

@@ -20,6 +20,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "mdesc/source/ascii.hpp"
 #include "mdesc/source/source.hpp"
 
 namespace mdesc::syntax {
@@ -125,10 +126,7 @@ class AstArena {
   std::size_t used_ = 0;
 };
 
-/// Lower-cases ASCII letters (PDDL names are ASCII; other bytes are kept).
-inline char fold_case(char c) {
-  return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-}
+using source::fold_case;
 
 /// `a b - t` or `?x - (either t u)`: one entry per name.
 struct TypedName {

@@ -102,7 +102,8 @@ struct TraceReaderOptions {
 
 enum class ReadStatus : std::uint8_t { kRecord, kEnd, kError };
 
-/// A streaming reader over an input stream it does not own.
+/// A streaming reader over an input stream it does not own. An interface: the NDJSON and CSV
+/// readers behind make_reader() keep their state to themselves.
 class TraceReader {
  public:
   virtual ~TraceReader() = default;
@@ -112,36 +113,11 @@ class TraceReader {
   virtual ReadStatus next(TraceRecord& r) = 0;
 
   /// The NDJSON header line, once read (the first next() reads it); CSV traces have none.
-  const std::optional<TraceHeader>& header() const { return header_; }
-  const TraceError& error() const { return error_; }
-  TraceFormat format() const { return format_; }
+  virtual const std::optional<TraceHeader>& header() const = 0;
+  virtual const TraceError& error() const = 0;
+  virtual TraceFormat format() const = 0;
   /// Lines consumed so far.
-  std::size_t line() const { return line_no_; }
-
- protected:
-  TraceReader(std::istream& in, TraceFormat f, TraceReaderOptions opt);
-  /// Reads one physical line (without \n or \r\n) into line_; false at the end. A line over
-  /// max_line_bytes is consumed to its end and reported through error_ (returns true,
-  /// sets too_long_). A failing stream sets read_failed_ the same way.
-  bool read_line();
-  /// Shared checks once a record is parsed: time order, dt and gap. False on error.
-  bool finish(TraceRecord& r);
-  ReadStatus fail(TraceErrorKind kind, std::size_t column, std::string field, std::string message);
-
-  std::istream& in_;
-  TraceFormat format_;
-  TraceReaderOptions opt_;
-  std::string line_;
-  bool too_long_ = false;
-  /// The stream failed (a read error: EIO, a closed descriptor). read_line() then returns true
-  /// once with this set, for next() to report as kIo, and false (the end) after that.
-  bool read_failed_ = false;
-  std::string read_error_;
-  std::size_t line_no_ = 0;
-  std::optional<TraceHeader> header_;
-  TraceError error_;
-  std::optional<double> last_t_;         // last good record
-  std::optional<double> last_sample_t_;  // last good sample
+  virtual std::size_t line() const = 0;
 };
 
 /// A reader for `in` in the given format.

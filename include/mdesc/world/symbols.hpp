@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mdesc/descriptor/registry.hpp"
+#include "mdesc/source/ascii.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/ast.hpp"
 
@@ -61,7 +62,7 @@ struct AttributeNeed {
 };
 
 /// Lower-cases ASCII (PDDL names are case-insensitive).
-std::string lower(std::string_view s);
+using source::lower;
 
 /// The nearest of `candidates` to `word` (diag::closest_match), or empty if none is close.
 std::string closest_name(std::string_view word, const std::vector<std::string>& candidates);
