@@ -226,4 +226,63 @@ std::optional<double> combined_cost(const Engine& engine, const std::vector<Call
   return cost;
 }
 
+namespace {
+
+SourcePlace place(const source::SourceManager& sm, source::SourceRange r) {
+  if (!r.valid()) return {};
+  const auto lc = sm.line_col(r.start());
+  return {sm.name(r.file), lc.line, lc.column};
+}
+
+Feasibility feasibility(const Explanation& e) {
+  if (e.conditions.empty()) return Feasibility::kNoPrecondition;
+  if (e.applicable && e.feasible) return Feasibility::kHolds;
+  if (e.applicable) return Feasibility::kGateClosed;
+  return Feasibility::kFails;
+}
+
+/// The rank of feasible action `k` by probability, ties broken by feasible() order.
+std::size_t rank_of(std::span<const ActionScore> scores, std::size_t k) {
+  std::size_t rank = 1;
+  for (std::size_t j = 0; j < scores.size(); ++j)
+    if (j != k && (scores[j].p > scores[k].p || (scores[j].p == scores[k].p && j < k))) ++rank;
+  return rank;
+}
+
+}  // namespace
+
+ExplainResult explain(const Engine& engine, const source::SourceManager& sm, const Sample& s,
+                      std::string_view action) {
+  ExplainResult out;
+  auto parsed = engine.parse_action(action);
+  if (!parsed.action) {
+    out.error = parsed.error;
+    return out;
+  }
+  const ground::GroundAction& a = *parsed.action;
+  Explanation& e = out.explanation.emplace();
+  e.action = engine.name(a);
+  e.sample = s;
+  e.recognizer = engine.options().recognizer;
+  for (auto& c : explain_precondition(engine.task(), engine.grounder(), a)) {
+    e.failing += c.value ? 0 : 1;
+    e.conditions.push_back({std::move(c.text), c.value, place(sm, c.range)});
+  }
+  e.applicable = engine.grounder().is_applicable(a);
+  const auto feasible_at = engine.feasible_index(a);
+  e.feasible = feasible_at.has_value();
+  e.feasibility = feasibility(e);
+  e.calls = explain_motion(engine, a, s);
+  e.total_cost = combined_cost(engine, e.calls, s);
+  e.feasible_count = engine.feasible().size();
+  const auto scores = engine.scores();
+  if (feasible_at) {
+    e.rank = rank_of(scores, *feasible_at);
+    e.p = scores[*feasible_at].p;
+  }
+  if (const auto top = engine.top()) e.top = RankedAction{engine.name(*top), scores[*top].p};
+  if (const auto i = engine.intention()) e.intention = engine.name(*i);
+  return out;
+}
+
 }  // namespace mdesc::recognize

@@ -1,2 +1,3 @@
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/recognizer_test.cpp)
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/engine_test.cpp)
+target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/explanation_test.cpp)
