@@ -1,5 +1,6 @@
 #include "mdesc/live/loop.hpp"
 
+#include <fmt/format.h>
 #include <sched.h>
 #include <sys/mman.h>
 #include <time.h>
@@ -120,6 +121,39 @@ nlohmann::json to_json(const LoopReport& r) {
           {"realtime", r.realtime_granted}};
 }
 
+std::string fault_names(FaultSet faults, std::string_view sep) {
+  std::string s;
+  for (std::size_t f = 0; f < kFaultCount; ++f) {
+    if (!faults.has(static_cast<Fault>(f))) continue;
+    if (!s.empty()) s += sep;
+    s += to_string(static_cast<Fault>(f));
+  }
+  return s;
+}
+
+namespace {
+std::string micros(double s) { return fmt::format("{:.0f} us", s * 1e6); }
+}  // namespace
+
+std::string report_text(const LoopReport& r, double rate_hz) {
+  std::string out = fmt::format(
+      "mdesc live: {} cycles at {:g} Hz in {:.2f} s ({}); missed deadlines {}, overruns {}, "
+      "zero-velocity cycles {}, clamped {}\n",
+      r.cycles, rate_hz, r.elapsed, to_string(r.reason), r.missed_deadlines, r.overruns,
+      r.zeroed_cycles, r.clamped_cycles);
+  out += fmt::format("mdesc live: work p50 {} p99 {} max {}; jitter p50 {} p99 {} max {}\n",
+                     micros(r.work.p50), micros(r.work.p99), micros(r.work.max),
+                     micros(r.jitter.p50), micros(r.jitter.p99), micros(r.jitter.max));
+  std::string faults;
+  for (std::size_t f = 0; f < kFaultCount; ++f) {
+    if (r.fault_cycles[f] == 0) continue;
+    faults += fmt::format("{}{} {}", faults.empty() ? "" : ", ", to_string(static_cast<Fault>(f)),
+                          r.fault_cycles[f]);
+  }
+  if (!faults.empty()) out += "mdesc live: cycles per fault: " + faults + '\n';
+  return out;
+}
+
 bool clamp_twist(Twist& v, double max_linear, double max_angular) {
   bool changed = false;
   // Scaling the whole vector keeps the direction the operator asked for.
@@ -134,6 +168,25 @@ bool clamp_twist(Twist& v, double max_linear, double max_angular) {
     changed = true;
   }
   return changed;
+}
+
+FaultSet assess_faults(const CycleHealth& h, const SafetyOptions& safety) {
+  FaultSet faults;
+  if (h.input != InputState::kActive) {
+    faults.set(Fault::kInputLost);
+  } else if (safety.input_timeout > 0 && h.input_silence > safety.input_timeout) {
+    faults.set(Fault::kInputSilent);
+  }
+  if (h.input_invalid) faults.set(Fault::kInputInvalid);
+  if (h.arm == ArmLink::kWaiting) {
+    faults.set(Fault::kArmWaiting);
+  } else if (h.arm == ArmLink::kLost || !h.pose_finite ||
+             (safety.arm_timeout > 0 && h.pose_age > safety.arm_timeout)) {
+    faults.set(Fault::kArmLost);
+  }
+  if (h.lateness > safety.max_lateness) faults.set(Fault::kOverrun);
+  if (h.stopping) faults.set(Fault::kStopRequested);
+  return faults;
 }
 
 LoopReport run_loop(Input& input, Arm& arm, IntentionEngine& engine,
@@ -197,31 +250,27 @@ LoopReport run_loop(Input& input, Arm& arm, IntentionEngine& engine,
       input.poll(now, poll);
       arm.read(t, now, arm_state);
 
-      FaultSet faults;
-      if (poll.state != InputState::kActive) {
-        faults.set(Fault::kInputLost);
-        if (poll.state == InputState::kEnded && options.stop_when_input_ends) {
-          begin_stop(StopReason::kInputEnded, poll.detail);
-        }
-        if (poll.state == InputState::kLost && options.stop_when_input_lost) {
-          begin_stop(StopReason::kInputLost, poll.detail);
-        }
-      } else if (safety.input_timeout > 0 &&
-                 seconds(now - poll.last_heard) > safety.input_timeout) {
-        faults.set(Fault::kInputSilent);
+      if (poll.state == InputState::kEnded && options.stop_when_input_ends) {
+        begin_stop(StopReason::kInputEnded, poll.detail);
+      }
+      if (poll.state == InputState::kLost && options.stop_when_input_lost) {
+        begin_stop(StopReason::kInputLost, poll.detail);
       }
       const Twist requested = poll.has_command ? poll.command : Twist::zero();
-      if (poll.invalid || !requested.all_finite()) faults.set(Fault::kInputInvalid);
-      const bool pose_known = arm_state.link != ArmLink::kWaiting && pose_finite(arm_state.pose);
-      if (arm_state.link == ArmLink::kWaiting) {
-        faults.set(Fault::kArmWaiting);
-      } else if (arm_state.link == ArmLink::kLost || !pose_known ||
-                 (safety.arm_timeout > 0 && seconds(now - arm_state.stamp) > safety.arm_timeout)) {
-        faults.set(Fault::kArmLost);
-      }
-      if (lateness > safety.max_lateness) faults.set(Fault::kOverrun);
-      // Checked again just before commanding: a signal during this cycle's work counts now.
-      if (stop_left >= 0 || stop.load() != 0) faults.set(Fault::kStopRequested);
+      const bool finite_pose = pose_finite(arm_state.pose);
+      const bool pose_known = arm_state.link != ArmLink::kWaiting && finite_pose;
+      // The stop is checked again just before commanding: a signal during this cycle's work
+      // counts now.
+      const FaultSet faults =
+          assess_faults({.input = poll.state,
+                         .input_silence = seconds(now - poll.last_heard),
+                         .input_invalid = poll.invalid || !requested.all_finite(),
+                         .arm = arm_state.link,
+                         .pose_finite = finite_pose,
+                         .pose_age = seconds(now - arm_state.stamp),
+                         .lateness = lateness,
+                         .stopping = stop_left >= 0 || stop.load() != 0},
+                        safety);
 
       Twist commanded = faults.any() ? Twist::zero() : requested;
       const bool clamped = clamp_twist(commanded, safety.max_linear, safety.max_angular);

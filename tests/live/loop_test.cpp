@@ -389,6 +389,49 @@ TEST(LiveLoop, EventsReachTheEngineTheGripperAndTheRecord) {
   EXPECT_THAT(rig.arm.grips, ::testing::ElementsAre(GripperCommand::kClose, GripperCommand::kOpen));
 }
 
+/// The faults of `h` under `safety` (default: the default rules).
+FaultSet faults_of(const CycleHealth& h, const SafetyOptions& safety = {}) {
+  return assess_faults(h, safety);
+}
+
+FaultSet only(Fault f) {
+  FaultSet s;
+  s.set(f);
+  return s;
+}
+
+TEST(LiveFaults, EachRuleOfTheSafetyOptions) {
+  EXPECT_FALSE(faults_of({}).any());  // a healthy cycle
+  EXPECT_EQ(faults_of({.input = InputState::kLost}), only(Fault::kInputLost));
+  // An input that ended counts as lost; it is not also silent.
+  EXPECT_EQ(faults_of({.input = InputState::kEnded, .input_silence = 9}), only(Fault::kInputLost));
+  EXPECT_EQ(faults_of({.input_silence = 0.51}), only(Fault::kInputSilent));
+  EXPECT_FALSE(faults_of({.input_silence = 0.5}).any());
+  EXPECT_FALSE(faults_of({.input_silence = 9}, {.input_timeout = 0}).any());  // 0: never
+  EXPECT_EQ(faults_of({.input_invalid = true}), only(Fault::kInputInvalid));
+  // Waiting for the first pose is not a lost arm, whatever the pose holds.
+  EXPECT_EQ(faults_of({.arm = ArmLink::kWaiting, .pose_finite = false, .pose_age = 9}),
+            only(Fault::kArmWaiting));
+  EXPECT_EQ(faults_of({.arm = ArmLink::kLost}), only(Fault::kArmLost));
+  EXPECT_EQ(faults_of({.pose_finite = false}), only(Fault::kArmLost));
+  EXPECT_EQ(faults_of({.pose_age = 0.51}), only(Fault::kArmLost));
+  EXPECT_FALSE(faults_of({.pose_age = 9}, {.arm_timeout = 0}).any());
+  EXPECT_EQ(faults_of({.lateness = 0.031}), only(Fault::kOverrun));
+  EXPECT_FALSE(faults_of({.lateness = 0.03}).any());
+  EXPECT_EQ(faults_of({.stopping = true}), only(Fault::kStopRequested));
+}
+
+TEST(LiveFaults, SeveralHoldAtOnce) {
+  const FaultSet f = faults_of(
+      {.input = InputState::kLost, .input_invalid = true, .arm = ArmLink::kLost, .stopping = true});
+  EXPECT_TRUE(f.has(Fault::kInputLost));
+  EXPECT_TRUE(f.has(Fault::kInputInvalid));
+  EXPECT_TRUE(f.has(Fault::kArmLost));
+  EXPECT_TRUE(f.has(Fault::kStopRequested));
+  EXPECT_FALSE(f.has(Fault::kInputSilent));
+  EXPECT_FALSE(f.has(Fault::kOverrun));
+}
+
 TEST(LiveLoop, RejectsABadRate) {
   Rig rig;
   rig.in.command = Twist::zero();

@@ -65,6 +65,24 @@ struct SafetyOptions {
   double max_lateness = 0.03;  ///< s a cycle may wake after its deadline before it is zeroed
 };
 
+/// What one cycle knows of its parts, for assess_faults.
+struct CycleHealth {
+  InputState input = InputState::kActive;
+  double input_silence = 0;    ///< s since the input's last proof of life
+  bool input_invalid = false;  ///< malformed input this cycle, or a non-finite command
+  ArmLink arm = ArmLink::kOk;
+  bool pose_finite = true;  ///< the arm's pose is finite
+  double pose_age = 0;      ///< s since the arm's pose was received
+  double lateness = 0;      ///< s the cycle woke after its deadline
+  bool stopping = false;    ///< a stop was asked for, or the loop is stopping
+};
+
+/// The faults of a cycle under the safety rules: an input that is not active (lost or ended)
+/// or, active, silent longer than input_timeout; invalid input; an arm without a pose yet, or
+/// lost, with a non-finite pose or one older than arm_timeout; a wake-up later than
+/// max_lateness; a stop. A timeout of 0 never fires.
+FaultSet assess_faults(const CycleHealth& health, const SafetyOptions& safety);
+
 struct LoopOptions {
   double rate_hz = 100.0;  ///< cycles per second (kinova-ros requires 100)
   double duration = 0.0;   ///< s; 0 runs until stopped or until the input ends
@@ -137,6 +155,14 @@ LoopReport run_loop(Input& input, Arm& arm, IntentionEngine& engine,
 /// "missed_deadlines", "overruns", "zeroed_cycles", "clamped_cycles", "faults": {name: cycles},
 /// "work": {"count","p50","p99","max","mean"}, "jitter": {...}, "elapsed", "realtime"}.
 nlohmann::json to_json(const LoopReport& report);
+
+/// The names of `faults` in Fault order, joined by `sep`: "input-silent,arm-lost".
+std::string fault_names(FaultSet faults, std::string_view sep);
+
+/// The report as `mdesc live` ends with it on stderr, lines starting "mdesc live: ": cycles at
+/// `rate_hz`, elapsed time and why it stopped, missed deadlines, overruns, zeroed and clamped
+/// cycles; work and jitter percentiles (us); the cycles per fault, when any.
+std::string report_text(const LoopReport& report, double rate_hz);
 
 /// Scales `v` down so that |v_B| <= max_linear and |w_B| <= max_angular (direction kept).
 /// Returns true when it changed anything.
