@@ -1,13 +1,9 @@
 #include "live.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,6 +12,8 @@
 #include <vector>
 
 #include "mdesc/live/bag.hpp"
+#include "mdesc/live/frames.hpp"
+#include "mdesc/live/recognizer_engine.hpp"
 #include "mdesc/live/record.hpp"
 #include "mdesc/live/signal.hpp"
 #include "mdesc/recognize/replay.hpp"
@@ -24,155 +22,16 @@
 namespace mdesc::cli {
 namespace {
 
-/// What one operator event did to the engine in this cycle.
-struct EventOutcome {
-  live::OperatorEvent event = live::OperatorEvent::kGrasp;
-  std::optional<std::string> commit;  ///< committed action; empty: intention was uncertain
-  std::size_t feasible_after = 0;
-};
-
-/// The recognizer of `score` behind the loop's engine interface. Each cycle is one sample in
-/// the world frame W, taken to be the robot base frame B, applied through the trace replay of
-/// `score` (recognize::Replay): objects, the sample, events (grasp and release commit what the
-/// operator was doing), then explicit commits.
-class RecognizerEngine final : public live::IntentionEngine, private recognize::TraceListener {
- public:
-  RecognizerEngine(recognize::Engine& engine, double period)
-      : engine_(engine), period_(period), replay_(engine, *this) {
-    outcomes_.reserve(8);
-  }
-
-  live::Intention step(const live::CycleInput& in) override {
-    outcomes_.clear();
-    commits_.clear();
-    errors_.clear();
-    live::Intention out;
-    out_ = &out;
-    trace::TraceRecord r;
-    r.t = in.t;
-    r.objects.assign(in.objects.begin(), in.objects.end());
-    r.has_sample = true;
-    r.position_W = in.pose.p_BE;
-    r.linear_W = in.velocity.v_B;
-    r.angular_W = in.velocity.w_B;
-    // Nominal times: one period per cycle, more when deadlines were skipped (a long stall is
-    // a gap: reported, no evidence).
-    r.dt = last_t_ ? in.t - *last_t_ : period_;
-    last_t_ = in.t;
-    apply(r);
-    // The intention after the sample, before what the events commit (as `score` prints it).
-    for (const live::OperatorEvent e : in.events) {
-      trace::TraceRecord ev;
-      ev.t = in.t;
-      ev.event =
-          e == live::OperatorEvent::kGrasp ? trace::EventKind::kGrasp : trace::EventKind::kRelease;
-      apply(ev);
-    }
-    for (const std::string& c : in.commits) {
-      trace::TraceRecord cr;
-      cr.t = in.t;
-      cr.commit = c;
-      apply(cr);
-    }
-    out_ = nullptr;
-    return out;
-  }
-
-  /// The events of the cycle just stepped and what they committed.
-  const std::vector<EventOutcome>& outcomes() const { return outcomes_; }
-  /// The explicit commits of the cycle just stepped: what each committed, feasible after.
-  const std::vector<std::pair<std::string, std::size_t>>& commits() const { return commits_; }
-  /// Problems of the cycle just stepped (an unknown object, a commit that is not applicable).
-  const std::vector<std::string>& errors() const { return errors_; }
-  std::size_t feasible() const { return engine_.feasible().size(); }
-
- private:
-  void apply(const trace::TraceRecord& r) {
-    if (auto e = replay_.apply(r)) errors_.push_back(fmt::format("t = {:.3f} s: {}", r.t, *e));
-  }
-  void on_sample(const recognize::Engine& e, const trace::TraceRecord&) override {
-    if (const auto i = e.intention()) {
-      out_->action = e.name(*i);
-      out_->p = e.scores()[*i].p;
-    } else if (const auto top = e.top()) {
-      out_->p = e.scores()[*top].p;  // how far the best one is from the threshold
-    }
-  }
-  void on_commit(const recognize::Engine& e, const trace::TraceRecord&,
-                 const std::optional<trace::EventKind>& event,
-                 const std::optional<recognize::CommitResult>& commit) override {
-    if (!event) {
-      if (commit) commits_.emplace_back(e.name(commit->action), commit->feasible_after);
-      return;
-    }
-    EventOutcome o{*event == trace::EventKind::kGrasp ? live::OperatorEvent::kGrasp
-                                                      : live::OperatorEvent::kRelease,
-                   std::nullopt, e.feasible().size()};
-    if (commit) {
-      o.commit = e.name(commit->action);
-      o.feasible_after = commit->feasible_after;
-      out_->commit = o.commit;
-    }
-    outcomes_.push_back(std::move(o));
-  }
-
-  recognize::Engine& engine_;
-  double period_;
-  recognize::Replay replay_;
-  std::optional<double> last_t_;
-  live::Intention* out_ = nullptr;
-  std::vector<EventOutcome> outcomes_;
-  std::vector<std::pair<std::string, std::size_t>> commits_;
-  std::vector<std::string> errors_;
-};
-
-/// The recorder, minus commit lines that an event line already implies: `score` commits the
-/// intention on a recorded grasp/release, so writing the commit too would commit it twice.
-class LiveRecorder final : public live::CycleSink {
- public:
-  LiveRecorder(std::FILE* file, const live::TraceHeader& header, std::string path)
-      : rec_(file, header), path_(std::move(path)) {}
-  bool on_cycle(const live::CycleRecord& c) override {
-    if (!c.intention.commit || c.input.events.empty()) return rec_.on_cycle(c);
-    live::CycleRecord copy = c;
-    copy.intention.commit.reset();
-    return rec_.on_cycle(copy);
-  }
-  std::string error() const override {
-    return fmt::format("writing '{}': {}", path_, rec_.error());
-  }
-
- private:
-  live::TraceRecorder rec_;
-  std::string path_;
-};
-
-std::string fault_list(live::FaultSet faults, std::string_view sep) {
-  std::string s;
-  for (std::size_t f = 0; f < live::kFaultCount; ++f) {
-    if (!faults.has(static_cast<live::Fault>(f))) continue;
-    if (!s.empty()) s += sep;
-    s += live::to_string(static_cast<live::Fault>(f));
-  }
-  return s;
-}
-
 std::string json_vec(const Eigen::Vector3d& v) {
   return fmt::format("[{},{},{}]", json_number(v.x()), json_number(v.y()), json_number(v.z()));
 }
 
-/// The events of this cycle and what they did: none when the engine did not step (no pose).
-const std::vector<EventOutcome>& cycle_outcomes(const live::CycleRecord& c,
-                                                const RecognizerEngine& engine) {
-  static const std::vector<EventOutcome> kNone;
-  return c.pose_valid ? engine.outcomes() : kNone;
-}
-
 /// One cycle as the JSON object of `--format ndjson` (no newline), appended to `buf`; the bag
 /// recording carries the same text.
-void format_cycle_json(const live::CycleRecord& c, const std::vector<EventOutcome>& out,
-                       const RecognizerEngine& engine, fmt::memory_buffer& buf) {
+void format_cycle_json(const live::CycleRecord& c, const live::RecognizerEngine& engine,
+                       fmt::memory_buffer& buf) {
   auto it = std::back_inserter(buf);
+  const auto& out = engine.outcomes(c);
   const auto& v = c.input.velocity;
   fmt::format_to(
       it, "{{\"t\":{},\"intention\":{},\"p\":{},\"linear\":{},\"angular\":{},\"faults\":[",
@@ -214,11 +73,11 @@ void format_cycle_json(const live::CycleRecord& c, const std::vector<EventOutcom
 /// The bag recording (--record-bag): each cycle's messages, with the ndjson line as the intention.
 class LiveBagRecorder final : public live::CycleSink {
  public:
-  LiveBagRecorder(live::BagRecorder& bag, const RecognizerEngine& engine, std::string path)
+  LiveBagRecorder(live::BagRecorder& bag, const live::RecognizerEngine& engine, std::string path)
       : bag_(bag), engine_(engine), path_(std::move(path)) {}
   bool on_cycle(const live::CycleRecord& c) override {
     buf_.clear();
-    format_cycle_json(c, cycle_outcomes(c, engine_), engine_, buf_);
+    format_cycle_json(c, engine_, buf_);
     return bag_.record(c, std::string_view(buf_.data(), buf_.size()));
   }
   std::string error() const override {
@@ -227,7 +86,7 @@ class LiveBagRecorder final : public live::CycleSink {
 
  private:
   live::BagRecorder& bag_;
-  const RecognizerEngine& engine_;
+  const live::RecognizerEngine& engine_;
   std::string path_;
   fmt::memory_buffer buf_;
 };
@@ -236,7 +95,7 @@ class LiveBagRecorder final : public live::CycleSink {
 /// TTY, else a line whenever the intention or the faults change. Input notices go to stderr.
 class LivePrinter final : public live::CycleSink {
  public:
-  LivePrinter(LiveFormat format, const RecognizerEngine& engine, Io& io, bool color)
+  LivePrinter(LiveFormat format, const live::RecognizerEngine& engine, Io& io, bool color)
       : format_(format),
         engine_(engine),
         io_(io),
@@ -276,20 +135,16 @@ class LivePrinter final : public live::CycleSink {
   }
 
  private:
-  const std::vector<EventOutcome>& outcomes(const live::CycleRecord& c) const {
-    return cycle_outcomes(c, engine_);
-  }
-
   void ndjson(const live::CycleRecord& c) {
-    format_cycle_json(c, outcomes(c), engine_, buf_);
+    format_cycle_json(c, engine_, buf_);
     buf_.push_back('\n');
   }
 
   void text(const live::CycleRecord& c) {
     auto it = std::back_inserter(buf_);
     const std::string name = escape_unsafe(c.intention.action.value_or("uncertain"));
-    const std::string faults = fault_list(c.faults, ",");
-    const auto& out = outcomes(c);
+    const std::string faults = live::fault_names(c.faults, ",");
+    const auto& out = engine_.outcomes(c);
     for (std::size_t i = 0; i < c.input.events.size(); ++i) {
       const std::string what =
           i >= out.size() ? std::string("ignored (no arm pose yet)")
@@ -330,7 +185,7 @@ class LivePrinter final : public live::CycleSink {
   }
 
   LiveFormat format_;
-  const RecognizerEngine& engine_;
+  const live::RecognizerEngine& engine_;
   Io& io_;
   bool color_, tty_;
   bool raw_;  ///< text on a terminal: written unfiltered, names escaped here
@@ -339,58 +194,6 @@ class LivePrinter final : public live::CycleSink {
   double last_draw_ = 0;
   std::string last_name_, last_faults_;
 };
-
-std::string micros(double s) { return fmt::format("{:.0f} us", s * 1e6); }
-
-void print_report(const live::LoopReport& r, double rate, Io& io) {
-  io.err << fmt::format(
-      "mdesc live: {} cycles at {:g} Hz in {:.2f} s ({}); missed deadlines {}, overruns {}, "
-      "zero-velocity cycles {}, clamped {}\n",
-      r.cycles, rate, r.elapsed, live::to_string(r.reason), r.missed_deadlines, r.overruns,
-      r.zeroed_cycles, r.clamped_cycles);
-  io.err << fmt::format("mdesc live: work p50 {} p99 {} max {}; jitter p50 {} p99 {} max {}\n",
-                        micros(r.work.p50), micros(r.work.p99), micros(r.work.max),
-                        micros(r.jitter.p50), micros(r.jitter.p99), micros(r.jitter.max));
-  std::string faults;
-  for (std::size_t f = 0; f < live::kFaultCount; ++f) {
-    if (r.fault_cycles[f] == 0) continue;
-    faults += fmt::format("{}{} {}", faults.empty() ? "" : ", ",
-                          live::to_string(static_cast<live::Fault>(f)), r.fault_cycles[f]);
-  }
-  if (!faults.empty()) io.err << "mdesc live: cycles per fault: " << faults << '\n';
-}
-
-/// The first of `paths` that is the same file (device and inode) as `path`, if any.
-std::optional<std::string> same_file_as(const std::string& path,
-                                        const std::vector<std::string>& paths) {
-  struct stat target {};
-  if (::stat(path.c_str(), &target) != 0) return std::nullopt;  // not there yet: nothing to lose
-  for (const std::string& p : paths) {
-    struct stat st {};
-    if (!p.empty() && p != "-" && ::stat(p.c_str(), &st) == 0 && st.st_dev == target.st_dev &&
-        st.st_ino == target.st_ino)
-      return p;
-  }
-  return std::nullopt;
-}
-
-/// Opens the --record trace for writing. Non-blocking, so that a FIFO without a reader is an
-/// error (ENXIO) rather than a loop that never starts.
-std::FILE* open_recording(const std::string& path, std::string& error) {
-  const int fd =
-      ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC | O_NOCTTY, 0666);
-  if (fd < 0) {
-    error =
-        errno == ENXIO ? std::string("it is a FIFO that no process reads") : std::strerror(errno);
-    return nullptr;
-  }
-  std::FILE* f = ::fdopen(fd, "w");
-  if (!f) {
-    error = std::strerror(errno);
-    ::close(fd);
-  }
-  return f;
-}
 
 bool parse_specs(const LiveOptions& o, live::InputSpec& input, live::ArmSpec& arm,
                  live::InputOptions& inputs, Io& io) {
@@ -406,6 +209,217 @@ bool parse_specs(const LiveOptions& o, live::InputSpec& input, live::ArmSpec& ar
   arm = *a;
   inputs.spacenav.axes = *axes;
   return true;
+}
+
+/// The arm, the input and the recordings of a run, closed in the reverse order.
+struct LiveParts {
+  struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  live::OpenedArm arm;
+  live::OpenedInput input;
+  std::unique_ptr<std::FILE, FileCloser> record;
+  std::unique_ptr<live::BagRecorder> bag;
+};
+
+/// A replay is read through once before the arm moves, by the replay of `score`: a commit that
+/// is not applicable, or an object the world lacks, is an input error naming its line.
+bool replay_reads_through(const LiveOptions& o, const Session& session,
+                          const live::InputSpec& input_spec, Io& io) {
+  // (Only a regular file: anything else, or a file that cannot be opened, is left to
+  // open_input, which names the input and never blocks on a FIFO.)
+  std::error_code regular_ec;
+  if (input_spec.kind != live::InputSpec::Kind::kReplay ||
+      !std::filesystem::is_regular_file(input_spec.argument, regular_ec) ||
+      !std::ifstream(input_spec.argument).good())
+    return true;
+  recognize::Engine dry(*session.task, *session.model, o.recognizer.engine);
+  recognize::TraceListener quiet;
+  recognize::ReplayOptions ro;
+  ro.max_gap = o.recognizer.engine.max_gap;
+  if (auto out = recognize::replay_trace(dry, input_spec.argument, ro, quiet); out.error) {
+    io.err << out.error->to_string();
+    return false;
+  }
+  return true;
+}
+
+/// The recordings can be written: the build has rosbag for --record-bag, and neither names a
+/// file this run reads (a recording over it would destroy it before it is read) or the other.
+bool recordings_allowed(const LiveOptions& o, const live::InputSpec& input_spec, Io& io) {
+  if (!o.record_bag.empty() && !live::built_with_rosbag()) {
+    io.err << "mdesc: error: --record-bag needs a build with ROS 1 (Debian: librosbag-storage-dev "
+              "and the ROS packages of scripts/deps.sh test); this mdesc was built without it\n";
+    return false;
+  }
+  const std::vector<std::string> read_paths{
+      o.paths.domain, o.paths.world, o.paths.geometry,
+      input_spec.kind == live::InputSpec::Kind::kReplay ? input_spec.argument : std::string()};
+  for (const auto& [option, path] :
+       {std::pair{"--record", o.record}, std::pair{"--record-bag", o.record_bag}}) {
+    if (path.empty()) continue;
+    if (const auto same = live::same_file_as(path, read_paths)) {
+      io.err << fmt::format(
+          "mdesc: error: {} '{}' is the input '{}'; recording over it would destroy it\n", option,
+          path, *same);
+      return false;
+    }
+  }
+  if (!o.record.empty() && o.record == o.record_bag) {
+    io.err << fmt::format("mdesc: error: --record and --record-bag name the same file '{}'\n",
+                          o.record);
+    return false;
+  }
+  return true;
+}
+
+/// The recordings are created (an existing one truncated) only once the arm and the input are
+/// open: a typo in --input or a daemon that is not running leaves the last recording as it was
+/// (docs/hardening.md). On failure the arm is stopped.
+bool open_recordings(const LiveOptions& o, const live::ArmSpec& arm_spec, LiveParts& parts,
+                     Io& io) {
+  if (!o.record.empty()) {
+    std::string error;
+    parts.record.reset(live::open_recording(o.record, error));
+    if (!parts.record) {
+      parts.arm.arm->stop();
+      io.err << fmt::format("mdesc: error: cannot write '{}': {}\n", o.record, error);
+      return false;
+    }
+  }
+  if (!o.record_bag.empty()) {
+    std::string error;
+    live::BagOptions bag_options;
+    bag_options.robot = arm_spec.robot.empty() ? o.arms.ros.robot : arm_spec.robot;
+    parts.bag = live::BagRecorder::open(o.record_bag, bag_options, error);
+    if (!parts.bag) {
+      parts.arm.arm->stop();
+      io.err << fmt::format("mdesc: error: --record-bag: cannot write '{}': {}\n", o.record_bag,
+                            error);
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Opens the arm, the input, then the recordings; on failure, says why (the arm stopped).
+bool open_parts(const LiveOptions& o, const live::ArmSpec& arm_spec,
+                const live::InputSpec& input_spec, LiveParts& parts, Io& io) {
+  parts.arm = live::open_arm(arm_spec, o.arms);
+  if (!parts.arm.arm) {
+    io.err << fmt::format("mdesc: error: cannot open arm '{}': {}\n", o.arm, parts.arm.error);
+    return false;
+  }
+  parts.input = live::open_input(input_spec, o.inputs);
+  if (!parts.input.input) {
+    parts.arm.arm->stop();
+    io.err << fmt::format("mdesc: error: cannot open input '{}': {}\n", o.input, parts.input.error);
+    return false;
+  }
+  return open_recordings(o, arm_spec, parts, io);
+}
+
+void print_input_hint(const LiveOptions& o, const live::InputSpec& input_spec, Io& io) {
+  if (input_spec.kind == live::InputSpec::Kind::kKeyboard) {
+    io.err << "mdesc live: keys: w/s a/d r/f move x y z, i/k j/l u/o turn, space stops, g grasp, "
+              "h release, q quits\n";
+  }
+  if (input_spec.kind == live::InputSpec::Kind::kNdjson && o.stdin_is_tty) {
+    io.err << "mdesc live: reading commands from standard input, one JSON line each, e.g. "
+              "{\"linear\":[0.05,0,0]} or {\"event\":\"grasp\"}; ^C stops\n";
+  }
+}
+
+/// The exit status of a finished loop, with what ended it said on stderr.
+int exit_status(const live::LoopReport& report, bool bag_closed, bool broken_pipe, Io& io) {
+  switch (report.reason) {
+    case live::StopReason::kStopFlag:
+      // 128 + the signal's number, as a shell reports a process the signal ended (SIGINT: 130).
+      return report.signal > 0 ? 128 + report.signal : kExitInterrupted;
+    case live::StopReason::kInputLost:
+      io.err << "mdesc: error: input lost: " << report.detail << '\n';
+      return kExitInput;
+    case live::StopReason::kDuration:
+    case live::StopReason::kInputEnded:
+      if (report.reason == live::StopReason::kInputEnded && !report.detail.empty())
+        io.err << "mdesc live: input ended: " << report.detail << '\n';
+      return bag_closed ? kExitOk : kExitInput;
+    case live::StopReason::kSinkFailed:
+      if (broken_pipe) return kExitOk;
+      io.err << "mdesc: error: " << report.detail << '\n';
+      return kExitInput;
+    case live::StopReason::kException:
+      io.err << "mdesc: error: " << report.detail << '\n';
+      return kExitInput;
+  }
+  return kExitOk;
+}
+
+/// The options of the Safety group: clamps, timeouts, lateness.
+void add_safety_options(CLI::App* sub, LiveOptions& o) {
+  auto add = [sub](const std::string& name, double& value, const std::string& what) {
+    sub->add_option(name, value, what)
+        ->check(finite_nonnegative())
+        ->default_val(value)
+        ->group("Safety");
+  };
+  auto& safety = o.loop.safety;
+  add("--max-linear", safety.max_linear, "Clamp on the commanded linear speed (m/s)");
+  add("--max-angular", safety.max_angular, "Clamp on the commanded angular speed (rad/s)");
+  add("--input-timeout", safety.input_timeout,
+      "Zero velocity after this long without word from the input (s, 0 = never)");
+  add("--arm-timeout", safety.arm_timeout,
+      "Zero velocity after this long without a fresh arm pose (s, 0 = never)");
+  add("--max-lateness", safety.max_lateness,
+      "Zero velocity in a cycle that wakes this late after its deadline (s)");
+  add("--connect-timeout", o.arms.ros.connect_timeout,
+      "ros arm: time to wait for the ROS master and the driver (s)");
+}
+
+/// The options of the Input shaping group (spacenav, ros and keyboard inputs).
+void add_shaping_options(CLI::App* sub, const std::shared_ptr<LiveOptions>& o) {
+  const char* shaping = "Input shaping";
+  const CLI::Validator nonneg = finite_nonnegative();
+  auto add_shaping = [&](const std::string& name, double live::CommandShaping::*field,
+                         const std::string& what, CLI::Validator check) {
+    sub->add_option_function<double>(
+           name,
+           [o, field](double v) {
+             o->inputs.spacenav.shaping.*field = v;
+             o->inputs.ros.shaping.*field = v;
+             if (field == &live::CommandShaping::linear_scale) o->inputs.keyboard.linear_speed = v;
+             if (field == &live::CommandShaping::angular_scale)
+               o->inputs.keyboard.angular_speed = v;
+           },
+           what)
+        ->check(check)
+        ->default_val(o->inputs.spacenav.shaping.*field)
+        ->group(shaping);
+  };
+  add_shaping("--dead-zone", &live::CommandShaping::dead_zone,
+              "Fraction of full deflection ignored around zero (spacenav, ros)",
+              finite_range(0.0, 0.95));
+  add_shaping("--linear-scale", &live::CommandShaping::linear_scale,
+              "Linear speed at full deflection, or of a held key (m/s; spacenav, ros, keyboard)",
+              nonneg);
+  add_shaping("--angular-scale", &live::CommandShaping::angular_scale,
+              "Angular speed at full deflection, or of a held key (rad/s; spacenav, ros, keyboard)",
+              nonneg);
+  sub->add_option(
+         "--axis-map", o->axis_map,
+         "spacenav: device axis behind vx,vy,vz,wx,wy,wz, each of x y z rx ry rz, '-' negates")
+      ->default_str(o->axis_map)
+      ->group(shaping)
+      ->type_name("MAP");
+  sub->add_option("--full-scale", o->inputs.spacenav.full_scale,
+                  "spacenav: device units at full deflection (350 to 512 by model)")
+      ->check(finite_positive())
+      ->default_val(o->inputs.spacenav.full_scale)
+      ->group(shaping);
+  sub->add_option("--twist-topic", o->inputs.ros.topic, "ros input: the geometry_msgs/Twist topic")
+      ->default_str(o->inputs.ros.topic)
+      ->group(shaping)
+      ->type_name("TOPIC");
 }
 
 }  // namespace
@@ -456,80 +470,8 @@ void setup_live(CLI::App& app, RunState& state) {
       "Run the loop with SCHED_FIFO and locked memory (needs CAP_SYS_NICE or an rtprio limit)");
   add_recognizer_options(sub, o->recognizer);
 
-  const char* safety = "Safety";
-  const CLI::Validator nonneg = finite_nonnegative();
-  sub->add_option("--max-linear", o->loop.safety.max_linear,
-                  "Clamp on the commanded linear speed (m/s)")
-      ->check(nonneg)
-      ->default_val(o->loop.safety.max_linear)
-      ->group(safety);
-  sub->add_option("--max-angular", o->loop.safety.max_angular,
-                  "Clamp on the commanded angular speed (rad/s)")
-      ->check(nonneg)
-      ->default_val(o->loop.safety.max_angular)
-      ->group(safety);
-  sub->add_option("--input-timeout", o->loop.safety.input_timeout,
-                  "Zero velocity after this long without word from the input (s, 0 = never)")
-      ->check(nonneg)
-      ->default_val(o->loop.safety.input_timeout)
-      ->group(safety);
-  sub->add_option("--arm-timeout", o->loop.safety.arm_timeout,
-                  "Zero velocity after this long without a fresh arm pose (s, 0 = never)")
-      ->check(nonneg)
-      ->default_val(o->loop.safety.arm_timeout)
-      ->group(safety);
-  sub->add_option("--max-lateness", o->loop.safety.max_lateness,
-                  "Zero velocity in a cycle that wakes this late after its deadline (s)")
-      ->check(nonneg)
-      ->default_val(o->loop.safety.max_lateness)
-      ->group(safety);
-  sub->add_option("--connect-timeout", o->arms.ros.connect_timeout,
-                  "ros arm: time to wait for the ROS master and the driver (s)")
-      ->check(nonneg)
-      ->default_val(o->arms.ros.connect_timeout)
-      ->group(safety);
-
-  const char* shaping = "Input shaping";
-  auto add_shaping = [&](const std::string& name, double live::CommandShaping::*field,
-                         const std::string& what, CLI::Validator check) {
-    sub->add_option_function<double>(
-           name,
-           [o, field](double v) {
-             o->inputs.spacenav.shaping.*field = v;
-             o->inputs.ros.shaping.*field = v;
-             if (field == &live::CommandShaping::linear_scale) o->inputs.keyboard.linear_speed = v;
-             if (field == &live::CommandShaping::angular_scale)
-               o->inputs.keyboard.angular_speed = v;
-           },
-           what)
-        ->check(check)
-        ->default_val(o->inputs.spacenav.shaping.*field)
-        ->group(shaping);
-  };
-  add_shaping("--dead-zone", &live::CommandShaping::dead_zone,
-              "Fraction of full deflection ignored around zero (spacenav, ros)",
-              finite_range(0.0, 0.95));
-  add_shaping("--linear-scale", &live::CommandShaping::linear_scale,
-              "Linear speed at full deflection, or of a held key (m/s; spacenav, ros, keyboard)",
-              nonneg);
-  add_shaping("--angular-scale", &live::CommandShaping::angular_scale,
-              "Angular speed at full deflection, or of a held key (rad/s; spacenav, ros, keyboard)",
-              nonneg);
-  sub->add_option(
-         "--axis-map", o->axis_map,
-         "spacenav: device axis behind vx,vy,vz,wx,wy,wz, each of x y z rx ry rz, '-' negates")
-      ->default_str(o->axis_map)
-      ->group(shaping)
-      ->type_name("MAP");
-  sub->add_option("--full-scale", o->inputs.spacenav.full_scale,
-                  "spacenav: device units at full deflection (350 to 512 by model)")
-      ->check(finite_positive())
-      ->default_val(o->inputs.spacenav.full_scale)
-      ->group(shaping);
-  sub->add_option("--twist-topic", o->inputs.ros.topic, "ros input: the geometry_msgs/Twist topic")
-      ->default_str(o->inputs.ros.topic)
-      ->group(shaping)
-      ->type_name("TOPIC");
+  add_safety_options(sub, *o);
+  add_shaping_options(sub, o);
   add_world_options(sub, o->paths, o->color);
   sub->footer(
       "Example (no hardware: the simulated arm follows a recorded trace):\n"
@@ -568,168 +510,58 @@ int run_live(const LiveOptions& options, Io& io) {
   if (!parse_specs(o, input_spec, arm_spec, o.inputs, io)) return kExitInput;
   auto session = load_session(o.paths, io, o.color);
   if (!session) return kExitInput;
-  if (session->world->manipulator) {
-    o.arms.sim.start.p_BE = session->world->manipulator->p_WE;
-    o.arms.sim.start.q_BE = session->world->manipulator->q_WE;
-  }
+  if (session->world->manipulator) o.arms.sim.start = live::base_pose(*session->world->manipulator);
   if (!resolve_recognizer(o.recognizer, io)) return kExitInput;
   recognize::Engine engine(*session->task, *session->model, o.recognizer.engine);
-  // (Only a regular file: anything else, or a file that cannot be opened, is left to
-  // open_input, which names the input and never blocks on a FIFO.)
-  std::error_code regular_ec;
-  if (input_spec.kind == live::InputSpec::Kind::kReplay &&
-      std::filesystem::is_regular_file(input_spec.argument, regular_ec) &&
-      std::ifstream(input_spec.argument).good()) {
-    // The replay read through once before the arm moves, by the replay of `score`: a commit
-    // that is not applicable, or an object the world lacks, is an input error naming its line.
-    recognize::Engine dry(*session->task, *session->model, o.recognizer.engine);
-    recognize::TraceListener quiet;
-    recognize::ReplayOptions ro;
-    ro.max_gap = o.recognizer.engine.max_gap;
-    if (auto out = recognize::replay_trace(dry, input_spec.argument, ro, quiet); out.error) {
-      io.err << out.error->to_string();
-      return kExitInput;
-    }
-  }
-
-  if (!o.record_bag.empty() && !live::built_with_rosbag()) {
-    io.err << "mdesc: error: --record-bag needs a build with ROS 1 (Debian: librosbag-storage-dev "
-              "and the ROS packages of scripts/deps.sh test); this mdesc was built without it\n";
-    return kExitInput;
-  }
-  // A recording over a file this run reads would destroy it before it is read.
-  const std::vector<std::string> read_paths{
-      o.paths.domain, o.paths.world, o.paths.geometry,
-      input_spec.kind == live::InputSpec::Kind::kReplay ? input_spec.argument : std::string()};
-  for (const auto& [option, path] :
-       {std::pair{"--record", o.record}, std::pair{"--record-bag", o.record_bag}}) {
-    if (path.empty()) continue;
-    if (const auto same = same_file_as(path, read_paths)) {
-      io.err << fmt::format(
-          "mdesc: error: {} '{}' is the input '{}'; recording over it would destroy it\n", option,
-          path, *same);
-      return kExitInput;
-    }
-  }
-  if (!o.record.empty() && o.record == o.record_bag) {
-    io.err << fmt::format("mdesc: error: --record and --record-bag name the same file '{}'\n",
-                          o.record);
-    return kExitInput;
-  }
+  if (!replay_reads_through(o, *session, input_spec, io)) return kExitInput;
+  if (!recordings_allowed(o, input_spec, io)) return kExitInput;
 
   // Before the parts: a ^C during a slow ROS connect still ends cleanly.
   live::SignalStop signals;
-  auto arm = live::open_arm(arm_spec, o.arms);
-  if (!arm.arm) {
-    io.err << fmt::format("mdesc: error: cannot open arm '{}': {}\n", o.arm, arm.error);
-    return kExitInput;
-  }
-  auto input = live::open_input(input_spec, o.inputs);
-  if (!input.input) {
-    arm.arm->stop();
-    io.err << fmt::format("mdesc: error: cannot open input '{}': {}\n", o.input, input.error);
-    return kExitInput;
-  }
-
-  // The recordings are created (an existing one truncated) only now that the arm and the
-  // input are open: a typo in --input or a daemon that is not running leaves the last
-  // recording as it was (docs/hardening.md).
-  std::FILE* record = nullptr;
-  if (!o.record.empty()) {
-    std::string error;
-    record = open_recording(o.record, error);
-    if (!record) {
-      arm.arm->stop();
-      io.err << fmt::format("mdesc: error: cannot write '{}': {}\n", o.record, error);
-      return kExitInput;
-    }
-  }
-  struct FileCloser {
-    std::FILE*& f;
-    ~FileCloser() {
-      if (f) std::fclose(f);
-    }
-  } closer{record};
-  std::unique_ptr<live::BagRecorder> bag;
-  if (!o.record_bag.empty()) {
-    std::string error;
-    live::BagOptions bag_options;
-    bag_options.robot = arm_spec.robot.empty() ? o.arms.ros.robot : arm_spec.robot;
-    bag = live::BagRecorder::open(o.record_bag, bag_options, error);
-    if (!bag) {
-      arm.arm->stop();
-      io.err << fmt::format("mdesc: error: --record-bag: cannot write '{}': {}\n", o.record_bag,
-                            error);
-      return kExitInput;
-    }
-  }
-  if (input_spec.kind == live::InputSpec::Kind::kKeyboard) {
-    io.err << "mdesc live: keys: w/s a/d r/f move x y z, i/k j/l u/o turn, space stops, g grasp, "
-              "h release, q quits\n";
-  }
-  if (input_spec.kind == live::InputSpec::Kind::kNdjson && o.stdin_is_tty) {
-    io.err << "mdesc live: reading commands from standard input, one JSON line each, e.g. "
-              "{\"linear\":[0.05,0,0]} or {\"event\":\"grasp\"}; ^C stops\n";
-  }
+  LiveParts parts;
+  if (!open_parts(o, arm_spec, input_spec, parts, io)) return kExitInput;
+  print_input_hint(o, input_spec, io);
 
   // A lost input never comes back (a read error, a dead daemon, a replay that broke): the arm
   // is stopped and the run ends with exit 2 instead of commanding zero until ^C.
   o.loop.stop_when_input_lost = true;
   const double period = 1.0 / o.loop.rate_hz;
-  RecognizerEngine adapter(engine, period);
+  live::RecognizerEngine adapter(engine, period);
   LivePrinter printer(o.format, adapter, io, use_color(o.color, io.out_is_tty, io));
-  std::optional<LiveRecorder> recorder;
+  std::optional<live::RecognizerRecorder> recorder;
   std::optional<LiveBagRecorder> bag_recorder;
   std::vector<live::CycleSink*> sinks{&printer};
-  if (record) {
+  if (parts.record) {
     recorder.emplace(
-        record, live::TraceHeader{period, std::filesystem::path(o.paths.world).filename().string()},
+        parts.record.get(),
+        live::TraceHeader{period, std::filesystem::path(o.paths.world).filename().string()},
         o.record);
     sinks.push_back(&*recorder);
   }
-  if (bag) {
-    bag_recorder.emplace(*bag, adapter, o.record_bag);
+  if (parts.bag) {
+    bag_recorder.emplace(*parts.bag, adapter, o.record_bag);
     sinks.push_back(&*bag_recorder);
   }
   io.err << fmt::format("mdesc live: {} -> {} at {:g} Hz, {} feasible actions\n",
-                        input.input->describe(), arm.arm->describe(), o.loop.rate_hz,
+                        parts.input.input->describe(), parts.arm.arm->describe(), o.loop.rate_hz,
                         adapter.feasible());
   io.err.flush();
 
   const live::LoopReport report =
-      live::run_loop(*input.input, *arm.arm, adapter, sinks, o.loop, signals.flag());
-  arm.arm.reset();  // stopped by run_loop; a ROS node goes down here
+      live::run_loop(*parts.input.input, *parts.arm.arm, adapter, sinks, o.loop, signals.flag());
+  parts.arm.arm.reset();  // stopped by run_loop; a ROS node goes down here
   printer.finish();
   if (o.loop.realtime && !report.realtime_granted) {
     io.err << "mdesc live: warning: --realtime: SCHED_FIFO was not granted (needs CAP_SYS_NICE "
               "or an rtprio limit); ran with the normal scheduler\n";
   }
-  print_report(report, o.loop.rate_hz, io);
+  io.err << live::report_text(report, o.loop.rate_hz);
   // The index is written last: until then a kill leaves a bag that `rosbag reindex` repairs.
-  const bool bag_closed = !bag || bag->close() || report.reason == live::StopReason::kSinkFailed;
+  const bool bag_closed =
+      !parts.bag || parts.bag->close() || report.reason == live::StopReason::kSinkFailed;
   if (!bag_closed)
-    io.err << fmt::format("mdesc: error: closing '{}': {}\n", o.record_bag, bag->error());
-  switch (report.reason) {
-    case live::StopReason::kStopFlag:
-      // 128 + the signal's number, as a shell reports a process the signal ended (SIGINT: 130).
-      return report.signal > 0 ? 128 + report.signal : kExitInterrupted;
-    case live::StopReason::kInputLost:
-      io.err << "mdesc: error: input lost: " << report.detail << '\n';
-      return kExitInput;
-    case live::StopReason::kDuration:
-    case live::StopReason::kInputEnded:
-      if (report.reason == live::StopReason::kInputEnded && !report.detail.empty())
-        io.err << "mdesc live: input ended: " << report.detail << '\n';
-      return bag_closed ? kExitOk : kExitInput;
-    case live::StopReason::kSinkFailed:
-      if (printer.broken_pipe()) return kExitOk;
-      io.err << "mdesc: error: " << report.detail << '\n';
-      return kExitInput;
-    case live::StopReason::kException:
-      io.err << "mdesc: error: " << report.detail << '\n';
-      return kExitInput;
-  }
-  return kExitOk;
+    io.err << fmt::format("mdesc: error: closing '{}': {}\n", o.record_bag, parts.bag->error());
+  return exit_status(report, bag_closed, printer.broken_pipe(), io);
 }
 
 }  // namespace mdesc::cli

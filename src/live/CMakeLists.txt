@@ -4,8 +4,8 @@ option(MDESC_WITH_SPACENAV "Build the spacenav input (libspnav) when found" ON)
 option(MDESC_WITH_ROS "Build the ROS 1 input and arm (kinova-ros) when found" ON)
 
 set(_live_sources
-  bag.cpp command_line.cpp factory.cpp keyboard.cpp keyboard_input.cpp line_reader.cpp loop.cpp record.cpp shaping.cpp signal.cpp
-  sim_arm.cpp stats.cpp stream_inputs.cpp)
+  bag.cpp command_line.cpp factory.cpp frames.cpp keyboard.cpp keyboard_input.cpp line_reader.cpp loop.cpp record.cpp shaping.cpp signal.cpp
+  recognizer_engine.cpp sim_arm.cpp stats.cpp stream_inputs.cpp)
 
 find_path(MDESC_SPNAV_INCLUDE_DIR spnav.h)
 find_library(MDESC_SPNAV_LIBRARY spnav)
@@ -17,7 +17,7 @@ if(MDESC_WITH_SPACENAV AND MDESC_SPNAV_INCLUDE_DIR AND MDESC_SPNAV_LIBRARY AND M
 endif()
 
 mdesc_add_module(live SOURCES ${_live_sources}
-  PUBLIC_DEPS Eigen3::Eigen mdesc::trace
+  PUBLIC_DEPS Eigen3::Eigen mdesc::trace mdesc::world mdesc::recognize
   DEPS fmt::fmt nlohmann_json::nlohmann_json)
 
 if(_live_spacenav)

@@ -1,20 +1,16 @@
 #include "mdesc/live/record.hpp"
 
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "mdesc/live/frames.hpp"
+
 namespace mdesc::live {
-namespace {
-
-trace::TraceRecord sample_record(const CycleInput& s) {
-  trace::TraceRecord r;
-  r.t = s.t;
-  r.has_sample = true;
-  r.position_W = s.pose.p_BE;  // the trace's world frame is the robot base frame B
-  r.linear_W = s.velocity.v_B;
-  r.angular_W = s.velocity.w_B;
-  r.orientation_W = s.pose.q_BE;
-  return r;
-}
-
-}  // namespace
 
 std::string format_trace_sample(const CycleInput& sample) {
   return trace::format_record(sample_record(sample));
@@ -56,6 +52,46 @@ bool TraceRecorder::on_cycle(const CycleRecord& cycle) {
   }
   if (ok) ++samples_;
   return ok;
+}
+
+bool RecognizerRecorder::on_cycle(const CycleRecord& c) {
+  if (!c.intention.commit || c.input.events.empty()) return rec_.on_cycle(c);
+  CycleRecord copy = c;
+  copy.intention.commit.reset();
+  return rec_.on_cycle(copy);
+}
+
+std::string RecognizerRecorder::error() const {
+  return fmt::format("writing '{}': {}", path_, rec_.error());
+}
+
+std::FILE* open_recording(const std::string& path, std::string& error) {
+  const int fd =
+      ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC | O_NOCTTY, 0666);
+  if (fd < 0) {
+    error =
+        errno == ENXIO ? std::string("it is a FIFO that no process reads") : std::strerror(errno);
+    return nullptr;
+  }
+  std::FILE* f = ::fdopen(fd, "w");
+  if (!f) {
+    error = std::strerror(errno);
+    ::close(fd);
+  }
+  return f;
+}
+
+std::optional<std::string> same_file_as(const std::string& path,
+                                        const std::vector<std::string>& paths) {
+  struct stat target {};
+  if (::stat(path.c_str(), &target) != 0) return std::nullopt;  // not there yet: nothing to lose
+  for (const std::string& p : paths) {
+    struct stat st {};
+    if (!p.empty() && p != "-" && ::stat(p.c_str(), &st) == 0 && st.st_dev == target.st_dev &&
+        st.st_ino == target.st_ino)
+      return p;
+  }
+  return std::nullopt;
 }
 
 }  // namespace mdesc::live

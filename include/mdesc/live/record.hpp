@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mdesc/live/loop.hpp"
 #include "mdesc/trace/writer.hpp"
@@ -35,6 +36,31 @@ class TraceRecorder : public CycleSink {
   trace::TraceWriter writer_;
   std::uint64_t samples_ = 0;
 };
+
+/// The recording of a run with RecognizerEngine: the TraceRecorder minus commit lines that an
+/// event line already implies (`score` commits the intention on a recorded grasp or release,
+/// so writing the commit too would commit it twice); its error names the file.
+class RecognizerRecorder final : public CycleSink {
+ public:
+  RecognizerRecorder(std::FILE* file, const TraceHeader& header, std::string path)
+      : rec_(file, header), path_(std::move(path)) {}
+  bool on_cycle(const CycleRecord& cycle) override;
+  std::string error() const override;
+
+ private:
+  TraceRecorder rec_;
+  std::string path_;
+};
+
+/// Opens a recording for writing (created or truncated). Non-blocking, so that a FIFO without
+/// a reader is an error (ENXIO) rather than a loop that never starts. Null, with `error` set,
+/// on failure.
+std::FILE* open_recording(const std::string& path, std::string& error);
+
+/// The first of `paths` that is the same file (device and inode) as `path`, if any; none
+/// when `path` does not exist yet. Empty paths and "-" are passed over.
+std::optional<std::string> same_file_as(const std::string& path,
+                                        const std::vector<std::string>& paths);
 
 /// Formats a trace sample line (no newline) exactly as the recorder writes it.
 std::string format_trace_sample(const CycleInput& sample);
