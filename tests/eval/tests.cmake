@@ -3,6 +3,7 @@ target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/plot_test.cpp)
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/eval_cli_test.cpp)
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/simulate_test.cpp)
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/fit_test.cpp)
+target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/report_test.cpp)
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/jobs_test.cpp)
 # The default recognizer against the baselines on the bundled study and on every
 # realistic-operator setting of the simulator (docs/recognition.md): at least as accurate

@@ -1,0 +1,71 @@
+#include "mdesc/eval/scorer.hpp"
+
+#include <fmt/format.h>
+
+namespace mdesc::eval {
+
+void TraceScorer::on_sample(const recognize::Engine& e, const trace::TraceRecord& r) {
+  label(e, r);
+  // What a commit is judged against: the intention of the last sample that carried motion
+  // evidence (or had one action feasible, recognized symbolically). Samples without
+  // evidence (a still hand before a grasp) do not overwrite it: the belief may drift or
+  // tie while the hand rests, but what was recognized is what the operator was doing.
+  if (e.sample_had_evidence() || e.feasible().size() == 1)
+    if (auto i = e.intention()) recognized_ = e.name(*i);
+  if (!labelled_ || failed_) return;
+  const auto scores = e.scores();
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t truth = kNone;  // index of the label in feasible(), if feasible
+  if (truth_)
+    if (auto f = e.feasible_index(*truth_)) truth = *f;
+  ScoredSample s;
+  s.t = r.t;
+  if (truth_) s.label = truth_name_;
+  if (auto top = e.top()) {
+    s.top = e.name(*top);
+    s.confidence = scores[*top].p;
+  }
+  s.top_strict = e.top_is_strict();
+  s.evidence_backed = e.evidence_backed();
+  if (auto i = e.intention()) s.intention = e.name(*i);
+  s.p_truth = truth != kNone ? scores[truth].p : 0.0;
+  double brier = truth != kNone ? 0.0 : 1.0;  // an infeasible truth: its term is (0 - 1)^2
+  for (std::size_t k = 0; k < scores.size(); ++k) {
+    const double d = scores[k].p - (k == truth ? 1.0 : 0.0);
+    brier += d * d;
+  }
+  s.brier = truth_ ? brier : 0.0;
+  acc_.add(s);
+}
+
+void TraceScorer::on_commit(const recognize::Engine& e, const trace::TraceRecord&,
+                            const std::optional<trace::EventKind>&,
+                            const std::optional<recognize::CommitResult>& commit) {
+  std::optional<std::string> committed;
+  if (commit) committed = e.name(commit->action);
+  // Commits before the first label are not scored, like the samples there.
+  if (labelled_ && !failed_)
+    acc_.add_commit(committed, recognized_);
+  else
+    acc_.finish();
+  recognized_.reset();  // the next action starts unrecognized
+}
+
+void TraceScorer::label(const recognize::Engine& e, const trace::TraceRecord& r) {
+  if (r.label_change == trace::LabelChange::kNone || failed_) return;
+  labelled_ = true;
+  if (r.label_change == trace::LabelChange::kNull) {
+    truth_.reset();
+    return;
+  }
+  auto parsed = e.parse_action(r.label);
+  if (!parsed.action) {
+    errors_ += fmt::format("{}:{}: error: label: {}\n", shown_, r.line, parsed.error);
+    failed_ = true;
+    return;
+  }
+  truth_ = std::move(*parsed.action);
+  truth_name_ = e.name(*truth_);
+}
+
+}  // namespace mdesc::eval
