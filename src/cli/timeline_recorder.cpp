@@ -36,4 +36,27 @@ void TimelineRecorder::close_segment() {
   segment_start_.reset();
 }
 
+void TimelineListener::on_sample(const recognize::Engine& e, const trace::TraceRecord& r) {
+  rec_.label(e, r);
+  rec_.sample(e, r.t);
+  inner_.on_sample(e, r);
+}
+
+void TimelineListener::on_record(const recognize::Engine& e, const trace::TraceRecord& r) {
+  rec_.label(e, r);
+  inner_.on_record(e, r);
+}
+
+void TimelineListener::on_commit(const recognize::Engine& e, const trace::TraceRecord& r,
+                                 const std::optional<trace::EventKind>& event,
+                                 const std::optional<recognize::CommitResult>& commit) {
+  rec_.commit(r.t, commit ? std::optional<std::string>(e.name(commit->action)) : std::nullopt);
+  inner_.on_commit(e, r, event, commit);
+}
+
+void TimelineListener::on_end(const recognize::Engine& e) {
+  rec_.finish();
+  inner_.on_end(e);
+}
+
 }  // namespace mdesc::cli

@@ -9,6 +9,7 @@
 
 #include "mdesc/eval/plot.hpp"
 #include "mdesc/recognize/engine.hpp"
+#include "mdesc/recognize/replay.hpp"
 #include "mdesc/trace/record.hpp"
 
 namespace mdesc::cli {
@@ -36,6 +37,26 @@ class TimelineRecorder {
   std::map<std::string, std::size_t> series_;  ///< action name -> index into tl_.series
   std::optional<std::string> label_;           ///< the action label in force, if any
   std::optional<double> segment_start_, last_t_;
+};
+
+/// --plot of score and eval: records the timeline while another listener does the work.
+class TimelineListener final : public recognize::TraceListener {
+ public:
+  /// `inner` and `into` must outlive the listener.
+  TimelineListener(recognize::TraceListener& inner, eval::Timeline& into)
+      : inner_(inner), rec_(into) {}
+
+  void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override;
+  void on_record(const recognize::Engine& e, const trace::TraceRecord& r) override;
+  void on_commit(const recognize::Engine& e, const trace::TraceRecord& r,
+                 const std::optional<trace::EventKind>& event,
+                 const std::optional<recognize::CommitResult>& commit) override;
+  void on_end(const recognize::Engine& e) override;
+  bool done() const override { return inner_.done(); }
+
+ private:
+  recognize::TraceListener& inner_;
+  TimelineRecorder rec_;
 };
 
 }  // namespace mdesc::cli
