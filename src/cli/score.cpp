@@ -3,14 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
 #include <map>
-#include <mutex>
 #include <numeric>
 #include <sstream>
-#include <thread>
 
+#include "mdesc/eval/jobs.hpp"
 #include "mdesc/eval/plot.hpp"
 #include "mdesc/trace/reader.hpp"
 #include "output_file.hpp"
@@ -236,37 +233,6 @@ class ScoreWriter final : public TraceListener {
   std::size_t seg_samples_ = 0;
 };
 
-/// score --plot: records the timeline while another listener writes the output.
-class PlotListener final : public TraceListener {
- public:
-  PlotListener(TraceListener& inner, eval::Timeline& into) : inner_(inner), rec_(into) {}
-
-  void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override {
-    rec_.label(e, r);
-    rec_.sample(e, r.t);
-    inner_.on_sample(e, r);
-  }
-  void on_record(const recognize::Engine& e, const trace::TraceRecord& r) override {
-    rec_.label(e, r);
-    inner_.on_record(e, r);
-  }
-  void on_commit(const recognize::Engine& e, const trace::TraceRecord& r,
-                 const std::optional<trace::EventKind>& event,
-                 const std::optional<recognize::CommitResult>& commit) override {
-    rec_.commit(r.t, commit ? std::optional<std::string>(e.name(commit->action)) : std::nullopt);
-    inner_.on_commit(e, r, event, commit);
-  }
-  void on_end(const recognize::Engine& e) override {
-    rec_.finish();
-    inner_.on_end(e);
-  }
-  bool done() const override { return inner_.done(); }
-
- private:
-  TraceListener& inner_;
-  TimelineRecorder rec_;
-};
-
 }  // namespace
 
 void setup_score(CLI::App& app, RunState& state) {
@@ -343,17 +309,21 @@ int run_score(const ScoreOptions& o, Io& io) {
     fmt::memory_buffer out;
     std::string err;
     int code = kExitOk;
-    bool done = false;
   };
   eval::Timeline timeline;
-  auto run_one = [&](std::size_t index, Result& res, bool stream_to_io) {
+  // One at a time, a trace's output streams out as it is made; several at once, each trace's
+  // output is kept until the traces before it are printed, so that it is the same as with -j 1.
+  const bool streaming = std::min<std::size_t>(o.jobs, traces.size()) <= 1;
+  std::vector<Result> results(traces.size());
+  auto run_one = [&](std::size_t index) {
+    Result& res = results[index];
     const std::string& path = traces[index];
     const Session* session = session_of[index];
     ScoreWriter writer(o, path, many, res.out);
-    PlotListener plotter(writer, timeline);
+    TimelineListener plotter(writer, timeline);
     TraceRunOptions ro;
     ro.max_gap = eo.max_gap;
-    if (stream_to_io) {
+    if (streaming) {
       ro.flush = [&] {
         io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
         res.out.clear();
@@ -364,57 +334,27 @@ int run_score(const ScoreOptions& o, Io& io) {
     TraceListener& listener = o.plot.empty() ? static_cast<TraceListener&>(writer) : plotter;
     res.code = run_trace(engine, path, ro, listener, res.err);
   };
-
   int code = kExitOk;
-  const unsigned jobs = std::min<unsigned>(o.jobs, static_cast<unsigned>(traces.size()));
-  if (jobs <= 1) {
-    for (std::size_t i = 0; i < traces.size(); ++i) {
-      Result res;
-      run_one(i, res, true);
-      io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
-      io.err << res.err;
-      code = std::max(code, res.code);
-      if (!io.out) return code;  // broken pipe: stop quietly
-    }
-    io.out.flush();
-    if (!o.plot.empty() && code == kExitOk) {
-      const std::string& path = traces.front();
-      timeline.title =
-          fmt::format("{} ({})", path == "-" ? "<stdin>" : path, o.recognizer.recognizer);
-      if (auto e = write_file_atomically(o.plot, eval::timeline_svg(timeline)); !e.empty()) {
-        io.err << "mdesc: error: " << e << "\n";
-        return kExitInput;
-      }
-    }
-    return code;
-  }
-  // Several at once: each trace's output is kept until the traces before it are printed, so
-  // the output is the same as with -j 1.
-  std::vector<Result> results(traces.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex m;
-  std::condition_variable cv;
-  std::vector<std::thread> pool;
-  for (unsigned j = 0; j < jobs; ++j)
-    pool.emplace_back([&] {
-      for (std::size_t i; (i = next.fetch_add(1)) < traces.size();) {
-        run_one(i, results[i], false);
-        std::lock_guard lock(m);
-        results[i].done = true;
-        cv.notify_all();
-      }
-    });
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    std::unique_lock lock(m);
-    cv.wait(lock, [&] { return results[i].done; });
-    lock.unlock();
-    io.out.write(results[i].out.data(), static_cast<std::streamsize>(results[i].out.size()));
-    io.err << results[i].err;
-    code = std::max(code, results[i].code);
-    results[i].out = fmt::memory_buffer();
-  }
-  for (auto& t : pool) t.join();
+  auto print = [&](std::size_t index) {
+    Result& res = results[index];
+    io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
+    io.err << res.err;
+    code = std::max(code, res.code);
+    res.out = fmt::memory_buffer();
+    return static_cast<bool>(io.out);  // a broken pipe: start no further trace
+  };
+  eval::run_ordered(traces.size(), o.jobs, run_one, print);
+  if (!io.out) return code;  // broken pipe: stop quietly
   io.out.flush();
+  if (!o.plot.empty() && code == kExitOk) {
+    const std::string& path = traces.front();
+    timeline.title =
+        fmt::format("{} ({})", path == "-" ? "<stdin>" : path, o.recognizer.recognizer);
+    if (auto e = write_file_atomically(o.plot, eval::timeline_svg(timeline)); !e.empty()) {
+      io.err << "mdesc: error: " << e << "\n";
+      return kExitInput;
+    }
+  }
   return code;
 }
 
