@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <set>
 
 #include "mdesc/eval/jobs.hpp"
@@ -81,6 +83,34 @@ int run_merge(const EvalOptions& o, Io& io) {
   auto merged = std::move(merge).finish(error);
   if (!merged) return input_error(io, "--merge: " + error);
   return emit(o, *merged, nullptr, io);
+}
+
+/// Every run over one trace into `result`; an exit code, with the error lines in `errors`.
+/// The first run also records `timeline` when it is given.
+int evaluate_trace(const std::string& path, const Session& session,
+                   const std::vector<eval::RunConfig>& runs, eval::Timeline* timeline,
+                   eval::TraceResult& result, std::string& errors) {
+  result = {path, std::vector<eval::Metrics>(runs.size())};
+  const std::string shown = path == "-" ? "<stdin>" : path;
+  int code = kExitOk;
+  for (std::size_t k = 0; k < runs.size() && code == kExitOk; ++k) {
+    recognize::Engine engine(*session.task, *session.model, runs[k].options);
+    eval::TraceScorer scorer(result.metrics[k], shown, errors);
+    std::optional<TimelineListener> plotter;
+    if (timeline && k == 0) plotter.emplace(scorer, *timeline);
+    TraceRunOptions ro;
+    ro.max_gap = runs[k].options.max_gap;
+    code = run_trace(engine, path, ro, plotter ? static_cast<TraceListener&>(*plotter) : scorer,
+                     errors);
+    if (scorer.failed()) code = kExitInput;
+    if (path == "-" && k + 1 < runs.size()) {
+      errors +=
+          "mdesc: error: standard input can be evaluated with one run only (not with all or "
+          "--param)\n";
+      code = kExitInput;
+    }
+  }
+  return code;
 }
 
 /// A progress bar on stderr, redrawn per finished trace, for people watching: on a TTY only,
@@ -189,26 +219,8 @@ int run_eval(const EvalOptions& o, Io& io) {
   std::vector<std::string> errors(traces.size());
   std::vector<int> codes(traces.size(), kExitOk);
   auto evaluate = [&](std::size_t i) {
-    const std::string& path = traces[i];
-    results[i] = {path, std::vector<eval::Metrics>(runs.size())};
-    const std::string shown = path == "-" ? "<stdin>" : path;
-    for (std::size_t k = 0; k < runs.size() && codes[i] == kExitOk; ++k) {
-      recognize::Engine engine(*session_of[i]->task, *session_of[i]->model, runs[k].options);
-      eval::TraceScorer scorer(results[i].metrics[k], shown, errors[i]);
-      TimelineListener plotter(scorer, timeline);
-      TraceRunOptions ro;
-      ro.max_gap = runs[k].options.max_gap;
-      TraceListener& listener =
-          want_timeline && k == 0 ? static_cast<TraceListener&>(plotter) : scorer;
-      codes[i] = run_trace(engine, path, ro, listener, errors[i]);
-      if (scorer.failed()) codes[i] = kExitInput;
-      if (path == "-" && k + 1 < runs.size()) {
-        errors[i] +=
-            "mdesc: error: standard input can be evaluated with one run only (not with all or "
-            "--param)\n";
-        codes[i] = kExitInput;
-      }
-    }
+    codes[i] = evaluate_trace(traces[i], *session_of[i], runs, want_timeline ? &timeline : nullptr,
+                              results[i], errors[i]);
   };
   eval::run_ordered(traces.size(), o.jobs, evaluate, {}, progress_bar(io, traces.size()));
   for (const auto& e : errors) io.err << e;  // in file order, whatever order they finished in
