@@ -1,5 +1,4 @@
-<<<<<<< HEAD
-mdesc_add_module(recognize SOURCES recognizer.cpp engine.cpp explain.cpp load.cpp params.cpp replay.cpp DEPS mdesc::sema mdesc::ground mdesc::descriptor mdesc::syntax PUBLIC_DEPS mdesc::world mdesc::trace Eigen3::Eigen fmt::fmt)
-=======
-mdesc_add_module(recognize SOURCES recognizer.cpp engine.cpp explain.cpp explain_render.cpp params.cpp replay.cpp DEPS mdesc::ground mdesc::descriptor mdesc::syntax nlohmann_json::nlohmann_json PUBLIC_DEPS mdesc::trace Eigen3::Eigen fmt::fmt)
->>>>>>> explain-live
+mdesc_add_module(recognize
+  SOURCES recognizer.cpp engine.cpp explain.cpp explain_render.cpp load.cpp params.cpp replay.cpp
+  DEPS mdesc::sema mdesc::ground mdesc::descriptor mdesc::syntax nlohmann_json::nlohmann_json
+  PUBLIC_DEPS mdesc::world mdesc::trace Eigen3::Eigen fmt::fmt)
