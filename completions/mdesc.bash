@@ -139,7 +139,7 @@ _mdesc() {
         --max-gap) :; return ;;
         --params) :; return ;;
         --top) :; return ;;
-        --format) :; return ;;
+        --format) COMPREPLY=($(compgen -W 'text ndjson csv' -- "$cur")); return ;;
         --plot) _mdesc_files svg; return ;;
         -j|--jobs) :; return ;;
         --geometry) _mdesc_files json; return ;;
@@ -192,19 +192,20 @@ _mdesc() {
         --eps-d) :; return ;;
         --max-gap) :; return ;;
         --params) :; return ;;
-        --format) :; return ;;
+        --format) COMPREPLY=($(compgen -W 'text json' -- "$cur")); return ;;
         --geometry) _mdesc_files json; return ;;
         --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
+        -o|--output) _mdesc_files *; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --linear --angular --position --trace --at --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --format --geometry --color -o --output' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--format|--geometry|--color) skip=1 ;;
+          --linear|--angular|--position|--trace|--at|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--format|--geometry|--color|-o|--output) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -239,22 +240,23 @@ _mdesc() {
         --params) :; return ;;
         --param) :; return ;;
         --min-accuracy) :; return ;;
-        --format) :; return ;;
+        --format) COMPREPLY=($(compgen -W 'text json csv' -- "$cur")); return ;;
         --plot) _mdesc_files svg; return ;;
         --merge) _mdesc_files json; return ;;
         -j|--jobs) :; return ;;
         --geometry) _mdesc_files json; return ;;
         --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
+        -o|--output) _mdesc_files *; return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --param --min-accuracy --format --plot --merge -j --jobs --geometry --color -o --output' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color) skip=1 ;;
+          --recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--param|--min-accuracy|--format|--plot|--merge|-j|--jobs|--geometry|--color|-o|--output) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac
@@ -369,7 +371,7 @@ _mdesc() {
         --duration) :; return ;;
         --record) _mdesc_files ndjson; return ;;
         --record-bag) _mdesc_files bag; return ;;
-        --format) :; return ;;
+        --format) COMPREPLY=($(compgen -W 'text ndjson' -- "$cur")); return ;;
         --recognizer) COMPREPLY=($(compgen -W 'fused bayes argmax maxent' -- "$cur")); return ;;
         --beta) :; return ;;
         --tau) :; return ;;
@@ -400,20 +402,20 @@ _mdesc() {
         --linear-scale) :; return ;;
         --angular-scale) :; return ;;
         --axis-map) :; return ;;
-        --full-scale) :; return ;;
+        --device-full-scale) :; return ;;
         --twist-topic) :; return ;;
         --geometry) _mdesc_files json; return ;;
         --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
       esac
       if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --full-scale --twist-topic --geometry --color' -- "$cur"))
+        COMPREPLY=($(compgen -W '-h --help --input --arm --rate --duration --record --record-bag --format --realtime --recognizer --beta --tau --maxent-beta --maxent-tau --horizon --fused-beta --fused-beta-g --fused-horizon --switch-time --fused-floor --fused-lambda --threshold --lambda --d0 --eps-v --eps-w --eps-d --max-gap --params --max-linear --max-angular --input-timeout --arm-timeout --max-lateness --connect-timeout --dead-zone --linear-scale --angular-scale --axis-map --device-full-scale --twist-topic --geometry --color' -- "$cur"))
         return
       fi
       n=0 skip=0
       for ((i = start; i < COMP_CWORD; i++)); do
         if ((skip)); then skip=0; continue; fi
         case "${COMP_WORDS[i]}" in
-          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--full-scale|--twist-topic|--geometry|--color) skip=1 ;;
+          --input|--arm|--rate|--duration|--record|--record-bag|--format|--recognizer|--beta|--tau|--maxent-beta|--maxent-tau|--horizon|--fused-beta|--fused-beta-g|--fused-horizon|--switch-time|--fused-floor|--fused-lambda|--threshold|--lambda|--d0|--eps-v|--eps-w|--eps-d|--max-gap|--params|--max-linear|--max-angular|--input-timeout|--arm-timeout|--max-lateness|--connect-timeout|--dead-zone|--linear-scale|--angular-scale|--axis-map|--device-full-scale|--twist-topic|--geometry|--color) skip=1 ;;
           -*) ;;
           *) ((n++)) ;;
         esac

@@ -151,11 +151,10 @@ void setup_eval(CLI::App& app, RunState& state) {
          "--min-accuracy", o->min_accuracy,
          "Exit 1 when the (first) recognizer's evidence-backed top-1 accuracy is below this")
       ->check(finite_range(0.0, 1.0));
-  const std::map<std::string, EvalFormat> formats{
-      {"text", EvalFormat::kText}, {"json", EvalFormat::kJson}, {"csv", EvalFormat::kCsv}};
-  sub->add_option("--format", o->format, "Output format: text, json or csv")
-      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
-      ->default_str("text");
+  add_choice<EvalFormat>(
+      sub, "--format", o->format,
+      {{"text", EvalFormat::kText}, {"json", EvalFormat::kJson}, {"csv", EvalFormat::kCsv}},
+      "Output format: text, json or csv");
   sub->add_option("--plot", o->plot,
                   "Write the confusion matrix to FILE.svg, the reliability diagram to "
                   "FILE-reliability.svg (one trace: also FILE-timeline.svg)")
@@ -178,7 +177,11 @@ void setup_eval(CLI::App& app, RunState& state) {
       "with 'mdesc eval --merge a.json b.json'. top-1 credits a sample only when the label\n"
       "strictly leads on evidence: a tie at the top is a miss. Exit status: 0 success, 1 below\n"
       "--min-accuracy, 2 usage or input error.");
-  sub->final_callback([o, &state] { state.exit_code = run_eval(*o, state.io); });
+  add_output_option(sub, o->output, "the report");
+  sub->final_callback([o, &state] {
+    state.exit_code =
+        run_with_output(o->output, state.io, [&](Io& io) { return run_eval(*o, io); });
+  });
 }
 
 int run_eval(const EvalOptions& o, Io& io) {

@@ -27,6 +27,7 @@ struct EvalOptions {
   std::vector<std::string> merge;
   unsigned jobs = 1;
   ColorMode color = ColorMode::kAuto;
+  std::string output;  ///< -o: the result to this file instead of standard output
 };
 
 void setup_eval(CLI::App& app, RunState& state);

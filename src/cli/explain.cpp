@@ -6,6 +6,7 @@
 #include <map>
 
 #include "mdesc/recognize/explain.hpp"
+#include "output_file.hpp"
 #include "trace_runner.hpp"
 
 namespace mdesc::cli {
@@ -111,11 +112,9 @@ void setup_explain(CLI::App& app, RunState& state) {
   at->needs(tr);
   tr->excludes(lin);
   add_recognizer_options(sub, o->recognizer);
-  const std::map<std::string, ExplainFormat> formats{{"text", ExplainFormat::kText},
-                                                     {"json", ExplainFormat::kJson}};
-  sub->add_option("--format", o->format, "Output format: text or json")
-      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
-      ->default_str("text");
+  add_choice<ExplainFormat>(sub, "--format", o->format,
+                            {{"text", ExplainFormat::kText}, {"json", ExplainFormat::kJson}},
+                            "Output format: text or json");
   add_world_options(sub, o->paths, o->color);
   sub->footer(
       "Examples:\n"
@@ -126,7 +125,11 @@ void setup_explain(CLI::App& app, RunState& state) {
       "2.5\n"
       "\n"
       "Exit status: 0 success (whether or not the action is feasible), 2 usage or input error.");
-  sub->final_callback([o, &state] { state.exit_code = run_explain(*o, state.io); });
+  add_output_option(sub, o->output, "the explanation");
+  sub->final_callback([o, &state] {
+    state.exit_code =
+        run_with_output(o->output, state.io, [&](Io& io) { return run_explain(*o, io); });
+  });
 }
 
 int run_explain(const ExplainOptions& o, Io& io) {

@@ -20,6 +20,7 @@ struct ExplainOptions {
   RecognizerCli recognizer;
   ExplainFormat format = ExplainFormat::kText;
   ColorMode color = ColorMode::kAuto;
+  std::string output;  ///< -o: the result to this file instead of standard output
 };
 
 void setup_explain(CLI::App& app, RunState& state);

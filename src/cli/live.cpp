@@ -411,7 +411,7 @@ void add_shaping_options(CLI::App* sub, const std::shared_ptr<LiveOptions>& o) {
       ->default_str(o->axis_map)
       ->group(shaping)
       ->type_name("MAP");
-  sub->add_option("--full-scale", o->inputs.spacenav.full_scale,
+  sub->add_option("--device-full-scale", o->inputs.spacenav.full_scale,
                   "spacenav: device units at full deflection (350 to 512 by model)")
       ->check(finite_positive())
       ->default_val(o->inputs.spacenav.full_scale)
@@ -459,12 +459,9 @@ void setup_live(CLI::App& app, RunState& state) {
          "Also write every cycle to this ROS 1 bag: command, arm velocity, pose, intention "
          "(builds with ROS)")
       ->type_name("BAG");
-  const std::map<std::string, LiveFormat> formats{{"text", LiveFormat::kText},
-                                                  {"ndjson", LiveFormat::kNdjson}};
-  sub->add_option("--format", o->format,
-                  "Output: text (a live line on a TTY) or ndjson (one line per cycle)")
-      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
-      ->default_str("text");
+  add_choice<LiveFormat>(sub, "--format", o->format,
+                         {{"text", LiveFormat::kText}, {"ndjson", LiveFormat::kNdjson}},
+                         "Output: text (a live line on a TTY) or ndjson (one line per cycle)");
   sub->add_flag(
       "--realtime", o->loop.realtime,
       "Run the loop with SCHED_FIFO and locked memory (needs CAP_SYS_NICE or an rtprio limit)");

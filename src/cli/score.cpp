@@ -266,11 +266,10 @@ void setup_score(CLI::App& app, RunState& state) {
   sub->add_option("--top", o->top, "Ranked actions shown per sample (0 = all feasible)")
       ->check(count_check())
       ->default_val(3);
-  const std::map<std::string, ScoreFormat> formats{
-      {"text", ScoreFormat::kText}, {"ndjson", ScoreFormat::kNdjson}, {"csv", ScoreFormat::kCsv}};
-  sub->add_option("--format", o->format, "Output format: text, ndjson or csv")
-      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
-      ->default_str("text");
+  add_choice<ScoreFormat>(
+      sub, "--format", o->format,
+      {{"text", ScoreFormat::kText}, {"ndjson", ScoreFormat::kNdjson}, {"csv", ScoreFormat::kCsv}},
+      "Output format: text, ndjson or csv");
   sub->add_flag(
       "--summary", o->summary,
       "Print segments of stable intention (start, end, intention) instead of every sample");

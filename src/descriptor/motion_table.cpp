@@ -276,6 +276,37 @@ void CostPlan::lay_out(const GeometryStore& geo) {
   laid_out_version_ = geo.version();
 }
 
+namespace {
+
+/// The kernels pass 1 runs over their columns, one loop each (the calls of kOneByOne, which
+/// need per-call dispatch, are evaluated apart).
+struct BatchKernel {
+  CostPlan::Kernel kernel;
+  void (*run)(const PreparedSample& s, double eps_d, const detail::Columns& col, std::size_t begin,
+              std::size_t end, const detail::BatchOut& out);
+};
+
+template <detail::AngleForm kForm>
+void run_angle(const PreparedSample& s, double, const detail::Columns& col, std::size_t begin,
+               std::size_t end, const detail::BatchOut& out) {
+  detail::angle_costs<kForm>(s, col, begin, end, out);
+}
+
+constexpr BatchKernel kBatchKernels[] = {
+    {CostPlan::Kernel::kAngleUnsigned, run_angle<detail::AngleForm::kUnsigned>},
+    {CostPlan::Kernel::kAngleFromNormal, run_angle<detail::AngleForm::kFromNormal>},
+    {CostPlan::Kernel::kAngleToLine, run_angle<detail::AngleForm::kToLine>},
+    {CostPlan::Kernel::kAngleToPlane, run_angle<detail::AngleForm::kToPlane>},
+    {CostPlan::Kernel::kTowardAnchor, detail::toward_costs<false, false>},
+    {CostPlan::Kernel::kAwayFromAnchor, detail::toward_costs<false, true>},
+    {CostPlan::Kernel::kTowardLine, detail::toward_costs<true, false>},
+    {CostPlan::Kernel::kAwayFromLine, detail::toward_costs<true, true>},
+};
+static_assert(std::size(kBatchKernels) + 1 == CostPlan::kKernelCount,
+              "every kernel but kOneByOne has a batch loop");
+
+}  // namespace
+
 void CostPlan::cost(const GeometryStore& geo, const PreparedSample& sample, const CostOptions& opt,
                     std::span<ActionCost> out) {
   if (out.size() < actions_.size())
@@ -297,38 +328,10 @@ void CostPlan::cost(const GeometryStore& geo, const PreparedSample& sample, cons
       column_[4].data(), column_[5].data(), column_[6].data()};
   const detail::BatchOut to{
       value, distance, defined, {target_[0].data(), target_[1].data(), target_[2].data()}};
-  {
-    const auto [b, e] = range(Kernel::kAngleUnsigned);
-    detail::angle_costs<detail::AngleForm::kUnsigned>(sample, col, b, e, to);
-  }
-  {
-    const auto [b, e] = range(Kernel::kAngleFromNormal);
-    detail::angle_costs<detail::AngleForm::kFromNormal>(sample, col, b, e, to);
-  }
-  {
-    const auto [b, e] = range(Kernel::kAngleToLine);
-    detail::angle_costs<detail::AngleForm::kToLine>(sample, col, b, e, to);
-  }
-  {
-    const auto [b, e] = range(Kernel::kAngleToPlane);
-    detail::angle_costs<detail::AngleForm::kToPlane>(sample, col, b, e, to);
-  }
   const double eps_d = opt.thresholds.eps_d;
-  {
-    const auto [b, e] = range(Kernel::kTowardAnchor);
-    detail::toward_costs<false, false>(sample, eps_d, col, b, e, to);
-  }
-  {
-    const auto [b, e] = range(Kernel::kAwayFromAnchor);
-    detail::toward_costs<false, true>(sample, eps_d, col, b, e, to);
-  }
-  {
-    const auto [b, e] = range(Kernel::kTowardLine);
-    detail::toward_costs<true, false>(sample, eps_d, col, b, e, to);
-  }
-  {
-    const auto [b, e] = range(Kernel::kAwayFromLine);
-    detail::toward_costs<true, true>(sample, eps_d, col, b, e, to);
+  for (const BatchKernel& k : kBatchKernels) {
+    const auto [b, e] = range(k.kernel);
+    k.run(sample, eps_d, col, b, e, to);
   }
   {
     const PreparedGeometry* const prepared = geo.prepared_data();

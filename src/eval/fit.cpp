@@ -3,10 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
+#include "mdesc/eval/jobs.hpp"
 #include "mdesc/recognize/replay.hpp"
 
 namespace mdesc::eval {
@@ -73,19 +72,8 @@ Axis axis_of(const recognize::ParamSpec* p) {
 LabelScore score_all(const std::vector<FitTrace>& traces, const std::vector<std::size_t>& which,
                      const recognize::EngineOptions& o, unsigned jobs) {
   std::vector<LabelScore> parts(which.size());
-  const unsigned n = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(which.size())));
-  if (n <= 1) {
-    for (std::size_t k = 0; k < which.size(); ++k) parts[k] = score_labels(traces[which[k]], o);
-  } else {
-    std::atomic<std::size_t> next{0};
-    std::vector<std::thread> pool;
-    for (unsigned j = 0; j < n; ++j)
-      pool.emplace_back([&] {
-        for (std::size_t k; (k = next.fetch_add(1)) < which.size();)
-          parts[k] = score_labels(traces[which[k]], o);
-      });
-    for (auto& t : pool) t.join();
-  }
+  run_ordered(which.size(), jobs,
+              [&](std::size_t k) { parts[k] = score_labels(traces[which[k]], o); });
   // Summed in trace order whatever the threads did: the same bits for every -j.
   LabelScore total;
   for (const auto& p : parts) total.add(p);

@@ -72,6 +72,57 @@ constexpr std::array kDomainSections = std::to_array<std::string_view>(
      ":derived", ":action", ":durative-action", ":constraints", ":axiom"});
 constexpr std::array kProblemSections = std::to_array<std::string_view>(
     {":domain", ":requirements", ":objects", ":init", ":goal", ":metric", ":constraints"});
+/// How the arguments after a formula's operator are read.
+enum class FormArguments : std::uint8_t {
+  kFormulas,    ///< each a formula (all of them, or the first `arity`)
+  kNegated,     ///< one formula, where `not (...)` written inside is the prefix-not mistake
+  kQuantified,  ///< a variable list, then a formula
+  kLast,        ///< only the last argument is a formula (preference NAME FORMULA)
+  kNumbers,     ///< numeric expressions
+};
+
+/// A formula operator: the kind it makes, how many arguments it takes (-1: any) with the
+/// shape a wrong count is told, and how they are read.
+struct FormulaForm {
+  std::string_view head;
+  FormulaKind kind;
+  int arity;
+  std::string_view shape;
+  FormArguments arguments;
+};
+
+constexpr FormulaForm kFormulaForms[] = {
+    {"and", FormulaKind::kAnd, -1, "", FormArguments::kFormulas},
+    {"or", FormulaKind::kOr, -1, "", FormArguments::kFormulas},
+    {"not", FormulaKind::kNot, 1, "(not FORMULA)", FormArguments::kNegated},
+    {"imply", FormulaKind::kImply, 2, "(imply CONDITION CONSEQUENCE)", FormArguments::kFormulas},
+    {"exists", FormulaKind::kExists, 2, "(exists (?x - type) FORMULA)", FormArguments::kQuantified},
+    {"forall", FormulaKind::kForall, 2, "(forall (?x - type) FORMULA)", FormArguments::kQuantified},
+    {"when", FormulaKind::kWhen, 2, "(when CONDITION EFFECT)", FormArguments::kFormulas},
+    {"preference", FormulaKind::kPreference, -1, "", FormArguments::kLast},
+    {"<", FormulaKind::kCompare, 2, "(< EXPRESSION EXPRESSION)", FormArguments::kNumbers},
+    {"<=", FormulaKind::kCompare, 2, "(<= EXPRESSION EXPRESSION)", FormArguments::kNumbers},
+    {">", FormulaKind::kCompare, 2, "(> EXPRESSION EXPRESSION)", FormArguments::kNumbers},
+    {">=", FormulaKind::kCompare, 2, "(>= EXPRESSION EXPRESSION)", FormArguments::kNumbers},
+    {"increase", FormulaKind::kAssign, 2, "(increase (FUNCTION ...) EXPRESSION)",
+     FormArguments::kNumbers},
+    {"decrease", FormulaKind::kAssign, 2, "(decrease (FUNCTION ...) EXPRESSION)",
+     FormArguments::kNumbers},
+    {"assign", FormulaKind::kAssign, 2, "(assign (FUNCTION ...) EXPRESSION)",
+     FormArguments::kNumbers},
+    {"scale-up", FormulaKind::kAssign, 2, "(scale-up (FUNCTION ...) EXPRESSION)",
+     FormArguments::kNumbers},
+    {"scale-down", FormulaKind::kAssign, 2, "(scale-down (FUNCTION ...) EXPRESSION)",
+     FormArguments::kNumbers},
+};
+
+/// The operator `head` (lower case), or null when it is none.
+const FormulaForm* find_formula_form(std::string_view head) {
+  for (const FormulaForm& f : kFormulaForms)
+    if (f.head == head) return &f;
+  return nullptr;
+}
+
 constexpr std::array kActionKeys = std::to_array<std::string_view>(
     {":parameters", ":precondition", ":effect", ":motion", ":vars", ":duration", ":condition"});
 
@@ -913,6 +964,39 @@ class Parser final : public ElementSink {
     return out;
   }
 
+  /// The arguments `e[1..]` of a formula whose operator is `form`, onto the child and term
+  /// stacks (parse_formula closes them into `f`).
+  void parse_form_arguments(const FormulaForm& form, std::span<const std::uint32_t> e, Formula& f) {
+    switch (form.arguments) {
+      case FormArguments::kFormulas:
+        if (form.arity < 0) {
+          parse_children(e, 1);
+        } else {
+          for (std::size_t k = 1; k < e.size() && k <= static_cast<std::size_t>(form.arity); ++k)
+            child_stack_.push_back(parse_formula(e[k]));
+        }
+        break;
+      case FormArguments::kNegated:
+        if (e.size() >= 2) {
+          if (is_atom(e[1]) && word_is(e[1], "not") && e.size() >= 3 && is_list(e[2]))
+            child_stack_.push_back(prefix_not(e[1], e[2]));
+          else
+            child_stack_.push_back(parse_formula(e[1]));
+        }
+        break;
+      case FormArguments::kQuantified:
+        if (e.size() >= 2) f.vars = parse_quantified_vars(e[1], form.head);
+        if (e.size() >= 3) child_stack_.push_back(parse_formula(e[2]));
+        break;
+      case FormArguments::kLast:
+        if (e.size() >= 2) child_stack_.push_back(parse_formula(e.back()));
+        break;
+      case FormArguments::kNumbers:
+        for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], true));
+        break;
+    }
+  }
+
   const Formula* parse_formula(std::uint32_t it) {
     DepthGuard g(depth_);
     if (too_deep(it)) return make(FormulaKind::kEmpty, it);
@@ -978,35 +1062,11 @@ class Parser final : public ElementSink {
             DiagId::MalformedSection, range(it),
             fmt::format("'{}' takes {} argument{}: {}", text(e[0]), n, n == 1 ? "" : "s", shape));
     };
-    if (head == "and" || head == "or") {
-      f->kind = head == "and" ? FormulaKind::kAnd : FormulaKind::kOr;
-      parse_children(e, 1);
-    } else if (head == "not") {
-      f->kind = FormulaKind::kNot;
-      expect_count(1, "(not FORMULA)");
-      if (e.size() >= 2) {
-        if (is_atom(e[1]) && word_is(e[1], "not") && e.size() >= 3 && is_list(e[2]))
-          child_stack_.push_back(prefix_not(e[1], e[2]));
-        else
-          child_stack_.push_back(parse_formula(e[1]));
-      }
-    } else if (head == "imply") {
-      f->kind = FormulaKind::kImply;
-      expect_count(2, "(imply CONDITION CONSEQUENCE)");
-      for (std::size_t k = 1; k < e.size() && k <= 2; ++k)
-        child_stack_.push_back(parse_formula(e[k]));
-    } else if (head == "exists" || head == "forall") {
-      f->kind = head == "exists" ? FormulaKind::kExists : FormulaKind::kForall;
-      expect_count(2, fmt::format("({} (?x - type) FORMULA)", head));
-      if (e.size() >= 2) f->vars = parse_quantified_vars(e[1], head);
-      if (e.size() >= 3) child_stack_.push_back(parse_formula(e[2]));
-    } else if (head == "when") {
-      f->kind = FormulaKind::kWhen;
-      expect_count(2, "(when CONDITION EFFECT)");
-      for (std::size_t k = 1; k < e.size() && k <= 2; ++k)
-        child_stack_.push_back(parse_formula(e[k]));
-    } else if (head == "at" && e.size() >= 2 && is_atom(e[1]) &&
-               (word_is(e[1], "start") || word_is(e[1], "end")) && e.size() == 3 && is_list(e[2])) {
+    // The timed forms and `=` depend on their arguments; every other operator is a row of
+    // kFormulaForms.
+    const FormulaForm* form = nullptr;
+    if (head == "at" && e.size() >= 2 && is_atom(e[1]) &&
+        (word_is(e[1], "start") || word_is(e[1], "end")) && e.size() == 3 && is_list(e[2])) {
       f->kind = FormulaKind::kTimed;
       f->head = arena_.make(fmt::format("at {}", text(e[1])), f->head.range);
       child_stack_.push_back(parse_formula(e[2]));
@@ -1014,25 +1074,19 @@ class Parser final : public ElementSink {
       f->kind = FormulaKind::kTimed;
       f->head = Name("over all", f->head.range);
       child_stack_.push_back(parse_formula(e[2]));
-    } else if (head == "preference") {
-      f->kind = FormulaKind::kPreference;
-      if (e.size() >= 2) child_stack_.push_back(parse_formula(e.back()));
-    } else if (head == "<" || head == "<=" || head == ">" || head == ">=" ||
-               (head == "=" &&
-                (e.size() == 3 && (is_list(e[1]) || is_list(e[2]) || looks_numeric(text(e[1])) ||
-                                   looks_numeric(text(e[2])))))) {
-      f->kind = FormulaKind::kCompare;
-      expect_count(2, fmt::format("({} EXPRESSION EXPRESSION)", head));
-      for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], true));
     } else if (head == "=") {
-      f->kind = FormulaKind::kEquals;
-      expect_count(2, "(= TERM TERM)");
-      for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], false));
-    } else if (head == "increase" || head == "decrease" || head == "assign" || head == "scale-up" ||
-               head == "scale-down") {
-      f->kind = FormulaKind::kAssign;
-      expect_count(2, fmt::format("({} (FUNCTION ...) EXPRESSION)", head));
-      for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], true));
+      // A comparison of numbers when either side is an expression or a number, else the
+      // equality of two objects.
+      const bool numeric =
+          e.size() == 3 && (is_list(e[1]) || is_list(e[2]) || looks_numeric(text(e[1])) ||
+                            looks_numeric(text(e[2])));
+      f->kind = numeric ? FormulaKind::kCompare : FormulaKind::kEquals;
+      expect_count(2, numeric ? "(= EXPRESSION EXPRESSION)" : "(= TERM TERM)");
+      for (std::size_t k = 1; k < e.size(); ++k) term_stack_.push_back(parse_term(e[k], numeric));
+    } else if ((form = find_formula_form(head))) {
+      f->kind = form->kind;
+      if (form->arity >= 0) expect_count(static_cast<std::size_t>(form->arity), form->shape);
+      parse_form_arguments(*form, e, *f);
     } else if (is_keyword(e[0])) {
       diags_.report(
           DiagId::UnknownFormula, range(e[0]),

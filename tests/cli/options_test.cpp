@@ -97,6 +97,8 @@ TEST(OutputOption, EveryResultGoesWholeToTheFileOrNotAtAll) {
       {"ground", kDomain, kWorld},
       {"lint", kDomain, "--format", "sarif"},
       {"schema", "world"},
+      {"eval", kDomain, kWorld, kStudy, "--format", "json"},
+      {"explain", kDomain, kWorld, "pick sponge1 table1 jaco", "--trace", kTrace, "--at", "2"},
   };
   for (const auto& command : commands) {
     const ProcessResult plain = mdesc(command);
