@@ -160,9 +160,9 @@ _mdesc() {
         esac
       done
       case $n in
-        0) : ;;
-        1) : ;;
-        *) : ;;
+        0) _mdesc_files pddl ;;
+        1) _mdesc_files json pddl ndjson csv ;;
+        *) _mdesc_files ndjson csv ;;
       esac
       ;;
     explain)
@@ -170,7 +170,7 @@ _mdesc() {
         --linear) :; return ;;
         --angular) :; return ;;
         --position) :; return ;;
-        --trace) :; return ;;
+        --trace) _mdesc_files ndjson csv; return ;;
         --at) :; return ;;
         --recognizer) COMPREPLY=($(compgen -W 'fused bayes argmax maxent' -- "$cur")); return ;;
         --beta) :; return ;;
@@ -211,8 +211,8 @@ _mdesc() {
         esac
       done
       case $n in
-        0) : ;;
-        1) : ;;
+        0) _mdesc_files pddl ;;
+        1) _mdesc_files json pddl ;;
         2) : ;;
       esac
       ;;
@@ -263,7 +263,7 @@ _mdesc() {
       done
       case $n in
         0) _mdesc_files pddl ;;
-        1) _mdesc_files json pddl ;;
+        1) _mdesc_files json pddl ndjson csv ;;
         *) _mdesc_files ndjson csv ;;
       esac
       ;;
@@ -310,9 +310,9 @@ _mdesc() {
         esac
       done
       case $n in
-        0) : ;;
-        1) : ;;
-        *) : ;;
+        0) _mdesc_files pddl ;;
+        1) _mdesc_files json pddl ndjson csv ;;
+        *) _mdesc_files ndjson csv ;;
       esac
       ;;
     simulate)

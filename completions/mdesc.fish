@@ -91,12 +91,12 @@ complete -c mdesc -n '__fish_seen_subcommand_from score' -s j -l jobs -x -d 'Sco
 complete -c mdesc -n '__fish_seen_subcommand_from score' -l geometry -x -a '(__mdesc_files json)' -d 'Geometry JSON (objects[].attributes, manipulator, reachability) for a PDDL problem world'
 complete -c mdesc -n '__fish_seen_subcommand_from score' -l color -x -a 'auto always never' -d 'Colour: auto (on a terminal, without NO_COLOR), always or never'
 complete -c mdesc -n '__fish_seen_subcommand_from score' -s o -l output -x -a '(__mdesc_files *)' -d 'Write the scores to FILE, whole (not at all after an error)'
-complete -c mdesc -n '__fish_seen_subcommand_from score' -x
+complete -c mdesc -n '__fish_seen_subcommand_from score' -x -a '(__mdesc_files pddl json ndjson csv)'
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -s h -l help -d 'Print this help message and exit'
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -l linear -x -d 'Commanded linear velocity VX VY VZ (m/s)'
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -l angular -x -d 'Commanded angular velocity WX WY WZ (rad/s)'
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -l position -x -d 'End-effector position X Y Z (m); default: the world\'s manipulator'
-complete -c mdesc -n '__fish_seen_subcommand_from explain' -l trace -x -d 'Take the command and the state from this trace ...'
+complete -c mdesc -n '__fish_seen_subcommand_from explain' -l trace -x -a '(__mdesc_files ndjson csv)' -d 'Take the command and the state from this trace ...'
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -l at -x -d '... at the first sample at or after this time (s)'
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -l recognizer -x -a 'fused bayes argmax maxent' -d 'Recognizer: fused (the default), bayes, argmax (the paper) or maxent'
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -l beta -x -d 'argmax/bayes: evidence weight per unit cost, per sample'
@@ -122,7 +122,7 @@ complete -c mdesc -n '__fish_seen_subcommand_from explain' -l format -x -a 'text
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -l geometry -x -a '(__mdesc_files json)' -d 'Geometry JSON (objects[].attributes, manipulator, reachability) for a PDDL problem world'
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -l color -x -a 'auto always never' -d 'Colour: auto (on a terminal, without NO_COLOR), always or never'
 complete -c mdesc -n '__fish_seen_subcommand_from explain' -s o -l output -x -a '(__mdesc_files *)' -d 'Write the explanation to FILE, whole (not at all after an error)'
-complete -c mdesc -n '__fish_seen_subcommand_from explain' -x
+complete -c mdesc -n '__fish_seen_subcommand_from explain' -x -a '(__mdesc_files pddl json)'
 complete -c mdesc -n '__fish_seen_subcommand_from eval' -s h -l help -d 'Print this help message and exit'
 complete -c mdesc -n '__fish_seen_subcommand_from eval' -l recognizer -x -a 'fused bayes argmax maxent all' -d 'Recognizer: fused (the default), bayes, argmax (the paper), maxent, or all (side by side)'
 complete -c mdesc -n '__fish_seen_subcommand_from eval' -l beta -x -d 'argmax/bayes: evidence weight per unit cost, per sample'
@@ -181,7 +181,7 @@ complete -c mdesc -n '__fish_seen_subcommand_from fit' -s j -l jobs -x -d 'Repla
 complete -c mdesc -n '__fish_seen_subcommand_from fit' -s o -l output -x -d 'Write the fitted PARAMS.json here (atomically)'
 complete -c mdesc -n '__fish_seen_subcommand_from fit' -l geometry -x -a '(__mdesc_files json)' -d 'Geometry JSON (objects[].attributes, manipulator, reachability) for a PDDL problem world'
 complete -c mdesc -n '__fish_seen_subcommand_from fit' -l color -x -a 'auto always never' -d 'Colour: auto (on a terminal, without NO_COLOR), always or never'
-complete -c mdesc -n '__fish_seen_subcommand_from fit' -x
+complete -c mdesc -n '__fish_seen_subcommand_from fit' -x -a '(__mdesc_files pddl json ndjson csv)'
 complete -c mdesc -n '__fish_seen_subcommand_from simulate' -s h -l help -d 'Print this help message and exit'
 complete -c mdesc -n '__fish_seen_subcommand_from simulate' -l action -x -d 'A grounded action to perform, in order (repeatable)'
 complete -c mdesc -n '__fish_seen_subcommand_from simulate' -l style -x -a 'auto above side' -d 'Approach of the k-th --action\'s grasp: auto, above or side (repeatable)'

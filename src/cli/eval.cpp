@@ -133,11 +133,8 @@ void setup_eval(CLI::App& app, RunState& state) {
   auto o = std::make_shared<EvalOptions>();
   auto* sub = app.add_subcommand(
       "eval", "Measure how well the recognizers find the labelled actions of traces");
-  sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->type_name("PDDL");
-  sub->add_option("WORLD", o->paths.world,
-                  "World: a *.world.json file or a PDDL problem (optional when every trace's "
-                  "header names one)")
-      ->type_name("JSON|PDDL");
+  // Not required: --merge reads eval outputs instead.
+  add_task_arguments(sub, o->paths, WorldFrom::kArgumentOrTraceHeaders, /*required=*/false);
   sub->add_option("TRACE", o->traces, "Labelled traces (*.ndjson, *.csv; '-' reads standard input)")
       ->type_name("NDJSON|CSV");
   add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);

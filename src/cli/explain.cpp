@@ -93,9 +93,7 @@ int reach_moment(const ExplainOptions& o, const Session& session,
 void setup_explain(CLI::App& app, RunState& state) {
   auto o = std::make_shared<ExplainOptions>();
   auto* sub = app.add_subcommand("explain", "Say in plain words why an action is (not) recognized");
-  sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required();
-  sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")
-      ->required();
+  add_task_arguments(sub, o->paths, WorldFrom::kArgument);
   sub->add_option("ACTION", o->action, "Grounded action, e.g. \"pick sponge1 table1 jaco\"")
       ->required();
   auto* lin = sub->add_option("--linear", o->linear, "Commanded linear velocity VX VY VZ (m/s)")
@@ -106,7 +104,8 @@ void setup_explain(CLI::App& app, RunState& state) {
                   "End-effector position X Y Z (m); default: the world's manipulator")
       ->expected(3);
   auto* tr =
-      sub->add_option("--trace", o->trace, "Take the command and the state from this trace ...");
+      sub->add_option("--trace", o->trace, "Take the command and the state from this trace ...")
+          ->type_name("NDJSON|CSV");
   auto* at = sub->add_option("--at", o->at, "... at the first sample at or after this time (s)");
   tr->needs(at);
   at->needs(tr);

@@ -30,12 +30,8 @@ void setup_fit(CLI::App& app, RunState& state) {
   auto o = std::make_shared<FitCliOptions>();
   auto* sub = app.add_subcommand(
       "fit", "Fit a recognizer's parameters to labelled traces (cross-validated)");
-  sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required();
-  sub->add_option("WORLD", o->paths.world,
-                  "World: a *.world.json file or a PDDL problem (optional when every trace's "
-                  "header names one)")
-      ->required();
-  sub->add_option("TRACE", o->inputs, "Labelled traces (*.ndjson, *.csv)");
+  add_task_arguments(sub, o->paths, WorldFrom::kArgumentOrTraceHeaders);
+  sub->add_option("TRACE", o->inputs, "Labelled traces (*.ndjson, *.csv)")->type_name("NDJSON|CSV");
   add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);
   add_choice<eval::FitObjective>(
       sub, "--objective", o->objective,

@@ -429,10 +429,7 @@ void setup_live(CLI::App& app, RunState& state) {
   auto* sub = app.add_subcommand(
       "live",
       "Recognize intentions live: operator input in, arm velocity out, on a fixed-rate loop");
-  sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required()->type_name("PDDL");
-  sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")
-      ->required()
-      ->type_name("JSON|PDDL");
+  add_task_arguments(sub, o->paths, WorldFrom::kArgument);
   sub->add_option("--input", o->input,
                   "Operator input: spacenav, ros (/spacenav/twist), keyboard (the terminal; keys "
                   "below), ndjson:- (standard input) or replay:FILE (a recorded trace, in real "

@@ -256,12 +256,9 @@ void setup_score(CLI::App& app, RunState& state) {
   auto o = std::make_shared<ScoreOptions>();
   auto* sub =
       app.add_subcommand("score", "Rank the feasible actions for every sample of recorded traces");
-  sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required();
-  sub->add_option("WORLD", o->paths.world,
-                  "World: a *.world.json file or a PDDL problem (optional when every trace's "
-                  "header names one)")
-      ->required();
-  sub->add_option("TRACE", o->traces, "Traces (*.ndjson, *.csv; '-' reads standard input)");
+  add_task_arguments(sub, o->paths, WorldFrom::kArgumentOrTraceHeaders);
+  sub->add_option("TRACE", o->traces, "Traces (*.ndjson, *.csv; '-' reads standard input)")
+      ->type_name("NDJSON|CSV");
   add_recognizer_options(sub, o->recognizer);
   sub->add_option("--top", o->top, "Ranked actions shown per sample (0 = all feasible)")
       ->check(count_check())

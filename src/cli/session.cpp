@@ -153,6 +153,23 @@ recognize::EngineOptions engine_options(const RecognizerCli& r, recognize::Recog
   return o;
 }
 
+void add_task_arguments(CLI::App* sub, SessionPaths& paths, WorldFrom world, bool required) {
+  CLI::Option* domain =
+      sub->add_option("DOMAIN", paths.domain, "PDDL domain file")->type_name("PDDL");
+  CLI::Option* w =
+      sub->add_option("WORLD", paths.world,
+                      world == WorldFrom::kArgument
+                          ? "World: a *.world.json file or a PDDL problem"
+                          : "World: a *.world.json file or a PDDL problem (optional "
+                            "when every trace's header names one)")
+          // With headers naming the world, the second argument is a trace.
+          ->type_name(world == WorldFrom::kArgument ? "JSON|PDDL" : "JSON|PDDL|NDJSON|CSV");
+  if (required) {
+    domain->required();
+    w->required();
+  }
+}
+
 void add_world_options(CLI::App* sub, SessionPaths& paths, ColorMode& color) {
   add_geometry_option(sub, paths.geometry);
   add_color_option(sub, color);

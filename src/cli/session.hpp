@@ -80,6 +80,13 @@ bool resolve_recognizer(RecognizerCli& r, Io& io);
 /// The engine options for one recognizer.
 recognize::EngineOptions engine_options(const RecognizerCli& r, recognize::RecognizerKind kind);
 
+/// Where a subcommand's world comes from: its WORLD argument, or (score, eval, fit) the
+/// traces' headers when WORLD is left out.
+enum class WorldFrom { kArgument, kArgumentOrTraceHeaders };
+
+/// The DOMAIN and WORLD arguments, the same in every subcommand that loads a task.
+void add_task_arguments(CLI::App* sub, SessionPaths& paths, WorldFrom world, bool required = true);
+
 /// Adds --geometry (a PDDL problem world's geometry JSON) and --color.
 void add_world_options(CLI::App* sub, SessionPaths& paths, ColorMode& color);
 

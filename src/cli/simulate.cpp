@@ -13,10 +13,7 @@ void setup_simulate(CLI::App& app, RunState& state) {
   auto o = std::make_shared<SimulateOptions>();
   auto* sub =
       app.add_subcommand("simulate", "Write a labelled trace of a synthetic SpaceMouse operator");
-  sub->add_option("DOMAIN", o->paths.domain, "PDDL domain file")->required()->type_name("PDDL");
-  sub->add_option("WORLD", o->paths.world, "World: a *.world.json file or a PDDL problem")
-      ->required()
-      ->type_name("JSON|PDDL");
+  add_task_arguments(sub, o->paths, WorldFrom::kArgument);
   sub->add_option("--action", o->actions, "A grounded action to perform, in order (repeatable)")
       ->required()
       ->type_name("ACTION")
