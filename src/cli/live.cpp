@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mdesc/live/bag.hpp"
+#include "mdesc/live/cycle_json.hpp"
 #include "mdesc/live/frames.hpp"
 #include "mdesc/live/recognizer_engine.hpp"
 #include "mdesc/live/record.hpp"
@@ -21,75 +22,6 @@
 
 namespace mdesc::cli {
 namespace {
-
-std::string json_vec(const Eigen::Vector3d& v) {
-  return fmt::format("[{},{},{}]", json_number(v.x()), json_number(v.y()), json_number(v.z()));
-}
-
-/// One cycle as the JSON object of `--format ndjson` (no newline), appended to `buf`; the bag
-/// recording carries the same text.
-void format_cycle_json(const live::CycleRecord& c, const live::RecognizerEngine& engine,
-                       fmt::memory_buffer& buf) {
-  auto it = std::back_inserter(buf);
-  const auto& out = engine.outcomes(c);
-  const auto& v = c.input.velocity;
-  fmt::format_to(
-      it, "{{\"t\":{},\"intention\":{},\"p\":{},\"linear\":{},\"angular\":{},\"faults\":[",
-      json_number(c.input.t), c.intention.action ? json_string(*c.intention.action) : "null",
-      json_number(c.intention.p), json_vec(v.v_B), json_vec(v.w_B));
-  bool first = true;
-  for (std::size_t f = 0; f < live::kFaultCount; ++f) {
-    if (!c.faults.has(static_cast<live::Fault>(f))) continue;
-    fmt::format_to(it, "{}\"{}\"", first ? "" : ",", live::to_string(static_cast<live::Fault>(f)));
-    first = false;
-  }
-  fmt::format_to(it, "]");
-  if (!c.input.events.empty()) {
-    fmt::format_to(it, ",\"events\":[");
-    for (std::size_t i = 0; i < c.input.events.size(); ++i) {
-      fmt::format_to(it, "{}{{\"event\":\"{}\"", i ? "," : "", live::to_string(c.input.events[i]));
-      if (i < out.size() && out[i].commit) {
-        fmt::format_to(it, ",\"commit\":{},\"feasible\":{}}}", json_string(*out[i].commit),
-                       out[i].feasible_after);
-      } else if (i < out.size()) {
-        fmt::format_to(it, ",\"unresolved\":true}}");
-      } else {
-        fmt::format_to(it, ",\"ignored\":\"no arm pose yet\"}}");
-      }
-    }
-    fmt::format_to(it, "]");
-  }
-  // Explicit commits of the cycle (a replayed trace's commit lines), after its events.
-  if (c.pose_valid && !engine.commits().empty()) {
-    fmt::format_to(it, ",\"commits\":[");
-    for (std::size_t i = 0; i < engine.commits().size(); ++i)
-      fmt::format_to(it, "{}{{\"commit\":{},\"feasible\":{}}}", i ? "," : "",
-                     json_string(engine.commits()[i].first), engine.commits()[i].second);
-    fmt::format_to(it, "]");
-  }
-  fmt::format_to(it, "}}");
-}
-
-/// The bag recording (--record-bag): each cycle's messages, with the ndjson line as the intention.
-class LiveBagRecorder final : public live::CycleSink {
- public:
-  LiveBagRecorder(live::BagRecorder& bag, const live::RecognizerEngine& engine, std::string path)
-      : bag_(bag), engine_(engine), path_(std::move(path)) {}
-  bool on_cycle(const live::CycleRecord& c) override {
-    buf_.clear();
-    format_cycle_json(c, engine_, buf_);
-    return bag_.record(c, std::string_view(buf_.data(), buf_.size()));
-  }
-  std::string error() const override {
-    return fmt::format("writing '{}': {}", path_, bag_.error());
-  }
-
- private:
-  live::BagRecorder& bag_;
-  const live::RecognizerEngine& engine_;
-  std::string path_;
-  fmt::memory_buffer buf_;
-};
 
 /// Prints every cycle (ndjson), or the intention as text: one line rewritten in place on a
 /// TTY, else a line whenever the intention or the faults change. Input notices go to stderr.
@@ -136,7 +68,7 @@ class LivePrinter final : public live::CycleSink {
 
  private:
   void ndjson(const live::CycleRecord& c) {
-    format_cycle_json(c, engine_, buf_);
+    live::format_cycle_json(c, engine_, buf_);
     buf_.push_back('\n');
   }
 
@@ -523,7 +455,7 @@ int run_live(const LiveOptions& options, Io& io) {
   live::RecognizerEngine adapter(engine, period);
   LivePrinter printer(o.format, adapter, io, use_color(o.color, io.out_is_tty, io));
   std::optional<live::RecognizerRecorder> recorder;
-  std::optional<LiveBagRecorder> bag_recorder;
+  std::optional<live::BagCycleSink> bag_recorder;
   std::vector<live::CycleSink*> sinks{&printer};
   if (parts.record) {
     recorder.emplace(

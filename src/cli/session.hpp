@@ -16,6 +16,7 @@
 #include "mdesc/recognize/params.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/ast.hpp"
+#include "mdesc/trace/text_fields.hpp"
 #include "mdesc/world/symbols.hpp"
 #include "mdesc/world/world.hpp"
 
@@ -90,17 +91,10 @@ void add_task_arguments(CLI::App* sub, SessionPaths& paths, WorldFrom world, boo
 /// Adds --geometry (a PDDL problem world's geometry JSON) and --color.
 void add_world_options(CLI::App* sub, SessionPaths& paths, ColorMode& color);
 
-/// Shortest round-trip text for a finite double; "null" otherwise (JSON). For times, which
-/// the output must echo exactly as the trace gave them.
-std::string json_number(double v);
-/// Six significant digits for a finite double (probabilities, costs); "null" otherwise.
-/// Stable across optimisation levels, unlike the last bits of a long computation.
-std::string json_value(double v);
-
-/// A JSON string literal (quotes and escapes included).
-std::string json_string(const std::string& s);
-
-/// A CSV field, quoted when it holds a comma, quote or line break (RFC 4180).
-std::string csv_field(const std::string& s);
+// The JSON and CSV fields of the outputs (trace/text_fields.hpp).
+using trace::csv_field;
+using trace::json_number;
+using trace::json_string;
+using trace::json_value;
 
 }  // namespace mdesc::cli
