@@ -64,6 +64,32 @@ TEST(OptionTable, ChoicesShowTheirWordsAndTakeNothingElse) {
   EXPECT_EQ(upper.out.rfind("action,arguments\n", 0), 0u) << upper.out;
 }
 
+TEST(OptionTable, ColorColoursTheDiagnosticsOfEverySubcommandThatLoadsATask) {
+  const fs::path world = scratch("broken.world.json");
+  { std::ofstream(world) << "{\"domain\": \"kitchen\", \"objects\": [}\n"; }
+  const std::string w = world.string();
+  const std::vector<std::vector<std::string>> commands = {
+      {"score", kDomain, w, kTrace},
+      {"eval", kDomain, w, kStudy},
+      {"fit", kDomain, w, kStudy},
+      {"explain", kDomain, w, "pick sponge1 table1 jaco"},
+      {"simulate", kDomain, w, "--action", "pick sponge1 table1 jaco"},
+      {"ground", kDomain, w},
+      {"live", kDomain, w},
+  };
+  for (const auto& command : commands) {
+    for (const char* when : {"always", "never"}) {
+      std::vector<std::string> args = command;
+      args.insert(args.end(), {"--color", when});
+      const ProcessResult r = mdesc(args);
+      EXPECT_EQ(r.exit_code, 2) << command[0];
+      EXPECT_NE(r.err.find("MD0600"), std::string::npos) << command[0] << ": " << r.err;
+      EXPECT_EQ(r.err.find("\033[") != std::string::npos, std::string(when) == "always")
+          << command[0] << " --color " << when << ": " << r.err;
+    }
+  }
+}
+
 TEST(OptionTable, ACountIsNeverNegative) {
   const ProcessResult r = mdesc({"score", kDomain, kWorld, kTrace, "--top", "-1"});
   EXPECT_EQ(r.exit_code, 2) << r.out;
