@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(mdesc_tests)
-# src/ for the tests of module-private headers (sema/tables.hpp).
+# src/ for the tests of module-private headers (sema/typed_list.hpp).
 target_include_directories(mdesc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 get_property(_mdesc_modules GLOBAL PROPERTY MDESC_MODULES)
 target_link_libraries(mdesc_tests PRIVATE ${_mdesc_modules} mdesc_cli_impl GTest::gtest_main

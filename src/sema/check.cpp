@@ -10,7 +10,7 @@ namespace mdesc::sema {
 
 using diag::DiagId;
 
-Checker::Checker(const source::SourceManager& sm, const DomainTables& tables,
+Checker::Checker(const source::SourceManager& sm, const DomainModel& tables,
                  diag::DiagnosticEngine& diags, const CheckOptions& options)
     : sm_(sm), t_(tables), d_(tables.domain()), diags_(diags), options_(options), suggest_(tables) {
   requirements_.add(d_.requirements);
@@ -217,7 +217,7 @@ void Checker::finish_domain() {
 bool check_domain(const source::SourceManager& sm, const syntax::Domain& domain,
                   diag::DiagnosticEngine& diags, const CheckOptions& options) {
   const std::size_t errors_before = diags.error_count();
-  const DomainTables tables = DomainTables::build(domain, &diags);
+  const DomainModel tables = DomainModel::build(domain, &diags);
   Checker(sm, tables, diags, options).check_domain();
   return diags.error_count() == errors_before;
 }
@@ -226,7 +226,7 @@ bool check_problem(const source::SourceManager& sm, const syntax::Domain& domain
                    const syntax::Problem& problem, diag::DiagnosticEngine& diags,
                    const CheckOptions& options) {
   const std::size_t errors_before = diags.error_count();
-  const DomainTables tables = DomainTables::build(domain, nullptr);
+  const DomainModel tables = DomainModel::build(domain, nullptr);
   Checker(sm, tables, diags, options).check_problem(problem);
   return diags.error_count() == errors_before;
 }

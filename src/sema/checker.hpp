@@ -12,9 +12,9 @@
 #include "mdesc/descriptor/registry.hpp"
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/sema/check.hpp"
+#include "mdesc/sema/domain_model.hpp"
 #include "requirements.hpp"
 #include "suggest.hpp"
-#include "tables.hpp"
 
 namespace mdesc::sema {
 
@@ -48,8 +48,8 @@ std::string plural(std::size_t n, std::string_view word);
 
 class Checker {
  public:
-  Checker(const source::SourceManager& sm, const DomainTables& tables,
-          diag::DiagnosticEngine& diags, const CheckOptions& options);
+  Checker(const source::SourceManager& sm, const DomainModel& tables, diag::DiagnosticEngine& diags,
+          const CheckOptions& options);
 
   /// Every check of a domain (the tables have already reported the declaration checks):
   /// check_declarations, check_action for each action, finish_domain.
@@ -122,7 +122,7 @@ class Checker {
   void check_init_fact(const syntax::Formula& f);
 
   const source::SourceManager& sm_;
-  const DomainTables& t_;
+  const DomainModel& t_;
   const syntax::Domain& d_;
   diag::DiagnosticEngine& diags_;
   CheckOptions options_;

@@ -20,8 +20,8 @@
 
 #include "checker.hpp"
 #include "mdesc/sema/check.hpp"
+#include "mdesc/sema/domain_model.hpp"
 #include "mdesc/syntax/parser.hpp"
-#include "tables.hpp"
 
 namespace mdesc::sema {
 namespace {
@@ -127,7 +127,7 @@ class ParallelCheck final : public syntax::DomainObserver {
 
   void run(const syntax::Domain& domain) {
     try {
-      tables_.emplace(DomainTables::build_declarations(domain, &tables_diags_));
+      tables_.emplace(DomainModel::build_declarations(domain, &tables_diags_));
       checker_.emplace(sm_, *tables_, check_diags_, options_);
       checker_->check_declarations();
       std::vector<syntax::Action> taken;
@@ -162,7 +162,7 @@ class ParallelCheck final : public syntax::DomainObserver {
 
   // The worker's, until it is joined.
   diag::DiagnosticEngine tables_diags_, check_diags_;
-  std::optional<DomainTables> tables_;
+  std::optional<DomainModel> tables_;
   std::optional<Checker> checker_;
   std::exception_ptr error_;
 };

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "mdesc/diag/suggest.hpp"
-#include "tables.hpp"
+#include "mdesc/sema/domain_model.hpp"
 
 namespace mdesc::sema {
 

@@ -18,14 +18,14 @@
 
 namespace mdesc::sema {
 
-class DomainTables;
+class DomainModel;
 
 /// The declaration tables whose names can be suggested.
 enum class NameKind : std::uint8_t { kType, kPredicate, kConstant, kFunction, kAttribute, kCount };
 
 class Suggester {
  public:
-  explicit Suggester(const DomainTables& tables) : tables_(tables) {}
+  explicit Suggester(const DomainModel& tables) : tables_(tables) {}
 
   /// "; did you mean 'x'?" when a declared name of `kind` is close to `word`, else "". The
   /// list of names is built on first use: call only once that table is complete.
@@ -45,7 +45,7 @@ class Suggester {
   const std::vector<std::string_view>& names(NameKind kind);
 
  private:
-  const DomainTables& tables_;
+  const DomainModel& tables_;
   std::array<std::optional<std::vector<std::string_view>>,
              static_cast<std::size_t>(NameKind::kCount)>
       names_;

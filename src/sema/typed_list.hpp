@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/sema/domain_model.hpp"
 #include "suggest.hpp"
-#include "tables.hpp"
 
 namespace mdesc::sema {
 
@@ -27,18 +27,18 @@ struct ListContext {
 /// Resolves every entry's types. With `diags` (and `suggest`): an unknown type is reported once
 /// per written occurrence (in `a b - t` the one `t` serves both names), a repeated name as
 /// `duplicate_id` with a note at the first one.
-std::vector<TypeSet> resolve_typed_list(const DomainTables& tables,
+std::vector<TypeSet> resolve_typed_list(const DomainModel& tables,
                                         std::span<const syntax::TypedName> list,
                                         diag::DiagnosticEngine* diags, Suggester* suggest,
                                         diag::DiagId duplicate_id, const ListContext& context);
 /// The same, appending to `out` (one vector for many lists).
-void resolve_typed_list_into(std::vector<TypeSet>& out, const DomainTables& tables,
+void resolve_typed_list_into(std::vector<TypeSet>& out, const DomainModel& tables,
                              std::span<const syntax::TypedName> list, diag::DiagnosticEngine* diags,
                              Suggester* suggest, diag::DiagId duplicate_id,
                              const ListContext& context);
 
 /// Reports `name` as an unknown type (with did-you-mean over the domain's types).
-void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
+void report_unknown_type(const DomainModel& tables, const syntax::Name& name,
                          diag::DiagnosticEngine& diags, Suggester& suggest);
 
 /// "?o ?s ?m" (as written), or "none" for an empty list.

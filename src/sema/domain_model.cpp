@@ -1,4 +1,4 @@
-#include "tables.hpp"
+#include "mdesc/sema/domain_model.hpp"
 
 #include <fmt/format.h>
 
@@ -16,7 +16,7 @@ using syntax::TypedName;
 // ---------------------------------------------------------------------------------------
 // Typed lists
 
-void report_unknown_type(const DomainTables& tables, const syntax::Name& name,
+void report_unknown_type(const DomainModel& tables, const syntax::Name& name,
                          diag::DiagnosticEngine& diags, Suggester& suggest) {
   const auto meant = suggest.closest(name.key(), NameKind::kType);
   std::string fix;
@@ -38,7 +38,7 @@ std::string ListContext::owner_text() const {
   return fmt::format("{} '{}'", owner, owner_name);
 }
 
-std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<const TypedName> list,
+std::vector<TypeSet> resolve_typed_list(const DomainModel& tables, std::span<const TypedName> list,
                                         diag::DiagnosticEngine* diags, Suggester* suggest,
                                         DiagId duplicate_id, const ListContext& context) {
   std::vector<TypeSet> out;
@@ -47,7 +47,7 @@ std::vector<TypeSet> resolve_typed_list(const DomainTables& tables, std::span<co
   return out;
 }
 
-void resolve_typed_list_into(std::vector<TypeSet>& out, const DomainTables& tables,
+void resolve_typed_list_into(std::vector<TypeSet>& out, const DomainModel& tables,
                              std::span<const TypedName> list, diag::DiagnosticEngine* diags,
                              Suggester* suggest, DiagId duplicate_id, const ListContext& context) {
   std::uint32_t last_reported_begin = 0xffffffffu;
@@ -100,15 +100,15 @@ std::string list_names(std::span<const TypedName> list) {
 // ---------------------------------------------------------------------------------------
 // Queries
 
-std::optional<TypeId> DomainTables::find_type(std::string_view key) const {
+std::optional<TypeId> DomainModel::find_type(std::string_view key) const {
   return type_index_.find(key);
 }
 
-std::string_view DomainTables::type_name(TypeId id) const {
+std::string_view DomainModel::type_name(TypeId id) const {
   return id == kUnresolvedType ? std::string_view("?") : types_[id].name;
 }
 
-bool DomainTables::is_subtype(TypeId sub, TypeId super) const {
+bool DomainModel::is_subtype(TypeId sub, TypeId super) const {
   if (sub == kUnresolvedType || super == kUnresolvedType) return true;
   if (sub == super || super == kObjectType) return true;
   if (types_[sub].unresolved_ancestry) return true;
@@ -116,7 +116,7 @@ bool DomainTables::is_subtype(TypeId sub, TypeId super) const {
   return multi_parent_chain_[sub] && is_subtype_slow(sub, super);
 }
 
-bool DomainTables::is_subtype_slow(TypeId sub, TypeId super) const {
+bool DomainModel::is_subtype_slow(TypeId sub, TypeId super) const {
   // Upward walk over every parent; the graph is acyclic (cycles were cut when building).
   std::vector<TypeId> stack{sub};
   std::vector<TypeId> visited;
@@ -131,14 +131,14 @@ bool DomainTables::is_subtype_slow(TypeId sub, TypeId super) const {
   return false;
 }
 
-bool DomainTables::compatible(const TypeSet& actual, const TypeSet& expected) const {
+bool DomainModel::compatible(const TypeSet& actual, const TypeSet& expected) const {
   for (TypeId a : actual)
     for (TypeId e : expected)
       if (is_subtype(a, e) || is_subtype(e, a)) return true;
   return actual.empty() || expected.empty();
 }
 
-bool DomainTables::subsumed(const TypeSet& actual, const TypeSet& expected) const {
+bool DomainModel::subsumed(const TypeSet& actual, const TypeSet& expected) const {
   for (TypeId a : actual) {
     bool ok = false;
     for (TypeId e : expected) ok = ok || is_subtype(a, e);
@@ -147,7 +147,7 @@ bool DomainTables::subsumed(const TypeSet& actual, const TypeSet& expected) cons
   return true;
 }
 
-TypeSet DomainTables::resolve(const TypedName& typed) const {
+TypeSet DomainModel::resolve(const TypedName& typed) const {
   if (typed.types.empty()) return {kObjectType};
   TypeSet out;
   for (const auto& t : typed.types) {
@@ -157,7 +157,7 @@ TypeSet DomainTables::resolve(const TypedName& typed) const {
   return out;
 }
 
-std::string DomainTables::describe(const TypeSet& types) const {
+std::string DomainModel::describe(const TypeSet& types) const {
   if (types.size() == 1) return std::string(type_name(types[0]));
   std::string s = "(either";
   for (TypeId t : types) {
@@ -167,35 +167,35 @@ std::string DomainTables::describe(const TypeSet& types) const {
   return s + ")";
 }
 
-const ConstantInfo* DomainTables::find_constant(std::string_view key) const {
+const ConstantInfo* DomainModel::find_constant(std::string_view key) const {
   auto i = constant_index_.find(key);
   return i ? &constants_[*i] : nullptr;
 }
 
-const SignatureInfo* DomainTables::find_predicate(std::string_view key) const {
+const SignatureInfo* DomainModel::find_predicate(std::string_view key) const {
   auto i = predicate_index_.find(key);
   return i ? &predicates_[*i] : nullptr;
 }
 
-const SignatureInfo* DomainTables::find_function(std::string_view key) const {
+const SignatureInfo* DomainModel::find_function(std::string_view key) const {
   auto i = function_index_.find(key);
   return i ? &functions_[*i] : nullptr;
 }
 
-std::span<const AttributeInfo* const> DomainTables::attributes_named(std::string_view key) const {
+std::span<const AttributeInfo* const> DomainModel::attributes_named(std::string_view key) const {
   auto i = attribute_index_.find(key);
   if (!i) return {};
   return attribute_groups_[*i];
 }
 
-const AttributeInfo* DomainTables::find_attribute(std::string_view key, TypeId type) const {
+const AttributeInfo* DomainModel::find_attribute(std::string_view key, TypeId type) const {
   for (const AttributeInfo* a : attributes_named(key))
     for (TypeId t : a->types)
       if (t != kUnresolvedType && is_subtype(type, t)) return a;
   return nullptr;
 }
 
-std::vector<const AttributeInfo*> DomainTables::attributes_of(TypeId type) const {
+std::vector<const AttributeInfo*> DomainModel::attributes_of(TypeId type) const {
   std::vector<const AttributeInfo*> out;
   for (const auto& a : attributes_)
     for (TypeId t : a.types)
@@ -206,32 +206,32 @@ std::vector<const AttributeInfo*> DomainTables::attributes_of(TypeId type) const
   return out;
 }
 
-const syntax::Action* DomainTables::find_action(std::string_view key) const {
+const syntax::Action* DomainModel::find_action(std::string_view key) const {
   auto i = action_index_.find(key);
   return i ? &domain_->actions[*i] : nullptr;
 }
 
-std::vector<std::string_view> DomainTables::type_names() const {
+std::vector<std::string_view> DomainModel::type_names() const {
   std::vector<std::string_view> v;
   for (const auto& t : types_) v.push_back(t.name);
   return v;
 }
-std::vector<std::string_view> DomainTables::constant_names() const {
+std::vector<std::string_view> DomainModel::constant_names() const {
   std::vector<std::string_view> v;
   for (const auto& c : constants_) v.push_back(c.decl->name.key());
   return v;
 }
-std::vector<std::string_view> DomainTables::predicate_names() const {
+std::vector<std::string_view> DomainModel::predicate_names() const {
   std::vector<std::string_view> v;
   for (const auto& p : predicates_) v.push_back(p.name->key());
   return v;
 }
-std::vector<std::string_view> DomainTables::function_names() const {
+std::vector<std::string_view> DomainModel::function_names() const {
   std::vector<std::string_view> v;
   for (const auto& f : functions_) v.push_back(f.name->key());
   return v;
 }
-std::vector<std::string_view> DomainTables::attribute_names() const {
+std::vector<std::string_view> DomainModel::attribute_names() const {
   std::vector<std::string_view> v;
   for (const auto& a : attributes_) v.push_back(a.decl->name.key());
   return v;
@@ -240,9 +240,9 @@ std::vector<std::string_view> DomainTables::attribute_names() const {
 // ---------------------------------------------------------------------------------------
 // Building
 
-class DomainTables::Builder {
+class DomainModel::Builder {
  public:
-  Builder(DomainTables& t, const syntax::Domain& d, diag::DiagnosticEngine* diags)
+  Builder(DomainModel& t, const syntax::Domain& d, diag::DiagnosticEngine* diags)
       : t_(t), d_(d), diags_(diags), suggest_(t) {}
 
   void run() {
@@ -583,7 +583,7 @@ class DomainTables::Builder {
     return false;
   }
 
-  DomainTables& t_;
+  DomainModel& t_;
   const syntax::Domain& d_;
   diag::DiagnosticEngine* diags_;
   Suggester suggest_;  // only type and kind names: the other tables are still being built
@@ -591,20 +591,20 @@ class DomainTables::Builder {
   std::vector<std::string_view> declared_type_names_;   // the types not implicit, for typos
 };
 
-DomainTables DomainTables::build(const syntax::Domain& domain, diag::DiagnosticEngine* diags) {
-  DomainTables tables = build_declarations(domain, diags);
+DomainModel DomainModel::build(const syntax::Domain& domain, diag::DiagnosticEngine* diags) {
+  DomainModel tables = build_declarations(domain, diags);
   tables.index_actions(diags);
   return tables;
 }
 
-DomainTables DomainTables::build_declarations(const syntax::Domain& domain,
-                                              diag::DiagnosticEngine* diags) {
-  DomainTables tables;
+DomainModel DomainModel::build_declarations(const syntax::Domain& domain,
+                                            diag::DiagnosticEngine* diags) {
+  DomainModel tables;
   Builder(tables, domain, diags).run();
   return tables;
 }
 
-void DomainTables::index_actions(diag::DiagnosticEngine* diags) {
+void DomainModel::index_actions(diag::DiagnosticEngine* diags) {
   const auto& actions = domain_->actions;
   action_index_.reserve(actions.size());
   for (std::size_t k = 0; k < actions.size(); ++k) {

@@ -1,10 +1,16 @@
 #pragma once
-// Declaration tables of one domain: types (with `either` and the implicit `object`),
-// constants, predicates, functions, attributes and actions, keyed by lower-case name.
-// Built once per domain; every later stage can ask "is a cup a graspable?" or "which
+// The resolved model of one domain's declarations: types (with `either` and the implicit
+// `object`), constants, predicates, functions, attributes and actions, keyed by lower-case
+// name (PDDL names are case-insensitive; syntax::Name::key() is the folded spelling). Built
+// once per domain by sema; every later stage can ask "is a cup a graspable?" or "which
 // attributes does a sponge have?" without walking the AST again.
 //
-// The tables point into the AST (names, declarations): the Domain must outlive them.
+// Unknown types: a parent that is never declared is a type of its own below `object`
+// (`implicit`); one that looks like a typo of a declared type leaves its subtypes'
+// ancestry unresolved (subtype of everything). A type name in a typed list that names no
+// type resolves to kUnresolvedType, compatible with everything, so one error does not cascade.
+//
+// The model points into the AST (names, declarations): the Domain must outlive it.
 
 #include <algorithm>
 #include <array>
@@ -89,24 +95,24 @@ struct AttributeInfo {
   std::optional<descriptor::AttributeKind> kind;  ///< nullopt when the kind was not valid
 };
 
-/// Tables of one domain. Build with `DomainTables::build`.
-class DomainTables {
+/// The model of one domain. Build with `DomainModel::build`.
+class DomainModel {
  public:
   /// Builds the tables. With `diags`, also reports the declaration checks (duplicates, unknown
   /// parent types, type cycles, unknown types in declarations, attribute kinds); pass null to
   /// build silently (e.g. when a problem is checked against an already checked domain).
-  static DomainTables build(const syntax::Domain& domain, diag::DiagnosticEngine* diags);
+  static DomainModel build(const syntax::Domain& domain, diag::DiagnosticEngine* diags);
   // Movable, not copyable: signatures view the tables' own pools of parameter types.
-  DomainTables() = default;
-  DomainTables(DomainTables&&) noexcept = default;
-  DomainTables& operator=(DomainTables&&) noexcept = default;
-  DomainTables(const DomainTables&) = delete;
-  DomainTables& operator=(const DomainTables&) = delete;
+  DomainModel() = default;
+  DomainModel(DomainModel&&) noexcept = default;
+  DomainModel& operator=(DomainModel&&) noexcept = default;
+  DomainModel(const DomainModel&) = delete;
+  DomainModel& operator=(const DomainModel&) = delete;
   /// `build` in two steps, for a check that starts while the parser is still reading
   /// actions: everything but the actions (which the tables then do not read), then the
   /// action index (with its duplicate-action check) once every action is parsed.
-  static DomainTables build_declarations(const syntax::Domain& domain,
-                                         diag::DiagnosticEngine* diags);
+  static DomainModel build_declarations(const syntax::Domain& domain,
+                                        diag::DiagnosticEngine* diags);
   void index_actions(diag::DiagnosticEngine* diags);
 
   const syntax::Domain& domain() const { return *domain_; }

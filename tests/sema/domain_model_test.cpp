@@ -1,5 +1,5 @@
 // The declaration tables: name index, type sets, the type hierarchy and attribute lookup.
-#include "sema/tables.hpp"
+#include "mdesc/sema/domain_model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -65,7 +65,7 @@ TEST(SemaTypeSet, InlineThenHeap) {
 
 struct Hierarchy {
   std::unique_ptr<testing::Linted> linted;
-  DomainTables tables;
+  DomainModel tables;
   TypeId id(const char* name) const { return *tables.find_type(name); }
 };
 
@@ -75,14 +75,14 @@ Hierarchy hierarchy(const std::string& types, const std::string& attributes = ""
       "(define (domain d) (:requirements :typing :motion-descriptors)\n"
       " (:types " +
       types + ")\n (:attributes " + attributes + "))");
-  h.tables = DomainTables::build(*h.linted->domain.domain, nullptr);
+  h.tables = DomainModel::build(*h.linted->domain.domain, nullptr);
   return h;
 }
 
 TEST(SemaTypes, SubtypesAlongFirstAndOtherParents) {
   // area has two parents (object and surface, as IPC storage declares it); crate is below it.
   auto h = hierarchy("surface place area - object area - surface crate - area depot - place");
-  const DomainTables& t = h.tables;
+  const DomainModel& t = h.tables;
   EXPECT_TRUE(t.is_subtype(h.id("crate"), h.id("surface")));  // through the second parent
   EXPECT_TRUE(t.is_subtype(h.id("crate"), h.id("area")));
   EXPECT_TRUE(t.is_subtype(h.id("depot"), kObjectType));
@@ -111,7 +111,7 @@ TEST(SemaTypes, AttributesAreInherited) {
   auto h =
       hierarchy("graspable surface - object cup - graspable mug - cup",
                 "(axis ?o - graspable) - line (top ?c - cup) - point (roi ?s - surface) - plane");
-  const DomainTables& t = h.tables;
+  const DomainModel& t = h.tables;
   ASSERT_NE(t.find_attribute("axis", h.id("mug")), nullptr);
   EXPECT_EQ(t.find_attribute("axis", h.id("mug"))->kind, descriptor::AttributeKind::kLine);
   EXPECT_EQ(t.find_attribute("top", h.id("graspable")), nullptr);
@@ -119,6 +119,55 @@ TEST(SemaTypes, AttributesAreInherited) {
   std::vector<std::string_view> names;
   for (const AttributeInfo* a : t.attributes_of(h.id("mug"))) names.push_back(a->decl->name.key());
   EXPECT_EQ(names, (std::vector<std::string_view>{"axis", "top"}));
+}
+
+TEST(SemaDomainModel, UnknownParentIsATypeBelowObject) {
+  // `vehicle` is never declared: a type of its own, below object (MD0101 is a warning).
+  auto h = hierarchy("truck - vehicle cup - object");
+  const DomainModel& m = h.tables;
+  ASSERT_TRUE(m.find_type("vehicle").has_value());
+  const TypeInfo& vehicle = m.type(h.id("vehicle"));
+  EXPECT_TRUE(vehicle.implicit);
+  EXPECT_EQ(vehicle.parents, (std::vector<TypeId>{kObjectType}));
+  EXPECT_TRUE(m.is_subtype(h.id("truck"), h.id("vehicle")));
+  EXPECT_FALSE(m.is_subtype(h.id("truck"), h.id("cup")));
+  EXPECT_FALSE(m.type(h.id("truck")).unresolved_ancestry);
+}
+
+TEST(SemaDomainModel, TypoParentLeavesAncestryUnresolved) {
+  // `graspabel` is close to the declared `graspable`: a typo, so mug's ancestry is not trusted.
+  auto h = hierarchy("graspable - object mug - graspabel");
+  const DomainModel& m = h.tables;
+  EXPECT_TRUE(m.type(h.id("mug")).unresolved_ancestry);
+  EXPECT_TRUE(m.is_subtype(h.id("mug"), h.id("graspable")));
+}
+
+TEST(SemaDomainModel, UnknownTypeInATypedListResolvesToUnresolved) {
+  auto linted = testing::lint(
+      "(define (domain d) (:requirements :typing)\n"
+      " (:types cup - object)\n (:predicates (held ?b - bottle ?c - cup ?x)))");
+  const DomainModel m = DomainModel::build(*linted->domain.domain, nullptr);
+  const SignatureInfo* held = m.find_predicate("held");
+  ASSERT_NE(held, nullptr);
+  ASSERT_EQ(held->param_types.size(), 3u);
+  const TypeSet& bottle = held->param_types[0];
+  ASSERT_EQ(bottle.size(), 1u);
+  EXPECT_EQ(bottle[0], kUnresolvedType);
+  EXPECT_TRUE(m.compatible(bottle, held->param_types[1]));  // no cascade of mismatches
+  EXPECT_EQ(m.describe(bottle), "?");
+  ASSERT_EQ(held->param_types[2].size(), 1u);
+  EXPECT_EQ(held->param_types[2][0], kObjectType);  // untyped: object
+}
+
+TEST(SemaDomainModel, LooksNamesUpCaseInsensitively) {
+  // Declared in mixed case, found by the folded key.
+  auto h = hierarchy("Graspable - object Cup - GRASPABLE", "(Axis ?o - Graspable) - line");
+  const DomainModel& m = h.tables;
+  ASSERT_TRUE(m.find_type("cup").has_value());
+  EXPECT_TRUE(m.is_subtype(h.id("cup"), h.id("graspable")));
+  EXPECT_EQ(m.type(h.id("cup")).decl->text(), "Cup");
+  ASSERT_NE(m.find_attribute("axis", h.id("cup")), nullptr);
+  EXPECT_EQ(m.attribute_names(), (std::vector<std::string_view>{"axis"}));
 }
 
 }  // namespace
