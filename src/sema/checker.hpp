@@ -102,6 +102,12 @@ class Checker {
   const descriptor::DescriptorInfo* find_descriptor(std::string_view key) const;
   void check_motion(const syntax::Motion& motion);
   void check_call(const CallView& call);
+  void report_unknown_descriptor(const CallView& call);
+  /// The call's first argument, which must be a parameter of the action; null if it is not.
+  const Binding* check_call_object(const descriptor::DescriptorInfo& d, const CallArg& object);
+  void report_missing_arguments(const descriptor::DescriptorInfo& d, const CallView& call,
+                                const Binding* object);
+  void check_number_argument(const descriptor::DescriptorInfo& d, const CallArg& number);
   /// `(reachable ?c top)` as a condition: checked like the same call in :motion.
   void check_geometric_precondition(const syntax::Formula& f);
   /// Types of action parameter `index` for the attribute check: declared ones, plus those

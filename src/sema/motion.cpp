@@ -160,69 +160,14 @@ void Checker::check_geometric_precondition(const Formula& f) {
 }
 
 void Checker::check_call(const CallView& call) {
-  const syntax::Name& name = *call.descriptor;
-  const DescriptorInfo* d = find_descriptor(name.key());
+  const DescriptorInfo* d = find_descriptor(call.descriptor->key());
   if (!d) {
-    std::vector<std::string_view> names;
-    std::string all;
-    for (const auto& info : descriptor::all_descriptors()) {
-      names.push_back(info.name);
-      if (!all.empty()) all += ", ";
-      all += info.name;
-    }
-    // Its arguments still name parameters and attributes: they are not unused.
-    for (const CallArg& a : call.args) {
-      if (a.kind == MotionArg::Kind::kVariable) {
-        if (const Binding* b = lookup(a.name->key()); b && b->param >= 0)
-          action_.used[static_cast<std::size_t>(b->param)] = 1;
-      } else if (a.kind == MotionArg::Kind::kName) {
-        for (const AttributeInfo* attr : t_.attributes_named(a.name->key()))
-          attribute_used_[t_.attribute_index(attr)] = 1;
-      }
-    }
-    const auto meant = suggest_.closest(name.key(), names);
-    auto& diag = diags_.report(
-        DiagId::UnknownDescriptor, name.range,
-        meant
-            ? fmt::format("unknown motion descriptor '{}'; did you mean '{}'?", name.text(), *meant)
-            : fmt::format("unknown motion descriptor '{}'", name.text()));
-    diag.note(fmt::format("the descriptors are {}", all));
-    if (meant) diag.fixit(name.range, std::string(*meant));
+    report_unknown_descriptor(call);
     return;
   }
   const std::size_t arity = static_cast<std::size_t>(descriptor::arity(*d));
   const auto& args = call.args;
-
-  // The object: a parameter of the action.
-  const Binding* object = nullptr;
-  if (!args.empty()) {
-    const CallArg& a = args[0];
-    if (a.kind == MotionArg::Kind::kVariable) {
-      object = lookup(a.name->key());
-      if (!object || object->param < 0) {
-        object = nullptr;
-        std::vector<std::string_view> names;
-        for (const auto& p : action_.action->params) names.push_back(p.name.key());
-        auto& diag =
-            diags_.report(DiagId::UndeclaredVariable, a.range,
-                          fmt::format("'{}' is not a parameter of action '{}'{}", a.name->text(),
-                                      action_.action->name.text(),
-                                      suggest_.did_you_mean_variable(a.name->key(), names)));
-        note_scope(diag);
-      } else {
-        action_.used[static_cast<std::size_t>(object->param)] = 1;
-      }
-    } else {
-      auto& diag = diags_.report(
-          DiagId::DescriptorObjectNotParameter, a.range,
-          fmt::format(
-              "the first argument of '{}' must be a parameter of action '{}', not '{}'", d->name,
-              action_.action->name.text(),
-              a.kind == MotionArg::Kind::kNumber ? fmt::format("{}", a.number) : a.name->text()));
-      note_scope(diag);
-      diag.note(fmt::format("a call is written {}", shape(*d)));
-    }
-  }
+  const Binding* object = args.empty() ? nullptr : check_call_object(*d, args[0]);
 
   // A list argument was reported by the parser and dropped from `args`: counting would
   // repeat that diagnostic as a missing argument.
@@ -230,40 +175,7 @@ void Checker::check_call(const CallView& call) {
   const bool dropped_list = written.find('(', 1) != std::string_view::npos;
   if (args.size() < arity && dropped_list) return;
   if (args.size() < arity) {
-    const SourceRange where = args.empty() ? call.range : args.back().range;
-    if (args.size() >= 2) {
-      diags_
-          .report(DiagId::MissingDescriptorArgument, call.range,
-                  fmt::format("'{}' needs {} as its third argument", d->name, d->number_name))
-          .note(fmt::format("a call is written {}", shape(*d)));
-      check_attribute_argument(*d, args[0], object, args[1]);
-      return;
-    }
-    const std::string who =
-        args.empty() ? std::string("an object") : fmt::format("'{}'", args[0].name->text());
-    auto& diag = diags_.report(
-        DiagId::MissingDescriptorArgument, args.empty() ? call.range : name.range,
-        args.empty() ? fmt::format("'{}' needs an object and one of its attributes", d->name)
-                     : fmt::format("'{}' is missing its attribute: which attribute of {} should "
-                                   "the motion follow?",
-                                   d->name, who));
-    diag.note(takes(*d));
-    if (object) {
-      if (auto types = parameter_types_for_attributes(object->param)) {
-        const auto all = attributes_available(*types);
-        std::vector<const AttributeInfo*> fitting;
-        for (const AttributeInfo* attr : all)
-          if (attr->kind && descriptor::accepts(*d, *attr->kind)) fitting.push_back(attr);
-        diag.note(fmt::format("{} ({}) has {}", args[0].name->text(), t_.describe(*types),
-                              describe_attributes(all)));
-        // Exactly one attribute fits: it is the only way to complete the call.
-        if (fitting.size() == 1 && !d->takes_number) {
-          diag.fixit(SourceRange{where.file, where.end, where.end},
-                     fmt::format(" {}", fitting[0]->decl->name.text()));
-          attribute_used_[t_.attribute_index(fitting[0])] = 1;
-        }
-      }
-    }
+    report_missing_arguments(*d, call, object);
     return;
   }
   if (args.size() > arity) {
@@ -272,22 +184,114 @@ void Checker::check_call(const CallView& call) {
                 fmt::format("{}, but {} are given", takes(*d), args.size()))
         .note(fmt::format("a call is written {}", shape(*d)));
   }
-
   check_attribute_argument(*d, args[0], object, args[1]);
+  if (d->takes_number) check_number_argument(*d, args[2]);
+}
 
-  if (d->takes_number) {
-    const CallArg& n = args[2];
-    if (n.kind != MotionArg::Kind::kNumber) {
-      diags_
-          .report(DiagId::BadNumberArgument, n.range,
-                  fmt::format("the third argument of '{}' is {} (a number), not '{}'", d->name,
-                              d->number_name, n.name->text()))
-          .note(fmt::format("a call is written {}", shape(*d)));
-    } else if (!(n.number >= 0 && n.number <= 180)) {
-      diags_.report(DiagId::BadNumberArgument, n.range,
-                    fmt::format("the angle of '{}' must lie between 0 and 180 degrees, not {}",
-                                d->name, n.number));
+void Checker::report_unknown_descriptor(const CallView& call) {
+  const syntax::Name& name = *call.descriptor;
+  std::vector<std::string_view> names;
+  std::string all;
+  for (const auto& info : descriptor::all_descriptors()) {
+    names.push_back(info.name);
+    if (!all.empty()) all += ", ";
+    all += info.name;
+  }
+  // Its arguments still name parameters and attributes: they are not unused.
+  for (const CallArg& a : call.args) {
+    if (a.kind == MotionArg::Kind::kVariable) {
+      if (const Binding* b = lookup(a.name->key()); b && b->param >= 0)
+        action_.used[static_cast<std::size_t>(b->param)] = 1;
+    } else if (a.kind == MotionArg::Kind::kName) {
+      for (const AttributeInfo* attr : t_.attributes_named(a.name->key()))
+        attribute_used_[t_.attribute_index(attr)] = 1;
     }
+  }
+  const auto meant = suggest_.closest(name.key(), names);
+  auto& diag = diags_.report(
+      DiagId::UnknownDescriptor, name.range,
+      meant ? fmt::format("unknown motion descriptor '{}'; did you mean '{}'?", name.text(), *meant)
+            : fmt::format("unknown motion descriptor '{}'", name.text()));
+  diag.note(fmt::format("the descriptors are {}", all));
+  if (meant) diag.fixit(name.range, std::string(*meant));
+}
+
+const Binding* Checker::check_call_object(const DescriptorInfo& d, const CallArg& a) {
+  if (a.kind != MotionArg::Kind::kVariable) {
+    auto& diag = diags_.report(
+        DiagId::DescriptorObjectNotParameter, a.range,
+        fmt::format(
+            "the first argument of '{}' must be a parameter of action '{}', not '{}'", d.name,
+            action_.action->name.text(),
+            a.kind == MotionArg::Kind::kNumber ? fmt::format("{}", a.number) : a.name->text()));
+    note_scope(diag);
+    diag.note(fmt::format("a call is written {}", shape(d)));
+    return nullptr;
+  }
+  const Binding* object = lookup(a.name->key());
+  if (object && object->param >= 0) {
+    action_.used[static_cast<std::size_t>(object->param)] = 1;
+    return object;
+  }
+  std::vector<std::string_view> names;
+  for (const auto& p : action_.action->params) names.push_back(p.name.key());
+  auto& diag = diags_.report(DiagId::UndeclaredVariable, a.range,
+                             fmt::format("'{}' is not a parameter of action '{}'{}", a.name->text(),
+                                         action_.action->name.text(),
+                                         suggest_.did_you_mean_variable(a.name->key(), names)));
+  note_scope(diag);
+  return nullptr;
+}
+
+void Checker::report_missing_arguments(const DescriptorInfo& d, const CallView& call,
+                                       const Binding* object) {
+  const auto& args = call.args;
+  const SourceRange where = args.empty() ? call.range : args.back().range;
+  if (args.size() >= 2) {
+    diags_
+        .report(DiagId::MissingDescriptorArgument, call.range,
+                fmt::format("'{}' needs {} as its third argument", d.name, d.number_name))
+        .note(fmt::format("a call is written {}", shape(d)));
+    check_attribute_argument(d, args[0], object, args[1]);
+    return;
+  }
+  const std::string who =
+      args.empty() ? std::string("an object") : fmt::format("'{}'", args[0].name->text());
+  auto& diag = diags_.report(
+      DiagId::MissingDescriptorArgument, args.empty() ? call.range : call.descriptor->range,
+      args.empty() ? fmt::format("'{}' needs an object and one of its attributes", d.name)
+                   : fmt::format("'{}' is missing its attribute: which attribute of {} should "
+                                 "the motion follow?",
+                                 d.name, who));
+  diag.note(takes(d));
+  if (!object) return;
+  auto types = parameter_types_for_attributes(object->param);
+  if (!types) return;
+  const auto all = attributes_available(*types);
+  std::vector<const AttributeInfo*> fitting;
+  for (const AttributeInfo* attr : all)
+    if (attr->kind && descriptor::accepts(d, *attr->kind)) fitting.push_back(attr);
+  diag.note(fmt::format("{} ({}) has {}", args[0].name->text(), t_.describe(*types),
+                        describe_attributes(all)));
+  // Exactly one attribute fits: it is the only way to complete the call.
+  if (fitting.size() == 1 && !d.takes_number) {
+    diag.fixit(SourceRange{where.file, where.end, where.end},
+               fmt::format(" {}", fitting[0]->decl->name.text()));
+    attribute_used_[t_.attribute_index(fitting[0])] = 1;
+  }
+}
+
+void Checker::check_number_argument(const DescriptorInfo& d, const CallArg& n) {
+  if (n.kind != MotionArg::Kind::kNumber) {
+    diags_
+        .report(DiagId::BadNumberArgument, n.range,
+                fmt::format("the third argument of '{}' is {} (a number), not '{}'", d.name,
+                            d.number_name, n.name->text()))
+        .note(fmt::format("a call is written {}", shape(d)));
+  } else if (!(n.number >= 0 && n.number <= 180)) {
+    diags_.report(DiagId::BadNumberArgument, n.range,
+                  fmt::format("the angle of '{}' must lie between 0 and 180 degrees, not {}",
+                              d.name, n.number));
   }
 }
 
