@@ -12,9 +12,9 @@
 #include "mdesc/descriptor/registry.hpp"
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/sema/check.hpp"
+#include "mdesc/sema/domain_model.hpp"
 #include "requirements.hpp"
 #include "suggest.hpp"
-#include "tables.hpp"
 
 namespace mdesc::sema {
 
@@ -48,8 +48,8 @@ std::string plural(std::size_t n, std::string_view word);
 
 class Checker {
  public:
-  Checker(const source::SourceManager& sm, const DomainTables& tables,
-          diag::DiagnosticEngine& diags, const CheckOptions& options);
+  Checker(const source::SourceManager& sm, const DomainModel& tables, diag::DiagnosticEngine& diags,
+          const CheckOptions& options);
 
   /// Every check of a domain (the tables have already reported the declaration checks):
   /// check_declarations, check_action for each action, finish_domain.
@@ -102,6 +102,12 @@ class Checker {
   const descriptor::DescriptorInfo* find_descriptor(std::string_view key) const;
   void check_motion(const syntax::Motion& motion);
   void check_call(const CallView& call);
+  void report_unknown_descriptor(const CallView& call);
+  /// The call's first argument, which must be a parameter of the action; null if it is not.
+  const Binding* check_call_object(const descriptor::DescriptorInfo& d, const CallArg& object);
+  void report_missing_arguments(const descriptor::DescriptorInfo& d, const CallView& call,
+                                const Binding* object);
+  void check_number_argument(const descriptor::DescriptorInfo& d, const CallArg& number);
   /// `(reachable ?c top)` as a condition: checked like the same call in :motion.
   void check_geometric_precondition(const syntax::Formula& f);
   /// Types of action parameter `index` for the attribute check: declared ones, plus those
@@ -122,7 +128,7 @@ class Checker {
   void check_init_fact(const syntax::Formula& f);
 
   const source::SourceManager& sm_;
-  const DomainTables& t_;
+  const DomainModel& t_;
   const syntax::Domain& d_;
   diag::DiagnosticEngine& diags_;
   CheckOptions options_;
