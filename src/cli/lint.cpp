@@ -18,6 +18,7 @@
 #include "mdesc/sema/check.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/parser.hpp"
+#include "mdesc/trace/diagnose.hpp"
 #include "mdesc/trace/reader.hpp"
 #include "mdesc/world/world.hpp"
 #include "output_file.hpp"
@@ -53,17 +54,6 @@ bool is_trace(std::string_view path, std::string_view text) {
     if (has_extension(path, ext)) return true;
   const std::string_view first = text.substr(0, text.find('\n'));
   return first.find("\"mdesc_trace\"") != std::string_view::npos;
-}
-
-/// The source range of 1-based `line` of `file` (from byte `column`, 1-based, when known).
-source::SourceRange line_range(const source::SourceManager& sm, source::FileId file,
-                               std::size_t line, std::size_t column = 0) {
-  const std::string_view text = sm.text(file);
-  const std::string_view l = sm.line_text(file, static_cast<std::uint32_t>(line));
-  auto begin = static_cast<std::uint32_t>(l.data() - text.data());
-  auto end = static_cast<std::uint32_t>(begin + l.size());
-  if (column > 0 && column <= l.size()) begin += static_cast<std::uint32_t>(column - 1);
-  return {file, begin, std::max(end, begin)};
 }
 
 /// Checks "objects" entries of a trace against the world's objects and attributes.
@@ -103,10 +93,7 @@ void lint_trace(const source::SourceManager& sm, source::FileId file, std::strin
     if (status == trace::ReadStatus::kEnd) break;
     if (status == trace::ReadStatus::kError) {
       const trace::TraceError& e = reader->error();
-      engine.report(
-          diag::DiagId::TraceBadRecord,
-          e.line > 0 ? line_range(sm, file, e.line, e.column) : source::SourceRange{file, 0, 0},
-          e.message);
+      trace::report(engine, sm, file, trace::problem_of(e));
       if (e.kind == trace::TraceErrorKind::kIo) break;
       continue;
     }
@@ -121,7 +108,7 @@ void lint_trace(const source::SourceManager& sm, source::FileId file, std::strin
   if (first_far) {
     const double d = (first_far->position_W - reach.base_W).norm();
     auto& diag = engine.report(
-        diag::DiagId::TraceOutOfReach, line_range(sm, file, first_far->line),
+        diag::DiagId::TraceOutOfReach, source::line_range(sm, file, first_far->line),
         fmt::format("the hand is {:g} m from the arm's base, far outside its reach ({:g} m), "
                     "at {} of the trace's {} samples, first here",
                     d, reach.reach, far, samples));
@@ -144,7 +131,7 @@ void lint_trace(const source::SourceManager& sm, source::FileId file, std::strin
     const double median = *mid;
     if (median < kMinPlausiblePeriod || median > kMaxPlausiblePeriod) {
       auto& diag = engine.report(
-          diag::DiagId::TraceImplausiblePeriod, line_range(sm, file, first_sample_line),
+          diag::DiagId::TraceImplausiblePeriod, source::line_range(sm, file, first_sample_line),
           fmt::format("the median time between samples is {:g} s; a teleoperation trace is "
                       "sampled every {:g} s to {:g} s",
                       median, kMinPlausiblePeriod, kMaxPlausiblePeriod));

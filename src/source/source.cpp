@@ -61,6 +61,7 @@ bool read_stream(int fd, std::string& text, ReadResult& r) {
 struct SourceManager::File {
   std::string name;
   std::shared_ptr<const std::string> text;
+  std::uint32_t first_line = 1;  // the number of the text's first line (an excerpt's is later)
   mutable std::vector<std::uint32_t> line_starts;  // built on first use
 
   void build_lines() const {
@@ -87,6 +88,12 @@ FileId SourceManager::add_buffer(std::string name, std::string text) {
   f->text = std::make_shared<const std::string>(std::move(text));
   files_.push_back(std::move(f));
   return static_cast<FileId>(files_.size());
+}
+
+FileId SourceManager::add_excerpt(std::string name, std::string text, std::uint32_t first_line) {
+  const FileId id = add_buffer(std::move(name), std::move(text));
+  files_.back()->first_line = std::max<std::uint32_t>(first_line, 1);
+  return id;
 }
 
 ReadResult SourceManager::read_file(const std::string& path) {
@@ -189,18 +196,30 @@ LineCol SourceManager::line_col(SourceLoc loc) const {
   f.build_lines();
   auto it = std::upper_bound(f.line_starts.begin(), f.line_starts.end(), loc.offset);
   auto line = static_cast<std::uint32_t>(it - f.line_starts.begin());
-  return {line, loc.offset - f.line_starts[line - 1] + 1};
+  return {line + f.first_line - 1, loc.offset - f.line_starts[line - 1] + 1};
 }
 
 std::string_view SourceManager::line_text(FileId id, std::uint32_t line) const {
   const File& f = file(id);
   f.build_lines();
-  if (line == 0 || line > f.line_starts.size()) return {};
+  if (line < f.first_line) return {};
+  line -= f.first_line - 1;
+  if (line > f.line_starts.size()) return {};
   std::size_t b = f.line_starts[line - 1];
   std::size_t e = line < f.line_starts.size() ? f.line_starts[line] : f.text->size();
   std::string_view s(f.text->data() + b, e - b);
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
   return s;
+}
+
+SourceRange line_range(const SourceManager& sm, FileId file, std::size_t line, std::size_t column) {
+  const std::string_view text = sm.text(file);
+  const std::string_view l = sm.line_text(file, static_cast<std::uint32_t>(line));
+  // A line the file does not have: its start (an empty range at offset 0 of an empty text).
+  auto begin = l.data() ? static_cast<std::uint32_t>(l.data() - text.data()) : 0U;
+  auto end = static_cast<std::uint32_t>(begin + l.size());
+  if (column > 0 && column <= l.size()) begin += static_cast<std::uint32_t>(column - 1);
+  return {file, begin, std::max(end, begin)};
 }
 
 }  // namespace mdesc::source

@@ -100,6 +100,7 @@ class LineReader : public TraceReader {
   const TraceError& error() const final { return error_; }
   TraceFormat format() const final { return format_; }
   std::size_t line() const final { return line_no_; }
+  std::string_view line_text() const final { return line_; }
 
  protected:
   LineReader(std::istream& in, TraceFormat f, TraceReaderOptions opt);
@@ -175,7 +176,7 @@ bool LineReader::read_line() {
 
 ReadStatus LineReader::fail(TraceErrorKind kind, std::size_t column, std::string field,
                             std::string message) {
-  error_ = TraceError{kind, line_no_, column, std::move(field), std::move(message)};
+  error_ = TraceError{kind, line_no_, column, std::move(field), std::move(message), line_};
   return ReadStatus::kError;
 }
 

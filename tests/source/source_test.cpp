@@ -19,6 +19,25 @@ TEST(SourceManager, LineColumnIsOneBasedAndCountsBytes) {
   EXPECT_EQ(sm.line_text(f, 4), "");
 }
 
+TEST(SourceManager, ExcerptCountsLinesFromItsFirstLine) {
+  SourceManager sm;
+  FileId f = sm.add_excerpt("big.trace.ndjson", "{\"t\": 1}\n{\"t\": x}", 41);
+  EXPECT_EQ(sm.name(f), "big.trace.ndjson");
+  EXPECT_EQ(sm.line_col({f, 0}).line, 41u);
+  EXPECT_EQ(sm.line_col({f, 0}).column, 1u);
+  EXPECT_EQ(sm.line_col({f, 16}).line, 42u);
+  EXPECT_EQ(sm.line_col({f, 16}).column, 7u);
+  EXPECT_EQ(sm.line_text(f, 41), "{\"t\": 1}");
+  EXPECT_EQ(sm.line_text(f, 42), "{\"t\": x}");
+  EXPECT_EQ(sm.line_text(f, 1), "");  // lines before the excerpt are not there
+  EXPECT_EQ(sm.line_text(f, 43), "");
+  const SourceRange r = line_range(sm, f, 42, 7);
+  EXPECT_EQ(r.begin, 16u);
+  EXPECT_EQ(r.end, 18u);
+  EXPECT_EQ(sm.text(r), "x}");
+  EXPECT_EQ(line_range(sm, f, 99).begin, 0u);  // a line it lacks: its start, not garbage
+}
+
 TEST(SourceManager, ReadFileReportsMissingAndDirectories) {
   SourceManager sm;
   auto missing = sm.read_file("/nonexistent/mdesc/file.pddl");

@@ -62,6 +62,10 @@ class SourceManager {
 
   /// Adds a buffer under a display name ("<stdin>" for standard input).
   FileId add_buffer(std::string name, std::string text);
+  /// Adds a piece of a file that is not kept whole (a streamed trace): `text` holds lines
+  /// `first_line`, `first_line` + 1, ... of the file `name`, and line_col / line_text count
+  /// lines as the file does.
+  FileId add_excerpt(std::string name, std::string text, std::uint32_t first_line);
   /// Reads a file from disk; "-" reads standard input.
   ReadResult read_file(const std::string& path);
 
@@ -73,7 +77,8 @@ class SourceManager {
 
   /// Line and column of an offset (binary search over a lazily built line table).
   LineCol line_col(SourceLoc loc) const;
-  /// The full text of line `line` (1-based) without its terminator ("\n" or "\r\n").
+  /// The full text of line `line` (1-based, as the file counts them) without its terminator ("\n"
+  /// or "\r\n").
   std::string_view line_text(FileId file, std::uint32_t line) const;
   std::size_t file_count() const { return files_.size(); }
 
@@ -82,5 +87,10 @@ class SourceManager {
   const File& file(FileId id) const;
   std::vector<std::unique_ptr<File>> files_;
 };
+
+/// The range of line `line` of `file` from byte column `column` (1-based; 0 = the whole line)
+/// to the line's end: what a diagnostic about a line, or a place on it, points at.
+SourceRange line_range(const SourceManager& sm, FileId file, std::size_t line,
+                       std::size_t column = 0);
 
 }  // namespace mdesc::source

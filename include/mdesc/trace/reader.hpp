@@ -76,6 +76,9 @@ struct TraceError {
   std::size_t column = 0;  ///< 1-based byte column of the offending key/cell; 0 if unknown
   std::string field;       ///< key, column name or JSON pointer ("/objects/cup1/axis")
   std::string message;     ///< plain words, without the location
+  /// The offending line's text (without its terminator; empty when not about a line): a
+  /// streamed trace is not kept, so this is what a diagnostic shows under its caret.
+  std::string text = {};
 };
 
 /// "LINE:COLUMN: MESSAGE" style text for a TraceError, prefixed with `file` when given.
@@ -118,6 +121,8 @@ class TraceReader {
   virtual TraceFormat format() const = 0;
   /// Lines consumed so far.
   virtual std::size_t line() const = 0;
+  /// The text of the line last read (the record next() returned, or the one it rejected).
+  virtual std::string_view line_text() const = 0;
 };
 
 /// A reader for `in` in the given format.
