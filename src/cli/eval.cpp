@@ -85,21 +85,22 @@ int run_merge(const EvalOptions& o, Io& io) {
   return emit(o, *merged, nullptr, io);
 }
 
-/// Every run over one trace into `result`; an exit code, with the error lines in `errors`.
-/// The first run also records `timeline` when it is given.
+/// Every run over one trace into `result`; an exit code, with the diagnostics in `errors`
+/// (coloured when `color`; safe for Io::err_raw). The first run also records `timeline` when
+/// it is given.
 int evaluate_trace(const std::string& path, const Session& session,
                    const std::vector<eval::RunConfig>& runs, eval::Timeline* timeline,
-                   eval::TraceResult& result, std::string& errors) {
+                   eval::TraceResult& result, std::string& errors, bool color) {
   result = {path, std::vector<eval::Metrics>(runs.size())};
-  const std::string shown = path == "-" ? "<stdin>" : path;
   int code = kExitOk;
   for (std::size_t k = 0; k < runs.size() && code == kExitOk; ++k) {
     recognize::Engine engine(*session.task, *session.model, runs[k].options);
-    eval::TraceScorer scorer(result.metrics[k], shown, errors);
+    eval::TraceScorer scorer(result.metrics[k]);
     std::optional<TimelineListener> plotter;
     if (timeline && k == 0) plotter.emplace(scorer, *timeline);
     TraceRunOptions ro;
     ro.max_gap = runs[k].options.max_gap;
+    ro.color = color;
     code = run_trace(engine, path, ro, plotter ? static_cast<TraceListener&>(*plotter) : scorer,
                      errors);
     if (scorer.failed()) code = kExitInput;
@@ -218,12 +219,14 @@ int run_eval(const EvalOptions& o, Io& io) {
   std::vector<eval::TraceResult> results(traces.size());
   std::vector<std::string> errors(traces.size());
   std::vector<int> codes(traces.size(), kExitOk);
+  const bool color = use_color(o.color, io.err_is_tty, io);
   auto evaluate = [&](std::size_t i) {
     codes[i] = evaluate_trace(traces[i], *session_of[i], runs, want_timeline ? &timeline : nullptr,
-                              results[i], errors[i]);
+                              results[i], errors[i], color);
   };
   eval::run_ordered(traces.size(), o.jobs, evaluate, {}, progress_bar(io, traces.size()));
-  for (const auto& e : errors) io.err << e;  // in file order, whatever order they finished in
+  for (const auto& e : errors)
+    io.err_raw(color) << e;  // in file order, whatever order they finished in
   if (const int code = *std::max_element(codes.begin(), codes.end()); code != kExitOk) return code;
   eval::Report report = eval::make_report(runs);
   report.traces = std::move(results);

@@ -45,8 +45,9 @@ int moment_from_trace(const ExplainOptions& o, recognize::Engine& engine,
   std::string err;
   TraceRunOptions ro;
   ro.max_gap = eo.max_gap;
+  ro.color = use_color(o.color, io.err_is_tty, io);
   if (int code = run_trace(engine, o.trace, ro, stop, err); code != kExitOk) {
-    io.err << err;
+    io.err_raw(ro.color) << err;  // rendered diagnostics, safe already
     return code;
   }
   if (!stop.done_) {

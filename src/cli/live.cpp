@@ -18,6 +18,7 @@
 #include "mdesc/live/signal.hpp"
 #include "mdesc/recognize/replay.hpp"
 #include "safe_text.hpp"
+#include "trace_runner.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -238,7 +239,8 @@ bool replay_reads_through(const LiveOptions& o, const Session& session,
   recognize::ReplayOptions ro;
   ro.max_gap = o.recognizer.engine.max_gap;
   if (auto out = recognize::replay_trace(dry, input_spec.argument, ro, quiet); out.error) {
-    io.err << out.error->to_string();
+    const bool color = use_color(o.color, io.err_is_tty, io);
+    io.err_raw(color) << render_replay_error(*out.error, color);
     return false;
   }
   return true;

@@ -352,6 +352,7 @@ int run_score(const ScoreOptions& o, Io& io) {
   eval::Timeline timeline;
   // One at a time, a trace's output streams out as it is made; several at once, each trace's
   // output is kept until the traces before it are printed, so that it is the same as with -j 1.
+  const bool color = use_color(o.color, io.err_is_tty, io);
   const bool streaming = std::min<std::size_t>(o.jobs, traces.size()) <= 1;
   std::vector<Result> results(traces.size());
   auto run_one = [&](std::size_t index) {
@@ -362,6 +363,7 @@ int run_score(const ScoreOptions& o, Io& io) {
     TimelineListener plotter(writer, timeline);
     TraceRunOptions ro;
     ro.max_gap = eo.max_gap;
+    ro.color = color;
     if (streaming) {
       ro.flush = [&] {
         io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
@@ -377,7 +379,7 @@ int run_score(const ScoreOptions& o, Io& io) {
   auto print = [&](std::size_t index) {
     Result& res = results[index];
     io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
-    io.err << res.err;
+    io.err_raw(color) << res.err;  // rendered diagnostics, safe already
     code = std::max(code, res.code);
     res.out = fmt::memory_buffer();
     return static_cast<bool>(io.out);  // a broken pipe: start no further trace

@@ -53,6 +53,7 @@ class TimelineListener final : public recognize::TraceListener {
                  const std::optional<recognize::CommitResult>& commit) override;
   void on_end(const recognize::Engine& e) override;
   bool done() const override { return inner_.done(); }
+  std::optional<recognize::RecordError> failure() const override { return inner_.failure(); }
 
  private:
   recognize::TraceListener& inner_;

@@ -1,6 +1,6 @@
 #pragma once
 // The CLI's side of the trace replay (recognize/replay.hpp): runs it and maps its outcome to
-// an exit code and GCC-style error lines.
+// an exit code and diagnostics rendered as `lint` renders them (MD07xx, source line, caret).
 
 #include <functional>
 #include <string>
@@ -16,9 +16,16 @@ struct TraceRunOptions {
   double max_gap = 0.5;
   /// Called every few hundred records (streaming output); false stops (broken pipe).
   std::function<bool()> flush;
+  /// Colour the diagnostics (the text is then for Io::err_raw; it is safe either way).
+  bool color = false;
 };
 
-/// Returns an exit code: 0, or 2 with `err` holding "PATH:LINE:COL: error: ..." lines.
+/// `error` as text: a diagnostic at its line with the line and a caret, in the text
+/// renderer's style ("PATH:LINE:COL: error: MESSAGE [MD0700]"), or, when it is not about a
+/// line, "PATH: error: MESSAGE". Safe for a raw stream: control characters are escaped.
+std::string render_replay_error(const recognize::ReplayError& error, bool color);
+
+/// Returns an exit code: 0, or 2 with render_replay_error's text appended to `err`.
 /// `engine` is left in the state the trace ended (or stopped) in.
 int run_trace(recognize::Engine& engine, const std::string& path, const TraceRunOptions& run,
               TraceListener& listener, std::string& err);

@@ -60,7 +60,8 @@ void TraceScorer::label(const recognize::Engine& e, const trace::TraceRecord& r)
   }
   auto parsed = e.parse_action(r.label);
   if (!parsed.action) {
-    errors_ += fmt::format("{}:{}: error: label: {}\n", shown_, r.line, parsed.error);
+    failure_ = recognize::RecordError{diag::DiagId::TraceUnknownAction,
+                                      fmt::format("label: {}", parsed.error)};
     failed_ = true;
     return;
   }

@@ -46,7 +46,8 @@ const std::vector<EventOutcome>& RecognizerEngine::outcomes(const CycleRecord& c
 }
 
 void RecognizerEngine::apply(const trace::TraceRecord& r) {
-  if (auto e = replay_.apply(r)) errors_.push_back(fmt::format("t = {:.3f} s: {}", r.t, *e));
+  if (auto e = replay_.apply(r))
+    errors_.push_back(fmt::format("t = {:.3f} s: {}", r.t, e->message));
 }
 
 void RecognizerEngine::on_sample(const recognize::Engine& e, const trace::TraceRecord&) {

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "mdesc/trace/diagnose.hpp"
+
 namespace mdesc::recognize {
 
 std::string ReplayError::to_string() const {
@@ -11,9 +13,16 @@ std::string ReplayError::to_string() const {
   return fmt::format("{}: error: {}\n", where, message);
 }
 
-std::optional<std::string> Replay::apply(const trace::TraceRecord& r) {
+bool ReplayError::report(diag::DiagnosticEngine& engine, source::SourceManager& sm) const {
+  if (line == 0) return false;
+  trace::report_streamed(engine, sm, file, {id, line, column, message}, text);
+  return true;
+}
+
+std::optional<RecordError> Replay::apply(const trace::TraceRecord& r) {
   for (const auto& u : r.objects)
-    if (auto e = engine_.update_attribute(u.object, u.attribute, u.value)) return e;
+    if (auto e = engine_.update_attribute(u.object, u.attribute, u.value))
+      return RecordError{diag::DiagId::TraceBadRecord, std::move(*e)};
   if (r.has_sample) {
     Sample s;
     s.t = r.t;
@@ -30,12 +39,14 @@ std::optional<std::string> Replay::apply(const trace::TraceRecord& r) {
   if (r.event) listener_.on_commit(engine_, r, r.event, engine_.commit_event(*r.event));
   if (r.commit) {
     auto parsed = engine_.parse_action(*r.commit);
-    if (!parsed.action) return fmt::format("commit: {}", parsed.error);
+    if (!parsed.action)
+      return RecordError{diag::DiagId::TraceUnknownAction, fmt::format("commit: {}", parsed.error)};
     if (!engine_.applicable(*parsed.action))
-      return fmt::format(
-          "commit: '{}' is not applicable now (its precondition is false in the "
-          "state the trace has reached); nothing was applied",
-          engine_.name(*parsed.action));
+      return RecordError{
+          diag::DiagId::TraceCommitNotApplicable,
+          fmt::format("commit: '{}' is not applicable now (its precondition is false in the "
+                      "state the trace has reached); nothing was applied",
+                      engine_.name(*parsed.action))};
     listener_.on_commit(engine_, r, std::nullopt, engine_.commit(*parsed.action));
   }
   return std::nullopt;
@@ -49,8 +60,11 @@ ReplayOutcome replay_trace(Engine& engine, const std::string& path, const Replay
   ro.resolve = trace::resolver_for(engine.geometry());
   trace::OpenedTrace opened = trace::open_trace(path, ro);
   const std::string shown = path == "-" ? "<stdin>" : path;
-  auto error = [&](std::size_t line, std::size_t column, std::string message) {
-    out.error = ReplayError{shown, line, column, std::move(message)};
+  auto error = [&](std::size_t line, std::size_t column, std::string message,
+                   diag::DiagId id = diag::DiagId::TraceBadRecord) {
+    out.error = ReplayError{shown,  line,
+                            column, std::move(message),
+                            id,     line ? std::string(opened.reader->line_text()) : std::string()};
     return out;
   };
   if (!opened.reader) {
@@ -71,8 +85,11 @@ ReplayOutcome replay_trace(Engine& engine, const std::string& path, const Replay
       listener.on_end(engine);
       return error(e.line, e.column, e.message);
     }
-    if (auto e = replay.apply(r)) return error(r.line, 0, std::move(*e));
-    if (listener.done()) break;
+    if (auto e = replay.apply(r)) return error(r.line, 0, std::move(e->message), e->id);
+    if (listener.done()) {
+      if (auto f = listener.failure()) return error(r.line, 0, std::move(f->message), f->id);
+      break;
+    }
     if (options.flush && records % 256 == 0 && !options.flush()) {
       out.stopped = true;
       return out;
@@ -102,7 +119,8 @@ std::optional<ReplayError> read_trace(const std::string& path,
     if (st == trace::ReadStatus::kEnd) break;
     if (st == trace::ReadStatus::kError) {
       const trace::TraceError& e = opened.reader->error();
-      return ReplayError{out.shown, e.line, e.column, e.message};
+      return ReplayError{out.shown, e.line, e.column, e.message, diag::DiagId::TraceBadRecord,
+                         e.text};
     }
     out.records.push_back(r);
   }
@@ -118,10 +136,16 @@ ReplayOutcome replay_records(Engine& engine, const RecordedTrace& trace, TraceLi
   Replay replay(engine, listener);
   for (const auto& r : trace.records) {
     if (auto e = replay.apply(r)) {
-      out.error = ReplayError{trace.shown, r.line, 0, std::move(*e)};
+      out.error = ReplayError{trace.shown, r.line, 0, std::move(e->message), e->id, {}};
       return out;
     }
-    if (listener.done()) break;
+    if (listener.done()) {
+      if (auto f = listener.failure()) {
+        out.error = ReplayError{trace.shown, r.line, 0, std::move(f->message), f->id, {}};
+        return out;
+      }
+      break;
+    }
   }
   listener.on_end(engine);
   return out;

@@ -580,7 +580,7 @@ TEST_F(EvalCli, BadInputsAreUsageErrorsNamingThePlace) {
              "table1 jaco\"}\n");
   ProcessResult r = mdesc({"eval", kDomain, kWorld, (dir_ / "typo.ndjson").string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("typo.ndjson:1: error: label:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("typo.ndjson:1:1: error: label:"), std::string::npos) << r.err;
   EXPECT_EQ(mdesc({"eval", kDomain}).exit_code, 2);
   EXPECT_EQ(mdesc({"eval", kDomain, kWorld, a, "--merge", a}).exit_code, 2);
 }

@@ -192,9 +192,10 @@ TEST(LiveCli, UnopenableInputOrArmIsAnInputError) {
   Child c = spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:" + bad.string()});
   EXPECT_EQ(exit_code(c, 20s), 2);
   const std::string err_c = testing::slurp(dir.path / "err");
-  EXPECT_NE(err_c.find(
-                "bad.trace.ndjson:2: error: commit: 'place sponge1 table1 jaco' is not applicable"),
-            std::string::npos)
+  EXPECT_NE(
+      err_c.find(
+          "bad.trace.ndjson:2:1: error: commit: 'place sponge1 table1 jaco' is not applicable"),
+      std::string::npos)
       << err_c;
   Child b = spawn_mdesc(dir, {"live", kDomain, kWorld, "--arm", "robot"});
   EXPECT_EQ(exit_code(b, 20s), 2);

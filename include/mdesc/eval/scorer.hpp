@@ -22,10 +22,8 @@ namespace mdesc::eval {
 
 class TraceScorer final : public recognize::TraceListener {
  public:
-  /// `into` and `errors` must outlive the scorer; `shown` names the trace in the error lines
-  /// ("SHOWN:LINE: error: label: ...\n") appended to `errors`.
-  TraceScorer(Metrics& into, std::string shown, std::string& errors)
-      : acc_(into), shown_(std::move(shown)), errors_(errors) {}
+  /// `into` must outlive the scorer.
+  explicit TraceScorer(Metrics& into) : acc_(into) {}
 
   void on_record(const recognize::Engine& e, const trace::TraceRecord& r) override { label(e, r); }
   void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override;
@@ -34,16 +32,17 @@ class TraceScorer final : public recognize::TraceListener {
                  const std::optional<recognize::CommitResult>& commit) override;
   void on_end(const recognize::Engine&) override { acc_.finish(); }
   bool done() const override { return failed_; }
+  /// A label that names no action (MD0703): the replay stops there with this as its error.
+  std::optional<recognize::RecordError> failure() const override { return failure_; }
 
-  /// A label could not be parsed (its error line is in `errors`): the replay stopped there.
+  /// A label could not be parsed (failure() says why): the replay stopped there.
   bool failed() const { return failed_; }
 
  private:
   void label(const recognize::Engine& e, const trace::TraceRecord& r);
 
   TraceAccumulator acc_;
-  std::string shown_;
-  std::string& errors_;
+  std::optional<recognize::RecordError> failure_;
   bool labelled_ = false;  ///< a label was seen (samples before the first are not scored)
   bool failed_ = false;
   std::optional<ground::GroundAction> truth_;

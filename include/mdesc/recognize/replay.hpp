@@ -25,11 +25,19 @@
 #include <optional>
 #include <string>
 
+#include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/recognize/engine.hpp"
 #include "mdesc/trace/reader.hpp"
 #include "mdesc/trace/record.hpp"
 
 namespace mdesc::recognize {
+
+/// A record that that cannot be applied, or that a listener refuses: its kind (MD0703, MD0704) and
+/// why, without the location.
+struct RecordError {
+  diag::DiagId id;
+  std::string message;
+};
 
 /// Told what the replay did, record by record.
 class TraceListener {
@@ -47,6 +55,9 @@ class TraceListener {
   virtual void on_end(const Engine&) {}
   /// Polled after each record: true stops the run early (explain --at).
   virtual bool done() const { return false; }
+  /// With done(): the record just told of is wrong for this listener (eval: a label that
+  /// names no action), so the replay stops with this as its error at the record's line.
+  virtual std::optional<RecordError> failure() const { return std::nullopt; }
 };
 
 /// A replay error, located in its trace.
@@ -55,8 +66,14 @@ struct ReplayError {
   std::size_t line = 0;    ///< 1-based; 0 when not about a line
   std::size_t column = 0;  ///< 1-based; 0 when unknown
   std::string message;
+  diag::DiagId id = diag::DiagId::TraceBadRecord;  ///< the MD07xx kind
+  std::string text = {};  ///< the text of line `line` (empty when not about a line, or unknown)
   /// "FILE:LINE:COL: error: MESSAGE" (GCC style; the parts that are known).
   std::string to_string() const;
+  /// Reports it through `engine` as a diagnostic at its line (trace::report_streamed);
+  /// false, reporting nothing, when it is not about a line (the trace cannot be opened or
+  /// holds no records): to_string() says those.
+  bool report(diag::DiagnosticEngine& engine, source::SourceManager& sm) const;
 };
 
 /// Applies records one at a time: what replay_trace does per record, for callers that get
@@ -66,7 +83,7 @@ class Replay {
   Replay(Engine& engine, TraceListener& listener) : engine_(engine), listener_(listener) {}
   /// Applies one record. On an error nothing of the failing part is applied and the message
   /// says why (without the location: the caller knows the line).
-  std::optional<std::string> apply(const trace::TraceRecord& r);
+  std::optional<RecordError> apply(const trace::TraceRecord& r);
 
  private:
   Engine& engine_;
