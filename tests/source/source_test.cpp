@@ -25,15 +25,15 @@ TEST(SourceManager, ExcerptCountsLinesFromItsFirstLine) {
   EXPECT_EQ(sm.name(f), "big.trace.ndjson");
   EXPECT_EQ(sm.line_col({f, 0}).line, 41u);
   EXPECT_EQ(sm.line_col({f, 0}).column, 1u);
-  EXPECT_EQ(sm.line_col({f, 16}).line, 42u);
-  EXPECT_EQ(sm.line_col({f, 16}).column, 7u);
+  EXPECT_EQ(sm.line_col({f, 15}).line, 42u);  // the 'x'
+  EXPECT_EQ(sm.line_col({f, 15}).column, 7u);
   EXPECT_EQ(sm.line_text(f, 41), "{\"t\": 1}");
   EXPECT_EQ(sm.line_text(f, 42), "{\"t\": x}");
   EXPECT_EQ(sm.line_text(f, 1), "");  // lines before the excerpt are not there
   EXPECT_EQ(sm.line_text(f, 43), "");
   const SourceRange r = line_range(sm, f, 42, 7);
-  EXPECT_EQ(r.begin, 16u);
-  EXPECT_EQ(r.end, 18u);
+  EXPECT_EQ(r.begin, 15u);
+  EXPECT_EQ(r.end, 17u);
   EXPECT_EQ(sm.text(r), "x}");
   EXPECT_EQ(line_range(sm, f, 99).begin, 0u);  // a line it lacks: its start, not garbage
 }

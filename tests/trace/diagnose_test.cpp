@@ -29,7 +29,7 @@ TEST(TraceDiagnose, StreamedErrorShowsItsLineAndCaretWithTheRealLineNumber) {
   ASSERT_EQ(engine.diagnostics().size(), 1u);
   EXPECT_EQ(engine.diagnostics()[0].id, diag::DiagId::TraceBadRecord);
   const std::string shown = diag::render_text(sm, engine.diagnostics());
-  EXPECT_EQ(shown.substr(0, shown.find(':', 9) + 1), "<stdin>:1002:13:") << shown;
+  EXPECT_TRUE(shown.starts_with("<stdin>:1002:13: error: unknown key \"lable\"")) << shown;
   EXPECT_NE(shown.find("[MD0700]\n 1002 | {\"t\": 1000, \"lable\": null}\n"), std::string::npos)
       << shown;
   EXPECT_NE(shown.find("\n      |             ^~~~~~~"), std::string::npos) << shown;
