@@ -1,3 +1,3 @@
-mdesc_add_module(trace SOURCES reader.cpp text_fields.cpp writer.cpp
-  DEPS mdesc::diag fmt::fmt
-  PUBLIC_DEPS mdesc::descriptor)
+mdesc_add_module(trace SOURCES diagnose.cpp reader.cpp text_fields.cpp writer.cpp
+  DEPS fmt::fmt
+  PUBLIC_DEPS mdesc::descriptor mdesc::diag)
