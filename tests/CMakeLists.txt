@@ -20,7 +20,15 @@ foreach(part IN LISTS _mdesc_test_parts)
   include(${part})
 endforeach()
 
+# The ROS end-to-end tests hold the live loop to 100 Hz +- 2 at the driver: beside another
+# test on a 2-core machine they measure the neighbour, not mdesc (97 Hz under ctest -j2 while the
+# recognition study ran). They run as one ctest test, alone; everything else is discovered.
 gtest_discover_tests(mdesc_tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  TEST_FILTER "-LiveRosEndToEnd.*"
   PROPERTIES ENVIRONMENT "NO_COLOR=1;TERM=dumb"
   DISCOVERY_TIMEOUT 60)
+add_test(NAME LiveRosEndToEnd COMMAND mdesc_tests --gtest_filter=LiveRosEndToEnd.*
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(LiveRosEndToEnd PROPERTIES ENVIRONMENT "NO_COLOR=1;TERM=dumb" RUN_SERIAL TRUE
+                                                TIMEOUT 300)
