@@ -17,6 +17,7 @@
 #include "mdesc/world/world.hpp"
 #include "output_file.hpp"
 #include "safe_text.hpp"
+#include "session.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -150,16 +151,10 @@ int run_ground(const GroundOptions& o, Io& io) {
   auto render = [&](const std::vector<diag::Diagnostic>& list) {
     io.err_raw(text.color) << diag::render_text(loaded.task->sm, list, text);
   };
+  if (report_unreadable_domain(loaded, o.domain, io)) return kExitInput;
   switch (loaded.stage) {
     case recognize::LoadStage::kLoaded:
       break;
-    case recognize::LoadStage::kDomainUnreadable:
-      io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", o.domain, loaded.message);
-      return kExitInput;
-    case recognize::LoadStage::kNotADomain:
-      io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
-                            o.domain);
-      return kExitInput;
     case recognize::LoadStage::kDomainInvalid: {  // its errors only
       std::vector<diag::Diagnostic> errors;
       for (const auto& d : diags.diagnostics())

@@ -329,9 +329,14 @@ int run_score(const ScoreOptions& o, Io& io) {
   std::size_t csv_columns = o.top;
   if (o.format == ScoreFormat::kCsv) {
     try {
-      if (csv_columns == 0 && !o.summary)
-        for (const Session* s : session_of)
+      if (csv_columns == 0 && !o.summary) {
+        // Traces of one world share its session: each world is grounded once.
+        std::vector<const Session*> worlds(session_of.begin(), session_of.end());
+        std::sort(worlds.begin(), worlds.end());
+        worlds.erase(std::unique(worlds.begin(), worlds.end()), worlds.end());
+        for (const Session* s : worlds)
           csv_columns = std::max(csv_columns, ground::Grounder(*s->task).reachable().size());
+      }
     } catch (const ground::GroundingLimitExceeded& e) {
       io.err << fmt::format("mdesc: error: {}; give --top N for a CSV of N ranked actions\n",
                             e.what());

@@ -12,6 +12,19 @@
 
 namespace mdesc::cli {
 
+bool report_unreadable_domain(const recognize::LoadResult& r, const std::string& domain, Io& io) {
+  if (r.stage == recognize::LoadStage::kDomainUnreadable) {
+    io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", domain, r.message);
+    return true;
+  }
+  if (r.stage == recognize::LoadStage::kNotADomain) {
+    io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
+                          domain);
+    return true;
+  }
+  return false;
+}
+
 std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMode color,
                                       bool show_warnings) {
   diag::DiagnosticEngine diags;
@@ -19,21 +32,10 @@ std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMo
   options.hygiene = show_warnings;
   recognize::LoadResult r =
       recognize::load_task({paths.domain, paths.world, paths.geometry, {}, {}}, diags, options);
-  switch (r.stage) {
-    case recognize::LoadStage::kDomainUnreadable:
-      io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", paths.domain, r.message);
-      return nullptr;
-    case recognize::LoadStage::kNotADomain:
-      io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
-                            paths.domain);
-      return nullptr;
-    case recognize::LoadStage::kDomainInvalid:
-      io.err << fmt::format("mdesc: error: '{}' has errors; 'mdesc lint {}' lists them\n",
-                            paths.domain, paths.domain);
-      break;
-    default:
-      break;
-  }
+  if (report_unreadable_domain(r, paths.domain, io)) return nullptr;
+  if (r.stage == recognize::LoadStage::kDomainInvalid)
+    io.err << fmt::format("mdesc: error: '{}' has errors; 'mdesc lint {}' lists them\n",
+                          paths.domain, paths.domain);
   diag::TextOptions text;
   text.color = use_color(color, io.err_is_tty, io);
   if (!r.ok() || show_warnings)

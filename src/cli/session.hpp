@@ -34,6 +34,10 @@ struct SessionPaths {
 std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMode color,
                                       bool show_warnings = false);
 
+/// The two ways loading stops with nothing in a file to point at (the domain cannot be read,
+/// or defines no domain): prints the message and returns true; false otherwise.
+bool report_unreadable_domain(const recognize::LoadResult& r, const std::string& domain, Io& io);
+
 /// For score, eval and fit (DOMAIN WORLD TRACE...): a WORLD argument that names a trace (*.ndjson,
 /// *.jsonl, *.csv) is the first trace, and the traces' headers name their worlds.
 void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces);

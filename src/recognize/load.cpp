@@ -38,10 +38,7 @@ LoadResult load_task(const TaskInputs& inputs, diag::DiagnosticEngine& diags,
   check.hygiene = options.hygiene;
   sema::check_domain(t.sm, *t.parsed.domain, checked, check);
   const bool domain_ok = !checked.has_errors();
-  if (domain_ok && !options.domain_warnings) {
-    diag::DiagnosticEngine errors_only(diags.options());
-    checked = std::move(errors_only);
-  }
+  if (domain_ok && !options.domain_warnings) checked = diag::DiagnosticEngine(diags.options());
   diags.absorb(std::move(checked));
   if (!domain_ok) return stop(LoadStage::kDomainInvalid);
 
