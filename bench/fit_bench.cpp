@@ -45,7 +45,7 @@ void BM_ScoreLabels(benchmark::State& state) {
   std::size_t i = 0, samples = 0;
   for (auto _ : state) {
     const eval::LabelScore s = eval::score_labels(traces[i++ % traces.size()], o);
-    if (!s.error.empty()) state.SkipWithError(s.error.c_str());
+    if (s.error) state.SkipWithError(s.error->to_string().c_str());
     samples += s.samples;
   }
   state.counters["traces_per_s"] =

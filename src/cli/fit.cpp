@@ -2,29 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <map>
-#include <nlohmann/json.hpp>
-
 #include "output_file.hpp"
+#include "trace_runner.hpp"
 
 namespace mdesc::cli {
-namespace {
-
-std::string pct(double v) { return fmt::format("{:.1f}%", 100.0 * v); }
-
-nlohmann::ordered_json score_json(const eval::LabelScore& s) {
-  return {{"samples", s.samples}, {"top1", s.top1()}, {"log_loss", s.log_loss()}};
-}
-
-nlohmann::ordered_json params_json(const eval::FitReport& r) {
-  nlohmann::ordered_json params = nlohmann::ordered_json::object();
-  recognize::EngineOptions o = r.params;
-  for (const auto* p : recognize::fitted_params(r.recognizer))
-    params[std::string(p->name)] = p->ref(o);
-  return params;
-}
-
-}  // namespace
 
 void setup_fit(CLI::App& app, RunState& state) {
   auto o = std::make_shared<FitCliOptions>();
@@ -81,8 +62,9 @@ int run_fit(FitCliOptions o, Io& io) {
     fit_traces.push_back({&*s->task, &*s->model, t, nullptr});
   }
 
-  if (auto e = eval::load_fit_traces(fit_traces, o.recognizer.engine.max_gap); !e.empty()) {
-    io.err << e;
+  const bool color = use_color(o.color, io.err_is_tty, io);
+  if (auto e = eval::load_fit_traces(fit_traces, o.recognizer.engine.max_gap)) {
+    io.err_raw(color) << render_replay_error(*e, color);  // safe already
     return kExitInput;
   }
   std::vector<recognize::RecognizerKind> kinds;
@@ -112,57 +94,17 @@ int run_fit(FitCliOptions o, Io& io) {
     fo.folds = o.folds;
     fo.jobs = o.jobs;
     reports.push_back(eval::fit(fit_traces, fo, show));
-    if (!reports.back().error.empty()) {
-      io.err << reports.back().error;
+    if (const auto& e = reports.back().error) {
+      io.err_raw(color) << render_replay_error(*e, color);  // safe already
       return kExitInput;
     }
   }
-  // The best by the cross-validated objective (on every trace when there is no CV).
-  std::size_t best = 0;
-  auto judged = [&](const eval::FitReport& r) { return r.folds ? r.cv : r.train; };
-  for (std::size_t k = 1; k < reports.size(); ++k)
-    if (eval::objective_value(judged(reports[k]), o.objective) <
-        eval::objective_value(judged(reports[best]), o.objective))
-      best = k;
-
-  const auto& first = reports.front();
-  io.out << fmt::format(
-      "{} trace{}, {} labelled samples; objective {}; {}\n\n", traces.size(),
-      traces.size() == 1 ? "" : "s", first.defaults.samples, eval::objective_name(o.objective),
-      first.folds
-          ? fmt::format("{}-fold cross-validation by trace", first.folds)
-          : std::string("no cross-validation (one trace): figures are on the training trace"));
-  io.out << fmt::format("{:<10}  {:>10}  {:>10}  {:>10}  {:>10}  {}\n", "recognizer", "top-1",
-                        "log-loss", "CV top-1", "CV loss", "fitted parameters");
-  for (std::size_t k = 0; k < reports.size(); ++k) {
-    const auto& r = reports[k];
-    std::string params;
-    recognize::EngineOptions p = r.params;
-    for (const auto* spec : recognize::fitted_params(r.recognizer))
-      params += fmt::format("{}{}={:.4g}", params.empty() ? "" : " ", spec->name, spec->ref(p));
-    const auto& cv = judged(r);
-    io.out << fmt::format("{:<10}  {:>10}  {:>10.3f}  {:>10}  {:>10.3f}  {}{}\n",
-                          recognize::recognizer_name(r.recognizer), pct(r.defaults.top1()),
-                          r.defaults.log_loss(), pct(cv.top1()), cv.log_loss(), params,
-                          reports.size() > 1 && k == best ? "  (best)" : "");
-  }
-  io.out
-      << "\ntop-1 and log-loss: the starting (default) parameters on every trace; CV: the fitted\n"
-         "parameters on traces their fit did not see. top-1 is evidence-backed: a tie is a miss.\n";
+  io.out << eval::render_fit_table(reports, o.objective, traces.size());
 
   if (!o.output.empty()) {
-    const auto& r = reports[best];
-    nlohmann::ordered_json j;
-    j["mdesc_params"] = 1;
-    j["recognizer"] = std::string(recognize::recognizer_name(r.recognizer));
-    j["params"] = params_json(r);
-    j["fit"] = {{"objective", std::string(eval::objective_name(o.objective))},
-                {"traces", traces.size()},
-                {"folds", r.folds},
-                {"cross_validated", score_json(r.folds ? r.cv : r.train)},
-                {"defaults", score_json(r.defaults)},
-                {"training", score_json(r.train)}};
-    if (auto e = write_file_atomically(o.output, j.dump(2) + "\n"); !e.empty()) {
+    const eval::FitReport& best = reports[eval::best_report(reports, o.objective)];
+    const std::string document = eval::fit_params_document(best, o.objective, traces.size());
+    if (auto e = write_file_atomically(o.output, document); !e.empty()) {
       io.err << "mdesc: error: " << e << "\n";
       return kExitInput;
     }

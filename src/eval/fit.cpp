@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "mdesc/eval/jobs.hpp"
 #include "mdesc/recognize/replay.hpp"
@@ -20,7 +21,7 @@ class LabelScorer final : public recognize::TraceListener {
   void on_record(const recognize::Engine& e, const trace::TraceRecord& r) override { label(e, r); }
   void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override {
     label(e, r);
-    if (!truth_ || failed_) return;
+    if (!truth_ || failure_) return;
     ++out_.samples;
     const auto f = e.feasible_index(*truth_);
     const double p = f ? e.scores()[*f].p : 0.0;
@@ -28,29 +29,28 @@ class LabelScorer final : public recognize::TraceListener {
     // Evidence-backed top-1: a tie at the top, or a belief no evidence moved, is a miss.
     if (f && e.evidence_backed() && e.top_is_strict() && e.top() == f) ++out_.top1_correct;
   }
-  bool done() const override { return failed_; }
-  bool failed() const { return failed_; }
-  const std::string& error() const { return error_; }
+  bool done() const override { return failure_.has_value(); }
+  /// A label that names no action (MD0703): the replay stops there, and locates it.
+  std::optional<recognize::RecordError> failure() const override { return failure_; }
 
  private:
   void label(const recognize::Engine& e, const trace::TraceRecord& r) {
-    if (r.label_change == trace::LabelChange::kNone || failed_) return;
+    if (r.label_change == trace::LabelChange::kNone || failure_) return;
     if (r.label_change == trace::LabelChange::kNull) {
       truth_.reset();
       return;
     }
     auto parsed = e.parse_action(r.label);
     if (!parsed.action) {
-      error_ = fmt::format(":{}: error: label: {}\n", r.line, parsed.error);
-      failed_ = true;
+      failure_ = recognize::RecordError{diag::DiagId::TraceUnknownAction,
+                                        fmt::format("label: {}", parsed.error)};
       return;
     }
     truth_ = std::move(*parsed.action);
   }
   LabelScore& out_;
   std::optional<ground::GroundAction> truth_;
-  bool failed_ = false;
-  std::string error_;
+  std::optional<recognize::RecordError> failure_;
 };
 
 /// Where the search moves a parameter: log(v + offset), so that parameters whose natural
@@ -101,15 +101,14 @@ FitResult fit_on(const std::vector<FitTrace>& traces, const std::vector<std::siz
   auto evaluate = [&](const std::vector<double>& point, LabelScore& score) {
     ++r.evaluations;
     score = score_all(traces, which, at(point), options.jobs);
-    return score.error.empty() ? objective_value(score, options.objective) : INFINITY;
+    return !score.error ? objective_value(score, options.objective) : INFINITY;
   };
   LabelScore best_score;
   double best = evaluate(x, best_score);
   // Compass search: try a step up and down each coordinate, keep any improvement, halve the
   // step when none helps. Derivative-free, so the same search serves log-loss and top-1.
   double step = std::log(4.0);
-  while (step > std::log(1.1) && r.evaluations < options.max_evaluations &&
-         best_score.error.empty()) {
+  while (step > std::log(1.1) && r.evaluations < options.max_evaluations && !best_score.error) {
     bool improved = false;
     for (std::size_t k = 0; k < axes.size() && r.evaluations < options.max_evaluations; ++k) {
       for (const double dir : {+1.0, -1.0}) {
@@ -139,7 +138,7 @@ void LabelScore::add(const LabelScore& o) {
   samples += o.samples;
   top1_correct += o.top1_correct;
   sum_log_loss += o.sum_log_loss;
-  if (error.empty()) error = o.error;
+  if (!error) error = o.error;
 }
 
 LabelScore score_labels(const FitTrace& trace, const recognize::EngineOptions& options) {
@@ -150,21 +149,19 @@ LabelScore score_labels(const FitTrace& trace, const recognize::EngineOptions& o
   ro.max_gap = options.max_gap;
   const auto out = trace.recorded ? recognize::replay_records(engine, *trace.recorded, scorer)
                                   : recognize::replay_trace(engine, trace.path, ro, scorer);
-  if (out.error)
-    score.error = out.error->to_string();
-  else if (scorer.failed())
-    score.error = (trace.path == "-" ? "<stdin>" : trace.path) + scorer.error();
+  score.error = out.error;
   return score;
 }
 
-std::string load_fit_traces(std::vector<FitTrace>& traces, double max_gap) {
+std::optional<recognize::ReplayError> load_fit_traces(std::vector<FitTrace>& traces,
+                                                      double max_gap) {
   for (auto& t : traces) {
     auto rec = std::make_shared<recognize::RecordedTrace>();
     if (auto e = recognize::read_trace(t.path, t.model->initial_geometry(), max_gap, *rec))
-      return e->to_string();
+      return e;
     t.recorded = std::move(rec);
   }
-  return {};
+  return std::nullopt;
 }
 
 std::string_view objective_name(FitObjective o) {
@@ -214,7 +211,7 @@ FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options,
   recognize::EngineOptions start = options.start;
   start.recognizer = options.recognizer;
   rep.defaults = score_all(traces, all, start, options.jobs);
-  if (!rep.defaults.error.empty()) {
+  if (rep.defaults.error) {
     rep.error = rep.defaults.error;
     return rep;
   }
@@ -231,6 +228,79 @@ FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options,
   rep.train = final_fit.train;
   if (progress) progress(what, steps, steps);
   return rep;
+}
+
+const LabelScore& judged_score(const FitReport& report) {
+  return report.folds ? report.cv : report.train;
+}
+
+std::size_t best_report(const std::vector<FitReport>& reports, FitObjective objective) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < reports.size(); ++k)
+    if (objective_value(judged_score(reports[k]), objective) <
+        objective_value(judged_score(reports[best]), objective))
+      best = k;
+  return best;
+}
+
+namespace {
+
+std::string pct(double v) { return fmt::format("{:.1f}%", 100.0 * v); }
+
+nlohmann::ordered_json score_json(const LabelScore& s) {
+  return {{"samples", s.samples}, {"top1", s.top1()}, {"log_loss", s.log_loss()}};
+}
+
+}  // namespace
+
+std::string render_fit_table(const std::vector<FitReport>& reports, FitObjective objective,
+                             std::size_t trace_count) {
+  if (reports.empty()) return {};
+  const FitReport& first = reports.front();
+  std::string out = fmt::format(
+      "{} trace{}, {} labelled samples; objective {}; {}\n\n", trace_count,
+      trace_count == 1 ? "" : "s", first.defaults.samples, objective_name(objective),
+      first.folds
+          ? fmt::format("{}-fold cross-validation by trace", first.folds)
+          : std::string("no cross-validation (one trace): figures are on the training trace"));
+  out += fmt::format("{:<10}  {:>10}  {:>10}  {:>10}  {:>10}  {}\n", "recognizer", "top-1",
+                     "log-loss", "CV top-1", "CV loss", "fitted parameters");
+  const std::size_t best = best_report(reports, objective);
+  for (std::size_t k = 0; k < reports.size(); ++k) {
+    const FitReport& r = reports[k];
+    std::string params;
+    recognize::EngineOptions p = r.params;
+    for (const auto* spec : recognize::fitted_params(r.recognizer))
+      params += fmt::format("{}{}={:.4g}", params.empty() ? "" : " ", spec->name, spec->ref(p));
+    const LabelScore& cv = judged_score(r);
+    out += fmt::format("{:<10}  {:>10}  {:>10.3f}  {:>10}  {:>10.3f}  {}{}\n",
+                       recognize::recognizer_name(r.recognizer), pct(r.defaults.top1()),
+                       r.defaults.log_loss(), pct(cv.top1()), cv.log_loss(), params,
+                       reports.size() > 1 && k == best ? "  (best)" : "");
+  }
+  out +=
+      "\ntop-1 and log-loss: the starting (default) parameters on every trace; CV: the fitted\n"
+      "parameters on traces their fit did not see. top-1 is evidence-backed: a tie is a miss.\n";
+  return out;
+}
+
+std::string fit_params_document(const FitReport& report, FitObjective objective,
+                                std::size_t trace_count) {
+  nlohmann::ordered_json params = nlohmann::ordered_json::object();
+  recognize::EngineOptions o = report.params;
+  for (const auto* p : recognize::fitted_params(report.recognizer))
+    params[std::string(p->name)] = p->ref(o);
+  nlohmann::ordered_json j;
+  j["mdesc_params"] = 1;
+  j["recognizer"] = std::string(recognize::recognizer_name(report.recognizer));
+  j["params"] = std::move(params);
+  j["fit"] = {{"objective", std::string(objective_name(objective))},
+              {"traces", trace_count},
+              {"folds", report.folds},
+              {"cross_validated", score_json(judged_score(report))},
+              {"defaults", score_json(report.defaults)},
+              {"training", score_json(report.train)}};
+  return j.dump(2) + "\n";
 }
 
 }  // namespace mdesc::eval

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+
 #include "mdesc/trace/diagnose.hpp"
 
 namespace mdesc::recognize {
@@ -110,6 +112,7 @@ std::optional<ReplayError> read_trace(const std::string& path,
   ro.max_gap = max_gap;
   ro.resolve = trace::resolver_for(geometry);
   trace::OpenedTrace opened = trace::open_trace(path, ro);
+  out.path = path;
   out.shown = path == "-" ? "<stdin>" : path;
   out.records.clear();
   if (!opened.reader) return ReplayError{"mdesc", 0, 0, opened.error.message};
@@ -130,18 +133,39 @@ std::optional<ReplayError> read_trace(const std::string& path,
   return std::nullopt;
 }
 
+namespace {
+
+/// The text of line `number` (1-based) of the file at `path`, without its line break; empty
+/// when it cannot be read. The records were read into memory without their text, so an error
+/// found on replaying them reads its one line again, to show it under a caret.
+std::string line_of_file(const std::string& path, std::size_t number) {
+  if (path == "-" || number == 0) return {};
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (std::size_t k = 0; k < number; ++k)
+    if (!std::getline(in, line)) return {};
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return line;
+}
+
+}  // namespace
+
 ReplayOutcome replay_records(Engine& engine, const RecordedTrace& trace, TraceListener& listener) {
   ReplayOutcome out;
   out.header = trace.header;
   Replay replay(engine, listener);
+  auto located = [&](std::size_t line, RecordError e) {
+    return ReplayError{trace.shown,          line, 0,
+                       std::move(e.message), e.id, line_of_file(trace.path, line)};
+  };
   for (const auto& r : trace.records) {
     if (auto e = replay.apply(r)) {
-      out.error = ReplayError{trace.shown, r.line, 0, std::move(e->message), e->id, {}};
+      out.error = located(r.line, std::move(*e));
       return out;
     }
     if (listener.done()) {
       if (auto f = listener.failure()) {
-        out.error = ReplayError{trace.shown, r.line, 0, std::move(f->message), f->id, {}};
+        out.error = located(r.line, std::move(*f));
         return out;
       }
       break;

@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "recognize/kitchen.hpp"
 #include "support/files.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
@@ -84,6 +85,118 @@ TEST(FitCv, NoFoldTrainsOnItsTestTraces) {
     }
   }
   EXPECT_TRUE(eval::cv_splits(1, 5).empty());  // one trace: nothing to hold out
+}
+
+// --- the library's report: errors located, the table, the PARAMS.json document -------------
+
+TEST(FitErrors, AnUnknownLabelIsMd0703AtItsLineWithTheLineText) {
+  const recognize::Kitchen k;
+  TempDir dir;
+  const auto path = dir.path / "bad.trace.ndjson";
+  const std::string bad =
+      R"({"t":0.01,"position":[0.5,0.25,0.299],"linear":[0,0,-0.1],"label":"scrub sponge1"})";
+  write_lines(path, {R"({"t":0,"position":[0.5,0.25,0.3],"linear":[0,0,-0.1],)"
+                     R"("label":"pick sponge1 table1 jaco"})",
+                     bad});
+  std::vector<eval::FitTrace> traces{{&*k.task, &*k.model, path.string(), nullptr}};
+  ASSERT_FALSE(eval::load_fit_traces(traces, 0.5).has_value());
+  ASSERT_TRUE(traces[0].recorded);  // replayed from memory: the line text is read back
+  eval::FitOptions o;
+  o.folds = 2;
+  const eval::FitReport r = eval::fit(traces, o, {});
+  ASSERT_TRUE(r.error.has_value());
+  EXPECT_EQ(r.error->id, diag::DiagId::TraceUnknownAction);
+  EXPECT_EQ(r.error->file, path.string());
+  EXPECT_EQ(r.error->line, 2u);
+  EXPECT_EQ(r.error->text, bad);
+  EXPECT_NE(r.error->message.find("unknown action 'scrub'"), std::string::npos) << r.error->message;
+}
+
+TEST(FitErrors, AnUnreadableRecordIsMd0700WithItsColumn) {
+  const recognize::Kitchen k;
+  TempDir dir;
+  const auto path = dir.path / "bad.trace.ndjson";
+  write_lines(path, {R"({"t":0,"position":[0.5,0.25,0.3],"linear":[0,0,-0.1]})",
+                     R"({"t":"soon","position":[0.5,0.25,0.3],"linear":[0,0,-0.1]})"});
+  std::vector<eval::FitTrace> traces{{&*k.task, &*k.model, path.string(), nullptr}};
+  const auto e = eval::load_fit_traces(traces, 0.5);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->id, diag::DiagId::TraceBadRecord);
+  EXPECT_EQ(e->line, 2u);
+  EXPECT_GT(e->column, 0u);
+  EXPECT_FALSE(e->text.empty());
+}
+
+eval::FitReport report_with(recognize::RecognizerKind kind, double cv_loss, unsigned folds) {
+  eval::FitReport r;
+  r.recognizer = kind;
+  r.folds = folds;
+  r.cv.samples = r.train.samples = r.defaults.samples = 10;
+  r.cv.sum_log_loss = 10 * cv_loss;
+  r.train.sum_log_loss = 10 * (cv_loss + 1);  // judged only without folds
+  r.defaults.sum_log_loss = 20;
+  return r;
+}
+
+TEST(FitReportTable, TheBestIsJudgedOnTheHeldOutScoreAndMarked) {
+  using recognize::RecognizerKind;
+  const std::vector<eval::FitReport> reports{report_with(RecognizerKind::kArgmax, 0.9, 2),
+                                             report_with(RecognizerKind::kFused, 0.4, 2),
+                                             report_with(RecognizerKind::kBayes, 0.4, 2)};
+  // 0.4 twice: the first of them wins the tie.
+  EXPECT_EQ(eval::best_report(reports, eval::FitObjective::kLogLoss), 1u);
+  const std::string table = eval::render_fit_table(reports, eval::FitObjective::kLogLoss, 3);
+  const auto lines = lines_of(table);
+  ASSERT_GE(lines.size(), 5u) << table;
+  EXPECT_EQ(lines[0],
+            "3 traces, 10 labelled samples; objective log-loss; 2-fold "
+            "cross-validation by trace");
+  EXPECT_EQ(lines[3].find("argmax"), 0u);
+  EXPECT_EQ(lines[3].find("(best)"), std::string::npos);
+  EXPECT_EQ(lines[4].find("fused"), 0u);
+  EXPECT_NE(lines[4].find("(best)"), std::string::npos) << table;
+  EXPECT_EQ(lines[5].find("(best)"), std::string::npos) << table;
+  // One report: nothing to compare, nothing marked.
+  const std::string one = eval::render_fit_table({reports[0]}, eval::FitObjective::kLogLoss, 1);
+  EXPECT_EQ(one.find("(best)"), std::string::npos);
+  EXPECT_NE(one.find("1 trace, "), std::string::npos);
+}
+
+TEST(FitReportTable, WithoutFoldsTheTrainingScoreIsJudged) {
+  using recognize::RecognizerKind;
+  std::vector<eval::FitReport> reports{report_with(RecognizerKind::kArgmax, 0.2, 0),
+                                       report_with(RecognizerKind::kFused, 0.9, 0)};
+  reports[1].train.sum_log_loss = 1;  // fused trains best, argmax cross-validates best
+  EXPECT_EQ(eval::best_report(reports, eval::FitObjective::kLogLoss), 1u);
+}
+
+TEST(FitReportTable, TheParamsDocumentReadsBackAsTheFittedParameters) {
+  eval::FitReport r = report_with(recognize::RecognizerKind::kFused, 0.5, 2);
+  const auto specs = recognize::fitted_params(r.recognizer);
+  ASSERT_FALSE(specs.empty());
+  double v = 0.125;
+  for (const auto* spec : specs) {
+    if (spec->accepts(v)) spec->ref(r.params) = v;
+    v *= 2;
+  }
+  TempDir dir;
+  const auto path = dir.path / "fitted.json";
+  const std::string doc = eval::fit_params_document(r, eval::FitObjective::kLogLoss, 4);
+  ASSERT_FALSE(doc.empty());
+  EXPECT_EQ(doc.back(), '\n');
+  ASSERT_TRUE(write_text(path, doc));
+  const recognize::ParamsFile back = recognize::read_params_file(path.string());
+  ASSERT_TRUE(back.error.empty()) << back.error << "\n" << doc;
+  EXPECT_EQ(back.recognizer, recognize::RecognizerKind::kFused);
+  ASSERT_EQ(back.params.size(), specs.size());
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    EXPECT_EQ(back.params[k].first, specs[k]->name);
+    EXPECT_EQ(back.params[k].second, specs[k]->ref(r.params));
+  }
+  const json j = json::parse(doc);
+  EXPECT_EQ(j["fit"]["traces"], 4);
+  EXPECT_EQ(j["fit"]["folds"], 2);
+  EXPECT_DOUBLE_EQ(j["fit"]["cross_validated"]["log_loss"].get<double>(), 0.5);
 }
 
 TEST(FitCli, RecoversArgmaxBetaFromLabelsDrawnWithIt) {

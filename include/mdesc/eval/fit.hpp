@@ -10,13 +10,14 @@
 // eval::FitOptions o;
 // o.recognizer = recognize::RecognizerKind::kFused;
 // eval::FitReport r = eval::fit(traces, o, {});
-// if (!r.error.empty()) fail(r.error);
+// if (r.error) fail(r.error->to_string());   // a trace problem, located (MD07xx)
 // // r.params: fitted on every trace; r.cv: the held-out figures; r.defaults: the defaults'
 // ```
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,15 +37,18 @@ struct FitTrace {
 };
 
 /// Reads every trace into memory once, so that a fit's many replays skip parsing. Returns the
-/// first error (GCC-style text), or an empty string.
-std::string load_fit_traces(std::vector<FitTrace>& traces, double max_gap);
+/// first trace problem, located in its file, or nothing.
+std::optional<recognize::ReplayError> load_fit_traces(std::vector<FitTrace>& traces,
+                                                      double max_gap);
 
 /// How well some parameters explain the labels of some traces (sums: they add up over traces).
 struct LabelScore {
   std::uint64_t samples = 0;       ///< samples with an action label
   std::uint64_t top1_correct = 0;  ///< evidence-backed, strict top action == label
   double sum_log_loss = 0;         ///< -ln max(p(label), 1e-6)
-  std::string error;               ///< a trace could not be replayed (GCC-style text)
+  /// A trace could not be replayed: the first such problem, located (a label that names no
+  /// action is MD0703, as in score and eval).
+  std::optional<recognize::ReplayError> error;
   void add(const LabelScore& o);
   double log_loss() const { return samples ? sum_log_loss / static_cast<double>(samples) : 0.0; }
   double top1() const {
@@ -104,7 +108,7 @@ struct FitReport {
   LabelScore train;                 ///< `params` on every trace
   unsigned folds = 0;
   unsigned evaluations = 0;
-  std::string error;
+  std::optional<recognize::ReplayError> error;  ///< a trace problem: nothing else is set
 };
 
 /// Cross-validates (one fit per fold, scored on that fold's traces only) and fits once more on
@@ -114,5 +118,20 @@ FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options,
 
 /// The objective a fit minimises for `score` (lower is better).
 double objective_value(const LabelScore& score, FitObjective objective);
+
+/// The score a report is judged by: the held-out one, or the training one without CV.
+const LabelScore& judged_score(const FitReport& report);
+/// The index of the best of `reports` (not empty) by the judged objective; the first on a tie.
+std::size_t best_report(const std::vector<FitReport>& reports, FitObjective objective);
+
+/// The comparison table `mdesc fit` prints: a heading line, one row per report (the best
+/// marked when there are several), and what the columns mean.
+std::string render_fit_table(const std::vector<FitReport>& reports, FitObjective objective,
+                             std::size_t trace_count);
+
+/// The PARAMS.json document of `report` (recognize::read_params_file reads it back), with
+/// the fit's figures beside the parameters; two-space indented, ending in a newline.
+std::string fit_params_document(const FitReport& report, FitObjective objective,
+                                std::size_t trace_count);
 
 }  // namespace mdesc::eval

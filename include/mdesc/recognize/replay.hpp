@@ -110,6 +110,7 @@ ReplayOutcome replay_trace(Engine& engine, const std::string& path, const Replay
 
 /// A trace read into memory once, to be replayed many times (`mdesc fit`).
 struct RecordedTrace {
+  std::string path;   ///< as given ("-": standard input)
   std::string shown;  ///< the path as messages show it
   std::optional<trace::TraceHeader> header;
   std::vector<trace::TraceRecord> records;
