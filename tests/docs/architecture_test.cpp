@@ -1,0 +1,185 @@
+// The layering that README's "The code" describes, checked on the sources themselves:
+// - the library modules (src/<module>, include/mdesc/<module>) never print or exit: only
+//   src/cli does (a library that printed could not be embedded, and one that exited could
+//   not report a bad input as exit status 2 with a message naming the place);
+// - each module includes only the modules listed before it in MDESC_MODULE_ORDER
+//   (src/CMakeLists.txt), so no arrow of the pipeline points back;
+// - src/cli stays thin: the pipeline lives in the libraries, the CLI parses options, calls
+//   them and prints.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/files.hpp"
+#include "support/paths.hpp"
+
+namespace mdesc::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> module_order() {
+  const std::string cmake = read_text(source_dir() / "src" / "CMakeLists.txt").value_or("");
+  std::smatch m;
+  static const std::regex order_re(R"(set\(MDESC_MODULE_ORDER([^)]*)\))");
+  if (!std::regex_search(cmake, m, order_re)) return {};
+  std::istringstream words(m[1].str());
+  std::vector<std::string> order;
+  for (std::string w; words >> w;) order.push_back(w);
+  return order;
+}
+
+std::vector<fs::path> cpp_files_under(const fs::path& dir) {
+  std::vector<fs::path> files;
+  if (!fs::is_directory(dir)) return files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string ext = e.path().extension().string();
+    if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp" || ext == ".h")) {
+      files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// `text` with its comments and string literals blanked (lines kept), so that an example in a
+/// comment or a message that says "exit" does not count as code.
+std::string code_only(const std::string& text) {
+  std::string out = text;
+  enum class In { kCode, kLine, kBlock, kString, kChar } in = In::kCode;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const char c = out[i];
+    const char next = i + 1 < out.size() ? out[i + 1] : '\0';
+    switch (in) {
+      case In::kCode:
+        if (c == '/' && (next == '/' || next == '*')) {
+          in = next == '/' ? In::kLine : In::kBlock;
+          out[i] = out[i + 1] = ' ';
+          ++i;
+        } else if (c == 'R' && next == '"') {
+          // A raw string: blank up to its closing )delimiter".
+          const std::size_t open = out.find('(', i + 2);
+          if (open == std::string::npos) break;
+          const std::string close = ")" + out.substr(i + 2, open - i - 2) + "\"";
+          const std::size_t end = out.find(close, open);
+          const std::size_t stop = end == std::string::npos ? out.size() : end + close.size();
+          for (std::size_t k = i; k < stop; ++k)
+            if (out[k] != '\n') out[k] = ' ';
+          i = stop - 1;
+          continue;
+        } else if (c == '"' || c == '\'') {
+          in = c == '"' ? In::kString : In::kChar;
+          out[i] = ' ';
+        }
+        continue;
+      case In::kLine:
+        if (c == '\n') {
+          in = In::kCode;
+          continue;
+        }
+        break;
+      case In::kBlock:
+        if (c == '*' && next == '/') {
+          out[i] = out[i + 1] = ' ';
+          ++i;
+          in = In::kCode;
+          continue;
+        }
+        break;
+      case In::kString:
+      case In::kChar:
+        if (c == '\\') {
+          out[i] = ' ';
+          if (i + 1 < out.size() && out[i + 1] != '\n') out[++i] = ' ';
+          continue;
+        }
+        if ((in == In::kString && c == '"') || (in == In::kChar && c == '\'')) {
+          out[i] = ' ';
+          in = In::kCode;
+          continue;
+        }
+        break;
+    }
+    if (out[i] != '\n') out[i] = ' ';
+  }
+  return out;
+}
+
+std::size_t line_of(const std::string& text, std::size_t offset) {
+  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
+TEST(Architecture, CodeOnlyBlanksCommentsAndStrings) {
+  // Lengths and line breaks kept; what is not code becomes spaces.
+  EXPECT_EQ(code_only("a // std::cout\nb"), "a" + std::string(13, ' ') + "\nb");
+  EXPECT_EQ(code_only("f(\"exit(1)\");"), "f(" + std::string(9, ' ') + ");");
+  EXPECT_EQ(code_only("f(\"a\\\"exit\");"), "f(" + std::string(9, ' ') + ");");
+  EXPECT_EQ(code_only("x /* abort() */ y"), "x" + std::string(15, ' ') + "y");
+  EXPECT_EQ(code_only("s = R\"(exit(0))\"; t"), "s = " + std::string(12, ' ') + "; t");
+  EXPECT_EQ(code_only("c = '\"'; exit(2);"), "c =" + std::string(4, ' ') + "; exit(2);");
+}
+
+TEST(Architecture, OnlyTheCliPrintsOrExits) {
+  const std::vector<std::string> order = module_order();
+  ASSERT_GT(order.size(), 5u) << "MDESC_MODULE_ORDER not found in src/CMakeLists.txt";
+  // Writing to the process's standard streams, and ending the process.
+  static const std::regex forbidden(
+      R"((std::(cout|cerr|clog|printf|puts|exit|quick_exit|abort)\b)|(\bfmt::print\s*\()|)"
+      R"((\b(printf|puts|perror|exit|_Exit|abort)\s*\()|(\bstd(out|err)\b))");
+  std::size_t files = 0;
+  for (const std::string& module : order) {
+    for (const fs::path& root :
+         {source_dir() / "src" / module, source_dir() / "include" / "mdesc" / module}) {
+      for (const fs::path& file : cpp_files_under(root)) {
+        ++files;
+        const std::string code = code_only(read_text(file).value_or(""));
+        for (std::sregex_iterator it(code.begin(), code.end(), forbidden), end; it != end; ++it)
+          ADD_FAILURE() << fs::relative(file, source_dir()).string() << ":"
+                        << line_of(code, static_cast<std::size_t>(it->position()))
+                        << ": the library writes to a standard stream or ends the process ('"
+                        << it->str() << "'): return the result and let src/cli print it";
+      }
+    }
+  }
+  EXPECT_GT(files, 100u);
+}
+
+TEST(Architecture, EachModuleIncludesOnlyTheModulesBeforeIt) {
+  const std::vector<std::string> order = module_order();
+  ASSERT_GT(order.size(), 5u);
+  std::map<std::string, std::size_t> rank;
+  for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = k;
+  static const std::regex include_re(R"re(#include\s+"mdesc/([a-z_]+)/)re");
+  for (const std::string& module : order) {
+    for (const fs::path& root :
+         {source_dir() / "src" / module, source_dir() / "include" / "mdesc" / module}) {
+      for (const fs::path& file : cpp_files_under(root)) {
+        const std::string text = read_text(file).value_or("");
+        for (std::sregex_iterator it(text.begin(), text.end(), include_re), end; it != end; ++it) {
+          const std::string used = (*it)[1].str();
+          const auto r = rank.find(used);
+          if (r == rank.end()) {
+            ADD_FAILURE() << fs::relative(file, source_dir()).string() << " includes mdesc/" << used
+                          << "/, which is not a module of MDESC_MODULE_ORDER";
+          } else if (r->second > rank[module]) {
+            ADD_FAILURE() << fs::relative(file, source_dir()).string() << ":"
+                          << line_of(text, static_cast<std::size_t>(it->position())) << ": "
+                          << module << " includes " << used
+                          << ", a later stage of the pipeline (the arrow points back)";
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mdesc::testing
