@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 #include "eval.hpp"
 #include "mdesc/ground/limits.hpp"
@@ -50,13 +51,39 @@ unsigned bits_for(std::size_t n) {
   return b;
 }
 
+/// Sorts (key, index) pairs by key, then index, when every key is below 2^key_bits: a least
+/// significant digit radix sort, 11 bits a pass. Stable, and the pairs come in index order,
+/// so the result is the one std::sort gives; on satellite's 430,000 actions it takes a
+/// quarter of std::sort's time (its comparisons branch unpredictably on random keys).
+using KeyedList = std::vector<std::pair<std::uint64_t, std::uint32_t>,
+                              LargeAllocator<std::pair<std::uint64_t, std::uint32_t>>>;
+
+void radix_sort(KeyedList& keyed, unsigned key_bits) {
+  constexpr unsigned kDigitBits = 11;
+  constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
+  if (keyed.size() < 256) {  // a few passes over 2,048 buckets cost more than sorting
+    std::sort(keyed.begin(), keyed.end());
+    return;
+  }
+  KeyedList buffer(keyed.size());
+  std::vector<std::size_t> start(kBuckets);
+  for (unsigned shift = 0; shift < key_bits; shift += kDigitBits) {
+    std::fill(start.begin(), start.end(), 0);
+    for (const auto& k : keyed) ++start[(k.first >> shift) & (kBuckets - 1)];
+    std::size_t at = 0;
+    for (std::size_t& b : start) at += std::exchange(b, at);
+    for (const auto& k : keyed) buffer[start[(k.first >> shift) & (kBuckets - 1)]++] = k;
+    keyed.swap(buffer);
+  }
+}
+
 }  // namespace
 
 void GroundActionList::sort(const Task& task) {
   std::vector<std::uint32_t> schema_rank(task.schemas.size());
   for (std::uint32_t r = 0; r < task.schema_order.size(); ++r)
     schema_rank[task.schema_order[r]] = r;
-  std::vector<std::size_t> order(size());
+  std::vector<std::size_t, LargeAllocator<std::size_t>> order(size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   // The order is (schema rank, rank of argument 1, 2, ...); a schema fixes the number of
   // arguments. When that fits in 64 bits, sort on packed keys: one integer compare instead of
@@ -67,7 +94,7 @@ void GroundActionList::sort(const Task& task) {
   const unsigned schema_bits = bits_for(task.schemas.size());
   const unsigned object_bits = std::max(1u, bits_for(task.object_names.size()));
   if (schema_bits + arity * object_bits <= 64) {
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(size());
+    KeyedList keyed(size());
     for (std::size_t i = 0; i < size(); ++i) {
       const ActionRef a = (*this)[i];
       std::uint64_t key = schema_rank[a.schema];
@@ -75,7 +102,7 @@ void GroundActionList::sort(const Task& task) {
         key = (key << object_bits) | (k < a.args.size() ? task.object_rank[a.args[k]] : 0u);
       keyed[i] = {key, static_cast<std::uint32_t>(i)};
     }
-    std::sort(keyed.begin(), keyed.end());
+    radix_sort(keyed, schema_bits + static_cast<unsigned>(arity) * object_bits);
     for (std::size_t i = 0; i < size(); ++i) order[i] = keyed[i].second;
   } else {
     std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {

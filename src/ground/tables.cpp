@@ -40,7 +40,7 @@ void TupleTable::grow() {
   for (std::uint32_t id = 0; id < hashes_.size(); ++id) {
     std::uint32_t i = hashes_[id] & mask_;
     while (slots_[i] != 0) i = (i + 1) & mask_;
-    slots_[i] = id + 1;
+    slots_[i] = slot_of(hashes_[id], id);
   }
 }
 
@@ -49,8 +49,9 @@ std::optional<std::uint32_t> TupleTable::find(std::uint32_t tag,
   if (slots_.empty()) return std::nullopt;
   const auto h = static_cast<std::uint32_t>(hash(tag, values));
   for (std::uint32_t i = h & mask_; slots_[i] != 0; i = (i + 1) & mask_) {
-    const std::uint32_t id = slots_[i] - 1;
-    if (hashes_[id] == h && equal(id, tag, values)) return id;
+    const std::uint64_t slot = slots_[i];
+    if (static_cast<std::uint32_t>(slot >> 32) == h && equal(id_of(slot), tag, values))
+      return id_of(slot);
   }
   return std::nullopt;
 }
@@ -61,11 +62,12 @@ std::pair<std::uint32_t, bool> TupleTable::insert(std::uint32_t tag,
   const auto h = static_cast<std::uint32_t>(hash(tag, values));
   std::uint32_t i = h & mask_;
   for (; slots_[i] != 0; i = (i + 1) & mask_) {
-    const std::uint32_t id = slots_[i] - 1;
-    if (hashes_[id] == h && equal(id, tag, values)) return {id, false};
+    const std::uint64_t slot = slots_[i];
+    if (static_cast<std::uint32_t>(slot >> 32) == h && equal(id_of(slot), tag, values))
+      return {id_of(slot), false};
   }
   const auto id = static_cast<std::uint32_t>(hashes_.size());
-  slots_[i] = id + 1;
+  slots_[i] = slot_of(h, id);
   hashes_.push_back(h);
   // Element by element: a range insert calls memmove, dearer than copying a few values.
   data_.push_back(tag);

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "mdesc/ground/large_allocator.hpp"
+
 namespace mdesc::ground {
 
 using AtomId = std::uint32_t;
@@ -34,11 +36,20 @@ class TupleTable {
   static std::uint64_t hash(std::uint32_t tag, std::span<const std::uint32_t> values);
   bool equal(std::uint32_t id, std::uint32_t tag, std::span<const std::uint32_t> values) const;
   void grow();
+  static std::uint64_t slot_of(std::uint32_t hash, std::uint32_t id) {
+    return (std::uint64_t{hash} << 32) | (std::uint64_t{id} + 1);
+  }
+  static std::uint32_t id_of(std::uint64_t slot) { return static_cast<std::uint32_t>(slot) - 1; }
 
-  std::vector<std::uint32_t> data_;    // tag, values..., tag, values...
-  std::vector<std::uint32_t> starts_;  // starts_[id] .. starts_[id + 1]
-  std::vector<std::uint32_t> hashes_;  // per id, for rehashing without recomputing
-  std::vector<std::uint32_t> slots_;   // open addressing: id + 1, 0 = empty
+  template <class T>
+  using Array = std::vector<T, LargeAllocator<T>>;
+  Array<std::uint32_t> data_;    // tag, values..., tag, values...
+  Array<std::uint32_t> starts_;  // starts_[id] .. starts_[id + 1]
+  Array<std::uint32_t> hashes_;  // per id, for rehashing without recomputing
+  // Open addressing: (hash << 32) | (id + 1), 0 = empty. The hash sits beside the id so that
+  // a probe compares it without a second, cache-missing load from hashes_ (on satellite's
+  // million tuples that load was a fifth of the grounder's time).
+  Array<std::uint64_t> slots_;
   std::uint32_t mask_ = 0;
 };
 

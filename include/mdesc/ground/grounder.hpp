@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mdesc/ground/large_allocator.hpp"
 #include "mdesc/ground/task.hpp"
 
 namespace mdesc::ground {
@@ -71,9 +72,10 @@ class GroundActionList {
   Iterator end() const { return {this, size()}; }
 
  private:
-  std::vector<SchemaId> schemas_;
-  std::vector<std::uint32_t> starts_{0};
-  std::vector<ObjectId> args_;
+  // Large lists (satellite p36 has 430,000 actions) fill huge pages (large_allocator.hpp).
+  std::vector<SchemaId, LargeAllocator<SchemaId>> schemas_;
+  std::vector<std::uint32_t, LargeAllocator<std::uint32_t>> starts_{0};
+  std::vector<ObjectId, LargeAllocator<ObjectId>> args_;
 };
 
 /// "(pick sponge1 table1 jaco)".
