@@ -51,9 +51,11 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION devel)
 # Runtime dependencies from the shared libraries of the binary and the ROS plugin
-# (dpkg-shlibdeps): libc, libstdc++, libfmt, libspnav, and roscpp / rosbag_storage for the
-# plugin when live was built with them.
+# (dpkg-shlibdeps): libc, libstdc++, libfmt, and roscpp / rosbag_storage for the plugin when
+# live was built with them. libspnav is loaded only by `live --input spacenav` (dlopen), so it
+# is recommended with its daemon rather than required.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libspnav0, spacenavd")
 # The headers and the CMake package need these to compile against.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libfmt-dev, nlohmann-json3-dev, cmake")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION

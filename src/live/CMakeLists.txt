@@ -21,10 +21,13 @@ mdesc_add_module(live SOURCES ${_live_sources}
   DEPS fmt::fmt nlohmann_json::nlohmann_json)
 
 if(_live_spacenav)
-  # spnav.h includes Xlib.h (libspnav is built with X11 support); libspnav also needs -lm.
+  # spnav.h includes Xlib.h (libspnav is built with X11 support). The library itself is
+  # dlopened by spacenav_input.cpp when a spacenav input is made, so that the X11 libraries it
+  # needs are not loaded by every mdesc process.
   target_include_directories(mdesc_live PRIVATE ${MDESC_SPNAV_INCLUDE_DIR} ${MDESC_X11_INCLUDE_DIR})
-  target_link_libraries(mdesc_live PRIVATE ${MDESC_SPNAV_LIBRARY} m)
-  target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_SPACENAV)
+  target_link_libraries(mdesc_live PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(mdesc_live PRIVATE MDESC_HAVE_SPACENAV
+    MDESC_SPNAV_LIBRARY_PATH="${MDESC_SPNAV_LIBRARY}")
 endif()
 message(STATUS "mdesc live: spacenav input ${_live_spacenav}")
 

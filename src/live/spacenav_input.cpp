@@ -1,6 +1,12 @@
 // The SpaceMouse through spacenavd and libspnav (docs/live.md). spacenavd sends an event only when
 // a value changes, so the last deflection is latched and the connection itself is the proof of
 // life; a hang-up of the daemon's socket makes the input kLost at once.
+//
+// libspnav is opened with dlopen when a spacenav input is made, not linked: it is built with
+// X11 support and pulls libX11, libxcb and four more libraries into every process, which cost
+// each `mdesc lint` or `mdesc ground` a millisecond of start-up for a device it never opens.
+// spnav.h still gives the types.
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <poll.h>
@@ -18,6 +24,49 @@ namespace {
 // libspnav keeps its one connection in globals: one input per process.
 std::atomic<bool> g_spnav_in_use{false};
 
+/// The libspnav functions the input calls, from the library loaded at run time.
+struct SpnavApi {
+  int (*open)() = nullptr;
+  int (*close)() = nullptr;
+  int (*fd)() = nullptr;
+  int (*poll_event)(spnav_event*) = nullptr;
+  int (*client_name)(const char*) = nullptr;
+};
+
+template <class F>
+bool bind(void* library, const char* name, F& f) {
+  f = reinterpret_cast<F>(::dlsym(library, name));
+  return f != nullptr;
+}
+
+/// Loads libspnav once (the handle stays open for the process: its globals are the
+/// connection). Null, with `error` set, when the library or one of its functions is missing.
+const SpnavApi* spnav_api(std::string& error) {
+  static SpnavApi api;
+  static std::string load_error = [] {
+    void* library = nullptr;
+    // The runtime name first (libspnav0), then the development link, then where CMake found it.
+    for (const char* name : {"libspnav.so.0", "libspnav.so", MDESC_SPNAV_LIBRARY_PATH})
+      if ((library = ::dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
+    if (!library) {
+      const char* why = ::dlerror();
+      return fmt::format("cannot load libspnav ({}); install libspnav0", why ? why : "not found");
+    }
+    if (!bind(library, "spnav_open", api.open) || !bind(library, "spnav_close", api.close) ||
+        !bind(library, "spnav_fd", api.fd) || !bind(library, "spnav_poll_event", api.poll_event) ||
+        !bind(library, "spnav_client_name", api.client_name))
+      return std::string(
+          "libspnav lacks a function mdesc calls (spnav_open, spnav_close, "
+          "spnav_fd, spnav_poll_event, spnav_client_name): too old a version?");
+    return std::string();
+  }();
+  if (!load_error.empty()) {
+    error = load_error;
+    return nullptr;
+  }
+  return &api;
+}
+
 std::string socket_description() {
   if (const char* env = std::getenv("SPNAV_SOCKET")) return env;
   return "spacenavd's socket";
@@ -25,7 +74,8 @@ std::string socket_description() {
 
 class SpacenavInput final : public Input {
  public:
-  explicit SpacenavInput(const SpacenavOptions& o) : options_(o), where_(socket_description()) {}
+  SpacenavInput(const SpacenavOptions& o, const SpnavApi& api)
+      : api_(api), options_(o), where_(socket_description()) {}
 
   ~SpacenavInput() override {
     close_connection();
@@ -42,7 +92,7 @@ class SpacenavInput final : public Input {
     }
     spnav_event ev{};
     int drained = 0;
-    while (drained < options_.max_events_per_poll && spnav_poll_event(&ev) != 0) {
+    while (drained < options_.max_events_per_poll && api_.poll_event(&ev) != 0) {
       ++drained;
       if (ev.type == SPNAV_EVENT_MOTION) {
         const std::array<int, 6> d{ev.motion.x,  ev.motion.y,  ev.motion.z,
@@ -60,7 +110,7 @@ class SpacenavInput final : public Input {
     }
     // libspnav reports "no event" both when idle and at end of stream; only the socket tells
     // them apart. POLLRDHUP is set once the daemon closed its end (killed or stopped).
-    pollfd p{spnav_fd(), POLLIN | POLLRDHUP, 0};
+    pollfd p{api_.fd(), POLLIN | POLLRDHUP, 0};
     if (::poll(&p, 1, 0) > 0 && (p.revents & (POLLRDHUP | POLLHUP | POLLERR | POLLNVAL))) {
       lose(out, "spacenavd closed the connection");
       return;
@@ -69,14 +119,14 @@ class SpacenavInput final : public Input {
   }
 
   bool connect(std::string& error) {
-    if (spnav_open() == -1) {
+    if (api_.open() == -1) {
       error = fmt::format("cannot connect to spacenavd ({}); is the daemon running?", where_);
       return false;
     }
     open_ = true;
-    spnav_client_name("mdesc live");
+    api_.client_name("mdesc live");
     // The daemon's socket must not leak into processes started later.
-    fcntl(spnav_fd(), F_SETFD, FD_CLOEXEC);
+    fcntl(api_.fd(), F_SETFD, FD_CLOEXEC);
     return true;
   }
 
@@ -87,10 +137,11 @@ class SpacenavInput final : public Input {
   }
 
   void close_connection() {
-    if (open_) spnav_close();
+    if (open_) api_.close();
     open_ = false;
   }
 
+  const SpnavApi& api_;
   SpacenavOptions options_;
   std::string where_;
   bool open_ = false;
@@ -103,7 +154,12 @@ std::unique_ptr<Input> make_spacenav_input(const SpacenavOptions& options, std::
     error = "only one spacenav input can be open in a process (libspnav has one connection)";
     return nullptr;
   }
-  auto in = std::make_unique<SpacenavInput>(options);
+  const SpnavApi* api = spnav_api(error);
+  if (!api) {
+    g_spnav_in_use.store(false);
+    return nullptr;
+  }
+  auto in = std::make_unique<SpacenavInput>(options, *api);
   if (!in->connect(error)) return nullptr;  // the destructor releases the slot
   return in;
 }

@@ -14,6 +14,8 @@
 
 #include "live_test_support.hpp"
 #include "process.hpp"
+#include "support/paths.hpp"
+#include "support/process.hpp"
 
 namespace mdesc::live {
 namespace {
@@ -275,6 +277,20 @@ TEST(LiveSpacenavEndToEnd, RealDaemonCarriesAxesButtonsAndStopsWhenKilled) {
   EXPECT_TRUE(after[after.size() - 2].rec.input.pose.p_BE.isApprox(p_end));
   loop.finish();
   EXPECT_EQ(loop.report.reason, StopReason::kStopFlag);
+}
+
+// libspnav is dlopened by the spacenav input, not linked: the X11 libraries it needs must not
+// load (and cost start-up) in every mdesc process. The end-to-end test above shows the loaded
+// library still carries the device.
+TEST(LiveSpacenav, TheProgramDoesNotLinkLibspnavOrX11) {
+  const auto readelf = testing::find_program("readelf");
+  if (!readelf) GTEST_SKIP() << "readelf (binutils) is not installed";
+  const mdesc::testing::ProcessResult r =
+      mdesc::testing::run_process({*readelf, "-d", mdesc::testing::mdesc_binary().string()}, {});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_NE(r.out.find("(NEEDED)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("libspnav"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("libX11"), std::string::npos) << r.out;
 }
 
 }  // namespace
