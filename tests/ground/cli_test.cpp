@@ -26,6 +26,20 @@ const std::string kWorld = "examples/kitchen/kitchen.world.json";
 const std::string kProblem = "examples/kitchen/kitchen.problem.pddl";
 const std::string kGeometry = "examples/kitchen/kitchen.geometry.json";
 
+// The bundled problem with its geometry file is the same scene as the bundled world: the same
+// actions, and the same geometry (every cost of every feasible action of a recorded trace
+// comes out the same).
+TEST(GroundCli, KitchenProblemWithGeometryIsTheSameSceneAsTheWorld) {
+  const std::string trace = "examples/kitchen/pick-sponge.trace.ndjson";
+  auto from_world = mdesc({"score", kDomain, kWorld, trace, "--format", "ndjson", "--top", "0"});
+  auto from_problem = mdesc({"score", kDomain, kProblem, trace, "--geometry", kGeometry, "--format",
+                             "ndjson", "--top", "0"});
+  ASSERT_EQ(from_world.exit_code, 0) << from_world.err;
+  ASSERT_EQ(from_problem.exit_code, 0) << from_problem.err;
+  ASSERT_GT(from_world.out.size(), 1000u);
+  EXPECT_EQ(from_problem.out, from_world.out);
+}
+
 TEST(GroundCli, KitchenExamplesInEveryFormat) {
   auto r = mdesc({"ground", kDomain, kWorld});
   EXPECT_EQ(r.exit_code, 0) << r.err;
