@@ -1,8 +1,8 @@
-; The kitchen world of the paper's study as a PDDL problem: the same objects and facts as
-; kitchen.world.json. Geometry (attributes, manipulator pose, reachability) is in
-; kitchen.geometry.json:
-;   mdesc ground domains/kitchen.pddl examples/kitchen/kitchen.problem.pddl \
-;       --geometry examples/kitchen/kitchen.geometry.json
+; The kitchen world of the paper's study as a PDDL problem: the same scene as
+; kitchen.world.json. Its geometry (attributes, manipulator pose, reachability) is the
+; '; geometry:' block at the end, which PDDL planners read as a comment:
+;   mdesc ground domains/kitchen.pddl examples/kitchen/kitchen.problem.pddl
+; A geometry file given with --geometry (kitchen.geometry.json holds the same) is read instead.
 (define (problem kitchen-study)
   (:domain kitchen)
   (:objects table1 - table
@@ -16,3 +16,23 @@
          (empty cup1)
          (contains bottle1 water1))
   (:goal (and (clean table1) (contains cup1 water1))))
+
+; geometry:
+; {
+;   "frame": "jaco_base_link",
+;   "objects": [
+;     {"name": "table1",
+;      "attributes": {"roi": {"plane": [[0.20, -0.50, 0.00], [0.20, 0.50, 0.00], [0.90, 0.50, 0.00]]}}},
+;     {"name": "sponge1",
+;      "attributes": {"axis": {"line": [[0.51, 0.25, 0.02], [0.59, 0.25, 0.02]]}}},
+;     {"name": "bottle1",
+;      "attributes": {"axis": {"line": [[0.60, -0.20, 0.00], [0.60, -0.20, 0.25]]}}},
+;     {"name": "cup1",
+;      "attributes": {"axis": {"line": [[0.45, -0.05, 0.00], [0.45, -0.05, 0.10]]},
+;                     "top": {"point": [0.45, -0.05, 0.10]},
+;                     "pouring-frame": {"frame": {"position": [0.45, -0.05, 0.16],
+;                                                 "orientation": [0, 0, 0, 1]}}}}
+;   ],
+;   "manipulator": {"name": "jaco", "position": [0.30, 0.00, 0.40], "orientation": [1, 0, 0, 0]},
+;   "reachability": {"sphere": {"center": [0.00, 0.00, 0.2755], "min_radius": 0.15, "max_radius": 0.90}}
+; }

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "mdesc/syntax/parser.hpp"
+#include "mdesc/world/embedded_geometry.hpp"
 #include "mdesc/world/json_pointer.hpp"
 
 namespace mdesc::world {
@@ -592,8 +593,35 @@ LoadedWorld load_world(source::SourceManager& sm, source::FileId file,
       out.issues.push_back(unreadable(geometry_path, g));
     else
       read_geometry_json(sm, g.file, *out.world, out.issues);
+  } else {
+    read_embedded_geometry(sm, file, *out.world, out.issues);
   }
   return out;
+}
+
+void read_embedded_geometry(source::SourceManager& sm, source::FileId problem, World& world,
+                            std::vector<WorldIssue>& issues) {
+  const std::vector<GeometryBlock> blocks = find_geometry_blocks(sm.text(problem));
+  if (blocks.empty()) return;
+  const std::string name(sm.name(problem));
+  for (std::size_t k = 1; k < blocks.size(); ++k)
+    issues.push_back(make_issue(
+        DiagId::WorldSyntax, Severity::kError,
+        {problem, "", {problem, blocks[k].opening_offset, blocks[k].opening_end}},
+        fmt::format("a second '; geometry:' block (the first opens on line {}): one problem "
+                    "carries one geometry",
+                    blocks[0].opening_line)));
+  const GeometryBlock& block = blocks[0];
+  if (block.line_count == 0) {
+    issues.push_back(make_issue(
+        DiagId::WorldSyntax, Severity::kError,
+        {problem, "", {problem, block.opening_offset, block.opening_end}},
+        "the '; geometry:' block is empty: its JSON goes on the comment lines that follow it"));
+    return;
+  }
+  // An excerpt of the problem file: problems in the JSON show the file's name and lines.
+  const source::FileId json = sm.add_excerpt(name, block.json, block.first_line);
+  read_geometry_json(sm, json, world, issues);
 }
 
 void report_issues(const source::SourceManager& sm, const std::vector<WorldIssue>& issues,

@@ -290,9 +290,12 @@ std::vector<BadInput> bad_inputs(Kind kind) {
       {"directory", Expect::kRejectUnread, text(""), S::kDirectory},
       {"empty", Expect::kRejectWhole, text("")},
       {"truncated", Expect::kRejectRead,
-       [good] {
+       [good, close] {
+         // Cut halfway through the definition (a PDDL problem may end in a comment block,
+         // its '; geometry:', that a cut there would leave the definition whole).
          const std::string g = good();
-         return g.substr(0, g.size() / 2);
+         const std::size_t end = g.find_last_of(close);
+         return g.substr(0, (end == std::string::npos ? g.size() : end) / 2);
        }},
       {"garbage", Expect::kRejectRead, [] { return garbage(4096, 7); }},
       {"nul_bytes", Expect::kRejectRead, [good] { return with_nul_bytes(good()); }},

@@ -29,7 +29,7 @@ const std::string kGeometry = "examples/kitchen/kitchen.geometry.json";
 // The bundled problem with its geometry file is the same scene as the bundled world: the same
 // actions, and the same geometry (every cost of every feasible action of a recorded trace
 // comes out the same).
-TEST(GroundCli, KitchenProblemWithGeometryIsTheSameSceneAsTheWorld) {
+TEST(GroundCli, KitchenProblemAndItsGeometryAreTheSameSceneAsTheWorld) {
   const std::string trace = "examples/kitchen/pick-sponge.trace.ndjson";
   auto from_world = mdesc({"score", kDomain, kWorld, trace, "--format", "ndjson", "--top", "0"});
   auto from_problem = mdesc({"score", kDomain, kProblem, trace, "--geometry", kGeometry, "--format",
@@ -38,6 +38,11 @@ TEST(GroundCli, KitchenProblemWithGeometryIsTheSameSceneAsTheWorld) {
   ASSERT_EQ(from_problem.exit_code, 0) << from_problem.err;
   ASSERT_GT(from_world.out.size(), 1000u);
   EXPECT_EQ(from_problem.out, from_world.out);
+  // The problem's own '; geometry:' block, without a second file, is the same scene again.
+  auto self_contained =
+      mdesc({"score", kDomain, kProblem, trace, "--format", "ndjson", "--top", "0"});
+  ASSERT_EQ(self_contained.exit_code, 0) << self_contained.err;
+  EXPECT_EQ(self_contained.out, from_world.out);
 }
 
 TEST(GroundCli, KitchenExamplesInEveryFormat) {

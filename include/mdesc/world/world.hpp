@@ -156,9 +156,15 @@ void read_geometry_json(const source::SourceManager& sm, source::FileId file, Wo
 void validate_world(const DomainSymbols& symbols, const World& world,
                     std::vector<WorldIssue>& issues);
 
-/// Loads WORLD (a JSON world or a PDDL problem, by content) and, for PDDL, the optional
-/// geometry JSON. Reading and parse errors become issues / diagnostics; the world is returned
-/// when it could be read at all. Does not validate.
+/// Reads the `; geometry:` block of a PDDL problem (embedded_geometry.hpp), when it has one,
+/// into `world`, as read_geometry_json reads a geometry file.
+void read_embedded_geometry(source::SourceManager& sm, source::FileId problem, World& world,
+                            std::vector<WorldIssue>& issues);
+
+/// Loads WORLD (a JSON world or a PDDL problem, by content) and, for PDDL, the geometry: the
+/// file `geometry_path`, or else the problem's own `; geometry:` block. Reading and parse errors
+/// become issues / diagnostics; the world is returned when it could be read at all. Does not
+/// validate.
 struct LoadedWorld {
   std::optional<World> world;
   std::vector<WorldIssue> issues;
