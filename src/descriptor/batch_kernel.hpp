@@ -53,6 +53,8 @@ inline void finish(double cost, bool defined, std::size_t p, const BatchOut& out
   out.defined[p] = static_cast<std::uint8_t>(defined & !std::isnan(cost));
 }
 
+enum class AngleForm : std::uint8_t { kUnsigned, kFromNormal, kToLine, kToPlane };
+
 #if MDESC_BATCH_X2
 /// Two lanes of the scalar helpers above.
 namespace x2 {
@@ -110,10 +112,72 @@ inline void finish(V cost, V defined, std::size_t p, const BatchOut& out) {
 
 inline V all_ones() { return _mm_castsi128_pd(_mm_set1_epi32(-1)); }
 
+/// angle_costs at positions [p, end) two at a time; returns where the pairs stop (the scalar
+/// loop does the last position of an odd count).
+template <AngleForm kForm>
+std::size_t angle_pairs(const PreparedSample& s, const Columns& col, std::size_t p, std::size_t end,
+                        const BatchOut& out) {
+  const V vix = set1(s.i_unit_W.x()), viy = set1(s.i_unit_W.y()), viz = set1(s.i_unit_W.z());
+  for (; p + 2 <= end; p += 2) {
+    const V vux = _mm_loadu_pd(col[0] + p), vuy = _mm_loadu_pd(col[1] + p),
+            vuz = _mm_loadu_pd(col[2] + p);
+    const V cx = sub(mul(viy, vuz), mul(viz, vuy));
+    const V cy = sub(mul(viz, vux), mul(vix, vuz));
+    const V cz = sub(mul(vix, vuy), mul(viy, vux));
+    const V sn = _mm_sqrt_pd(dot3(cx, cy, cz, cx, cy, cz));
+    const V cs = dot3(vix, viy, viz, vux, vuy, vuz);
+    V cost;
+    if constexpr (kForm == AngleForm::kUnsigned) {
+      cost = div(x2::atan2_nonneg(sn, x2::abs(cs)), set1(kHalfPi));
+    } else if constexpr (kForm == AngleForm::kFromNormal) {
+      cost = div(x2::atan2_nonneg(x2::abs(cs), sn), set1(kHalfPi));
+    } else if constexpr (kForm == AngleForm::kToLine) {
+      cost = div(x2::abs(sub(x2::atan2_nonneg(sn, cs), _mm_loadu_pd(col[3] + p))), set1(kPi));
+    } else {
+      cost = div(x2::abs(sub(x2::atan2_nonneg(x2::abs(cs), sn), _mm_loadu_pd(col[3] + p))),
+                 set1(kHalfPi));
+    }
+    x2::finish(cost, all_ones(), p, out);
+  }
+  return p;
+}
+
+/// toward_costs at positions [p, end) two at a time; returns where the pairs stop.
+template <bool kLine, bool kAway>
+std::size_t toward_pairs(const PreparedSample& s, double eps_d, const Columns& col, std::size_t p,
+                         std::size_t end, const BatchOut& out) {
+  const V vpx = set1(s.p_WE.x()), vpy = set1(s.p_WE.y()), vpz = set1(s.p_WE.z());
+  const V vix = set1(s.i_unit_W.x()), viy = set1(s.i_unit_W.y()), viz = set1(s.i_unit_W.z());
+  const V vmoving = !s.linear_idle ? all_ones() : set1(0.0);
+  for (; p + 2 <= end; p += 2) {
+    V tx = _mm_loadu_pd(col[0] + p), ty = _mm_loadu_pd(col[1] + p), tz = _mm_loadu_pd(col[2] + p);
+    if constexpr (kLine) {
+      const V vex = _mm_loadu_pd(col[3] + p), vey = _mm_loadu_pd(col[4] + p),
+              vez = _mm_loadu_pd(col[5] + p);
+      const V along = dot3(sub(vpx, tx), sub(vpy, ty), sub(vpz, tz), vex, vey, vez);
+      const V f = x2::clamp_value(mul(along, _mm_loadu_pd(col[6] + p)), 0.0, 1.0);
+      tx = add(tx, mul(f, vex));
+      ty = add(ty, mul(f, vey));
+      tz = add(tz, mul(f, vez));
+    }
+    _mm_storeu_pd(out.target[0] + p, tx);
+    _mm_storeu_pd(out.target[1] + p, ty);
+    _mm_storeu_pd(out.target[2] + p, tz);
+    const V dx = sub(tx, vpx), dy = sub(ty, vpy), dz = sub(tz, vpz);
+    const V dist = _mm_sqrt_pd(dot3(dx, dy, dz, dx, dy, dz));
+    _mm_storeu_pd(out.distance + p, dist);
+    const V cos_angle = x2::clamp_value(div(dot3(vix, viy, viz, dx, dy, dz), dist), -1.0, 1.0);
+    const V toward_far = mul(set1(0.5), sub(set1(1.0), cos_angle));
+    const V toward = _mm_and_pd(_mm_cmpge_pd(dist, set1(eps_d)), toward_far);  // or 0.0
+    const V cost = kAway ? sub(set1(1.0), toward) : toward;
+    const V finite = _mm_cmplt_pd(x2::abs(dist), set1(INFINITY));
+    x2::finish(cost, _mm_and_pd(vmoving, finite), p, out);
+  }
+  return p;
+}
+
 }  // namespace x2
 #endif
-
-enum class AngleForm : std::uint8_t { kUnsigned, kFromNormal, kToLine, kToPlane };
 
 /// The angle descriptors (parallel-to, perpendicular-to, angle-between) against the linear
 /// command direction i, at positions [begin, end).
@@ -124,38 +188,15 @@ void angle_costs(const PreparedSample& s, const Columns& col, std::size_t begin,
     for (std::size_t p = begin; p < end; ++p) out.defined[p] = 0;
     return;
   }
+  std::size_t p = begin;
+#if MDESC_BATCH_X2
+  p = x2::angle_pairs<kForm>(s, col, p, end, out);
+#endif
   const double ix = s.i_unit_W.x(), iy = s.i_unit_W.y(), iz = s.i_unit_W.z();
   const double* __restrict ux = col[0];
   const double* __restrict uy = col[1];
   const double* __restrict uz = col[2];
   const double* __restrict target_rad = col[3];
-  std::size_t p = begin;
-#if MDESC_BATCH_X2
-  {
-    using namespace x2;
-    const V vix = set1(ix), viy = set1(iy), viz = set1(iz);
-    for (; p + 2 <= end; p += 2) {
-      const V vux = _mm_loadu_pd(ux + p), vuy = _mm_loadu_pd(uy + p), vuz = _mm_loadu_pd(uz + p);
-      const V cx = sub(mul(viy, vuz), mul(viz, vuy));
-      const V cy = sub(mul(viz, vux), mul(vix, vuz));
-      const V cz = sub(mul(vix, vuy), mul(viy, vux));
-      const V sn = _mm_sqrt_pd(dot3(cx, cy, cz, cx, cy, cz));
-      const V cs = dot3(vix, viy, viz, vux, vuy, vuz);
-      V cost;
-      if constexpr (kForm == AngleForm::kUnsigned) {
-        cost = div(x2::atan2_nonneg(sn, x2::abs(cs)), set1(kHalfPi));
-      } else if constexpr (kForm == AngleForm::kFromNormal) {
-        cost = div(x2::atan2_nonneg(x2::abs(cs), sn), set1(kHalfPi));
-      } else if constexpr (kForm == AngleForm::kToLine) {
-        cost = div(x2::abs(sub(x2::atan2_nonneg(sn, cs), _mm_loadu_pd(target_rad + p))), set1(kPi));
-      } else {
-        cost = div(x2::abs(sub(x2::atan2_nonneg(x2::abs(cs), sn), _mm_loadu_pd(target_rad + p))),
-                   set1(kHalfPi));
-      }
-      x2::finish(cost, all_ones(), p, out);
-    }
-  }
-#endif
   for (; p < end; ++p) {
     // i x u and i . u: sin and cos of ang(i, u) (unit vectors).
     const double cx = iy * uz[p] - iz * uy[p];
@@ -183,6 +224,10 @@ void angle_costs(const PreparedSample& s, const Columns& col, std::size_t begin,
 template <bool kLine, bool kAway>
 void toward_costs(const PreparedSample& s, double eps_d, const Columns& col, std::size_t begin,
                   std::size_t end, const BatchOut& out) {
+  std::size_t p = begin;
+#if MDESC_BATCH_X2
+  p = x2::toward_pairs<kLine, kAway>(s, eps_d, col, p, end, out);
+#endif
   const double px = s.p_WE.x(), py = s.p_WE.y(), pz = s.p_WE.z();
   const double ix = s.i_unit_W.x(), iy = s.i_unit_W.y(), iz = s.i_unit_W.z();
   const bool moving = !s.linear_idle;
@@ -193,38 +238,6 @@ void toward_costs(const PreparedSample& s, double eps_d, const Columns& col, std
   const double* __restrict ey = col[4];
   const double* __restrict ez = col[5];
   const double* __restrict inv11 = col[6];
-  std::size_t p = begin;
-#if MDESC_BATCH_X2
-  {
-    using namespace x2;
-    const V vpx = set1(px), vpy = set1(py), vpz = set1(pz);
-    const V vix = set1(ix), viy = set1(iy), viz = set1(iz);
-    const V vmoving = moving ? all_ones() : set1(0.0);
-    for (; p + 2 <= end; p += 2) {
-      V tx = _mm_loadu_pd(ax + p), ty = _mm_loadu_pd(ay + p), tz = _mm_loadu_pd(az + p);
-      if constexpr (kLine) {
-        const V vex = _mm_loadu_pd(ex + p), vey = _mm_loadu_pd(ey + p), vez = _mm_loadu_pd(ez + p);
-        const V along = dot3(sub(vpx, tx), sub(vpy, ty), sub(vpz, tz), vex, vey, vez);
-        const V f = x2::clamp_value(mul(along, _mm_loadu_pd(inv11 + p)), 0.0, 1.0);
-        tx = add(tx, mul(f, vex));
-        ty = add(ty, mul(f, vey));
-        tz = add(tz, mul(f, vez));
-      }
-      _mm_storeu_pd(out.target[0] + p, tx);
-      _mm_storeu_pd(out.target[1] + p, ty);
-      _mm_storeu_pd(out.target[2] + p, tz);
-      const V dx = sub(tx, vpx), dy = sub(ty, vpy), dz = sub(tz, vpz);
-      const V dist = _mm_sqrt_pd(dot3(dx, dy, dz, dx, dy, dz));
-      _mm_storeu_pd(out.distance + p, dist);
-      const V cos_angle = x2::clamp_value(div(dot3(vix, viy, viz, dx, dy, dz), dist), -1.0, 1.0);
-      const V toward_far = mul(set1(0.5), sub(set1(1.0), cos_angle));
-      const V toward = _mm_and_pd(_mm_cmpge_pd(dist, set1(eps_d)), toward_far);  // or 0.0
-      const V cost = kAway ? sub(set1(1.0), toward) : toward;
-      const V finite = _mm_cmplt_pd(x2::abs(dist), set1(INFINITY));
-      x2::finish(cost, _mm_and_pd(vmoving, finite), p, out);
-    }
-  }
-#endif
   for (; p < end; ++p) {
     double tx = ax[p], ty = ay[p], tz = az[p];  // closest(X, p) (m)
     if constexpr (kLine) {

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "kernel.hpp"
+#include "mdesc/source/enum_names.hpp"
 
 namespace mdesc::descriptor {
 namespace {
@@ -34,27 +35,18 @@ PreparedSample prepare(const MotionSample& s, const MotionThresholds& th) {
   return out;
 }
 
-std::string_view undefined_reason(Undefined why) {
-  switch (why) {
-    case Undefined::kNo:
-      return "defined";
-    case Undefined::kLinearIdle:
-      return "no linear command (|v| below eps_v)";
-    case Undefined::kAngularIdle:
-      return "no angular command (|w| below eps_w)";
-    case Undefined::kIdle:
-      return "neither a linear nor an angular command";
-    case Undefined::kOnAxis:
-      return "the end effector is on the rotation axis (within eps_d)";
-    case Undefined::kKindNotAccepted:
-      return "the attribute's kind is not accepted";
-    case Undefined::kGate:
-      return "a gate, not a cost";
-    case Undefined::kNumeric:
-      return "the geometry is too extreme to evaluate";
-  }
-  return "?";
-}
+namespace {
+// In the order of Undefined.
+constexpr auto kUndefinedReasons = source::enum_names<Undefined>(
+    {"defined", "no linear command (|v| below eps_v)", "no angular command (|w| below eps_w)",
+     "neither a linear nor an angular command",
+     "the end effector is on the rotation axis (within eps_d)",
+     "the attribute's kind is not accepted", "a gate, not a cost",
+     "the geometry is too extreme to evaluate"},
+    "?");
+}  // namespace
+
+std::string_view undefined_reason(Undefined why) { return kUndefinedReasons.name_of(why); }
 
 CallEvaluation evaluate_prepared(DescriptorId id, const PreparedGeometry& g, double number,
                                  const PreparedSample& s, const MotionThresholds& th) {

@@ -5,6 +5,8 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "mdesc/source/enum_names.hpp"
+
 namespace mdesc::descriptor {
 namespace {
 
@@ -34,6 +36,9 @@ constexpr DescriptorInfo kDescriptors[] = {
 
 constexpr AttributeKind kKinds[] = {AttributeKind::kPoint, AttributeKind::kLine,
                                     AttributeKind::kPlane, AttributeKind::kFrame};
+// In the order of AttributeKind.
+constexpr auto kKindNames =
+    source::enum_names<AttributeKind>({"point", "line", "plane", "frame"}, "?");
 
 bool iequals(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
@@ -44,27 +49,12 @@ bool iequals(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-std::string_view kind_name(AttributeKind k) {
-  switch (k) {
-    case AttributeKind::kPoint:
-      return "point";
-    case AttributeKind::kLine:
-      return "line";
-    case AttributeKind::kPlane:
-      return "plane";
-    case AttributeKind::kFrame:
-      return "frame";
-  }
-  return "?";
-}
+std::string_view kind_name(AttributeKind k) { return kKindNames.name_of(k); }
 
 bool parse_kind(std::string_view s, AttributeKind& out) {
-  for (auto k : kKinds)
-    if (iequals(s, kind_name(k))) {
-      out = k;
-      return true;
-    }
-  return false;
+  const auto k = kKindNames.parse_folded(s);
+  if (k) out = *k;
+  return k.has_value();
 }
 
 std::span<const AttributeKind> all_kinds() { return kKinds; }

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "mdesc/source/enum_names.hpp"
 #include "mdesc/source/utf8.hpp"
 
 namespace mdesc::diag {
@@ -69,21 +70,14 @@ bool iequals(std::string_view a, std::string_view b) {
          });
 }
 
+// In the order of Severity.
+constexpr auto kSeverityNames = source::enum_names<Severity>({"note", "warning", "error"}, "error");
+
 }  // namespace
 
 std::span<const DiagInfo> all_diagnostics() { return kTable; }
 
-std::string_view severity_name(Severity severity) {
-  switch (severity) {
-    case Severity::kError:
-      return "error";
-    case Severity::kWarning:
-      return "warning";
-    case Severity::kNote:
-      return "note";
-  }
-  return "error";
-}
+std::string_view severity_name(Severity severity) { return kSeverityNames.name_of(severity); }
 
 const DiagInfo& info(DiagId id) {
   for (const auto& d : kTable)

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "mdesc/diag/render.hpp"
+#include "mdesc/source/enum_names.hpp"
 #include "render_util.hpp"
 
 namespace mdesc::diag {
@@ -35,6 +36,9 @@ constexpr std::string_view kMagenta = "\x1b[1;35m";
 constexpr std::string_view kCyan = "\x1b[1;36m";
 constexpr std::string_view kGreen = "\x1b[1;32m";
 constexpr std::string_view kReset = "\x1b[0m";
+/// The colour of a severity's word ("error:"), as GCC paints it.
+constexpr auto kSeverityStyles =
+    source::enum_names<Severity>({kCyan, kMagenta, kRed}, kRed);  // note, warning, error
 
 /// Ranges over more lines than this show only their first and last line.
 constexpr std::uint32_t kMaxRangeLines = 3;
@@ -253,17 +257,7 @@ class TextRenderer {
     return fmt::format("{}{}{}", style, text, kReset);
   }
 
-  static std::string_view severity_style(Severity s) {
-    switch (s) {
-      case Severity::kError:
-        return kRed;
-      case Severity::kWarning:
-        return kMagenta;
-      case Severity::kNote:
-        return kCyan;
-    }
-    return kRed;
-  }
+  static std::string_view severity_style(Severity s) { return kSeverityStyles.name_of(s); }
 
   /// Width of the line-number column: as GCC, at least 4 digits plus a leading space.
   std::size_t gutter_width(const Diagnostic& d) const {

@@ -62,12 +62,8 @@ struct Axis {
   double to_v(double x) const { return std::clamp(std::exp(x) - offset, 0.0, 1e5); }
 };
 
-Axis axis_of(const recognize::ParamSpec* p) {
-  // Look-ahead and switching time are seconds whose useful range starts near zero.
-  const bool seconds =
-      p->name == "horizon" || p->name == "fused-horizon" || p->name == "switch-time";
-  return {p, seconds ? 0.05 : p->name == "fused-floor" ? 1e-4 : 1e-3};
-}
+// recognize::fitted_params gives only parameters with a fit_offset.
+Axis axis_of(const recognize::ParamSpec* p) { return {p, *p->fit_offset}; }
 
 LabelScore score_all(const std::vector<FitTrace>& traces, const std::vector<std::size_t>& which,
                      const recognize::EngineOptions& o, unsigned jobs) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <set>
 
+#include "mdesc/source/enum_names.hpp"
+
 namespace mdesc::eval {
 namespace {
 
@@ -28,28 +30,20 @@ int text_width(const std::string& s, double px = 12) {
   return static_cast<int>(std::ceil(static_cast<double>(s.size()) * px * 0.6));
 }
 
+// The characters that stand as entities in XML text and attribute values.
+constexpr auto kXmlEntities =
+    source::enum_names<char>({{'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}}, "");
+
 }  // namespace
 
 std::string xml_escape(const std::string& s) {
   std::string out;
   out.reserve(s.size());
   for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        // Control bytes are not allowed in XML 1.0 text.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
+    if (const std::string_view entity = kXmlEntities.name_of(c); !entity.empty()) {
+      out += entity;
+    } else if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') {
+      out += c;  // other control bytes are not allowed in XML 1.0 text: dropped
     }
   }
   return out;

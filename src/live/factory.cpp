@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "backends.hpp"
+#include "mdesc/source/enum_names.hpp"
 
 namespace mdesc::live {
 
@@ -27,48 +28,67 @@ bool built_with_ros() {
 #endif
 }
 
-std::optional<InputSpec> parse_input_spec(std::string_view text, std::string& error) {
-  InputSpec spec;
-  if (text == "spacenav") {
-    spec.kind = InputSpec::Kind::kSpacenav;
-  } else if (text == "ros") {
-    spec.kind = InputSpec::Kind::kRos;
-  } else if (text == "keyboard") {
-    spec.kind = InputSpec::Kind::kKeyboard;
-  } else if (text == "ndjson:-" || text == "ndjson") {
-    spec.kind = InputSpec::Kind::kNdjson;
-  } else if (text.starts_with("replay:") && text.size() > 7) {
-    spec.kind = InputSpec::Kind::kReplay;
-    spec.argument = std::string(text.substr(7));
-  } else {
-    error = fmt::format(
-        "unknown input '{}'; expected spacenav, ros, keyboard, ndjson:- or replay:FILE", text);
-    return std::nullopt;
+namespace {
+
+// The values of --input and --arm. A word ending in ':' takes an argument after it
+// (replay:FILE, ros:ROBOT); "ndjson" is another spelling of "ndjson:-".
+constexpr auto kInputWords =
+    source::enum_names<InputSpec::Kind>({{InputSpec::Kind::kSpacenav, "spacenav"},
+                                         {InputSpec::Kind::kRos, "ros"},
+                                         {InputSpec::Kind::kKeyboard, "keyboard"},
+                                         {InputSpec::Kind::kNdjson, "ndjson:-"},
+                                         {InputSpec::Kind::kNdjson, "ndjson"},
+                                         {InputSpec::Kind::kReplay, "replay:"}},
+                                        "");
+constexpr auto kArmWords = source::enum_names<ArmSpec::Kind>({{ArmSpec::Kind::kSim, "sim"},
+                                                              {ArmSpec::Kind::kNone, "none"},
+                                                              {ArmSpec::Kind::kRos, "ros"},
+                                                              {ArmSpec::Kind::kRos, "ros:"}},
+                                                             "");
+
+template <typename Kind>
+struct SpecWord {
+  Kind kind;
+  std::string_view argument;  ///< after the ':' of a word that takes one; never empty there
+};
+
+// `text` as one of `words`: the whole word, or a word ending in ':' and a non-empty argument.
+// Unknown: an error "unknown WHAT 'TEXT'; expected EXPECTED".
+template <typename Kind, std::size_t N>
+std::optional<SpecWord<Kind>> parse_spec(std::string_view text,
+                                         const source::EnumNames<Kind, N>& words,
+                                         std::string_view what, std::string_view expected,
+                                         std::string& error) {
+  for (const auto& w : words.entries) {
+    if (!w.name.ends_with(':')) {
+      if (text == w.name) return SpecWord<Kind>{w.value, {}};
+    } else if (text.starts_with(w.name) && text.size() > w.name.size()) {
+      return SpecWord<Kind>{w.value, text.substr(w.name.size())};
+    }
   }
-  return spec;
+  error = fmt::format("unknown {} '{}'; expected {}", what, text, expected);
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<InputSpec> parse_input_spec(std::string_view text, std::string& error) {
+  const auto word = parse_spec(text, kInputWords, "input",
+                               "spacenav, ros, keyboard, ndjson:- or replay:FILE", error);
+  if (!word) return std::nullopt;
+  return InputSpec{word->kind, std::string(word->argument)};
 }
 
 std::optional<ArmSpec> parse_arm_spec(std::string_view text, std::string& error) {
-  ArmSpec spec;
-  if (text == "sim") {
-    spec.kind = ArmSpec::Kind::kSim;
-  } else if (text == "none") {
-    spec.kind = ArmSpec::Kind::kNone;
-  } else if (text == "ros") {
-    spec.kind = ArmSpec::Kind::kRos;
-  } else if (text.starts_with("ros:") && text.size() > 4) {
-    spec.kind = ArmSpec::Kind::kRos;
-    spec.robot = std::string(text.substr(4));
-    // The robot name becomes part of topic names: keep it to what ROS allows there.
-    for (const char c : spec.robot) {
-      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) {
-        error = fmt::format("robot name '{}' may only hold letters, digits and '_'", spec.robot);
-        return std::nullopt;
-      }
+  const auto word = parse_spec(text, kArmWords, "arm", "sim, ros, ros:ROBOT or none", error);
+  if (!word) return std::nullopt;
+  ArmSpec spec{word->kind, std::string(word->argument)};
+  // The robot name becomes part of topic names: keep it to what ROS allows there.
+  for (const char c : spec.robot) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) {
+      error = fmt::format("robot name '{}' may only hold letters, digits and '_'", spec.robot);
+      return std::nullopt;
     }
-  } else {
-    error = fmt::format("unknown arm '{}'; expected sim, ros, ros:ROBOT or none", text);
-    return std::nullopt;
   }
   return spec;
 }

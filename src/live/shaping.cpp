@@ -5,11 +5,14 @@
 #include <cmath>
 
 #include "mdesc/live/input.hpp"
+#include "mdesc/source/enum_names.hpp"
 
 namespace mdesc::live {
 namespace {
 
 constexpr std::array<std::string_view, 6> kDeviceAxes{"x", "y", "z", "rx", "ry", "rz"};
+constexpr auto kEventNames =
+    source::enum_names<OperatorEvent>({"grasp", "release"}, "grasp");  // in enum order
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -27,20 +30,10 @@ double apply_dead_zone(double n, double dz) {
 
 }  // namespace
 
-std::string_view to_string(OperatorEvent e) {
-  switch (e) {
-    case OperatorEvent::kGrasp:
-      return "grasp";
-    case OperatorEvent::kRelease:
-      return "release";
-  }
-  return "grasp";
-}
+std::string_view to_string(OperatorEvent e) { return kEventNames.name_of(e); }
 
 std::optional<OperatorEvent> parse_operator_event(std::string_view s) {
-  if (s == "grasp") return OperatorEvent::kGrasp;
-  if (s == "release") return OperatorEvent::kRelease;
-  return std::nullopt;
+  return kEventNames.parse(s);
 }
 
 std::array<double, 6> AxisMap::apply(const std::array<double, 6>& device) const {

@@ -9,6 +9,7 @@
 
 #include "analysis.hpp"
 #include "mdesc/descriptor/registry.hpp"
+#include "mdesc/syntax/requirements.hpp"
 
 namespace mdesc::lsp {
 namespace {
@@ -142,38 +143,12 @@ Context scan(std::string_view text, std::uint32_t offset) {
   return c;
 }
 
-constexpr const char* kKeywords[] = {":requirements",
-                                     ":types",
-                                     ":constants",
-                                     ":predicates",
-                                     ":functions",
-                                     ":attributes",
-                                     ":action",
-                                     ":durative-action",
-                                     ":derived",
-                                     ":parameters",
-                                     ":precondition",
-                                     ":effect",
-                                     ":motion",
-                                     ":objects",
-                                     ":init",
-                                     ":goal",
-                                     ":metric",
-                                     ":domain",
-                                     ":strips",
-                                     ":typing",
-                                     ":negative-preconditions",
-                                     ":disjunctive-preconditions",
-                                     ":equality",
-                                     ":existential-preconditions",
-                                     ":universal-preconditions",
-                                     ":quantified-preconditions",
-                                     ":conditional-effects",
-                                     ":numeric-fluents",
-                                     ":action-costs",
-                                     ":adl",
-                                     ":derived-predicates",
-                                     ":motion-descriptors"};
+// The section and clause keywords; the :requirements flags are added from syntax's list.
+constexpr const char* kKeywords[] = {
+    ":requirements", ":types",  ":constants",       ":predicates", ":functions",
+    ":attributes",   ":action", ":durative-action", ":derived",    ":parameters",
+    ":precondition", ":effect", ":motion",          ":objects",    ":init",
+    ":goal",         ":metric", ":domain"};
 constexpr const char* kFormulaWords[] = {"and", "not", "or", "imply", "exists", "forall", "when"};
 
 struct Items {
@@ -271,6 +246,8 @@ json completion(const Document& doc, std::uint32_t offset) {
   const ListFrame* top = c.stack.empty() ? nullptr : &c.stack.back();
   if (!c.prefix.empty() && c.prefix[0] == ':') {
     for (const char* k : kKeywords) items.add(k, kCiKeyword);
+    for (const syntax::RequirementFlag& r : syntax::kRequirementFlags)
+      if (r.offered) items.add(std::string(r.name), kCiKeyword);
   } else if (!c.prefix.empty() && c.prefix[0] == '?') {
     add_parameters(items, d, offset);
   } else if (top && top->previous == "-") {

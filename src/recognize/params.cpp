@@ -14,49 +14,94 @@ constexpr std::uint8_t kArgmax = recognizer_bit(RecognizerKind::kArgmax);
 constexpr std::uint8_t kBayes = recognizer_bit(RecognizerKind::kBayes);
 constexpr std::uint8_t kMaxent = recognizer_bit(RecognizerKind::kMaxent);
 constexpr std::uint8_t kFused = recognizer_bit(RecognizerKind::kFused);
-constexpr std::uint8_t kAll = kArgmax | kBayes | kMaxent | kFused;
 
 #define MDESC_REF(expr) [](EngineOptions& o) -> double& { return o.expr; }
 
+// Where `mdesc fit` moves a parameter: log(v + offset). Most are scales far from 0; the
+// seconds of look-ahead and switching are useful from near 0; fused-floor is a small share.
+constexpr double kFitScale = 1e-3;
+constexpr double kFitSeconds = 0.05;
+constexpr double kFitShare = 1e-4;
+
 const ParamSpec kSpecs[] = {
-    {"beta", "argmax/bayes: evidence weight per unit cost, per sample", MDESC_REF(params.beta), 0,
-     false, std::nullopt, kArgmax | kBayes, true},
-    {"tau", "bayes: belief decay time constant, in moving time (s)", MDESC_REF(params.tau), 0, true,
-     std::nullopt, kBayes, true},
-    {"maxent-beta", "maxent: rationality per metre of detour (1/m)", MDESC_REF(params.maxent_beta),
-     0, false, std::nullopt, kMaxent, true},
-    {"maxent-tau", "maxent: decay time constant in moving time (s), 0 = none",
-     MDESC_REF(params.maxent_tau), 0, false, std::nullopt, kMaxent, false},
-    {"horizon", "maxent: look-ahead (s) the command is projected over, 0 = one sample",
-     MDESC_REF(params.horizon), 0, false, std::nullopt, kMaxent, true},
-    {"fused-beta", "fused: evidence per unit descriptor cost, per 10 ms of motion",
-     MDESC_REF(params.fused_beta), 0, false, std::nullopt, kFused, true},
-    {"fused-beta-g", "fused: rationality per metre of detour of the projected step (1/m)",
-     MDESC_REF(params.fused_beta_g), 0, false, std::nullopt, kFused, true},
-    {"fused-horizon", "fused: look-ahead (s) of its path term, 0 = one sample",
-     MDESC_REF(params.fused_horizon), 0, false, std::nullopt, kFused, true},
-    {"switch-time", "fused: mean moving time between changes of intention (s), 0 = never",
-     MDESC_REF(params.switch_time), 0, false, std::nullopt, kFused, true},
-    {"fused-floor",
-     "fused: share of probability spread evenly over the actions it reports, in [0, 1)",
-     MDESC_REF(params.fused_floor), 0, false, 0.5, kFused, true},
-    {"fused-lambda",
-     "fused: weight of its proximity term fused-lambda*d/(d+d0), d the distance to the goal",
-     MDESC_REF(params.fused_lambda), 0, false, std::nullopt, kFused, true},
-    {"threshold", "Probability an action needs to be the intention (else 'uncertain')",
-     MDESC_REF(params.threshold), 0, false, 1.0, kBayes | kMaxent | kFused, false},
-    {"lambda", "Weight of the proximity term lambda*d/(d+d0)", MDESC_REF(params.lambda), 0, false,
-     std::nullopt, kAll, false},
-    {"d0", "Distance scale of the proximity term (m)", MDESC_REF(params.d0), 0, true, std::nullopt,
-     kAll, false},
-    {"eps-v", "Linear idle threshold (m/s)", MDESC_REF(thresholds.eps_v), 0, false, std::nullopt,
-     kAll, false},
-    {"eps-w", "Angular idle threshold (rad/s)", MDESC_REF(thresholds.eps_w), 0, false, std::nullopt,
-     kAll, false},
-    {"eps-d", "'Already there' distance of direction-of (m)", MDESC_REF(thresholds.eps_d), 0, false,
-     std::nullopt, kAll, false},
-    {"max-gap", "A pause longer than this (s) is reported as a gap (it carries no evidence)",
-     MDESC_REF(max_gap), 0, true, std::nullopt, kAll, false},
+    {.name = "beta",
+     .help = "argmax/bayes: evidence weight per unit cost, per sample",
+     .ref = MDESC_REF(params.beta),
+     .used_by = kArgmax | kBayes,
+     .fit_offset = kFitScale},
+    {.name = "tau",
+     .help = "bayes: belief decay time constant, in moving time (s)",
+     .ref = MDESC_REF(params.tau),
+     .strictly_positive = true,
+     .used_by = kBayes,
+     .fit_offset = kFitScale},
+    {.name = "maxent-beta",
+     .help = "maxent: rationality per metre of detour (1/m)",
+     .ref = MDESC_REF(params.maxent_beta),
+     .used_by = kMaxent,
+     .fit_offset = kFitScale},
+    {.name = "maxent-tau",
+     .help = "maxent: decay time constant in moving time (s), 0 = none",
+     .ref = MDESC_REF(params.maxent_tau),
+     .used_by = kMaxent},
+    {.name = "horizon",
+     .help = "maxent: look-ahead (s) the command is projected over, 0 = one sample",
+     .ref = MDESC_REF(params.horizon),
+     .used_by = kMaxent,
+     .fit_offset = kFitSeconds},
+    {.name = "fused-beta",
+     .help = "fused: evidence per unit descriptor cost, per 10 ms of motion",
+     .ref = MDESC_REF(params.fused_beta),
+     .used_by = kFused,
+     .fit_offset = kFitScale},
+    {.name = "fused-beta-g",
+     .help = "fused: rationality per metre of detour of the projected step (1/m)",
+     .ref = MDESC_REF(params.fused_beta_g),
+     .used_by = kFused,
+     .fit_offset = kFitScale},
+    {.name = "fused-horizon",
+     .help = "fused: look-ahead (s) of its path term, 0 = one sample",
+     .ref = MDESC_REF(params.fused_horizon),
+     .used_by = kFused,
+     .fit_offset = kFitSeconds},
+    {.name = "switch-time",
+     .help = "fused: mean moving time between changes of intention (s), 0 = never",
+     .ref = MDESC_REF(params.switch_time),
+     .used_by = kFused,
+     .fit_offset = kFitSeconds},
+    {.name = "fused-floor",
+     .help = "fused: share of probability spread evenly over the actions it reports, in [0, 1)",
+     .ref = MDESC_REF(params.fused_floor),
+     .max = 0.5,
+     .used_by = kFused,
+     .fit_offset = kFitShare},
+    {.name = "fused-lambda",
+     .help =
+         "fused: weight of its proximity term fused-lambda*d/(d+d0), d the distance to the goal",
+     .ref = MDESC_REF(params.fused_lambda),
+     .used_by = kFused,
+     .fit_offset = kFitScale},
+    {.name = "threshold",
+     .help = "Probability an action needs to be the intention (else 'uncertain')",
+     .ref = MDESC_REF(params.threshold),
+     .max = 1.0,
+     .used_by = kBayes | kMaxent | kFused},
+    {.name = "lambda",
+     .help = "Weight of the proximity term lambda*d/(d+d0)",
+     .ref = MDESC_REF(params.lambda)},
+    {.name = "d0",
+     .help = "Distance scale of the proximity term (m)",
+     .ref = MDESC_REF(params.d0),
+     .strictly_positive = true},
+    {.name = "eps-v", .help = "Linear idle threshold (m/s)", .ref = MDESC_REF(thresholds.eps_v)},
+    {.name = "eps-w", .help = "Angular idle threshold (rad/s)", .ref = MDESC_REF(thresholds.eps_w)},
+    {.name = "eps-d",
+     .help = "'Already there' distance of direction-of (m)",
+     .ref = MDESC_REF(thresholds.eps_d)},
+    {.name = "max-gap",
+     .help = "A pause longer than this (s) is reported as a gap (it carries no evidence)",
+     .ref = MDESC_REF(max_gap),
+     .strictly_positive = true},
 };
 
 #undef MDESC_REF
@@ -79,7 +124,7 @@ const ParamSpec* find_param(std::string_view name) {
 std::vector<const ParamSpec*> fitted_params(RecognizerKind kind) {
   std::vector<const ParamSpec*> out;
   for (const auto& p : kSpecs)
-    if (p.fitted && (p.used_by & recognizer_bit(kind))) out.push_back(&p);
+    if (p.fit_offset && (p.used_by & recognizer_bit(kind))) out.push_back(&p);
   return out;
 }
 

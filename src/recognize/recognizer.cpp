@@ -4,26 +4,20 @@
 #include <cmath>
 #include <limits>
 
+#include "mdesc/source/enum_names.hpp"
+
 namespace mdesc::recognize {
 
-std::string_view recognizer_name(RecognizerKind k) {
-  switch (k) {
-    case RecognizerKind::kArgmax:
-      return "argmax";
-    case RecognizerKind::kBayes:
-      return "bayes";
-    case RecognizerKind::kMaxent:
-      return "maxent";
-    case RecognizerKind::kFused:
-      return "fused";
-  }
-  return "?";
-}
+namespace {
+// In the order of RecognizerKind.
+constexpr auto kRecognizerNames =
+    source::enum_names<RecognizerKind>({"argmax", "bayes", "maxent", "fused"}, "?");
+}  // namespace
+
+std::string_view recognizer_name(RecognizerKind k) { return kRecognizerNames.name_of(k); }
 
 std::optional<RecognizerKind> parse_recognizer(std::string_view s) {
-  for (auto k : kAllRecognizers)
-    if (s == recognizer_name(k)) return k;
-  return std::nullopt;
+  return kRecognizerNames.parse(s);
 }
 
 void normalize_log(std::span<double> x, std::span<double> p) {
@@ -78,6 +72,12 @@ bool fill_costs(const SampleEvidence& e, std::vector<double>& cost) {
   return true;
 }
 
+// The uniform belief over n actions: P = 1/n, log P = -ln n (both empty when n is 0).
+void reset_uniform(std::size_t n, std::vector<double>& log, std::vector<double>& p) {
+  log.assign(n, n ? -std::log(static_cast<double>(n)) : 0.0);
+  p.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
+}
+
 // The commanded step over the look-ahead: i = v H (m), or one sample's v dt when H is 0.
 Eigen::Vector3d step_W(const SampleEvidence& e, double horizon) {
   return e.v_WE * (horizon > 0 ? horizon : e.dt);
@@ -92,44 +92,31 @@ std::optional<double> detour(const SampleEvidence& e, const Eigen::Vector3d& i_W
   return std::max(d, 0.0);
 }
 
-/// The paper's recognizer: the least-cost action of the latest evidence-carrying sample wins.
-/// Probabilities shown are that sample's softmax(-beta C), which ranks exactly as the costs do.
-class ArgmaxRecognizer final : public Recognizer {
+/// argmax and bayes: a softmax of -beta C over the feasible actions, C the sample's costs.
+/// argmax is the paper's recognizer: the least-cost action of the latest evidence-carrying
+/// sample wins, and the probabilities shown are that sample's softmax(-beta C), which ranks
+/// exactly as the costs do. bayes is recursive Bayes with forgetting in moving time:
+/// L_t = g L_{t-1} - beta C_t, g = exp(-dt/tau) with dt the sample's moving time (argmax is
+/// the case without memory, but keeps its own arithmetic: its figures are the paper's).
+class CostRecognizer final : public Recognizer {
  public:
-  explicit ArgmaxRecognizer(const RecognizerParams& p) : Recognizer(RecognizerKind::kArgmax, p) {}
-  void reset(std::size_t n) override {
-    p_.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
-    log_.assign(n, 0.0);
-  }
+  CostRecognizer(RecognizerKind kind, const RecognizerParams& p) : Recognizer(kind, p) {}
+  void reset(std::size_t n) override { reset_uniform(n, log_, p_); }
   void update(const SampleEvidence& e) override {
     if (!fill_costs(e, cost_)) return;
-    for (std::size_t k = 0; k < cost_.size(); ++k) log_[k] = -params_.beta * cost_[k];
+    if (kind_ == RecognizerKind::kArgmax) {
+      for (std::size_t k = 0; k < cost_.size(); ++k) log_[k] = -params_.beta * cost_[k];
+    } else {
+      const double g = params_.tau > 0 ? std::exp(-e.dt / params_.tau) : 0.0;
+      for (std::size_t k = 0; k < log_.size(); ++k) log_[k] = g * log_[k] - params_.beta * cost_[k];
+    }
     normalize_log(log_, p_);
   }
-  /// The least-cost action: the paper applies no threshold.
+  /// argmax: the least-cost action, as the paper applies no threshold.
   std::optional<std::size_t> intention() const override {
+    if (kind_ != RecognizerKind::kArgmax) return Recognizer::intention();
     if (p_.size() == 1) return 0;
     return top();
-  }
-
- private:
-  std::vector<double> cost_, log_;
-};
-
-/// Recursive Bayes with forgetting in moving time: L_t = g L_{t-1} - beta C_t,
-/// g = exp(-dt/tau) with dt the sample's moving time.
-class BayesRecognizer final : public Recognizer {
- public:
-  explicit BayesRecognizer(const RecognizerParams& p) : Recognizer(RecognizerKind::kBayes, p) {}
-  void reset(std::size_t n) override {
-    log_.assign(n, n ? -std::log(static_cast<double>(n)) : 0.0);
-    p_.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
-  }
-  void update(const SampleEvidence& e) override {
-    if (!fill_costs(e, cost_)) return;
-    const double g = params_.tau > 0 ? std::exp(-e.dt / params_.tau) : 0.0;
-    for (std::size_t k = 0; k < log_.size(); ++k) log_[k] = g * log_[k] - params_.beta * cost_[k];
-    normalize_log(log_, p_);
   }
 
  private:
@@ -143,10 +130,7 @@ class BayesRecognizer final : public Recognizer {
 class MaxentRecognizer final : public Recognizer {
  public:
   explicit MaxentRecognizer(const RecognizerParams& p) : Recognizer(RecognizerKind::kMaxent, p) {}
-  void reset(std::size_t n) override {
-    log_.assign(n, n ? -std::log(static_cast<double>(n)) : 0.0);
-    p_.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
-  }
+  void reset(std::size_t n) override { reset_uniform(n, log_, p_); }
   void update(const SampleEvidence& e) override {
     if (e.linear_idle) return;  // angular input says nothing about a goal point
     if (params_.maxent_tau > 0) {
@@ -197,8 +181,7 @@ class FusedRecognizer final : public Recognizer {
  public:
   explicit FusedRecognizer(const RecognizerParams& p) : Recognizer(RecognizerKind::kFused, p) {}
   void reset(std::size_t n) override {
-    log_.assign(n, n ? -std::log(static_cast<double>(n)) : 0.0);
-    p_.assign(n, n ? 1.0 / static_cast<double>(n) : 0.0);
+    reset_uniform(n, log_, p_);
     q_ = p_;
   }
   void update(const SampleEvidence& e) override {
@@ -321,9 +304,8 @@ class FusedRecognizer final : public Recognizer {
 std::unique_ptr<Recognizer> make_recognizer(RecognizerKind kind, const RecognizerParams& params) {
   switch (kind) {
     case RecognizerKind::kArgmax:
-      return std::make_unique<ArgmaxRecognizer>(params);
     case RecognizerKind::kBayes:
-      return std::make_unique<BayesRecognizer>(params);
+      return std::make_unique<CostRecognizer>(kind, params);
     case RecognizerKind::kMaxent:
       return std::make_unique<MaxentRecognizer>(params);
     case RecognizerKind::kFused:

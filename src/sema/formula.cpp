@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "checker.hpp"
+#include "mdesc/source/enum_names.hpp"
 #include "suggest.hpp"
 #include "typed_list.hpp"
 
@@ -16,19 +17,11 @@ using syntax::Term;
 
 namespace {
 
-std::string_view place_name(Place p) {
-  switch (p) {
-    case Place::kPrecondition:
-      return "a precondition";
-    case Place::kEffect:
-      return "an effect";
-    case Place::kGoal:
-      return "a goal";
-    case Place::kDerivedBody:
-      return "a derived predicate's body";
-  }
-  return "here";
-}
+// In the order of Place.
+constexpr auto kPlaceNames = source::enum_names<Place>(
+    {"a precondition", "an effect", "a goal", "a derived predicate's body"}, "here");
+
+std::string_view place_name(Place p) { return kPlaceNames.name_of(p); }
 
 bool is_condition(Place p) { return p != Place::kEffect; }
 

@@ -15,6 +15,29 @@ bool is_space(char c) {
 }
 bool ends_atom(char c) { return is_space(c) || c == '(' || c == ')' || c == ';'; }
 
+/// Where the tokens of `t` start: after a UTF-8 byte order mark.
+std::size_t first_token_at(std::string_view t) { return t.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0; }
+
+/// The comment that starts at t[i] (its ';'): the text to the end of its line without the
+/// trailing blanks, and where that line ends (its '\n', or the end of `t`).
+struct Comment {
+  std::string_view text;
+  std::size_t end;
+};
+Comment comment_at(std::string_view t, std::size_t i) {
+  std::size_t e = t.find('\n', i);
+  if (e == std::string_view::npos) e = t.size();
+  std::size_t last = e;
+  while (last > i && is_space(t[last - 1])) --last;
+  return {t.substr(i, last - i), e};
+}
+
+/// Where the atom that starts at t[i] ends.
+std::size_t atom_end(std::string_view t, std::size_t i) {
+  while (i < t.size() && !ends_atom(t[i])) ++i;
+  return i;
+}
+
 /// The tree the printer works on: lists, atoms and comments, in file order.
 struct Item {
   enum class Kind : std::uint8_t { kList, kAtom, kComment } kind = Kind::kAtom;
@@ -44,8 +67,7 @@ std::optional<std::vector<Item>> read_items(std::string_view t) {
       stack.back().kids.push_back(std::move(item));
     }
   };
-  std::size_t i = 0;
-  if (t.substr(0, 3) == "\xEF\xBB\xBF") i = 3;
+  std::size_t i = first_token_at(t);
   while (i < t.size()) {
     const char c = t[i];
     if (is_space(c)) {
@@ -55,16 +77,13 @@ std::optional<std::vector<Item>> read_items(std::string_view t) {
       }
       ++i;
     } else if (c == ';') {
-      std::size_t e = t.find('\n', i);
-      if (e == std::string_view::npos) e = t.size();
-      std::size_t last = e;
-      while (last > i && is_space(t[last - 1])) --last;
+      const Comment comment = comment_at(t, i);
       Item item;
       item.kind = Item::Kind::kComment;
-      item.text = t.substr(i, last - i);
+      item.text = comment.text;
       item.trailing = token_on_line;
       add(std::move(item));
-      i = e;
+      i = comment.end;
     } else if (c == '(') {
       Item item;
       item.kind = Item::Kind::kList;
@@ -84,8 +103,7 @@ std::optional<std::vector<Item>> read_items(std::string_view t) {
       token_on_line = true;
       ++i;
     } else {
-      std::size_t e = i;
-      while (e < t.size() && !ends_atom(t[e])) ++e;
+      const std::size_t e = atom_end(t, i);
       Item item;
       item.text = t.substr(i, e - i);
       add(std::move(item));
@@ -455,25 +473,20 @@ std::string format_pddl(std::string_view text, const FormatOptions& options) {
 
 std::vector<std::string_view> pddl_tokens(std::string_view t, bool comments) {
   std::vector<std::string_view> out;
-  std::size_t i = 0;
-  if (t.substr(0, 3) == "\xEF\xBB\xBF") i = 3;
+  std::size_t i = first_token_at(t);
   while (i < t.size()) {
     const char c = t[i];
     if (is_space(c)) {
       ++i;
     } else if (c == ';') {
-      std::size_t e = t.find('\n', i);
-      if (e == std::string_view::npos) e = t.size();
-      std::size_t last = e;
-      while (last > i && is_space(t[last - 1])) --last;
-      if (comments) out.push_back(t.substr(i, last - i));
-      i = e;
+      const Comment comment = comment_at(t, i);
+      if (comments) out.push_back(comment.text);
+      i = comment.end;
     } else if (c == '(' || c == ')') {
       out.push_back(t.substr(i, 1));
       ++i;
     } else {
-      std::size_t e = i;
-      while (e < t.size() && !ends_atom(t[e])) ++e;
+      const std::size_t e = atom_end(t, i);
       out.push_back(t.substr(i, e - i));
       i = e;
     }

@@ -17,6 +17,7 @@
 
 #include "mdesc/diag/suggest.hpp"
 #include "mdesc/source/ascii.hpp"
+#include "mdesc/syntax/requirements.hpp"
 #include "mdesc/syntax/sexpr.hpp"
 
 namespace mdesc::syntax {
@@ -28,44 +29,12 @@ using diag::closest_match;
 using diag::DiagId;
 using source::SourceRange;
 
-constexpr std::array kRequirements = std::to_array<std::string_view>({":strips",
-                                                                      ":typing",
-                                                                      ":negative-preconditions",
-                                                                      ":disjunctive-preconditions",
-                                                                      ":equality",
-                                                                      ":existential-preconditions",
-                                                                      ":universal-preconditions",
-                                                                      ":quantified-preconditions",
-                                                                      ":conditional-effects",
-                                                                      ":fluents",
-                                                                      ":numeric-fluents",
-                                                                      ":object-fluents",
-                                                                      ":adl",
-                                                                      ":durative-actions",
-                                                                      ":duration-inequalities",
-                                                                      ":continuous-effects",
-                                                                      ":derived-predicates",
-                                                                      ":timed-initial-literals",
-                                                                      ":preferences",
-                                                                      ":constraints",
-                                                                      ":action-costs",
-                                                                      ":motion-descriptors",
-                                                                      ":domain-axioms",
-                                                                      ":action-expansions",
-                                                                      ":foreach-expansions",
-                                                                      ":dag-expansions",
-                                                                      ":subgoals-through-axioms",
-                                                                      ":safety-constraints",
-                                                                      ":expression-evaluation",
-                                                                      ":open-world",
-                                                                      ":true-negation",
-                                                                      ":ucpop",
-                                                                      ":non-deterministic",
-                                                                      ":probabilistic-effects",
-                                                                      ":rewards",
-                                                                      ":mdp",
-                                                                      ":time",
-                                                                      ":numbers"});
+// The names of kRequirementFlags, as the lookups and the "did you mean" candidates take them.
+constexpr auto kRequirements = [] {
+  std::array<std::string_view, std::size(kRequirementFlags)> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = kRequirementFlags[i].name;
+  return names;
+}();
 
 constexpr std::array kDomainSections = std::to_array<std::string_view>(
     {":requirements", ":types", ":constants", ":predicates", ":functions", ":attributes",
@@ -573,58 +542,62 @@ class Parser final : public ElementSink {
     return p;
   }
 
-  void parse_functions(Domain& dom, std::span<const std::uint32_t> items) {
+  // The items of a (:functions ...) or (:attributes ...) section after its keyword: each
+  // "- NAME" goes to on_type (the '-', then NAME), every other item to on_item. NAME is an
+  // atom, not a variable unless `variable_ok`; a '-' without one is reported as `missing`.
+  template <class OnType, class OnItem>
+  void walk_typed_items(std::span<const std::uint32_t> items, bool variable_ok, const char* missing,
+                        OnType on_type, OnItem on_item) {
     for (std::size_t k = 1; k < items.size(); ++k) {
-      std::uint32_t it = items[k];
-      if (is_atom(it) && text(it) == "-") {
-        if (k + 1 < items.size() && is_atom(items[k + 1])) {
-          Name ty = make_name(items[++k]);
-          for (auto f = dom.functions.rbegin(); f != dom.functions.rend() && !f->type; ++f)
-            f->type = ty;
-        } else {
-          diags_.report(DiagId::MissingTypeAfterDash, range(it), "'-' must be followed by a type");
-        }
-        continue;
+      const std::uint32_t it = items[k];
+      if (!is_atom(it) || text(it) != "-") {
+        on_item(it);
+      } else if (k + 1 < items.size() && is_atom(items[k + 1]) &&
+                 (variable_ok || !is_variable(items[k + 1]))) {
+        on_type(it, make_name(items[++k]));
+      } else {
+        diags_.report(DiagId::MissingTypeAfterDash, range(it), missing);
       }
-      auto p = parse_predicate_decl(it, "(:functions ...)");
-      if (!p) continue;
-      FunctionDecl f;
-      f.name = std::move(p->name);
-      f.params = std::move(p->params);
-      f.range = p->range;
-      dom.functions.push_back(std::move(f));
     }
+  }
+
+  // An item "(NAME ?x - T ...)" of `section` as a FunctionDecl or AttributeDecl, whose type
+  // or kind the "- NAME" after it sets.
+  template <class Decl>
+  void add_decl(std::uint32_t it, std::string_view section, std::vector<Decl>& out) {
+    auto p = parse_predicate_decl(it, section);
+    if (!p) return;
+    Decl d;
+    d.name = std::move(p->name);
+    d.params = std::move(p->params);
+    d.range = p->range;
+    out.push_back(std::move(d));
+  }
+
+  void parse_functions(Domain& dom, std::span<const std::uint32_t> items) {
+    auto on_type = [&](std::uint32_t, const Name& ty) {
+      for (auto f = dom.functions.rbegin(); f != dom.functions.rend() && !f->type; ++f)
+        f->type = ty;
+    };
+    auto on_item = [&](std::uint32_t it) { add_decl(it, "(:functions ...)", dom.functions); };
+    walk_typed_items(items, true, "'-' must be followed by a type", on_type, on_item);
   }
 
   void parse_attributes(Domain& dom, std::span<const std::uint32_t> items) {
     std::size_t first_untyped = dom.attributes.size();
-    for (std::size_t k = 1; k < items.size(); ++k) {
-      std::uint32_t it = items[k];
-      if (is_atom(it) && text(it) == "-") {
-        if (k + 1 < items.size() && is_atom(items[k + 1]) && !is_variable(items[k + 1])) {
-          Name kind = make_name(items[++k]);
-          if (first_untyped == dom.attributes.size())
-            diags_.report(DiagId::UnexpectedToken, range(it),
-                          "'- KIND' with no attribute before it");
-          for (std::size_t j = first_untyped; j < dom.attributes.size(); ++j) {
-            dom.attributes[j].kind = kind;
-            dom.attributes[j].range = source::join(dom.attributes[j].range, kind.range);
-          }
-          first_untyped = dom.attributes.size();
-        } else {
-          diags_.report(DiagId::MissingTypeAfterDash, range(it),
-                        "'-' must be followed by an attribute kind: point, line, plane or frame");
-        }
-        continue;
+    auto on_kind = [&](std::uint32_t dash, const Name& kind) {
+      if (first_untyped == dom.attributes.size())
+        diags_.report(DiagId::UnexpectedToken, range(dash), "'- KIND' with no attribute before it");
+      for (std::size_t j = first_untyped; j < dom.attributes.size(); ++j) {
+        dom.attributes[j].kind = kind;
+        dom.attributes[j].range = source::join(dom.attributes[j].range, kind.range);
       }
-      auto p = parse_predicate_decl(it, "(:attributes ...)");
-      if (!p) continue;
-      AttributeDecl a;
-      a.name = std::move(p->name);
-      a.params = std::move(p->params);
-      a.range = p->range;
-      dom.attributes.push_back(std::move(a));
-    }
+      first_untyped = dom.attributes.size();
+    };
+    auto on_item = [&](std::uint32_t it) { add_decl(it, "(:attributes ...)", dom.attributes); };
+    walk_typed_items(items, false,
+                     "'-' must be followed by an attribute kind: point, line, plane or frame",
+                     on_kind, on_item);
     // Attributes left without "- KIND" keep an empty kind; sema reports them.
   }
 

@@ -4,7 +4,16 @@
 
 #include <cmath>
 
+#include "mdesc/source/enum_names.hpp"
+
 namespace mdesc::trace {
+namespace {
+
+// The characters JSON strings write with a short escape; other control bytes take \u.
+constexpr auto kJsonEscapes =
+    source::enum_names<char>({{'"', "\\\""}, {'\\', "\\\\"}, {'\n', "\\n"}, {'\t', "\\t"}}, "");
+
+}  // namespace
 
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
@@ -27,25 +36,12 @@ std::string csv_field(const std::string& s) {
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20)
-          out += fmt::format("\\u{:04x}", c);
-        else
-          out += c;
-    }
+    if (const std::string_view escape = kJsonEscapes.name_of(c); !escape.empty())
+      out += escape;
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += fmt::format("\\u{:04x}", c);
+    else
+      out += c;
   }
   return out + "\"";
 }

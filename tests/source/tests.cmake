@@ -1,1 +1,2 @@
-target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/source_test.cpp)
+target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/source_test.cpp
+                                   ${CMAKE_CURRENT_LIST_DIR}/enum_names_test.cpp)

@@ -7,6 +7,8 @@
 #include <csignal>
 #include <vector>
 
+#include "mdesc/source/noncopyable.hpp"
+
 namespace mdesc::live {
 
 /// The signals SignalStop catches: every signal whose default action ends the process and that
@@ -21,12 +23,10 @@ std::vector<int> stop_signals();
 /// after. SIGINT and SIGTERM are always caught; another signal that was ignored when mdesc
 /// started (nohup's SIGHUP) stays ignored. Only one may exist at a time (dispositions are per
 /// process).
-class SignalStop {
+class SignalStop : source::NonCopyable {
  public:
   SignalStop();
   ~SignalStop();
-  SignalStop(const SignalStop&) = delete;
-  SignalStop& operator=(const SignalStop&) = delete;
 
   /// 0 until a signal arrives, then its number. Pass to run_loop().
   const std::atomic<int>& flag() const;

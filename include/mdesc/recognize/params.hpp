@@ -26,16 +26,25 @@ constexpr std::uint8_t recognizer_bit(RecognizerKind k) {
   return static_cast<std::uint8_t>(1u << static_cast<unsigned>(k));
 }
 
+/// Every recognizer's bit: a parameter all of them read.
+inline constexpr std::uint8_t kAllRecognizerBits = [] {
+  std::uint8_t bits = 0;
+  for (const RecognizerKind k : kAllRecognizers) bits |= recognizer_bit(k);
+  return bits;
+}();
+
 struct ParamSpec {
   std::string_view name;  ///< "beta", "maxent-beta", "eps-v"
   std::string_view help;
   double& (*ref)(EngineOptions&);
-  double min = 0;                  ///< values below are refused
-  bool strictly_positive = false;  ///< 0 is refused too
-  std::optional<double> max;       ///< values above are refused (threshold <= 1)
-  std::uint8_t used_by = 0;        ///< recognizer_bit()s of the recognizers that read it
-  /// `mdesc fit` tunes it (on a log scale) for the recognizers in used_by.
-  bool fitted = false;
+  double min = 0;                             ///< values below are refused
+  bool strictly_positive = false;             ///< 0 is refused too
+  std::optional<double> max = std::nullopt;   ///< values above are refused (threshold <= 1)
+  std::uint8_t used_by = kAllRecognizerBits;  ///< recognizer_bit()s of those that read it
+  /// Set when `mdesc fit` tunes it for the recognizers in used_by: the search moves
+  /// log(v + fit_offset), so that a value whose natural value is 0 (one sample of look-ahead)
+  /// can be reached and left.
+  std::optional<double> fit_offset = std::nullopt;
   /// The value is valid: finite and within the range.
   bool accepts(double v) const;
 };
