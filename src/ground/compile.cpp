@@ -51,7 +51,7 @@ class Compiler {
     attributes();
     init();
     const auto& domain = symbols_.domain();
-    for (const auto& a : domain.actions) schema(a);
+    for (std::size_t k = 0; k < domain.actions.size(); ++k) schema(domain.actions[k], k);
     for (const auto& d : domain.derived) derived(d);
     if (failed_) return std::nullopt;
     stratify();
@@ -241,11 +241,29 @@ class Compiler {
     return static_cast<NodeRef>(task_.nodes.size() - 1);
   }
 
-  NodeRef with_children(CondNode n, const std::vector<NodeRef>& kids) {
+  /// Pushes `n` (a CondNode or an EffNode) with `kids` as its children.
+  template <class Node>
+  NodeRef with_children(Node n, const std::vector<NodeRef>& kids) {
     n.first_child = static_cast<std::uint32_t>(task_.children.size());
     n.child_count = static_cast<std::uint32_t>(kids.size());
     task_.children.insert(task_.children.end(), kids.begin(), kids.end());
     return push(n);
+  }
+
+  /// A quantifier's variables, in scope for its one child, compiled by `body` (as a condition
+  /// or as an effect); `n` gets their slots. kNoNode when the body does not compile.
+  template <class Node, class Body>
+  NodeRef quantified(const syntax::Formula& f, Scope& scope, Node& n, Body body) {
+    const std::size_t names_before = scope.names.size();
+    std::vector<std::uint32_t> slots;
+    for (const auto& v : f.vars) slots.push_back(new_var(scope, v));
+    const NodeRef child = body(*f.children[0]);
+    scope.names.resize(names_before);
+    if (child == kNoNode) return kNoNode;
+    n.first_var = static_cast<std::uint32_t>(task_.var_slots.size());
+    n.var_count = static_cast<std::uint32_t>(slots.size());
+    add_slots(*scope.vars, slots);
+    return child;
   }
 
   NodeRef cond(const syntax::Formula& f, Scope& scope) {
@@ -305,15 +323,9 @@ class Compiler {
           error(DiagId::GroundUnresolved, f.range, "a quantifier takes one formula");
           return kNoNode;
         }
-        const std::size_t names_before = scope.names.size();
-        std::vector<std::uint32_t> slots;
-        for (const auto& v : f.vars) slots.push_back(new_var(scope, v));
-        const NodeRef body = cond(*f.children[0], scope);
-        scope.names.resize(names_before);
+        const NodeRef body =
+            quantified(f, scope, n, [&](const syntax::Formula& g) { return cond(g, scope); });
         if (body == kNoNode) return kNoNode;
-        n.first_var = static_cast<std::uint32_t>(task_.var_slots.size());
-        n.var_count = static_cast<std::uint32_t>(slots.size());
-        add_slots(*scope.vars, slots);
         return with_children(n, {body});
       }
       case FormulaKind::kCompare:
@@ -430,10 +442,7 @@ class Compiler {
           if (k == kNoNode) return kNoNode;
           kids.push_back(k);
         }
-        n.first_child = static_cast<std::uint32_t>(task_.children.size());
-        n.child_count = static_cast<std::uint32_t>(kids.size());
-        task_.children.insert(task_.children.end(), kids.begin(), kids.end());
-        return push(n);
+        return with_children(n, kids);
       }
       case FormulaKind::kWhen: {
         if (f.children.size() != 2) {
@@ -447,10 +456,7 @@ class Compiler {
         scope.reads = reads;
         const NodeRef body = effect(*f.children[1], scope);
         if (n.cond == kNoNode || body == kNoNode) return kNoNode;
-        n.first_child = static_cast<std::uint32_t>(task_.children.size());
-        n.child_count = 1;
-        task_.children.push_back(body);
-        return push(n);
+        return with_children(n, {body});
       }
       case FormulaKind::kForall: {
         if (f.children.size() != 1) {
@@ -458,19 +464,10 @@ class Compiler {
           return kNoNode;
         }
         n.kind = EffKind::kForall;
-        const std::size_t names_before = scope.names.size();
-        std::vector<std::uint32_t> slots;
-        for (const auto& v : f.vars) slots.push_back(new_var(scope, v));
-        const NodeRef body = effect(*f.children[0], scope);
-        scope.names.resize(names_before);
+        const NodeRef body =
+            quantified(f, scope, n, [&](const syntax::Formula& g) { return effect(g, scope); });
         if (body == kNoNode) return kNoNode;
-        n.first_var = static_cast<std::uint32_t>(task_.var_slots.size());
-        n.var_count = static_cast<std::uint32_t>(slots.size());
-        add_slots(*scope.vars, slots);
-        n.first_child = static_cast<std::uint32_t>(task_.children.size());
-        n.child_count = 1;
-        task_.children.push_back(body);
-        return push(n);
+        return with_children(n, {body});
       }
       case FormulaKind::kAssign: {
         // Action costs: (increase (total-cost) N) changes no fact; grounding ignores it.
@@ -501,7 +498,33 @@ class Compiler {
     for (const auto& p : list) new_var(scope, p);
   }
 
-  void schema(const syntax::Action& a) {
+  /// The model's resolved :motion calls of action `action`, as task ids.
+  std::vector<MotionCall> motion(std::size_t action) const {
+    std::vector<MotionCall> out;
+    const sema::DomainModel& model = symbols_.model();
+    for (const sema::DescriptorCallInfo& call : model.motion_calls(action)) {
+      if (!call.complete) continue;
+      auto attribute = task_.find_attribute(call.attribute);
+      if (!attribute) continue;
+      MotionCall m;
+      m.descriptor = call.descriptor->id;
+      if (call.object.kind == sema::CallObject::Kind::kParameter) {
+        m.object = {call.object.index, true};
+      } else {
+        auto o = task_.find_object(model.constants()[call.object.index].decl->name.key());
+        if (!o) continue;
+        m.object = {*o, false};
+      }
+      m.attribute = *attribute;
+      m.weight = call.weight;
+      m.number = call.number;
+      m.range = call.range;
+      out.push_back(m);
+    }
+    return out;
+  }
+
+  void schema(const syntax::Action& a, std::size_t index) {
     if (a.durative) {
       error(DiagId::UnsupportedConstruct, a.name_range.valid() ? a.name_range : a.range,
             fmt::format("durative actions: '{}' is a :durative-action; mdesc ground grounds "
@@ -522,6 +545,7 @@ class Compiler {
     if (a.effect) s.effect = effect(*a.effect, scope);
     std::sort(s.reads.begin(), s.reads.end());
     s.reads.erase(std::unique(s.reads.begin(), s.reads.end()), s.reads.end());
+    s.motion = motion(index);
     if (s.vars.size() > 64) {
       error(DiagId::UnsupportedConstruct, a.name_range,
             fmt::format("'{}' has {} parameters and quantified variables; the grounder handles "

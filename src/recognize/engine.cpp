@@ -66,40 +66,23 @@ std::size_t event_bit(trace::EventKind e) { return e == trace::EventKind::kGrasp
 
 }  // namespace
 
-MotionModel MotionModel::build(const syntax::Domain& domain, const ground::Task& task) {
+MotionModel MotionModel::build(const ground::Task& task) {
   MotionModel m;
   m.schemas_.resize(task.schemas.size());
-  for (const auto& action : domain.actions) {
-    if (!action.motion) continue;
-    auto schema = task.find_schema(action.name.text());
-    if (!schema) continue;
-    auto& out = m.schemas_[*schema];
-    for (const auto& call : action.motion->calls) {
-      const auto* d = descriptor::find_descriptor(call.descriptor.text());
-      if (!d || call.args.size() != static_cast<std::size_t>(descriptor::arity(*d))) continue;
-      const auto& obj = call.args[0];
-      const auto& attr = call.args[1];
-      if (obj.kind != syntax::MotionArg::Kind::kVariable ||
-          attr.kind != syntax::MotionArg::Kind::kName)
-        continue;
-      std::optional<std::uint32_t> param;
-      for (std::uint32_t k = 0; k < action.params.size(); ++k)
-        if (action.params[k].name.key() == obj.name.key()) param = k;
-      auto attribute = task.find_attribute(attr.name.key());
-      if (!param || !attribute) continue;
+  for (ground::SchemaId s = 0; s < task.schemas.size(); ++s)
+    for (const ground::MotionCall& call : task.schemas[s].motion) {
+      // The table grounds a call through the action's arguments; a call on a constant has
+      // none to go through, and lint rejects it (the object must be a parameter).
+      if (!call.object.is_var) continue;
       SchemaCall sc;
-      sc.id = d->id;
+      sc.id = call.descriptor;
       sc.weight = call.weight;
-      sc.parameter = *param;
-      sc.attribute = *attribute;
+      sc.parameter = call.object.value;
+      sc.attribute = call.attribute;
+      sc.number = call.number;
       sc.range = call.range;
-      if (d->takes_number) {
-        if (call.args[2].kind != syntax::MotionArg::Kind::kNumber) continue;
-        sc.number = call.args[2].number;
-      }
-      out.push_back(sc);
+      m.schemas_[s].push_back(sc);
     }
-  }
   const std::size_t n_attr = task.attribute_names.size();
   for (ground::ObjectId o = 0; o < task.object_names.size(); ++o)
     for (ground::AttributeId a = 0; a < n_attr; ++a)

@@ -36,7 +36,9 @@ LoadResult load_task(const TaskInputs& inputs, diag::DiagnosticEngine& diags,
   diag::DiagnosticEngine checked(diags.options());
   sema::CheckOptions check;
   check.hygiene = options.hygiene;
-  sema::check_domain(t.sm, *t.parsed.domain, checked, check);
+  // The model the check resolves is the one world validation and grounding read.
+  t.domain_model = std::make_unique<const sema::DomainModel>(
+      sema::check_domain_model(t.sm, *t.parsed.domain, checked, check));
   const bool domain_ok = !checked.has_errors();
   if (domain_ok && !options.domain_warnings) checked = diag::DiagnosticEngine(diags.options());
   diags.absorb(std::move(checked));
@@ -47,7 +49,7 @@ LoadResult load_task(const TaskInputs& inputs, diag::DiagnosticEngine& diags,
           ? world::load_world(t.sm, t.sm.add_buffer(inputs.world_path, *inputs.world_text),
                               inputs.geometry_path, diags)
           : world::load_world(t.sm, inputs.world_path, inputs.geometry_path, diags);
-  t.symbols = std::make_unique<world::DomainSymbols>(*t.parsed.domain);
+  t.symbols = std::make_unique<world::DomainSymbols>(*t.domain_model);
   if (loaded.world && !diags.has_errors() && !world::has_errors(loaded.issues))
     world::validate_world(*t.symbols, *loaded.world, loaded.issues);
   world::report_issues(t.sm, loaded.issues, diags);
@@ -56,7 +58,7 @@ LoadResult load_task(const TaskInputs& inputs, diag::DiagnosticEngine& diags,
 
   t.task = ground::compile_task(*t.symbols, *t.world, diags);
   if (!t.task) return stop(LoadStage::kTaskInvalid);
-  if (options.build_model) t.model = MotionModel::build(*t.parsed.domain, *t.task);
+  if (options.build_model) t.model = MotionModel::build(*t.task);
   return out;
 }
 

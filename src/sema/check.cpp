@@ -217,9 +217,15 @@ void Checker::finish_domain() {
 bool check_domain(const source::SourceManager& sm, const syntax::Domain& domain,
                   diag::DiagnosticEngine& diags, const CheckOptions& options) {
   const std::size_t errors_before = diags.error_count();
-  const DomainModel tables = DomainModel::build(domain, &diags);
-  Checker(sm, tables, diags, options).check_domain();
+  check_domain_model(sm, domain, diags, options);
   return diags.error_count() == errors_before;
+}
+
+DomainModel check_domain_model(const source::SourceManager& sm, const syntax::Domain& domain,
+                               diag::DiagnosticEngine& diags, const CheckOptions& options) {
+  DomainModel model = DomainModel::build(domain, &diags);
+  Checker(sm, model, diags, options).check_domain();
+  return model;
 }
 
 bool check_problem(const source::SourceManager& sm, const syntax::Domain& domain,

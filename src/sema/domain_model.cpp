@@ -604,9 +604,97 @@ DomainModel DomainModel::build_declarations(const syntax::Domain& domain,
   return tables;
 }
 
+namespace {
+
+// The object of a call: `?x` names a parameter (the first of that name; sema reports
+// repeats), a bare name a constant.
+std::optional<CallObject> call_object(const DomainModel& model, const syntax::Action& action,
+                                      bool variable, std::string_view key) {
+  if (variable) {
+    for (std::uint32_t i = 0; i < action.params.size(); ++i)
+      if (action.params[i].name.key() == key) return CallObject{CallObject::Kind::kParameter, i};
+    return std::nullopt;
+  }
+  const ConstantInfo* c = model.find_constant(key);
+  if (!c) return std::nullopt;
+  return CallObject{CallObject::Kind::kConstant,
+                    static_cast<std::uint32_t>(c - model.constants().data())};
+}
+
+std::vector<DescriptorCallInfo> resolve_motion(const DomainModel& model,
+                                               const syntax::Action& action) {
+  std::vector<DescriptorCallInfo> out;
+  if (!action.motion) return out;
+  using Kind = syntax::MotionArg::Kind;
+  for (const auto& call : action.motion->calls) {
+    const auto* d = descriptor::find_descriptor(call.descriptor.key());
+    if (!d || call.args.size() < 2 || call.args[0].kind == Kind::kNumber ||
+        call.args[1].kind != Kind::kName)
+      continue;
+    auto object =
+        call_object(model, action, call.args[0].kind == Kind::kVariable, call.args[0].name.key());
+    if (!object) continue;
+    DescriptorCallInfo info;
+    info.descriptor = d;
+    info.object = *object;
+    info.attribute = call.args[1].name.key();
+    info.weight = call.weight;
+    info.complete = call.args.size() == static_cast<std::size_t>(descriptor::arity(*d));
+    if (info.complete && d->takes_number) {
+      info.complete = call.args[2].kind == Kind::kNumber;
+      info.number = call.args[2].number;
+    }
+    info.range = call.range;
+    out.push_back(info);
+  }
+  return out;
+}
+
+// Geometric preconditions anywhere in the precondition, `(reachable ?c top)`: an atom whose
+// head is a descriptor and no declared predicate.
+void resolve_gates(const DomainModel& model, const syntax::Action& action, const syntax::Formula& f,
+                   std::vector<DescriptorCallInfo>& out) {
+  using Kind = syntax::Term::Kind;
+  if (f.kind == syntax::FormulaKind::kAtom && !model.find_predicate(f.head.key()) &&
+      f.args.size() == 2 && f.args[1].kind == Kind::kName &&
+      (f.args[0].kind == Kind::kVariable || f.args[0].kind == Kind::kName)) {
+    const auto* d = descriptor::find_descriptor(f.head.key());
+    auto object =
+        d ? call_object(model, action, f.args[0].kind == Kind::kVariable, f.args[0].name.key())
+          : std::nullopt;
+    if (object) {
+      DescriptorCallInfo info;
+      info.descriptor = d;
+      info.object = *object;
+      info.attribute = f.args[1].name.key();
+      info.complete = descriptor::arity(*d) == 2;
+      info.range = f.range;
+      out.push_back(info);
+    }
+  }
+  for (const auto* c : f.children) resolve_gates(model, action, *c, out);
+}
+
+// Marks the predicates an effect changes; the condition of a `when` is only read.
+void mark_changed(const syntax::Formula& f, const DomainModel& model,
+                  std::vector<SignatureInfo>& predicates) {
+  if (f.kind == syntax::FormulaKind::kAtom)
+    if (const SignatureInfo* p = model.find_predicate(f.head.key()))
+      predicates[model.predicate_index(p)].fluent = true;
+  if (f.kind == syntax::FormulaKind::kWhen) {
+    if (f.children.size() == 2) mark_changed(*f.children[1], model, predicates);
+    return;
+  }
+  for (const auto* c : f.children) mark_changed(*c, model, predicates);
+}
+
+}  // namespace
+
 void DomainModel::index_actions(diag::DiagnosticEngine* diags) {
   const auto& actions = domain_->actions;
   action_index_.reserve(actions.size());
+  motion_calls_.assign(actions.size(), {});
+  gates_.assign(actions.size(), {});
   for (std::size_t k = 0; k < actions.size(); ++k) {
     const auto& a = actions[k];
     auto [first, inserted] = action_index_.emplace(a.name.key(), static_cast<std::uint32_t>(k));
@@ -615,7 +703,11 @@ void DomainModel::index_actions(diag::DiagnosticEngine* diags) {
           ->report(DiagId::DuplicateAction, a.name.range,
                    fmt::format("action '{}' is declared twice", a.name.text()))
           .note("first declared here", actions[first].name.range);
+    motion_calls_[k] = resolve_motion(*this, a);
+    if (a.precondition) resolve_gates(*this, a, *a.precondition, gates_[k]);
+    if (a.effect) mark_changed(*a.effect, *this, predicates_);
   }
+  for (auto& p : predicates_) p.fluent = p.fluent || p.derived;
 }
 
 }  // namespace mdesc::sema

@@ -2,36 +2,22 @@
 
 #include <fmt/format.h>
 
+#include <array>
+
 #include "mdesc/diag/suggest.hpp"
 #include "mdesc/sema/domain_model.hpp"
 
 namespace mdesc::sema {
 
 const std::vector<std::string_view>& Suggester::names(NameKind kind) {
-  auto& slot = names_[static_cast<std::size_t>(kind)];
-  if (!slot) {
-    switch (kind) {
-      case NameKind::kType:
-        slot = tables_.type_names();
-        break;
-      case NameKind::kPredicate:
-        slot = tables_.predicate_names();
-        break;
-      case NameKind::kConstant:
-        slot = tables_.constant_names();
-        break;
-      case NameKind::kFunction:
-        slot = tables_.function_names();
-        break;
-      case NameKind::kAttribute:
-        slot = tables_.attribute_names();
-        break;
-      case NameKind::kCount:
-        slot.emplace();
-        break;
-    }
-  }
-  return *slot;
+  // The model's name list of each kind, in NameKind order.
+  using NameList = std::vector<std::string_view> (DomainModel::*)() const;
+  static constexpr std::array<NameList, static_cast<std::size_t>(NameKind::kCount)> kLists{
+      &DomainModel::type_names, &DomainModel::predicate_names, &DomainModel::constant_names,
+      &DomainModel::function_names, &DomainModel::attribute_names};
+  const auto k = static_cast<std::size_t>(kind);
+  if (!names_[k]) names_[k] = (tables_.*kLists[k])();
+  return *names_[k];
 }
 
 std::string Suggester::did_you_mean(std::string_view word, NameKind kind) {

@@ -1,3 +1,3 @@
 mdesc_add_module(world SOURCES symbols.cpp json_pointer.cpp world_json.cpp world.cpp
-  DEPS mdesc::syntax mdesc::descriptor mdesc::diag mdesc::source nlohmann_json::nlohmann_json
-       Eigen3::Eigen fmt::fmt)
+  DEPS mdesc::sema mdesc::syntax mdesc::descriptor mdesc::diag mdesc::source
+       nlohmann_json::nlohmann_json Eigen3::Eigen fmt::fmt)

@@ -186,16 +186,27 @@ class JsonWorldReader {
     }
   }
 
-  void manipulator(const json& j, World& world) {
-    const std::string path = "/manipulator";
+  /// Whether `j` is a JSON object (else reported as "`what` must be `shape`, got ..."); its keys
+  /// are then checked against `known` (unknown ones are named as in `where`). The manipulator
+  /// and the reachability model start so.
+  bool expect_object(const json& j, const std::string& path, std::string_view what,
+                     std::string_view shape, std::initializer_list<std::string_view> known,
+                     std::string_view where) {
     if (!j.is_object()) {
       error(DiagId::WorldBadValue, path,
-            "the manipulator must be {\"name\": ..., \"position\": [x, y, z], \"orientation\": "
-            "[x, y, z, w]}, got " +
-                json_type_word(j));
-      return;
+            std::string(what) + " must be " + std::string(shape) + ", got " + json_type_word(j));
+      return false;
     }
-    check_keys(j, path, {"name", "position", "orientation"}, "the manipulator");
+    check_keys(j, path, known, where);
+    return true;
+  }
+
+  void manipulator(const json& j, World& world) {
+    const std::string path = "/manipulator";
+    if (!expect_object(j, path, "the manipulator",
+                       "{\"name\": ..., \"position\": [x, y, z], \"orientation\": [x, y, z, w]}",
+                       {"name", "position", "orientation"}, "the manipulator"))
+      return;
     Manipulator m;
     m.origin = {file_, path, {}};
     bool good = true;
@@ -225,26 +236,19 @@ class JsonWorldReader {
 
   void reachability(const json& j, World& world) {
     const std::string path = "/reachability";
-    if (!j.is_object()) {
-      error(DiagId::WorldBadValue, path,
-            "reachability must be {\"sphere\": {...}}, got " + json_type_word(j));
+    if (!expect_object(j, path, "reachability", "{\"sphere\": {...}}", {"sphere"},
+                       "the reachability model (known models: sphere)"))
       return;
-    }
-    check_keys(j, path, {"sphere"}, "the reachability model (known models: sphere)");
     if (!j.contains("sphere")) {
       error(DiagId::WorldMissingKey, path, "the reachability model needs \"sphere\"");
       return;
     }
     const std::string sp = path + "/sphere";
     const json& s = j["sphere"];
-    if (!s.is_object()) {
-      error(DiagId::WorldBadValue, sp,
-            "a sphere must be {\"center\": [x, y, z], \"min_radius\": r, \"max_radius\": R}, "
-            "got " +
-                json_type_word(s));
+    if (!expect_object(s, sp, "a sphere",
+                       "{\"center\": [x, y, z], \"min_radius\": r, \"max_radius\": R}",
+                       {"center", "min_radius", "max_radius"}, "a reachability sphere"))
       return;
-    }
-    check_keys(s, sp, {"center", "min_radius", "max_radius"}, "a reachability sphere");
     Reachability r;
     r.origin = {file_, path, {}};
     bool good = true;

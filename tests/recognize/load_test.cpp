@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "mdesc/diag/render.hpp"
+#include "mdesc/syntax/parser.hpp"
 
 namespace mdesc::recognize {
 namespace {
@@ -43,6 +44,66 @@ TEST(LoadTask, ADomainAndAWorldGiveTheTaskAndTheModel) {
   EXPECT_TRUE(r.task->model->has_motion(*r.task->task->find_schema("take")));
   Engine engine(*r.task->task, *r.task->model, {});
   EXPECT_EQ(engine.feasible().size(), 1u);
+}
+
+TEST(LoadTask, SemaWorldAndGroundReadTheOneModelTheCheckBuilt) {
+  diag::DiagnosticEngine diags;
+  const LoadResult r = load(kDomain, kWorld, diags);
+  ASSERT_TRUE(r.ok()) << diag::render_text(r.task->sm, diags.diagnostics());
+  ASSERT_TRUE(r.task->domain_model && r.task->symbols);
+  // World validation and the compile read the view; the view presents the check's model.
+  EXPECT_EQ(&r.task->symbols->model(), r.task->domain_model.get());
+  EXPECT_EQ(&r.task->domain_model->domain(), &r.task->domain());
+  // What the check resolved is what the task holds: the one :motion call, on ?o's axis.
+  const auto calls = r.task->domain_model->motion_calls(0);
+  ASSERT_EQ(calls.size(), 1u);
+  const auto& motion = r.task->task->schemas[*r.task->task->find_schema("take")].motion;
+  ASSERT_EQ(motion.size(), 1u);
+  EXPECT_EQ(motion[0].object, (ground::Term{calls[0].object.index, true}));
+  EXPECT_EQ(motion[0].attribute, *r.task->task->find_attribute(calls[0].attribute));
+}
+
+TEST(LoadTask, AnUndeclaredParentTypeIsOneTypeForSemaWorldAndGround) {
+  // `vessel` is never declared: sema warns and takes it as a type below object; the world
+  // and the grounder see the same type, so a cup may bind a parameter of type vessel.
+  std::string domain = kDomain;
+  domain.replace(domain.find("(:types item manipulator - object)"), 34,
+                 "(:types item - vessel manipulator - object)");
+  domain.replace(domain.find("(held ?o - item)"), 16, "(held ?o - vessel)");
+  diag::DiagnosticEngine diags;
+  const LoadResult r = load(domain, kWorld, diags);
+  ASSERT_TRUE(r.ok()) << diag::render_text(r.task->sm, diags.diagnostics());
+  EXPECT_EQ(diags.warning_count(), 1u) << diag::render_text(r.task->sm, diags.diagnostics());
+  const sema::DomainModel& model = *r.task->domain_model;
+  const world::DomainSymbols& symbols = *r.task->symbols;
+  const auto vessel = model.find_type("vessel");
+  ASSERT_TRUE(vessel);
+  EXPECT_TRUE(model.type(*vessel).implicit);
+  EXPECT_EQ(symbols.find_type("Vessel"), vessel);
+  EXPECT_EQ(symbols.type_count(), model.type_count());
+  const auto item = model.find_type("item");
+  EXPECT_TRUE(symbols.is_subtype(*item, *vessel));
+  EXPECT_FALSE(symbols.is_subtype(*vessel, *item));
+  const auto& held = r.task->task->predicates[r.task->task->predicate_index.at("held")];
+  EXPECT_EQ(held.arity, 1u);
+  EXPECT_EQ(symbols.find_predicate("held")->params[0], (world::TypeUnion{*vessel}));
+}
+
+TEST(LoadTask, AnUnknownTypeNameIsUnresolvedInTheModelAndItsView) {
+  // The model's rule for a type name that names no type: kUnresolvedType, which fits
+  // everything (sema reports it once; nothing downstream cascades).
+  std::string domain = kDomain;
+  domain.replace(domain.find("(held ?o - item)"), 16, "(held ?o - itme)");
+  source::SourceManager sm;
+  diag::DiagnosticEngine diags;
+  const auto parsed = syntax::parse_file(sm, sm.add_buffer("d.pddl", domain), diags);
+  ASSERT_TRUE(parsed.domain);
+  const world::DomainSymbols symbols(*parsed.domain);
+  const auto& param = parsed.domain->predicates[1].params[0];
+  EXPECT_EQ(symbols.model().resolve(param)[0], sema::kUnresolvedType);
+  EXPECT_EQ(symbols.resolve(param), (world::TypeUnion{world::kUnresolvedType}));
+  EXPECT_TRUE(symbols.fits(*symbols.find_type("manipulator"), symbols.resolve(param)));
+  EXPECT_EQ(symbols.spell(symbols.resolve(param)), "?");
 }
 
 TEST(LoadTask, EachStageStopsWithItsOwnStage) {

@@ -4,7 +4,7 @@
 //
 // Example:
 // ```
-// world::DomainSymbols symbols(domain);
+// world::DomainSymbols symbols(model);   // model: sema::check_domain_model's
 // auto task = ground::compile_task(symbols, world, diags);   // nullopt: see diags
 // ground::Grounder g(*task);
 // for (auto a : g.applicable()) std::cout << task->spell(a) << '\n';
@@ -99,6 +99,19 @@ struct ObjectDomain {
   std::vector<bool> member;
 };
 
+/// One `:motion` call of a schema, resolved once when the task is compiled: what the
+/// recognizer's motion table reads (it never goes back to the syntax tree).
+struct MotionCall {
+  descriptor::DescriptorId descriptor = descriptor::DescriptorId::kDirectionOf;
+  /// The object whose attribute the call reads: a parameter slot of the schema
+  /// (`is_var`), or an object of the task (a constant of the domain).
+  Term object;
+  AttributeId attribute = 0;
+  double weight = 1.0;
+  double number = 0.0;        ///< the trailing number, for a descriptor that takes one
+  source::SourceRange range;  ///< the call in the domain file
+};
+
 struct Schema {
   std::string name;                ///< as written
   std::uint32_t param_count = 0;   ///< slots [0, param_count) are the parameters
@@ -107,6 +120,9 @@ struct Schema {
   NodeRef effect = kNoNode;
   bool has_geometry = false;  ///< the precondition has a geometric gate
   std::vector<PredId> reads;  ///< predicates the precondition mentions (sorted, unique)
+  /// The :motion calls that can be costed, in order. A call with the wrong number of
+  /// arguments, or an attribute the domain does not declare, is left out (lint reports it).
+  std::vector<MotionCall> motion;
   source::SourceRange range;
 };
 

@@ -7,7 +7,7 @@
 //
 // Example:
 // ```
-// auto model = recognize::MotionModel::build(domain, task);      // once per (domain, world)
+// auto model = recognize::MotionModel::build(task);      // once per (domain, world)
 // recognize::Engine engine(task, model, {});
 // engine.step({.t = 0.01, .p_WE = p, .v_WE = v});
 // if (auto i = engine.intention()) std::cout << engine.name(*i) << '\n';
@@ -47,9 +47,9 @@ struct SchemaCall {
 /// (domain, task); shared read-only by every engine (one per trace with `-j`).
 class MotionModel {
  public:
-  /// Calls whose descriptor, parameter or attribute cannot be resolved are left out; lint
-  /// reports those, so a lint-clean domain loses nothing.
-  static MotionModel build(const syntax::Domain& domain, const ground::Task& task);
+  /// From the task alone: its schemas carry their resolved :motion calls (ground::MotionCall),
+  /// so the syntax tree is not needed. Calls on a constant are left out; lint reports them.
+  static MotionModel build(const ground::Task& task);
 
   std::span<const SchemaCall> calls(ground::SchemaId s) const { return schemas_[s]; }
   bool has_motion(ground::SchemaId s) const { return !schemas_[s].empty(); }

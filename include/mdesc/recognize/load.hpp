@@ -20,6 +20,7 @@
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
+#include "mdesc/sema/domain_model.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/ast.hpp"
 #include "mdesc/world/symbols.hpp"
@@ -32,6 +33,9 @@ namespace mdesc::recognize {
 struct LoadedTask {
   source::SourceManager sm;
   syntax::ParsedFile parsed;
+  /// The domain's declarations as the check resolved them, once; `symbols` (what world
+  /// validation and grounding read) is a view of it.
+  std::unique_ptr<const sema::DomainModel> domain_model;
   std::unique_ptr<world::DomainSymbols> symbols;
   std::optional<world::World> world;
   std::optional<ground::Task> task;

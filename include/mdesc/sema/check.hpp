@@ -3,6 +3,7 @@
 // references, motion clauses and hygiene. Produces diagnostics only; never prints.
 
 #include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/sema/domain_model.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/ast.hpp"
 
@@ -23,6 +24,10 @@ struct CheckOptions {
 /// Checks a domain. Diagnostics go to `diags`; returns true when no error was reported.
 bool check_domain(const source::SourceManager& sm, const syntax::Domain& domain,
                   diag::DiagnosticEngine& diags, const CheckOptions& options = {});
+/// check_domain that hands back the model it checked with: the later stages (world, ground)
+/// read the declarations as this check resolved them, rather than resolving them again.
+DomainModel check_domain_model(const source::SourceManager& sm, const syntax::Domain& domain,
+                               diag::DiagnosticEngine& diags, const CheckOptions& options = {});
 
 /// parse_file, then check_domain when the file holds a domain (and the error limit is not
 /// reached): the same findings in the same order. A large domain is checked on a second

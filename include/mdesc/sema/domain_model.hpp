@@ -87,12 +87,41 @@ struct SignatureInfo {
   std::span<const TypeSet> param_types;  ///< into the tables' pool, one per parameter
   SourceRange range;                     ///< the whole declaration
   bool derived = false;
+  /// Some action's effect changes it, or it is derived: the grounder cannot fold it into a
+  /// static fact. Known once the actions are indexed.
+  bool fluent = false;
 };
 
 struct AttributeInfo {
   const syntax::AttributeDecl* decl = nullptr;
   TypeSet types;                                  ///< the type(s) of its one parameter
   std::optional<descriptor::AttributeKind> kind;  ///< nullopt when the kind was not valid
+};
+
+/// The object argument of a resolved descriptor call: a parameter of the action, or a constant.
+struct CallObject {
+  enum class Kind : std::uint8_t { kParameter, kConstant };
+  Kind kind = Kind::kParameter;
+  std::uint32_t index = 0;  ///< into the action's parameters, or into constants()
+  friend bool operator==(const CallObject&, const CallObject&) = default;
+};
+
+/// A descriptor call of an action resolved against the declarations: a `:motion` call, or a
+/// geometric precondition such as `(reachable ?c top)`. World validation (the attributes an
+/// action needs) and grounding (the motion of each schema) read these, so that a call is
+/// resolved from the syntax tree once. Only calls of a known descriptor whose object names a
+/// parameter or a constant and whose second argument is a name are kept; the check reports
+/// the others.
+struct DescriptorCallInfo {
+  const descriptor::DescriptorInfo* descriptor = nullptr;
+  CallObject object;
+  std::string_view attribute;  ///< lower-case name of the attribute argument
+  double weight = 1.0;
+  double number = 0.0;  ///< the trailing number, for a descriptor that takes one
+  /// Exactly the descriptor's arguments, with a number where it takes one: a call that can be
+  /// costed. An incomplete one still says which attribute the action needs.
+  bool complete = false;
+  SourceRange range;  ///< the call
 };
 
 /// The model of one domain. Build with `DomainModel::build`.
@@ -110,7 +139,8 @@ class DomainModel {
   DomainModel& operator=(const DomainModel&) = delete;
   /// `build` in two steps, for a check that starts while the parser is still reading
   /// actions: everything but the actions (which the tables then do not read), then the
-  /// action index (with its duplicate-action check) once every action is parsed.
+  /// action index (with its duplicate-action check), the actions' descriptor calls and the
+  /// predicates' fluent flags once every action is parsed.
   static DomainModel build_declarations(const syntax::Domain& domain,
                                         diag::DiagnosticEngine* diags);
   void index_actions(diag::DiagnosticEngine* diags);
@@ -161,6 +191,18 @@ class DomainModel {
 
   // ---- actions
   const syntax::Action* find_action(std::string_view key) const;
+  /// The resolved `:motion` calls of domain().actions[action], in order.
+  std::span<const DescriptorCallInfo> motion_calls(std::size_t action) const {
+    return action < motion_calls_.size()
+               ? std::span<const DescriptorCallInfo>(motion_calls_[action])
+               : std::span<const DescriptorCallInfo>();
+  }
+  /// The geometric preconditions of domain().actions[action] (atoms that name a descriptor and
+  /// no predicate), in the order they are written.
+  std::span<const DescriptorCallInfo> geometric_preconditions(std::size_t action) const {
+    return action < gates_.size() ? std::span<const DescriptorCallInfo>(gates_[action])
+                                  : std::span<const DescriptorCallInfo>();
+  }
 
   /// Lower-case names of a table, in declaration order, for did-you-mean.
   std::vector<std::string_view> type_names() const;
@@ -194,6 +236,8 @@ class DomainModel {
   NameIndex attribute_index_;  // name -> position in attribute_groups_
   std::vector<std::vector<const AttributeInfo*>> attribute_groups_;  // declarations by name
   NameIndex action_index_;  // name -> position in domain().actions
+  std::vector<std::vector<DescriptorCallInfo>> motion_calls_;  // per action
+  std::vector<std::vector<DescriptorCallInfo>> gates_;         // per action
 };
 
 }  // namespace mdesc::sema

@@ -1,37 +1,39 @@
 #pragma once
-// A domain's declarations as lookup tables: types (with the hierarchy closed transitively),
-// predicates, constants, attributes and the descriptor needs of each action. Built once per
-// domain from the AST; world validation and the grounder both read it.
+// The world's and the grounder's view of a domain's declarations: a thin layer over sema's
+// DomainModel, the one table of types, constants, predicates, functions, attributes and the
+// actions' descriptor calls. It resolves nothing itself; it only presents the model in the
+// form world validation and the grounder read: names as written, type unions as vectors,
+// one attribute entry per name (a world names an attribute without its owner type).
+//
+// Types follow the model's rule: a type name that names no type is kUnresolvedType, which
+// fits everywhere; a parent that looks like a typo leaves its subtypes' ancestry unresolved.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "mdesc/descriptor/registry.hpp"
+#include "mdesc/sema/domain_model.hpp"
 #include "mdesc/source/ascii.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/ast.hpp"
 
 namespace mdesc::world {
 
-using TypeId = std::uint32_t;
+using sema::TypeId;
 /// The implicit root type `object`; every type descends from it.
-inline constexpr TypeId kObjectType = 0;
+using sema::kObjectType;
+/// A type that could not be resolved (sema has reported it): it fits everywhere.
+using sema::kUnresolvedType;
 
 /// A set of types, read as a union: `(either cup bottle)`. Empty never occurs (untyped = object).
 using TypeUnion = std::vector<TypeId>;
 
-struct TypeInfo {
-  std::string name;             ///< as first written
-  std::vector<TypeId> parents;  ///< direct parents (several with `- (either a b)`)
-  source::SourceRange range;    ///< the declaration; invalid for implicit types
-};
-
 struct PredicateInfo {
-  std::string name;
+  std::string name;  ///< as first written
   std::vector<TypeUnion> params;
   bool derived = false;  ///< declared by a :derived rule (not only in :predicates)
   bool fluent = false;   ///< changed by some effect, or derived; otherwise static
@@ -39,16 +41,17 @@ struct PredicateInfo {
 };
 
 struct ConstantInfo {
-  std::string name;
+  std::string name;  ///< as written
   TypeUnion types;
   source::SourceRange range;
 };
 
+/// Every declaration of one attribute name.
 struct AttributeInfo {
-  std::string name;
-  TypeUnion owner;  ///< the types the attribute is declared on
-  descriptor::AttributeKind kind = descriptor::AttributeKind::kPoint;
-  source::SourceRange range;
+  std::string name;  ///< as first written
+  TypeUnion owner;   ///< the types it is declared on, over all its declarations
+  descriptor::AttributeKind kind = descriptor::AttributeKind::kPoint;  ///< the first one's
+  source::SourceRange range;                                           ///< the first one
 };
 
 /// One attribute an action needs from the object bound to one of its parameters, because of a
@@ -69,25 +72,32 @@ std::string closest_name(std::string_view word, const std::vector<std::string>& 
 
 class DomainSymbols {
  public:
-  /// Builds the tables. Tolerates what sema reports (unknown parents become implicit types,
-  /// cycles are cut), so that it can run on any parsed domain.
+  /// A view of `model` (as sema checked the domain with it), which must outlive the view.
+  explicit DomainSymbols(const sema::DomainModel& model);
+  /// Builds the domain's model silently and owns it, for a caller that has not checked the
+  /// domain (it tolerates whatever sema would report).
   explicit DomainSymbols(const syntax::Domain& domain);
+  // The entries point into the model: moving the view would leave them behind an owned one.
+  DomainSymbols(const DomainSymbols&) = delete;
+  DomainSymbols& operator=(const DomainSymbols&) = delete;
 
-  const syntax::Domain& domain() const { return *domain_; }
+  const syntax::Domain& domain() const { return model_->domain(); }
+  /// The one table this view presents.
+  const sema::DomainModel& model() const { return *model_; }
 
   // ---- types
-  std::size_t type_count() const { return types_.size(); }
-  const TypeInfo& type(TypeId id) const { return types_[id]; }
+  std::size_t type_count() const { return model_->type_count(); }
   std::optional<TypeId> find_type(std::string_view name) const;
   /// Reflexive and transitive: is_subtype(cup, graspable), is_subtype(t, object).
-  bool is_subtype(TypeId sub, TypeId super) const;
+  bool is_subtype(TypeId sub, TypeId super) const { return model_->is_subtype(sub, super); }
   /// Whether an object of type `t` may stand where `u` is expected.
   bool fits(TypeId t, const TypeUnion& u) const;
   bool fits(const TypeUnion& t, const TypeUnion& u) const;
+  /// The types as first written, for did-you-mean.
   std::vector<std::string> type_names() const;
-  /// "cup" or "(either cup bottle)".
+  /// "cup" or "(either cup bottle)", as first written; "?" for an unresolved type.
   std::string spell(const TypeUnion& u) const;
-  /// Resolves the types of a typed name; unknown type names become `object`.
+  /// The types of a typed name, as the model resolves them.
   TypeUnion resolve(const syntax::TypedName& t) const;
 
   // ---- predicates, constants, attributes, functions
@@ -101,25 +111,22 @@ class DomainSymbols {
   std::vector<const AttributeInfo*> attributes_of(TypeId t) const;
   bool is_function(std::string_view name) const;
 
-  /// Every attribute each action needs, in action then call order.
+  /// Every attribute each action needs, in action order; within an action its geometric
+  /// preconditions, then its :motion calls.
   const std::vector<AttributeNeed>& attribute_needs() const { return needs_; }
 
  private:
-  TypeId intern_type(const syntax::Name& name, bool declared);
-  void collect_needs();
-  void mark_fluents();
+  void present();
+  std::string_view type_spelling(TypeId t) const;
+  TypeUnion to_union(const sema::TypeSet& types) const;
 
-  const syntax::Domain* domain_;
-  std::vector<TypeInfo> types_;
-  std::unordered_map<std::string, TypeId> type_index_;
-  std::vector<std::vector<bool>> ancestors_;  // ancestors_[t][u]: t is a subtype of u
+  std::unique_ptr<const sema::DomainModel> owned_model_;  // only when built from a Domain
+  const sema::DomainModel* model_;
+  // The model's tables, presented; same order, so that a model index is an index here.
   std::vector<PredicateInfo> predicates_;
-  std::unordered_map<std::string, std::size_t> predicate_index_;
   std::vector<ConstantInfo> constants_;
-  std::unordered_map<std::string, std::size_t> constant_index_;
-  std::vector<AttributeInfo> attributes_;
-  std::unordered_map<std::string, std::size_t> attribute_index_;
-  std::vector<std::string> functions_;
+  std::vector<AttributeInfo> attributes_;       // one per name, in first-declaration order
+  std::vector<std::uint32_t> attribute_entry_;  // per model attribute: its entry here
   std::vector<AttributeNeed> needs_;
 };
 
