@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "mdesc/sema/type_spelling.hpp"
 #include "suggest.hpp"
 #include "typed_list.hpp"
 
@@ -158,13 +159,7 @@ TypeSet DomainModel::resolve(const TypedName& typed) const {
 }
 
 std::string DomainModel::describe(const TypeSet& types) const {
-  if (types.size() == 1) return std::string(type_name(types[0]));
-  std::string s = "(either";
-  for (TypeId t : types) {
-    s += ' ';
-    s += type_name(t);
-  }
-  return s + ")";
+  return spell_types({types.begin(), types.size()}, [&](TypeId t) { return type_name(t); });
 }
 
 const ConstantInfo* DomainModel::find_constant(std::string_view key) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mdesc/diag/suggest.hpp"
+#include "mdesc/sema/type_spelling.hpp"
 
 namespace mdesc::world {
 
@@ -98,13 +99,7 @@ std::vector<std::string> DomainSymbols::type_names() const {
 }
 
 std::string DomainSymbols::spell(const TypeUnion& u) const {
-  if (u.size() == 1) return std::string(type_spelling(u[0]));
-  std::string s = "(either";
-  for (TypeId t : u) {
-    s += ' ';
-    s += type_spelling(t);
-  }
-  return s + ")";
+  return sema::spell_types(u, [&](TypeId t) { return type_spelling(t); });
 }
 
 TypeUnion DomainSymbols::resolve(const syntax::TypedName& t) const {
