@@ -11,7 +11,6 @@ add_library(mdesc_cli_impl STATIC
   common.cpp
   completion.cpp
   explain.cpp
-  fd_stream.cpp
   fmt.cpp
   init.cpp
   lint.cpp
@@ -22,10 +21,8 @@ add_library(mdesc_cli_impl STATIC
   eval.cpp
   simulate.cpp
   fit.cpp
-  safe_text.cpp
   output_file.cpp
   session.cpp
-  timeline_recorder.cpp
   trace_runner.cpp
   usage.cpp
   schema.cpp

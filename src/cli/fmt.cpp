@@ -1,5 +1,6 @@
 // `mdesc fmt [-i] [--check] FILE...|-`: the canonical layout of PDDL files (syntax/format.hpp),
-// as clang-format: to standard output, in place (-i) or only checked (--check).
+// as clang-format: to standard output, in place (-i) or only checked (--check). The files are
+// read and laid out by syntax::format_files.
 
 #include <fmt/format.h>
 
@@ -10,11 +11,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/diag/render.hpp"
 #include "mdesc/source/source.hpp"
-#include "mdesc/syntax/format.hpp"
-#include "mdesc/syntax/parser.hpp"
+#include "mdesc/syntax/format_files.hpp"
 #include "output_file.hpp"
 
 namespace mdesc::cli {
@@ -39,37 +38,19 @@ int run_fmt(const FmtOptions& o, Io& io) {
     io.err << "mdesc: error: -i rewrites files in place and cannot rewrite standard input\n";
     return kExitInput;
   }
-  // Every file is read and parsed before anything is written, so that one file with a
-  // syntax error leaves all of them as they were.
+  // Every file is read and parsed before anything is written (syntax::format_files), so
+  // that one file with a syntax error leaves all of them as they were.
   source::SourceManager sm;
-  diag::DiagnosticEngine engine;
-  std::vector<std::pair<std::string, std::string>> formatted;  // path, new text
-  std::vector<source::FileId> ids;
-  for (const std::string& path : o.files) {
-    source::ReadResult r = sm.read_file(path);
-    if (!r.ok()) {
-      io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", path, r.message);
-      return kExitInput;
-    }
-    ids.push_back(r.file);
+  const syntax::FormatFilesResult r = syntax::format_files(o.files, sm);
+  if (!r.unreadable.empty()) {
+    io.err << "mdesc: error: " << r.unreadable << '\n';
+    return kExitInput;
   }
-  std::size_t errors_before = 0;
-  std::vector<std::string> broken;
-  for (std::size_t k = 0; k < ids.size(); ++k) {
-    // Only the syntax is needed to lay a file out; a problem cannot be checked without its
-    // domain, and a domain with sema errors is still laid out the same way.
-    (void)syntax::parse_file(sm, ids[k], engine);
-    if (engine.error_count() > errors_before) broken.push_back(o.files[k]);
-    errors_before = engine.error_count();
-  }
-  if (!broken.empty()) {
-    std::vector<diag::Diagnostic> errors;
-    for (const diag::Diagnostic& d : engine.diagnostics())
-      if (d.severity == diag::Severity::kError) errors.push_back(d);
+  if (!r.broken.empty()) {
     diag::TextOptions text;
     text.color = use_color(ColorMode::kAuto, io.err_is_tty, io);
-    io.err_raw(text.color) << diag::render_text(sm, errors, text);
-    for (const std::string& path : broken)
+    io.err_raw(text.color) << diag::render_text(sm, r.errors, text);
+    for (const std::string& path : r.broken)
       io.err << fmt::format(
           "mdesc: error: '{}' has syntax errors; fmt lays out only files that read cleanly "
           "(mdesc lint --fix may repair them)\n",
@@ -77,21 +58,18 @@ int run_fmt(const FmtOptions& o, Io& io) {
     return kExitInput;
   }
   bool would_change = false;
-  for (std::size_t k = 0; k < ids.size(); ++k) {
-    const std::string_view before = sm.text(ids[k]);
-    std::string after = syntax::format_pddl(before);
-    const bool changes = after != before;
+  for (const syntax::FormattedFile& f : r.files) {
     if (o.check) {
-      if (changes) io.out << o.files[k] << '\n';
-      would_change = would_change || changes;
+      if (f.changes) io.out << f.path << '\n';
+      would_change = would_change || f.changes;
     } else if (o.in_place) {
-      if (!changes) continue;
-      if (std::string failure = write_file_atomically(o.files[k], after); !failure.empty()) {
+      if (!f.changes) continue;
+      if (std::string failure = write_file_atomically(f.path, f.text); !failure.empty()) {
         io.err << "mdesc: error: " << failure << '\n';
         return kExitInput;
       }
     } else {
-      io.out_raw() << after;  // the user's own text, byte-exact
+      io.out_raw() << f.text;  // the user's own text, byte-exact
     }
   }
   io.out.flush();

@@ -1,26 +1,12 @@
-// `mdesc lsp`: the language server (src/lsp) on standard input and output. This file owns the
-// stream: it reads with poll(), so that changed documents are linted once the input has been
-// idle for the debounce time, and writes the framed answers.
-//
-// The loop: wait for input, at most until the next document is due; read what is there and
-// hand every complete message to the server; when the wait times out (no input for the
-// debounce time), lint and publish what is due. A burst of keystrokes is thus linted once,
-// after it, and a lint never delays reading a message that is already waiting.
+// `mdesc lsp`: the language server (src/lsp) on standard input and output; the loop that
+// reads, debounces and writes is lsp::serve_stdio (mdesc/lsp/stdio.hpp).
 
-#include <fmt/format.h>
-#include <poll.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <memory>
 #include <ostream>
 
 #include "commands.hpp"
-#include "mdesc/lsp/framing.hpp"
-#include "mdesc/lsp/server.hpp"
+#include "mdesc/lsp/stdio.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -31,63 +17,13 @@ struct LspOptions {
   std::size_t max_message_mib = 64;
 };
 
-/// Writes all of `bytes` to `fd`; false when the other side is gone.
-bool write_all(int fd, std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    bytes.remove_prefix(static_cast<std::size_t>(n));
-  }
-  return true;
-}
-
 int run_lsp(const LspOptions& o, Io& io) {
-  bool output_gone = false;
-  lsp::ServerOptions options;
-  options.debounce = std::chrono::milliseconds(o.debounce_ms);
-  lsp::Server server(options, [&](std::string body) {
-    if (!output_gone && !write_all(1, lsp::frame_message(body))) output_gone = true;
-  });
-  lsp::Framer framer(o.max_message_mib << 20);
-  std::string chunk(64 * 1024, '\0');
-  while (!output_gone) {
-    int timeout = -1;
-    if (auto due = server.next_deadline()) {
-      const auto wait = std::chrono::ceil<std::chrono::milliseconds>(*due - lsp::Clock::now());
-      timeout = static_cast<int>(std::clamp<std::int64_t>(wait.count(), 0, 60000));
-    }
-    pollfd in{0, POLLIN, 0};
-    const int ready = ::poll(&in, 1, timeout);
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready < 0) {
-      io.err << fmt::format("mdesc: error: cannot wait for standard input: {}\n",
-                            std::strerror(errno));
-      return kExitFindings;
-    }
-    if (ready == 0) {
-      server.tick();
-      continue;
-    }
-    const ssize_t n = ::read(0, chunk.data(), chunk.size());
-    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-    if (n <= 0) break;  // the client is gone (or closed our input): end as after `exit`
-    framer.feed(std::string_view(chunk.data(), static_cast<std::size_t>(n)));
-    while (auto frame = framer.next()) {
-      if (frame->fatal) {
-        io.err << "mdesc: error: " << frame->error << "; the server stops\n";
-        return kExitFindings;
-      }
-      if (!frame->error.empty())
-        server.framing_error(frame->error);
-      else
-        server.receive(frame->body);
-      if (server.exit_requested()) return server.exit_code();
-    }
-  }
-  // End of input, or nobody reads our output any more, without `exit`: exit 0 only if the
-  // client had asked to shut down.
-  return server.exit_code();
+  lsp::StdioOptions options;
+  options.server.debounce = std::chrono::milliseconds(o.debounce_ms);
+  options.max_message_bytes = o.max_message_mib << 20;
+  const lsp::StdioOutcome outcome = lsp::serve_stdio(0, 1, options);
+  if (!outcome.error.empty()) io.err << "mdesc: error: " << outcome.error << '\n';
+  return outcome.exit_code;
 }
 
 }  // namespace

@@ -13,26 +13,15 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "fd_stream.hpp"
-#include "safe_text.hpp"
+#include "mdesc/shell/fd_stream.hpp"
+#include "mdesc/shell/safe_text.hpp"
 #include "usage.hpp"
 
 namespace {
 
-/// Writes a fixed message without allocating: after std::bad_alloc nothing else may work.
-void say(const char* text) {
-  for (std::size_t left = std::strlen(text); left > 0;) {
-    const ssize_t n = ::write(2, text, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return;
-    text += n;
-    left -= static_cast<std::size_t>(n);
-  }
-}
-
 /// The run's exit code once standard output is flushed: a failed write (a full disk, a closed
 /// descriptor) is exit 2 with a message; a closed pipe stays quiet (man/mdesc.1, CONVENTIONS).
-int finish(int code, mdesc::cli::FdOutBuf& out) {
+int finish(int code, mdesc::shell::FdOutBuf& out) {
   std::cout.flush();
   const int e = out.error();
   if (e == 0 || e == EPIPE) return code;
@@ -48,7 +37,7 @@ int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);
   std::ios::sync_with_stdio(false);
   // Every write to standard output is checked, through this buffer (see finish()).
-  mdesc::cli::FdOutBuf out_buf(1);
+  mdesc::shell::FdOutBuf out_buf(1);
   std::streambuf* const old_out = std::cout.rdbuf(&out_buf);
   struct RestoreOut {
     std::streambuf* old;
@@ -60,8 +49,8 @@ int main(int argc, char** argv) {
   std::ostream raw_out(&out_buf);
   std::ostream raw_err(std::cerr.rdbuf());
   raw_err.setf(std::ios::unitbuf);
-  mdesc::cli::SafeTextBuf safe_out(&out_buf);
-  mdesc::cli::SafeTextBuf safe_err(std::cerr.rdbuf());
+  mdesc::shell::SafeTextBuf safe_out(&out_buf);
+  mdesc::shell::SafeTextBuf safe_err(std::cerr.rdbuf());
   std::streambuf* const old_err = std::cerr.rdbuf(&safe_err);
   std::cout.rdbuf(&safe_out);
   struct RestoreErr {
@@ -93,14 +82,16 @@ int main(int argc, char** argv) {
     return finish(mdesc::cli::kExitInput, out_buf);
   } catch (const std::bad_alloc&) {
     // The subcommands run inside parse(); an input too big for the memory limit ends here.
-    say("mdesc: error: out of memory (the input needs more than this process may allocate; "
+    mdesc::shell::write_fixed(
+        2,
+        "mdesc: error: out of memory (the input needs more than this process may allocate; "
         "see ulimit -v)\n");
     return mdesc::cli::kExitInput;
   } catch (const std::exception& e) {
     std::cerr << "mdesc: error: " << e.what() << '\n';
     return finish(mdesc::cli::kExitInput, out_buf);
   } catch (...) {
-    say("mdesc: error: unexpected exception\n");
+    mdesc::shell::write_fixed(2, "mdesc: error: unexpected exception\n");
     return mdesc::cli::kExitInput;
   }
   return finish(state.exit_code, out_buf);

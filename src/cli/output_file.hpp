@@ -1,27 +1,18 @@
 #pragma once
-// Writing result files (-o, --plot, --fix, fit's PARAMS.json) so that a reader never sees half
-// a file, and so that writing never replaces what is not an ordinary file (docs/hardening.md).
+// The -o/--output option of every subcommand that writes a result; the writing itself is
+// shell::write_file_atomically (mdesc/shell/output_file.hpp), named here too for the
+// subcommands that write result files of their own.
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <functional>
 #include <string>
 
 #include "common.hpp"
+#include "mdesc/shell/output_file.hpp"
 
 namespace mdesc::cli {
 
-/// How long a write waits for a FIFO's reader to appear or to read (then it fails).
-inline constexpr std::chrono::milliseconds kPeerWait{10'000};
-
-/// Writes `text` to `path`. A regular file (new, or with one link) is written to a temporary
-/// beside it, synced and renamed over the target: a new file gets mode 0666 minus the umask,
-/// an existing one keeps its mode, owner and group, and a symbolic link is followed (it stays
-/// a link). A file with several hard links, or whose owner cannot be given to the temporary,
-/// is rewritten in place (the links stay; not atomic). A character device (/dev/null) or a
-/// FIFO is written through, waiting at most kPeerWait for a reader. Returns an error message,
-/// empty on success.
-std::string write_file_atomically(const std::string& path, const std::string& text);
+using shell::write_file_atomically;
 
 /// -o/--output FILE, the same in every subcommand that writes a result to standard output.
 CLI::Option* add_output_option(CLI::App* sub, std::string& path, const std::string& what);

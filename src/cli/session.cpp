@@ -4,11 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 
 #include "mdesc/diag/render.hpp"
-#include "mdesc/trace/reader.hpp"
+#include "mdesc/trace/header_world.hpp"
 
 namespace mdesc::cli {
 
@@ -45,14 +44,8 @@ std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMo
 }
 
 void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces) {
-  auto ends_with = [](const std::string& s, std::string_view suffix) {
-    return s.size() >= suffix.size() &&
-           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  const std::string& w = paths.world;
-  if (w.empty() || !(ends_with(w, ".ndjson") || ends_with(w, ".jsonl") || ends_with(w, ".csv")))
-    return;
-  traces.insert(traces.begin(), w);
+  if (!trace::named_like_trace(paths.world)) return;
+  traces.insert(traces.begin(), paths.world);
   paths.world.clear();
 }
 
@@ -83,21 +76,15 @@ Session* SessionSet::for_trace(const std::string& trace) {
     io_.err << "mdesc: error: give WORLD to read a trace from standard input\n";
     return nullptr;
   }
-  trace::OpenedTrace opened = trace::open_trace(trace, {});
-  trace::TraceRecord r;
-  if (opened.reader) opened.reader->next(r);
-  const auto& header = opened.reader ? opened.reader->header() : std::nullopt;
-  if (!header || !header->world || header->world->empty()) {
+  const std::optional<std::string> world = trace::header_world(trace);
+  if (!world) {
     io_.err << fmt::format(
         "mdesc: error: {}: the trace names no world (a header line with \"world\"); give WORLD "
         "(a *.world.json or *.pddl file) before the traces\n",
         shown);
     return nullptr;
   }
-  const std::filesystem::path w(*header->world);
-  const std::filesystem::path resolved =
-      w.is_absolute() ? w : std::filesystem::path(trace).parent_path() / w;
-  return load(resolved.lexically_normal().string());
+  return load(*world);
 }
 
 void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all) {

@@ -20,10 +20,7 @@ struct TraceRunOptions {
   bool color = false;
 };
 
-/// `error` as text: a diagnostic at its line with the line and a caret, in the text
-/// renderer's style ("PATH:LINE:COL: error: MESSAGE [MD0700]"), or, when it is not about a
-/// line, "PATH: error: MESSAGE". Safe for a raw stream: control characters are escaped.
-std::string render_replay_error(const recognize::ReplayError& error, bool color);
+using recognize::render_replay_error;
 
 /// Returns an exit code: 0, or 2 with render_replay_error's text appended to `err`.
 /// `engine` is left in the state the trace ended (or stopped) in.

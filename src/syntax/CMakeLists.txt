@@ -1,1 +1,1 @@
-mdesc_add_module(syntax SOURCES sexpr.cpp parser.cpp ast_arena.cpp format.cpp DEPS mdesc::diag mdesc::source)
+mdesc_add_module(syntax SOURCES sexpr.cpp parser.cpp ast_arena.cpp format.cpp format_files.cpp DEPS mdesc::diag mdesc::source)

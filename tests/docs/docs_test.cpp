@@ -29,9 +29,9 @@ namespace mdesc::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using cli::CliCommand;
-using cli::CliModel;
-using cli::CliOption;
+using shell::CliCommand;
+using shell::CliModel;
+using shell::CliOption;
 
 /// The model of the real command line.
 const CliModel& model() {
@@ -107,17 +107,17 @@ std::vector<std::string> must_mention(const CliCommand& c) {
 // ---- completions ----------------------------------------------------------------------
 
 struct ShellFile {
-  cli::Shell shell;
+  shell::Shell shell;
   const char* path;
   const char* name;
 };
-constexpr ShellFile kShells[] = {{cli::Shell::kBash, "completions/mdesc.bash", "bash"},
-                                 {cli::Shell::kZsh, "completions/_mdesc", "zsh"},
-                                 {cli::Shell::kFish, "completions/mdesc.fish", "fish"}};
+constexpr ShellFile kShells[] = {{shell::Shell::kBash, "completions/mdesc.bash", "bash"},
+                                 {shell::Shell::kZsh, "completions/_mdesc", "zsh"},
+                                 {shell::Shell::kFish, "completions/mdesc.fish", "fish"}};
 
 TEST(DocsCompletions, AreGeneratedFromTheCliDefinition) {
   for (const ShellFile& s : kShells) {
-    std::string generated = cli::completion_script(model(), s.shell);
+    std::string generated = shell::completion_script(model(), s.shell);
     fs::path path = source_dir() / s.path;
     if (update_golden()) {
       write_text(path, generated);
@@ -139,7 +139,7 @@ TEST(DocsCompletions, MentionEverySubcommandOptionAndValue) {
       for (const CliOption& o : c.options) {
         for (const std::string& n : o.names) {
           // fish spells options as "-l name" / "-s X".
-          std::string spelled = s.shell == cli::Shell::kFish
+          std::string spelled = s.shell == shell::Shell::kFish
                                     ? (n.size() == 2 ? "-s " + n.substr(1) : "-l " + n.substr(2))
                                     : n;
           EXPECT_TRUE(has_word(script, spelled)) << s.path << " lacks " << c.name << " " << n;

@@ -4,5 +4,6 @@
 target_sources(mdesc_tests PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/server_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stdio_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/serve_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/neovim_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/editors_test.cpp)

@@ -3,8 +3,8 @@
 // and JSON worlds (*.world.json). The Server is the protocol's state machine: it takes
 // message bodies, answers through a sink, and lints changed documents when told that the
 // input has been idle (tick). It never reads, writes, prints or exits by itself: the caller
-// owns the stream (src/cli/lsp.cpp reads standard input with poll() and writes standard
-// output), so tests and benchmarks drive it in process.
+// owns the stream (serve_stdio in stdio.hpp reads the descriptors `mdesc lsp` gives it with
+// poll() and writes the answers), so tests and benchmarks drive it in process.
 //
 // Diagnostics come from the engine of `mdesc lint` (sema::parse_and_check, check_problem,
 // world::validate_world), so the editor and the terminal always agree.

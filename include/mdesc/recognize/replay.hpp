@@ -76,6 +76,11 @@ struct ReplayError {
   bool report(diag::DiagnosticEngine& engine, source::SourceManager& sm) const;
 };
 
+/// `error` as text: a diagnostic at its line with the line and a caret, in the text
+/// renderer's style ("PATH:LINE:COL: error: MESSAGE [MD0700]"), or, when it is not about a
+/// line, "PATH: error: MESSAGE". Safe for a terminal: control characters are escaped.
+std::string render_replay_error(const ReplayError& error, bool color);
+
 /// Applies records one at a time: what replay_trace does per record, for callers that get
 /// records from elsewhere (live mode's replay input and its operator events).
 class Replay {

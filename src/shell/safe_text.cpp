@@ -1,10 +1,10 @@
-#include "safe_text.hpp"
+#include "mdesc/shell/safe_text.hpp"
 
 #include <fmt/format.h>
 
 #include "mdesc/source/utf8.hpp"
 
-namespace mdesc::cli {
+namespace mdesc::shell {
 namespace {
 
 bool is_plain(unsigned char b) { return (b >= 0x20 && b < 0x7F) || b == '\n' || b == '\t'; }
@@ -122,4 +122,4 @@ int SafeTextBuf::sync() {
   return target_->pubsync();
 }
 
-}  // namespace mdesc::cli
+}  // namespace mdesc::shell

@@ -1,11 +1,21 @@
-#include "fd_stream.hpp"
+#include "mdesc/shell/fd_stream.hpp"
 
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 
-namespace mdesc::cli {
+namespace mdesc::shell {
+
+void write_fixed(int fd, const char* text) {
+  for (std::size_t left = std::strlen(text); left > 0;) {
+    const ssize_t n = ::write(fd, text, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    text += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
 
 FdOutBuf::FdOutBuf(int fd, std::size_t capacity) : fd_(fd), buf_(capacity) {
   setp(buf_.data(), buf_.data() + buf_.size());
@@ -62,4 +72,4 @@ std::streamsize FdOutBuf::xsputn(const char* s, std::streamsize n) {
   return write_all(s, size) ? n : 0;
 }
 
-}  // namespace mdesc::cli
+}  // namespace mdesc::shell

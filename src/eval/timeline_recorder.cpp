@@ -1,6 +1,6 @@
-#include "timeline_recorder.hpp"
+#include "mdesc/eval/timeline_recorder.hpp"
 
-namespace mdesc::cli {
+namespace mdesc::eval {
 
 void TimelineRecorder::label(const recognize::Engine& e, const trace::TraceRecord& r) {
   if (r.label_change == trace::LabelChange::kNone) return;
@@ -59,4 +59,4 @@ void TimelineListener::on_end(const recognize::Engine& e) {
   inner_.on_end(e);
 }
 
-}  // namespace mdesc::cli
+}  // namespace mdesc::eval

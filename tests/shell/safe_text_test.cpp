@@ -1,7 +1,7 @@
 // The control-character filter in front of standard output and standard error
-// (src/cli/safe_text.hpp): what it escapes, what it keeps, and sequences split between writes.
+// (mdesc/shell/safe_text.hpp): what it escapes, what it keeps, and sequences split between writes.
 
-#include "safe_text.hpp"
+#include "mdesc/shell/safe_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-namespace mdesc::cli {
+namespace mdesc::shell {
 namespace {
 
 /// `parts` written one after another through the filter, then a flush.
@@ -25,7 +25,7 @@ std::string through_filter(std::initializer_list<std::string> parts) {
   return sink.str();
 }
 
-TEST(SafeText, PlainTextNewlinesTabsAndUnicodePassUnchanged) {
+TEST(ShellSafeText, PlainTextNewlinesTabsAndUnicodePassUnchanged) {
   const std::string text =
       "pick sponge1 table1 jaco\tp 0.93\nsp\xc3\xa9"
       "cial \xe2\x9c\x93 \xf0\x9f\x98\x80\n";
@@ -33,7 +33,7 @@ TEST(SafeText, PlainTextNewlinesTabsAndUnicodePassUnchanged) {
   EXPECT_EQ(escape_unsafe(text), text);
 }
 
-TEST(SafeText, ControlsBecomeJsonEscapes) {
+TEST(ShellSafeText, ControlsBecomeJsonEscapes) {
   EXPECT_EQ(escape_unsafe("a\x1b[31mb"), "a\\u001b[31mb");
   EXPECT_EQ(escape_unsafe("\r\b\f\x07\x7f"), "\\r\\b\\f\\u0007\\u007f");
   EXPECT_EQ(escape_unsafe("x\xc2\x9b"
@@ -49,7 +49,7 @@ TEST(SafeText, ControlsBecomeJsonEscapes) {
   EXPECT_EQ(escape_unsafe("\xe2\x82"), "\\xe2\\x82");  // cut off at the end
 }
 
-TEST(SafeText, EscapedJsonStaysTheSameJsonValue) {
+TEST(ShellSafeText, EscapedJsonStaysTheSameJsonValue) {
   // NDJSON lines keep their meaning: the escapes are JSON's own.
   const std::string value = std::string("obj\x1b\r\xc2\x85") + "\xe2\x80\xae" + "end";
   const std::string line = nlohmann::json{{"action", value}}.dump() + "\n";
@@ -59,7 +59,7 @@ TEST(SafeText, EscapedJsonStaysTheSameJsonValue) {
   EXPECT_EQ(nlohmann::json::parse(filtered).at("action").get<std::string>(), value);
 }
 
-TEST(SafeText, ASequenceSplitBetweenWritesIsJudgedWhole) {
+TEST(ShellSafeText, ASequenceSplitBetweenWritesIsJudgedWhole) {
   EXPECT_EQ(through_filter({"a\xc2",
                             "\x9b"
                             "b"}),
@@ -85,4 +85,4 @@ TEST(SafeText, ASequenceSplitBetweenWritesIsJudgedWhole) {
 }
 
 }  // namespace
-}  // namespace mdesc::cli
+}  // namespace mdesc::shell

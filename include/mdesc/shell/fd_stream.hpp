@@ -6,7 +6,11 @@
 #include <streambuf>
 #include <vector>
 
-namespace mdesc::cli {
+namespace mdesc::shell {
+
+/// Writes all of `text` to `fd` without allocating: for the last message after std::bad_alloc,
+/// when nothing else may work. Gives up quietly when a write fails.
+void write_fixed(int fd, const char* text);
 
 class FdOutBuf final : public std::streambuf {
  public:
@@ -34,4 +38,4 @@ class FdOutBuf final : public std::streambuf {
   int error_ = 0;
 };
 
-}  // namespace mdesc::cli
+}  // namespace mdesc::shell
