@@ -66,8 +66,8 @@ TEST(ShellCompletion, BashCompletesValuesSubcommandsAndFileKinds) {
 TEST(ShellCompletion, ZshQuotesDescriptionsAndGlobsTheExtensions) {
   const std::string s = completion_script(small_model(), Shell::kZsh);
   EXPECT_TRUE(s.starts_with("#compdef mdesc\n")) << s;
-  // '[' ']' escaped inside the description, the single quote closed and reopened.
-  EXPECT_TRUE(has(s, R"('--format=[Output format: \[text\] or '\''json'\'']:format:(text json)')"))
+  // ':' '[' ']' escaped inside the description, the single quote closed and reopened.
+  EXPECT_TRUE(has(s, R"('--format=[Output format\: \[text\] or '\''json'\'']:format:(text json)')"))
       << s;
   EXPECT_TRUE(has(s, R"('*-W+[Warnings]:w: ')")) << s;
   EXPECT_TRUE(has(s, R"x('*:files:_files -g "*.(pddl|json)(-.)"')x")) << s;
