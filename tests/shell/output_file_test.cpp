@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
 #include "support/files.hpp"
+#include "support/scratch.hpp"
 
 namespace mdesc::shell {
 namespace {
@@ -21,16 +21,12 @@ using testing::read_text;
 
 class ShellOutputFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mdesc-shell-out-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   /// The names in the folder: a temporary left behind would show here.
   std::size_t entries() const {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), {}));
   }
-  fs::path dir_;
+  testing::ScratchFolder scratch_{"mdesc-shell-out"};
+  const fs::path& dir_ = scratch_.path;
 };
 
 TEST_F(ShellOutputFile, ANewFileGetsTheTextAndNoTemporaryStays) {

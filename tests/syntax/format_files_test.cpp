@@ -4,12 +4,12 @@
 #include "mdesc/syntax/format_files.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
 #include "support/files.hpp"
+#include "support/scratch.hpp"
 
 namespace mdesc::syntax {
 namespace {
@@ -18,16 +18,12 @@ namespace fs = std::filesystem;
 
 class SyntaxFormatFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mdesc-format-files-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string file(const std::string& name, const std::string& text) {
     EXPECT_TRUE(testing::write_text(dir_ / name, text));
     return (dir_ / name).string();
   }
-  fs::path dir_;
+  testing::ScratchFolder scratch_{"mdesc-format-files"};
+  const fs::path& dir_ = scratch_.path;
 };
 
 constexpr const char* kMessy =

@@ -4,12 +4,12 @@
 #include "mdesc/trace/header_world.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
 #include "support/files.hpp"
+#include "support/scratch.hpp"
 
 namespace mdesc::trace {
 namespace {
@@ -18,16 +18,13 @@ namespace fs = std::filesystem;
 
 class TraceHeaderWorld : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mdesc-header-world-" + std::to_string(::getpid()));
-    fs::create_directories(dir_ / "runs");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  void SetUp() override { fs::create_directories(dir_ / "runs"); }
   std::string trace(const std::string& name, const std::string& text) {
     EXPECT_TRUE(testing::write_text(dir_ / name, text));
     return (dir_ / name).string();
   }
-  fs::path dir_;
+  testing::ScratchFolder scratch_{"mdesc-header-world"};
+  const fs::path& dir_ = scratch_.path;
 };
 
 constexpr const char* kSample = R"({"t":0,"position":[0.3,0,0.4],"linear":[0,0,0]})"
