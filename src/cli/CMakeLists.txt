@@ -29,6 +29,7 @@ add_library(mdesc_cli_impl STATIC
   trace_runner.cpp
   usage.cpp
   schema.cpp
+  subcommand.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp
 )
 target_include_directories(mdesc_cli_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,87 +1,75 @@
-#include "eval.hpp"
+// mdesc eval: recognition metrics over labelled traces, side by side for several recognizers
+// or parameter combinations, mergeable across runs (docs/evaluation.md). The report's outputs
+// are eval/report_output.hpp.
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
 #include <functional>
 #include <optional>
 #include <set>
 
+#include "commands.hpp"
 #include "mdesc/eval/jobs.hpp"
 #include "mdesc/eval/metrics.hpp"
-#include "mdesc/eval/plot.hpp"
-#include "mdesc/eval/report.hpp"
+#include "mdesc/eval/report_output.hpp"
 #include "mdesc/eval/scorer.hpp"
 #include "output_file.hpp"
+#include "session.hpp"
+#include "subcommand.hpp"
 #include "timeline_recorder.hpp"
 #include "trace_runner.hpp"
 
 namespace mdesc::cli {
 namespace {
 
+using eval::ReportFormat;
+
+struct EvalOptions {
+  SessionPaths paths;
+  std::vector<std::string> traces;
+  RecognizerCli recognizer;
+  /// "NAME=v1,v2,..." (one per --param); every combination is one row.
+  std::vector<std::string> params;
+  std::optional<double> min_accuracy;
+  ReportFormat format = ReportFormat::kText;
+  std::string plot;
+  /// eval --format json outputs to merge (then DOMAIN, WORLD and TRACE are not read).
+  std::vector<std::string> merge;
+  unsigned jobs = 1;
+  ColorMode color = ColorMode::kAuto;
+  std::string output;  ///< -o: the result to this file instead of standard output
+};
+
 int input_error(Io& io, const std::string& message) {
   io.err << "mdesc: error: " << message << "\n";
   return kExitInput;
 }
 
-// ---------------------------------------------------------------- output
-
+/// The report on standard output, the --plot files, and the --min-accuracy verdict.
 int emit(const EvalOptions& o, const eval::Report& r, const eval::Timeline* timeline, Io& io) {
-  switch (o.format) {
-    case EvalFormat::kText:
-      io.out << eval::render_text(r);
-      break;
-    case EvalFormat::kJson:
-      io.out << eval::render_json(r);
-      break;
-    case EvalFormat::kCsv:
-      io.out << eval::render_csv(r);
-      break;
-  }
+  io.out << eval::render(r, o.format);
   io.out.flush();
   if (!o.plot.empty()) {
-    // FILE.svg: the confusion matrix; FILE-reliability.svg beside it; FILE-timeline.svg for
-    // one trace. Each is written whole or not at all.
-    std::string stem = o.plot;
-    if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".svg") == 0)
-      stem.resize(stem.size() - 4);
-    std::vector<std::pair<std::string, std::string>> files{
-        {o.plot, eval::confusion_svg(r.totals.front(), "Confusion: " + r.runs.front().label)},
-        {stem + "-reliability.svg",
-         eval::reliability_svg(r.totals.front(), "Reliability: " + r.runs.front().label)}};
-    if (timeline) files.emplace_back(stem + "-timeline.svg", eval::timeline_svg(*timeline));
-    for (const auto& [path, svg] : files)
+    // Each is written whole or not at all.
+    for (const auto& [path, svg] : eval::plot_files(r, timeline, o.plot))
       if (auto e = write_file_atomically(path, svg); !e.empty()) return input_error(io, e);
   }
-  if (o.min_accuracy) {
-    const double a = eval::summarize(r.totals.front()).top1_accuracy;
-    if (a < *o.min_accuracy) {
-      io.err << fmt::format(
-          "mdesc: eval: evidence-backed top-1 accuracy {:.4f} of {} is below --min-accuracy {}\n",
-          a, r.runs.front().label, *o.min_accuracy);
-      return kExitFindings;
-    }
+  if (!o.min_accuracy) return kExitOk;
+  if (auto below = eval::below_min_accuracy(r, *o.min_accuracy)) {
+    io.err << "mdesc: eval: " << *below << '\n';
+    return kExitFindings;
   }
   return kExitOk;
 }
 
 int run_merge(const EvalOptions& o, Io& io) {
-  eval::ReportMerge merge;
-  for (const auto& path : o.merge) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return input_error(io, fmt::format("cannot read '{}'", path));
-    std::string error;
-    auto r = eval::read_report(in, error);
-    if (!r) {
-      io.err << fmt::format("{}: error: {}\n", path, error);
-      return kExitInput;
-    }
-    if (error = merge.add(std::move(*r), path); !error.empty()) return input_error(io, error);
-  }
   std::string error;
-  auto merged = std::move(merge).finish(error);
-  if (!merged) return input_error(io, "--merge: " + error);
+  auto merged = eval::merge_report_files(o.merge, error);
+  if (!merged) {
+    io.err << error << '\n';
+    return kExitInput;
+  }
   return emit(o, *merged, nullptr, io);
 }
 
@@ -126,60 +114,6 @@ std::function<void(std::size_t)> progress_bar(Io& io, std::size_t total) {
                                 std::string(kWidth - filled, '.'), done, total)
                  << (done == total ? "\r\033[K" : "") << std::flush;
   };
-}
-
-}  // namespace
-
-void setup_eval(CLI::App& app, RunState& state) {
-  auto o = std::make_shared<EvalOptions>();
-  auto* sub = app.add_subcommand(
-      "eval", "Measure how well the recognizers find the labelled actions of traces");
-  // Not required: --merge reads eval outputs instead.
-  add_task_arguments(sub, o->paths, WorldFrom::kArgumentOrTraceHeaders, /*required=*/false);
-  sub->add_option("TRACE", o->traces, "Labelled traces (*.ndjson, *.csv; '-' reads standard input)")
-      ->type_name("NDJSON|CSV");
-  add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);
-  sub->add_option("--param", o->params,
-                  "Sweep a parameter: NAME=V1,V2,... (repeatable; one row per combination)")
-      ->type_name("NAME=VALUES")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sub->add_option(
-         "--min-accuracy", o->min_accuracy,
-         "Exit 1 when the (first) recognizer's evidence-backed top-1 accuracy is below this")
-      ->check(finite_range(0.0, 1.0));
-  add_choice<EvalFormat>(
-      sub, "--format", o->format,
-      {{"text", EvalFormat::kText}, {"json", EvalFormat::kJson}, {"csv", EvalFormat::kCsv}},
-      "Output format: text, json or csv");
-  sub->add_option("--plot", o->plot,
-                  "Write the confusion matrix to FILE.svg, the reliability diagram to "
-                  "FILE-reliability.svg (one trace: also FILE-timeline.svg)")
-      ->type_name("SVG");
-  sub->add_option("--merge", o->merge, "Merge eval --format json outputs instead of reading traces")
-      ->type_name("JSON")
-      ->take_all();
-  sub->add_option("-j,--jobs", o->jobs,
-                  "Evaluate this many traces at once (results do not depend on it)")
-      ->check(CLI::Range(1u, 256u))
-      ->default_val(1);
-  add_world_options(sub, o->paths, o->color);
-  sub->footer(
-      "Example:\n"
-      "  mdesc eval domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
-      "      examples/kitchen/study/*.trace.ndjson --recognizer all\n"
-      "\n"
-      "Traces carry the truth as 'label' lines (docs/formats.md): a label holds until the\n"
-      "next one; null means no action intended. Shard a corpus with --format json and combine\n"
-      "with 'mdesc eval --merge a.json b.json'. top-1 credits a sample only when the label\n"
-      "strictly leads on evidence: a tie at the top is a miss. Exit status: 0 success, 1 below\n"
-      "--min-accuracy, 2 usage or input error.");
-  add_output_option(sub, o->output, "the report");
-  sub->final_callback([o, &state] {
-    state.exit_code =
-        run_with_output(o->output, state.io, [&](Io& io) { return run_eval(*o, io); });
-  });
 }
 
 int run_eval(const EvalOptions& o, Io& io) {
@@ -233,6 +167,57 @@ int run_eval(const EvalOptions& o, Io& io) {
   if (!report.recompute_totals(error)) return input_error(io, error);
   if (want_timeline) timeline.title = fmt::format("{} ({})", traces.front(), runs.front().label());
   return emit(o, report, want_timeline ? &timeline : nullptr, io);
+}
+
+}  // namespace
+
+void setup_eval(CLI::App& app, RunState& state) {
+  auto o = std::make_shared<EvalOptions>();
+  auto* sub = app.add_subcommand(
+      "eval", "Measure how well the recognizers find the labelled actions of traces");
+  // Not required: --merge reads eval outputs instead.
+  add_task_arguments(sub, o->paths, WorldFrom::kArgumentOrTraceHeaders, /*required=*/false);
+  sub->add_option("TRACE", o->traces, "Labelled traces (*.ndjson, *.csv; '-' reads standard input)")
+      ->type_name("NDJSON|CSV");
+  add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);
+  sub->add_option("--param", o->params,
+                  "Sweep a parameter: NAME=V1,V2,... (repeatable; one row per combination)")
+      ->type_name("NAME=VALUES")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub->add_option(
+         "--min-accuracy", o->min_accuracy,
+         "Exit 1 when the (first) recognizer's evidence-backed top-1 accuracy is below this")
+      ->check(finite_range(0.0, 1.0));
+  add_choice<ReportFormat>(
+      sub, "--format", o->format,
+      {{"text", ReportFormat::kText}, {"json", ReportFormat::kJson}, {"csv", ReportFormat::kCsv}},
+      "Output format: text, json or csv");
+  sub->add_option("--plot", o->plot,
+                  "Write the confusion matrix to FILE.svg, the reliability diagram to "
+                  "FILE-reliability.svg (one trace: also FILE-timeline.svg)")
+      ->type_name("SVG");
+  sub->add_option("--merge", o->merge, "Merge eval --format json outputs instead of reading traces")
+      ->type_name("JSON")
+      ->take_all();
+  sub->add_option("-j,--jobs", o->jobs,
+                  "Evaluate this many traces at once (results do not depend on it)")
+      ->check(CLI::Range(1u, 256u))
+      ->default_val(1);
+  add_world_options(sub, o->paths, o->color);
+  finish_subcommand(
+      sub, state,
+      "Example:\n"
+      "  mdesc eval domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
+      "      examples/kitchen/study/*.trace.ndjson --recognizer all\n"
+      "\n"
+      "Traces carry the truth as 'label' lines (docs/formats.md): a label holds until the\n"
+      "next one; null means no action intended. Shard a corpus with --format json and combine\n"
+      "with 'mdesc eval --merge a.json b.json'. top-1 credits a sample only when the label\n"
+      "strictly leads on evidence: a tie at the top is a miss. Exit status: 0 success, 1 below\n"
+      "--min-accuracy, 2 usage or input error.",
+      o->output, "the report", [o](Io& io) { return run_eval(*o, io); });
 }
 
 }  // namespace mdesc::cli

@@ -1,42 +1,32 @@
-#include "schema.hpp"
+// `mdesc schema world|trace|params`: prints the JSON Schema of a file format (schemas/*.json).
 
 #include <fmt/format.h>
 
 #include <ostream>
+#include <string_view>
 
+#include "commands.hpp"
 #include "mdesc/recognize/params.hpp"
-#include "output_file.hpp"
+#include "subcommand.hpp"
 
 namespace mdesc::cli {
 
 extern const char kWorldSchemaText[];
 extern const char kTraceSchemaText[];
 
+namespace {
+
+struct SchemaOptions {
+  std::string which;   ///< "world", "trace" or "params"
+  std::string output;  ///< -o
+};
+
+/// The shipped schema text (schemas/NAME.schema.json, embedded at build time); empty if unknown.
 std::string_view embedded_schema(std::string_view which) {
   if (which == "world") return kWorldSchemaText;
   if (which == "trace") return kTraceSchemaText;
   if (which == "params") return recognize::params_schema();
   return {};
-}
-
-void setup_schema(CLI::App& app, RunState& state) {
-  auto opts = std::make_shared<SchemaOptions>();
-  auto* sub =
-      app.add_subcommand("schema", "Print the JSON Schema of the world, trace or params format");
-  sub->add_option(
-         "FORMAT", opts->which,
-         "world (*.world.json), trace (*.trace.ndjson lines) or params (PARAMS.json of mdesc fit)")
-      ->required()
-      ->check(CLI::IsMember({"world", "trace", "params"}));
-  sub->footer(
-      "Example:\n"
-      "  mdesc schema world > world.schema.json\n"
-      "  (then point an editor or a JSON Schema validator at it)\n");
-  add_output_option(sub, opts->output, "the schema");
-  sub->final_callback([opts, &state] {
-    state.exit_code =
-        run_with_output(opts->output, state.io, [&](Io& io) { return run_schema(*opts, io); });
-  });
 }
 
 int run_schema(const SchemaOptions& options, Io& io) {
@@ -49,6 +39,24 @@ int run_schema(const SchemaOptions& options, Io& io) {
   io.out << text;
   if (text.back() != '\n') io.out << '\n';
   return kExitOk;
+}
+
+}  // namespace
+
+void setup_schema(CLI::App& app, RunState& state) {
+  auto opts = std::make_shared<SchemaOptions>();
+  auto* sub =
+      app.add_subcommand("schema", "Print the JSON Schema of the world, trace or params format");
+  sub->add_option(
+         "FORMAT", opts->which,
+         "world (*.world.json), trace (*.trace.ndjson lines) or params (PARAMS.json of mdesc fit)")
+      ->required()
+      ->check(CLI::IsMember({"world", "trace", "params"}));
+  finish_subcommand(sub, state,
+                    "Example:\n"
+                    "  mdesc schema world > world.schema.json\n"
+                    "  (then point an editor or a JSON Schema validator at it)\n",
+                    opts->output, "the schema", [opts](Io& io) { return run_schema(*opts, io); });
 }
 
 }  // namespace mdesc::cli

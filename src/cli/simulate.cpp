@@ -1,13 +1,66 @@
-#include "simulate.hpp"
+// mdesc simulate: a seeded synthetic SpaceMouse operator writing a labelled NDJSON trace
+// (eval/simulate.hpp simulates, eval/simulate_spec.hpp reads the spec and writes the trace).
+
+#include "mdesc/eval/simulate.hpp"
 
 #include <fmt/format.h>
 
-#include <filesystem>
-
-#include "mdesc/trace/writer.hpp"
+#include "commands.hpp"
+#include "mdesc/eval/simulate_spec.hpp"
 #include "output_file.hpp"
+#include "session.hpp"
+#include "subcommand.hpp"
 
 namespace mdesc::cli {
+namespace {
+
+struct SimulateOptions {
+  SessionPaths paths;
+  std::vector<std::string> actions;  ///< "pick sponge1 table1 jaco", in order
+  std::vector<std::string> styles;   ///< the k-th applies to the k-th action; missing: auto
+  std::uint64_t seed = 1;
+  std::uint64_t max_samples = eval::SimulationSpec::kDefaultMaxSamples;
+  eval::OperatorModel op;
+  std::string output;  ///< empty or "-": standard output
+  ColorMode color = ColorMode::kAuto;
+};
+
+int input_error(Io& io, const std::string& message) {
+  io.err << "mdesc: error: " << message << "\n";
+  return kExitInput;
+}
+
+int run_simulate(const SimulateOptions& o, Io& io) {
+  if (o.styles.size() > o.actions.size())
+    return input_error(
+        io, fmt::format("{} --style given for {} --action", o.styles.size(), o.actions.size()));
+  if (o.op.reaim_max < o.op.reaim_min)
+    return input_error(io, "--reaim-max is less than --reaim-min");
+  // The checks above cover it; API users too.
+  if (std::string e = eval::validate(o.op); !e.empty()) return input_error(io, e);
+  auto session = load_session(o.paths, io, o.color);
+  if (!session) return kExitInput;
+  eval::SimulationSpec spec;
+  spec.seed = o.seed;
+  spec.max_samples = o.max_samples;
+  spec.op = o.op;
+  spec.world_name = eval::header_world_name(o.paths.world, o.output);
+  if (auto e = eval::add_actions(spec, *session->task, o.actions, o.styles); !e.empty())
+    return input_error(io, e);
+  const eval::Simulation sim =
+      eval::simulate(*session->task, *session->model, *session->world, spec);
+  if (!sim.error.empty()) return input_error(io, sim.error);
+  const std::string text = eval::trace_text(sim);
+  if (o.output.empty() || o.output == "-") {
+    io.out << text;
+    io.out.flush();
+    return io.out ? kExitOk : kExitInput;
+  }
+  if (auto e = write_file_atomically(o.output, text); !e.empty()) return input_error(io, e);
+  return kExitOk;
+}
+
+}  // namespace
 
 void setup_simulate(CLI::App& app, RunState& state) {
   auto o = std::make_shared<SimulateOptions>();
@@ -145,7 +198,8 @@ void setup_simulate(CLI::App& app, RunState& state) {
                 "an object")
       ->group(r);
   add_world_options(sub, o->paths, o->color);
-  sub->footer(
+  finish_subcommand(
+      sub, state,
       "Example:\n"
       "  mdesc simulate domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
       "      --action 'pick cup1 table1 jaco' --style above \\\n"
@@ -156,73 +210,8 @@ void setup_simulate(CLI::App& app, RunState& state) {
       "A realistic operator (a resting hand on a joystick, hesitating, with events):\n"
       "  ... --rest-fraction 0.87 --saturate --hesitation 0.5 --hesitate-switches 1 --events\n"
       "The same seed and options give the same bytes. Exit status: 0 success, 2 usage or\n"
-      "input error.");
-  sub->final_callback([o, &state] { state.exit_code = run_simulate(*o, state.io); });
-}
-
-int run_simulate(const SimulateOptions& o, Io& io) {
-  if (o.styles.size() > o.actions.size()) {
-    io.err << fmt::format("mdesc: error: {} --style given for {} --action\n", o.styles.size(),
-                          o.actions.size());
-    return kExitInput;
-  }
-  if (o.op.reaim_max < o.op.reaim_min) {
-    io.err << "mdesc: error: --reaim-max is less than --reaim-min\n";
-    return kExitInput;
-  }
-  if (std::string e = eval::validate(o.op);
-      !e.empty()) {  // the checks above cover it; API users too
-    io.err << "mdesc: error: " << e << "\n";
-    return kExitInput;
-  }
-  auto session = load_session(o.paths, io, o.color);
-  if (!session) return kExitInput;
-  eval::SimulationSpec spec;
-  spec.seed = o.seed;
-  spec.max_samples = o.max_samples;
-  spec.op = o.op;
-  // The header names the world so that `mdesc score DOMAIN TRACE` finds it: relative to the
-  // trace when it goes to a file, else as given.
-  {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::path world = fs::absolute(o.paths.world, ec);
-    fs::path name = o.paths.world;
-    if (!o.output.empty() && o.output != "-" && !ec) {
-      const fs::path dir = fs::absolute(fs::path(o.output), ec).parent_path();
-      if (!ec) name = world.lexically_relative(dir);
-    }
-    spec.world_name = name.generic_string();
-  }
-  for (std::size_t k = 0; k < o.actions.size(); ++k) {
-    auto parsed = ground::parse_action(*session->task, o.actions[k]);
-    if (!parsed.action) {
-      io.err << fmt::format("mdesc: error: --action '{}': {}\n", o.actions[k], parsed.error);
-      return kExitInput;
-    }
-    eval::SimulatedAction a{std::move(*parsed.action), eval::ApproachStyle::kAuto};
-    if (k < o.styles.size())
-      a.style = eval::parse_approach_style(o.styles[k]).value_or(eval::ApproachStyle::kAuto);
-    spec.actions.push_back(std::move(a));
-  }
-  const eval::Simulation sim =
-      eval::simulate(*session->task, *session->model, *session->world, spec);
-  if (!sim.error.empty()) {
-    io.err << "mdesc: error: " << sim.error << "\n";
-    return kExitInput;
-  }
-  std::string text = trace::format_header(sim.header) + "\n";
-  for (const auto& r : sim.records) text += trace::format_record(r) + "\n";
-  if (o.output.empty() || o.output == "-") {
-    io.out << text;
-    io.out.flush();
-    return io.out ? kExitOk : kExitInput;
-  }
-  if (auto e = write_file_atomically(o.output, text); !e.empty()) {
-    io.err << "mdesc: error: " << e << "\n";
-    return kExitInput;
-  }
-  return kExitOk;
+      "input error.",
+      [o](Io& io) { return run_simulate(*o, io); });
 }
 
 }  // namespace mdesc::cli

@@ -1,1 +1,1 @@
-mdesc_add_module(eval SOURCES fit.cpp jobs.cpp metrics.cpp plot.cpp report.cpp scorer.cpp simulate.cpp DEPS mdesc::recognize mdesc::trace mdesc::world mdesc::ground mdesc::descriptor nlohmann_json::nlohmann_json PUBLIC_DEPS fmt::fmt Eigen3::Eigen)
+mdesc_add_module(eval SOURCES fit.cpp jobs.cpp metrics.cpp plot.cpp report.cpp report_output.cpp score_output.cpp scorer.cpp simulate.cpp simulate_spec.cpp DEPS mdesc::recognize mdesc::trace mdesc::world mdesc::ground mdesc::descriptor nlohmann_json::nlohmann_json PUBLIC_DEPS fmt::fmt Eigen3::Eigen)

@@ -1,3 +1,3 @@
 mdesc_add_module(ground SOURCES tables.cpp join.cpp eval.cpp compile.cpp grounder.cpp reachable.cpp
-  limits.cpp applicability.cpp
-  DEPS mdesc::world mdesc::descriptor mdesc::diag fmt::fmt)
+  limits.cpp applicability.cpp print.cpp
+  DEPS mdesc::world mdesc::descriptor mdesc::diag fmt::fmt nlohmann_json::nlohmann_json)

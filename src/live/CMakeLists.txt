@@ -5,7 +5,7 @@ option(MDESC_WITH_ROS "Build the ROS 1 input and arm (kinova-ros) when found" ON
 
 set(_live_sources
   bag.cpp command_line.cpp factory.cpp frames.cpp keyboard.cpp keyboard_input.cpp line_reader.cpp loop.cpp record.cpp shaping.cpp signal.cpp
-  cycle_json.cpp recognizer_engine.cpp sim_arm.cpp stats.cpp stream_inputs.cpp)
+  cycle_json.cpp cycle_text.cpp recognizer_engine.cpp session.cpp sim_arm.cpp stats.cpp stream_inputs.cpp)
 
 find_path(MDESC_SPNAV_INCLUDE_DIR spnav.h)
 find_library(MDESC_SPNAV_LIBRARY spnav)

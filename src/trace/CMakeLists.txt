@@ -1,3 +1,3 @@
-mdesc_add_module(trace SOURCES diagnose.cpp reader.cpp text_fields.cpp writer.cpp
+mdesc_add_module(trace SOURCES diagnose.cpp lint.cpp reader.cpp text_fields.cpp writer.cpp
   DEPS fmt::fmt
-  PUBLIC_DEPS mdesc::descriptor mdesc::diag)
+  PUBLIC_DEPS mdesc::descriptor mdesc::diag mdesc::world)

@@ -1,0 +1,68 @@
+#include "mdesc/eval/report_output.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+
+#include "mdesc/eval/metrics.hpp"
+
+namespace mdesc::eval {
+
+std::string render(const Report& report, ReportFormat format) {
+  switch (format) {
+    case ReportFormat::kJson:
+      return render_json(report);
+    case ReportFormat::kCsv:
+      return render_csv(report);
+    case ReportFormat::kText:
+      break;
+  }
+  return render_text(report);
+}
+
+std::vector<std::pair<std::string, std::string>> plot_files(const Report& r,
+                                                            const Timeline* timeline,
+                                                            const std::string& plot) {
+  std::string stem = plot;
+  if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".svg") == 0)
+    stem.resize(stem.size() - 4);
+  std::vector<std::pair<std::string, std::string>> files{
+      {plot, confusion_svg(r.totals.front(), "Confusion: " + r.runs.front().label)},
+      {stem + "-reliability.svg",
+       reliability_svg(r.totals.front(), "Reliability: " + r.runs.front().label)}};
+  if (timeline) files.emplace_back(stem + "-timeline.svg", timeline_svg(*timeline));
+  return files;
+}
+
+std::optional<std::string> below_min_accuracy(const Report& r, double min) {
+  const double a = summarize(r.totals.front()).top1_accuracy;
+  if (!(a < min)) return std::nullopt;
+  return fmt::format("evidence-backed top-1 accuracy {:.4f} of {} is below --min-accuracy {}", a,
+                     r.runs.front().label, min);
+}
+
+std::optional<Report> merge_report_files(const std::vector<std::string>& paths,
+                                         std::string& error) {
+  ReportMerge merge;
+  for (const auto& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      error = fmt::format("mdesc: error: cannot read '{}'", path);
+      return std::nullopt;
+    }
+    auto r = read_report(in, error);
+    if (!r) {
+      error = fmt::format("{}: error: {}", path, error);
+      return std::nullopt;
+    }
+    if (error = merge.add(std::move(*r), path); !error.empty()) {
+      error = "mdesc: error: " + error;
+      return std::nullopt;
+    }
+  }
+  auto merged = std::move(merge).finish(error);
+  if (!merged) error = "mdesc: error: --merge: " + error;
+  return merged;
+}
+
+}  // namespace mdesc::eval
