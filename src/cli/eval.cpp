@@ -41,11 +41,6 @@ struct EvalOptions {
   std::string output;  ///< -o: the result to this file instead of standard output
 };
 
-int input_error(Io& io, const std::string& message) {
-  io.err << "mdesc: error: " << message << "\n";
-  return kExitInput;
-}
-
 /// The report on standard output, the --plot files, and the --min-accuracy verdict.
 int emit(const EvalOptions& o, const eval::Report& r, const eval::Timeline* timeline, Io& io) {
   io.out << eval::render(r, o.format);
@@ -173,10 +168,10 @@ int run_eval(const EvalOptions& o, Io& io) {
 
 void setup_eval(CLI::App& app, RunState& state) {
   auto o = std::make_shared<EvalOptions>();
-  auto* sub = app.add_subcommand(
-      "eval", "Measure how well the recognizers find the labelled actions of traces");
-  // Not required: --merge reads eval outputs instead.
-  add_task_arguments(sub, o->paths, WorldFrom::kArgumentOrTraceHeaders, /*required=*/false);
+  // DOMAIN and WORLD not required: --merge reads eval outputs instead.
+  auto* sub = add_task_subcommand(
+      app, "eval", "Measure how well the recognizers find the labelled actions of traces", o->paths,
+      WorldFrom::kArgumentOrTraceHeaders, /*required=*/false);
   sub->add_option("TRACE", o->traces, "Labelled traces (*.ndjson, *.csv; '-' reads standard input)")
       ->type_name("NDJSON|CSV");
   add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);
@@ -201,10 +196,7 @@ void setup_eval(CLI::App& app, RunState& state) {
   sub->add_option("--merge", o->merge, "Merge eval --format json outputs instead of reading traces")
       ->type_name("JSON")
       ->take_all();
-  sub->add_option("-j,--jobs", o->jobs,
-                  "Evaluate this many traces at once (results do not depend on it)")
-      ->check(CLI::Range(1u, 256u))
-      ->default_val(1);
+  add_jobs_option(sub, o->jobs, "Evaluate this many traces at once (results do not depend on it)");
   add_world_options(sub, o->paths, o->color);
   finish_subcommand(
       sub, state,

@@ -45,10 +45,7 @@ int reach_moment(const ExplainOptions& o, const Session& session, recognize::Eng
     io.err << "mdesc: error: --position, --linear and --angular take finite numbers\n";
     return kExitInput;
   }
-  if (!std::isfinite(*o.at)) {
-    io.err << "mdesc: error: --at takes a finite time in seconds\n";
-    return kExitInput;
-  }
+  if (!std::isfinite(*o.at)) return input_error(io, "--at takes a finite time in seconds");
   recognize::ReplayOptions ro;
   ro.max_gap = eo.max_gap;
   recognize::TraceMoment m = recognize::moment_from_trace(engine, o.trace, *o.at, ro);
@@ -57,10 +54,7 @@ int reach_moment(const ExplainOptions& o, const Session& session, recognize::Eng
     io.err_raw(color) << render_replay_error(*m.replay_error, color);  // safe already
     return kExitInput;
   }
-  if (!m.sample) {
-    io.err << "mdesc: error: " << m.error << '\n';
-    return kExitInput;
-  }
+  if (!m.sample) return input_error(io, m.error);
   sample = *m.sample;
   return kExitOk;
 }
@@ -75,10 +69,7 @@ int run_explain(const ExplainOptions& o, Io& io) {
   if (int code = reach_moment(o, *session, engine, rec.engine, sample, io); code != kExitOk)
     return code;
   const auto result = recognize::explain(engine, session->sm, sample, o.action);
-  if (!result.explanation) {
-    io.err << fmt::format("mdesc: error: {}\n", result.error);
-    return kExitInput;
-  }
+  if (!result.explanation) return input_error(io, result.error);
   io.out << (o.format == ExplainFormat::kJson
                  ? recognize::render_explanation_json(*result.explanation)
                  : recognize::render_explanation_text(*result.explanation));
@@ -89,8 +80,9 @@ int run_explain(const ExplainOptions& o, Io& io) {
 
 void setup_explain(CLI::App& app, RunState& state) {
   auto o = std::make_shared<ExplainOptions>();
-  auto* sub = app.add_subcommand("explain", "Say in plain words why an action is (not) recognized");
-  add_task_arguments(sub, o->paths, WorldFrom::kArgument);
+  auto* sub =
+      add_task_subcommand(app, "explain", "Say in plain words why an action is (not) recognized",
+                          o->paths, WorldFrom::kArgument);
   sub->add_option("ACTION", o->action, "Grounded action, e.g. \"pick sponge1 table1 jaco\"")
       ->required();
   auto* lin = sub->add_option("--linear", o->linear, "Commanded linear velocity VX VY VZ (m/s)")

@@ -55,10 +55,8 @@ int run_ground(const GroundOptions& o, Io& io) {
   const ground::Task& task = *loaded->task;
   std::optional<ground::SchemaId> only;
   std::string error;
-  if (!o.action.empty() && !(only = ground::find_schema_or_explain(task, o.action, error))) {
-    io.err << "mdesc: error: " << error << '\n';
-    return kExitInput;
-  }
+  if (!o.action.empty() && !(only = ground::find_schema_or_explain(task, o.action, error)))
+    return input_error(io, error);
   ground::set_max_work(o.max_actions);
   ground::GroundActionList list;
   try {
@@ -73,8 +71,7 @@ int run_ground(const GroundOptions& o, Io& io) {
       list = recognize::Engine(task, *loaded->model, recognize::EngineOptions{}).feasible();
     }
   } catch (const ground::GroundingLimitExceeded& e) {
-    io.err << "mdesc: error: " << e.what() << '\n';
-    return kExitInput;
+    return input_error(io, e.what());
   }
   if (only) list = ground::only_schema(list, *only);
   ground::PrintOptions shown = o.shown;

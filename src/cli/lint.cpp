@@ -69,10 +69,8 @@ int run_lint(const LintOptions& o, Io& io) {
   std::vector<std::string> paths{o.domain};
   paths.insert(paths.end(), o.inputs.begin(), o.inputs.end());
   paths.insert(paths.end(), o.worlds.begin(), o.worlds.end());
-  if (std::count(paths.begin(), paths.end(), "-") > 1) {
-    io.err << "mdesc: error: standard input ('-') can be read only once\n";
-    return kExitInput;
-  }
+  if (std::count(paths.begin(), paths.end(), "-") > 1)
+    return input_error(io, "standard input ('-') can be read only once");
   // --fix of standard input writes the fixed text to standard output (a filter, for editors),
   // so the diagnostics must go to standard error.
   const bool fix_stdin = o.fix && std::count(paths.begin(), paths.end(), "-") > 0;
@@ -90,10 +88,7 @@ int run_lint(const LintOptions& o, Io& io) {
   std::string failure;
   recognize::LintRun run = recognize::lint_and_fix(
       paths, diag_options, o.fix, write_file_atomically, io.err, failure, stdin_text);
-  if (!failure.empty()) {
-    io.err << "mdesc: error: " << failure << '\n';
-    return kExitInput;
-  }
+  if (!failure.empty()) return input_error(io, failure);
   if (!run.fatal.empty()) {
     io.err << run.fatal;
     return kExitInput;

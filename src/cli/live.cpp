@@ -70,11 +70,6 @@ class LivePrinter final : public live::CycleSink {
   bool broken_ = false;
 };
 
-int input_error(Io& io, const std::string& message) {
-  io.err << "mdesc: error: " << message << '\n';
-  return kExitInput;
-}
-
 int run_live(const LiveOptions& o, Io& io) {
   live::SessionConfig config = o.live;
   config.read_paths = {o.paths.domain, o.paths.world, o.paths.geometry};
@@ -185,10 +180,10 @@ void add_shaping_options(CLI::App* sub, const std::shared_ptr<LiveOptions>& o) {
 
 void setup_live(CLI::App& app, RunState& state) {
   auto o = std::make_shared<LiveOptions>();
-  auto* sub = app.add_subcommand(
-      "live",
-      "Recognize intentions live: operator input in, arm velocity out, on a fixed-rate loop");
-  add_task_arguments(sub, o->paths, WorldFrom::kArgument);
+  auto* sub = add_task_subcommand(
+      app, "live",
+      "Recognize intentions live: operator input in, arm velocity out, on a fixed-rate loop",
+      o->paths, WorldFrom::kArgument);
   sub->add_option("--input", o->live.input,
                   "Operator input: spacenav, ros (/spacenav/twist), keyboard (the terminal; keys "
                   "below), ndjson:- (standard input) or replay:FILE (a recorded trace, in real "

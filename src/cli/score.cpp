@@ -64,10 +64,8 @@ int run_score(const ScoreOptions& o, Io& io) {
   if (!resolve_recognizer(rec, io)) return kExitInput;
   const recognize::EngineOptions eo = rec.engine;
   const bool many = traces.size() > 1;
-  if (std::count(traces.begin(), traces.end(), "-") > 1) {
-    io.err << "mdesc: error: standard input ('-') can be read only once\n";
-    return kExitInput;
-  }
+  if (std::count(traces.begin(), traces.end(), "-") > 1)
+    return input_error(io, "standard input ('-') can be read only once");
 
   // CSV: one header for every trace.
   std::size_t csv_columns = o.shown.top;
@@ -77,9 +75,8 @@ int run_score(const ScoreOptions& o, Io& io) {
       for (const Session* s : session_of) tasks.push_back(&*s->task);
       csv_columns = eval::score_csv_columns(o.shown.top, o.shown.summary, tasks);
     } catch (const ground::GroundingLimitExceeded& e) {
-      io.err << fmt::format("mdesc: error: {}; give --top N for a CSV of N ranked actions\n",
-                            e.what());
-      return kExitInput;
+      return input_error(io,
+                         fmt::format("{}; give --top N for a CSV of N ranked actions", e.what()));
     }
     io.out << eval::score_csv_header(o.shown.summary, many, csv_columns);
   }
@@ -129,10 +126,8 @@ int run_score(const ScoreOptions& o, Io& io) {
     const std::string& path = traces.front();
     timeline.title =
         fmt::format("{} ({})", path == "-" ? "<stdin>" : path, o.recognizer.recognizer);
-    if (auto e = write_file_atomically(o.plot, eval::timeline_svg(timeline)); !e.empty()) {
-      io.err << "mdesc: error: " << e << "\n";
-      return kExitInput;
-    }
+    if (auto e = write_file_atomically(o.plot, eval::timeline_svg(timeline)); !e.empty())
+      return input_error(io, e);
   }
   return code;
 }
@@ -141,9 +136,9 @@ int run_score(const ScoreOptions& o, Io& io) {
 
 void setup_score(CLI::App& app, RunState& state) {
   auto o = std::make_shared<ScoreOptions>();
-  auto* sub =
-      app.add_subcommand("score", "Rank the feasible actions for every sample of recorded traces");
-  add_task_arguments(sub, o->paths, WorldFrom::kArgumentOrTraceHeaders);
+  auto* sub = add_task_subcommand(app, "score",
+                                  "Rank the feasible actions for every sample of recorded traces",
+                                  o->paths, WorldFrom::kArgumentOrTraceHeaders);
   sub->add_option("TRACE", o->traces, "Traces (*.ndjson, *.csv; '-' reads standard input)")
       ->type_name("NDJSON|CSV");
   add_recognizer_options(sub, o->recognizer);
@@ -160,9 +155,7 @@ void setup_score(CLI::App& app, RunState& state) {
   sub->add_option("--plot", o->plot,
                   "Draw the trace's action probabilities over time to FILE.svg (one trace only)")
       ->type_name("SVG");
-  sub->add_option("-j,--jobs", o->jobs, "Score this many traces at once")
-      ->check(CLI::Range(1u, 256u))
-      ->default_val(1);
+  add_jobs_option(sub, o->jobs, "Score this many traces at once");
   add_world_options(sub, o->paths, o->color);
   finish_subcommand(
       sub, state,

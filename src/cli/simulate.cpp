@@ -25,11 +25,6 @@ struct SimulateOptions {
   ColorMode color = ColorMode::kAuto;
 };
 
-int input_error(Io& io, const std::string& message) {
-  io.err << "mdesc: error: " << message << "\n";
-  return kExitInput;
-}
-
 int run_simulate(const SimulateOptions& o, Io& io) {
   if (o.styles.size() > o.actions.size())
     return input_error(
@@ -64,9 +59,9 @@ int run_simulate(const SimulateOptions& o, Io& io) {
 
 void setup_simulate(CLI::App& app, RunState& state) {
   auto o = std::make_shared<SimulateOptions>();
-  auto* sub =
-      app.add_subcommand("simulate", "Write a labelled trace of a synthetic SpaceMouse operator");
-  add_task_arguments(sub, o->paths, WorldFrom::kArgument);
+  auto* sub = add_task_subcommand(app, "simulate",
+                                  "Write a labelled trace of a synthetic SpaceMouse operator",
+                                  o->paths, WorldFrom::kArgument);
   sub->add_option("--action", o->actions, "A grounded action to perform, in order (repeatable)")
       ->required()
       ->type_name("ACTION")
@@ -91,108 +86,56 @@ void setup_simulate(CLI::App& app, RunState& state) {
   const char* g = "Operator model";
   const CLI::Validator positive = finite_positive();
   const CLI::Validator nonneg = finite_nonnegative();
-  sub->add_option("--rate", op->rate, "Samples per second (Hz)")
-      ->check(finite_range(1.0, 10000.0))
-      ->default_val(op->rate)
-      ->group(g);
-  sub->add_option("--max-speed", op->max_speed, "Peak speed of a sub-movement (m/s)")
-      ->check(positive)
-      ->default_val(op->max_speed)
-      ->group(g);
-  sub->add_option("--noise", op->noise,
-                  "Scales heading noise, pause rate, hesitation and cross-talk (0 = steady)")
-      ->check(nonneg)
-      ->default_val(op->noise)
-      ->group(g);
-  sub->add_option("--heading-noise", op->heading_noise,
-                  "Aiming error at each re-aim, std dev (rad)")
-      ->check(nonneg)
-      ->default_val(op->heading_noise)
-      ->group(g);
-  sub->add_option("--reaim-min", op->reaim_min, "Shortest interval between re-aims (s)")
-      ->check(positive)
-      ->default_val(op->reaim_min)
-      ->group(g);
-  sub->add_option("--reaim-max", op->reaim_max, "Longest interval between re-aims (s)")
-      ->check(positive)
-      ->default_val(op->reaim_max)
-      ->group(g);
-  sub->add_option("--pause-rate", op->pause_rate, "Pauses per second of movement")
-      ->check(nonneg)
-      ->default_val(op->pause_rate)
-      ->group(g);
-  sub->add_option("--pause-max", op->pause_max, "Longest pause (s); pauses last 0.2 s or more")
-      ->check(nonneg)
-      ->default_val(op->pause_max)
-      ->group(g);
-  sub->add_option("--hesitation", op->hesitation,
-                  "Probability that a grasp first heads for a similar object")
-      ->check(finite_range(0.0, 1.0))
-      ->default_val(op->hesitation)
-      ->group(g);
-  sub->add_option("--dead-zone", op->dead_zone,
-                  "Device dead zone per axis (fraction of full scale)")
-      ->check(finite_range(0.0, 0.99))
-      ->default_val(op->dead_zone)
-      ->group(g);
-  sub->add_option("--levels", op->levels, "Device counts per direction (quantisation)")
-      ->check(CLI::Range(1, 100000))
-      ->default_val(op->levels)
-      ->group(g);
-  sub->add_option("--crosstalk", op->crosstalk,
-                  "Per-axis device noise, std dev (fraction of full scale)")
-      ->check(nonneg)
-      ->default_val(op->crosstalk)
-      ->group(g);
-  sub->add_option("--linear-scale", op->full_scale,
-                  "Linear speed at full deflection (m/s; live's option of the same name)")
-      ->check(positive)
-      ->default_val(op->full_scale)
-      ->group(g);
-  sub->add_option("--angular-scale", op->full_scale_angular,
-                  "Angular speed at full deflection (rad/s; live's option of the same name)")
-      ->check(positive)
-      ->default_val(op->full_scale_angular)
-      ->group(g);
+  // Each option of the operator model: its check, its default shown, its group.
+  auto add = [sub](const std::string& name, auto& value, const std::string& help,
+                   const CLI::Validator& check, const char* group) {
+    sub->add_option(name, value, help)->check(check)->default_val(value)->group(group);
+  };
+  add("--rate", op->rate, "Samples per second (Hz)", finite_range(1.0, 10000.0), g);
+  add("--max-speed", op->max_speed, "Peak speed of a sub-movement (m/s)", positive, g);
+  add("--noise", op->noise,
+      "Scales heading noise, pause rate, hesitation and cross-talk (0 = steady)", nonneg, g);
+  add("--heading-noise", op->heading_noise, "Aiming error at each re-aim, std dev (rad)", nonneg,
+      g);
+  add("--reaim-min", op->reaim_min, "Shortest interval between re-aims (s)", positive, g);
+  add("--reaim-max", op->reaim_max, "Longest interval between re-aims (s)", positive, g);
+  add("--pause-rate", op->pause_rate, "Pauses per second of movement", nonneg, g);
+  add("--pause-max", op->pause_max, "Longest pause (s); pauses last 0.2 s or more", nonneg, g);
+  add("--hesitation", op->hesitation, "Probability that a grasp first heads for a similar object",
+      finite_range(0.0, 1.0), g);
+  add("--dead-zone", op->dead_zone, "Device dead zone per axis (fraction of full scale)",
+      finite_range(0.0, 0.99), g);
+  add("--levels", op->levels, "Device counts per direction (quantisation)", CLI::Range(1, 100000),
+      g);
+  add("--crosstalk", op->crosstalk, "Per-axis device noise, std dev (fraction of full scale)",
+      nonneg, g);
+  add("--linear-scale", op->full_scale,
+      "Linear speed at full deflection (m/s; live's option of the same name)", positive, g);
+  add("--angular-scale", op->full_scale_angular,
+      "Angular speed at full deflection (rad/s; live's option of the same name)", positive, g);
   const char* r = "Realistic operator (off by default; see man mdesc-simulate)";
-  sub->add_option(
-         "--rest-fraction", op->rest_fraction,
-         "Fraction of samples after the first input with the hand off the device (0 = off)")
-      ->check(finite_range(0.0, 0.99))
-      ->default_val(op->rest_fraction)
-      ->group(r);
-  sub->add_option("--burst", op->burst_median,
-                  "Median duration of a burst of command between rests (s)")
-      ->check(finite_range(0.001, 60.0))
-      ->default_val(op->burst_median)
-      ->group(r);
+  add("--rest-fraction", op->rest_fraction,
+      "Fraction of samples after the first input with the hand off the device (0 = off)",
+      finite_range(0.0, 0.99), r);
+  add("--burst", op->burst_median, "Median duration of a burst of command between rests (s)",
+      finite_range(0.001, 60.0), r);
   sub->add_flag("--saturate", op->saturate,
                 "Joystick-like: every axis at -full, 0 or +full (directions quantised to axes and "
                 "diagonals)")
       ->group(r);
-  sub->add_option(
-         "--hesitate-switches", op->hesitate_switches,
-         "A hesitating grasp switches back and forth to the closest similar object N more times")
-      ->check(CLI::Range(0, 20))
-      ->default_val(op->hesitate_switches)
-      ->group(r);
-  sub->add_option("--autonomy", op->autonomy,
-                  "Shared control: weight of the assistance in the arm's velocity (0 = off, 1 = "
-                  "the arm's own)")
-      ->check(finite_range(0.0, 1.0))
-      ->default_val(op->autonomy)
-      ->group(r);
-  sub->add_option(
-         "--assist-error", op->assist_error,
-         "Probability that the assistance heads for a wrong goal in a movement (with --autonomy)")
-      ->check(finite_range(0.0, 1.0))
-      ->default_val(op->assist_error)
-      ->group(r);
-  sub->add_option("--correction-rate", op->correction_rate,
-                  "Corrections per second of the operator under shared control (with --autonomy)")
-      ->check(finite_range(0.001, 100.0))
-      ->default_val(op->correction_rate)
-      ->group(r);
+  add("--hesitate-switches", op->hesitate_switches,
+      "A hesitating grasp switches back and forth to the closest similar object N more times",
+      CLI::Range(0, 20), r);
+  add("--autonomy", op->autonomy,
+      "Shared control: weight of the assistance in the arm's velocity (0 = off, 1 = "
+      "the arm's own)",
+      finite_range(0.0, 1.0), r);
+  add("--assist-error", op->assist_error,
+      "Probability that the assistance heads for a wrong goal in a movement (with --autonomy)",
+      finite_range(0.0, 1.0), r);
+  add("--correction-rate", op->correction_rate,
+      "Corrections per second of the operator under shared control (with --autonomy)",
+      finite_range(0.001, 100.0), r);
   sub->add_flag("--events", op->events,
                 "A grasp or release event instead of the commit of an action that binds or frees "
                 "an object")

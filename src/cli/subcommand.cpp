@@ -4,6 +4,23 @@
 
 namespace mdesc::cli {
 
+int input_error(Io& io, const std::string& message) {
+  io.err << "mdesc: error: " << message << '\n';
+  return kExitInput;
+}
+
+CLI::App* add_task_subcommand(CLI::App& app, const std::string& name,
+                              const std::string& description, SessionPaths& paths, WorldFrom world,
+                              bool required) {
+  CLI::App* sub = app.add_subcommand(name, description);
+  add_task_arguments(sub, paths, world, required);
+  return sub;
+}
+
+CLI::Option* add_jobs_option(CLI::App* sub, unsigned& jobs, const std::string& help) {
+  return sub->add_option("-j,--jobs", jobs, help)->check(CLI::Range(1u, 256u))->default_val(1);
+}
+
 void finish_subcommand(CLI::App* sub, RunState& state, const std::string& footer,
                        std::string& output, const std::string& what, RunFn run) {
   sub->footer(footer);

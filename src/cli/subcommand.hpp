@@ -7,8 +7,21 @@
 #include <string>
 
 #include "common.hpp"
+#include "session.hpp"
 
 namespace mdesc::cli {
+
+/// Says "mdesc: error: MESSAGE" on standard error; returns kExitInput, for `return`.
+int input_error(Io& io, const std::string& message);
+
+/// A subcommand that loads a task: `name`, its one-line `description`, and its DOMAIN and
+/// WORLD arguments (add_task_arguments).
+CLI::App* add_task_subcommand(CLI::App& app, const std::string& name,
+                              const std::string& description, SessionPaths& paths, WorldFrom world,
+                              bool required = true);
+
+/// -j/--jobs N, for the subcommands that run traces at once (1 to 256).
+CLI::Option* add_jobs_option(CLI::App* sub, unsigned& jobs, const std::string& help);
 
 /// A run of the subcommand on the given streams; returns the exit code.
 using RunFn = std::function<int(Io&)>;

@@ -9,14 +9,8 @@
 namespace mdesc::eval {
 
 std::string render(const Report& report, ReportFormat format) {
-  switch (format) {
-    case ReportFormat::kJson:
-      return render_json(report);
-    case ReportFormat::kCsv:
-      return render_csv(report);
-    case ReportFormat::kText:
-      break;
-  }
+  if (format == ReportFormat::kJson) return render_json(report);
+  if (format == ReportFormat::kCsv) return render_csv(report);
   return render_text(report);
 }
 

@@ -7,7 +7,8 @@ target_sources(mdesc_tests PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/live_cli_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bag_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ros_plugin_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/recognizer_engine_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/recognizer_engine_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/session_test.cpp)
 
 # The loop as a process (signals, ROS nodes), with a trivial engine.
 add_executable(mdesc_live_harness ${CMAKE_CURRENT_LIST_DIR}/live_harness.cpp)

@@ -1,0 +1,158 @@
+// live::Session, one run of `mdesc live` put together, and live::CycleText, what it shows.
+#include "mdesc/live/session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "mdesc/live/cycle_text.hpp"
+#include "recognize/kitchen.hpp"
+#include "support/paths.hpp"
+
+namespace mdesc::live {
+namespace {
+
+using recognize::Kitchen;
+
+std::unique_ptr<Session> prepared(SessionConfig c) {
+  std::string error;
+  auto s = Session::prepare(std::move(c), error);
+  EXPECT_TRUE(s) << error;
+  return s;
+}
+
+TEST(LiveSession, BadSpecsAreRefusedWithTheParsersMessage) {
+  std::string error;
+  SessionConfig c;
+  c.input = "joystick";
+  EXPECT_FALSE(Session::prepare(c, error));
+  EXPECT_NE(error.find("joystick"), std::string::npos) << error;
+  c.input = "ndjson:-";
+  c.axis_map = "x,y";
+  EXPECT_FALSE(Session::prepare(c, error));
+  EXPECT_FALSE(error.empty());
+}
+
+TEST(LiveSession, ARecordingMayNotOverwriteAnInput) {
+  SessionConfig c;
+  const std::string world =
+      (testing::source_dir() / "examples/kitchen/kitchen.world.json").string();
+  c.read_paths = {world};
+  c.record = world;
+  EXPECT_EQ(prepared(c)->check_recordings(), "--record '" + world + "' is the input '" + world +
+                                                 "'; recording over it would destroy it");
+  c.record = "/tmp/a.trace.ndjson";
+  EXPECT_EQ(prepared(c)->check_recordings(), "");
+  if (built_with_rosbag()) {
+    c.record_bag = c.record;
+    EXPECT_NE(prepared(c)->check_recordings().find("name the same file"), std::string::npos);
+  }
+}
+
+TEST(LiveSession, TheKeyboardAndATerminalsStandardInputGetAHint) {
+  SessionConfig c;
+  EXPECT_EQ(prepared(c)->input_hint(false), "");
+  EXPECT_NE(prepared(c)->input_hint(true).find("one JSON line each"), std::string::npos);
+  c.input = "keyboard";
+  EXPECT_NE(prepared(c)->input_hint(false).find("q quits"), std::string::npos);
+}
+
+TEST(LiveSession, HowARunEndedIsItsExitStatus) {
+  auto s = prepared({});
+  LoopReport r;
+  r.reason = StopReason::kStopFlag;
+  r.signal = 15;
+  EXPECT_EQ(s->finish(r, false).status, 143);
+  r.reason = StopReason::kInputLost;
+  r.detail = "daemon gone";
+  const RunEnd lost = s->finish(r, false);
+  EXPECT_EQ(lost.status, 2);
+  EXPECT_NE(lost.message.find("mdesc: error: input lost: daemon gone\n"), std::string::npos);
+  r.reason = StopReason::kSinkFailed;
+  EXPECT_EQ(s->finish(r, true).status, 0);  // a closed stdout ends a run quietly
+  r.reason = StopReason::kInputEnded;
+  r.detail = "";
+  EXPECT_EQ(s->finish(r, false).status, 0);
+}
+
+TEST(LiveSession, AReplayOfAGoodTraceReadsThrough) {
+  diag::DiagnosticEngine diags;
+  const auto example = recognize::load_task(
+      {(testing::source_dir() / "domains/kitchen.pddl").string(),
+       (testing::source_dir() / "examples/kitchen/kitchen.world.json").string(),
+       "",
+       {},
+       {}},
+      diags);
+  ASSERT_TRUE(example.ok());
+  SessionConfig c;
+  c.input =
+      "replay:" + (testing::source_dir() / "examples/kitchen/pick-sponge.trace.ndjson").string();
+  EXPECT_FALSE(prepared(c)->check_replay(*example.task, {}));
+  c.input = "replay:/nonexistent.ndjson";  // left to open(), which names the input
+  EXPECT_FALSE(prepared(c)->check_replay(*example.task, {}));
+  c.input = "replay:" +
+            (testing::source_dir() / "tests/cli/score-commit-not-applicable/trace.ndjson").string();
+  EXPECT_TRUE(prepared(c)->check_replay(*example.task, {}));
+}
+
+/// A cycle at time t with a valid pose, the intention `action` at p.
+CycleRecord cycle(double t, std::optional<std::string> action, double p) {
+  CycleRecord c;
+  c.input.t = t;
+  c.pose_valid = true;
+  c.intention.action = std::move(action);
+  c.intention.p = p;
+  return c;
+}
+
+/// A kitchen engine on the loop, and what CycleText shows of its cycles in `out`.
+struct Shown {
+  explicit Shown(CycleFormat format, CycleTextOptions options = {})
+      : engine(k.engine()), adapter(engine, 0.01), text(format, adapter, std::move(options)) {}
+  std::string printed() const { return std::string(out.data(), out.size()); }
+
+  Kitchen k;
+  recognize::Engine engine;
+  RecognizerEngine adapter;
+  CycleText text;
+  fmt::memory_buffer out;
+};
+
+TEST(LiveCycleText, OffATerminalALineIsPrintedWhenTheIntentionChanges) {
+  Shown s(CycleFormat::kText);
+  s.text.format(cycle(0, std::nullopt, 0.4), s.out);
+  s.text.format(cycle(0.01, std::nullopt, 0.5), s.out);  // unchanged: nothing
+  s.text.format(cycle(0.02, "pick sponge1 table1 jaco", 0.9), s.out);
+  EXPECT_EQ(s.printed(),
+            "   0.000  uncertain  p 0.40\n   0.020  pick sponge1 table1 jaco  p 0.90\n");
+  EXPECT_FALSE(s.text.raw());
+  EXPECT_EQ(s.text.finish(), "");
+}
+
+TEST(LiveCycleText, OnATerminalOneLineIsRewrittenAndEndedAtTheEnd) {
+  Shown s(CycleFormat::kText, {true, false, [](std::string_view name) {
+                                 std::string marked(1, '[');
+                                 marked.append(name).push_back(']');
+                                 return marked;
+                               }});
+  s.text.format(cycle(0, "pick\x1b", 0.9), s.out);
+  EXPECT_EQ(s.printed().rfind("\r   0.000  [pick\x1b]  p 0.90", 0), 0u) << s.printed();
+  EXPECT_TRUE(s.text.raw());
+  EXPECT_EQ(s.text.finish(), "\n");
+  s.out.clear();
+  s.text.format(cycle(0.01, "pick\x1b", 0.9), s.out);  // within 0.05 s of the last redraw
+  EXPECT_EQ(s.out.size(), 0u);
+}
+
+TEST(LiveCycleText, NdjsonIsALinePerCycle) {
+  Shown s(CycleFormat::kNdjson);
+  s.text.format(cycle(0, std::nullopt, 0.4), s.out);
+  s.text.format(cycle(0.01, std::nullopt, 0.4), s.out);
+  const std::string lines = s.printed();
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 2);
+  EXPECT_EQ(lines.front(), '{');
+}
+
+}  // namespace
+}  // namespace mdesc::live
