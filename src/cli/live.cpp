@@ -31,45 +31,6 @@ struct LiveOptions {
   bool stdin_is_tty = false;  ///< set by setup_live; a hint is printed for ndjson:- on a TTY
 };
 
-/// Prints what live::CycleText makes of every cycle; input notices go to stderr.
-class LivePrinter final : public live::CycleSink {
- public:
-  LivePrinter(CycleFormat format, const live::RecognizerEngine& engine, Io& io, bool color)
-      : text_(format, engine,
-              {io.out_is_tty, color, [](std::string_view s) { return escape_unsafe(s); }}),
-        io_(io) {}
-
-  bool on_cycle(const live::CycleRecord& c) override {
-    io_.err << text_.warnings(c);
-    buf_.clear();
-    text_.format(c, buf_);
-    if (buf_.size() == 0) return true;
-    // The status line of a terminal is mdesc's own control (\r, erase, bold): unfiltered, with
-    // the names in it escaped.
-    io_.out_raw(text_.raw()).write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
-    io_.out.flush();
-    // A closed stdout (broken pipe) ends the run quietly (man/mdesc.1, CONVENTIONS).
-    if (!io_.out) broken_ = true;
-    return !broken_;
-  }
-
-  std::string error() const override { return {}; }
-  bool broken_pipe() const { return broken_; }
-
-  /// Ends the rewritten TTY line so that the statistics start on a line of their own.
-  void finish() {
-    if (text_.finish().empty()) return;
-    io_.out << text_.finish();
-    io_.out.flush();
-  }
-
- private:
-  live::CycleText text_;
-  Io& io_;
-  fmt::memory_buffer buf_;
-  bool broken_ = false;
-};
-
 int run_live(const LiveOptions& o, Io& io) {
   live::SessionConfig config = o.live;
   config.read_paths = {o.paths.domain, o.paths.world, o.paths.geometry};
@@ -97,7 +58,12 @@ int run_live(const LiveOptions& o, Io& io) {
   io.err << live_session->input_hint(o.stdin_is_tty);
 
   live::RecognizerEngine adapter(engine, 1.0 / o.live.loop.rate_hz);
-  LivePrinter printer(o.format, adapter, io, use_color(o.color, io.out_is_tty, io));
+  // The status line of a terminal is mdesc's own control (\r, erase, bold): unfiltered, with
+  // the names in it escaped.
+  live::CycleText text(o.format, adapter,
+                       {io.out_is_tty, use_color(o.color, io.out_is_tty, io),
+                        [](std::string_view s) { return escape_unsafe(s); }});
+  live::CyclePrinter printer(text, io.out, io.err, &io.out_raw());
   io.err << live_session->describe(adapter);
   io.err.flush();
   const live::LoopReport report = live_session->run(adapter, printer, signals.flag());

@@ -1,6 +1,7 @@
 #include "mdesc/live/cycle_text.hpp"
 
 #include <iterator>
+#include <ostream>
 
 #include "mdesc/live/cycle_json.hpp"
 
@@ -76,6 +77,24 @@ void CycleText::text(const CycleRecord& c, fmt::memory_buffer& out) {
   last_name_ = name;
   last_faults_ = faults;
   printed_ = true;
+}
+
+bool CyclePrinter::on_cycle(const CycleRecord& c) {
+  err_ << text_.warnings(c);
+  buf_.clear();
+  text_.format(c, buf_);
+  if (buf_.size() == 0) return true;
+  std::ostream& shown = text_.raw() && raw_out_ ? *raw_out_ : out_;
+  shown.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+  out_.flush();
+  if (!out_) broken_ = true;
+  return !broken_;
+}
+
+void CyclePrinter::finish() {
+  if (text_.finish().empty()) return;
+  out_ << text_.finish();
+  out_.flush();
 }
 
 }  // namespace mdesc::live

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
 
 #include "mdesc/live/cycle_text.hpp"
 #include "recognize/kitchen.hpp"
@@ -152,6 +153,32 @@ TEST(LiveCycleText, NdjsonIsALinePerCycle) {
   const std::string lines = s.printed();
   EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 2);
   EXPECT_EQ(lines.front(), '{');
+}
+
+TEST(LiveCyclePrinter, PrintsTheTextAndTheWarningsAndAFailedStreamStopsTheLoop) {
+  Shown s(CycleFormat::kText);
+  std::ostringstream out, err;
+  CyclePrinter printer(s.text, out, err);
+  CycleRecord c = cycle(0, std::nullopt, 0.4);
+  const std::vector<std::string> notices{"stdin:3: not JSON"};
+  c.notices = notices;
+  EXPECT_TRUE(printer.on_cycle(c));
+  EXPECT_EQ(out.str(), "   0.000  uncertain  p 0.40\n");
+  EXPECT_EQ(err.str(), "mdesc: warning: stdin:3: not JSON\n");
+  out.setstate(std::ios::badbit);
+  EXPECT_FALSE(printer.on_cycle(cycle(0.01, "pick sponge1 table1 jaco", 0.9)));
+  EXPECT_TRUE(printer.broken_pipe());
+}
+
+TEST(LiveCyclePrinter, TerminalTextGoesToTheRawStreamAndEndsWithANewline) {
+  Shown s(CycleFormat::kText, {true, false, {}});
+  std::ostringstream out, err, raw;
+  CyclePrinter printer(s.text, out, err, &raw);
+  EXPECT_TRUE(printer.on_cycle(cycle(0, "pick sponge1 table1 jaco", 0.9)));
+  EXPECT_EQ(out.str(), "");
+  EXPECT_EQ(raw.str().rfind("\r   0.000  pick sponge1 table1 jaco  p 0.90", 0), 0u) << raw.str();
+  printer.finish();
+  EXPECT_EQ(out.str(), "\n");
 }
 
 }  // namespace

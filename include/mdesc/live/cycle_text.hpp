@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 
@@ -61,6 +62,31 @@ class CycleText {
   bool printed_ = false;
   double last_draw_ = 0;
   std::string last_name_, last_faults_;
+};
+
+/// Prints what a CycleText makes of every cycle into the streams the caller passes: the text to
+/// `out`, or to `raw_out` when it holds terminal control (its names escaped already); the
+/// warnings to `err`. A failed `out` (a closed standard output) stops the loop.
+class CyclePrinter final : public CycleSink {
+ public:
+  /// `text` and the streams must outlive the printer; `raw_out` null: `out` for everything.
+  CyclePrinter(CycleText& text, std::ostream& out, std::ostream& err,
+               std::ostream* raw_out = nullptr)
+      : text_(text), out_(out), err_(err), raw_out_(raw_out) {}
+
+  bool on_cycle(const CycleRecord& c) override;
+  /// Whether `out` failed, which ends a run quietly (man/mdesc.1, CONVENTIONS).
+  bool broken_pipe() const { return broken_; }
+  /// Ends the rewritten terminal line so that what follows starts on a line of its own.
+  void finish();
+
+ private:
+  CycleText& text_;
+  std::ostream& out_;
+  std::ostream& err_;
+  std::ostream* raw_out_;
+  fmt::memory_buffer buf_;
+  bool broken_ = false;
 };
 
 }  // namespace mdesc::live
