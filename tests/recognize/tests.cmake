@@ -5,3 +5,4 @@ target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/explanation_test.cp
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/params_test.cpp)
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/starter_test.cpp)
 target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/replay_render_test.cpp)
+target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/lint_test.cpp ${CMAKE_CURRENT_LIST_DIR}/moment_test.cpp)
