@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mdesc/eval/jobs.hpp"
+#include "mdesc/eval/labels.hpp"
 #include "mdesc/recognize/replay.hpp"
 
 namespace mdesc::eval {
@@ -18,39 +19,27 @@ constexpr double kMinProbability = 1e-6;  // as eval's log-loss: a zero costs ln
 class LabelScorer final : public recognize::TraceListener {
  public:
   explicit LabelScorer(LabelScore& out) : out_(out) {}
-  void on_record(const recognize::Engine& e, const trace::TraceRecord& r) override { label(e, r); }
+  void on_record(const recognize::Engine& e, const trace::TraceRecord& r) override {
+    labels_.update(e, r);
+  }
   void on_sample(const recognize::Engine& e, const trace::TraceRecord& r) override {
-    label(e, r);
-    if (!truth_ || failure_) return;
+    labels_.update(e, r);
+    const auto& truth = labels_.truth();
+    if (!truth) return;
     ++out_.samples;
-    const auto f = e.feasible_index(*truth_);
+    const auto f = e.feasible_index(*truth);
     const double p = f ? e.scores()[*f].p : 0.0;
     out_.sum_log_loss += -std::log(std::max(p, kMinProbability));
     // Evidence-backed top-1: a tie at the top, or a belief no evidence moved, is a miss.
     if (f && e.evidence_backed() && e.top_is_strict() && e.top() == f) ++out_.top1_correct;
   }
-  bool done() const override { return failure_.has_value(); }
+  bool done() const override { return labels_.failure().has_value(); }
   /// A label that names no action (MD0703): the replay stops there, and locates it.
-  std::optional<recognize::RecordError> failure() const override { return failure_; }
+  std::optional<recognize::RecordError> failure() const override { return labels_.failure(); }
 
  private:
-  void label(const recognize::Engine& e, const trace::TraceRecord& r) {
-    if (r.label_change == trace::LabelChange::kNone || failure_) return;
-    if (r.label_change == trace::LabelChange::kNull) {
-      truth_.reset();
-      return;
-    }
-    auto parsed = e.parse_action(r.label);
-    if (!parsed.action) {
-      failure_ = recognize::RecordError{diag::DiagId::TraceUnknownAction,
-                                        fmt::format("label: {}", parsed.error)};
-      return;
-    }
-    truth_ = std::move(*parsed.action);
-  }
   LabelScore& out_;
-  std::optional<ground::GroundAction> truth_;
-  std::optional<recognize::RecordError> failure_;
+  LabelTracker labels_;
 };
 
 /// Where the search moves a parameter: log(v + offset), so that parameters whose natural

@@ -12,15 +12,16 @@ void TraceScorer::on_sample(const recognize::Engine& e, const trace::TraceRecord
   // tie while the hand rests, but what was recognized is what the operator was doing.
   if (e.sample_had_evidence() || e.feasible().size() == 1)
     if (auto i = e.intention()) recognized_ = e.name(*i);
-  if (!labelled_ || failed_) return;
+  if (!labels_.seen() || labels_.failure()) return;
   const auto scores = e.scores();
   constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   std::size_t truth = kNone;  // index of the label in feasible(), if feasible
-  if (truth_)
-    if (auto f = e.feasible_index(*truth_)) truth = *f;
+  const auto& truth_action = labels_.truth();
+  if (truth_action)
+    if (auto f = e.feasible_index(*truth_action)) truth = *f;
   ScoredSample s;
   s.t = r.t;
-  if (truth_) s.label = truth_name_;
+  if (truth_action) s.label = truth_name_;
   if (auto top = e.top()) {
     s.top = e.name(*top);
     s.confidence = scores[*top].p;
@@ -34,7 +35,7 @@ void TraceScorer::on_sample(const recognize::Engine& e, const trace::TraceRecord
     const double d = scores[k].p - (k == truth ? 1.0 : 0.0);
     brier += d * d;
   }
-  s.brier = truth_ ? brier : 0.0;
+  s.brier = truth_action ? brier : 0.0;
   acc_.add(s);
 }
 
@@ -44,7 +45,7 @@ void TraceScorer::on_commit(const recognize::Engine& e, const trace::TraceRecord
   std::optional<std::string> committed;
   if (commit) committed = e.name(commit->action);
   // Commits before the first label are not scored, like the samples there.
-  if (labelled_ && !failed_)
+  if (labels_.seen() && !labels_.failure())
     acc_.add_commit(committed, recognized_);
   else
     acc_.finish();
@@ -52,21 +53,7 @@ void TraceScorer::on_commit(const recognize::Engine& e, const trace::TraceRecord
 }
 
 void TraceScorer::label(const recognize::Engine& e, const trace::TraceRecord& r) {
-  if (r.label_change == trace::LabelChange::kNone || failed_) return;
-  labelled_ = true;
-  if (r.label_change == trace::LabelChange::kNull) {
-    truth_.reset();
-    return;
-  }
-  auto parsed = e.parse_action(r.label);
-  if (!parsed.action) {
-    failure_ = recognize::RecordError{diag::DiagId::TraceUnknownAction,
-                                      fmt::format("label: {}", parsed.error)};
-    failed_ = true;
-    return;
-  }
-  truth_ = std::move(*parsed.action);
-  truth_name_ = e.name(*truth_);
+  if (labels_.update(e, r)) truth_name_ = labels_.truth() ? e.name(*labels_.truth()) : "";
 }
 
 }  // namespace mdesc::eval

@@ -39,6 +39,26 @@ namespace {
 using diag::DiagId;
 using syntax::FormulaKind;
 
+/// Why a condition of a kind the grounder cannot evaluate is refused: numeric comparisons,
+/// timed conditions, preferences.
+std::string unsupported_condition(const syntax::Formula& f) {
+  switch (f.kind) {
+    case FormulaKind::kCompare:
+      return fmt::format(
+          "numeric fluents: the comparison ({} ...) cannot be grounded; mdesc ground evaluates "
+          "propositional conditions only",
+          f.head.text());
+    case FormulaKind::kTimed:
+      return fmt::format(
+          "durative actions: ({} ...) is a timed condition; mdesc ground grounds instantaneous "
+          "actions only",
+          f.head.text());
+    default:
+      return "preferences (PDDL3) cannot be grounded; mdesc ground evaluates hard conditions "
+             "only";
+  }
+}
+
 class Compiler {
  public:
   Compiler(const world::DomainSymbols& symbols, const world::World& world,
@@ -329,21 +349,9 @@ class Compiler {
         return with_children(n, {body});
       }
       case FormulaKind::kCompare:
-        error(DiagId::UnsupportedConstruct, f.range,
-              fmt::format("numeric fluents: the comparison ({} ...) cannot be grounded; mdesc "
-                          "ground evaluates propositional conditions only",
-                          f.head.text()));
-        return kNoNode;
       case FormulaKind::kTimed:
-        error(DiagId::UnsupportedConstruct, f.range,
-              fmt::format("durative actions: ({} ...) is a timed condition; mdesc ground grounds "
-                          "instantaneous actions only",
-                          f.head.text()));
-        return kNoNode;
       case FormulaKind::kPreference:
-        error(DiagId::UnsupportedConstruct, f.range,
-              "preferences (PDDL3) cannot be grounded; mdesc ground evaluates hard conditions "
-              "only");
+        error(DiagId::UnsupportedConstruct, f.range, unsupported_condition(f));
         return kNoNode;
       case FormulaKind::kWhen:
       case FormulaKind::kAssign:

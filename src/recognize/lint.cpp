@@ -9,6 +9,7 @@
 #include "mdesc/sema/check.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "mdesc/trace/lint.hpp"
+#include "mdesc/world/embedded_geometry.hpp"
 #include "mdesc/world/world.hpp"
 
 namespace mdesc::recognize {
@@ -48,6 +49,32 @@ void lint_world(LintRun& run, const syntax::ParsedFile& domain, source::FileId f
   // sound: on a broken one every action would look dead.
   if (world_ok && last_world && !engine.has_errors())
     ground::check_applicability(*domain.domain, *last_world, engine);
+}
+
+/// A PDDL problem that carries its geometry (a '; geometry:' block): once the problem itself
+/// checked without error, the geometry is checked as a world's is (values, units, reach, the
+/// attributes the descriptors need), and the world is kept for a trace after it. Only what
+/// the problem's own check cannot see is reported: the issues inside the block, and those
+/// about geometry; the rest (types, facts) sema has reported already.
+void lint_problem_geometry(LintRun& run, const syntax::Domain& domain, source::FileId file,
+                           std::optional<world::World>& last_world) {
+  if (world::find_geometry_blocks(run.sm->text(file)).empty()) return;
+  diag::DiagnosticEngine parsed_again;  // the problem's syntax was reported by its check
+  world::LoadedWorld loaded = world::load_world(*run.sm, file, {}, parsed_again);
+  if (!loaded.world) return;
+  const world::DomainSymbols symbols(domain);
+  world::validate_world(symbols, *loaded.world, loaded.issues);
+  std::vector<world::WorldIssue> geometric;
+  for (auto& issue : loaded.issues) {
+    const bool in_block = issue.where.file != file && issue.where.file != source::kNoFile;
+    const bool about_geometry = issue.id == diag::DiagId::WorldMissingAttribute ||
+                                issue.id == diag::DiagId::WorldLikelyUnit ||
+                                issue.id == diag::DiagId::WorldOutOfReach ||
+                                issue.id == diag::DiagId::WorldManipulator;
+    if (in_block || about_geometry) geometric.push_back(std::move(issue));
+  }
+  world::report_issues(*run.sm, geometric, *run.engine);
+  last_world = std::move(loaded.world);
 }
 
 }  // namespace
@@ -94,8 +121,12 @@ LintRun lint_files(const std::vector<std::string>& paths, const diag::DiagOption
           path);
       continue;
     }
-    if (input.problem && domain.domain && !engine.should_stop())
+    if (input.problem && domain.domain && !engine.should_stop()) {
+      const std::size_t errors_before = engine.error_count();
       sema::check_problem(sm, *domain.domain, *input.problem, engine);
+      if (engine.error_count() == errors_before)
+        lint_problem_geometry(run, *domain.domain, file, last_world);
+    }
     run.parsed.push_back(std::move(input));
   }
   run.parsed.push_back(std::move(domain));

@@ -133,8 +133,7 @@ class JsonWorldReader {
         continue;
       }
       check_keys(o, path, {"name", "type", "attributes"}, "an object");
-      WorldObject object;
-      object.origin = {file_, path, {}};
+      auto object = located<WorldObject>(path);
       if (!o.contains("name")) {
         error(DiagId::WorldMissingKey, path, "the object has no \"name\"");
         continue;
@@ -167,8 +166,7 @@ class JsonWorldReader {
       const std::string path = "/init/" + std::to_string(i);
       std::string text;
       if (!string_value(j[i], path, text)) continue;
-      WorldFact fact;
-      fact.origin = {file_, path, {}};
+      auto fact = located<WorldFact>(path);
       std::string why;
       bool negated = false;
       if (!parse_fact(text, fact, negated, why)) {
@@ -189,6 +187,14 @@ class JsonWorldReader {
   /// Whether `j` is a JSON object (else reported as "`what` must be `shape`, got ..."); its keys
   /// are then checked against `known` (unknown ones are named as in `where`). The manipulator
   /// and the reachability model start so.
+  /// A world entry that remembers where in the file it was written (its JSON pointer).
+  template <class T>
+  T located(const std::string& path) const {
+    T entry;
+    entry.origin = {file_, path, {}};
+    return entry;
+  }
+
   bool expect_object(const json& j, const std::string& path, std::string_view what,
                      std::string_view shape, std::initializer_list<std::string_view> known,
                      std::string_view where) {
@@ -207,8 +213,7 @@ class JsonWorldReader {
                        "{\"name\": ..., \"position\": [x, y, z], \"orientation\": [x, y, z, w]}",
                        {"name", "position", "orientation"}, "the manipulator"))
       return;
-    Manipulator m;
-    m.origin = {file_, path, {}};
+    auto m = located<Manipulator>(path);
     bool good = true;
     if (j.contains("name")) good = string_value(j["name"], path + "/name", m.name) && good;
     if (!j.contains("position")) {
@@ -249,8 +254,7 @@ class JsonWorldReader {
                        "{\"center\": [x, y, z], \"min_radius\": r, \"max_radius\": R}",
                        {"center", "min_radius", "max_radius"}, "a reachability sphere"))
       return;
-    Reachability r;
-    r.origin = {file_, path, {}};
+    auto r = located<Reachability>(path);
     bool good = true;
     for (const char* key : {"center", "max_radius"})
       if (!s.contains(key)) {
@@ -434,6 +438,8 @@ void read_geometry_json(const source::SourceManager& sm, source::FileId file, Wo
         r.issue(DiagId::WorldUnknownKey, Severity::kWarning, g.type_origin.path,
                 "a geometry file does not set types (the problem's :objects do); it is ignored");
       for (auto& a : g.attributes) target->attributes.push_back(std::move(a));
+      // Reported as bad already: not reported missing as well.
+      for (auto& name : g.invalid_attributes) target->invalid_attributes.push_back(std::move(name));
     }
   }
   if (j.contains("manipulator")) r.manipulator(j["manipulator"], world);

@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "mdesc/eval/labels.hpp"
 #include "mdesc/eval/metrics.hpp"
 #include "mdesc/recognize/replay.hpp"
 
@@ -31,22 +32,19 @@ class TraceScorer final : public recognize::TraceListener {
                  const std::optional<trace::EventKind>& event,
                  const std::optional<recognize::CommitResult>& commit) override;
   void on_end(const recognize::Engine&) override { acc_.finish(); }
-  bool done() const override { return failed_; }
+  bool done() const override { return labels_.failure().has_value(); }
   /// A label that names no action (MD0703): the replay stops there with this as its error.
-  std::optional<recognize::RecordError> failure() const override { return failure_; }
+  std::optional<recognize::RecordError> failure() const override { return labels_.failure(); }
 
   /// A label could not be parsed (failure() says why): the replay stopped there.
-  bool failed() const { return failed_; }
+  bool failed() const { return labels_.failure().has_value(); }
 
  private:
   void label(const recognize::Engine& e, const trace::TraceRecord& r);
 
   TraceAccumulator acc_;
-  std::optional<recognize::RecordError> failure_;
-  bool labelled_ = false;  ///< a label was seen (samples before the first are not scored)
-  bool failed_ = false;
-  std::optional<ground::GroundAction> truth_;
-  std::string truth_name_;
+  LabelTracker labels_;
+  std::string truth_name_;                 ///< the name of labels_.truth()
   std::optional<std::string> recognized_;  ///< see on_sample
 };
 
