@@ -214,8 +214,7 @@ class JsonWorldReader {
                        {"name", "position", "orientation"}, "the manipulator"))
       return;
     auto m = located<Manipulator>(path);
-    bool good = true;
-    if (j.contains("name")) good = string_value(j["name"], path + "/name", m.name) && good;
+    bool good = !j.contains("name") || string_value(j["name"], path + "/name", m.name);
     if (!j.contains("position")) {
       error(DiagId::WorldMissingKey, path, "the manipulator needs a \"position\" [x, y, z] (m)");
       return;
