@@ -113,7 +113,9 @@ class Join {
       filtered |= bit;
     }
     const std::size_t n = plan_.literals.size();
-    if (static_cast<std::size_t>(std::popcount(matched)) < n) {
+    // Not every literal matched yet (n <= 63). A mask compare, not std::popcount: the release
+    // build targets baseline x86-64, where popcount is a library call.
+    if (matched != (std::uint64_t{1} << n) - 1) {
       // The unmatched literal with the fewest candidates.
       std::size_t pick = n;
       std::span<const AtomId> pick_list;
