@@ -21,9 +21,9 @@ add_library(mdesc_cli_impl STATIC
   eval.cpp
   simulate.cpp
   fit.cpp
+  help_footers.cpp
   output_file.cpp
   session.cpp
-  trace_runner.cpp
   usage.cpp
   schema.cpp
   subcommand.cpp

@@ -1,5 +1,7 @@
 #include "common.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -16,6 +18,16 @@ bool use_color(ColorMode mode, bool is_tty, const Io& io) {
       return is_tty && !io.no_color_env;
   }
   return false;
+}
+
+void draw_progress(const Io& io, std::size_t done, std::size_t total, std::string_view text) {
+  if (!io.err_is_tty) return;
+  constexpr std::size_t kWidth = 30;
+  const std::size_t filled = total ? done * kWidth / total : kWidth;
+  // A progress bar is mdesc's own terminal control: unfiltered (numbers and fixed words only).
+  io.err_raw() << fmt::format("\r[{}{}] {}", std::string(filled, '#'),
+                              std::string(kWidth - filled, '.'), text)
+               << (done == total ? "\r\033[K" : "") << std::flush;
 }
 
 CLI::Option* add_color_option(CLI::App* sub, ColorMode& color) {

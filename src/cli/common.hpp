@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -94,6 +95,10 @@ CLI::Option* add_color_option(CLI::App* sub, ColorMode& color);
 
 /// --geometry GEOMETRY.json, for a world given as a PDDL problem.
 CLI::Option* add_geometry_option(CLI::App* sub, std::string& path);
+
+/// A progress bar on standard error, "[####......] TEXT" with `done` of `total` filled, for
+/// people watching: drawn on a TTY only; done == total clears it.
+void draw_progress(const Io& io, std::size_t done, std::size_t total, std::string_view text);
 
 /// Result slot a subcommand's callback writes its exit code into.
 struct RunState {

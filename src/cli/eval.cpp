@@ -5,20 +5,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <functional>
 #include <optional>
 #include <set>
 
 #include "commands.hpp"
-#include "mdesc/eval/jobs.hpp"
 #include "mdesc/eval/metrics.hpp"
 #include "mdesc/eval/report_output.hpp"
-#include "mdesc/eval/scorer.hpp"
+#include "mdesc/eval/trace_runs.hpp"
 #include "output_file.hpp"
 #include "session.hpp"
 #include "subcommand.hpp"
-#include "timeline_recorder.hpp"
-#include "trace_runner.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -68,49 +64,6 @@ int run_merge(const EvalOptions& o, Io& io) {
   return emit(o, *merged, nullptr, io);
 }
 
-/// Every run over one trace into `result`; an exit code, with the diagnostics in `errors`
-/// (coloured when `color`; safe for Io::err_raw). The first run also records `timeline` when
-/// it is given.
-int evaluate_trace(const std::string& path, const Session& session,
-                   const std::vector<eval::RunConfig>& runs, eval::Timeline* timeline,
-                   eval::TraceResult& result, std::string& errors, bool color) {
-  result = {path, std::vector<eval::Metrics>(runs.size())};
-  int code = kExitOk;
-  for (std::size_t k = 0; k < runs.size() && code == kExitOk; ++k) {
-    recognize::Engine engine(*session.task, *session.model, runs[k].options);
-    eval::TraceScorer scorer(result.metrics[k]);
-    std::optional<TimelineListener> plotter;
-    if (timeline && k == 0) plotter.emplace(scorer, *timeline);
-    TraceRunOptions ro;
-    ro.max_gap = runs[k].options.max_gap;
-    ro.color = color;
-    code = run_trace(engine, path, ro, plotter ? static_cast<TraceListener&>(*plotter) : scorer,
-                     errors);
-    if (scorer.failed()) code = kExitInput;
-    if (path == "-" && k + 1 < runs.size()) {
-      errors +=
-          "mdesc: error: standard input can be evaluated with one run only (not with all or "
-          "--param)\n";
-      code = kExitInput;
-    }
-  }
-  return code;
-}
-
-/// A progress bar on stderr, redrawn per finished trace, for people watching: on a TTY only,
-/// and for enough files to wait for.
-std::function<void(std::size_t)> progress_bar(Io& io, std::size_t total) {
-  if (!io.err_is_tty || total < 8) return {};
-  return [&io, total](std::size_t done) {
-    constexpr std::size_t kWidth = 30;
-    const std::size_t filled = done * kWidth / total;
-    // A progress bar is mdesc's own terminal control: unfiltered (numbers and fixed words only).
-    io.err_raw() << fmt::format("\r[{}{}] {}/{} traces", std::string(filled, '#'),
-                                std::string(kWidth - filled, '.'), done, total)
-                 << (done == total ? "\r\033[K" : "") << std::flush;
-  };
-}
-
 int run_eval(const EvalOptions& o, Io& io) {
   if (!o.merge.empty()) {
     if (!o.paths.domain.empty())
@@ -132,12 +85,9 @@ int run_eval(const EvalOptions& o, Io& io) {
   // A trace given twice would count its samples twice, and its output could not be merged.
   for (std::set<std::string> seen; const auto& t : traces)
     if (!seen.insert(t).second) return input_error(io, fmt::format("trace '{}' is given twice", t));
-  SessionSet sessions(paths, io, o.color);
-  std::vector<Session*> session_of;  // per trace, resolved before any thread starts
-  for (const auto& t : traces) {
-    session_of.push_back(sessions.for_trace(t));
-    if (!session_of.back()) return kExitInput;
-  }
+  SessionSet sessions = session_set(paths, io, o.color);
+  std::vector<eval::TraceJob> jobs;
+  if (!trace_jobs(sessions, traces, jobs, io)) return kExitInput;
   RecognizerCli recognizer = o.recognizer;
   if (!resolve_recognizer(recognizer, io)) return kExitInput;
   const auto runs = eval::make_runs(recognizer.recognizer, recognizer.engine, *axes, error);
@@ -145,20 +95,23 @@ int run_eval(const EvalOptions& o, Io& io) {
 
   const bool want_timeline = !o.plot.empty() && traces.size() == 1;
   eval::Timeline timeline;
-  std::vector<eval::TraceResult> results(traces.size());
-  std::vector<std::string> errors(traces.size());
-  std::vector<int> codes(traces.size(), kExitOk);
-  const bool color = use_color(o.color, io.err_is_tty, io);
-  auto evaluate = [&](std::size_t i) {
-    codes[i] = evaluate_trace(traces[i], *session_of[i], runs, want_timeline ? &timeline : nullptr,
-                              results[i], errors[i], color);
-  };
-  eval::run_ordered(traces.size(), o.jobs, evaluate, {}, progress_bar(io, traces.size()));
-  for (const auto& e : errors)
-    io.err_raw(color) << e;  // in file order, whatever order they finished in
-  if (const int code = *std::max_element(codes.begin(), codes.end()); code != kExitOk) return code;
+  eval::EvalRunOptions run;
+  run.jobs = o.jobs;
+  run.color = use_color(o.color, io.err_is_tty, io);
+  if (want_timeline) run.timeline = &timeline;
+  // For people watching, and only with enough files to wait for.
+  if (traces.size() >= 8)
+    run.progress = [&io, total = traces.size()](std::size_t done) {
+      draw_progress(io, done, total, fmt::format("{}/{} traces", done, total));
+    };
+  int code = kExitOk;
   eval::Report report = eval::make_report(runs);
-  report.traces = std::move(results);
+  report.traces = eval::evaluate_traces(jobs, runs, run, [&](auto, std::string_view err, int c) {
+    io.err_raw(run.color) << err;  // in file order, whatever order they finished in
+    code = std::max(code, c);
+    return true;
+  });
+  if (code != kExitOk) return code;
   if (!report.recompute_totals(error)) return input_error(io, error);
   if (want_timeline) timeline.title = fmt::format("{} ({})", traces.front(), runs.front().label());
   return emit(o, report, want_timeline ? &timeline : nullptr, io);
@@ -198,18 +151,7 @@ void setup_eval(CLI::App& app, RunState& state) {
       ->take_all();
   add_jobs_option(sub, o->jobs, "Evaluate this many traces at once (results do not depend on it)");
   add_world_options(sub, o->paths, o->color);
-  finish_subcommand(
-      sub, state,
-      "Example:\n"
-      "  mdesc eval domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
-      "      examples/kitchen/study/*.trace.ndjson --recognizer all\n"
-      "\n"
-      "Traces carry the truth as 'label' lines (docs/formats.md): a label holds until the\n"
-      "next one; null means no action intended. Shard a corpus with --format json and combine\n"
-      "with 'mdesc eval --merge a.json b.json'. top-1 credits a sample only when the label\n"
-      "strictly leads on evidence: a tie at the top is a miss. Exit status: 0 success, 1 below\n"
-      "--min-accuracy, 2 usage or input error.",
-      o->output, "the report", [o](Io& io) { return run_eval(*o, io); });
+  finish_subcommand(sub, state, o->output, "the report", [o](Io& io) { return run_eval(*o, io); });
 }
 
 }  // namespace mdesc::cli

@@ -9,9 +9,9 @@
 
 #include "commands.hpp"
 #include "mdesc/recognize/moment.hpp"
+#include "mdesc/recognize/replay.hpp"
 #include "session.hpp"
 #include "subcommand.hpp"
-#include "trace_runner.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -42,8 +42,7 @@ int reach_moment(const ExplainOptions& o, const Session& session, recognize::Eng
     const recognize::Command command{vector_of(o.position), vector_of(o.linear),
                                      vector_of(o.angular)};
     if (recognize::moment_from_command(engine, *session.world, command, sample)) return kExitOk;
-    io.err << "mdesc: error: --position, --linear and --angular take finite numbers\n";
-    return kExitInput;
+    return input_error(io, "--position, --linear and --angular take finite numbers");
   }
   if (!std::isfinite(*o.at)) return input_error(io, "--at takes a finite time in seconds");
   recognize::ReplayOptions ro;
@@ -51,7 +50,7 @@ int reach_moment(const ExplainOptions& o, const Session& session, recognize::Eng
   recognize::TraceMoment m = recognize::moment_from_trace(engine, o.trace, *o.at, ro);
   if (m.replay_error) {
     const bool color = use_color(o.color, io.err_is_tty, io);
-    io.err_raw(color) << render_replay_error(*m.replay_error, color);  // safe already
+    io.err_raw(color) << recognize::render_replay_error(*m.replay_error, color);  // safe already
     return kExitInput;
   }
   if (!m.sample) return input_error(io, m.error);
@@ -104,17 +103,8 @@ void setup_explain(CLI::App& app, RunState& state) {
                             {{"text", ExplainFormat::kText}, {"json", ExplainFormat::kJson}},
                             "Output format: text or json");
   add_world_options(sub, o->paths, o->color);
-  finish_subcommand(
-      sub, state,
-      "Examples:\n"
-      "  mdesc explain domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
-      "      \"pick sponge1 table1 jaco\" --linear 0.05 0.05 -0.1\n"
-      "  mdesc explain domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
-      "      \"place sponge1 table1 jaco\" --trace examples/kitchen/pick-sponge.trace.ndjson --at "
-      "2.5\n"
-      "\n"
-      "Exit status: 0 success (whether or not the action is feasible), 2 usage or input error.",
-      o->output, "the explanation", [o](Io& io) { return run_explain(*o, io); });
+  finish_subcommand(sub, state, o->output, "the explanation",
+                    [o](Io& io) { return run_explain(*o, io); });
 }
 
 }  // namespace mdesc::cli

@@ -15,6 +15,7 @@
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/format_files.hpp"
 #include "output_file.hpp"
+#include "subcommand.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -26,26 +27,17 @@ struct FmtOptions {
 };
 
 int run_fmt(const FmtOptions& o, Io& io) {
-  if (o.in_place && o.check) {
-    io.err << "mdesc: error: -i rewrites the files and --check only lists them: give one\n";
-    return kExitInput;
-  }
-  if (std::count(o.files.begin(), o.files.end(), "-") > 1) {
-    io.err << "mdesc: error: standard input ('-') can be read only once\n";
-    return kExitInput;
-  }
-  if (o.in_place && std::count(o.files.begin(), o.files.end(), "-") > 0) {
-    io.err << "mdesc: error: -i rewrites files in place and cannot rewrite standard input\n";
-    return kExitInput;
-  }
+  if (o.in_place && o.check)
+    return input_error(io, "-i rewrites the files and --check only lists them: give one");
+  if (std::count(o.files.begin(), o.files.end(), "-") > 1)
+    return input_error(io, "standard input ('-') can be read only once");
+  if (o.in_place && std::count(o.files.begin(), o.files.end(), "-") > 0)
+    return input_error(io, "-i rewrites files in place and cannot rewrite standard input");
   // Every file is read and parsed before anything is written (syntax::format_files), so
   // that one file with a syntax error leaves all of them as they were.
   source::SourceManager sm;
   const syntax::FormatFilesResult r = syntax::format_files(o.files, sm);
-  if (!r.unreadable.empty()) {
-    io.err << "mdesc: error: " << r.unreadable << '\n';
-    return kExitInput;
-  }
+  if (!r.unreadable.empty()) return input_error(io, r.unreadable);
   if (!r.broken.empty()) {
     diag::TextOptions text;
     text.color = use_color(ColorMode::kAuto, io.err_is_tty, io);
@@ -64,10 +56,8 @@ int run_fmt(const FmtOptions& o, Io& io) {
       would_change = would_change || f.changes;
     } else if (o.in_place) {
       if (!f.changes) continue;
-      if (std::string failure = write_file_atomically(f.path, f.text); !failure.empty()) {
-        io.err << "mdesc: error: " << failure << '\n';
-        return kExitInput;
-      }
+      if (std::string failure = write_file_atomically(f.path, f.text); !failure.empty())
+        return input_error(io, failure);
     } else {
       io.out_raw() << f.text;  // the user's own text, byte-exact
     }
@@ -87,17 +77,7 @@ void setup_fmt(CLI::App& app, RunState& state) {
   sub->add_flag("-i,--in-place", o->in_place, "Rewrite the files in place (each atomically)");
   sub->add_flag("--check", o->check,
                 "Change nothing: list the files whose layout would change, exit 1 if any");
-  sub->footer(
-      "Examples:\n"
-      "  mdesc fmt domains/kitchen.pddl          (the canonical layout on stdout)\n"
-      "  mdesc fmt -i domain.pddl problem.pddl\n"
-      "  mdesc fmt --check domains/*.pddl\n"
-      "\n"
-      "Only whitespace changes: the tokens, and so the meaning, stay as they are; comments stay\n"
-      "where they stand. A file with syntax errors is left alone (exit 2, with the errors).\n"
-      "Exit status: 0 done, 1 --check found files to change, 2 usage error, unreadable input\n"
-      "or syntax errors.");
-  sub->final_callback([o, &state] { state.exit_code = run_fmt(*o, state.io); });
+  finish_subcommand(sub, state, [o](Io& io) { return run_fmt(*o, io); });
 }
 
 }  // namespace mdesc::cli

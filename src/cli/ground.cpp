@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "commands.hpp"
-#include "mdesc/diag/render.hpp"
 #include "mdesc/ground/grounder.hpp"
 #include "mdesc/ground/limits.hpp"
 #include "mdesc/ground/print.hpp"
@@ -33,20 +32,16 @@ struct GroundOptions {
 
 /// Loads the task as grounding needs it and prints the diagnostics; null after an error.
 std::unique_ptr<recognize::LoadedTask> load_for_grounding(const GroundOptions& o, Io& io) {
-  diag::DiagnosticEngine diags;
   recognize::LoadOptions options;
   options.domain_warnings = false;  // lint's business, not grounding's
   options.build_model = !o.shown.reachable;
-  recognize::LoadResult loaded = recognize::load_task(
-      {o.paths.domain, o.paths.world, o.paths.geometry, {}, {}}, diags, options);
-  diag::TextOptions text;
-  text.color = use_color(o.color, io.err_is_tty, io);
-  if (report_unreadable_domain(loaded, o.paths.domain, io)) return nullptr;
-  std::vector<diag::Diagnostic> shown = diags.diagnostics();
-  if (loaded.stage == recognize::LoadStage::kDomainInvalid)  // its errors only
-    std::erase_if(shown, [](const auto& d) { return d.severity != diag::Severity::kError; });
-  io.err_raw(text.color) << diag::render_text(loaded.task->sm, shown, text);  // or warnings
-  return loaded.ok() ? std::move(loaded.task) : nullptr;
+  recognize::LoadReportOptions report;
+  report.color = use_color(o.color, io.err_is_tty, io);
+  report.warnings = true;        // the world's, say
+  report.point_at_lint = false;  // a domain with errors: its errors only
+  return print_load(recognize::load_reported(
+                        {o.paths.domain, o.paths.world, o.paths.geometry, {}, {}}, options, report),
+                    io, report.color);
 }
 
 int run_ground(const GroundOptions& o, Io& io) {
@@ -113,21 +108,8 @@ void setup_ground(CLI::App& app, RunState& state) {
                            {"csv", PrintFormat::kCsv}},
                           "Output format: text, json, ndjson or csv");
   add_color_option(sub, opts->color);
-  finish_subcommand(
-      sub, state,
-      "Example:\n"
-      "  mdesc ground domains/kitchen.pddl examples/kitchen/kitchen.world.json\n"
-      "  (pick bottle1 table1 jaco)\n"
-      "  (pick cup1 table1 jaco)\n"
-      "  (pick sponge1 table1 jaco)\n"
-      "  mdesc ground --reachable --count domains/kitchen.pddl \\\n"
-      "      examples/kitchen/kitchen.problem.pddl --geometry "
-      "examples/kitchen/kitchen.geometry.json\n"
-      "  8\n"
-      "\n"
-      "Exit status: 0 success, 2 usage or input error (unreadable file, parse error, invalid\n"
-      "world, numeric fluents or durative actions, which grounding cannot evaluate).",
-      opts->output, "the grounded actions", [opts](Io& io) { return run_ground(*opts, io); });
+  finish_subcommand(sub, state, opts->output, "the grounded actions",
+                    [opts](Io& io) { return run_ground(*opts, io); });
 }
 
 }  // namespace mdesc::cli

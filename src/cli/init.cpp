@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "mdesc/recognize/starter.hpp"
 #include "output_file.hpp"
+#include "subcommand.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -37,15 +38,11 @@ int run_init(const InitOptions& o, Io& io) {
     io.err << "mdesc: note: remove them, or give another directory: mdesc init DIR\n";
     return kExitInput;
   }
-  if (!fs::exists(dir, ec) && !fs::create_directories(dir, ec) && ec) {
-    io.err << fmt::format("mdesc: error: cannot create '{}': {}\n", o.dir, ec.message());
-    return kExitInput;
-  }
+  if (!fs::exists(dir, ec) && !fs::create_directories(dir, ec) && ec)
+    return input_error(io, fmt::format("cannot create '{}': {}", o.dir, ec.message()));
   for (const auto& [path, text] : files) {
-    if (std::string failure = write_file_atomically(path.string(), text); !failure.empty()) {
-      io.err << "mdesc: error: " << failure << '\n';
-      return kExitInput;
-    }
+    if (std::string failure = write_file_atomically(path.string(), text); !failure.empty())
+      return input_error(io, failure);
     io.err << "mdesc: wrote " << path.string() << '\n';
   }
   io.err << fmt::format("mdesc: next: mdesc lint {0} {1} && mdesc score {0} {1} {2}\n",
@@ -60,14 +57,7 @@ void setup_init(CLI::App& app, RunState& state) {
   auto* sub = app.add_subcommand("init", "Write a starter domain, world and trace to change");
   sub->add_option("DIR", o->dir, "Directory to write them to (created if missing; default: .)")
       ->type_name("DIR");
-  sub->footer(
-      "Example:\n"
-      "  mdesc init my-task && cd my-task && mdesc lint starter.pddl starter.world.json\n"
-      "\n"
-      "Writes starter.pddl, starter.world.json and starter.trace.ndjson; the comment at the top\n"
-      "of starter.pddl says what to change in each. Existing files are never overwritten\n"
-      "(exit 2, naming them).");
-  sub->final_callback([o, &state] { state.exit_code = run_init(*o, state.io); });
+  finish_subcommand(sub, state, [o](Io& io) { return run_init(*o, io); });
 }
 
 }  // namespace mdesc::cli

@@ -61,11 +61,10 @@ void report(const recognize::LintRun& run, const LintOptions& o, Io& io) {
 
 /// Exit codes: 0 clean (warnings allowed), 1 errors found, 2 usage or unreadable input.
 int run_lint(const LintOptions& o, Io& io) {
-  if (!o.output.empty() && o.output != "-" && o.format == "text") {
-    io.err << "mdesc: error: -o writes the json or sarif report; the text diagnostics go "
-              "to standard error (give --format json or --format sarif)\n";
-    return kExitInput;
-  }
+  if (!o.output.empty() && o.output != "-" && o.format == "text")
+    return input_error(io,
+                       "-o writes the json or sarif report; the text diagnostics go to standard "
+                       "error (give --format json or --format sarif)");
   std::vector<std::string> paths{o.domain};
   paths.insert(paths.end(), o.inputs.begin(), o.inputs.end());
   paths.insert(paths.end(), o.worlds.begin(), o.worlds.end());
@@ -74,11 +73,10 @@ int run_lint(const LintOptions& o, Io& io) {
   // --fix of standard input writes the fixed text to standard output (a filter, for editors),
   // so the diagnostics must go to standard error.
   const bool fix_stdin = o.fix && std::count(paths.begin(), paths.end(), "-") > 0;
-  if (fix_stdin && o.format != "text") {
-    io.err << "mdesc: error: --fix - writes the fixed text to standard output; --format "
-           << o.format << " would write there too (use --format text, or a file)\n";
-    return kExitInput;
-  }
+  if (fix_stdin && o.format != "text")
+    return input_error(io, fmt::format("--fix - writes the fixed text to standard output; --format "
+                                       "{} would write there too (use --format text, or a file)",
+                                       o.format));
   diag::DiagOptions diag_options;
   diag_options.warnings_as_errors = o.werror;
   diag_options.error_limit = o.error_limit;
@@ -132,19 +130,8 @@ void setup_lint(CLI::App& app, RunState& state) {
       ->type_name("N")
       ->check(count_check());
   add_color_option(sub, o->color);
-  finish_subcommand(
-      sub, state,
-      "Examples:\n"
-      "  mdesc lint domains/kitchen.pddl\n"
-      "  mdesc lint domains/kitchen.pddl problem.pddl --format sarif > lint.sarif\n"
-      "  mdesc lint domains/kitchen.pddl world.json run1.trace.ndjson\n"
-      "  mdesc lint --fix -W no-hygiene domains/paper-listings.pddl\n"
-      "  cat domain.pddl | mdesc lint -\n"
-      "  mdesc lint --fix - < domain.pddl > fixed.pddl\n"
-      "\n"
-      "Exit status: 0 clean (warnings allowed), 1 errors found, 2 usage error or unreadable\n"
-      "input. The diagnostic codes are listed in mdesc-lint(1).",
-      o->output, "the json or sarif report", [o](Io& io) { return run_lint(*o, io); });
+  finish_subcommand(sub, state, o->output, "the json or sarif report",
+                    [o](Io& io) { return run_lint(*o, io); });
 }
 
 }  // namespace mdesc::cli

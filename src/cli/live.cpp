@@ -12,10 +12,10 @@
 #include "mdesc/live/frames.hpp"
 #include "mdesc/live/session.hpp"
 #include "mdesc/live/signal.hpp"
+#include "mdesc/recognize/replay.hpp"
 #include "safe_text.hpp"
 #include "session.hpp"
 #include "subcommand.hpp"
-#include "trace_runner.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -47,7 +47,7 @@ int run_live(const LiveOptions& o, Io& io) {
   recognize::Engine engine(*session->task, *session->model, rec.engine);
   if (auto e = live_session->check_replay(*session, rec.engine)) {
     const bool color = use_color(o.color, io.err_is_tty, io);
-    io.err_raw(color) << render_replay_error(*e, color);
+    io.err_raw(color) << recognize::render_replay_error(*e, color);
     return kExitInput;
   }
   if (error = live_session->check_recordings(); !error.empty()) return input_error(io, error);
@@ -187,35 +187,10 @@ void setup_live(CLI::App& app, RunState& state) {
   add_safety_options(sub, *o);
   add_shaping_options(sub, o);
   add_world_options(sub, o->paths, o->color);
-  finish_subcommand(
-      sub, state,
-      "Example (no hardware: the simulated arm follows a recorded trace):\n"
-      "  mdesc live domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
-      "      --input replay:examples/kitchen/pick-sponge.trace.ndjson\n"
-      "\n"
-      "The default input is ndjson:-, lines such as {\"linear\":[0.05,0,0]} or "
-      "{\"event\":\"grasp\"}\n"
-      "on standard input.\n"
-      "\n"
-      "--input keyboard reads keys from the terminal (raw mode, restored at the end): w/s +x/-x,\n"
-      "a/d +y/-y, r/f +z/-z (arrows: up/down x, left/right y), i/k j/l u/o turn +/- about x y z,\n"
-      "space stops, g grasp, h release, q ends the run (exit 0), ^C stops (130). A key moves its\n"
-      "axis at --linear-scale or --angular-scale for 0.6 s, each auto-repeat of a held key until\n"
-      "0.15 s after it: the arm stops soon after the key is let go. An idle keyboard is not a\n"
-      "fault.\n"
-      "\n"
-      "A grasp or release commits what you were doing (the last action\n"
-      "recognized from motion that it can end). The sim arm starts\n"
-      "at the world's manipulator pose; the world frame is the arm's base frame. Cycle timing\n"
-      "statistics go to stderr at the end. Exit status: 0 when the input or --duration ends,\n"
-      "2 on usage or input errors (input or arm cannot be opened, the input lost mid-run), 128+N\n"
-      "after signal N (130 after SIGINT; SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGALRM ... alike), "
-      "the\n"
-      "arm stopped first.",
-      [o](Io& io) {
-        o->stdin_is_tty = ::isatty(0) == 1;
-        return run_live(*o, io);
-      });
+  finish_subcommand(sub, state, [o](Io& io) {
+    o->stdin_is_tty = ::isatty(0) == 1;
+    return run_live(*o, io);
+  });
 }
 
 }  // namespace mdesc::cli

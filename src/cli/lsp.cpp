@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "mdesc/lsp/stdio.hpp"
+#include "subcommand.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -42,17 +43,7 @@ void setup_lsp(CLI::App& app, RunState& state) {
       ->type_name("MIB")
       ->check(CLI::Range(1, 1024).description(""))
       ->default_str("64");
-  sub->footer(
-      "Examples:\n"
-      "  mdesc lsp                    (started by the editor; see docs/editors.md)\n"
-      "  nvim: vim.lsp.start({name = 'mdesc', cmd = {'mdesc', 'lsp'}})\n"
-      "\n"
-      "Serves .pddl domains and problems and *.world.json worlds: diagnostics as in mdesc lint,\n"
-      "quick fixes, hover, completion, definition, references, rename, symbols, formatting\n"
-      "as in mdesc fmt, and semantic tokens. Exit status (LSP 3.17): 0 after shutdown and\n"
-      "exit, 1 when the input ends or exit comes without shutdown, or on a message above\n"
-      "--max-message-mib.");
-  sub->final_callback([o, &state] { state.exit_code = run_lsp(*o, state.io); });
+  finish_subcommand(sub, state, [o](Io& io) { return run_lsp(*o, io); });
 }
 
 }  // namespace mdesc::cli

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "mdesc/shell/safe_text.hpp"
+#include "subcommand.hpp"
 
 namespace mdesc::cli {
 
@@ -28,10 +29,8 @@ int run_with_output(const std::string& path, Io& io, const std::function<int(Io&
     out.flush();
   }
   if (code != kExitOk && code != kExitFindings) return code;
-  if (auto e = shell::write_file_atomically(path, collected.str()); !e.empty()) {
-    io.err << "mdesc: error: " << e << "\n";
-    return kExitInput;
-  }
+  if (auto e = shell::write_file_atomically(path, collected.str()); !e.empty())
+    return input_error(io, e);
   return code;
 }
 

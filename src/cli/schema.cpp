@@ -31,11 +31,9 @@ std::string_view embedded_schema(std::string_view which) {
 
 int run_schema(const SchemaOptions& options, Io& io) {
   const std::string_view text = embedded_schema(options.which);
-  if (text.empty()) {
-    io.err << fmt::format("mdesc: error: unknown format '{}' (world, trace, params)\n",
-                          options.which);
-    return kExitInput;
-  }
+  if (text.empty())
+    return input_error(io,
+                       fmt::format("unknown format '{}' (world, trace, params)", options.which));
   io.out << text;
   if (text.back() != '\n') io.out << '\n';
   return kExitOk;
@@ -52,11 +50,8 @@ void setup_schema(CLI::App& app, RunState& state) {
          "world (*.world.json), trace (*.trace.ndjson lines) or params (PARAMS.json of mdesc fit)")
       ->required()
       ->check(CLI::IsMember({"world", "trace", "params"}));
-  finish_subcommand(sub, state,
-                    "Example:\n"
-                    "  mdesc schema world > world.schema.json\n"
-                    "  (then point an editor or a JSON Schema validator at it)\n",
-                    opts->output, "the schema", [opts](Io& io) { return run_schema(*opts, io); });
+  finish_subcommand(sub, state, opts->output, "the schema",
+                    [opts](Io& io) { return run_schema(*opts, io); });
 }
 
 }  // namespace mdesc::cli

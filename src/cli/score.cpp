@@ -6,15 +6,13 @@
 #include <algorithm>
 
 #include "commands.hpp"
-#include "mdesc/eval/jobs.hpp"
 #include "mdesc/eval/plot.hpp"
 #include "mdesc/eval/score_output.hpp"
+#include "mdesc/eval/trace_runs.hpp"
 #include "mdesc/ground/limits.hpp"
 #include "output_file.hpp"
 #include "session.hpp"
 #include "subcommand.hpp"
-#include "timeline_recorder.hpp"
-#include "trace_runner.hpp"
 
 namespace mdesc::cli {
 namespace {
@@ -35,7 +33,7 @@ struct ScoreOptions {
 /// The traces and their sessions, checked before anything is scored; false: the reason is
 /// printed.
 bool resolve_traces(const ScoreOptions& o, SessionSet& sessions,
-                    const std::vector<std::string>& traces, std::vector<Session*>& session_of,
+                    const std::vector<std::string>& traces, std::vector<eval::TraceJob>& jobs,
                     Io& io) {
   if (!o.plot.empty() && traces.size() != 1) {
     io.err << fmt::format("mdesc: error: --plot draws one trace; {} were given\n", traces.size());
@@ -46,10 +44,22 @@ bool resolve_traces(const ScoreOptions& o, SessionSet& sessions,
               "name their world)\n";
     return false;
   }
-  for (const auto& t : traces) {  // resolved before any thread starts
-    session_of.push_back(sessions.for_trace(t));
-    if (!session_of.back()) return false;
+  return trace_jobs(sessions, traces, jobs, io);
+}
+
+/// --format csv: the columns of every trace's rows, and the one header printed; false: the
+/// reason is printed.
+bool start_csv(const ScoreOptions& o, const std::vector<eval::TraceJob>& jobs, std::size_t& columns,
+               Io& io) {
+  try {
+    std::vector<const ground::Task*> tasks;
+    for (const eval::TraceJob& j : jobs) tasks.push_back(&*j.task->task);
+    columns = eval::score_csv_columns(o.shown.top, o.shown.summary, tasks);
+  } catch (const ground::GroundingLimitExceeded& e) {
+    input_error(io, fmt::format("{}; give --top N for a CSV of N ranked actions", e.what()));
+    return false;
   }
+  io.out << eval::score_csv_header(o.shown.summary, jobs.size() > 1, columns);
   return true;
 }
 
@@ -57,69 +67,31 @@ int run_score(const ScoreOptions& o, Io& io) {
   SessionPaths paths = o.paths;
   std::vector<std::string> traces = o.traces;
   world_may_be_a_trace(paths, traces);
-  SessionSet sessions(paths, io, o.color);
-  std::vector<Session*> session_of;
-  if (!resolve_traces(o, sessions, traces, session_of, io)) return kExitInput;
+  SessionSet sessions = session_set(paths, io, o.color);
+  std::vector<eval::TraceJob> jobs;
+  if (!resolve_traces(o, sessions, traces, jobs, io)) return kExitInput;
   RecognizerCli rec = o.recognizer;
   if (!resolve_recognizer(rec, io)) return kExitInput;
-  const recognize::EngineOptions eo = rec.engine;
-  const bool many = traces.size() > 1;
   if (std::count(traces.begin(), traces.end(), "-") > 1)
     return input_error(io, "standard input ('-') can be read only once");
 
-  // CSV: one header for every trace.
-  std::size_t csv_columns = o.shown.top;
-  if (o.shown.format == ScoreFormat::kCsv) {
-    try {
-      std::vector<const ground::Task*> tasks;
-      for (const Session* s : session_of) tasks.push_back(&*s->task);
-      csv_columns = eval::score_csv_columns(o.shown.top, o.shown.summary, tasks);
-    } catch (const ground::GroundingLimitExceeded& e) {
-      return input_error(io,
-                         fmt::format("{}; give --top N for a CSV of N ranked actions", e.what()));
-    }
-    io.out << eval::score_csv_header(o.shown.summary, many, csv_columns);
-  }
-
-  struct Result {
-    fmt::memory_buffer out;
-    std::string err;
-    int code = kExitOk;
-  };
+  eval::ScoreRunOptions run;
+  run.shown = o.shown;
+  run.csv_columns = o.shown.top;
+  if (o.shown.format == ScoreFormat::kCsv && !start_csv(o, jobs, run.csv_columns, io))
+    return kExitInput;
+  run.engine = rec.engine;
+  run.jobs = o.jobs;
+  run.color = use_color(o.color, io.err_is_tty, io);
   eval::Timeline timeline;
-  // One at a time, a trace's output streams out as it is made; several at once, each trace's
-  // output is kept until the traces before it are printed, so that it is the same as with -j 1.
-  const bool color = use_color(o.color, io.err_is_tty, io);
-  const bool streaming = std::min<std::size_t>(o.jobs, traces.size()) <= 1;
-  std::vector<Result> results(traces.size());
-  auto run_one = [&](std::size_t index) {
-    Result& res = results[index];
-    eval::ScoreWriter writer(o.shown, traces[index], many, csv_columns, res.out);
-    TimelineListener plotter(writer, timeline);
-    TraceRunOptions ro;
-    ro.max_gap = eo.max_gap;
-    ro.color = color;
-    if (streaming) {
-      ro.flush = [&] {
-        io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
-        res.out.clear();
-        return static_cast<bool>(io.out);
-      };
-    }
-    recognize::Engine engine(*session_of[index]->task, *session_of[index]->model, eo);
-    TraceListener& listener = o.plot.empty() ? static_cast<TraceListener&>(writer) : plotter;
-    res.code = run_trace(engine, traces[index], ro, listener, res.err);
-  };
+  if (!o.plot.empty()) run.timeline = &timeline;
   int code = kExitOk;
-  auto print = [&](std::size_t index) {
-    Result& res = results[index];
-    io.out.write(res.out.data(), static_cast<std::streamsize>(res.out.size()));
-    io.err_raw(color) << res.err;  // rendered diagnostics, safe already
-    code = std::max(code, res.code);
-    res.out = fmt::memory_buffer();
+  eval::score_traces(jobs, run, [&](std::string_view out, std::string_view err, int status) {
+    io.out << out;
+    io.err_raw(run.color) << err;  // rendered diagnostics, safe already
+    code = std::max(code, status);
     return static_cast<bool>(io.out);  // a broken pipe: start no further trace
-  };
-  eval::run_ordered(traces.size(), o.jobs, run_one, print);
+  });
   if (!io.out) return code;  // broken pipe: stop quietly
   io.out.flush();
   if (!o.plot.empty() && code == kExitOk) {
@@ -157,19 +129,7 @@ void setup_score(CLI::App& app, RunState& state) {
       ->type_name("SVG");
   add_jobs_option(sub, o->jobs, "Score this many traces at once");
   add_world_options(sub, o->paths, o->color);
-  finish_subcommand(
-      sub, state,
-      "Example:\n"
-      "  mdesc score domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
-      "      examples/kitchen/pick-sponge.trace.ndjson --summary\n"
-      "\n"
-      "Each sample's line echoes its t. A trace's 'commit' lines, and 'grasp'/'release' events\n"
-      "(which commit the last action recognized from motion that they can end), apply the\n"
-      "action's effects and restart the belief\n"
-      "over the new feasible set. --plot draws what eval --plot draws for one trace: every\n"
-      "feasible action's probability, commits as dashed lines, labelled segments shaded.\n"
-      "Exit status: 0 success, 2 usage or input error.",
-      o->output, "the scores", [o](Io& io) { return run_score(*o, io); });
+  finish_subcommand(sub, state, o->output, "the scores", [o](Io& io) { return run_score(*o, io); });
 }
 
 }  // namespace mdesc::cli

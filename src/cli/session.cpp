@@ -6,41 +6,26 @@
 #include <cmath>
 #include <map>
 
-#include "mdesc/diag/render.hpp"
 #include "mdesc/trace/header_world.hpp"
 
 namespace mdesc::cli {
 
-bool report_unreadable_domain(const recognize::LoadResult& r, const std::string& domain, Io& io) {
-  if (r.stage == recognize::LoadStage::kDomainUnreadable) {
-    io.err << fmt::format("mdesc: error: cannot read '{}': {}\n", domain, r.message);
-    return true;
-  }
-  if (r.stage == recognize::LoadStage::kNotADomain) {
-    io.err << fmt::format("mdesc: error: '{}' is not a PDDL domain (define (domain ...))\n",
-                          domain);
-    return true;
-  }
-  return false;
+std::unique_ptr<Session> print_load(recognize::ReportedLoad loaded, Io& io, bool color) {
+  io.err << loaded.message;
+  io.err_raw(color) << loaded.diagnostics;  // rendered, safe already
+  return std::move(loaded.task);
 }
 
 std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMode color,
                                       bool show_warnings) {
-  diag::DiagnosticEngine diags;
   recognize::LoadOptions options;
   options.hygiene = show_warnings;
-  recognize::LoadResult r =
-      recognize::load_task({paths.domain, paths.world, paths.geometry, {}, {}}, diags, options);
-  if (report_unreadable_domain(r, paths.domain, io)) return nullptr;
-  if (r.stage == recognize::LoadStage::kDomainInvalid)
-    io.err << fmt::format("mdesc: error: '{}' has errors; 'mdesc lint {}' lists them\n",
-                          paths.domain, paths.domain);
-  diag::TextOptions text;
-  text.color = use_color(color, io.err_is_tty, io);
-  if (!r.ok() || show_warnings)
-    io.err_raw(text.color) << diag::render_text(r.task->sm, diags.diagnostics(), text);
-  if (!r.ok()) return nullptr;
-  return std::move(r.task);
+  recognize::LoadReportOptions report;
+  report.color = use_color(color, io.err_is_tty, io);
+  report.warnings = show_warnings;
+  return print_load(recognize::load_reported({paths.domain, paths.world, paths.geometry, {}, {}},
+                                             options, report),
+                    io, report.color);
 }
 
 void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces) {
@@ -49,42 +34,23 @@ void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces)
   paths.world.clear();
 }
 
-Session* SessionSet::load(const std::string& world) {
-  for (auto& [w, s] : loaded_)
-    if (w == world) return s.get();
-  if (std::find(failed_.begin(), failed_.end(), world) != failed_.end()) return nullptr;
-  SessionPaths p = paths_;
-  p.world = world;
-  auto s = load_session(p, io_, color_);
-  if (!s) {
-    failed_.push_back(world);
-    return nullptr;
-  }
-  loaded_.emplace_back(world, std::move(s));
-  return loaded_.back().second.get();
+SessionSet session_set(const SessionPaths& paths, Io& io, ColorMode color) {
+  recognize::LoadReportOptions report;
+  report.color = use_color(color, io.err_is_tty, io);
+  return SessionSet({paths.domain, paths.world, paths.geometry, {}, {}}, report);
 }
 
-Session* SessionSet::common() {
-  if (paths_.world.empty()) return nullptr;
-  return load(paths_.world);
-}
-
-Session* SessionSet::for_trace(const std::string& trace) {
-  if (!paths_.world.empty()) return load(paths_.world);
-  const std::string shown = trace == "-" ? "<stdin>" : trace;
-  if (trace == "-") {
-    io_.err << "mdesc: error: give WORLD to read a trace from standard input\n";
-    return nullptr;
+bool trace_jobs(SessionSet& sessions, const std::vector<std::string>& traces,
+                std::vector<eval::TraceJob>& jobs, Io& io) {
+  for (const auto& t : traces) {
+    std::string message, diagnostics;
+    const Session* s = sessions.for_trace(t, message, diagnostics);
+    io.err << message;
+    io.err_raw(sessions.report().color) << diagnostics;  // rendered, safe already
+    if (!s) return false;
+    jobs.push_back({t, s});
   }
-  const std::optional<std::string> world = trace::header_world(trace);
-  if (!world) {
-    io_.err << fmt::format(
-        "mdesc: error: {}: the trace names no world (a header line with \"world\"); give WORLD "
-        "(a *.world.json or *.pddl file) before the traces\n",
-        shown);
-    return nullptr;
-  }
-  return load(*world);
+  return true;
 }
 
 void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all) {
@@ -134,12 +100,6 @@ bool resolve_recognizer(RecognizerCli& r, Io& io) {
   }
   if (auto k = recognize::parse_recognizer(r.recognizer)) r.engine.recognizer = *k;
   return true;
-}
-
-recognize::EngineOptions engine_options(const RecognizerCli& r, recognize::RecognizerKind kind) {
-  recognize::EngineOptions o = r.engine;
-  o.recognizer = kind;
-  return o;
 }
 
 void add_task_arguments(CLI::App* sub, SessionPaths& paths, WorldFrom world, bool required) {

@@ -10,9 +10,11 @@
 
 #include "common.hpp"
 #include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/eval/trace_runs.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
 #include "mdesc/recognize/load.hpp"
+#include "mdesc/recognize/load_report.hpp"
 #include "mdesc/recognize/params.hpp"
 #include "mdesc/source/source.hpp"
 #include "mdesc/syntax/ast.hpp"
@@ -34,34 +36,23 @@ struct SessionPaths {
 std::unique_ptr<Session> load_session(const SessionPaths& paths, Io& io, ColorMode color,
                                       bool show_warnings = false);
 
-/// The two ways loading stops with nothing in a file to point at (the domain cannot be read,
-/// or defines no domain): prints the message and returns true; false otherwise.
-bool report_unreadable_domain(const recognize::LoadResult& r, const std::string& domain, Io& io);
+/// Prints what loading had to say (its message, then its diagnostics, coloured when `color`);
+/// returns the task, null after an error.
+std::unique_ptr<Session> print_load(recognize::ReportedLoad loaded, Io& io, bool color);
 
 /// For score, eval and fit (DOMAIN WORLD TRACE...): a WORLD argument that names a trace (*.ndjson,
 /// *.jsonl, *.csv) is the first trace, and the traces' headers name their worlds.
 void world_may_be_a_trace(SessionPaths& paths, std::vector<std::string>& traces);
 
-/// The sessions that a set of traces is scored in: `paths.world` for every trace when given,
-/// else the world each trace's header names ("world": "x.world.json", relative to the trace).
-/// Sessions are loaded once per world.
-class SessionSet {
- public:
-  SessionSet(SessionPaths paths, Io& io, ColorMode color)
-      : paths_(std::move(paths)), io_(io), color_(color) {}
-  /// The session for `trace`; null when it cannot be had (the reason is printed).
-  Session* for_trace(const std::string& trace);
-  /// The session of WORLD (paths.world), loading it on first use; null on error.
-  Session* common();
+/// The sessions that a set of traces is scored in (recognize::TaskSet): WORLD for every
+/// trace when given, else the world each trace's header names.
+using SessionSet = recognize::TaskSet;
+SessionSet session_set(const SessionPaths& paths, Io& io, ColorMode color);
 
- private:
-  Session* load(const std::string& world);
-  SessionPaths paths_;
-  Io& io_;
-  ColorMode color_;
-  std::vector<std::pair<std::string, std::unique_ptr<Session>>> loaded_;
-  std::vector<std::string> failed_;
-};
+/// Each trace with its session, all of them loaded before any trace runs (threads only read
+/// them); false when one cannot be had (the reason is printed).
+bool trace_jobs(SessionSet& sessions, const std::vector<std::string>& traces,
+                std::vector<eval::TraceJob>& jobs, Io& io);
 
 /// Recognizer options as the command line gives them (score, explain, eval, live, fit).
 struct RecognizerCli {
@@ -81,9 +72,6 @@ void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all = fa
 /// Applies --params (a fitted PARAMS.json) under the options given explicitly, and sets the
 /// recognizer. False with the message printed to io.err when the file is unusable.
 bool resolve_recognizer(RecognizerCli& r, Io& io);
-
-/// The engine options for one recognizer.
-recognize::EngineOptions engine_options(const RecognizerCli& r, recognize::RecognizerKind kind);
 
 /// Where a subcommand's world comes from: its WORLD argument, or (score, eval, fit) the
 /// traces' headers when WORLD is left out.

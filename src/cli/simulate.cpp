@@ -141,20 +141,7 @@ void setup_simulate(CLI::App& app, RunState& state) {
                 "an object")
       ->group(r);
   add_world_options(sub, o->paths, o->color);
-  finish_subcommand(
-      sub, state,
-      "Example:\n"
-      "  mdesc simulate domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
-      "      --action 'pick cup1 table1 jaco' --style above \\\n"
-      "      --action 'place cup1 table1 jaco' --seed 7 -o cup.trace.ndjson\n"
-      "\n"
-      "Each action is labelled from its first sample and followed by a 'commit' line, so the\n"
-      "state follows the truth; a placed object's new position follows as an 'objects' line.\n"
-      "A realistic operator (a resting hand on a joystick, hesitating, with events):\n"
-      "  ... --rest-fraction 0.87 --saturate --hesitation 0.5 --hesitate-switches 1 --events\n"
-      "The same seed and options give the same bytes. Exit status: 0 success, 2 usage or\n"
-      "input error.",
-      [o](Io& io) { return run_simulate(*o, io); });
+  finish_subcommand(sub, state, [o](Io& io) { return run_simulate(*o, io); });
 }
 
 }  // namespace mdesc::cli

@@ -21,17 +21,17 @@ CLI::Option* add_jobs_option(CLI::App* sub, unsigned& jobs, const std::string& h
   return sub->add_option("-j,--jobs", jobs, help)->check(CLI::Range(1u, 256u))->default_val(1);
 }
 
-void finish_subcommand(CLI::App* sub, RunState& state, const std::string& footer,
-                       std::string& output, const std::string& what, RunFn run) {
-  sub->footer(footer);
+void finish_subcommand(CLI::App* sub, RunState& state, std::string& output, const std::string& what,
+                       RunFn run) {
+  sub->footer(help_footer(sub->get_name()));
   add_output_option(sub, output, what);
   sub->final_callback([&state, &output, run = std::move(run)] {
     state.exit_code = run_with_output(output, state.io, run);
   });
 }
 
-void finish_subcommand(CLI::App* sub, RunState& state, const std::string& footer, RunFn run) {
-  sub->footer(footer);
+void finish_subcommand(CLI::App* sub, RunState& state, RunFn run) {
+  sub->footer(help_footer(sub->get_name()));
   sub->final_callback([&state, run = std::move(run)] { state.exit_code = run(state.io); });
 }
 

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "common.hpp"
 #include "session.hpp"
@@ -26,13 +27,17 @@ CLI::Option* add_jobs_option(CLI::App* sub, unsigned& jobs, const std::string& h
 /// A run of the subcommand on the given streams; returns the exit code.
 using RunFn = std::function<int(Io&)>;
 
-/// Sets `footer`, adds -o/--output into `output` (described as `what`), and runs `run` with
+/// The help footer of subcommand `name` (help_footers.cpp): an example and the exit status.
+std::string help_footer(std::string_view name);
+
+/// Sets the help footer, adds -o/--output into `output` (described as `what`), and runs `run` with
 /// its standard output going there (run_with_output). `output` must live as long as `run`
 /// (both belong to the subcommand's options, which `run` holds).
-void finish_subcommand(CLI::App* sub, RunState& state, const std::string& footer,
-                       std::string& output, const std::string& what, RunFn run);
+void finish_subcommand(CLI::App* sub, RunState& state, std::string& output, const std::string& what,
+                       RunFn run);
 
-/// The same for a subcommand that writes its result itself (live, simulate): no -o.
-void finish_subcommand(CLI::App* sub, RunState& state, const std::string& footer, RunFn run);
+/// The same for a subcommand that writes its result itself (live, simulate, fit, fmt, init,
+/// lsp): no -o.
+void finish_subcommand(CLI::App* sub, RunState& state, RunFn run);
 
 }  // namespace mdesc::cli

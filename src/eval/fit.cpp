@@ -299,4 +299,16 @@ std::string fit_params_document(const FitReport& report, FitObjective objective,
   return j.dump(2) + "\n";
 }
 
+std::vector<FitReport> fit_each(const std::vector<FitTrace>& traces,
+                                const std::vector<recognize::RecognizerKind>& kinds,
+                                FitOptions options, const FitProgress& progress) {
+  std::vector<FitReport> reports;
+  for (const recognize::RecognizerKind kind : kinds) {
+    options.recognizer = kind;
+    reports.push_back(fit(traces, options, progress));
+    if (reports.back().error) break;
+  }
+  return reports;
+}
+
 }  // namespace mdesc::eval

@@ -181,5 +181,50 @@ TEST(Architecture, EachModuleIncludesOnlyTheModulesBeforeIt) {
   }
 }
 
+/// The most lines src/cli may hold (its .cpp and .hpp files): the option parsing, the calls
+/// and the printing of the subcommands.
+constexpr std::size_t kMaxCliLines = 2400;
+
+TEST(Architecture, TheCliIsThin) {
+  std::size_t lines = 0;
+  std::ostringstream per_file;
+  for (const fs::path& file : cpp_files_under(source_dir() / "src" / "cli")) {
+    const std::string text = read_text(file).value_or("");
+    const auto n = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    lines += n;
+    per_file << "  " << n << " " << file.filename().string() << "\n";
+  }
+  EXPECT_LE(lines, kMaxCliLines) << "src/cli holds " << lines
+                                 << " lines: move the logic into the libraries\n"
+                                 << per_file.str();
+}
+
+/// The most lines a run_<cmd> may span: a recipe of calls into the libraries.
+constexpr std::size_t kMaxRunLines = 60;
+
+TEST(Architecture, EachRunFunctionIsARecipe) {
+  std::size_t seen = 0;
+  for (const fs::path& file : cpp_files_under(source_dir() / "src" / "cli")) {
+    if (file.extension() != ".cpp") continue;
+    std::istringstream in(read_text(file).value_or(""));
+    std::string line, name;
+    std::size_t number = 0, start = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      if (line.rfind("int run_", 0) == 0) {
+        start = number;
+        name = line.substr(4, line.find('(') - 4);
+      } else if (start != 0 && line == "}") {
+        ++seen;
+        EXPECT_LE(number - start + 1, kMaxRunLines)
+            << fs::relative(file, source_dir()).string() << ":" << start << ": " << name
+            << " spans " << number - start + 1 << " lines: move its steps into the libraries";
+        start = 0;
+      }
+    }
+  }
+  EXPECT_GT(seen, 5u) << "no run_<cmd> found in src/cli";
+}
+
 }  // namespace
 }  // namespace mdesc::testing

@@ -15,3 +15,4 @@ add_test(NAME Recognition.DefaultAtLeastAsGoodAsTheBaselinesOnEverySetting
          COMMAND sh ${PROJECT_SOURCE_DIR}/examples/kitchen/compare-settings.sh --check)
 set_tests_properties(Recognition.DefaultAtLeastAsGoodAsTheBaselinesOnEverySetting
                      PROPERTIES ENVIRONMENT "MDESC=$<TARGET_FILE:mdesc>" TIMEOUT 300)
+target_sources(mdesc_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/trace_runs_test.cpp)

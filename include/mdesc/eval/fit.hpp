@@ -116,6 +116,12 @@ struct FitReport {
 FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options,
               const FitProgress& progress);
 
+/// fit() for each recognizer of `kinds` in turn (`options.recognizer` set to it), side by
+/// side; stops after a fit that fails, whose report (the last) has the error.
+std::vector<FitReport> fit_each(const std::vector<FitTrace>& traces,
+                                const std::vector<recognize::RecognizerKind>& kinds,
+                                FitOptions options, const FitProgress& progress);
+
 /// The objective a fit minimises for `score` (lower is better).
 double objective_value(const LabelScore& score, FitObjective objective);
 
