@@ -120,10 +120,9 @@ int run_eval(const EvalOptions& o, Io& io) {
 }  // namespace
 
 void setup_eval(CLI::App& app, RunState& state) {
-  auto o = std::make_shared<EvalOptions>();
   // DOMAIN and WORLD not required: --merge reads eval outputs instead.
-  auto* sub = add_task_subcommand(
-      app, "eval", "Measure how well the recognizers find the labelled actions of traces", o->paths,
+  auto [o, sub] = add_task_subcommand<EvalOptions>(
+      app, "eval", "Measure how well the recognizers find the labelled actions of traces",
       WorldFrom::kArgumentOrTraceHeaders, /*required=*/false);
   sub->add_option("TRACE", o->traces, "Labelled traces (*.ndjson, *.csv; '-' reads standard input)")
       ->type_name("NDJSON|CSV");

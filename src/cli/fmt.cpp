@@ -69,8 +69,8 @@ int run_fmt(const FmtOptions& o, Io& io) {
 }  // namespace
 
 void setup_fmt(CLI::App& app, RunState& state) {
-  auto o = std::make_shared<FmtOptions>();
-  auto* sub = app.add_subcommand("fmt", "Lay PDDL domains and problems out canonically");
+  auto [o, sub] =
+      add_subcommand<FmtOptions>(app, "fmt", "Lay PDDL domains and problems out canonically");
   sub->add_option("FILES", o->files, "Domain or problem files (.pddl); '-' reads standard input")
       ->required()
       ->type_name("PDDL");

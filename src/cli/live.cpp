@@ -145,11 +145,10 @@ void add_shaping_options(CLI::App* sub, const std::shared_ptr<LiveOptions>& o) {
 }  // namespace
 
 void setup_live(CLI::App& app, RunState& state) {
-  auto o = std::make_shared<LiveOptions>();
-  auto* sub = add_task_subcommand(
+  auto [o, sub] = add_task_subcommand<LiveOptions>(
       app, "live",
       "Recognize intentions live: operator input in, arm velocity out, on a fixed-rate loop",
-      o->paths, WorldFrom::kArgument);
+      WorldFrom::kArgument);
   sub->add_option("--input", o->live.input,
                   "Operator input: spacenav, ros (/spacenav/twist), keyboard (the terminal; keys "
                   "below), ndjson:- (standard input) or replay:FILE (a recorded trace, in real "

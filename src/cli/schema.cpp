@@ -42,9 +42,8 @@ int run_schema(const SchemaOptions& options, Io& io) {
 }  // namespace
 
 void setup_schema(CLI::App& app, RunState& state) {
-  auto opts = std::make_shared<SchemaOptions>();
-  auto* sub =
-      app.add_subcommand("schema", "Print the JSON Schema of the world, trace or params format");
+  auto [opts, sub] = add_subcommand<SchemaOptions>(
+      app, "schema", "Print the JSON Schema of the world, trace or params format");
   sub->add_option(
          "FORMAT", opts->which,
          "world (*.world.json), trace (*.trace.ndjson lines) or params (PARAMS.json of mdesc fit)")

@@ -58,10 +58,9 @@ int run_simulate(const SimulateOptions& o, Io& io) {
 }  // namespace
 
 void setup_simulate(CLI::App& app, RunState& state) {
-  auto o = std::make_shared<SimulateOptions>();
-  auto* sub = add_task_subcommand(app, "simulate",
-                                  "Write a labelled trace of a synthetic SpaceMouse operator",
-                                  o->paths, WorldFrom::kArgument);
+  auto [o, sub] = add_task_subcommand<SimulateOptions>(
+      app, "simulate", "Write a labelled trace of a synthetic SpaceMouse operator",
+      WorldFrom::kArgument);
   sub->add_option("--action", o->actions, "A grounded action to perform, in order (repeatable)")
       ->required()
       ->type_name("ACTION")

@@ -9,14 +9,6 @@ int input_error(Io& io, const std::string& message) {
   return kExitInput;
 }
 
-CLI::App* add_task_subcommand(CLI::App& app, const std::string& name,
-                              const std::string& description, SessionPaths& paths, WorldFrom world,
-                              bool required) {
-  CLI::App* sub = app.add_subcommand(name, description);
-  add_task_arguments(sub, paths, world, required);
-  return sub;
-}
-
 CLI::Option* add_jobs_option(CLI::App* sub, unsigned& jobs, const std::string& help) {
   return sub->add_option("-j,--jobs", jobs, help)->check(CLI::Range(1u, 256u))->default_val(1);
 }

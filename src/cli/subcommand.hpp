@@ -4,8 +4,10 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "common.hpp"
 #include "session.hpp"
@@ -15,11 +17,27 @@ namespace mdesc::cli {
 /// Says "mdesc: error: MESSAGE" on standard error; returns kExitInput, for `return`.
 int input_error(Io& io, const std::string& message);
 
-/// A subcommand that loads a task: `name`, its one-line `description`, and its DOMAIN and
-/// WORLD arguments (add_task_arguments).
-CLI::App* add_task_subcommand(CLI::App& app, const std::string& name,
-                              const std::string& description, SessionPaths& paths, WorldFrom world,
-                              bool required = true);
+/// A new subcommand, `name` with its one-line `description`, and the options its parsing fills,
+/// shared with the callback that runs it: `auto [o, sub] = add_subcommand<LintOptions>(...)`.
+template <typename Options>
+std::pair<std::shared_ptr<Options>, CLI::App*> add_subcommand(CLI::App& app,
+                                                              const std::string& name,
+                                                              const std::string& description) {
+  return {std::make_shared<Options>(), app.add_subcommand(name, description)};
+}
+
+/// The same for a subcommand that loads a task: its DOMAIN and WORLD arguments
+/// (add_task_arguments) fill the options' `paths`.
+template <typename Options>
+std::pair<std::shared_ptr<Options>, CLI::App*> add_task_subcommand(CLI::App& app,
+                                                                   const std::string& name,
+                                                                   const std::string& description,
+                                                                   WorldFrom world,
+                                                                   bool required = true) {
+  auto made = add_subcommand<Options>(app, name, description);
+  add_task_arguments(made.second, made.first->paths, world, required);
+  return made;
+}
 
 /// -j/--jobs N, for the subcommands that run traces at once (1 to 256).
 CLI::Option* add_jobs_option(CLI::App* sub, unsigned& jobs, const std::string& help);
