@@ -21,7 +21,7 @@ add_library(mdesc_cli_impl STATIC
   eval.cpp
   simulate.cpp
   fit.cpp
-  help_footers.cpp
+  help_texts.cpp
   output_file.cpp
   session.cpp
   usage.cpp

@@ -121,9 +121,8 @@ int run_eval(const EvalOptions& o, Io& io) {
 
 void setup_eval(CLI::App& app, RunState& state) {
   // DOMAIN and WORLD not required: --merge reads eval outputs instead.
-  auto [o, sub] = add_task_subcommand<EvalOptions>(
-      app, "eval", "Measure how well the recognizers find the labelled actions of traces",
-      WorldFrom::kArgumentOrTraceHeaders, /*required=*/false);
+  auto [o, sub] = add_task_subcommand<EvalOptions>(app, "eval", WorldFrom::kArgumentOrTraceHeaders,
+                                                   /*required=*/false);
   sub->add_option("TRACE", o->traces, "Labelled traces (*.ndjson, *.csv; '-' reads standard input)")
       ->type_name("NDJSON|CSV");
   add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);

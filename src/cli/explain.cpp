@@ -78,8 +78,7 @@ int run_explain(const ExplainOptions& o, Io& io) {
 }  // namespace
 
 void setup_explain(CLI::App& app, RunState& state) {
-  auto [o, sub] = add_task_subcommand<ExplainOptions>(
-      app, "explain", "Say in plain words why an action is (not) recognized", WorldFrom::kArgument);
+  auto [o, sub] = add_task_subcommand<ExplainOptions>(app, "explain", WorldFrom::kArgument);
   sub->add_option("ACTION", o->action, "Grounded action, e.g. \"pick sponge1 table1 jaco\"")
       ->required();
   auto* lin = sub->add_option("--linear", o->linear, "Commanded linear velocity VX VY VZ (m/s)")

@@ -9,9 +9,8 @@
 namespace mdesc::cli {
 
 void setup_fit(CLI::App& app, RunState& state) {
-  auto [o, sub] = add_task_subcommand<FitCliOptions>(
-      app, "fit", "Fit a recognizer's parameters to labelled traces (cross-validated)",
-      WorldFrom::kArgumentOrTraceHeaders);
+  auto [o, sub] =
+      add_task_subcommand<FitCliOptions>(app, "fit", WorldFrom::kArgumentOrTraceHeaders);
   sub->add_option("TRACE", o->inputs, "Labelled traces (*.ndjson, *.csv)")->type_name("NDJSON|CSV");
   add_recognizer_options(sub, o->recognizer, /*allow_all=*/true);
   add_choice<eval::FitObjective>(

@@ -69,8 +69,7 @@ int run_fmt(const FmtOptions& o, Io& io) {
 }  // namespace
 
 void setup_fmt(CLI::App& app, RunState& state) {
-  auto [o, sub] =
-      add_subcommand<FmtOptions>(app, "fmt", "Lay PDDL domains and problems out canonically");
+  auto [o, sub] = add_subcommand<FmtOptions>(app, "fmt");
   sub->add_option("FILES", o->files, "Domain or problem files (.pddl); '-' reads standard input")
       ->required()
       ->type_name("PDDL");

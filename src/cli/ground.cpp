@@ -80,8 +80,7 @@ int run_ground(const GroundOptions& o, Io& io) {
 }  // namespace
 
 void setup_ground(CLI::App& app, RunState& state) {
-  auto [opts, sub] = add_subcommand<GroundOptions>(
-      app, "ground", "List the grounded actions applicable in a world (or ever reachable)");
+  auto [opts, sub] = add_subcommand<GroundOptions>(app, "ground");
   sub->add_option("DOMAIN", opts->paths.domain, "PDDL domain file")->required()->type_name("PDDL");
   sub->add_option("WORLD", opts->paths.world, "World: a *.world.json file or a PDDL problem")
       ->required()

@@ -53,8 +53,7 @@ int run_init(const InitOptions& o, Io& io) {
 }  // namespace
 
 void setup_init(CLI::App& app, RunState& state) {
-  auto [o, sub] =
-      add_subcommand<InitOptions>(app, "init", "Write a starter domain, world and trace to change");
+  auto [o, sub] = add_subcommand<InitOptions>(app, "init");
   sub->add_option("DIR", o->dir, "Directory to write them to (created if missing; default: .)")
       ->type_name("DIR");
   finish_subcommand(sub, state, [o](Io& io) { return run_init(*o, io); });

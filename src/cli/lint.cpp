@@ -102,8 +102,7 @@ int run_lint(const LintOptions& o, Io& io) {
 }  // namespace
 
 void setup_lint(CLI::App& app, RunState& state) {
-  auto [o, sub] =
-      add_subcommand<LintOptions>(app, "lint", "Check a domain, and problems or worlds against it");
+  auto [o, sub] = add_subcommand<LintOptions>(app, "lint");
   sub->add_option("DOMAIN", o->domain, "Domain file (.pddl); '-' reads standard input")
       ->required()
       ->type_name("PDDL");

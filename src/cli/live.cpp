@@ -145,10 +145,7 @@ void add_shaping_options(CLI::App* sub, const std::shared_ptr<LiveOptions>& o) {
 }  // namespace
 
 void setup_live(CLI::App& app, RunState& state) {
-  auto [o, sub] = add_task_subcommand<LiveOptions>(
-      app, "live",
-      "Recognize intentions live: operator input in, arm velocity out, on a fixed-rate loop",
-      WorldFrom::kArgument);
+  auto [o, sub] = add_task_subcommand<LiveOptions>(app, "live", WorldFrom::kArgument);
   sub->add_option("--input", o->live.input,
                   "Operator input: spacenav, ros (/spacenav/twist), keyboard (the terminal; keys "
                   "below), ndjson:- (standard input) or replay:FILE (a recorded trace, in real "

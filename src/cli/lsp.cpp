@@ -30,8 +30,7 @@ int run_lsp(const LspOptions& o, Io& io) {
 }  // namespace
 
 void setup_lsp(CLI::App& app, RunState& state) {
-  auto [o, sub] =
-      add_subcommand<LspOptions>(app, "lsp", "Run the language server for editors (LSP on stdio)");
+  auto [o, sub] = add_subcommand<LspOptions>(app, "lsp");
   sub->add_flag("--stdio", o->stdio, "Talk LSP on standard input and output (the only transport)");
   sub->add_option("--debounce-ms", o->debounce_ms,
                   "Lint a changed document once no change came for this long (ms)")

@@ -42,8 +42,7 @@ int run_schema(const SchemaOptions& options, Io& io) {
 }  // namespace
 
 void setup_schema(CLI::App& app, RunState& state) {
-  auto [opts, sub] = add_subcommand<SchemaOptions>(
-      app, "schema", "Print the JSON Schema of the world, trace or params format");
+  auto [opts, sub] = add_subcommand<SchemaOptions>(app, "schema");
   sub->add_option(
          "FORMAT", opts->which,
          "world (*.world.json), trace (*.trace.ndjson lines) or params (PARAMS.json of mdesc fit)")

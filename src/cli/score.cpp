@@ -107,9 +107,8 @@ int run_score(const ScoreOptions& o, Io& io) {
 }  // namespace
 
 void setup_score(CLI::App& app, RunState& state) {
-  auto [o, sub] = add_task_subcommand<ScoreOptions>(
-      app, "score", "Rank the feasible actions for every sample of recorded traces",
-      WorldFrom::kArgumentOrTraceHeaders);
+  auto [o, sub] =
+      add_task_subcommand<ScoreOptions>(app, "score", WorldFrom::kArgumentOrTraceHeaders);
   sub->add_option("TRACE", o->traces, "Traces (*.ndjson, *.csv; '-' reads standard input)")
       ->type_name("NDJSON|CSV");
   add_recognizer_options(sub, o->recognizer);

@@ -58,9 +58,7 @@ int run_simulate(const SimulateOptions& o, Io& io) {
 }  // namespace
 
 void setup_simulate(CLI::App& app, RunState& state) {
-  auto [o, sub] = add_task_subcommand<SimulateOptions>(
-      app, "simulate", "Write a labelled trace of a synthetic SpaceMouse operator",
-      WorldFrom::kArgument);
+  auto [o, sub] = add_task_subcommand<SimulateOptions>(app, "simulate", WorldFrom::kArgument);
   sub->add_option("--action", o->actions, "A grounded action to perform, in order (repeatable)")
       ->required()
       ->type_name("ACTION")

@@ -17,13 +17,17 @@ namespace mdesc::cli {
 /// Says "mdesc: error: MESSAGE" on standard error; returns kExitInput, for `return`.
 int input_error(Io& io, const std::string& message);
 
-/// A new subcommand, `name` with its one-line `description`, and the options its parsing fills,
-/// shared with the callback that runs it: `auto [o, sub] = add_subcommand<LintOptions>(...)`.
+/// The help texts of subcommand `name` (help_texts.cpp): its one-line description, and
+/// its footer (an example and the exit status).
+std::string help_description(std::string_view name);
+std::string help_footer(std::string_view name);
+
+/// A new subcommand `name`, described by help_description(), and the options its parsing
+/// fills, shared with the callback that runs it: `auto [o, sub] = add_subcommand<O>(app, "x")`.
 template <typename Options>
 std::pair<std::shared_ptr<Options>, CLI::App*> add_subcommand(CLI::App& app,
-                                                              const std::string& name,
-                                                              const std::string& description) {
-  return {std::make_shared<Options>(), app.add_subcommand(name, description)};
+                                                              const std::string& name) {
+  return {std::make_shared<Options>(), app.add_subcommand(name, help_description(name))};
 }
 
 /// The same for a subcommand that loads a task: its DOMAIN and WORLD arguments
@@ -31,10 +35,9 @@ std::pair<std::shared_ptr<Options>, CLI::App*> add_subcommand(CLI::App& app,
 template <typename Options>
 std::pair<std::shared_ptr<Options>, CLI::App*> add_task_subcommand(CLI::App& app,
                                                                    const std::string& name,
-                                                                   const std::string& description,
                                                                    WorldFrom world,
                                                                    bool required = true) {
-  auto made = add_subcommand<Options>(app, name, description);
+  auto made = add_subcommand<Options>(app, name);
   add_task_arguments(made.second, made.first->paths, world, required);
   return made;
 }
@@ -44,9 +47,6 @@ CLI::Option* add_jobs_option(CLI::App* sub, unsigned& jobs, const std::string& h
 
 /// A run of the subcommand on the given streams; returns the exit code.
 using RunFn = std::function<int(Io&)>;
-
-/// The help footer of subcommand `name` (help_footers.cpp): an example and the exit status.
-std::string help_footer(std::string_view name);
 
 /// Sets the help footer, adds -o/--output into `output` (described as `what`), and runs `run` with
 /// its standard output going there (run_with_output). `output` must live as long as `run`

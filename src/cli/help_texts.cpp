@@ -1,17 +1,24 @@
-// The help footers of the subcommands (`mdesc CMD --help` ends with one): an example and the
-// exit status of each. One table, so that every setup_<cmd> ends with the same call and the
-// texts are read and reviewed side by side.
+// The help texts of the subcommands: the one-line description, and the footer that `mdesc CMD
+// --help` ends with (an example and the exit status). One table, so that every setup_<cmd>
+// starts and ends with the same calls and the texts are read and reviewed side by side.
 
 #include <string_view>
-#include <utility>
 
 #include "subcommand.hpp"
 
 namespace mdesc::cli {
 namespace {
 
-constexpr std::pair<std::string_view, const char*> kFooters[] = {
-    {"lint",
+/// A subcommand's help: its one-line description (in `mdesc --help`'s list, and at the top of
+/// its own) and its footer.
+struct Help {
+  std::string_view command;
+  const char* description;
+  const char* footer;
+};
+
+constexpr Help kHelp[] = {
+    {"lint", "Check a domain, and problems or worlds against it",
      "Examples:\n"
      "  mdesc lint domains/kitchen.pddl\n"
      "  mdesc lint domains/kitchen.pddl problem.pddl --format sarif > lint.sarif\n"
@@ -22,7 +29,7 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "\n"
      "Exit status: 0 clean (warnings allowed), 1 errors found, 2 usage error or unreadable\n"
      "input. The diagnostic codes are listed in mdesc-lint(1)."},
-    {"ground",
+    {"ground", "List the grounded actions applicable in a world (or ever reachable)",
      "Example:\n"
      "  mdesc ground domains/kitchen.pddl examples/kitchen/kitchen.world.json\n"
      "  (pick bottle1 table1 jaco)\n"
@@ -35,7 +42,7 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "\n"
      "Exit status: 0 success, 2 usage or input error (unreadable file, parse error, invalid\n"
      "world, numeric fluents or durative actions, which grounding cannot evaluate)."},
-    {"score",
+    {"score", "Rank the feasible actions for every sample of recorded traces",
      "Example:\n"
      "  mdesc score domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
      "      examples/kitchen/pick-sponge.trace.ndjson --summary\n"
@@ -46,7 +53,7 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "over the new feasible set. --plot draws what eval --plot draws for one trace: every\n"
      "feasible action's probability, commits as dashed lines, labelled segments shaded.\n"
      "Exit status: 0 success, 2 usage or input error."},
-    {"explain",
+    {"explain", "Say in plain words why an action is (not) recognized",
      "Examples:\n"
      "  mdesc explain domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
      "      \"pick sponge1 table1 jaco\" --linear 0.05 0.05 -0.1\n"
@@ -55,11 +62,11 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "2.5\n"
      "\n"
      "Exit status: 0 success (whether or not the action is feasible), 2 usage or input error."},
-    {"schema",
+    {"schema", "Print the JSON Schema of the world, trace or params format",
      "Example:\n"
      "  mdesc schema world > world.schema.json\n"
      "  (then point an editor or a JSON Schema validator at it)\n"},
-    {"eval",
+    {"eval", "Measure how well the recognizers find the labelled actions of traces",
      "Example:\n"
      "  mdesc eval domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
      "      examples/kitchen/study/*.trace.ndjson --recognizer all\n"
@@ -69,7 +76,7 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "with 'mdesc eval --merge a.json b.json'. top-1 credits a sample only when the label\n"
      "strictly leads on evidence: a tie at the top is a miss. Exit status: 0 success, 1 below\n"
      "--min-accuracy, 2 usage or input error."},
-    {"simulate",
+    {"simulate", "Write a labelled trace of a synthetic SpaceMouse operator",
      "Example:\n"
      "  mdesc simulate domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
      "      --action 'pick cup1 table1 jaco' --style above \\\n"
@@ -81,7 +88,7 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "  ... --rest-fraction 0.87 --saturate --hesitation 0.5 --hesitate-switches 1 --events\n"
      "The same seed and options give the same bytes. Exit status: 0 success, 2 usage or\n"
      "input error."},
-    {"fit",
+    {"fit", "Fit a recognizer's parameters to labelled traces (cross-validated)",
      "Example:\n"
      "  mdesc fit domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
      "      examples/kitchen/study/*.trace.ndjson --recognizer all -o fitted.json\n"
@@ -94,7 +101,7 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "Each fold's fit is scored on that fold's traces only; the report compares those held-out\n"
      "figures with the defaults'. --recognizer all fits every recognizer and keeps the best by\n"
      "the cross-validated objective. Exit status: 0 success, 2 usage or input error."},
-    {"live",
+    {"live", "Recognize intentions live: operator input in, arm velocity out, on a fixed-rate loop",
      "Example (no hardware: the simulated arm follows a recorded trace):\n"
      "  mdesc live domains/kitchen.pddl examples/kitchen/kitchen.world.json \\\n"
      "      --input replay:examples/kitchen/pick-sponge.trace.ndjson\n"
@@ -118,7 +125,7 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "after signal N (130 after SIGINT; SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGALRM ... alike), "
      "the\n"
      "arm stopped first."},
-    {"fmt",
+    {"fmt", "Lay PDDL domains and problems out canonically",
      "Examples:\n"
      "  mdesc fmt domains/kitchen.pddl          (the canonical layout on stdout)\n"
      "  mdesc fmt -i domain.pddl problem.pddl\n"
@@ -128,14 +135,14 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "where they stand. A file with syntax errors is left alone (exit 2, with the errors).\n"
      "Exit status: 0 done, 1 --check found files to change, 2 usage error, unreadable input\n"
      "or syntax errors."},
-    {"init",
+    {"init", "Write a starter domain, world and trace to change",
      "Example:\n"
      "  mdesc init my-task && cd my-task && mdesc lint starter.pddl starter.world.json\n"
      "\n"
      "Writes starter.pddl, starter.world.json and starter.trace.ndjson; the comment at the top\n"
      "of starter.pddl says what to change in each. Existing files are never overwritten\n"
      "(exit 2, naming them)."},
-    {"lsp",
+    {"lsp", "Run the language server for editors (LSP on stdio)",
      "Examples:\n"
      "  mdesc lsp                    (started by the editor; see docs/editors.md)\n"
      "  nvim: vim.lsp.start({name = 'mdesc', cmd = {'mdesc', 'lsp'}})\n"
@@ -147,12 +154,22 @@ constexpr std::pair<std::string_view, const char*> kFooters[] = {
      "--max-message-mib."},
 };
 
+const Help* help_of(std::string_view name) {
+  for (const Help& h : kHelp)
+    if (h.command == name) return &h;
+  return nullptr;
+}
+
 }  // namespace
 
+std::string help_description(std::string_view name) {
+  const Help* h = help_of(name);
+  return h ? h->description : "";
+}
+
 std::string help_footer(std::string_view name) {
-  for (const auto& [command, text] : kFooters)
-    if (command == name) return text;
-  return {};
+  const Help* h = help_of(name);
+  return h ? h->footer : "";
 }
 
 }  // namespace mdesc::cli
