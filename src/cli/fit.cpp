@@ -45,11 +45,6 @@ int run_fit(FitCliOptions o, Io& io) {
     io.err_raw(color) << recognize::render_replay_error(*e, color);  // safe already
     return kExitInput;
   }
-  std::vector<recognize::RecognizerKind> kinds;
-  if (o.recognizer.recognizer == "all")
-    kinds.assign(std::begin(recognize::kAllRecognizers), std::end(recognize::kAllRecognizers));
-  else
-    kinds.push_back(o.recognizer.engine.recognizer);
 
   auto show = [&](std::string_view what, std::size_t done, std::size_t total) {
     draw_progress(io, done, total,
@@ -57,11 +52,12 @@ int run_fit(FitCliOptions o, Io& io) {
   };
 
   eval::FitOptions fo;
+  fo.recognizer = o.recognizer.engine.recognizer;
   fo.start = o.recognizer.engine;
   fo.objective = o.objective;
   fo.folds = o.folds;
   fo.jobs = o.jobs;
-  const std::vector<eval::FitReport> reports = eval::fit_each(fit_traces, kinds, fo, show);
+  const auto reports = eval::fit_each(fit_traces, o.recognizer.recognizer == "all", fo, show);
   if (const auto& e = reports.back().error) {
     io.err_raw(color) << recognize::render_replay_error(*e, color);  // safe already
     return kExitInput;

@@ -70,9 +70,7 @@ int run_fmt(const FmtOptions& o, Io& io) {
 
 void setup_fmt(CLI::App& app, RunState& state) {
   auto [o, sub] = add_subcommand<FmtOptions>(app, "fmt");
-  sub->add_option("FILES", o->files, "Domain or problem files (.pddl); '-' reads standard input")
-      ->required()
-      ->type_name("PDDL");
+  add_pddl_argument(sub, "FILES", o->files, "Domain or problem files (.pddl)");
   sub->add_flag("-i,--in-place", o->in_place, "Rewrite the files in place (each atomically)");
   sub->add_flag("--check", o->check,
                 "Change nothing: list the files whose layout would change, exit 1 if any");

@@ -103,9 +103,7 @@ int run_lint(const LintOptions& o, Io& io) {
 
 void setup_lint(CLI::App& app, RunState& state) {
   auto [o, sub] = add_subcommand<LintOptions>(app, "lint");
-  sub->add_option("DOMAIN", o->domain, "Domain file (.pddl); '-' reads standard input")
-      ->required()
-      ->type_name("PDDL");
+  add_pddl_argument(sub, "DOMAIN", o->domain, "Domain file (.pddl)");
   sub->add_option("FILES", o->inputs,
                   "Problem files (.pddl) or worlds (.json) to check against the domain, and "
                   "traces (.ndjson, .jsonl, .csv) to check against the world before them")

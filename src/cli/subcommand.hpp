@@ -42,6 +42,16 @@ std::pair<std::shared_ptr<Options>, CLI::App*> add_task_subcommand(CLI::App& app
   return made;
 }
 
+/// A required PDDL file argument that may be '-' (lint's DOMAIN, fmt's FILES); `what` is the
+/// help text, which then says that '-' reads standard input.
+template <typename Target>
+CLI::Option* add_pddl_argument(CLI::App* sub, const std::string& name, Target& into,
+                               const std::string& what) {
+  return sub->add_option(name, into, what + "; '-' reads standard input")
+      ->required()
+      ->type_name("PDDL");
+}
+
 /// -j/--jobs N, for the subcommands that run traces at once (1 to 256).
 CLI::Option* add_jobs_option(CLI::App* sub, unsigned& jobs, const std::string& help);
 

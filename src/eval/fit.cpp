@@ -299,9 +299,11 @@ std::string fit_params_document(const FitReport& report, FitObjective objective,
   return j.dump(2) + "\n";
 }
 
-std::vector<FitReport> fit_each(const std::vector<FitTrace>& traces,
-                                const std::vector<recognize::RecognizerKind>& kinds,
+std::vector<FitReport> fit_each(const std::vector<FitTrace>& traces, bool every_recognizer,
                                 FitOptions options, const FitProgress& progress) {
+  std::vector<recognize::RecognizerKind> kinds{options.recognizer};
+  if (every_recognizer)
+    kinds.assign(std::begin(recognize::kAllRecognizers), std::end(recognize::kAllRecognizers));
   std::vector<FitReport> reports;
   for (const recognize::RecognizerKind kind : kinds) {
     options.recognizer = kind;

@@ -116,10 +116,10 @@ struct FitReport {
 FitReport fit(const std::vector<FitTrace>& traces, const FitOptions& options,
               const FitProgress& progress);
 
-/// fit() for each recognizer of `kinds` in turn (`options.recognizer` set to it), side by
-/// side; stops after a fit that fails, whose report (the last) has the error.
-std::vector<FitReport> fit_each(const std::vector<FitTrace>& traces,
-                                const std::vector<recognize::RecognizerKind>& kinds,
+/// fit() of `options.recognizer`, or with `every_recognizer` of each of
+/// recognize::kAllRecognizers in turn, side by side (`--recognizer all`); stops after a fit
+/// that fails, whose report (the last) has the error.
+std::vector<FitReport> fit_each(const std::vector<FitTrace>& traces, bool every_recognizer,
                                 FitOptions options, const FitProgress& progress);
 
 /// The objective a fit minimises for `score` (lower is better).
