@@ -9,29 +9,21 @@ int input_error(Io& io, const std::string& message) {
   return kExitInput;
 }
 
-CLI::App* add_task_subcommand(CLI::App& app, const std::string& name,
-                              const std::string& description, SessionPaths& paths, WorldFrom world,
-                              bool required) {
-  CLI::App* sub = app.add_subcommand(name, description);
-  add_task_arguments(sub, paths, world, required);
-  return sub;
-}
-
 CLI::Option* add_jobs_option(CLI::App* sub, unsigned& jobs, const std::string& help) {
   return sub->add_option("-j,--jobs", jobs, help)->check(CLI::Range(1u, 256u))->default_val(1);
 }
 
-void finish_subcommand(CLI::App* sub, RunState& state, const std::string& footer,
-                       std::string& output, const std::string& what, RunFn run) {
-  sub->footer(footer);
+void finish_subcommand(CLI::App* sub, RunState& state, std::string& output, const std::string& what,
+                       RunFn run) {
+  sub->footer(help_footer(sub->get_name()));
   add_output_option(sub, output, what);
   sub->final_callback([&state, &output, run = std::move(run)] {
     state.exit_code = run_with_output(output, state.io, run);
   });
 }
 
-void finish_subcommand(CLI::App* sub, RunState& state, const std::string& footer, RunFn run) {
-  sub->footer(footer);
+void finish_subcommand(CLI::App* sub, RunState& state, RunFn run) {
+  sub->footer(help_footer(sub->get_name()));
   sub->final_callback([&state, run = std::move(run)] { state.exit_code = run(state.io); });
 }
 
