@@ -148,6 +148,16 @@ TEST(EvalTaskSet, ATraceWithoutAWorldSaysSoAndAWorldIsLoadedOnce) {
   std::string message, diagnostics;
   EXPECT_EQ(tasks.for_trace("-", message, diagnostics), nullptr);
   EXPECT_NE(message.find("give WORLD"), std::string::npos) << message;
+  // With WORLD given, every trace shares the one task loaded for it.
+  recognize::TaskSet given({(root / "domains" / "kitchen.pddl").string(),
+                            (root / "examples" / "kitchen" / "kitchen.world.json").string(),
+                            "",
+                            {},
+                            {}},
+                           {});
+  const auto* first = given.for_trace("one.trace.ndjson", message, diagnostics);
+  ASSERT_NE(first, nullptr) << message << diagnostics;
+  EXPECT_EQ(given.for_trace("two.trace.ndjson", message, diagnostics), first);
 }
 
 }  // namespace
