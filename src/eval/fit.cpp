@@ -8,6 +8,7 @@
 
 #include "mdesc/eval/jobs.hpp"
 #include "mdesc/eval/labels.hpp"
+#include "mdesc/eval/metrics.hpp"
 #include "mdesc/recognize/replay.hpp"
 
 namespace mdesc::eval {
@@ -230,8 +231,6 @@ std::size_t best_report(const std::vector<FitReport>& reports, FitObjective obje
 
 namespace {
 
-std::string pct(double v) { return fmt::format("{:.1f}%", 100.0 * v); }
-
 nlohmann::ordered_json score_json(const LabelScore& s) {
   return {{"samples", s.samples}, {"top1", s.top1()}, {"log_loss", s.log_loss()}};
 }
@@ -259,8 +258,8 @@ std::string render_fit_table(const std::vector<FitReport>& reports, FitObjective
       params += fmt::format("{}{}={:.4g}", params.empty() ? "" : " ", spec->name, spec->ref(p));
     const LabelScore& cv = judged_score(r);
     out += fmt::format("{:<10}  {:>10}  {:>10.3f}  {:>10}  {:>10.3f}  {}{}\n",
-                       recognize::recognizer_name(r.recognizer), pct(r.defaults.top1()),
-                       r.defaults.log_loss(), pct(cv.top1()), cv.log_loss(), params,
+                       recognize::recognizer_name(r.recognizer), percent(r.defaults.top1()),
+                       r.defaults.log_loss(), percent(cv.top1()), cv.log_loss(), params,
                        reports.size() > 1 && k == best ? "  (best)" : "");
   }
   out +=

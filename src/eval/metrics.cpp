@@ -1,5 +1,7 @@
 #include "mdesc/eval/metrics.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -187,5 +189,7 @@ void TraceAccumulator::close_segment() {
   open_ = false;
   label_.reset();
 }
+
+std::string percent(double fraction) { return fmt::format("{:.1f}%", 100.0 * fraction); }
 
 }  // namespace mdesc::eval

@@ -505,7 +505,6 @@ std::optional<Report> ReportMerge::finish(std::string& error) && {
 
 namespace {
 
-std::string pct(double v) { return fmt::format("{:.1f}%", 100.0 * v); }
 std::string secs(const std::optional<double>& v) { return v ? fmt::format("{:.2f}s", *v) : "-"; }
 
 /// The shortest text that reads back to the same double; "null" when it is not finite.
@@ -579,9 +578,9 @@ std::string render_text(const Report& r) {
        "t-first", "t-stable", "p(truth)", "log-loss", "Brier", "ECE", "at commit"}};
   for (std::size_t k = 0; k < r.runs.size(); ++k) {
     const Summary x = summarize(r.totals[k]);
-    std::vector<std::string> row{r.runs[k].label, pct(x.top1_accuracy), pct(x.intention_accuracy),
-                                 pct(x.uncertain_rate)};
-    for (double a : x.checkpoint_accuracy) row.push_back(pct(a));
+    std::vector<std::string> row{r.runs[k].label, percent(x.top1_accuracy),
+                                 percent(x.intention_accuracy), percent(x.uncertain_rate)};
+    for (double a : x.checkpoint_accuracy) row.push_back(percent(a));
     row.push_back(secs(x.median_time_to_first));
     row.push_back(secs(x.median_time_to_stable));
     row.push_back(fmt::format("{:.3f}", x.mean_p_truth));
@@ -632,7 +631,7 @@ std::string render_text(const Report& r) {
   for (const auto& run : r.runs) t[0].push_back(run.label);
   for (const auto& tr : r.traces) {
     std::vector<std::string> row{tr.trace, fmt::format("{}", tr.metrics.front().samples)};
-    for (const auto& m : tr.metrics) row.push_back(pct(summarize(m).top1_accuracy));
+    for (const auto& m : tr.metrics) row.push_back(percent(summarize(m).top1_accuracy));
     t.push_back(std::move(row));
   }
   return s + table(t);

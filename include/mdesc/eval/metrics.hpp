@@ -144,4 +144,7 @@ class TraceAccumulator {
   std::vector<Point> segment_;        ///< 16 bytes a sample: long segments stay small
 };
 
+/// A fraction as the tables print it: 0.8125 -> "81.2%".
+std::string percent(double fraction);
+
 }  // namespace mdesc::eval
