@@ -1,11 +1,18 @@
 #include "subcommand.hpp"
 
+#include "mdesc/diag/render.hpp"
 #include "output_file.hpp"
 
 namespace mdesc::cli {
 
 int input_error(Io& io, const std::string& message) {
   io.err << "mdesc: error: " << message << '\n';
+  return kExitInput;
+}
+
+int input_error(Io& io, const diag::Diagnostic& failure) {
+  const source::SourceManager no_sources;
+  io.err << "mdesc: " << diag::render_text(no_sources, failure);
   return kExitInput;
 }
 

@@ -10,12 +10,16 @@
 #include <utility>
 
 #include "common.hpp"
+#include "mdesc/diag/diagnostic.hpp"
 #include "session.hpp"
 
 namespace mdesc::cli {
 
 /// Says "mdesc: error: MESSAGE" on standard error; returns kExitInput, for `return`.
 int input_error(Io& io, const std::string& message);
+/// Prints a library failure (diag::Expected's error) as `mdesc: error: MESSAGE [MD09nn]`, with
+/// its notes, and returns kExitInput.
+int input_error(Io& io, const diag::Diagnostic& failure);
 
 /// The help texts of subcommand `name` (help_texts.cpp): its one-line description, and
 /// its footer (an example and the exit status).

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/source/enum_names.hpp"
 #include "mdesc/source/utf8.hpp"
 
@@ -105,6 +106,10 @@ bool DiagnosticEngine::matches(const std::vector<std::string>& list, DiagId id) 
     if (auto f = find_diagnostic(s); f && *f == id) return true;
   }
   return false;
+}
+
+Diagnostic failure(DiagId id, std::string message, source::SourceRange range) {
+  return Diagnostic{id, info(id).default_severity, range, std::move(message), {}, {}, {}};
 }
 
 Diagnostic& DiagnosticEngine::report(DiagId id, source::SourceRange range, std::string message) {

@@ -5,7 +5,11 @@
 // - each module includes only the modules listed before it in MDESC_MODULE_ORDER
 //   (src/CMakeLists.txt), so no arrow of the pipeline points back;
 // - src/cli stays thin: the pipeline lives in the libraries, the CLI parses options, calls
-//   them and prints.
+//   them and prints;
+// - the libraries report a failure one way (diag/expected.hpp): problems at a place in an
+//   input go into a diag::DiagnosticEngine, and a failure that ends a call is the
+//   diag::Diagnostic of its diag::Expected / diag::Status result, never an error string passed
+//   by reference, an error member of a result, or a string whose emptiness means success.
 
 #include <gtest/gtest.h>
 
@@ -146,6 +150,39 @@ TEST(Architecture, OnlyTheCliPrintsOrExits) {
                         << line_of(code, static_cast<std::size_t>(it->position()))
                         << ": the library writes to a standard stream or ends the process ('"
                         << it->str() << "'): return the result and let src/cli print it";
+      }
+    }
+  }
+  EXPECT_GT(files, 100u);
+}
+
+TEST(Architecture, TheLibrariesReportFailuresOneWay) {
+  const std::vector<std::string> order = module_order();
+  ASSERT_GT(order.size(), 5u) << "MDESC_MODULE_ORDER not found in src/CMakeLists.txt";
+  // The other styles: an error string filled in through a reference or pointer, an error text
+  // kept in a struct or class, and an error text handed back as the result.
+  static const std::vector<std::pair<std::regex, std::string>> styles = {
+      {std::regex(R"(std::string\s*[&*]\s*(error|err|errors|failure|why|problem)\b)"),
+       "an error string passed by reference"},
+      {std::regex(R"(std::string\s+(error|error_|errors|errors_|failure|failure_)\s*[;={])"),
+       "an error string kept as a member or variable"},
+      {std::regex(
+           R"((std::optional<std::string>|std::string)\s+(check|validate|update|verify|open|write|close(?!st)|connect|apply)\w*\s*\()"),
+       "an error string returned (empty or nullopt for success)"},
+  };
+  std::size_t files = 0;
+  for (const std::string& module : order) {
+    for (const fs::path& root :
+         {source_dir() / "src" / module, source_dir() / "include" / "mdesc" / module}) {
+      for (const fs::path& file : cpp_files_under(root)) {
+        ++files;
+        const std::string code = code_only(read_text(file).value_or(""));
+        for (const auto& [style, what] : styles)
+          for (std::sregex_iterator it(code.begin(), code.end(), style), end; it != end; ++it)
+            ADD_FAILURE() << fs::relative(file, source_dir()).string() << ":"
+                          << line_of(code, static_cast<std::size_t>(it->position())) << ": " << what
+                          << " ('" << it->str()
+                          << "'): return diag::Expected or diag::Status (diag/expected.hpp)";
       }
     }
   }
