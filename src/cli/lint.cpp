@@ -12,7 +12,6 @@
 #include "commands.hpp"
 #include "mdesc/diag/render.hpp"
 #include "mdesc/diag/warning_flags.hpp"
-#include "output_file.hpp"
 #include "subcommand.hpp"
 
 namespace mdesc::cli {
@@ -83,19 +82,14 @@ int run_lint(const LintOptions& o, Io& io) {
   if (!diag::apply_warning_flags(o.warning_flags, diag_options, io.err)) return kExitInput;
 
   std::optional<std::string> stdin_text;
-  std::string failure;
-  recognize::LintRun run = recognize::lint_and_fix(
-      paths, diag_options, o.fix, write_file_atomically, io.err, failure, stdin_text);
-  if (!failure.empty()) return input_error(io, failure);
-  if (!run.fatal.empty()) {
-    io.err << run.fatal;
-    return kExitInput;
-  }
+  auto run = recognize::lint_and_fix(paths, diag_options, o.fix, recognize::write_fixed_file,
+                                     io.err, stdin_text);
+  if (!run) return input_error(io, run.error());
   if (fix_stdin && stdin_text) io.out_raw() << *stdin_text;  // the user's own text, byte-exact
-  report(run, o, io);
+  report(*run, o, io);
   io.out.flush();
-  const int code = run.engine->has_errors() ? kExitFindings : kExitOk;
-  keep_until_exit(std::move(run));
+  const int code = run->engine->has_errors() ? kExitFindings : kExitOk;
+  keep_until_exit(std::move(run).value());
   return code;
 }
 

@@ -13,7 +13,12 @@ namespace mdesc::ground {
 
 std::size_t check_applicability(const syntax::Domain& domain, const world::World& world,
                                 diag::DiagnosticEngine& engine, std::uint64_t budget) {
-  const world::DomainSymbols symbols(domain);
+  return check_applicability(world::DomainSymbols(domain), world, engine, budget);
+}
+
+std::size_t check_applicability(const world::DomainSymbols& symbols, const world::World& world,
+                                diag::DiagnosticEngine& engine, std::uint64_t budget) {
+  const syntax::Domain& domain = symbols.model().domain();
   diag::DiagnosticEngine scratch;  // what grounding cannot take is not lint's finding
   const std::optional<Task> task = compile_task(symbols, world, scratch);
   if (!task || scratch.has_errors()) return 0;

@@ -231,9 +231,14 @@ DomainModel check_domain_model(const source::SourceManager& sm, const syntax::Do
 bool check_problem(const source::SourceManager& sm, const syntax::Domain& domain,
                    const syntax::Problem& problem, diag::DiagnosticEngine& diags,
                    const CheckOptions& options) {
+  return check_problem(sm, DomainModel::build(domain, nullptr), problem, diags, options);
+}
+
+bool check_problem(const source::SourceManager& sm, const DomainModel& model,
+                   const syntax::Problem& problem, diag::DiagnosticEngine& diags,
+                   const CheckOptions& options) {
   const std::size_t errors_before = diags.error_count();
-  const DomainModel tables = DomainModel::build(domain, nullptr);
-  Checker(sm, tables, diags, options).check_problem(problem);
+  Checker(sm, model, diags, options).check_problem(problem);
   return diags.error_count() == errors_before;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <string>
 
 #include "mdesc/sema/type_spelling.hpp"
@@ -592,8 +593,15 @@ DomainModel DomainModel::build(const syntax::Domain& domain, diag::DiagnosticEng
   return tables;
 }
 
+namespace {
+std::atomic<std::size_t> g_models_built{0};
+}  // namespace
+
+std::size_t DomainModel::models_built() { return g_models_built.load(); }
+
 DomainModel DomainModel::build_declarations(const syntax::Domain& domain,
                                             diag::DiagnosticEngine* diags) {
+  g_models_built.fetch_add(1, std::memory_order_relaxed);
   DomainModel tables;
   Builder(tables, domain, diags).run();
   return tables;

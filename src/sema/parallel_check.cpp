@@ -12,6 +12,7 @@
 
 #include <condition_variable>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <system_error>
@@ -69,12 +70,12 @@ class ParallelCheck final : public syntax::DomainObserver {
     if (!kept) abandon();  // the domain is about to be destroyed
   }
 
-  /// After parsing: true when the check ran beside the parser and its findings are now in
-  /// `diags`; false when the caller still has to check the domain.
-  bool finish(diag::DiagnosticEngine& diags) {
+  /// After parsing: the model the check resolved when it ran beside the parser (its findings
+  /// are then in `diags`); null when the caller still has to check the domain.
+  std::unique_ptr<const DomainModel> finish(diag::DiagnosticEngine& diags) {
     if (!checking_ || abandoned_) {
       abandon();
-      return false;
+      return nullptr;
     }
     publish();
     {
@@ -90,7 +91,8 @@ class ParallelCheck final : public syntax::DomainObserver {
     diags.absorb(std::move(tables_diags_));
     diags.absorb(std::move(action_diags));
     diags.absorb(std::move(check_diags_));
-    return true;
+    checker_.reset();  // it views the model, which moves out
+    return std::make_unique<const DomainModel>(std::move(*tables_));
   }
 
  private:
@@ -169,23 +171,32 @@ class ParallelCheck final : public syntax::DomainObserver {
 
 }  // namespace
 
-syntax::ParsedFile parse_and_check(const source::SourceManager& sm, source::FileId file,
-                                   diag::DiagnosticEngine& diags, const CheckOptions& options,
-                                   bool* checked_beside) {
+CheckedFile parse_and_check_model(const source::SourceManager& sm, source::FileId file,
+                                  diag::DiagnosticEngine& diags, const CheckOptions& options,
+                                  bool* checked_beside) {
   if (checked_beside) *checked_beside = false;
   const bool parallel = sm.text(file).size() >= options.parallel_from_bytes &&
                         diags.options().error_limit == 0 && std::thread::hardware_concurrency() > 1;
+  CheckedFile out;
   if (!parallel) {
-    syntax::ParsedFile parsed = syntax::parse_file(sm, file, diags);
-    if (parsed.domain && !diags.should_stop()) check_domain(sm, *parsed.domain, diags, options);
-    return parsed;
+    out.parsed = syntax::parse_file(sm, file, diags);
+  } else {
+    ParallelCheck beside(sm, diags.options(), options);
+    out.parsed = syntax::parse_file(sm, file, diags, &beside);
+    if (out.parsed.domain) out.model = beside.finish(diags);
+    if (checked_beside) *checked_beside = out.model != nullptr;
+    if (out.model) return out;
   }
-  ParallelCheck beside(sm, diags.options(), options);
-  syntax::ParsedFile parsed = syntax::parse_file(sm, file, diags, &beside);
-  const bool done = parsed.domain && beside.finish(diags);
-  if (checked_beside) *checked_beside = done;
-  if (parsed.domain && !done) check_domain(sm, *parsed.domain, diags, options);
-  return parsed;
+  if (out.parsed.domain && !diags.should_stop())
+    out.model = std::make_unique<const DomainModel>(
+        check_domain_model(sm, *out.parsed.domain, diags, options));
+  return out;
+}
+
+syntax::ParsedFile parse_and_check(const source::SourceManager& sm, source::FileId file,
+                                   diag::DiagnosticEngine& diags, const CheckOptions& options,
+                                   bool* checked_beside) {
+  return std::move(parse_and_check_model(sm, file, diags, options, checked_beside).parsed);
 }
 
 }  // namespace mdesc::sema

@@ -651,12 +651,9 @@ void report_issues(const source::SourceManager& sm, const std::vector<WorldIssue
 
 namespace {
 
-void validate_and_report(const source::SourceManager& sm, const syntax::Domain& domain,
+void validate_and_report(const source::SourceManager& sm, const DomainSymbols& symbols,
                          LoadedWorld& loaded, diag::DiagnosticEngine& diags) {
-  if (loaded.world) {
-    const DomainSymbols symbols(domain);
-    validate_world(symbols, *loaded.world, loaded.issues);
-  }
+  if (loaded.world) validate_world(symbols, *loaded.world, loaded.issues);
   report_issues(sm, loaded.issues, diags);
 }
 
@@ -667,15 +664,15 @@ bool check_world(source::SourceManager& sm, const syntax::Domain& domain,
                  const std::string& geometry_path) {
   const std::size_t errors_before = diags.error_count();
   LoadedWorld loaded = load_world(sm, world_path, geometry_path, diags);
-  validate_and_report(sm, domain, loaded, diags);
+  validate_and_report(sm, DomainSymbols(domain), loaded, diags);
   return diags.error_count() == errors_before;
 }
 
-bool check_world(source::SourceManager& sm, const syntax::Domain& domain, source::FileId file,
+bool check_world(source::SourceManager& sm, const DomainSymbols& symbols, source::FileId file,
                  diag::DiagnosticEngine& diags, std::optional<World>* loaded) {
   const std::size_t errors_before = diags.error_count();
   LoadedWorld read = load_world(sm, file, {}, diags);
-  validate_and_report(sm, domain, read, diags);
+  validate_and_report(sm, symbols, read, diags);
   if (loaded) *loaded = std::move(read.world);
   return diags.error_count() == errors_before;
 }

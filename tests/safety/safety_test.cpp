@@ -775,7 +775,9 @@ TEST(SafetyText, NamesLabelsAndPathsAreEscapedInEveryRenderer) {
                                              {"fit", kDomain, kWorld, missing}}) {
     const ProcessResult r = mdesc(c);
     EXPECT_EQ(r.exit_code, 2) << c.front() << ": " << shown(r.err);
-    expect_escaped(r, joined(c), "\\u001b[2J");
+    // Escaped by the output's filter in a message, by the text renderer in a diagnostic.
+    const bool diagnostic = r.err.find("[MD09") != std::string::npos;
+    expect_escaped(r, joined(c), diagnostic ? "<U+001B>[2J" : "\\u001b[2J");
   }
 }
 

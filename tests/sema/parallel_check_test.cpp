@@ -122,6 +122,68 @@ TEST(ParseAndCheck, ALargeFlawedDomainOverlapsAndFindsTheSame) {
     EXPECT_NE(b.json.find(code), std::string::npos) << code << " was not exercised";
 }
 
+// The model each path hands back: built once, over the domain it returns, with every action
+// indexed (the parallel check indexes them only once the parser is done).
+struct ModelOutcome {
+  std::size_t models_built = 0;
+  bool checked_beside = false;
+  bool views_the_domain = false;
+  std::size_t actions = 0, predicates = 0, motion_calls_of_last = 0;
+  bool finds_the_last = false;
+};
+
+ModelOutcome model_of(const std::string& text, const CheckOptions& check) {
+  source::SourceManager sm;
+  diag::DiagnosticEngine diags;
+  const std::size_t before = DomainModel::models_built();
+  ModelOutcome out;
+  CheckedFile checked =
+      parse_and_check_model(sm, sm.add_buffer("d.pddl", text), diags, check, &out.checked_beside);
+  out.models_built = DomainModel::models_built() - before;
+  if (!checked.model || !checked.parsed.domain) return out;
+  const DomainModel& m = *checked.model;
+  const syntax::Domain& domain = *checked.parsed.domain;
+  out.views_the_domain = &m.domain() == &domain;
+  out.actions = domain.actions.size();
+  out.predicates = m.predicates().size();
+  const syntax::Action& last = domain.actions.back();
+  out.finds_the_last = m.find_action(last.name.key()) == &last;
+  out.motion_calls_of_last = m.motion_calls(domain.actions.size() - 1).size();
+  return out;
+}
+
+TEST(ParseAndCheck, HandsBackTheOneModelItCheckedWith) {
+  const std::string text = flawed_domain(3000);
+  CheckOptions one_thread_only;
+  one_thread_only.parallel_from_bytes = text.size() + 1;
+  const ModelOutcome a = model_of(text, one_thread_only), b = model_of(text, CheckOptions{});
+  EXPECT_FALSE(a.checked_beside);
+  EXPECT_TRUE(b.checked_beside);
+  for (const ModelOutcome& o : {a, b}) {
+    EXPECT_EQ(o.models_built, 1u) << "beside: " << o.checked_beside;
+    EXPECT_TRUE(o.views_the_domain);
+    EXPECT_TRUE(o.finds_the_last);
+    EXPECT_EQ(o.actions, 3000u);
+    EXPECT_EQ(o.motion_calls_of_last, 1u);
+  }
+  EXPECT_EQ(a.predicates, b.predicates);
+  EXPECT_GT(a.predicates, 300u);
+
+  // No domain, no model: a problem, or a domain the error limit stopped while parsing.
+  source::SourceManager sm;
+  diag::DiagnosticEngine diags;
+  EXPECT_FALSE(
+      parse_and_check_model(sm, sm.add_buffer("p.pddl", "(define (problem p) (:domain d))"), diags)
+          .model);
+  diag::DiagOptions limited;
+  limited.error_limit = 1;
+  diag::DiagnosticEngine stopped(limited);
+  const CheckedFile broken = parse_and_check_model(
+      sm, sm.add_buffer("d.pddl", "(define (domain d) (:predicates (p) ) ) )"), stopped);
+  EXPECT_TRUE(broken.parsed.domain);
+  EXPECT_FALSE(broken.model);
+}
+
 TEST(ParseAndCheck, ADeclarationAfterAnActionStopsTheOverlap) {
   // The second thread has started on the first action when (:predicates ...) arrives.
   std::string text = flawed_domain(300);

@@ -5,6 +5,7 @@
 
 #include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/syntax/ast.hpp"
+#include "mdesc/world/symbols.hpp"
 #include "mdesc/world/world.hpp"
 
 namespace mdesc::ground {
@@ -21,6 +22,11 @@ inline constexpr std::uint64_t kApplicabilityBudget = 2'000'000;
 /// fluents, durative actions: what `mdesc ground` refuses is its business) or when the check
 /// would take more than `budget` steps of work. Returns the number of actions reported.
 std::size_t check_applicability(const syntax::Domain& domain, const world::World& world,
+                                diag::DiagnosticEngine& engine,
+                                std::uint64_t budget = kApplicabilityBudget);
+/// The same against the symbols of the model the domain's check resolved, which is then not
+/// built again (lint's one model of the domain).
+std::size_t check_applicability(const world::DomainSymbols& symbols, const world::World& world,
                                 diag::DiagnosticEngine& engine,
                                 std::uint64_t budget = kApplicabilityBudget);
 

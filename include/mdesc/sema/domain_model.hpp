@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
@@ -144,6 +145,10 @@ class DomainModel {
   static DomainModel build_declarations(const syntax::Domain& domain,
                                         diag::DiagnosticEngine* diags);
   void index_actions(diag::DiagnosticEngine* diags);
+  /// How many models this process has built (build or build_declarations, on any thread):
+  /// resolving a domain is the costly part of a check, and a pipeline resolves each domain
+  /// once and hands the model on; tests hold the pipelines to that.
+  static std::size_t models_built();
 
   const syntax::Domain& domain() const { return *domain_; }
 

@@ -189,9 +189,10 @@ void report_issues(const source::SourceManager& sm, const std::vector<WorldIssue
 bool check_world(source::SourceManager& sm, const syntax::Domain& domain,
                  const std::string& world_path, diag::DiagnosticEngine& diags,
                  const std::string& geometry_path = {});
-/// The same for a world (JSON or PDDL problem) already read as `file`.
+/// The same for a world (JSON or PDDL problem) already read as `file`, against the symbols of
+/// the model the domain's check resolved (lint's one model of the domain).
 /// The world read is moved to `loaded` when given (lint checks traces against it).
-bool check_world(source::SourceManager& sm, const syntax::Domain& domain, source::FileId file,
+bool check_world(source::SourceManager& sm, const DomainSymbols& symbols, source::FileId file,
                  diag::DiagnosticEngine& diags, std::optional<World>* loaded = nullptr);
 
 }  // namespace mdesc::world
