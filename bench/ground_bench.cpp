@@ -43,8 +43,8 @@ BENCHMARK(BM_ApplicableFromScratch);
 void BM_CommitAndRequery(benchmark::State& state) {
   const ground::Task& task = *kitchen().task;
   ground::Grounder g(task);
-  const auto pick = ground::parse_action(task, "pick sponge1 table1 jaco").action.value();
-  const auto place = ground::parse_action(task, "place sponge1 table1 jaco").action.value();
+  const auto pick = ground::parse_action(task, "pick sponge1 table1 jaco").value();
+  const auto place = ground::parse_action(task, "place sponge1 table1 jaco").value();
   bool held = false;
   for (auto _ : state) {
     g.apply(held ? place : pick);

@@ -53,7 +53,7 @@ int reach_moment(const ExplainOptions& o, const Session& session, recognize::Eng
     io.err_raw(color) << recognize::render_replay_error(*m.replay_error, color);  // safe already
     return kExitInput;
   }
-  if (!m.sample) return input_error(io, m.error);
+  if (!m.sample) return input_error(io, m.sample.error());
   sample = *m.sample;
   return kExitOk;
 }
@@ -67,11 +67,10 @@ int run_explain(const ExplainOptions& o, Io& io) {
   recognize::Sample sample;
   if (int code = reach_moment(o, *session, engine, rec.engine, sample, io); code != kExitOk)
     return code;
-  const auto result = recognize::explain(engine, session->sm, sample, o.action);
-  if (!result.explanation) return input_error(io, result.error);
-  io.out << (o.format == ExplainFormat::kJson
-                 ? recognize::render_explanation_json(*result.explanation)
-                 : recognize::render_explanation_text(*result.explanation));
+  const auto explained = recognize::explain(engine, session->sm, sample, o.action);
+  if (!explained) return input_error(io, explained.error());
+  io.out << (o.format == ExplainFormat::kJson ? recognize::render_explanation_json(*explained)
+                                              : recognize::render_explanation_text(*explained));
   return kExitOk;
 }
 

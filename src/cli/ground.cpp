@@ -48,32 +48,15 @@ int run_ground(const GroundOptions& o, Io& io) {
   const auto loaded = load_for_grounding(o, io);
   if (!loaded) return kExitInput;
   const ground::Task& task = *loaded->task;
-  std::optional<ground::SchemaId> only;
-  std::string error;
-  if (!o.action.empty() && !(only = ground::find_schema_or_explain(task, o.action, error)))
-    return input_error(io, error);
   ground::set_max_work(o.max_actions);
-  ground::GroundActionList list;
-  try {
-    if (o.shown.reachable) {
-      // The relaxed set ignores the `reachable` gates of :motion: objects move (a trace's
-      // objects lines), so an action out of reach now may come within reach later.
-      list = ground::Grounder(task).reachable();
-    } else {
-      // Applicable now means what the recognizer chooses among: an action whose :motion has a
-      // `reachable` gate that is closed in this world is excluded, as score, explain and eval
-      // exclude it. The engine decides, so that ground cannot disagree with them.
-      list = recognize::Engine(task, *loaded->model, recognize::EngineOptions{}).feasible();
-    }
-  } catch (const ground::GroundingLimitExceeded& e) {
-    return input_error(io, e.what());
-  }
-  if (only) list = ground::only_schema(list, *only);
+  const auto* model = loaded->model ? &*loaded->model : nullptr;
+  const auto list = recognize::grounded_actions(task, model, o.shown.reachable, o.action);
+  if (!list) return input_error(io, list.error());
   ground::PrintOptions shown = o.shown;
   const bool color = use_color(o.color, io.out_is_tty, io);
   // Written unfiltered for the bold names: the names themselves are escaped.
   if (color) shown.bold_escaping = [](std::string_view s) { return escape_unsafe(s); };
-  ground::print_actions(task, list, shown, io.out_raw(color));
+  ground::print_actions(task, *list, shown, io.out_raw(color));
   return kExitOk;
 }
 

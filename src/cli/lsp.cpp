@@ -22,9 +22,9 @@ int run_lsp(const LspOptions& o, Io& io) {
   lsp::StdioOptions options;
   options.server.debounce = std::chrono::milliseconds(o.debounce_ms);
   options.max_message_bytes = o.max_message_mib << 20;
-  const lsp::StdioOutcome outcome = lsp::serve_stdio(0, 1, options);
-  if (!outcome.error.empty()) io.err << "mdesc: error: " << outcome.error << '\n';
-  return outcome.exit_code;
+  const diag::Expected<int> served = lsp::serve_stdio(0, 1, options);
+  if (!served) input_error(io, served.error());
+  return served ? *served : 1;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "mdesc/trace/header_world.hpp"
+#include "subcommand.hpp"
 
 namespace mdesc::cli {
 
@@ -86,17 +87,17 @@ void add_recognizer_options(CLI::App* sub, RecognizerCli& r, bool allow_all) {
 
 bool resolve_recognizer(RecognizerCli& r, Io& io) {
   if (!r.params_file.empty()) {
-    const recognize::ParamsFile f = recognize::read_params_file(r.params_file);
-    if (!f.error.empty()) {
-      io.err << fmt::format("mdesc: error: --params: {}\n", f.error);
+    const auto f = recognize::read_params_file(r.params_file);
+    if (!f) {
+      input_error(io, diag::failure(f.error().id, "--params: " + f.error().message));
       return false;
     }
     std::vector<std::string> keep;  // options given on the command line win over the file
     for (const auto& [name, opt] : r.param_options)
       if (opt && opt->count() > 0) keep.push_back(name);
-    recognize::apply_params(f, r.engine, keep);
+    recognize::apply_params(*f, r.engine, keep);
     if (!r.recognizer_option || r.recognizer_option->count() == 0)
-      r.recognizer = std::string(recognize::recognizer_name(f.recognizer));
+      r.recognizer = std::string(recognize::recognizer_name(f->recognizer));
   }
   if (auto k = recognize::parse_recognizer(r.recognizer)) r.engine.recognizer = *k;
   return true;

@@ -68,18 +68,23 @@ void GeometryStore::set_reachability(const ReachabilityModel& m) {
 
 // ---- MotionTable -----------------------------------------------------------------------
 
-std::optional<std::string> check_call(const GeometryStore& geo, const GroundedCall& call) {
+diag::Status check_call(const GeometryStore& geo, const GroundedCall& call) {
+  using diag::DiagId;
   if (call.geometry >= geo.size())
-    return "geometry entry " + std::to_string(call.geometry) + " does not exist";
+    return diag::failure(DiagId::WorldMissingAttribute,
+                         "geometry entry " + std::to_string(call.geometry) + " does not exist");
   const DescriptorInfo& d = info(call.id);
   const AttributeKind k = geo.kind(call.geometry);
   if (!accepts(d, k))
-    return std::string(d.name) + " does not accept a " + std::string(kind_name(k)) + " (" +
-           geo.object_name(call.geometry) + " " + geo.attribute_name(call.geometry) + ")";
+    return diag::failure(DiagId::AttributeKindNotAccepted,
+                         std::string(d.name) + " does not accept a " + std::string(kind_name(k)) +
+                             " (" + geo.object_name(call.geometry) + " " +
+                             geo.attribute_name(call.geometry) + ")");
   if (!std::isfinite(call.weight) || call.weight < 0.0)
-    return "weight must be a finite number >= 0";
-  if (!std::isfinite(call.number)) return "the number argument must be finite";
-  return std::nullopt;
+    return diag::failure(DiagId::BadWeight, "weight must be a finite number >= 0");
+  if (!std::isfinite(call.number))
+    return diag::failure(DiagId::BadNumberArgument, "the number argument must be finite");
+  return {};
 }
 
 std::uint32_t MotionTable::intern(const GroundedCall& c) {
@@ -98,7 +103,8 @@ std::uint32_t MotionTable::intern(const GroundedCall& c) {
 
 ActionIndex MotionTable::add_action(std::span<const GroundedCall> calls, const GeometryStore& geo) {
   for (const auto& c : calls)
-    if (auto err = check_call(geo, c)) throw std::invalid_argument("mdesc: " + *err);
+    if (auto checked = check_call(geo, c); !checked)
+      throw std::invalid_argument("mdesc: " + checked.error().message);
   ActionCalls a;
   a.begin = static_cast<std::uint32_t>(calls_.size());
   a.count = static_cast<std::uint32_t>(calls.size());

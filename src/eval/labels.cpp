@@ -10,12 +10,12 @@ bool LabelTracker::update(const recognize::Engine& e, const trace::TraceRecord& 
   truth_.reset();
   if (r.label_change == trace::LabelChange::kNull) return true;
   auto parsed = e.parse_action(r.label);
-  if (!parsed.action) {
+  if (!parsed) {
     failure_ = recognize::RecordError{diag::DiagId::TraceUnknownAction,
-                                      fmt::format("label: {}", parsed.error)};
+                                      fmt::format("label: {}", parsed.error().message)};
     return false;
   }
-  truth_ = std::move(*parsed.action);
+  truth_ = std::move(*parsed);
   return true;
 }
 

@@ -9,7 +9,7 @@ void TimelineRecorder::label(const recognize::Engine& e, const trace::TraceRecor
   if (r.label_change == trace::LabelChange::kNull) return;
   // The engine's spelling, so that a segment is named like the series that should win it.
   auto parsed = e.parse_action(r.label);
-  label_ = parsed.action ? e.name(*parsed.action) : r.label;
+  label_ = parsed ? e.name(*parsed) : r.label;
   segment_start_ = r.t;
 }
 

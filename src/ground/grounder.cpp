@@ -2,6 +2,8 @@
 // derived predicates, and the per-schema cache that makes re-queries after a commit cheap.
 #include "mdesc/ground/grounder.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <numeric>
 #include <utility>
@@ -131,7 +133,7 @@ std::string spell(const Task& task, ActionRef action) {
   return s + ")";
 }
 
-ParsedAction parse_action(const Task& task, std::string_view text) {
+diag::Expected<GroundAction> parse_action(const Task& task, std::string_view text) {
   std::vector<std::string> words;
   std::string current;
   for (char c : text) {
@@ -143,39 +145,33 @@ ParsedAction parse_action(const Task& task, std::string_view text) {
     }
   }
   if (!current.empty()) words.push_back(current);
-  ParsedAction out;
-  if (words.empty()) {
-    out.error = "empty action; write it as \"pick sponge1 table1 jaco\"";
-    return out;
-  }
+  auto fail = [](std::string message) {
+    return diag::failure(diag::DiagId::BadOptionValue, std::move(message));
+  };
+  auto unknown = [&](std::string_view what, const std::string& word,
+                     const std::vector<std::string>& names) {
+    const std::string near = world::closest_name(word, names);
+    return fail(fmt::format("unknown {} '{}'{}", what, word,
+                            near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+  };
+  if (words.empty()) return fail("empty action; write it as \"pick sponge1 table1 jaco\"");
   auto schema = task.find_schema(words[0]);
   if (!schema) {
     std::vector<std::string> names;
     for (const auto& s : task.schemas) names.push_back(s.name);
-    const std::string near = world::closest_name(words[0], names);
-    out.error = "unknown action '" + words[0] + "'" +
-                (near.empty() ? std::string() : "; did you mean '" + near + "'?");
-    return out;
+    return unknown("action", words[0], names);
   }
   const Schema& s = task.schemas[*schema];
-  if (words.size() - 1 != s.param_count) {
-    out.error = "'" + s.name + "' takes " + std::to_string(s.param_count) + " argument" +
-                (s.param_count == 1 ? "" : "s") + ", got " + std::to_string(words.size() - 1);
-    return out;
-  }
+  if (words.size() - 1 != s.param_count)
+    return fail(fmt::format("'{}' takes {} argument{}, got {}", s.name, s.param_count,
+                            s.param_count == 1 ? "" : "s", words.size() - 1));
   GroundAction a{*schema, {}};
   for (std::size_t k = 1; k < words.size(); ++k) {
     auto o = task.find_object(words[k]);
-    if (!o) {
-      const std::string near = world::closest_name(words[k], task.object_names);
-      out.error = "unknown object '" + words[k] + "'" +
-                  (near.empty() ? std::string() : "; did you mean '" + near + "'?");
-      return out;
-    }
+    if (!o) return unknown("object", words[k], task.object_names);
     a.args.push_back(*o);
   }
-  out.action = std::move(a);
-  return out;
+  return a;
 }
 
 // ---- Grounder --------------------------------------------------------------------------

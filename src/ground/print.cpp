@@ -94,15 +94,15 @@ GroundActionList only_schema(const GroundActionList& list, SchemaId schema) {
   return filtered;
 }
 
-std::optional<SchemaId> find_schema_or_explain(const Task& task, std::string_view name,
-                                               std::string& error) {
-  if (auto id = task.find_schema(name)) return id;
+diag::Expected<SchemaId> find_schema_or_explain(const Task& task, std::string_view name) {
+  if (auto id = task.find_schema(name)) return *id;
   std::vector<std::string> names;
   for (const auto& s : task.schemas) names.push_back(s.name);
   const auto near = diag::closest_match(name, names);
-  error = fmt::format("the domain has no action '{}'{}", name,
-                      near ? fmt::format("; did you mean '{}'?", *near) : std::string());
-  return std::nullopt;
+  return diag::failure(
+      diag::DiagId::BadOptionValue,
+      fmt::format("the domain has no action '{}'{}", name,
+                  near ? fmt::format("; did you mean '{}'?", *near) : std::string()));
 }
 
 }  // namespace mdesc::ground

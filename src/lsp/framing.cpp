@@ -31,6 +31,10 @@ std::size_t find_length_field(std::string_view text, std::size_t from) {
   return std::string_view::npos;
 }
 
+diag::Diagnostic header_failure(std::string message) {
+  return diag::failure(diag::DiagId::BadDataFile, std::move(message));
+}
+
 }  // namespace
 
 std::optional<Frame> Framer::resync(std::string message) {
@@ -48,9 +52,7 @@ std::optional<Frame> Framer::resync(std::string message) {
       }
   }
   start_ = next;
-  Frame f;
-  f.error = std::move(message);
-  return f;
+  return Frame{header_failure(std::move(message))};
 }
 
 std::optional<Frame> Framer::next() {
@@ -92,13 +94,10 @@ std::optional<Frame> Framer::next() {
         problem = "Content-Length is not a number: '" + std::string(value.substr(0, 40)) + "'";
         break;
       }
-      if (n > max_) {
-        Frame f;
-        f.error = "Content-Length " + std::to_string(n) + " is above the limit of " +
-                  std::to_string(max_) + " bytes";
-        f.fatal = true;
-        return f;
-      }
+      if (n > max_)
+        return Frame{header_failure("Content-Length " + std::to_string(n) +
+                                    " is above the limit of " + std::to_string(max_) + " bytes"),
+                     /*fatal=*/true};
       length = n;
     } else if (line.find(':') == std::string_view::npos) {
       problem = "a header line without ':'";
@@ -109,8 +108,7 @@ std::optional<Frame> Framer::next() {
   if (!problem.empty()) return resync(std::move(problem));
   const std::size_t body_at = header_end + separator;
   if (rest.size() < body_at + *length) return std::nullopt;  // the body is still coming
-  Frame f;
-  f.body = std::string(rest.substr(body_at, *length));
+  Frame f{std::string(rest.substr(body_at, *length))};
   start_ += body_at + *length;
   return f;
 }

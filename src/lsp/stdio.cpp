@@ -27,7 +27,7 @@ bool write_all(int fd, std::string_view bytes) {
 
 }  // namespace
 
-StdioOutcome serve_stdio(int in_fd, int out_fd, const StdioOptions& options) {
+diag::Expected<int> serve_stdio(int in_fd, int out_fd, const StdioOptions& options) {
   bool output_gone = false;
   Server server(options.server, [&](std::string body) {
     if (!output_gone && !write_all(out_fd, frame_message(body))) output_gone = true;
@@ -44,7 +44,8 @@ StdioOutcome serve_stdio(int in_fd, int out_fd, const StdioOptions& options) {
     const int ready = ::poll(&in, 1, timeout);
     if (ready < 0 && errno == EINTR) continue;
     if (ready < 0)
-      return {1, fmt::format("cannot wait for standard input: {}", std::strerror(errno))};
+      return diag::failure(diag::DiagId::FileUnavailable,
+                           fmt::format("cannot wait for standard input: {}", std::strerror(errno)));
     if (ready == 0) {
       server.tick();
       continue;
@@ -54,17 +55,19 @@ StdioOutcome serve_stdio(int in_fd, int out_fd, const StdioOptions& options) {
     if (n <= 0) break;  // the client is gone (or closed our input): end as after `exit`
     framer.feed(std::string_view(chunk.data(), static_cast<std::size_t>(n)));
     while (auto frame = framer.next()) {
-      if (frame->fatal) return {1, frame->error + "; the server stops"};
-      if (!frame->error.empty())
-        server.framing_error(frame->error);
+      if (frame->fatal)
+        return diag::failure(frame->body.error().id,
+                             frame->body.error().message + "; the server stops");
+      if (!frame->body)
+        server.framing_error(frame->body.error().message);
       else
-        server.receive(frame->body);
-      if (server.exit_requested()) return {server.exit_code(), {}};
+        server.receive(*frame->body);
+      if (server.exit_requested()) return server.exit_code();
     }
   }
   // End of input, or nobody reads our output any more, without `exit`: exit 0 only if the
   // client had asked to shut down.
-  return {server.exit_code(), {}};
+  return server.exit_code();
 }
 
 }  // namespace mdesc::lsp

@@ -8,6 +8,8 @@
 #include <cstring>
 
 #include "mdesc/descriptor/registry.hpp"
+#include "mdesc/ground/limits.hpp"
+#include "mdesc/ground/print.hpp"
 #include "mdesc/source/ascii.hpp"
 
 namespace mdesc::recognize {
@@ -120,7 +122,7 @@ descriptor::ActionIndex Engine::table_action(ground::ActionRef a) {
     auto g = geometry_.find(lower(task_->object_names[obj]), task_->attribute_names[sc.attribute]);
     if (!g) continue;  // the world lacks it: world validation reports that
     descriptor::GroundedCall call{sc.id, sc.weight, *g, sc.number};
-    if (descriptor::check_call(geometry_, call)) continue;
+    if (!descriptor::check_call(geometry_, call)) continue;
     calls.push_back(call);
   }
   auto idx = table_.add_action(calls, geometry_);
@@ -299,7 +301,7 @@ std::string Engine::name(std::size_t feasible_index) const {
   return name(feasible_[feasible_index]);
 }
 
-ground::ParsedAction Engine::parse_action(std::string_view text) const {
+diag::Expected<ground::GroundAction> Engine::parse_action(std::string_view text) const {
   return ground::parse_action(*task_, text);
 }
 
@@ -322,18 +324,22 @@ CommitResult Engine::commit(ground::ActionRef a) {
   return r;
 }
 
-std::optional<std::string> Engine::update_attribute(std::string_view object,
-                                                    std::string_view attribute,
-                                                    const descriptor::AttributeValue& value) {
+diag::Status Engine::update_attribute(std::string_view object, std::string_view attribute,
+                                      const descriptor::AttributeValue& value) {
+  using diag::DiagId;
   auto obj = task_->find_object(object);
-  if (!obj) return fmt::format("unknown object \"{}\"", object);
+  if (!obj)
+    return diag::failure(DiagId::WorldUnknownObject, fmt::format("unknown object \"{}\"", object));
   auto attr = task_->find_attribute(lower(attribute));
   auto g = geometry_.find(lower(object), lower(attribute));
-  if (!attr || !g) return fmt::format("{} has no attribute \"{}\"", object, attribute);
+  if (!attr || !g)
+    return diag::failure(DiagId::WorldUnknownAttribute,
+                         fmt::format("{} has no attribute \"{}\"", object, attribute));
   if (!geometry_.update(*g, value))
-    return fmt::format("{}.{} is a {}, not a {}", object, attribute,
-                       descriptor::kind_name(geometry_.kind(*g)),
-                       descriptor::kind_name(descriptor::kind_of(value)));
+    return diag::failure(DiagId::WorldAttributeKind,
+                         fmt::format("{}.{} is a {}, not a {}", object, attribute,
+                                     descriptor::kind_name(geometry_.kind(*g)),
+                                     descriptor::kind_name(descriptor::kind_of(value))));
   grounder_.set_attribute(*obj, *attr, value);
   // Gates may open or close: keep the belief when the feasible set stays the same.
   const ground::GroundActionList before = feasible_;
@@ -350,7 +356,27 @@ std::optional<std::string> Engine::update_attribute(std::string_view object,
     ++k;
   }
   if (!same || k != before.size()) refresh_feasible();
-  return std::nullopt;
+  return {};
+}
+
+diag::Expected<ground::GroundActionList> grounded_actions(const ground::Task& task,
+                                                          const MotionModel* model, bool reachable,
+                                                          std::string_view schema) {
+  std::optional<ground::SchemaId> only;
+  if (!schema.empty()) {
+    auto found = ground::find_schema_or_explain(task, schema);
+    if (!found) return std::move(found).error();
+    only = *found;
+  }
+  ground::GroundActionList list;
+  try {
+    list = reachable ? ground::Grounder(task).reachable()
+                     : Engine(task, *model, EngineOptions{}).feasible();
+  } catch (const ground::GroundingLimitExceeded& e) {
+    return diag::failure(diag::DiagId::GroundingLimit, e.what());
+  }
+  if (only) return ground::only_schema(list, *only);
+  return list;
 }
 
 }  // namespace mdesc::recognize

@@ -251,16 +251,12 @@ std::size_t rank_of(std::span<const ActionScore> scores, std::size_t k) {
 
 }  // namespace
 
-ExplainResult explain(const Engine& engine, const source::SourceManager& sm, const Sample& s,
-                      std::string_view action) {
-  ExplainResult out;
+diag::Expected<Explanation> explain(const Engine& engine, const source::SourceManager& sm,
+                                    const Sample& s, std::string_view action) {
   auto parsed = engine.parse_action(action);
-  if (!parsed.action) {
-    out.error = parsed.error;
-    return out;
-  }
-  const ground::GroundAction& a = *parsed.action;
-  Explanation& e = out.explanation.emplace();
+  if (!parsed) return std::move(parsed).error();
+  const ground::GroundAction& a = *parsed;
+  Explanation e;
   e.action = engine.name(a);
   e.sample = s;
   e.recognizer = engine.options().recognizer;
@@ -282,7 +278,7 @@ ExplainResult explain(const Engine& engine, const source::SourceManager& sm, con
   }
   if (const auto top = engine.top()) e.top = RankedAction{engine.name(*top), scores[*top].p};
   if (const auto i = engine.intention()) e.intention = engine.name(*i);
-  return out;
+  return e;
 }
 
 }  // namespace mdesc::recognize

@@ -30,18 +30,13 @@ class StopAt final : public TraceListener {
 
 TraceMoment moment_from_trace(Engine& engine, const std::string& path, double at,
                               const ReplayOptions& options) {
-  TraceMoment m;
   StopAt stop(at);
-  if (auto out = replay_trace(engine, path, options, stop); out.error) {
-    m.replay_error = std::move(out.error);
-    return m;
-  }
-  if (!stop.sample_) {
-    m.error = fmt::format("'{}' has no sample at or after t = {} s", path, at);
-    return m;
-  }
-  m.sample = stop.sample_;
-  return m;
+  if (auto out = replay_trace(engine, path, options, stop); out.error)
+    return {diag::failure(out.error->id, out.error->message), std::move(out.error)};
+  if (!stop.sample_)
+    return {diag::failure(diag::DiagId::BadOptionValue,
+                          fmt::format("'{}' has no sample at or after t = {} s", path, at))};
+  return {*stop.sample_};
 }
 
 bool moment_from_command(Engine& engine, const world::World& world, const Command& command,

@@ -89,28 +89,25 @@ std::vector<const ParamSpec*> fitted_params(RecognizerKind kind) {
   return out;
 }
 
-ParamsFile read_params_file(const std::string& path) {
-  ParamsFile f;
+diag::Expected<ParamsFile> read_params_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    f.error = fmt::format("cannot read '{}'", path);
-    return f;
-  }
+  if (!in)
+    return diag::failure(diag::DiagId::FileUnavailable, fmt::format("cannot read '{}'", path));
+  auto fail = [&](std::string_view where, std::string_view what) {
+    return diag::failure(diag::DiagId::BadDataFile, fmt::format("{}: {}: {}", path, where, what));
+  };
   nlohmann::ordered_json j;
   try {
     j = nlohmann::ordered_json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    f.error = fmt::format("{}: not JSON: {}", path, e.what());
-    return f;
+    return diag::failure(diag::DiagId::BadDataFile,
+                         fmt::format("{}: not JSON: {}", path, e.what()));
   }
-  auto fail = [&](std::string_view where, std::string what) {
-    f.error = fmt::format("{}: {}: {}", path, where, what);
-    return f;
-  };
   if (!j.is_object()) return fail("/", "a PARAMS.json file is one JSON object");
   if (!j.contains("mdesc_params") || !j["mdesc_params"].is_number_integer() ||
       j["mdesc_params"] != 1)
     return fail("/mdesc_params", "must be 1 (the version of the format)");
+  ParamsFile f;
   if (j.contains("recognizer")) {
     const auto& r = j["recognizer"];
     auto k = r.is_string() ? parse_recognizer(r.get<std::string>()) : std::nullopt;

@@ -23,8 +23,8 @@ bool ReplayError::report(diag::DiagnosticEngine& engine, source::SourceManager& 
 
 std::optional<RecordError> Replay::apply(const trace::TraceRecord& r) {
   for (const auto& u : r.objects)
-    if (auto e = engine_.update_attribute(u.object, u.attribute, u.value))
-      return RecordError{diag::DiagId::TraceBadRecord, std::move(*e)};
+    if (auto updated = engine_.update_attribute(u.object, u.attribute, u.value); !updated)
+      return RecordError{diag::DiagId::TraceBadRecord, std::move(updated).error().message};
   if (r.has_sample) {
     Sample s;
     s.t = r.t;
@@ -41,15 +41,16 @@ std::optional<RecordError> Replay::apply(const trace::TraceRecord& r) {
   if (r.event) listener_.on_commit(engine_, r, r.event, engine_.commit_event(*r.event));
   if (r.commit) {
     auto parsed = engine_.parse_action(*r.commit);
-    if (!parsed.action)
-      return RecordError{diag::DiagId::TraceUnknownAction, fmt::format("commit: {}", parsed.error)};
-    if (!engine_.applicable(*parsed.action))
+    if (!parsed)
+      return RecordError{diag::DiagId::TraceUnknownAction,
+                         fmt::format("commit: {}", parsed.error().message)};
+    if (!engine_.applicable(*parsed))
       return RecordError{
           diag::DiagId::TraceCommitNotApplicable,
           fmt::format("commit: '{}' is not applicable now (its precondition is false in the "
                       "state the trace has reached); nothing was applied",
-                      engine_.name(*parsed.action))};
-    listener_.on_commit(engine_, r, std::nullopt, engine_.commit(*parsed.action));
+                      engine_.name(*parsed))};
+    listener_.on_commit(engine_, r, std::nullopt, engine_.commit(*parsed));
   }
   return std::nullopt;
 }

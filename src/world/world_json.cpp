@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/world/world.hpp"
 
 namespace mdesc::world {
@@ -167,10 +168,9 @@ class JsonWorldReader {
       std::string text;
       if (!string_value(j[i], path, text)) continue;
       auto fact = located<WorldFact>(path);
-      std::string why;
       bool negated = false;
-      if (!parse_fact(text, fact, negated, why)) {
-        error(DiagId::WorldBadFact, path, why);
+      if (auto parsed = parse_fact(text, fact, negated); !parsed) {
+        error(parsed.error().id, path, parsed.error().message);
         continue;
       }
       if (negated) {
@@ -287,8 +287,9 @@ class JsonWorldReader {
     return s;
   }
 
-  /// "(on sponge1 table1)" -> predicate + args; "(not (p a))" sets `negated`.
-  static bool parse_fact(std::string_view text, WorldFact& fact, bool& negated, std::string& why) {
+  /// "(on sponge1 table1)" -> predicate + args; "(not (p a))" sets `negated`. Fails with
+  /// MD0606 WorldBadFact saying why the text is not a ground atom.
+  static diag::Status parse_fact(std::string_view text, WorldFact& fact, bool& negated) {
     std::vector<std::string> tokens;
     std::string current;
     for (char c : text) {
@@ -311,26 +312,26 @@ class JsonWorldReader {
       end -= 1;
     }
     if (end - begin < 3 || tokens[begin] != "(" || tokens[end - 1] != ")") {
-      why = shown +
-            " is not an atom; write it as \"(PREDICATE OBJECT...)\", e.g. "
-            "\"(on sponge1 table1)\"";
-      return false;
+      return diag::failure(DiagId::WorldBadFact,
+                           shown +
+                               " is not an atom; write it as \"(PREDICATE OBJECT...)\", e.g. "
+                               "\"(on sponge1 table1)\"");
     }
     for (std::size_t k = begin + 1; k + 1 < end; ++k) {
       const std::string& t = tokens[k];
       if (t == "(" || t == ")") {
-        why = shown + " has nested parentheses; arguments must be object names";
-        return false;
+        return diag::failure(DiagId::WorldBadFact,
+                             shown + " has nested parentheses; arguments must be object names");
       }
       if (t[0] == '?') {
-        why = shown + " has the variable " + t + "; init facts are ground: name objects";
-        return false;
+        return diag::failure(DiagId::WorldBadFact, shown + " has the variable " + t +
+                                                       "; init facts are ground: name objects");
       }
     }
     fact.predicate = tokens[begin + 1];
     fact.args.assign(tokens.begin() + static_cast<std::ptrdiff_t>(begin + 2),
                      tokens.begin() + static_cast<std::ptrdiff_t>(end - 1));
-    return true;
+    return {};
   }
 
  private:

@@ -71,7 +71,7 @@ std::vector<GroundedCall> single_calls(RandomWorld& w) {
   for (const GeometryId g : w.ids)
     for (int d = 0; d <= static_cast<int>(D::kReachable); ++d) {
       GroundedCall c{static_cast<D>(d), 1.0, g, numbers[g % 5]};
-      if (!check_call(w.geo, c)) calls.push_back(c);
+      if (check_call(w.geo, c)) calls.push_back(c);
     }
   return calls;
 }

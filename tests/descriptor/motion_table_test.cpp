@@ -78,13 +78,21 @@ TEST(GeometryStore, ReachabilityGates) {
 
 TEST(CheckCall, RejectsWhatCannotBeCosted) {
   Kitchen k;
-  EXPECT_EQ(check_call(k.geo, {D::kParallelTo, 1.0, k.sponge_axis}), std::nullopt);
-  EXPECT_EQ(*check_call(k.geo, {D::kParallelTo, 1.0, k.cup_top}),
+  EXPECT_TRUE(check_call(k.geo, {D::kParallelTo, 1.0, k.sponge_axis}));
+  auto refused = [&](const GroundedCall& call, diag::DiagId id) {
+    const diag::Status checked = check_call(k.geo, call);
+    EXPECT_FALSE(checked);
+    if (checked) return std::string();
+    EXPECT_EQ(checked.error().id, id) << checked.error().message;
+    return checked.error().message;
+  };
+  EXPECT_EQ(refused({D::kParallelTo, 1.0, k.cup_top}, diag::DiagId::AttributeKindNotAccepted),
             "parallel-to does not accept a point (cup1 top)");
-  EXPECT_EQ(*check_call(k.geo, {D::kDirectionOf, -1.0, k.cup_top}),
+  EXPECT_EQ(refused({D::kDirectionOf, -1.0, k.cup_top}, diag::DiagId::BadWeight),
             "weight must be a finite number >= 0");
-  EXPECT_EQ(*check_call(k.geo, {D::kDirectionOf, 1.0, 42}), "geometry entry 42 does not exist");
-  EXPECT_EQ(*check_call(k.geo, {D::kAngleBetween, 1.0, k.table_roi, NAN}),
+  EXPECT_EQ(refused({D::kDirectionOf, 1.0, 42}, diag::DiagId::WorldMissingAttribute),
+            "geometry entry 42 does not exist");
+  EXPECT_EQ(refused({D::kAngleBetween, 1.0, k.table_roi, NAN}, diag::DiagId::BadNumberArgument),
             "the number argument must be finite");
   MotionTable t;
   const GroundedCall bad[] = {{D::kTilt, 1.0, k.table_roi}};
@@ -281,7 +289,7 @@ TEST(MotionTable, BatchMatchesSingleCallsOnRandomActions) {
     for (int n = pick_n(rng); n > 0; --n) {
       GroundedCall c{static_cast<D>(pick_desc(rng)), 0.5 + u(rng) * 0.4, ids[pick_geo(rng)],
                      90 + 90 * u(rng)};
-      if (!check_call(geo, c)) calls.push_back(c);
+      if (check_call(geo, c)) calls.push_back(c);
     }
     t.add_action(calls, geo);
     defs.push_back(calls);

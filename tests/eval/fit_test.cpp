@@ -185,8 +185,9 @@ TEST(FitReportTable, TheParamsDocumentReadsBackAsTheFittedParameters) {
   ASSERT_FALSE(doc.empty());
   EXPECT_EQ(doc.back(), '\n');
   ASSERT_TRUE(write_text(path, doc));
-  const recognize::ParamsFile back = recognize::read_params_file(path.string());
-  ASSERT_TRUE(back.error.empty()) << back.error << "\n" << doc;
+  const auto read = recognize::read_params_file(path.string());
+  ASSERT_TRUE(read) << read.error().message << "\n" << doc;
+  const recognize::ParamsFile& back = *read;
   EXPECT_EQ(back.recognizer, recognize::RecognizerKind::kFused);
   ASSERT_EQ(back.params.size(), specs.size());
   for (std::size_t k = 0; k < specs.size(); ++k) {

@@ -101,7 +101,7 @@ TEST(GroundCli, AClosedReachableGateInMotionExcludesTheAction) {
 TEST(GroundCli, InputErrorsExitTwoWithALocation) {
   auto r = mdesc({"ground", kDomain, kWorld, "--schema", "pik"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "mdesc: error: the domain has no action 'pik'; did you mean 'pick'?\n");
+  EXPECT_EQ(r.err, "mdesc: error: the domain has no action 'pik'; did you mean 'pick'? [MD0900]\n");
 
   r = mdesc({"ground", kDomain, "-"}, R"J({"objects": [{"name": "s", "type": "spnge"}],
  "init": ["(free s)"]})J");

@@ -20,8 +20,8 @@ Strings applicable(Fixture& f) {
 
 ground::GroundAction action(const ground::Task& task, const std::string& text) {
   auto parsed = ground::parse_action(task, text);
-  EXPECT_TRUE(parsed.action) << parsed.error;
-  return parsed.action.value_or(ground::GroundAction{});
+  EXPECT_TRUE(parsed) << parsed.error().message;
+  return parsed ? *parsed : ground::GroundAction{};
 }
 
 const char* kTyped = R"(
@@ -444,15 +444,20 @@ TEST(ParseAction, AcceptsBothFormsAndSuggests) {
   ASSERT_TRUE(f->task) << f->rendered();
   const auto a = ground::parse_action(*f->task, "(drive c1 home shop)");
   const auto b = ground::parse_action(*f->task, "DRIVE c1 Home shop");
-  ASSERT_TRUE(a.action && b.action);
-  EXPECT_EQ(*a.action, *b.action);
-  EXPECT_EQ(ground::spell(*f->task, *a.action), "(drive c1 home shop)");
-  EXPECT_EQ(ground::parse_action(*f->task, "drvie c1 home shop").error,
-            "unknown action 'drvie'; did you mean 'drive'?");
-  EXPECT_EQ(ground::parse_action(*f->task, "drive c1 home").error,
-            "'drive' takes 3 arguments, got 2");
-  EXPECT_EQ(ground::parse_action(*f->task, "load t3").error,
-            "unknown object 't3'; did you mean 't1'?");
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(*a, *b);
+  EXPECT_EQ(ground::spell(*f->task, *a), "(drive c1 home shop)");
+  auto failure = [&](std::string_view text) {
+    const auto parsed = ground::parse_action(*f->task, text);
+    EXPECT_FALSE(parsed) << text;
+    if (parsed) return std::string();
+    EXPECT_EQ(parsed.error().id, diag::DiagId::BadOptionValue) << text;
+    return parsed.error().message;
+  };
+  EXPECT_EQ(failure("drvie c1 home shop"), "unknown action 'drvie'; did you mean 'drive'?");
+  EXPECT_EQ(failure("drive c1 home"), "'drive' takes 3 arguments, got 2");
+  EXPECT_EQ(failure("load t3"), "unknown object 't3'; did you mean 't1'?");
+  EXPECT_EQ(failure(" ( ) "), "empty action; write it as \"pick sponge1 table1 jaco\"");
 }
 
 }  // namespace

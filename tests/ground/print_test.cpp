@@ -83,9 +83,8 @@ TEST(GroundPrint, CsvHasAHeaderAndTheArgumentsInOneField) {
 TEST(GroundPrint, OnlySchemaKeepsThatSchemasActions) {
   Kitchen k;
   const GroundActionList all = Grounder(*k.task).reachable();
-  std::string error;
-  const auto place = find_schema_or_explain(*k.task, "place", error);
-  ASSERT_TRUE(place) << error;
+  const auto place = find_schema_or_explain(*k.task, "place");
+  ASSERT_TRUE(place) << place.error().message;
   const GroundActionList places = only_schema(all, *place);
   EXPECT_GT(places.size(), 0u);
   EXPECT_LT(places.size(), all.size());
@@ -94,11 +93,13 @@ TEST(GroundPrint, OnlySchemaKeepsThatSchemasActions) {
 
 TEST(GroundPrint, AnUnknownSchemaSuggestsTheClosestName) {
   Kitchen k;
-  std::string error;
-  EXPECT_FALSE(find_schema_or_explain(*k.task, "plase", error));
-  EXPECT_EQ(error, "the domain has no action 'plase'; did you mean 'place'?");
-  EXPECT_FALSE(find_schema_or_explain(*k.task, "zzzzzzzz", error));
-  EXPECT_EQ(error, "the domain has no action 'zzzzzzzz'");
+  const auto near = find_schema_or_explain(*k.task, "plase");
+  ASSERT_FALSE(near);
+  EXPECT_EQ(near.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(near.error().message, "the domain has no action 'plase'; did you mean 'place'?");
+  const auto far = find_schema_or_explain(*k.task, "zzzzzzzz");
+  ASSERT_FALSE(far);
+  EXPECT_EQ(far.error().message, "the domain has no action 'zzzzzzzz'");
 }
 
 }  // namespace

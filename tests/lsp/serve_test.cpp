@@ -33,7 +33,7 @@ std::string initialize() {
 }
 
 struct Served {
-  StdioOutcome outcome;
+  diag::Expected<int> outcome = 0;
   std::string out;
 };
 
@@ -57,8 +57,8 @@ Served serve(const std::string& input, StdioOptions options = {}) {
 TEST(LspServe, ShutdownAndExitEndWithZeroAndEveryAnswerFramed) {
   const Served s =
       serve(initialize() + request(2, "shutdown") + notification("exit") + request(3, "shutdown"));
-  EXPECT_EQ(s.outcome.exit_code, 0);
-  EXPECT_EQ(s.outcome.error, "");
+  ASSERT_TRUE(s.outcome) << s.outcome.error().message;
+  EXPECT_EQ(*s.outcome, 0);
   EXPECT_EQ(s.out.rfind("Content-Length: ", 0), 0u) << s.out;
   EXPECT_NE(s.out.find("\"capabilities\""), std::string::npos) << s.out;
   // Nothing is read after `exit`: request 3 gets no answer.
@@ -67,16 +67,18 @@ TEST(LspServe, ShutdownAndExitEndWithZeroAndEveryAnswerFramed) {
 
 TEST(LspServe, InputThatEndsWithoutExitEndsWithOne) {
   const Served s = serve(initialize());
-  EXPECT_EQ(s.outcome.exit_code, 1);
-  EXPECT_EQ(s.outcome.error, "");
+  ASSERT_TRUE(s.outcome) << s.outcome.error().message;
+  EXPECT_EQ(*s.outcome, 1);
 }
 
 TEST(LspServe, AMessageAboveTheLimitStopsTheServerWithTheReason) {
   StdioOptions options;
   options.max_message_bytes = 1024;
   const Served s = serve(initialize() + "Content-Length: 4096\r\n\r\n", options);
-  EXPECT_EQ(s.outcome.exit_code, 1);
-  EXPECT_NE(s.outcome.error.find("the server stops"), std::string::npos) << s.outcome.error;
+  ASSERT_FALSE(s.outcome);
+  EXPECT_EQ(s.outcome.error().id, diag::DiagId::BadDataFile);
+  EXPECT_EQ(s.outcome.error().message,
+            "Content-Length 4096 is above the limit of 1024 bytes; the server stops");
 }
 
 TEST(LspServe, AReaderThatGoesAwayEndsTheServer) {
@@ -87,9 +89,9 @@ TEST(LspServe, AReaderThatGoesAwayEndsTheServer) {
   ::close(out[0]);
   const std::string input = initialize();  // the answer cannot be written: the server ends
   ASSERT_EQ(::write(in[1], input.data(), input.size()), static_cast<ssize_t>(input.size()));
-  const StdioOutcome o = serve_stdio(in[0], out[1], {});
-  EXPECT_EQ(o.exit_code, 1);
-  EXPECT_EQ(o.error, "");
+  const diag::Expected<int> o = serve_stdio(in[0], out[1], {});
+  ASSERT_TRUE(o) << o.error().message;
+  EXPECT_EQ(*o, 1);
   for (int fd : {in[0], in[1], out[1]}) ::close(fd);
   std::signal(SIGPIPE, old);
 }

@@ -41,7 +41,7 @@ TEST(LspFraming, CutsMessagesFedOneByteAtATime) {
   std::vector<std::string> bodies;
   for (char c : stream) {
     f.feed(std::string_view(&c, 1));
-    while (auto frame = f.next()) bodies.push_back(frame->body);
+    while (auto frame = f.next()) bodies.push_back(frame->body.value());
   }
   EXPECT_EQ(bodies, (std::vector<std::string>{"{\"a\":1}", "{\"b\":2}"}));
   EXPECT_EQ(f.pending(), 0u);
@@ -52,11 +52,14 @@ TEST(LspFraming, ABadLengthIsAnErrorAndTheNextMessageStillArrives) {
   f.feed("Content-Length: abc\r\n\r\n{}" + lsp::frame_message("{\"ok\":true}"));
   auto first = f.next();
   ASSERT_TRUE(first);
-  EXPECT_NE(first->error.find("not a number"), std::string::npos);
+  ASSERT_FALSE(first->body);
+  EXPECT_EQ(first->body.error().id, diag::DiagId::BadDataFile);
+  EXPECT_EQ(first->body.error().message, "Content-Length is not a number: 'abc'");
   EXPECT_FALSE(first->fatal);
   auto second = f.next();
   ASSERT_TRUE(second);
-  EXPECT_EQ(second->body, "{\"ok\":true}");
+  ASSERT_TRUE(second->body);
+  EXPECT_EQ(*second->body, "{\"ok\":true}");
 }
 
 TEST(LspFraming, AMissingLengthIsAnError) {
@@ -64,7 +67,8 @@ TEST(LspFraming, AMissingLengthIsAnError) {
   f.feed("Content-Type: x\r\n\r\n");
   auto frame = f.next();
   ASSERT_TRUE(frame);
-  EXPECT_NE(frame->error.find("without a Content-Length"), std::string::npos);
+  ASSERT_FALSE(frame->body);
+  EXPECT_EQ(frame->body.error().message, "a message without a Content-Length header");
 }
 
 TEST(LspFraming, ABrokenHeaderAtTheEndIsReportedOnceAndTheRestWaits) {
@@ -72,17 +76,18 @@ TEST(LspFraming, ABrokenHeaderAtTheEndIsReportedOnceAndTheRestWaits) {
   f.feed("Content-Type: x\r\n\r\nConte");
   auto frame = f.next();
   ASSERT_TRUE(frame);
-  EXPECT_FALSE(frame->error.empty());
+  EXPECT_FALSE(frame->body);
   EXPECT_FALSE(f.next());      // not the same error again and again
   EXPECT_EQ(f.pending(), 5u);  // "Conte" may be the start of the next header
   f.feed("nt-Length: 2\r\n\r\n{}");
   frame = f.next();
   ASSERT_TRUE(frame);
-  EXPECT_EQ(frame->body, "{}");
+  EXPECT_EQ(frame->body.value(), "{}");
   f.feed(std::string(9000, 'x'));  // no header ever: dropped, with one error
   frame = f.next();
   ASSERT_TRUE(frame);
-  EXPECT_FALSE(frame->error.empty());
+  ASSERT_FALSE(frame->body);
+  EXPECT_EQ(frame->body.error().message, "a header block longer than 8 KiB");
   EXPECT_FALSE(f.next());
 }
 
@@ -92,6 +97,8 @@ TEST(LspFraming, ALengthAboveTheLimitIsFatal) {
   auto frame = f.next();
   ASSERT_TRUE(frame);
   EXPECT_TRUE(frame->fatal);
+  ASSERT_FALSE(frame->body);
+  EXPECT_EQ(frame->body.error().message, "Content-Length 1001 is above the limit of 1000 bytes");
 }
 
 // ---- positions ------------------------------------------------------------------------------

@@ -60,8 +60,8 @@ Session run(const std::string& input, std::vector<std::string> extra = {},
   lsp::Framer f;
   f.feed(s.process.out);
   while (auto frame = f.next()) {
-    EXPECT_TRUE(frame->error.empty()) << "the server wrote a bad header: " << frame->error;
-    if (frame->error.empty()) s.messages.push_back(json::parse(frame->body));
+    EXPECT_TRUE(frame->body) << "the server wrote a bad header: " << frame->body.error().message;
+    if (frame->body) s.messages.push_back(json::parse(*frame->body));
   }
   EXPECT_EQ(f.pending(), 0u) << "a partial message at the end of the output";
   EXPECT_EQ(s.process.signal, 0) << s.process.err;
@@ -202,7 +202,7 @@ TEST(LspStdio, DiagnosticsArePublishedOnceTheInputIsIdle) {
   f.feed(p.out);
   bool published = false;
   while (auto frame = f.next()) {
-    json m = json::parse(frame->body);
+    json m = json::parse(frame->body.value());
     if (m.value("method", "") == "textDocument/publishDiagnostics") {
       published = true;
       ASSERT_EQ(m["params"]["diagnostics"].size(), 1u) << m.dump();

@@ -61,8 +61,8 @@ TEST(Engine, CommitAppliesEffectsAndRestartsTheBelief) {
   Engine e = k.engine();
   e.step(moving(0, {0.55, 0.25, 0.25}, {0, 0, -0.1}));
   auto pick = e.parse_action("(pick sponge1 table1 jaco)");
-  ASSERT_TRUE(pick.action) << pick.error;
-  auto r = e.commit(*pick.action);
+  ASSERT_TRUE(pick) << pick.error().message;
+  auto r = e.commit(*pick);
   EXPECT_EQ(r.feasible_after, 2u);
   EXPECT_EQ(names(e),
             (std::vector<std::string>{"place sponge1 table1 jaco", "wipe sponge1 table1 jaco"}));
@@ -80,8 +80,8 @@ TEST(Engine, GraspWhileUncertainCommitsNothing) {
 TEST(Engine, OneFeasibleActionIsRecognizedWithoutMotion) {
   Kitchen k;
   Engine e = k.engine();
-  e.commit(*e.parse_action("pick sponge1 table1 jaco").action);
-  e.commit(*e.parse_action("wipe sponge1 table1 jaco").action);  // table clean now
+  e.commit(*e.parse_action("pick sponge1 table1 jaco"));
+  e.commit(*e.parse_action("wipe sponge1 table1 jaco"));  // table clean now
   ASSERT_EQ(e.feasible().size(), 1u);
   e.step(moving(1, {0.5, 0.2, 0.2}, {0, 0, 0}));  // idle
   ASSERT_TRUE(e.intention());
@@ -91,7 +91,7 @@ TEST(Engine, OneFeasibleActionIsRecognizedWithoutMotion) {
 TEST(Engine, ReachableGateExcludesPouringWhenTheCupMovesAway) {
   Kitchen k;
   Engine e = k.engine();
-  e.commit(*e.parse_action("pick bottle1 table1 jaco").action);
+  e.commit(*e.parse_action("pick bottle1 table1 jaco"));
   auto has_pour = [&] {
     for (const auto& n : names(e))
       if (n.rfind("pour", 0) == 0) return true;
@@ -99,12 +99,21 @@ TEST(Engine, ReachableGateExcludesPouringWhenTheCupMovesAway) {
   };
   EXPECT_TRUE(has_pour());
   // The cup is carried out of reach (perception update): pour is no longer feasible.
-  auto err = e.update_attribute("cup1", "top", descriptor::PointAttr{{2.0, 0, 0.1}});
-  EXPECT_FALSE(err.has_value()) << *err;
+  auto moved = e.update_attribute("cup1", "top", descriptor::PointAttr{{2.0, 0, 0.1}});
+  EXPECT_TRUE(moved) << moved.error().message;
   EXPECT_FALSE(has_pour());
-  EXPECT_TRUE(e.update_attribute("cup9", "top", descriptor::PointAttr{{0, 0, 0}}).has_value());
-  EXPECT_TRUE(
-      e.update_attribute("cup1", "top", descriptor::LineAttr{{0, 0, 0}, {0, 0, 1}}).has_value());
+  const auto unknown = e.update_attribute("cup9", "top", descriptor::PointAttr{{0, 0, 0}});
+  ASSERT_FALSE(unknown);
+  EXPECT_EQ(unknown.error().id, diag::DiagId::WorldUnknownObject);
+  EXPECT_EQ(unknown.error().message, "unknown object \"cup9\"");
+  const auto no_attribute = e.update_attribute("cup1", "rim", descriptor::PointAttr{{0, 0, 0}});
+  ASSERT_FALSE(no_attribute);
+  EXPECT_EQ(no_attribute.error().id, diag::DiagId::WorldUnknownAttribute);
+  EXPECT_EQ(no_attribute.error().message, "cup1 has no attribute \"rim\"");
+  const auto kind = e.update_attribute("cup1", "top", descriptor::LineAttr{{0, 0, 0}, {0, 0, 1}});
+  ASSERT_FALSE(kind);
+  EXPECT_EQ(kind.error().id, diag::DiagId::WorldAttributeKind);
+  EXPECT_EQ(kind.error().message, "cup1.top is a point, not a line");
 }
 
 TEST(Engine, AGapIsReportedNotAReset) {
@@ -180,7 +189,7 @@ TEST(Engine, AGraspAfterAStillHandCommitsWhatWasBeingDone) {
 TEST(Engine, AnEventCommitsOnlyAnActionItCanEnd) {
   Kitchen k;
   Engine e = k.engine();
-  e.commit(*e.parse_action("pick sponge1 table1 jaco").action);
+  e.commit(*e.parse_action("pick sponge1 table1 jaco"));
   // Wiping: moving within the table's plane. A release does not end a wipe (its effects free
   // nothing), and no place was recognized: unresolved.
   Eigen::Vector3d p(0.5, 0.2, 0.05);
@@ -192,8 +201,8 @@ TEST(Engine, AnEventCommitsOnlyAnActionItCanEnd) {
   ASSERT_EQ(e.name(*e.intention()), "wipe sponge1 table1 jaco");
   EXPECT_FALSE(e.commit_event(trace::EventKind::kGrasp));
   EXPECT_FALSE(e.commit_event(trace::EventKind::kRelease));
-  const auto wipe = e.feasible_index(*e.parse_action("wipe sponge1 table1 jaco").action);
-  const auto place = e.feasible_index(*e.parse_action("place sponge1 table1 jaco").action);
+  const auto wipe = e.feasible_index(*e.parse_action("wipe sponge1 table1 jaco"));
+  const auto place = e.feasible_index(*e.parse_action("place sponge1 table1 jaco"));
   ASSERT_TRUE(wipe && place);
   EXPECT_FALSE(e.event_ends(*wipe, trace::EventKind::kRelease));
   EXPECT_TRUE(e.event_ends(*place, trace::EventKind::kRelease));
@@ -217,9 +226,9 @@ TEST(Engine, MaxentPrefersTheGoalTheCommandHeadsFor) {
 TEST(Explain, PreconditionsAreListedWithTheirValues) {
   Kitchen k;
   Engine e = k.engine();
-  e.commit(*e.parse_action("pick sponge1 table1 jaco").action);
+  e.commit(*e.parse_action("pick sponge1 table1 jaco"));
   auto a = e.parse_action("pick cup1 table1 jaco");
-  auto conds = explain_precondition(*k.task, e.grounder(), *a.action);
+  auto conds = explain_precondition(*k.task, e.grounder(), *a);
   ASSERT_EQ(conds.size(), 2u);
   EXPECT_EQ(conds[0].text, "(free jaco)");
   EXPECT_FALSE(conds[0].value);
@@ -239,7 +248,7 @@ TEST(Explain, MotionCallsCarryCostsAndGeometry) {
   Engine e = k.engine();
   auto a = e.parse_action("pick sponge1 table1 jaco");
   Sample s = moving(0, {0.55, 0.25, 0.25}, {0, 0, -0.1});
-  auto calls = explain_motion(e, *a.action, s);
+  auto calls = explain_motion(e, *a, s);
   ASSERT_EQ(calls.size(), 2u);
   EXPECT_EQ(calls[0].id, descriptor::DescriptorId::kPerpendicularTo);
   ASSERT_TRUE(calls[0].eval.cost);
@@ -285,10 +294,10 @@ struct Explained {
 Explained explained(testing::Fixture& f, const std::string& action) {
   ground::Grounder g(*f.task);
   const auto a = ground::parse_action(*f.task, action);
-  EXPECT_TRUE(a.action) << a.error;
+  EXPECT_TRUE(a) << a.error().message;
   Explained out;
-  if (!a.action) return out;
-  for (const auto& c : explain_precondition(*f.task, g, *a.action)) {
+  if (!a) return out;
+  for (const auto& c : explain_precondition(*f.task, g, *a)) {
     out.text.push_back(c.text);
     out.value.push_back(c.value);
   }

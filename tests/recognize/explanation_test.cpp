@@ -19,8 +19,8 @@ TEST(Explanation, AFeasibleActionIsRankedWithItsCallsAndCost) {
   const Sample s = moving(0, {0.55, 0.25, 0.25}, {0, 0, -0.1});  // straight down to the sponge
   e.step(s);
   const auto r = explain(e, k.sm, s, "(pick sponge1 table1 jaco)");
-  ASSERT_TRUE(r.explanation) << r.error;
-  const Explanation& x = *r.explanation;
+  ASSERT_TRUE(r) << r.error().message;
+  const Explanation& x = *r;
   EXPECT_EQ(x.action, "pick sponge1 table1 jaco");
   EXPECT_EQ(x.recognizer, kDefaultRecognizer);
   EXPECT_EQ(x.sample.p_WE, s.p_WE);
@@ -56,12 +56,12 @@ TEST(Explanation, AFeasibleActionIsRankedWithItsCallsAndCost) {
 TEST(Explanation, AnInfeasibleActionSaysWhichConditionFails) {
   Kitchen k;
   Engine e = k.engine();
-  e.commit(*e.parse_action("pick sponge1 table1 jaco").action);
+  e.commit(*e.parse_action("pick sponge1 table1 jaco"));
   const Sample s = moving(0, {0.3, 0.0, 0.4}, {0.1, 0, 0});
   e.step(s);
   const auto r = explain(e, k.sm, s, "pick cup1 table1 jaco");
-  ASSERT_TRUE(r.explanation) << r.error;
-  const Explanation& x = *r.explanation;
+  ASSERT_TRUE(r) << r.error().message;
+  const Explanation& x = *r;
   EXPECT_FALSE(x.applicable);
   EXPECT_FALSE(x.feasible);
   EXPECT_EQ(x.feasibility, Feasibility::kFails);
@@ -89,8 +89,8 @@ TEST(Explanation, JsonCarriesTheValue) {
   const Sample s = moving(0, {0.55, 0.25, 0.25}, {0, 0, -0.1});
   e.step(s);
   const auto r = explain(e, k.sm, s, "pick sponge1 table1 jaco");
-  ASSERT_TRUE(r.explanation) << r.error;
-  const std::string text = render_explanation_json(*r.explanation);
+  ASSERT_TRUE(r) << r.error().message;
+  const std::string text = render_explanation_json(*r);
   ASSERT_EQ(text.back(), '\n');
   const auto j = nlohmann::json::parse(text);
   EXPECT_EQ(j["action"], "pick sponge1 table1 jaco");
@@ -103,7 +103,7 @@ TEST(Explanation, JsonCarriesTheValue) {
   EXPECT_EQ(j["preconditions"][1]["file"], "kitchen.pddl");
   ASSERT_EQ(j["descriptors"].size(), 2u);
   EXPECT_EQ(j["descriptors"][0]["descriptor"], "perpendicular-to");
-  EXPECT_EQ(j["descriptors"][0]["explanation"], describe_call(r.explanation->calls[0]));
+  EXPECT_EQ(j["descriptors"][0]["explanation"], describe_call(r->calls[0]));
   EXPECT_EQ(j["command"]["linear"], nlohmann::json({0.0, 0.0, -0.1}));
   EXPECT_TRUE(j["intention"].is_null());
 }
@@ -112,8 +112,9 @@ TEST(Explanation, AnActionThatDoesNotParseIsAnError) {
   Kitchen k;
   Engine e = k.engine();
   const auto r = explain(e, k.sm, moving(0, {0.3, 0, 0.4}, {0, 0, 0}), "fly sponge1");
-  EXPECT_FALSE(r.explanation);
-  EXPECT_FALSE(r.error.empty());
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(r.error().message, "unknown action 'fly'");
 }
 
 }  // namespace

@@ -46,22 +46,26 @@ TEST(RecognizeMoment, ATraceStopsAtTheFirstSampleAtOrAfterTheTime) {
   ASSERT_TRUE(loaded.ok());
   Engine engine(*loaded.task->task, *loaded.task->model, {});
   const TraceMoment m = moment_from_trace(engine, kTrace, 0.015, {});
-  ASSERT_TRUE(m.sample) << m.error;
+  ASSERT_TRUE(m.sample) << m.sample.error().message;
   EXPECT_NEAR(m.sample->t, 0.02, 1e-9);
   EXPECT_FALSE(m.replay_error);
 
   Engine again(*loaded.task->task, *loaded.task->model, {});
   const TraceMoment late = moment_from_trace(again, kTrace, 100, {});
-  EXPECT_FALSE(late.sample);
-  EXPECT_EQ(late.error, "'" + kTrace + "' has no sample at or after t = 100 s");
+  ASSERT_FALSE(late.sample);
+  EXPECT_FALSE(late.replay_error);
+  EXPECT_EQ(late.sample.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(late.sample.error().message, "'" + kTrace + "' has no sample at or after t = 100 s");
 }
 
 TEST(RecognizeMoment, ATraceThatCannotBeReadIsAReplayError) {
   Kitchen k;
   Engine engine = k.engine();
   const TraceMoment m = moment_from_trace(engine, "/nonexistent.trace.ndjson", 1, {});
-  EXPECT_FALSE(m.sample);
+  ASSERT_FALSE(m.sample);
   ASSERT_TRUE(m.replay_error);
+  EXPECT_EQ(m.sample.error().id, m.replay_error->id);
+  EXPECT_EQ(m.sample.error().message, m.replay_error->message);
   EXPECT_EQ(m.replay_error->line, 0u);  // not about a line: the message names the trace
   EXPECT_NE(m.replay_error->to_string().find("/nonexistent.trace.ndjson"), std::string::npos)
       << m.replay_error->to_string();

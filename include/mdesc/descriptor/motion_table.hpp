@@ -35,6 +35,7 @@
 
 #include "mdesc/descriptor/cost.hpp"
 #include "mdesc/descriptor/geometry.hpp"
+#include "mdesc/diag/expected.hpp"
 
 namespace mdesc::descriptor {
 
@@ -99,9 +100,10 @@ struct GroundedCall {
   double number = 0.0;      ///< angle-between's degrees; 0 for the others
 };
 
-/// Why a grounded call cannot be compiled, or nullopt if it can: geometry id out of range,
-/// a kind the descriptor does not accept, a negative or non-finite weight or number.
-std::optional<std::string> check_call(const GeometryStore& geo, const GroundedCall& call);
+/// Success if a grounded call can be compiled, else why not: a geometry id out of range
+/// (MD0615), a kind the descriptor does not accept (MD0306), a negative or non-finite weight
+/// (MD0310) or a non-finite number (MD0309).
+diag::Status check_call(const GeometryStore& geo, const GroundedCall& call);
 
 /// Recognizer-level options of the combined cost.
 struct CostOptions {

@@ -17,7 +17,7 @@
 // Example:
 // ```
 // eval::SimulationSpec spec;
-// spec.actions.push_back({*engine.parse_action("pick cup1 table1 jaco").action,
+// spec.actions.push_back({*engine.parse_action("pick cup1 table1 jaco"),
 //                         eval::ApproachStyle::kAbove});
 // spec.seed = 7;
 // eval::Simulation sim = eval::simulate(task, model, world, spec);

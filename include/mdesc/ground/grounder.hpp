@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/ground/large_allocator.hpp"
 #include "mdesc/ground/task.hpp"
 
@@ -81,13 +82,10 @@ class GroundActionList {
 /// "(pick sponge1 table1 jaco)".
 std::string spell(const Task& task, ActionRef action);
 
-/// Reads "pick sponge1 table1 jaco" or "(pick sponge1 table1 jaco)" (case-insensitive).
-/// On failure `error` says why, with a did-you-mean for unknown action or object names.
-struct ParsedAction {
-  std::optional<GroundAction> action;
-  std::string error;
-};
-ParsedAction parse_action(const Task& task, std::string_view text);
+/// Reads "pick sponge1 table1 jaco" or "(pick sponge1 table1 jaco)" (case-insensitive), or
+/// fails with MD0900 BadOptionValue saying why, with a did-you-mean for an unknown action or
+/// object name (callers that read the text from a trace report it as theirs, e.g. MD0703).
+diag::Expected<GroundAction> parse_action(const Task& task, std::string_view text);
 
 /// What a commit changed (atoms whose truth flipped), in the order applied.
 struct StateChange {

@@ -18,7 +18,9 @@ void set_max_work(std::uint64_t steps);
 std::uint64_t max_work();
 
 /// Grounding one schema took more than max_work(). what() names the schema, the limit and the
-/// number of parameter combinations a full grounding would reach.
+/// number of parameter combinations a full grounding would reach. Thrown out of the grounding
+/// (Grounder::applicable(), reachable(), a recognize::Engine) only when a limit is set;
+/// recognize::grounded_actions, what `mdesc ground` calls, returns it as an MD0803 failure.
 class GroundingLimitExceeded : public std::runtime_error {
  public:
   GroundingLimitExceeded(const Task& task, SchemaId schema, std::uint64_t limit);

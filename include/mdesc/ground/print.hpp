@@ -15,6 +15,7 @@
 #include <string>
 #include <string_view>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/ground/grounder.hpp"
 #include "mdesc/ground/task.hpp"
 
@@ -37,9 +38,8 @@ void print_actions(const Task& task, const GroundActionList& list, const PrintOp
 /// The actions of `list` whose schema is `schema`, in their order.
 GroundActionList only_schema(const GroundActionList& list, SchemaId schema);
 
-/// The schema called `name`, or nullopt with `error` saying that the domain has no such
-/// action (and the closest name when one is near).
-std::optional<SchemaId> find_schema_or_explain(const Task& task, std::string_view name,
-                                               std::string& error);
+/// The schema called `name` (ground --schema), or an MD0900 BadOptionValue failure saying that
+/// the domain has no such action (and the closest name when one is near).
+diag::Expected<SchemaId> find_schema_or_explain(const Task& task, std::string_view name);
 
 }  // namespace mdesc::ground

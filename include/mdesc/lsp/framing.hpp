@@ -9,16 +9,18 @@
 #include <string>
 #include <string_view>
 
+#include "mdesc/diag/expected.hpp"
+
 namespace mdesc::lsp {
 
 /// Bodies above this are refused (the default of Framer): a client that sends one is broken
 /// or hostile, and the server stops (`mdesc lsp` exits 1) rather than buffer it.
 inline constexpr std::size_t kDefaultMaxContentLength = 64u << 20;  // 64 MiB
 
-/// One unit cut from the stream: a body, or a framing error.
+/// One unit cut from the stream: a body (the JSON text), or what was wrong with its header
+/// (MD0902 BadDataFile: the stream is not in the form of the base protocol).
 struct Frame {
-  std::string body;   ///< the JSON text (when `error` is empty)
-  std::string error;  ///< what was wrong with the header; empty for a body
+  diag::Expected<std::string> body;
   /// The stream cannot be trusted any more (a body above the limit): the caller should stop.
   bool fatal = false;
 };

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <string>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/lsp/framing.hpp"
 #include "mdesc/lsp/server.hpp"
 
@@ -22,16 +23,11 @@ struct StdioOptions {
   std::size_t max_message_bytes = kDefaultMaxContentLength;
 };
 
-struct StdioOutcome {
-  /// The server's exit code (LSP 3.17: 0 after shutdown and exit), or 1 after `error`.
-  int exit_code = 1;
-  /// Why the server stopped on its own (the input cannot be waited for, a message above the
-  /// limit); empty when the client ended it or went away.
-  std::string error;
-};
-
 /// Serves until the client sends `exit`, closes `in_fd`, or stops reading `out_fd` (a write
 /// fails: SIGPIPE must be ignored). Reads from `in_fd` and writes to `out_fd`, nothing else.
-StdioOutcome serve_stdio(int in_fd, int out_fd, const StdioOptions& options);
+/// Returns the server's exit code (LSP 3.17: 0 after shutdown and exit), or why the server
+/// stopped on its own: the input cannot be waited for (MD0901 FileUnavailable), a message
+/// above the limit (MD0902 BadDataFile); `mdesc lsp` then exits 1.
+diag::Expected<int> serve_stdio(int in_fd, int out_fd, const StdioOptions& options);
 
 }  // namespace mdesc::lsp

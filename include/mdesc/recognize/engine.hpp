@@ -11,7 +11,7 @@
 // recognize::Engine engine(task, model, {});
 // engine.step({.t = 0.01, .p_WE = p, .v_WE = v});
 // if (auto i = engine.intention()) std::cout << engine.name(*i) << '\n';
-// engine.commit(*engine.find_action("pick sponge1 table1 jaco"));
+// engine.commit(*engine.parse_action("pick sponge1 table1 jaco"));
 // ```
 
 #include <Eigen/Core>
@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "mdesc/descriptor/motion_table.hpp"
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/ground/grounder.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/recognizer.hpp"
@@ -125,8 +126,8 @@ class Engine {
   std::string name(std::size_t feasible_index) const;
   std::string name(ground::ActionRef a) const;
 
-  /// Parses "pick sponge1 table1 jaco" / "(pick ...)"; `error` says why not.
-  ground::ParsedAction parse_action(std::string_view text) const;
+  /// Parses "pick sponge1 table1 jaco" / "(pick ...)", or says why not (ground::parse_action).
+  diag::Expected<ground::GroundAction> parse_action(std::string_view text) const;
   /// Index of `a` in feasible(), if it is feasible now.
   std::optional<std::size_t> feasible_index(ground::ActionRef a) const;
 
@@ -153,9 +154,10 @@ class Engine {
 
   /// Object moved (a trace "objects" line): replaces object.attribute from now on. Geometric
   /// gates are re-evaluated; if that changes the feasible set the belief restarts.
-  /// Returns an error message when the object or attribute is unknown or the kind differs.
-  std::optional<std::string> update_attribute(std::string_view object, std::string_view attribute,
-                                              const descriptor::AttributeValue& value);
+  /// Fails, changing nothing, when the object is unknown (MD0608), it has no such attribute
+  /// (MD0613) or the value is of another kind (MD0614).
+  diag::Status update_attribute(std::string_view object, std::string_view attribute,
+                                const descriptor::AttributeValue& value);
 
   /// Restarts the belief uniform over the current feasible set (and forgets the intentions
   /// that events could commit).
@@ -205,5 +207,16 @@ class Engine {
   std::optional<ground::GroundAction> last_intention_;
   std::optional<ground::GroundAction> last_endable_[2];  // per trace::EventKind
 };
+
+/// The grounded actions `mdesc ground` lists, sorted: with `reachable`, those the relaxed task
+/// can ever apply (ground::Grounder::reachable(); `model` is not used and may be null); else
+/// those an engine finds feasible in the task's init (Engine::feasible(): an action whose
+/// `reachable` gate is closed is left out, as score, explain and eval leave it out). A
+/// `schema` name keeps only its actions; one the domain lacks is an MD0900 BadOptionValue
+/// failure (ground::find_schema_or_explain). Grounding one schema may take ground::max_work()
+/// steps; past them the result is an MD0803 GroundingLimit failure naming the schema.
+diag::Expected<ground::GroundActionList> grounded_actions(const ground::Task& task,
+                                                          const MotionModel* model, bool reachable,
+                                                          std::string_view schema = {});
 
 }  // namespace mdesc::recognize

@@ -5,7 +5,7 @@
 //
 // Example:
 //   auto r = recognize::explain(engine, sm, sample, "pick sponge1 table1 jaco");
-//   if (r.explanation) std::cout << recognize::render_explanation_text(*r.explanation);
+//   if (r) std::cout << recognize::render_explanation_text(*r);
 
 #include <cstddef>
 #include <cstdint>
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mdesc/descriptor/cost.hpp"
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/ground/grounder.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
@@ -103,16 +104,11 @@ struct Explanation {
   std::optional<std::string> intention;  ///< the recognized intention; nullopt: uncertain
 };
 
-/// An explanation, or why there is none (the action does not parse or does not exist).
-struct ExplainResult {
-  std::optional<Explanation> explanation;
-  std::string error;
-};
-
 /// Explains `action` (spelled as in a trace's commit line) in the engine's current state and
-/// belief, its :motion evaluated for sample `s`; `sm` places the preconditions.
-ExplainResult explain(const Engine& engine, const source::SourceManager& sm, const Sample& s,
-                      std::string_view action);
+/// belief, its :motion evaluated for sample `s`; `sm` places the preconditions. Fails with
+/// MD0900 BadOptionValue when the action does not parse or does not exist (parse_action).
+diag::Expected<Explanation> explain(const Engine& engine, const source::SourceManager& sm,
+                                    const Sample& s, std::string_view action);
 
 /// One plain sentence on what a call measured ("the move makes 90 deg with the axis ...").
 std::string describe_call(const CallExplanation& call);

@@ -7,25 +7,27 @@
 // ```
 // recognize::Engine engine(task, model, {});
 // recognize::TraceMoment m = recognize::moment_from_trace(engine, "run1.trace.ndjson", 2.5, {});
-// if (m.sample) print(recognize::explain(engine, sm, *m.sample, "place sponge1 table1 jaco"));
+// if (m.sample) print(*recognize::explain(engine, sm, *m.sample, "place sponge1 table1 jaco"));
 // ```
 
 #include <Eigen/Core>
 #include <optional>
 #include <string>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/recognize/engine.hpp"
 #include "mdesc/recognize/replay.hpp"
 #include "mdesc/world/world.hpp"
 
 namespace mdesc::recognize {
 
-/// The engine's moment in a trace: `sample`, or why there is none (`replay_error` when the
-/// trace cannot be replayed up to there, else `error`).
+/// The engine's moment in a trace: `sample`, or the failure that says why there is none. When
+/// the trace cannot be replayed up to there, `replay_error` locates that in the trace (render
+/// it with render_replay_error; `sample` holds its message); else the trace ends before the
+/// time (MD0900 BadOptionValue: the --at value).
 struct TraceMoment {
-  std::optional<Sample> sample;
-  std::optional<ReplayError> replay_error;
-  std::string error;
+  diag::Expected<Sample> sample;
+  std::optional<ReplayError> replay_error = std::nullopt;
 };
 
 /// Replays `path` into `engine` up to its first sample at or after `at` (s, finite), which is

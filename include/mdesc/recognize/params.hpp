@@ -7,7 +7,7 @@
 // ```
 // recognize::EngineOptions o;
 // if (auto* p = recognize::find_param("horizon")) p->ref(o) = 1.5;
-// auto file = recognize::read_params_file("fitted.json");   // error: file.error
+// auto file = recognize::read_params_file("fitted.json");   // or file.error()
 // ```
 
 #include <cstdint>
@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/recognize/engine.hpp"
 
 namespace mdesc::recognize {
@@ -61,12 +62,12 @@ std::vector<const ParamSpec*> fitted_params(RecognizerKind kind);
 struct ParamsFile {
   RecognizerKind recognizer = kDefaultRecognizer;
   std::vector<std::pair<std::string, double>> params;  ///< name -> value, file order
-  std::string error;  ///< set when the file could not be read; names the JSON path
 };
 
-/// Reads and validates a PARAMS.json (unknown parameter names, out-of-range values, a wrong
-/// version are errors).
-ParamsFile read_params_file(const std::string& path);
+/// Reads and validates a PARAMS.json: a file that cannot be read is MD0901 FileUnavailable;
+/// one that is not JSON, or has unknown parameter names, out-of-range values or a wrong
+/// version, is MD0902 BadDataFile, the message naming the JSON path.
+diag::Expected<ParamsFile> read_params_file(const std::string& path);
 /// Applies the file's values to `o` (the recognizer too), except the names in `keep`.
 void apply_params(const ParamsFile& f, EngineOptions& o, std::span<const std::string> keep = {});
 /// The JSON Schema of PARAMS.json.
