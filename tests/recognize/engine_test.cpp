@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "ground/fixture.hpp"
+#include "mdesc/ground/limits.hpp"
 #include "mdesc/recognize/explain.hpp"
 #include "mdesc/syntax/parser.hpp"
 #include "mdesc/world/world.hpp"
@@ -114,6 +115,35 @@ TEST(Engine, ReachableGateExcludesPouringWhenTheCupMovesAway) {
   ASSERT_FALSE(kind);
   EXPECT_EQ(kind.error().id, diag::DiagId::WorldAttributeKind);
   EXPECT_EQ(kind.error().message, "cup1.top is a point, not a line");
+}
+
+TEST(GroundedActions, AreTheFeasibleOrReachableSetAndStopAtTheLimit) {
+  Kitchen k;
+  const auto feasible = grounded_actions(*k.task, &*k.model, false);
+  ASSERT_TRUE(feasible) << feasible.error().message;
+  EXPECT_EQ(feasible->size(), k.engine().feasible().size());
+  const auto reachable = grounded_actions(*k.task, nullptr, true);
+  ASSERT_TRUE(reachable) << reachable.error().message;
+  EXPECT_GE(reachable->size(), feasible->size());
+  const auto picks = grounded_actions(*k.task, &*k.model, false, "pick");
+  ASSERT_TRUE(picks) << picks.error().message;
+  ASSERT_GT(picks->size(), 0u);
+  for (auto a : *picks) EXPECT_EQ(k.task->schemas[a.schema].name, "pick");
+  const auto unknown = grounded_actions(*k.task, &*k.model, false, "pik");
+  ASSERT_FALSE(unknown);
+  EXPECT_EQ(unknown.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(unknown.error().message, "the domain has no action 'pik'; did you mean 'pick'?");
+  ground::set_max_work(1);
+  const auto limited = grounded_actions(*k.task, &*k.model, false);
+  const auto limited_reachable = grounded_actions(*k.task, nullptr, true);
+  ground::set_max_work(0);
+  ASSERT_FALSE(limited);
+  EXPECT_EQ(limited.error().id, diag::DiagId::GroundingLimit);
+  EXPECT_NE(limited.error().message.find("takes more than 1 steps (--max-actions)"),
+            std::string::npos)
+      << limited.error().message;
+  ASSERT_FALSE(limited_reachable);
+  EXPECT_EQ(limited_reachable.error().id, diag::DiagId::GroundingLimit);
 }
 
 TEST(Engine, AGapIsReportedNotAReset) {

@@ -730,8 +730,14 @@ void expect_escaped(const ProcessResult& r, const std::string& what,
   const auto at = raw_control_at(both);
   EXPECT_EQ(at, std::string::npos) << what << ": raw control at byte " << at << ":\n"
                                    << shown(both);
-  EXPECT_NE(both.find(shows), std::string::npos) << what << ": the escape is not shown at all:\n"
-                                                 << shown(both);
+  // A failure rendered as a diagnostic (diag/render_text) shows ESC as <U+001B>; other text
+  // shows it as \u001b (shell::escape_unsafe).
+  const std::string as_diagnostic =
+      shows.rfind("\\u001b", 0) == 0 ? "<U+001B>" + shows.substr(6) : shows;
+  EXPECT_TRUE(both.find(shows) != std::string::npos ||
+              both.find(as_diagnostic) != std::string::npos)
+      << what << ": the escape is not shown at all:\n"
+      << shown(both);
   EXPECT_EQ(r.signal, 0) << what;
   EXPECT_FALSE(r.timed_out) << what;
 }

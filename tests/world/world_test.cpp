@@ -187,10 +187,20 @@ TEST(WorldJson, MalformedFacts) {
   auto w = good_world();
   w["init"] = {"free jaco", "(on (sponge1) table1)", "(free ?m)", "(not (empty cup1))"};
   const Found f = check(w.dump());
-  std::vector<std::string> paths;
+  std::vector<std::string> paths, messages;
   for (const auto& i : f.issues)
-    if (i.id == DiagId::WorldBadFact) paths.push_back(i.where.path);
+    if (i.id == DiagId::WorldBadFact) {
+      paths.push_back(i.where.path);
+      messages.push_back(i.message);
+    }
   EXPECT_EQ(paths, (std::vector<std::string>{"/init/0", "/init/1", "/init/2"})) << f.rendered;
+  EXPECT_EQ(messages,
+            (std::vector<std::string>{
+                "\"free jaco\" is not an atom; write it as \"(PREDICATE OBJECT...)\", "
+                "e.g. \"(on sponge1 table1)\"",
+                "\"(on (sponge1) table1)\" has nested parentheses; arguments must be "
+                "object names",
+                "\"(free ?m)\" has the variable ?m; init facts are ground: name objects"}));
   EXPECT_EQ(only(f, DiagId::WorldIgnoredFact).where.path, "/init/3");
 }
 
