@@ -35,27 +35,26 @@ int run_live(const LiveOptions& o, Io& io) {
   live::SessionConfig config = o.live;
   config.read_paths = {o.paths.domain, o.paths.world, o.paths.geometry};
   config.world_name = std::filesystem::path(o.paths.world).filename().string();
-  std::string error;
-  auto live_session = live::Session::prepare(std::move(config), error);
-  if (!live_session) return input_error(io, error);
+  auto prepared = live::Session::prepare(std::move(config));
+  if (!prepared) return input_error(io, prepared.error());
+  live::Session& live_session = **prepared;
   auto session = load_session(o.paths, io, o.color);
   if (!session) return kExitInput;
   if (session->world->manipulator)
-    live_session->config().arms.sim.start = live::base_pose(*session->world->manipulator);
+    live_session.config().arms.sim.start = live::base_pose(*session->world->manipulator);
   RecognizerCli rec = o.recognizer;
   if (!resolve_recognizer(rec, io)) return kExitInput;
   recognize::Engine engine(*session->task, *session->model, rec.engine);
-  if (auto e = live_session->check_replay(*session, rec.engine)) {
+  if (auto e = live_session.check_replay(*session, rec.engine)) {
     const bool color = use_color(o.color, io.err_is_tty, io);
     io.err_raw(color) << recognize::render_replay_error(*e, color);
     return kExitInput;
   }
-  if (error = live_session->check_recordings(); !error.empty()) return input_error(io, error);
 
   // Before the parts: a ^C during a slow ROS connect still ends cleanly.
   live::SignalStop signals;
-  if (error = live_session->open(); !error.empty()) return input_error(io, error);
-  io.err << live_session->input_hint(o.stdin_is_tty);
+  if (auto ok = live_session.open(); !ok) return input_error(io, ok.error());
+  io.err << live_session.input_hint(o.stdin_is_tty);
 
   live::RecognizerEngine adapter(engine, 1.0 / o.live.loop.rate_hz);
   // The status line of a terminal is mdesc's own control (\r, erase, bold): unfiltered, with
@@ -64,11 +63,11 @@ int run_live(const LiveOptions& o, Io& io) {
                        {io.out_is_tty, use_color(o.color, io.out_is_tty, io),
                         [](std::string_view s) { return escape_unsafe(s); }});
   live::CyclePrinter printer(text, io.out, io.err, &io.out_raw());
-  io.err << live_session->describe(adapter);
+  io.err << live_session.describe(adapter);
   io.err.flush();
-  const live::LoopReport report = live_session->run(adapter, printer, signals.flag());
+  const live::LoopReport report = live_session.run(adapter, printer, signals.flag());
   printer.finish();
-  const live::RunEnd end = live_session->finish(report, printer.broken_pipe());
+  const live::RunEnd end = live_session.finish(report, printer.broken_pipe());
   io.err << end.message;
   return end.status;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Private factories of the live module's inputs and arms (factory.cpp picks among them).
+// Private factories of the live module's inputs and arms (factory.cpp picks among them). Each
+// fails as open_input / open_arm say (input.hpp, arm.hpp).
 #include <memory>
 #include <string>
 
@@ -10,13 +11,13 @@ namespace mdesc::live::detail {
 
 std::unique_ptr<Input> make_ndjson_input(int fd, std::string name);
 /// The terminal: `stdin_fd` when it is one, else /dev/tty; switched to raw mode until destroyed.
-std::unique_ptr<Input> make_keyboard_input(int stdin_fd, const KeyboardOptions& options,
-                                           std::string& error);
-std::unique_ptr<Input> make_replay_input(const std::string& path, std::string& error);
+diag::Expected<std::unique_ptr<Input>> make_keyboard_input(int stdin_fd,
+                                                           const KeyboardOptions& options);
+diag::Expected<std::unique_ptr<Input>> make_replay_input(const std::string& path);
 /// Only in builds with libspnav (MDESC_HAVE_SPACENAV).
-std::unique_ptr<Input> make_spacenav_input(const SpacenavOptions& options, std::string& error);
+diag::Expected<std::unique_ptr<Input>> make_spacenav_input(const SpacenavOptions& options);
 /// Only in builds with ROS (MDESC_HAVE_ROS).
-std::unique_ptr<Input> make_ros_input(const RosInputOptions& options, std::string& error);
-std::unique_ptr<Arm> make_ros_arm(const RosArmOptions& options, std::string& error);
+diag::Expected<std::unique_ptr<Input>> make_ros_input(const RosInputOptions& options);
+diag::Expected<std::unique_ptr<Arm>> make_ros_arm(const RosArmOptions& options);
 
 }  // namespace mdesc::live::detail

@@ -42,24 +42,26 @@ std::array<double, 6> six(const Twist& v) {
 }
 }  // namespace
 
-std::unique_ptr<BagRecorder> BagRecorder::open(const std::string& path, const BagOptions& options,
-                                               std::string& error) {
+diag::Expected<std::unique_ptr<BagRecorder>> BagRecorder::open(const std::string& path,
+                                                               const BagOptions& options) {
   const BagTopics t = bag_topics(options);
-  const detail::RosPluginApi* plugin = detail::load_ros_plugin(error);
-  if (!plugin) return nullptr;
-  if (!plugin->open_bag) {
-    error = "the ROS plugin was built without rosbag_storage";
-    return nullptr;
-  }
+  const auto& plugin = detail::load_ros_plugin();
+  if (!plugin) return plugin.error();
+  const auto open_bag = (*plugin)->open_bag;
+  if (!open_bag)
+    return diag::failure(diag::DiagId::DeviceUnavailable,
+                         "the ROS plugin was built without rosbag_storage");
+  auto writer = detail::call_plugin(diag::DiagId::FileUnavailable, [&] {
+    return open_bag(path, {t.command, t.velocity, t.pose, t.intention, t.frame_id});
+  });
+  if (!writer) return std::move(writer).error();
   auto impl = std::make_unique<Impl>();
-  impl->writer =
-      plugin->open_bag(path, {t.command, t.velocity, t.pose, t.intention, t.frame_id}, error);
-  if (!impl->writer) return nullptr;
+  impl->writer = std::move(*writer);
   return std::unique_ptr<BagRecorder>(new BagRecorder(std::move(impl)));
 }
 
-bool BagRecorder::record(const CycleRecord& c, std::string_view intention_line) {
-  if (!error_.empty()) return false;
+diag::Status BagRecorder::record(const CycleRecord& c, std::string_view intention_line) {
+  if (!written_) return written_;
   Impl& d = *impl_;
   const auto t_ns = static_cast<std::int64_t>(std::llround(c.input.t * 1e9));
   if (!d.epoch_ns) {
@@ -76,36 +78,34 @@ bool BagRecorder::record(const CycleRecord& c, std::string_view intention_line) 
   m.p = {pose.p_BE.x(), pose.p_BE.y(), pose.p_BE.z()};
   m.q = {pose.q_BE.x(), pose.q_BE.y(), pose.q_BE.z(), pose.q_BE.w()};
   m.intention.assign(intention_line);
-  if (!d.writer->write(m, error_)) return false;
+  written_ = detail::call_plugin(diag::DiagId::FileUnavailable, [&d] { d.writer->write(d.msg); });
+  if (!written_) return written_;
   ++cycles_;
-  return true;
+  return {};
 }
 
-bool BagRecorder::close() {
-  std::string error;
-  if (impl_->writer->close(error)) return true;
-  if (error_.empty()) error_ = error;
-  return false;
+diag::Status BagRecorder::close() {
+  return detail::call_plugin(diag::DiagId::FileUnavailable, [this] { impl_->writer->close(); });
 }
 
 #else
 
 struct BagRecorder::Impl {};
 
-std::unique_ptr<BagRecorder> BagRecorder::open(const std::string&, const BagOptions&,
-                                               std::string& error) {
-  error =
-      "this mdesc was built without ROS 1's rosbag_storage (Debian: librosbag-storage-dev, "
-      "see scripts/deps.sh)";
-  return nullptr;
+diag::Expected<std::unique_ptr<BagRecorder>> BagRecorder::open(const std::string&,
+                                                               const BagOptions&) {
+  return diag::failure(diag::DiagId::DeviceUnavailable,
+                       "this mdesc was built without ROS 1's rosbag_storage (Debian: "
+                       "librosbag-storage-dev, see scripts/deps.sh)");
 }
 
-bool BagRecorder::record(const CycleRecord&, std::string_view) { return false; }
-bool BagRecorder::close() { return true; }
+// Never called: open() makes no recorder in this build.
+diag::Status BagRecorder::record(const CycleRecord&, std::string_view) { return written_; }
+diag::Status BagRecorder::close() { return {}; }
 
 #endif
 
 BagRecorder::BagRecorder(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-BagRecorder::~BagRecorder() { close(); }
+BagRecorder::~BagRecorder() { static_cast<void>(close()); }  // a failure here has no one to tell
 
 }  // namespace mdesc::live

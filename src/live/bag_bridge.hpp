@@ -30,14 +30,16 @@ struct CycleMessages {
   std::string intention;
 };
 
+/// A bag being written. Its failures are exceptions (std::runtime_error, or rosbag_storage's
+/// own), which bag.cpp turns into diag::Status: see ros_plugin.hpp.
 class BagWriter {
  public:
   /// Closes the bag if close() was not called, ignoring errors.
   virtual ~BagWriter() = default;
   /// Writes the cycle's messages as one chunk and hands it to the kernel.
-  virtual bool write(const CycleMessages& m, std::string& error) = 0;
-  /// Writes the index and closes the file.
-  virtual bool close(std::string& error) = 0;
+  virtual void write(const CycleMessages& m) = 0;
+  /// Writes the index and closes the file; nothing once closed.
+  virtual void close() = 0;
 };
 
 }  // namespace mdesc::live::detail::bag_bridge

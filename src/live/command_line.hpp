@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/live/types.hpp"
 
 namespace mdesc::live::detail {
@@ -24,8 +25,8 @@ struct CommandLine {
 /// and "event" ("grasp" | "release"); the other trace fields (t, position, orientation, label,
 /// commit, objects) are accepted, `t` is returned, the rest ignored; a header line is
 /// recognised by "mdesc_trace". Unknown fields are errors (they are usually typos).
-/// Returns false with `error` set ("\"linear\" needs 3 numbers, got 2").
-bool parse_command_line(std::string_view text, CommandLine& out, std::string& error);
+/// Fails with MD0900 saying what is wrong ("\"linear\" needs 3 numbers, got 2").
+diag::Expected<CommandLine> parse_command_line(std::string_view text);
 
 /// True for a line of only blanks.
 bool is_blank(std::string_view line);

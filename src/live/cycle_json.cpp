@@ -69,11 +69,12 @@ BagCycleSink::BagCycleSink(BagRecorder& bag, const RecognizerEngine& engine, std
 bool BagCycleSink::on_cycle(const CycleRecord& c) {
   buf_.clear();
   format_cycle_json(c, engine_, buf_);
-  return bag_.record(c, std::string_view(buf_.data(), buf_.size()));
+  written_ = bag_.record(c, std::string_view(buf_.data(), buf_.size()));
+  return written_.has_value();
 }
 
 std::string BagCycleSink::error() const {
-  return fmt::format("writing '{}': {}", path_, bag_.error());
+  return fmt::format("writing '{}': {}", path_, written_ ? "" : written_.error().message);
 }
 
 }  // namespace mdesc::live

@@ -8,10 +8,6 @@
 
 namespace mdesc::live {
 
-#ifndef MDESC_HAVE_ROS
-constexpr const char* kNoRos = "this mdesc was built without ROS 1 (see scripts/deps.sh live)";
-#endif
-
 bool built_with_spacenav() {
 #ifdef MDESC_HAVE_SPACENAV
   return true;
@@ -55,10 +51,9 @@ struct SpecWord {
 // `text` as one of `words`: the whole word, or a word ending in ':' and a non-empty argument.
 // Unknown: an error "unknown WHAT 'TEXT'; expected EXPECTED".
 template <typename Kind, std::size_t N>
-std::optional<SpecWord<Kind>> parse_spec(std::string_view text,
-                                         const source::EnumNames<Kind, N>& words,
-                                         std::string_view what, std::string_view expected,
-                                         std::string& error) {
+diag::Expected<SpecWord<Kind>> parse_spec(std::string_view text,
+                                          const source::EnumNames<Kind, N>& words,
+                                          std::string_view what, std::string_view expected) {
   for (const auto& w : words.entries) {
     if (!w.name.ends_with(':')) {
       if (text == w.name) return SpecWord<Kind>{w.value, {}};
@@ -66,88 +61,87 @@ std::optional<SpecWord<Kind>> parse_spec(std::string_view text,
       return SpecWord<Kind>{w.value, text.substr(w.name.size())};
     }
   }
-  error = fmt::format("unknown {} '{}'; expected {}", what, text, expected);
-  return std::nullopt;
+  return diag::failure(diag::DiagId::BadOptionValue,
+                       fmt::format("unknown {} '{}'; expected {}", what, text, expected));
 }
+
+#ifndef MDESC_HAVE_ROS
+diag::Diagnostic no_ros() {
+  return diag::failure(diag::DiagId::DeviceUnavailable,
+                       "this mdesc was built without ROS 1 (see scripts/deps.sh live)");
+}
+#endif
 
 }  // namespace
 
-std::optional<InputSpec> parse_input_spec(std::string_view text, std::string& error) {
-  const auto word = parse_spec(text, kInputWords, "input",
-                               "spacenav, ros, keyboard, ndjson:- or replay:FILE", error);
-  if (!word) return std::nullopt;
+diag::Expected<InputSpec> parse_input_spec(std::string_view text) {
+  auto word =
+      parse_spec(text, kInputWords, "input", "spacenav, ros, keyboard, ndjson:- or replay:FILE");
+  if (!word) return std::move(word).error();
   return InputSpec{word->kind, std::string(word->argument)};
 }
 
-std::optional<ArmSpec> parse_arm_spec(std::string_view text, std::string& error) {
-  const auto word = parse_spec(text, kArmWords, "arm", "sim, ros, ros:ROBOT or none", error);
-  if (!word) return std::nullopt;
+diag::Expected<ArmSpec> parse_arm_spec(std::string_view text) {
+  auto word = parse_spec(text, kArmWords, "arm", "sim, ros, ros:ROBOT or none");
+  if (!word) return std::move(word).error();
   ArmSpec spec{word->kind, std::string(word->argument)};
   // The robot name becomes part of topic names: keep it to what ROS allows there.
   for (const char c : spec.robot) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) {
-      error = fmt::format("robot name '{}' may only hold letters, digits and '_'", spec.robot);
-      return std::nullopt;
-    }
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+      return diag::failure(
+          diag::DiagId::BadOptionValue,
+          fmt::format("robot name '{}' may only hold letters, digits and '_'", spec.robot));
   }
   return spec;
 }
 
-OpenedInput open_input(const InputSpec& spec, const InputOptions& options) {
-  OpenedInput r;
+diag::Expected<std::unique_ptr<Input>> open_input(const InputSpec& spec,
+                                                  const InputOptions& options) {
   switch (spec.kind) {
     case InputSpec::Kind::kNdjson:
-      r.input = detail::make_ndjson_input(options.stdin_fd, options.stdin_name);
-      break;
+      return detail::make_ndjson_input(options.stdin_fd, options.stdin_name);
     case InputSpec::Kind::kKeyboard:
-      r.input = detail::make_keyboard_input(options.stdin_fd, options.keyboard, r.error);
-      break;
+      return detail::make_keyboard_input(options.stdin_fd, options.keyboard);
     case InputSpec::Kind::kReplay:
-      r.input = detail::make_replay_input(spec.argument, r.error);
-      break;
+      return detail::make_replay_input(spec.argument);
     case InputSpec::Kind::kSpacenav:
 #ifdef MDESC_HAVE_SPACENAV
-      r.input = detail::make_spacenav_input(options.spacenav, r.error);
+      return detail::make_spacenav_input(options.spacenav);
 #else
-      r.error = "this mdesc was built without libspnav (install libspnav-dev and libx11-dev)";
+      return diag::failure(
+          diag::DiagId::DeviceUnavailable,
+          "this mdesc was built without libspnav (install libspnav-dev and libx11-dev)");
 #endif
-      break;
     case InputSpec::Kind::kRos:
 #ifdef MDESC_HAVE_ROS
-      r.input = detail::make_ros_input(options.ros, r.error);
+      return detail::make_ros_input(options.ros);
 #else
-      r.error = kNoRos;
+      return no_ros();
 #endif
-      break;
   }
-  return r;
+  return diag::failure(diag::DiagId::BadOptionValue, "unknown input");
 }
 
-OpenedArm open_arm(const ArmSpec& spec, const ArmOptions& options) {
-  OpenedArm r;
+diag::Expected<std::unique_ptr<Arm>> open_arm(const ArmSpec& spec, const ArmOptions& options) {
   switch (spec.kind) {
     case ArmSpec::Kind::kSim:
-      r.arm = make_sim_arm(options.sim);
-      break;
+      return make_sim_arm(options.sim);
     case ArmSpec::Kind::kNone: {
       SimArmOptions none = options.sim;
       none.bounded = false;
-      r.arm = make_sim_arm(none);
-      break;
+      return make_sim_arm(none);
     }
-    case ArmSpec::Kind::kRos:
+    case ArmSpec::Kind::kRos: {
 #ifdef MDESC_HAVE_ROS
-    {
       RosArmOptions ros = options.ros;
       if (!spec.robot.empty()) ros.robot = spec.robot;
-      r.arm = detail::make_ros_arm(ros, r.error);
-    }
+      return detail::make_ros_arm(ros);
 #else
-      r.error = kNoRos;
+      return no_ros();
 #endif
-    break;
+    }
   }
-  return r;
+  return diag::failure(diag::DiagId::BadOptionValue, "unknown arm");
 }
 
 }  // namespace mdesc::live

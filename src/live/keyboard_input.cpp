@@ -50,6 +50,11 @@ extern "C" void restore_on_crash(int signo) {
   ::raise(signo);
 }
 
+/// The terminal cannot be used (MD0903).
+diag::Diagnostic terminal_failure(std::string message) {
+  return diag::failure(diag::DiagId::DeviceUnavailable, std::move(message));
+}
+
 class KeyboardInput final : public Input {
  public:
   KeyboardInput(int fd, bool owned, std::string name, const KeyboardOptions& o)
@@ -67,17 +72,14 @@ class KeyboardInput final : public Input {
   /// Raw mode: no line editing, no echo, reads that return at once; ISIG kept, so that ^C and
   /// ^\ still raise SIGINT and SIGQUIT, which stop the arm. ^Z is disabled: a stopped mdesc
   /// would leave the terminal raw.
-  bool enter_raw(std::string& error) {
-    if (::tcgetpgrp(fd_) != ::getpgrp()) {
-      error =
-          fmt::format("{} is not in the foreground (run mdesc live as a foreground job)", name_);
-      return false;
-    }
+  diag::Status enter_raw() {
+    if (::tcgetpgrp(fd_) != ::getpgrp())
+      return terminal_failure(
+          fmt::format("{} is not in the foreground (run mdesc live as a foreground job)", name_));
     termios raw{};
-    if (::tcgetattr(fd_, &g_saved) != 0) {
-      error = fmt::format("cannot read the settings of {}: {}", name_, std::strerror(errno));
-      return false;
-    }
+    if (::tcgetattr(fd_, &g_saved) != 0)
+      return terminal_failure(
+          fmt::format("cannot read the settings of {}: {}", name_, std::strerror(errno)));
     raw = g_saved;
     raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO | ECHONL | IEXTEN);
     raw.c_lflag |= ISIG;
@@ -95,12 +97,11 @@ class KeyboardInput final : public Input {
       ::sigaction(kCrashSignals[i], &sa, &g_crash_old[i]);
     }
     crash_handlers_ = true;
-    if (::tcsetattr(fd_, TCSANOW, &raw) != 0) {
-      error = fmt::format("cannot switch {} to raw mode: {}", name_, std::strerror(errno));
-      return false;
-    }
+    if (::tcsetattr(fd_, TCSANOW, &raw) != 0)
+      return terminal_failure(
+          fmt::format("cannot switch {} to raw mode: {}", name_, std::strerror(errno)));
     g_raw.store(true);
-    return true;
+    return {};
   }
 
   std::string describe() const override { return fmt::format("keyboard ({})", name_); }
@@ -143,12 +144,10 @@ class KeyboardInput final : public Input {
 
 }  // namespace
 
-std::unique_ptr<Input> make_keyboard_input(int stdin_fd, const KeyboardOptions& options,
-                                           std::string& error) {
-  if (g_in_use.exchange(true)) {
-    error = "only one keyboard input can be open in a process";
-    return nullptr;
-  }
+diag::Expected<std::unique_ptr<Input>> make_keyboard_input(int stdin_fd,
+                                                           const KeyboardOptions& options) {
+  if (g_in_use.exchange(true))
+    return terminal_failure("only one keyboard input can be open in a process");
   std::unique_ptr<KeyboardInput> in;
   if (::isatty(stdin_fd) == 1) {
     in = std::make_unique<KeyboardInput>(stdin_fd, false, "standard input", options);
@@ -156,16 +155,15 @@ std::unique_ptr<Input> make_keyboard_input(int stdin_fd, const KeyboardOptions& 
     const int fd = ::open("/dev/tty", O_RDWR | O_NOCTTY | O_CLOEXEC);
     if (fd < 0) {
       g_in_use.store(false);
-      error = fmt::format(
+      return terminal_failure(fmt::format(
           "no terminal to read keys from (standard input is not a terminal and /dev/tty cannot "
           "be opened: {}); run it in a terminal, or use --input ndjson:- for commands on a pipe",
-          std::strerror(errno));
-      return nullptr;
+          std::strerror(errno)));
     }
     in = std::make_unique<KeyboardInput>(fd, true, "/dev/tty", options);
   }
-  if (!in->enter_raw(error)) return nullptr;  // the destructor restores and releases
-  return in;
+  if (auto raw = in->enter_raw(); !raw) return std::move(raw).error();  // the destructor restores
+  return std::unique_ptr<Input>(std::move(in));
 }
 
 }  // namespace mdesc::live::detail

@@ -65,18 +65,20 @@ std::string RecognizerRecorder::error() const {
   return fmt::format("writing '{}': {}", path_, rec_.error());
 }
 
-std::FILE* open_recording(const std::string& path, std::string& error) {
+diag::Expected<std::FILE*> open_recording(const std::string& path) {
+  const auto cannot = [&path](std::string_view why) {
+    return diag::failure(diag::DiagId::FileUnavailable,
+                         fmt::format("cannot write '{}': {}", path, why));
+  };
   const int fd =
       ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC | O_NOCTTY, 0666);
-  if (fd < 0) {
-    error =
-        errno == ENXIO ? std::string("it is a FIFO that no process reads") : std::strerror(errno);
-    return nullptr;
-  }
+  if (fd < 0)
+    return cannot(errno == ENXIO ? "it is a FIFO that no process reads" : std::strerror(errno));
   std::FILE* f = ::fdopen(fd, "w");
   if (!f) {
-    error = std::strerror(errno);
+    const int fdopen_errno = errno;
     ::close(fd);
+    return cannot(std::strerror(fdopen_errno));
   }
   return f;
 }

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "ros_plugin.hpp"
@@ -57,16 +58,15 @@ ros::NodeHandle& handle_of(Node& node) { return static_cast<RosNode&>(node).hand
 
 }  // namespace
 
-std::shared_ptr<Node> acquire_node(double timeout, std::string& error) {
+std::shared_ptr<Node> acquire_node(double timeout) {
   static std::mutex mu;
   static std::weak_ptr<Node> current;
   static bool initialised = false;
   std::lock_guard<std::mutex> lock(mu);
   if (auto s = current.lock()) return s;
-  if (initialised) {
-    error = "the ROS node of this process was shut down; it cannot be started again";
-    return nullptr;
-  }
+  if (initialised)
+    throw std::runtime_error(
+        "the ROS node of this process was shut down; it cannot be started again");
   int argc = 0;
   // mdesc handles SIGINT itself (it stops the arm first); nothing is logged over /rosout.
   ros::init(argc, nullptr, "mdesc_live",
@@ -78,11 +78,9 @@ std::shared_ptr<Node> acquire_node(double timeout, std::string& error) {
   const auto end = std::chrono::steady_clock::now() +
                    std::chrono::milliseconds(static_cast<long>(std::max(timeout, 0.0) * 1000));
   while (!ros::master::check()) {
-    if (std::chrono::steady_clock::now() >= end) {
-      error =
-          "no ROS master at " + ros::master::getURI() + " (is roscore running? see ROS_MASTER_URI)";
-      return nullptr;
-    }
+    if (std::chrono::steady_clock::now() >= end)
+      throw std::runtime_error("no ROS master at " + ros::master::getURI() +
+                               " (is roscore running? see ROS_MASTER_URI)");
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   auto node = std::make_shared<RosNode>();

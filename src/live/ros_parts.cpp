@@ -26,21 +26,20 @@ class RosArm final : public Arm {
   ~RosArm() override { stop(); }
 
   /// Waits for the driver: subscribed to the commands, and a first tool_pose received.
-  bool connect(std::string& error) {
+  diag::Status connect() {
     const auto end = Clock::now() + seconds_to_duration(options_.connect_timeout);
     while (link_->command_subscribers() == 0 || !link_->pose().have) {
       node_->spin_once();
-      if (Clock::now() >= end) {
-        error = fmt::format(
-            "no kinova-ros driver answered within {} s ({}in/cartesian_velocity has {} "
-            "subscribers; {}out/tool_pose {})",
-            options_.connect_timeout, link_->prefix(), link_->command_subscribers(),
-            link_->prefix(), link_->pose().have ? "received" : "never received");
-        return false;
-      }
+      if (Clock::now() >= end)
+        return diag::failure(
+            diag::DiagId::DeviceUnavailable,
+            fmt::format("no kinova-ros driver answered within {} s ({}in/cartesian_velocity has "
+                        "{} subscribers; {}out/tool_pose {})",
+                        options_.connect_timeout, link_->prefix(), link_->command_subscribers(),
+                        link_->prefix(), link_->pose().have ? "received" : "never received"));
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    return true;
+    return {};
   }
 
   std::string describe() const override {
@@ -133,24 +132,31 @@ class RosInput final : public Input {
   RosInputOptions options_;
 };
 
-}  // namespace
-
-std::unique_ptr<Arm> make_ros_arm(const RosArmOptions& options, std::string& error) {
-  const RosPluginApi* plugin = load_ros_plugin(error);
-  if (!plugin) return nullptr;
-  auto node = plugin->acquire_node(options.connect_timeout, error);
-  if (!node) return nullptr;
-  auto arm = std::make_unique<RosArm>(*plugin, std::move(node), options);
-  if (!arm->connect(error)) return nullptr;
-  return arm;
+/// The plugin's node, started once a master answers within `timeout` s.
+diag::Expected<std::shared_ptr<ros_bridge::Node>> node_of(const RosPluginApi& plugin,
+                                                          double timeout) {
+  return call_plugin(diag::DiagId::DeviceUnavailable,
+                     [&plugin, timeout] { return plugin.acquire_node(timeout); });
 }
 
-std::unique_ptr<Input> make_ros_input(const RosInputOptions& options, std::string& error) {
-  const RosPluginApi* plugin = load_ros_plugin(error);
-  if (!plugin) return nullptr;
-  auto node = plugin->acquire_node(5.0, error);
-  if (!node) return nullptr;
-  return std::make_unique<RosInput>(*plugin, std::move(node), options);
+}  // namespace
+
+diag::Expected<std::unique_ptr<Arm>> make_ros_arm(const RosArmOptions& options) {
+  const auto& plugin = load_ros_plugin();
+  if (!plugin) return plugin.error();
+  auto node = node_of(**plugin, options.connect_timeout);
+  if (!node) return std::move(node).error();
+  auto arm = std::make_unique<RosArm>(**plugin, std::move(*node), options);
+  if (auto connected = arm->connect(); !connected) return std::move(connected).error();
+  return std::unique_ptr<Arm>(std::move(arm));
+}
+
+diag::Expected<std::unique_ptr<Input>> make_ros_input(const RosInputOptions& options) {
+  const auto& plugin = load_ros_plugin();
+  if (!plugin) return plugin.error();
+  auto node = node_of(**plugin, 5.0);
+  if (!node) return std::move(node).error();
+  return std::unique_ptr<Input>(std::make_unique<RosInput>(**plugin, std::move(*node), options));
 }
 
 }  // namespace mdesc::live::detail

@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -28,16 +29,11 @@ std::vector<std::string> plugin_candidates() {
   return paths;
 }
 
-struct LoadedPlugin {
-  const RosPluginApi* api = nullptr;
-  std::string error;
-};
-
-LoadedPlugin load() {
-  LoadedPlugin r;
+diag::Expected<const RosPluginApi*> load() {
   std::string tried;
-  const auto note = [&tried](const std::string& path, const std::string& why) {
-    tried += fmt::format("{}{} ({})", tried.empty() ? "" : "; ", path, why);
+  // Adds a path that did not load, and the reason, to the list of those tried.
+  const auto note = [&tried](std::string_view path, std::string_view reason) {
+    tried += fmt::format("{}{} ({})", tried.empty() ? "" : "; ", path, reason);
   };
   for (const std::string& path : plugin_candidates()) {
     // RTLD_LOCAL: the ROS libraries' symbols stay out of the program's namespace. The handle is
@@ -59,23 +55,21 @@ LoadedPlugin load() {
       note(path, fmt::format("plugin ABI version {}, this mdesc needs {}", api->abi_version,
                              kRosPluginAbiVersion));
     } else {
-      r.api = api;
-      return r;
+      return api;
     }
     dlclose(handle);
   }
-  r.error =
+  return diag::failure(
+      diag::DiagId::DeviceUnavailable,
       fmt::format("cannot load the ROS plugin {} (set MDESC_ROS_PLUGIN to its path); tried {}",
-                  kPluginFile, tried);
-  return r;
+                  kPluginFile, tried));
 }
 
 }  // namespace
 
-const RosPluginApi* load_ros_plugin(std::string& error) {
-  static const LoadedPlugin plugin = load();  // once per process; thread-safe initialisation
-  if (!plugin.api) error = plugin.error;
-  return plugin.api;
+const diag::Expected<const RosPluginApi*>& load_ros_plugin() {
+  static const auto plugin = load();  // once per process; thread-safe initialisation
+  return plugin;
 }
 
 }  // namespace mdesc::live::detail

@@ -36,15 +36,23 @@ int exit_status(const LoopReport& report, bool bag_closed, bool broken_pipe, std
   return 0;
 }
 
+/// `failure`, its message put after `context`: "cannot open arm 'ros': no ROS master ...".
+diag::Diagnostic within(const std::string& context, diag::Diagnostic failure) {
+  failure.message = context + ": " + failure.message;
+  return failure;
+}
+
 }  // namespace
 
 Session::~Session() = default;
 
-std::unique_ptr<Session> Session::prepare(SessionConfig config, std::string& error) {
-  auto in = parse_input_spec(config.input, error);
-  auto a = in ? parse_arm_spec(config.arm, error) : std::nullopt;
-  auto axes = a ? parse_axis_map(config.axis_map, error) : std::nullopt;
-  if (!in || !a || !axes) return nullptr;
+diag::Expected<std::unique_ptr<Session>> Session::prepare(SessionConfig config) {
+  auto in = parse_input_spec(config.input);
+  if (!in) return std::move(in).error();
+  auto a = parse_arm_spec(config.arm);
+  if (!a) return std::move(a).error();
+  auto axes = parse_axis_map(config.axis_map);
+  if (!axes) return std::move(axes).error();
   std::unique_ptr<Session> s(new Session(std::move(config)));
   s->input_spec_ = *in;
   s->arm_spec_ = *a;
@@ -66,48 +74,60 @@ std::optional<recognize::ReplayError> Session::check_replay(
   return recognize::replay_trace(dry, input_spec_.argument, ro, quiet).error;
 }
 
-std::string Session::check_recordings() const {
+diag::Status Session::check_recordings() const {
   if (!c_.record_bag.empty() && !built_with_rosbag())
-    return "--record-bag needs a build with ROS 1 (Debian: librosbag-storage-dev and the ROS "
-           "packages of scripts/deps.sh test); this mdesc was built without it";
+    return diag::failure(diag::DiagId::DeviceUnavailable,
+                         "--record-bag needs a build with ROS 1 (Debian: librosbag-storage-dev "
+                         "and the ROS packages of scripts/deps.sh test); this mdesc was built "
+                         "without it");
   std::vector<std::string> read_paths = c_.read_paths;
   if (input_spec_.kind == InputSpec::Kind::kReplay) read_paths.push_back(input_spec_.argument);
   for (const auto& [option, path] :
        {std::pair{"--record", c_.record}, std::pair{"--record-bag", c_.record_bag}}) {
     if (path.empty()) continue;
     if (const auto same = same_file_as(path, read_paths))
-      return fmt::format("{} '{}' is the input '{}'; recording over it would destroy it", option,
-                         path, *same);
+      return diag::failure(
+          diag::DiagId::BadOptionValue,
+          fmt::format("{} '{}' is the input '{}'; recording over it would destroy it", option, path,
+                      *same));
   }
   if (!c_.record.empty() && c_.record == c_.record_bag)
-    return fmt::format("--record and --record-bag name the same file '{}'", c_.record);
+    return diag::failure(
+        diag::DiagId::BadOptionValue,
+        fmt::format("--record and --record-bag name the same file '{}'", c_.record));
   return {};
 }
 
-std::string Session::open() {
-  arm_ = open_arm(arm_spec_, c_.arms);
-  if (!arm_.arm) return fmt::format("cannot open arm '{}': {}", c_.arm, arm_.error);
-  input_ = open_input(input_spec_, c_.inputs);
-  if (!input_.input) {
-    arm_.arm->stop();
-    return fmt::format("cannot open input '{}': {}", c_.input, input_.error);
+diag::Status Session::open() {
+  if (auto checked = check_recordings(); !checked) return checked;
+  auto arm = open_arm(arm_spec_, c_.arms);
+  if (!arm) return within(fmt::format("cannot open arm '{}'", c_.arm), std::move(arm).error());
+  arm_ = std::move(*arm);
+  auto input = open_input(input_spec_, c_.inputs);
+  if (!input) {
+    arm_->stop();
+    return within(fmt::format("cannot open input '{}'", c_.input), std::move(input).error());
   }
-  std::string error = open_recordings();
-  if (!error.empty()) arm_.arm->stop();
-  return error;
+  input_ = std::move(*input);
+  diag::Status recording = open_recordings();
+  if (!recording) arm_->stop();
+  return recording;
 }
 
-std::string Session::open_recordings() {
-  std::string error;
+diag::Status Session::open_recordings() {
   if (!c_.record.empty()) {
-    record_.reset(open_recording(c_.record, error));
-    if (!record_) return fmt::format("cannot write '{}': {}", c_.record, error);
+    auto file = open_recording(c_.record);
+    if (!file) return std::move(file).error();
+    record_.reset(*file);
   }
   if (!c_.record_bag.empty()) {
     BagOptions bag_options;
     bag_options.robot = arm_spec_.robot.empty() ? c_.arms.ros.robot : arm_spec_.robot;
-    bag_ = BagRecorder::open(c_.record_bag, bag_options, error);
-    if (!bag_) return fmt::format("--record-bag: cannot write '{}': {}", c_.record_bag, error);
+    auto bag = BagRecorder::open(c_.record_bag, bag_options);
+    if (!bag)
+      return within(fmt::format("--record-bag: cannot write '{}'", c_.record_bag),
+                    std::move(bag).error());
+    bag_ = std::move(*bag);
   }
   return {};
 }
@@ -123,9 +143,8 @@ std::string Session::input_hint(bool stdin_is_tty) const {
 }
 
 std::string Session::describe(const RecognizerEngine& engine) const {
-  return fmt::format("mdesc live: {} -> {} at {:g} Hz, {} feasible actions\n",
-                     input_.input->describe(), arm_.arm->describe(), c_.loop.rate_hz,
-                     engine.feasible());
+  return fmt::format("mdesc live: {} -> {} at {:g} Hz, {} feasible actions\n", input_->describe(),
+                     arm_->describe(), c_.loop.rate_hz, engine.feasible());
 }
 
 LoopReport Session::run(RecognizerEngine& engine, CycleSink& printer,
@@ -145,8 +164,8 @@ LoopReport Session::run(RecognizerEngine& engine, CycleSink& printer,
     bag_recorder.emplace(*bag_, engine, c_.record_bag);
     sinks.push_back(&*bag_recorder);
   }
-  LoopReport report = run_loop(*input_.input, *arm_.arm, engine, sinks, c_.loop, stop);
-  arm_.arm.reset();  // stopped by run_loop; a ROS node goes down here
+  LoopReport report = run_loop(*input_, *arm_, engine, sinks, c_.loop, stop);
+  arm_.reset();  // stopped by run_loop; a ROS node goes down here
   return report;
 }
 
@@ -157,9 +176,11 @@ RunEnd Session::finish(const LoopReport& report, bool broken_pipe) {
         "mdesc live: warning: --realtime: SCHED_FIFO was not granted (needs "
         "CAP_SYS_NICE or an rtprio limit); ran with the normal scheduler\n";
   end.message += report_text(report, c_.loop.rate_hz);
-  const bool bag_closed = !bag_ || bag_->close() || report.reason == StopReason::kSinkFailed;
+  const diag::Status closed = bag_ ? bag_->close() : diag::Status();
+  const bool bag_closed = closed || report.reason == StopReason::kSinkFailed;
   if (!bag_closed)
-    end.message += fmt::format("mdesc: error: closing '{}': {}\n", c_.record_bag, bag_->error());
+    end.message +=
+        fmt::format("mdesc: error: closing '{}': {}\n", c_.record_bag, closed.error().message);
   end.status = exit_status(report, bag_closed, broken_pipe, end.message);
   return end;
 }

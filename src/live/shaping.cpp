@@ -52,7 +52,10 @@ std::string AxisMap::to_string() const {
   return s;
 }
 
-std::optional<AxisMap> parse_axis_map(std::string_view text, std::string& error) {
+diag::Expected<AxisMap> parse_axis_map(std::string_view text) {
+  const auto bad = [text](std::string_view what) {
+    return diag::failure(diag::DiagId::BadOptionValue, fmt::format("axis map '{}'{}", text, what));
+  };
   AxisMap map;
   std::array<bool, 6> used{};
   std::size_t n = 0;
@@ -60,25 +63,17 @@ std::optional<AxisMap> parse_axis_map(std::string_view text, std::string& error)
   while (true) {
     const auto comma = rest.find(',');
     std::string_view item = trim(rest.substr(0, comma));
-    if (n == 6) {
-      error = fmt::format("axis map '{}' has more than 6 entries", text);
-      return std::nullopt;
-    }
+    if (n == 6) return bad(" has more than 6 entries");
     std::int8_t sign = 1;
     if (!item.empty() && (item.front() == '-' || item.front() == '+')) {
       sign = item.front() == '-' ? -1 : 1;
       item.remove_prefix(1);
     }
     const auto it = std::find(kDeviceAxes.begin(), kDeviceAxes.end(), item);
-    if (it == kDeviceAxes.end()) {
-      error = fmt::format("axis map '{}': '{}' is not a device axis (x y z rx ry rz)", text, item);
-      return std::nullopt;
-    }
+    if (it == kDeviceAxes.end())
+      return bad(fmt::format(": '{}' is not a device axis (x y z rx ry rz)", item));
     const auto axis = static_cast<std::size_t>(it - kDeviceAxes.begin());
-    if (used[axis]) {
-      error = fmt::format("axis map '{}': device axis '{}' is used twice", text, item);
-      return std::nullopt;
-    }
+    if (used[axis]) return bad(fmt::format(": device axis '{}' is used twice", item));
     used[axis] = true;
     map.source[n] = static_cast<std::uint8_t>(axis);
     map.sign[n] = sign;
@@ -86,10 +81,7 @@ std::optional<AxisMap> parse_axis_map(std::string_view text, std::string& error)
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
   }
-  if (n != 6) {
-    error = fmt::format("axis map '{}' has {} entries; it needs 6 (vx,vy,vz,wx,wy,wz)", text, n);
-    return std::nullopt;
-  }
+  if (n != 6) return bad(fmt::format(" has {} entries; it needs 6 (vx,vy,vz,wx,wy,wz)", n));
   return map;
 }
 

@@ -17,6 +17,7 @@
 #include "backends.hpp"
 // Last: spnav.h pulls in Xlib.h, whose macros (Success, None, Status) break Eigen's headers.
 #include <spnav.h>
+#undef Status  // Xlib's; diag::Status is meant below
 
 namespace mdesc::live::detail {
 namespace {
@@ -39,32 +40,34 @@ bool bind(void* library, const char* name, F& f) {
   return f != nullptr;
 }
 
+/// spacenavd or libspnav cannot be used (MD0903).
+diag::Diagnostic device_failure(std::string message) {
+  return diag::failure(diag::DiagId::DeviceUnavailable, std::move(message));
+}
+
 /// Loads libspnav once (the handle stays open for the process: its globals are the
-/// connection). Null, with `error` set, when the library or one of its functions is missing.
-const SpnavApi* spnav_api(std::string& error) {
+/// connection). Fails when the library or one of its functions is missing.
+const diag::Expected<const SpnavApi*>& spnav_api() {
   static SpnavApi api;
-  static std::string load_error = [] {
+  static const diag::Expected<const SpnavApi*> loaded = []() -> diag::Expected<const SpnavApi*> {
     void* library = nullptr;
     // The runtime name first (libspnav0), then the development link, then where CMake found it.
     for (const char* name : {"libspnav.so.0", "libspnav.so", MDESC_SPNAV_LIBRARY_PATH})
       if ((library = ::dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
     if (!library) {
       const char* why = ::dlerror();
-      return fmt::format("cannot load libspnav ({}); install libspnav0", why ? why : "not found");
+      return device_failure(
+          fmt::format("cannot load libspnav ({}); install libspnav0", why ? why : "not found"));
     }
     if (!bind(library, "spnav_open", api.open) || !bind(library, "spnav_close", api.close) ||
         !bind(library, "spnav_fd", api.fd) || !bind(library, "spnav_poll_event", api.poll_event) ||
         !bind(library, "spnav_client_name", api.client_name))
-      return std::string(
+      return device_failure(
           "libspnav lacks a function mdesc calls (spnav_open, spnav_close, "
           "spnav_fd, spnav_poll_event, spnav_client_name): too old a version?");
-    return std::string();
+    return &api;
   }();
-  if (!load_error.empty()) {
-    error = load_error;
-    return nullptr;
-  }
-  return &api;
+  return loaded;
 }
 
 std::string socket_description() {
@@ -118,16 +121,15 @@ class SpacenavInput final : public Input {
     out.last_heard = now;
   }
 
-  bool connect(std::string& error) {
-    if (api_.open() == -1) {
-      error = fmt::format("cannot connect to spacenavd ({}); is the daemon running?", where_);
-      return false;
-    }
+  diag::Status connect() {
+    if (api_.open() == -1)
+      return device_failure(
+          fmt::format("cannot connect to spacenavd ({}); is the daemon running?", where_));
     open_ = true;
     api_.client_name("mdesc live");
     // The daemon's socket must not leak into processes started later.
     fcntl(api_.fd(), F_SETFD, FD_CLOEXEC);
-    return true;
+    return {};
   }
 
  private:
@@ -149,19 +151,19 @@ class SpacenavInput final : public Input {
 
 }  // namespace
 
-std::unique_ptr<Input> make_spacenav_input(const SpacenavOptions& options, std::string& error) {
-  if (g_spnav_in_use.exchange(true)) {
-    error = "only one spacenav input can be open in a process (libspnav has one connection)";
-    return nullptr;
-  }
-  const SpnavApi* api = spnav_api(error);
+diag::Expected<std::unique_ptr<Input>> make_spacenav_input(const SpacenavOptions& options) {
+  if (g_spnav_in_use.exchange(true))
+    return device_failure(
+        "only one spacenav input can be open in a process (libspnav has one connection)");
+  const auto& api = spnav_api();
   if (!api) {
     g_spnav_in_use.store(false);
-    return nullptr;
+    return api.error();
   }
-  auto in = std::make_unique<SpacenavInput>(options, *api);
-  if (!in->connect(error)) return nullptr;  // the destructor releases the slot
-  return in;
+  auto in = std::make_unique<SpacenavInput>(options, **api);
+  if (auto connected = in->connect(); !connected)
+    return std::move(connected).error();  // the destructor releases the slot
+  return std::unique_ptr<Input>(std::move(in));
 }
 
 }  // namespace mdesc::live::detail

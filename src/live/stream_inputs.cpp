@@ -16,6 +16,14 @@ namespace {
 
 using std::chrono::duration;
 
+/// The trace reader's error, its message naming the file and the line: MD0901 when the file
+/// cannot be read, else MD0700 as `score` reports it.
+diag::Diagnostic trace_failure(const trace::TraceError& e, const std::string& path) {
+  return diag::failure(e.kind == trace::TraceErrorKind::kIo ? diag::DiagId::FileUnavailable
+                                                            : diag::DiagId::TraceBadRecord,
+                       trace::to_string(e, path));
+}
+
 Twist twist_of(const CommandLine& c) {
   Twist v;
   if (c.linear) v.v_B = *c.linear;
@@ -62,31 +70,31 @@ class NdjsonInput final : public Input {
     while (auto line = reader_.next_line()) {
       out.last_heard = now;
       if (is_blank(*line)) continue;
-      std::string error;
       if (reader_.truncated()) {
-        error = "line too long";
-      } else if (parse_command_line(*line, cmd_, error)) {
-        if (cmd_.kind == CommandLine::Kind::kCommand) {
-          if (cmd_.linear || cmd_.angular) {
-            out.command = twist_of(cmd_);
-            out.has_command = true;
-          }
-          if (cmd_.event) out.events.push_back(*cmd_.event);
+        reject(out, "line too long");
+      } else if (const auto cmd = parse_command_line(*line); !cmd) {
+        reject(out, cmd.error().message);
+      } else if (cmd->kind == CommandLine::Kind::kCommand) {
+        if (cmd->linear || cmd->angular) {
+          out.command = twist_of(*cmd);
+          out.has_command = true;
         }
-        continue;
+        if (cmd->event) out.events.push_back(*cmd->event);
       }
-      // A bad line stops the arm until the next good one.
-      out.notices.push_back(fmt::format("{}:{}: {}", name_, reader_.line_number(), error));
-      out.invalid = true;
-      out.command = Twist::zero();
-      out.has_command = true;
     }
+  }
+
+  /// A bad line stops the arm until the next good one.
+  void reject(InputPoll& out, std::string_view why) {
+    out.notices.push_back(fmt::format("{}:{}: {}", name_, reader_.line_number(), why));
+    out.invalid = true;
+    out.command = Twist::zero();
+    out.has_command = true;
   }
 
   FdLineReader reader_;
   std::string name_;
   Clock::time_point opened_;
-  CommandLine cmd_;
 };
 
 class ReplayInput final : public Input {
@@ -94,16 +102,15 @@ class ReplayInput final : public Input {
   ReplayInput(std::string path, trace::OpenedTrace trace)
       : path_(std::move(path)), trace_(std::move(trace)) {}
 
-  /// Reads up to the first record; false with `error` when the trace is unusable.
-  bool prime(std::string& error) {
-    if (!read_next(error)) return false;
-    if (!have_next_) {
-      error = fmt::format("{}: the trace has no timed line", path_);
-      return false;
-    }
+  /// Reads up to the first record; fails when the trace is unusable.
+  diag::Status prime() {
+    if (auto read = read_next(); !read) return read;
+    if (!have_next_)
+      return diag::failure(diag::DiagId::TraceBadRecord,
+                           fmt::format("{}: the trace has no timed line", path_));
     t0_ = next_.t;
     if (const auto& h = trace_.reader->header(); h && h->period) period_ = *h->period;
-    return true;
+    return {};
   }
 
   std::string describe() const override { return fmt::format("replay ({})", path_); }
@@ -118,7 +125,6 @@ class ReplayInput final : public Input {
     // Heard from only when a record falls due: a gap in the recording longer than the input
     // timeout then zeroes the arm while it lasts, as silence from a live input would.
     const double rel = duration<double>(now - start_).count();
-    std::string error;
     // Every record due by now, in order; the last sample's command wins, every event is kept.
     while (have_next_ && next_.t - t0_ <= rel + 1e-9) {
       if (next_.has_sample) {
@@ -136,11 +142,8 @@ class ReplayInput final : public Input {
       if (next_.commit) out.commits.push_back(*next_.commit);
       last_t_ = next_.t;
       out.last_heard = now;
-      if (!read_next(error)) {
-        out.state = InputState::kLost;
-        out.detail = error;
-        out.has_command = false;
-        out.command = Twist::zero();
+      if (auto read = read_next(); !read) {
+        out.finish(InputState::kLost, std::move(read).error().message);
         return;
       }
     }
@@ -155,20 +158,11 @@ class ReplayInput final : public Input {
 
  private:
   // The trace module's reader: the same validation as `score` (docs/formats.md).
-  bool read_next(std::string& error) {
-    switch (trace_.reader->next(next_)) {
-      case trace::ReadStatus::kRecord:
-        have_next_ = true;
-        return true;
-      case trace::ReadStatus::kEnd:
-        have_next_ = false;
-        return true;
-      case trace::ReadStatus::kError:
-        break;
-    }
-    have_next_ = false;
-    error = trace::to_string(trace_.reader->error(), path_);
-    return false;
+  diag::Status read_next() {
+    const trace::ReadStatus status = trace_.reader->next(next_);
+    have_next_ = status == trace::ReadStatus::kRecord;
+    if (status == trace::ReadStatus::kError) return trace_failure(trace_.reader->error(), path_);
+    return {};
   }
 
   std::string path_;
@@ -187,7 +181,7 @@ std::unique_ptr<Input> make_ndjson_input(int fd, std::string name) {
   return std::make_unique<NdjsonInput>(fd, std::move(name));
 }
 
-std::unique_ptr<Input> make_replay_input(const std::string& path, std::string& error) {
+diag::Expected<std::unique_ptr<Input>> make_replay_input(const std::string& path) {
   // A recorded file is read to its end once before the arm moves: a bad line halfway would
   // otherwise leave the loop commanding zero (input lost) until ^C, the replay neither going
   // on nor ending (found by tests/badinput). Standard input can be read only once.
@@ -195,31 +189,23 @@ std::unique_ptr<Input> make_replay_input(const std::string& path, std::string& e
     // Checked to its end, then opened again to play: a FIFO or a device would be read twice
     // (the second time empty, or different). Only a regular file can be.
     struct stat file {};
-    if (::stat(path.c_str(), &file) == 0 && !S_ISREG(file.st_mode) && !S_ISDIR(file.st_mode)) {
-      error = fmt::format(
-          "{}: a replay must be a regular file (it is read twice: checked, then "
-          "played); use replay:- to play a pipe",
-          path);
-      return nullptr;
-    }
+    if (::stat(path.c_str(), &file) == 0 && !S_ISREG(file.st_mode) && !S_ISDIR(file.st_mode))
+      return diag::failure(diag::DiagId::FileUnavailable,
+                           fmt::format("{}: a replay must be a regular file (it is read twice: "
+                                       "checked, then played); use replay:- to play a pipe",
+                                       path));
     trace::OpenedTrace check = trace::open_trace(path);
     trace::TraceRecord r;
     for (trace::ReadStatus st;
          check.reader && (st = check.reader->next(r)) != trace::ReadStatus::kEnd;) {
-      if (st == trace::ReadStatus::kError) {
-        error = trace::to_string(check.reader->error(), path);
-        return nullptr;
-      }
+      if (st == trace::ReadStatus::kError) return trace_failure(check.reader->error(), path);
     }
   }
   trace::OpenedTrace trace = trace::open_trace(path);
-  if (!trace.reader) {
-    error = trace::to_string(trace.error, path);
-    return nullptr;
-  }
+  if (!trace.reader) return trace_failure(trace.error, path);
   auto in = std::make_unique<ReplayInput>(path, std::move(trace));
-  if (!in->prime(error)) return nullptr;
-  return in;
+  if (auto primed = in->prime(); !primed) return std::move(primed).error();
+  return std::unique_ptr<Input>(std::move(in));
 }
 
 }  // namespace mdesc::live::detail

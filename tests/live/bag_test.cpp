@@ -265,9 +265,9 @@ TEST(LiveBag, TheRecorderNamesTopicsAfterTheRobotAndSkipsUnknownPoses) {
   TempDir dir;
   SKIP_WITHOUT_BAGS(dir);
   const auto path = dir.path / "lib.bag";
-  std::string error;
-  auto bag = BagRecorder::open(path.string(), {.robot = "m1n6s200"}, error);
-  ASSERT_TRUE(bag) << error;
+  auto opened = BagRecorder::open(path.string(), {.robot = "m1n6s200"});
+  ASSERT_TRUE(opened) << opened.error().message;
+  BagRecorder* bag = opened->get();
   CycleRecord c;
   c.input.velocity.v_B = {0.01, 0.02, 0.03};
   c.requested.v_B = {0.5, 0, 0};  // before the clamp
@@ -275,11 +275,17 @@ TEST(LiveBag, TheRecorderNamesTopicsAfterTheRobotAndSkipsUnknownPoses) {
   for (int k = 0; k < 3; ++k) {
     c.input.t = 0.01 * k;
     c.pose_valid = k != 1;  // the arm has not reported a pose in cycle 1
-    ASSERT_TRUE(bag->record(c, "line " + std::to_string(k))) << bag->error();
+    const diag::Status recorded = bag->record(c, "line " + std::to_string(k));
+    ASSERT_TRUE(recorded) << recorded.error().message;
   }
   EXPECT_EQ(bag->cycles(), 3u);
-  ASSERT_TRUE(bag->close()) << bag->error();
-  EXPECT_FALSE(bag->record(c, "after close"));
+  const diag::Status closed = bag->close();
+  ASSERT_TRUE(closed) << closed.error().message;
+  const diag::Status after = bag->record(c, "after close");
+  ASSERT_FALSE(after);
+  EXPECT_EQ(after.error().id, diag::DiagId::FileUnavailable);
+  EXPECT_EQ(after.error().message, "the bag is closed");
+  EXPECT_EQ(bag->record(c, "again").error().message, "the bag is closed") << "the first failure";
 
   const BagTopics names = bag_topics({.robot = "m1n6s200"});
   EXPECT_EQ(names.velocity, "/m1n6s200_driver/in/cartesian_velocity");

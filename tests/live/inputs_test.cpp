@@ -24,8 +24,8 @@ std::unique_ptr<Input> ndjson_on(const Pipe& p) {
   o.stdin_fd = p.read_fd;
   o.stdin_name = "<pipe>";
   auto r = open_input(InputSpec{InputSpec::Kind::kNdjson, {}}, o);
-  EXPECT_TRUE(r.input) << r.error;
-  return std::move(r.input);
+  EXPECT_TRUE(r) << r.error().message;
+  return r ? std::move(*r) : nullptr;
 }
 
 TEST(LiveNdjson, LatchesTheLastCommandAndCollectsEvents) {
@@ -151,14 +151,14 @@ TEST(LiveReplay, PlaysTheTraceOnTheLoopClock) {
                                "{\"t\":10.2,\"position\":[0,0,0],\"linear\":[0,0,0.1],"
                                "\"angular\":[0.1,0,0]}\n");
   auto r = open_input(InputSpec{InputSpec::Kind::kReplay, path.string()}, {});
-  ASSERT_TRUE(r.input) << r.error;
-  EXPECT_THAT(r.input->describe(), HasSubstr("walk.trace.ndjson"));
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_THAT((*r)->describe(), HasSubstr("walk.trace.ndjson"));
   InputPoll poll;
   const auto t0 = Clock::now();
   auto at = [&](double s) {
     poll.begin_poll();
-    r.input->poll(
-        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)), poll);
+    (*r)->poll(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)),
+               poll);
   };
   at(0.0);  // times are relative to the first timed line (t = 10.0)
   EXPECT_TRUE(poll.command.v_B.isApprox(Eigen::Vector3d(0.1, 0, 0)));
@@ -202,20 +202,26 @@ TEST(LiveReplay, ReportsBadTracesWithFileAndLine) {
   for (const auto& c : cases) {
     const auto path = write_file(d, "bad.ndjson", c.text);
     auto r = open_input(InputSpec{InputSpec::Kind::kReplay, path.string()}, {});
-    EXPECT_FALSE(r.input);
-    EXPECT_THAT(r.error, HasSubstr((d.path / c.place).string())) << r.error;
-    EXPECT_THAT(r.error, HasSubstr(c.words)) << r.error;
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().id, diag::DiagId::TraceBadRecord);
+    EXPECT_THAT(r.error().message, HasSubstr((d.path / c.place).string()));
+    EXPECT_THAT(r.error().message, HasSubstr(c.words));
   }
   // Unusable at open: missing file, bad first line, no timed line.
-  EXPECT_THAT(
-      open_input(InputSpec{InputSpec::Kind::kReplay, (d.path / "nope.ndjson").string()}, {}).error,
-      HasSubstr("nope.ndjson"));
+  const auto replay_failure = [](const std::filesystem::path& path) {
+    auto r = open_input(InputSpec{InputSpec::Kind::kReplay, path.string()}, {});
+    EXPECT_FALSE(r) << path;
+    return r ? diag::Diagnostic{} : r.error();
+  };
+  const diag::Diagnostic missing = replay_failure(d.path / "nope.ndjson");
+  EXPECT_EQ(missing.id, diag::DiagId::FileUnavailable);
+  EXPECT_THAT(missing.message, HasSubstr("nope.ndjson"));
   const auto v2 = write_file(d, "v2.ndjson", "{\"mdesc_trace\":2}\n" + ok);
-  EXPECT_THAT(open_input(InputSpec{InputSpec::Kind::kReplay, v2.string()}, {}).error,
-              HasSubstr("v2.ndjson:1:"));
+  EXPECT_THAT(replay_failure(v2).message, HasSubstr("v2.ndjson:1:"));
   const auto empty = write_file(d, "empty.ndjson", "{\"mdesc_trace\":1}\n\n");
-  EXPECT_THAT(open_input(InputSpec{InputSpec::Kind::kReplay, empty.string()}, {}).error,
-              HasSubstr("the trace has no timed line"));
+  const diag::Diagnostic untimed = replay_failure(empty);
+  EXPECT_EQ(untimed.id, diag::DiagId::TraceBadRecord);
+  EXPECT_THAT(untimed.message, HasSubstr("the trace has no timed line"));
 }
 
 TEST(LiveReplay, ReadsCsvTraces) {
@@ -225,38 +231,45 @@ TEST(LiveReplay, ReadsCsvTraces) {
                  "t,x,y,z,vx,vy,vz,event\n0,0,0,0,0.1,0,0,\n0.05,0,0,0,0.1,0,0,grasp\n"
                  "0.1,0,0,0,0,0.2,0,\n");
   auto r = open_input(InputSpec{InputSpec::Kind::kReplay, path.string()}, {});
-  ASSERT_TRUE(r.input) << r.error;
+  ASSERT_TRUE(r) << r.error().message;
   InputPoll poll;
   const auto t0 = Clock::now();
   poll.begin_poll();
-  r.input->poll(t0, poll);
+  (*r)->poll(t0, poll);
   EXPECT_TRUE(poll.command.v_B.isApprox(Eigen::Vector3d(0.1, 0, 0)));
   poll.begin_poll();
-  r.input->poll(t0 + 105ms, poll);
+  (*r)->poll(t0 + 105ms, poll);
   EXPECT_EQ(poll.state, InputState::kActive) << poll.detail;
   EXPECT_TRUE(poll.command.v_B.isApprox(Eigen::Vector3d(0, 0.2, 0)))
       << poll.command.v_B.transpose();
   EXPECT_THAT(poll.events, ::testing::ElementsAre(OperatorEvent::kGrasp));
 }
 
+/// The message of a parser's failure, with its code checked to be MD0900; "" if it parsed.
+template <class T>
+std::string bad_value(const diag::Expected<T>& parsed) {
+  if (parsed) return "";
+  EXPECT_EQ(parsed.error().id, diag::DiagId::BadOptionValue) << parsed.error().message;
+  return parsed.error().message;
+}
+
 TEST(LiveAxisMap, ParsesFormatsAndRejects) {
-  std::string error;
-  const auto def = parse_axis_map("z,-x,y,rz,-rx,ry", error);
-  ASSERT_TRUE(def) << error;
+  const auto def = parse_axis_map("z,-x,y,rz,-rx,ry");
+  ASSERT_TRUE(def) << def.error().message;
   EXPECT_EQ(def->source, AxisMap{}.source);
   EXPECT_EQ(def->sign, AxisMap{}.sign);
   EXPECT_EQ(AxisMap{}.to_string(), "z,-x,y,rz,-rx,ry");
-  const auto m = parse_axis_map(" x , +y,-z,rx,ry,-rz", error);
+  const auto m = parse_axis_map(" x , +y,-z,rx,ry,-rz");
   ASSERT_TRUE(m);
   EXPECT_EQ(m->to_string(), "x,y,-z,rx,ry,-rz");
-  EXPECT_FALSE(parse_axis_map("x,y,z", error));
-  EXPECT_EQ(error, "axis map 'x,y,z' has 3 entries; it needs 6 (vx,vy,vz,wx,wy,wz)");
-  EXPECT_FALSE(parse_axis_map("x,x,z,rx,ry,rz", error));
-  EXPECT_EQ(error, "axis map 'x,x,z,rx,ry,rz': device axis 'x' is used twice");
-  EXPECT_FALSE(parse_axis_map("x,y,w,rx,ry,rz", error));
-  EXPECT_THAT(error, HasSubstr("'w' is not a device axis"));
-  EXPECT_FALSE(parse_axis_map("x,y,z,rx,ry,rz,x", error));
-  EXPECT_THAT(error, HasSubstr("more than 6"));
+  EXPECT_EQ(bad_value(parse_axis_map("x,y,z")),
+            "axis map 'x,y,z' has 3 entries; it needs 6 (vx,vy,vz,wx,wy,wz)");
+  EXPECT_EQ(bad_value(parse_axis_map("x,x,z,rx,ry,rz")),
+            "axis map 'x,x,z,rx,ry,rz': device axis 'x' is used twice");
+  EXPECT_EQ(bad_value(parse_axis_map("x,y,w,rx,ry,rz")),
+            "axis map 'x,y,w,rx,ry,rz': 'w' is not a device axis (x y z rx ry rz)");
+  EXPECT_EQ(bad_value(parse_axis_map("x,y,z,rx,ry,rz,x")),
+            "axis map 'x,y,z,rx,ry,rz,x' has more than 6 entries");
 }
 
 TEST(LiveSpacenavMapping, DefaultIsSpacenavNodeConvention) {
@@ -293,26 +306,25 @@ TEST(LiveShaping, DeadZoneScaleAndOperatorRotation) {
 }
 
 TEST(LiveSpecs, ParseInputAndArm) {
-  std::string error;
-  EXPECT_EQ(parse_input_spec("spacenav", error)->kind, InputSpec::Kind::kSpacenav);
-  EXPECT_EQ(parse_input_spec("ros", error)->kind, InputSpec::Kind::kRos);
-  EXPECT_EQ(parse_input_spec("ndjson:-", error)->kind, InputSpec::Kind::kNdjson);
-  const auto r = parse_input_spec("replay:a/b.ndjson", error);
+  EXPECT_EQ(parse_input_spec("spacenav")->kind, InputSpec::Kind::kSpacenav);
+  EXPECT_EQ(parse_input_spec("ros")->kind, InputSpec::Kind::kRos);
+  EXPECT_EQ(parse_input_spec("ndjson:-")->kind, InputSpec::Kind::kNdjson);
+  const auto r = parse_input_spec("replay:a/b.ndjson");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->argument, "a/b.ndjson");
-  EXPECT_FALSE(parse_input_spec("replay:", error));
-  EXPECT_FALSE(parse_input_spec("joystick", error));
-  EXPECT_EQ(error,
+  EXPECT_EQ(bad_value(parse_input_spec("replay:")),
+            "unknown input 'replay:'; expected spacenav, ros, keyboard, ndjson:- or replay:FILE");
+  EXPECT_EQ(bad_value(parse_input_spec("joystick")),
             "unknown input 'joystick'; expected spacenav, ros, keyboard, ndjson:- or replay:FILE");
 
-  EXPECT_EQ(parse_arm_spec("sim", error)->kind, ArmSpec::Kind::kSim);
-  EXPECT_EQ(parse_arm_spec("none", error)->kind, ArmSpec::Kind::kNone);
-  EXPECT_EQ(parse_arm_spec("ros", error)->robot, "");
-  EXPECT_EQ(parse_arm_spec("ros:j2s7s300", error)->robot, "j2s7s300");
-  EXPECT_FALSE(parse_arm_spec("ros:a/b", error));
-  EXPECT_THAT(error, HasSubstr("may only hold"));
-  EXPECT_FALSE(parse_arm_spec("jaco", error));
-  EXPECT_EQ(error, "unknown arm 'jaco'; expected sim, ros, ros:ROBOT or none");
+  EXPECT_EQ(parse_arm_spec("sim")->kind, ArmSpec::Kind::kSim);
+  EXPECT_EQ(parse_arm_spec("none")->kind, ArmSpec::Kind::kNone);
+  EXPECT_EQ(parse_arm_spec("ros")->robot, "");
+  EXPECT_EQ(parse_arm_spec("ros:j2s7s300")->robot, "j2s7s300");
+  EXPECT_EQ(bad_value(parse_arm_spec("ros:a/b")),
+            "robot name 'a/b' may only hold letters, digits and '_'");
+  EXPECT_EQ(bad_value(parse_arm_spec("jaco")),
+            "unknown arm 'jaco'; expected sim, ros, ros:ROBOT or none");
 }
 
 TEST(LiveRecorder, EveryCycleIsATraceLineFlushedAtOnce) {

@@ -300,6 +300,7 @@ TEST(KeyboardCli, WithoutATerminalTheInputIsRefusedWithExitTwo) {
   EXPECT_EQ(wait_exit(pid, 60s), 2);
   const std::string err = testing::slurp(dir.path / "err");
   EXPECT_NE(err.find("cannot open input 'keyboard': no terminal"), std::string::npos) << err;
+  EXPECT_NE(err.find("[MD0903]"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(dir.path / "rec.ndjson"))
       << "no recording on a failed start";
 }

@@ -183,8 +183,10 @@ TEST(LiveCli, UnopenableInputOrArmIsAnInputError) {
       spawn_mdesc(dir, {"live", kDomain, kWorld, "--input", "replay:/nonexistent/x.trace.ndjson"});
   EXPECT_EQ(exit_code(a, 20s), 2);
   const std::string err_a = testing::slurp(dir.path / "err");
-  EXPECT_NE(err_a.find("cannot open input 'replay:/nonexistent/x.trace.ndjson'"), std::string::npos)
+  EXPECT_NE(err_a.find("mdesc: error: cannot open input 'replay:/nonexistent/x.trace.ndjson': "),
+            std::string::npos)
       << err_a;
+  EXPECT_NE(err_a.find("[MD0901]"), std::string::npos) << err_a;
   // A replay whose commit is not applicable is refused before the arm moves, naming the line.
   const auto bad = dir.path / "bad.trace.ndjson";
   std::ofstream(bad) << "{\"t\":0,\"position\":[0.5,0.25,0.3],\"linear\":[0,0,-0.1]}\n"
@@ -200,7 +202,8 @@ TEST(LiveCli, UnopenableInputOrArmIsAnInputError) {
   Child b = spawn_mdesc(dir, {"live", kDomain, kWorld, "--arm", "robot"});
   EXPECT_EQ(exit_code(b, 20s), 2);
   const std::string err_b = testing::slurp(dir.path / "err");
-  EXPECT_NE(err_b.find("unknown arm 'robot'"), std::string::npos) << err_b;
+  EXPECT_EQ(err_b,
+            "mdesc: error: unknown arm 'robot'; expected sim, ros, ros:ROBOT or none [MD0900]\n");
 }
 
 }  // namespace

@@ -90,24 +90,21 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::string error;
-  const auto input_spec = parse_input_spec(input_text, error);
-  const auto arm_spec = input_spec ? parse_arm_spec(arm_text, error) : std::nullopt;
-  if (!input_spec || !arm_spec) {
-    std::fprintf(stderr, "error: %s\n", error.c_str());
+  const auto fail = [](const mdesc::diag::Diagnostic& failure) {
+    std::fprintf(stderr, "error: %s\n", failure.message.c_str());
     return 2;
-  }
+  };
+  const auto input_spec = parse_input_spec(input_text);
+  if (!input_spec) return fail(input_spec.error());
+  const auto arm_spec = parse_arm_spec(arm_text);
+  if (!arm_spec) return fail(arm_spec.error());
   SignalStop signals;  // before the parts: a ^C during a slow connect still stops cleanly
-  auto arm = open_arm(*arm_spec, arm_options);
-  if (!arm.arm) {
-    std::fprintf(stderr, "error: %s\n", arm.error.c_str());
-    return 2;
-  }
-  auto input = open_input(*input_spec, input_options);
-  if (!input.input) {
-    std::fprintf(stderr, "error: %s\n", input.error.c_str());
-    return 2;
-  }
+  auto opened_arm = open_arm(*arm_spec, arm_options);
+  if (!opened_arm) return fail(opened_arm.error());
+  std::unique_ptr<Arm>& arm = *opened_arm;
+  auto opened_input = open_input(*input_spec, input_options);
+  if (!opened_input) return fail(opened_input.error());
+  Input& input = **opened_input;
   std::FILE* rec_file = nullptr;
   std::unique_ptr<TraceRecorder> recorder;
   if (!record.empty()) {
@@ -122,10 +119,9 @@ int main(int argc, char** argv) {
   StderrSink log;
   std::vector<CycleSink*> sinks{&log};
   if (recorder) sinks.push_back(recorder.get());
-  std::fprintf(stderr, "running: %s -> %s\n", input.input->describe().c_str(),
-               arm.arm->describe().c_str());
-  const LoopReport report = run_loop(*input.input, *arm.arm, engine, sinks, loop, signals.flag());
-  arm.arm.reset();  // stopped by run_loop; the ROS node goes down here
+  std::fprintf(stderr, "running: %s -> %s\n", input.describe().c_str(), arm->describe().c_str());
+  const LoopReport report = run_loop(input, *arm, engine, sinks, loop, signals.flag());
+  arm.reset();  // stopped by run_loop; the ROS node goes down here
   if (rec_file) std::fclose(rec_file);
   std::cout << to_json(report).dump() << std::endl;
   if (report.reason == StopReason::kStopFlag) return 130;

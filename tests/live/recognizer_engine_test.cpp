@@ -171,9 +171,9 @@ TEST(LiveFrames, TheWorldFrameIsTheBaseFrame) {
 TEST(LiveRecognizerRecorder, AnEventsCommitIsNotWrittenTwice) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("mdesc-recognizer-recorder-" + std::to_string(::getpid()) + ".ndjson");
-  std::string error;
-  std::FILE* f = open_recording(path.string(), error);
-  ASSERT_TRUE(f) << error;
+  const auto opened = open_recording(path.string());
+  ASSERT_TRUE(opened) << opened.error().message;
+  std::FILE* f = *opened;
   {
     RecognizerRecorder rec(f, TraceHeader{0.01, {}}, path.string());
     const std::array<OperatorEvent, 1> grasp{OperatorEvent::kGrasp};
@@ -217,9 +217,11 @@ TEST(LiveRecording, SameFileAsFindsTheInputARecordingWouldDestroy) {
   EXPECT_FALSE(same_file_as((dir / "mdesc-no-such-file").string(), {a.string()}));
   std::filesystem::remove(link);
   std::filesystem::remove(a);
-  std::string error;
-  EXPECT_FALSE(open_recording("/nonexistent-dir/x.ndjson", error));
-  EXPECT_FALSE(error.empty());
+  const auto unwritable = open_recording("/nonexistent-dir/x.ndjson");
+  ASSERT_FALSE(unwritable);
+  EXPECT_EQ(unwritable.error().id, diag::DiagId::FileUnavailable);
+  EXPECT_EQ(unwritable.error().message,
+            "cannot write '/nonexistent-dir/x.ndjson': No such file or directory");
 }
 
 }  // namespace

@@ -52,6 +52,9 @@ TEST(LiveRosPlugin, AMissingPluginMakesEveryRosOptionAnInputErrorNamingThePath) 
       {"--arm", "ros"}, {"--input", "ros"}, {"--record-bag", (dir.path / "run.bag").string()}};
   for (const auto& option : options) {
     const std::string err = run_with_plugin(dir, missing, option);
+    // A device the live mode needs does not answer, whether the plugin is missing or the
+    // build has no ROS.
+    EXPECT_NE(err.find("[MD0903]"), std::string::npos) << err;
     if (option.front() == "--record-bag" ? built_with_rosbag() : built_with_ros()) {
       EXPECT_NE(err.find("cannot load the ROS plugin libmdesc_ros.so"), std::string::npos) << err;
       // The path tried, with dlerror()'s reason.

@@ -16,22 +16,32 @@ namespace {
 using recognize::Kitchen;
 
 std::unique_ptr<Session> prepared(SessionConfig c) {
-  std::string error;
-  auto s = Session::prepare(std::move(c), error);
-  EXPECT_TRUE(s) << error;
-  return s;
+  auto s = Session::prepare(std::move(c));
+  EXPECT_TRUE(s) << s.error().message;
+  return s ? std::move(*s) : nullptr;
 }
 
+/// The message of a failed status, "" for success.
+std::string message_of(const diag::Status& s) { return s ? "" : s.error().message; }
+
 TEST(LiveSession, BadSpecsAreRefusedWithTheParsersMessage) {
-  std::string error;
   SessionConfig c;
   c.input = "joystick";
-  EXPECT_FALSE(Session::prepare(c, error));
-  EXPECT_NE(error.find("joystick"), std::string::npos) << error;
+  auto bad_input = Session::prepare(c);
+  ASSERT_FALSE(bad_input);
+  EXPECT_EQ(bad_input.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_NE(bad_input.error().message.find("joystick"), std::string::npos);
   c.input = "ndjson:-";
+  c.arm = "bogus";
+  auto bad_arm = Session::prepare(c);
+  ASSERT_FALSE(bad_arm);
+  EXPECT_EQ(bad_arm.error().message, "unknown arm 'bogus'; expected sim, ros, ros:ROBOT or none");
+  c.arm = "sim";
   c.axis_map = "x,y";
-  EXPECT_FALSE(Session::prepare(c, error));
-  EXPECT_FALSE(error.empty());
+  auto bad_axes = Session::prepare(c);
+  ASSERT_FALSE(bad_axes);
+  EXPECT_EQ(bad_axes.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_NE(bad_axes.error().message.find("'x,y' has 2 entries"), std::string::npos);
 }
 
 TEST(LiveSession, ARecordingMayNotOverwriteAnInput) {
@@ -40,14 +50,41 @@ TEST(LiveSession, ARecordingMayNotOverwriteAnInput) {
       (testing::source_dir() / "examples/kitchen/kitchen.world.json").string();
   c.read_paths = {world};
   c.record = world;
-  EXPECT_EQ(prepared(c)->check_recordings(), "--record '" + world + "' is the input '" + world +
-                                                 "'; recording over it would destroy it");
+  const diag::Status over_input = prepared(c)->check_recordings();
+  ASSERT_FALSE(over_input);
+  EXPECT_EQ(over_input.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(over_input.error().message, "--record '" + world + "' is the input '" + world +
+                                            "'; recording over it would destroy it");
   c.record = "/tmp/a.trace.ndjson";
-  EXPECT_EQ(prepared(c)->check_recordings(), "");
+  EXPECT_EQ(message_of(prepared(c)->check_recordings()), "");
+  c.record_bag = c.record;
+  const diag::Status same = prepared(c)->check_recordings();
+  ASSERT_FALSE(same);
   if (built_with_rosbag()) {
-    c.record_bag = c.record;
-    EXPECT_NE(prepared(c)->check_recordings().find("name the same file"), std::string::npos);
+    EXPECT_NE(same.error().message.find("name the same file"), std::string::npos);
+  } else {
+    EXPECT_EQ(same.error().id, diag::DiagId::DeviceUnavailable);
   }
+}
+
+TEST(LiveSession, OpenNamesThePartThatFailedAndKeepsItsCode) {
+  SessionConfig c;
+  c.input = "replay:/nonexistent/x.trace.ndjson";
+  const diag::Status no_input = prepared(c)->open();
+  ASSERT_FALSE(no_input);
+  EXPECT_EQ(no_input.error().id, diag::DiagId::FileUnavailable);
+  EXPECT_EQ(no_input.error().message.rfind(
+                "cannot open input 'replay:/nonexistent/x.trace.ndjson': /nonexistent/x", 0),
+            0u)
+      << no_input.error().message;
+  c.input = "ndjson:-";
+  c.inputs.stdin_fd = -1;  // never read: the recording fails first
+  c.record = "/nonexistent-dir/run.trace.ndjson";
+  const diag::Status no_recording = prepared(c)->open();
+  ASSERT_FALSE(no_recording);
+  EXPECT_EQ(no_recording.error().id, diag::DiagId::FileUnavailable);
+  EXPECT_EQ(no_recording.error().message,
+            "cannot write '/nonexistent-dir/run.trace.ndjson': No such file or directory");
 }
 
 TEST(LiveSession, TheKeyboardAndATerminalsStandardInputGetAHint) {

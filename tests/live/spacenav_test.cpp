@@ -176,8 +176,9 @@ TEST(LiveSpacenavEndToEnd, RealDaemonCarriesAxesButtonsAndStopsWhenKilled) {
   io.spacenav.shaping.angular_scale = 0.35;  // w = device units / 1000 (rad/s)
   auto opened = open_input(InputSpec{InputSpec::Kind::kSpacenav, {}}, io);
   ::unsetenv("SPNAV_SOCKET");
-  ASSERT_TRUE(opened.input) << opened.error << "\n" << testing::slurp(log);
-  EXPECT_THAT(opened.input->describe(), ::testing::HasSubstr("spnav.sock"));
+  ASSERT_TRUE(opened) << opened.error().message << "\n" << testing::slurp(log);
+  const std::unique_ptr<Input>& input = *opened;
+  EXPECT_THAT(input->describe(), ::testing::HasSubstr("spnav.sock"));
 
   SimArmOptions sim;
   auto arm = make_sim_arm(sim);
@@ -189,7 +190,7 @@ TEST(LiveSpacenavEndToEnd, RealDaemonCarriesAxesButtonsAndStopsWhenKilled) {
   o.safety.max_linear = 1.0;
   o.safety.max_angular = 1.0;
   o.safety.max_lateness = 1.0;  // this test is about the input, not about a loaded machine
-  LoopThread loop(*opened.input, *arm, engine, sink, o);
+  LoopThread loop(*input, *arm, engine, sink, o);
 
   // Waits for the first cycle whose command satisfies `pred`; returns it.
   auto wait_cycle = [&](std::size_t from, auto pred) -> std::optional<KeptCycle> {
@@ -277,6 +278,29 @@ TEST(LiveSpacenavEndToEnd, RealDaemonCarriesAxesButtonsAndStopsWhenKilled) {
   EXPECT_TRUE(after[after.size() - 2].rec.input.pose.p_BE.isApprox(p_end));
   loop.finish();
   EXPECT_EQ(loop.report.reason, StopReason::kStopFlag);
+}
+
+// No daemon at the socket: the input is refused as a device that does not answer (MD0903),
+// naming the socket. A build without libspnav, or a host without the library, says so under the
+// same code.
+TEST(LiveSpacenav, NoDaemonAtTheSocketIsADeviceThatDoesNotAnswer) {
+  TempDir dir;
+  const std::string sock = (dir.path / "no-daemon" / "spnav.sock").string();
+  ::setenv("SPNAV_SOCKET", sock.c_str(), 1);
+  const auto opened = open_input(InputSpec{InputSpec::Kind::kSpacenav, {}}, {});
+  ::unsetenv("SPNAV_SOCKET");
+  ASSERT_FALSE(opened) << "spacenavd answered at " << sock;
+  EXPECT_EQ(opened.error().id, diag::DiagId::DeviceUnavailable);
+  if (built_with_spacenav() && opened.error().message.find("cannot load") == std::string::npos) {
+    EXPECT_EQ(opened.error().message,
+              "cannot connect to spacenavd (" + sock + "); is the daemon running?");
+  }
+  // The slot of the one libspnav connection was given back: the next try fails the same way.
+  ::setenv("SPNAV_SOCKET", sock.c_str(), 1);
+  const auto again = open_input(InputSpec{InputSpec::Kind::kSpacenav, {}}, {});
+  ::unsetenv("SPNAV_SOCKET");
+  ASSERT_FALSE(again);
+  EXPECT_EQ(again.error().message, opened.error().message);
 }
 
 // libspnav is dlopened by the spacenav input, not linked: the X11 libraries it needs must not

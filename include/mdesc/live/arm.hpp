@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/live/types.hpp"
 
 namespace mdesc::live {
@@ -81,16 +82,12 @@ struct ArmSpec {
   std::string robot;  ///< ROBOT of ros:ROBOT; empty = RosArmOptions::robot
 };
 
-std::optional<ArmSpec> parse_arm_spec(std::string_view text, std::string& error);
+/// Parses an --arm value; fails with MD0900 ("unknown arm 'jaco'; expected ...") otherwise.
+diag::Expected<ArmSpec> parse_arm_spec(std::string_view text);
 
-struct OpenedArm {
-  std::unique_ptr<Arm> arm;
-  std::string error;  ///< set when `arm` is null
-};
-
-/// Opens an arm. `ros` fails when the master or the driver is not reachable within
+/// Opens an arm. `ros` fails (MD0903) when the master or the driver is not reachable within
 /// RosArmOptions::connect_timeout, or when mdesc was built without ROS.
-OpenedArm open_arm(const ArmSpec& spec, const ArmOptions& options);
+diag::Expected<std::unique_ptr<Arm>> open_arm(const ArmSpec& spec, const ArmOptions& options);
 
 /// The simulated arm on its own (tests, benchmarks).
 std::unique_ptr<Arm> make_sim_arm(const SimArmOptions& options);

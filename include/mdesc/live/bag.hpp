@@ -6,17 +6,17 @@
 // short of at most the cycle being written.
 //
 // Example:
-//   std::string error;
-//   auto bag = live::BagRecorder::open("run.bag", {.robot = "j2n6s300"}, error);
-//   if (!bag) return fail(error);
-//   bag->record(cycle, R"({"t":0,"intention":null})");  // per cycle, from a CycleSink
-//   bag->close();                                         // writes the index
+//   auto bag = live::BagRecorder::open("run.bag", {.robot = "j2n6s300"});
+//   if (!bag) return fail(bag.error());
+//   (*bag)->record(cycle, R"({"t":0,"intention":null})");  // per cycle, from a CycleSink
+//   (*bag)->close();                                         // writes the index
 
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/live/loop.hpp"
 
 namespace mdesc::live {
@@ -41,19 +41,20 @@ bool built_with_rosbag();
 
 class BagRecorder {
  public:
-  /// Creates (truncates) `path`. Null, with `error` set, when it cannot be written or when
-  /// this build has no rosbag_storage.
-  static std::unique_ptr<BagRecorder> open(const std::string& path, const BagOptions& options,
-                                           std::string& error);
+  /// Creates (truncates) `path`. Fails when it cannot be written (MD0901), or when this build
+  /// has no rosbag_storage or the ROS plugin does not load (MD0903).
+  static diag::Expected<std::unique_ptr<BagRecorder>> open(const std::string& path,
+                                                           const BagOptions& options);
   ~BagRecorder();
 
   /// Records one cycle: command, velocity and intention always, the pose when it is known.
   /// Every message is stamped (bag time and header.stamp) with the Unix time of the first
   /// recorded cycle plus the cycle's t minus that cycle's t: nominal times, one period apart.
-  bool record(const CycleRecord& cycle, std::string_view intention_line);
-  /// Writes the index; later record() calls fail. The destructor closes too.
-  bool close();
-  const std::string& error() const { return error_; }
+  /// Fails (MD0901) when the bag cannot be written; once it has, every later call fails so.
+  diag::Status record(const CycleRecord& cycle, std::string_view intention_line);
+  /// Writes the index; later record() calls fail. Fails (MD0901) when the index cannot be
+  /// written. The destructor closes too.
+  diag::Status close();
   /// Cycles recorded so far.
   std::uint64_t cycles() const { return cycles_; }
 
@@ -61,7 +62,7 @@ class BagRecorder {
   struct Impl;
   explicit BagRecorder(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
-  std::string error_;
+  diag::Status written_;  ///< the first failure of record()
   std::uint64_t cycles_ = 0;
 };
 

@@ -31,6 +31,7 @@ class BagCycleSink final : public CycleSink {
   const RecognizerEngine& engine_;
   std::string path_;
   fmt::memory_buffer buf_;
+  diag::Status written_;  ///< what the last record() said
 };
 
 }  // namespace mdesc::live

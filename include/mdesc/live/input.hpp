@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/live/keyboard.hpp"
 #include "mdesc/live/types.hpp"
 
@@ -83,8 +84,8 @@ struct AxisMap {
 };
 
 /// Parses "z,-x,y,rz,-rx,ry": six comma-separated names from x y z rx ry rz, each optionally
-/// negated; every device axis at most once. Returns nullopt and sets `error` otherwise.
-std::optional<AxisMap> parse_axis_map(std::string_view text, std::string& error);
+/// negated; every device axis at most once. Fails with MD0900 otherwise.
+diag::Expected<AxisMap> parse_axis_map(std::string_view text);
 
 /// How a normalised operator command (each axis in [-1, 1], REP-103 operator frame O) becomes a
 /// base-frame velocity: dead zone, scale, then the rotation R_BO.
@@ -141,19 +142,15 @@ struct InputSpec {
   std::string argument;  ///< the FILE of replay:FILE
 };
 
-/// Parses an --input value; nullopt and `error` ("unknown input 'foo'; expected ...") otherwise.
-std::optional<InputSpec> parse_input_spec(std::string_view text, std::string& error);
+/// Parses an --input value; fails with MD0900 ("unknown input 'foo'; expected ...") otherwise.
+diag::Expected<InputSpec> parse_input_spec(std::string_view text);
 
-/// Either an opened input or the reason it could not be opened.
-struct OpenedInput {
-  std::unique_ptr<Input> input;
-  std::string error;  ///< set when `input` is null
-};
-
-/// Opens an input. Fails (never blocks for long) when the daemon, the file, ROS or (keyboard) a
-/// terminal is missing, or
-/// when mdesc was built without that backend (see built_with_spacenav / built_with_ros).
-OpenedInput open_input(const InputSpec& spec, const InputOptions& options);
+/// Opens an input. Fails (never blocks for long) when the daemon, ROS or (keyboard) a terminal
+/// is missing, or when mdesc was built without that backend (see built_with_spacenav /
+/// built_with_ros): MD0903; when the replayed file cannot be read (MD0901) or holds a bad line
+/// (MD0700, the message naming its place).
+diag::Expected<std::unique_ptr<Input>> open_input(const InputSpec& spec,
+                                                  const InputOptions& options);
 
 /// True when this build has the libspnav backend.
 bool built_with_spacenav();

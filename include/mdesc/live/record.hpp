@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/live/loop.hpp"
 #include "mdesc/trace/writer.hpp"
 
@@ -53,9 +54,9 @@ class RecognizerRecorder final : public CycleSink {
 };
 
 /// Opens a recording for writing (created or truncated). Non-blocking, so that a FIFO without
-/// a reader is an error (ENXIO) rather than a loop that never starts. Null, with `error` set,
-/// on failure.
-std::FILE* open_recording(const std::string& path, std::string& error);
+/// a reader is an error (ENXIO) rather than a loop that never starts. Fails with MD0901
+/// ("cannot write 'PATH': why"); the caller closes the file it gets.
+diag::Expected<std::FILE*> open_recording(const std::string& path);
 
 /// The first of `paths` that is the same file (device and inode) as `path`, if any; none
 /// when `path` does not exist yet. Empty paths and "-" are passed over.

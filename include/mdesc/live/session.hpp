@@ -1,18 +1,19 @@
 #pragma once
 // One run of `mdesc live` put together: the input and the arm from their specs, the
 // recordings (a trace, a ROS bag), the loop over them with a recognition engine, and how the
-// run ended as an exit status and a message. Every step returns its error as text for the
-// caller to print; nothing here prints.
+// run ended as an exit status and a message. Every step that can fail returns a
+// diag::Expected or diag::Status for the caller to print; nothing here prints.
 //
 // Example:
 // ```
 // live::SessionConfig c;
 // c.input = "replay:run1.trace.ndjson";
-// std::string error;
-// auto s = live::Session::prepare(c, error);
-// if (!s || !(error = s->check_recordings()).empty() || !(error = s->open()).empty()) fail(error);
-// live::LoopReport r = s->run(adapter, printer, stop);
-// live::RunEnd end = s->finish(r, printer_broken_pipe);
+// auto prepared = live::Session::prepare(c);
+// if (!prepared) return fail(prepared.error());
+// live::Session& s = **prepared;
+// if (auto ok = s.open(); !ok) return fail(ok.error());
+// live::LoopReport r = s.run(adapter, printer, stop);
+// live::RunEnd end = s.finish(r, printer_broken_pipe);
 // ```
 
 #include <atomic>
@@ -56,8 +57,8 @@ struct RunEnd {
 
 class Session {
  public:
-  /// Parses --input, --arm and --axis-map; null with `error` set when one is wrong.
-  static std::unique_ptr<Session> prepare(SessionConfig config, std::string& error);
+  /// Parses --input, --arm and --axis-map; fails (MD0900) when one is wrong.
+  static diag::Expected<std::unique_ptr<Session>> prepare(SessionConfig config);
   ~Session();
 
   const SessionConfig& config() const { return c_; }
@@ -73,14 +74,15 @@ class Session {
   std::optional<recognize::ReplayError> check_replay(const recognize::LoadedTask& task,
                                                      const recognize::EngineOptions& options) const;
 
-  /// The recordings can be written: the build has rosbag for a bag, and neither names a file
-  /// the run reads or the other. Empty when they can; else why not.
-  std::string check_recordings() const;
+  /// The recordings can be written: the build has rosbag for a bag (else MD0903), and neither
+  /// names a file the run reads or the other (else MD0900).
+  diag::Status check_recordings() const;
 
-  /// Opens the arm, the input, then the recordings (created or truncated only once the arm and
-  /// the input are open: a typo in --input leaves the last recording as it was). Empty on
-  /// success; else why not, with the arm stopped.
-  std::string open();
+  /// Checks the recordings (check_recordings), then opens the arm, the input, then the
+  /// recordings (created or truncated only once the arm and the input are open: a typo in
+  /// --input leaves the last recording as it was). On failure (as open_arm, open_input,
+  /// open_recording and BagRecorder::open say, the message naming the part) the arm is stopped.
+  diag::Status open();
 
   /// What the operator may need to know before the first cycle (the keys of the keyboard, the
   /// line format on a terminal's standard input); empty when nothing.
@@ -103,7 +105,7 @@ class Session {
 
  private:
   explicit Session(SessionConfig config) : c_(std::move(config)) {}
-  std::string open_recordings();
+  diag::Status open_recordings();
 
   struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
@@ -112,8 +114,8 @@ class Session {
   InputSpec input_spec_;
   ArmSpec arm_spec_;
   // Closed in the reverse order: the recordings, the input, the arm.
-  OpenedArm arm_;
-  OpenedInput input_;
+  std::unique_ptr<Arm> arm_;
+  std::unique_ptr<Input> input_;
   std::unique_ptr<std::FILE, FileCloser> record_;
   std::unique_ptr<BagRecorder> bag_;
 };
