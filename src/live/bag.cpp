@@ -92,15 +92,21 @@ diag::Status BagRecorder::close() {
 
 struct BagRecorder::Impl {};
 
-diag::Expected<std::unique_ptr<BagRecorder>> BagRecorder::open(const std::string&,
-                                                               const BagOptions&) {
+namespace {
+diag::Diagnostic no_rosbag() {
   return diag::failure(diag::DiagId::DeviceUnavailable,
                        "this mdesc was built without ROS 1's rosbag_storage (Debian: "
                        "librosbag-storage-dev, see scripts/deps.sh)");
 }
+}  // namespace
+
+diag::Expected<std::unique_ptr<BagRecorder>> BagRecorder::open(const std::string&,
+                                                               const BagOptions&) {
+  return no_rosbag();
+}
 
 // Never called: open() makes no recorder in this build.
-diag::Status BagRecorder::record(const CycleRecord&, std::string_view) { return written_; }
+diag::Status BagRecorder::record(const CycleRecord&, std::string_view) { return no_rosbag(); }
 diag::Status BagRecorder::close() { return {}; }
 
 #endif

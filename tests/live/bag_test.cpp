@@ -313,8 +313,10 @@ TEST(LiveBag, AnUnwritableBagOrABuildWithoutRosIsAnInputError) {
   if (built_with_rosbag()) {
     EXPECT_NE(err.find("--record-bag: cannot write '/nonexistent/dir/x.bag'"), std::string::npos)
         << err;
+    EXPECT_NE(err.find("[MD0901]\n"), std::string::npos) << "rosbag_storage's exception: " << err;
   } else {
     EXPECT_NE(err.find("--record-bag needs a build with ROS 1"), std::string::npos) << err;
+    EXPECT_NE(err.find("[MD0903]\n"), std::string::npos) << err;
   }
   EXPECT_EQ(testing::slurp(dir.path / "out"), "") << "nothing ran";
 }
