@@ -10,6 +10,9 @@
 //             directory (for commands that write files, e.g. lint --fix); else the
 //             working directory is the repository root
 //   workdir.expected/  optional: what workdir/ must look like after the run
+//   env       optional: NAME=VALUE lines set for the run (e.g. where a device is looked for)
+//   requires  optional: what the build must have for the case to run, one word a line
+//             ("ros": the ROS 1 backend); the case is skipped otherwise
 // The binary runs with NO_COLOR=1 TERM=dumb. MDESC_UPDATE_GOLDEN=1 rewrites the
 // expectations from what the binary does now (review them with git diff).
 
@@ -19,7 +22,9 @@
 #include <filesystem>
 #include <map>
 #include <random>
+#include <sstream>
 
+#include "mdesc/live/input.hpp"
 #include "support/diff.hpp"
 #include "support/files.hpp"
 #include "support/paths.hpp"
@@ -108,8 +113,23 @@ void update_file(const fs::path& path, const std::string& text, bool is_default)
 
 class GoldenCli : public ::testing::TestWithParam<GoldenCase> {};
 
+/// The case's `requires` words the build lacks; empty when it can run.
+std::string missing_requirement(const GoldenCase& c) {
+  std::istringstream words(read_text(c.dir / "requires").value_or(""));
+  for (std::string w; words >> w;) {
+    if (w == "ros" && !live::built_with_ros()) return "a build with ROS 1";
+    if (w != "ros") return "'" + w + "', which the golden runner does not know";
+  }
+  return {};
+}
+
 TEST_P(GoldenCli, OutputMatches) {
   const GoldenCase& c = GetParam();
+  if (const std::string missing = missing_requirement(c); !missing.empty()) {
+    if (missing.find("does not know") != std::string::npos)
+      FAIL() << c.name << " requires " << missing;
+    GTEST_SKIP() << c.name << " needs " << missing;
+  }
   std::vector<std::string> argv{mdesc_binary().string()};
   for (auto& a : parse_cmd(read_text(c.dir / "cmd").value_or(""))) argv.push_back(a);
 
@@ -117,6 +137,10 @@ TEST_P(GoldenCli, OutputMatches) {
   options.cwd = source_dir();
   options.stdin_text = read_text(c.dir / "stdin").value_or("");
   options.env = {{"NO_COLOR", "1"}, {"TERM", "dumb"}};
+  std::istringstream env_lines(read_text(c.dir / "env").value_or(""));
+  for (std::string line; std::getline(env_lines, line);)
+    if (const auto eq = line.find('='); eq != std::string::npos && eq > 0)
+      options.env[line.substr(0, eq)] = line.substr(eq + 1);
   std::optional<ScratchDir> scratch;
   if (fs::is_directory(c.dir / "workdir")) {
     scratch.emplace();
