@@ -44,7 +44,7 @@ int emit(const EvalOptions& o, const eval::Report& r, const eval::Timeline* time
   if (!o.plot.empty()) {
     // Each is written whole or not at all.
     for (const auto& [path, svg] : eval::plot_files(r, timeline, o.plot))
-      if (auto e = write_file_atomically(path, svg); !e.empty()) return input_error(io, e);
+      if (!write_file(io, path, svg)) return kExitInput;
   }
   if (!o.min_accuracy) return kExitOk;
   if (auto below = eval::below_min_accuracy(r, *o.min_accuracy)) {
@@ -54,21 +54,12 @@ int emit(const EvalOptions& o, const eval::Report& r, const eval::Timeline* time
   return kExitOk;
 }
 
-int run_merge(const EvalOptions& o, Io& io) {
-  std::string error;
-  auto merged = eval::merge_report_files(o.merge, error);
-  if (!merged) {
-    io.err << error << '\n';
-    return kExitInput;
-  }
-  return emit(o, *merged, nullptr, io);
-}
-
 int run_eval(const EvalOptions& o, Io& io) {
   if (!o.merge.empty()) {
     if (!o.paths.domain.empty())
       return input_error(io, "--merge reads eval JSON outputs; give no DOMAIN, WORLD or TRACE");
-    return run_merge(o, io);
+    auto merged = eval::merge_report_files(o.merge);
+    return merged ? emit(o, *merged, nullptr, io) : input_error(io, merged.error());
   }
   SessionPaths paths = o.paths;
   std::vector<std::string> traces = o.traces;
@@ -79,9 +70,8 @@ int run_eval(const EvalOptions& o, Io& io) {
                        "Run 'mdesc eval --help' for more information.");
   if (std::count(traces.begin(), traces.end(), "-") > 1)
     return input_error(io, "standard input ('-') can be read only once");
-  std::string error;
-  const auto axes = eval::parse_axes(o.params, error);
-  if (!axes) return input_error(io, error);
+  const auto axes = eval::parse_axes(o.params);
+  if (!axes) return input_error(io, axes.error());
   // A trace given twice would count its samples twice, and its output could not be merged.
   for (std::set<std::string> seen; const auto& t : traces)
     if (!seen.insert(t).second) return input_error(io, fmt::format("trace '{}' is given twice", t));
@@ -90,8 +80,9 @@ int run_eval(const EvalOptions& o, Io& io) {
   if (!trace_jobs(sessions, traces, jobs, io)) return kExitInput;
   RecognizerCli recognizer = o.recognizer;
   if (!resolve_recognizer(recognizer, io)) return kExitInput;
-  const auto runs = eval::make_runs(recognizer.recognizer, recognizer.engine, *axes, error);
-  if (runs.empty()) return input_error(io, error);
+  const auto made = eval::make_runs(recognizer.recognizer, recognizer.engine, *axes);
+  if (!made) return input_error(io, made.error());
+  const std::vector<eval::RunConfig>& runs = *made;
 
   const bool want_timeline = !o.plot.empty() && traces.size() == 1;
   eval::Timeline timeline;
@@ -112,7 +103,7 @@ int run_eval(const EvalOptions& o, Io& io) {
     return true;
   });
   if (code != kExitOk) return code;
-  if (!report.recompute_totals(error)) return input_error(io, error);
+  if (auto totals = report.recompute_totals(); !totals) return input_error(io, totals.error());
   if (want_timeline) timeline.title = fmt::format("{} ({})", traces.front(), runs.front().label());
   return emit(o, report, want_timeline ? &timeline : nullptr, io);
 }

@@ -67,7 +67,7 @@ int run_fit(FitCliOptions o, Io& io) {
   if (!o.output.empty()) {
     const eval::FitReport& best = reports[eval::best_report(reports, o.objective)];
     const std::string document = eval::fit_params_document(best, o.objective, traces.size());
-    if (auto e = write_file_atomically(o.output, document); !e.empty()) return input_error(io, e);
+    if (!write_file(io, o.output, document)) return kExitInput;
   }
   io.out.flush();
   return io.out ? kExitOk : kExitInput;

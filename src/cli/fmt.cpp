@@ -56,8 +56,7 @@ int run_fmt(const FmtOptions& o, Io& io) {
       would_change = would_change || f.changes;
     } else if (o.in_place) {
       if (!f.changes) continue;
-      if (std::string failure = write_file_atomically(f.path, f.text); !failure.empty())
-        return input_error(io, failure);
+      if (!write_file(io, f.path, f.text)) return kExitInput;
     } else {
       io.out_raw() << f.text;  // the user's own text, byte-exact
     }

@@ -41,8 +41,7 @@ int run_init(const InitOptions& o, Io& io) {
   if (!fs::exists(dir, ec) && !fs::create_directories(dir, ec) && ec)
     return input_error(io, fmt::format("cannot create '{}': {}", o.dir, ec.message()));
   for (const auto& [path, text] : files) {
-    if (std::string failure = write_file_atomically(path.string(), text); !failure.empty())
-      return input_error(io, failure);
+    if (!write_file(io, path.string(), text)) return kExitInput;
     io.err << "mdesc: wrote " << path.string() << '\n';
   }
   io.err << fmt::format("mdesc: next: mdesc lint {0} {1} && mdesc score {0} {1} {2}\n",

@@ -29,9 +29,13 @@ int run_with_output(const std::string& path, Io& io, const std::function<int(Io&
     out.flush();
   }
   if (code != kExitOk && code != kExitFindings) return code;
-  if (auto e = shell::write_file_atomically(path, collected.str()); !e.empty())
-    return input_error(io, e);
-  return code;
+  return write_file(io, path, collected.str()) ? code : kExitInput;
+}
+
+bool write_file(Io& io, const std::string& path, const std::string& text) {
+  auto written = shell::write_file_atomically(path, text);
+  if (!written) input_error(io, written.error());
+  return written.has_value();
 }
 
 }  // namespace mdesc::cli

@@ -1,6 +1,6 @@
 #pragma once
 // The -o/--output option of every subcommand that writes a result; the writing itself is
-// shell::write_file_atomically (mdesc/shell/output_file.hpp), named here too for the
+// shell::write_file_atomically (mdesc/shell/output_file.hpp), wrapped here too for the
 // subcommands that write result files of their own.
 
 #include <CLI/CLI.hpp>
@@ -12,7 +12,14 @@
 
 namespace mdesc::cli {
 
-using shell::write_file_atomically;
+/// Writes `text` to `path` (shell::write_file_atomically); false after saying why (MD0901).
+bool write_file(Io& io, const std::string& path, const std::string& text);
+
+/// For lint --fix's FixWriter (recognize/lint.hpp), which still takes an error text.
+inline std::string write_file_atomically(const std::string& path, const std::string& text) {
+  auto written = shell::write_file_atomically(path, text);
+  return written ? std::string() : written.error().message;
+}
 
 /// -o/--output FILE, the same in every subcommand that writes a result to standard output.
 CLI::Option* add_output_option(CLI::App* sub, std::string& path, const std::string& what);

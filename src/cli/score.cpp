@@ -98,8 +98,7 @@ int run_score(const ScoreOptions& o, Io& io) {
     const std::string& path = traces.front();
     timeline.title =
         fmt::format("{} ({})", path == "-" ? "<stdin>" : path, o.recognizer.recognizer);
-    if (auto e = write_file_atomically(o.plot, eval::timeline_svg(timeline)); !e.empty())
-      return input_error(io, e);
+    if (!write_file(io, o.plot, eval::timeline_svg(timeline))) return kExitInput;
   }
   return code;
 }

@@ -32,7 +32,7 @@ int run_simulate(const SimulateOptions& o, Io& io) {
   if (o.op.reaim_max < o.op.reaim_min)
     return input_error(io, "--reaim-max is less than --reaim-min");
   // The checks above cover it; API users too.
-  if (std::string e = eval::validate(o.op); !e.empty()) return input_error(io, e);
+  if (auto valid = eval::validate(o.op); !valid) return input_error(io, valid.error());
   auto session = load_session(o.paths, io, o.color);
   if (!session) return kExitInput;
   eval::SimulationSpec spec;
@@ -40,19 +40,17 @@ int run_simulate(const SimulateOptions& o, Io& io) {
   spec.max_samples = o.max_samples;
   spec.op = o.op;
   spec.world_name = eval::header_world_name(o.paths.world, o.output);
-  if (auto e = eval::add_actions(spec, *session->task, o.actions, o.styles); !e.empty())
-    return input_error(io, e);
-  const eval::Simulation sim =
-      eval::simulate(*session->task, *session->model, *session->world, spec);
-  if (!sim.error.empty()) return input_error(io, sim.error);
-  const std::string text = eval::trace_text(sim);
+  if (auto added = eval::add_actions(spec, *session->task, o.actions, o.styles); !added)
+    return input_error(io, added.error());
+  const auto sim = eval::simulate(*session->task, *session->model, *session->world, spec);
+  if (!sim) return input_error(io, sim.error());
+  const std::string text = eval::trace_text(*sim);
   if (o.output.empty() || o.output == "-") {
     io.out << text;
     io.out.flush();
     return io.out ? kExitOk : kExitInput;
   }
-  if (auto e = write_file_atomically(o.output, text); !e.empty()) return input_error(io, e);
-  return kExitOk;
+  return write_file(io, o.output, text) ? kExitOk : kExitInput;
 }
 
 }  // namespace

@@ -16,7 +16,19 @@ using nlohmann::ordered_json;
 
 // ---------------------------------------------------------------- runs and parameter sweeps
 
-std::optional<ParamAxis> parse_axis(const std::string& text, std::string& error) {
+namespace {
+
+diag::Diagnostic bad_option(std::string message) {
+  return diag::failure(diag::DiagId::BadOptionValue, std::move(message));
+}
+
+diag::Diagnostic bad_report(std::string message) {
+  return diag::failure(diag::DiagId::BadDataFile, std::move(message));
+}
+
+}  // namespace
+
+diag::Expected<ParamAxis> parse_axis(const std::string& text) {
   const auto eq = text.find('=');
   const std::string name = text.substr(0, eq);
   const recognize::ParamSpec* def = recognize::find_param(name);
@@ -24,8 +36,8 @@ std::optional<ParamAxis> parse_axis(const std::string& text, std::string& error)
     std::string names;
     for (const auto& p : recognize::param_specs())
       names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name);
-    error = fmt::format("--param '{}': expected NAME=V1,V2,... with NAME one of {}", text, names);
-    return std::nullopt;
+    return bad_option(
+        fmt::format("--param '{}': expected NAME=V1,V2,... with NAME one of {}", text, names));
   }
   ParamAxis axis{def, {}};
   std::stringstream list(text.substr(eq + 1));
@@ -33,29 +45,22 @@ std::optional<ParamAxis> parse_axis(const std::string& text, std::string& error)
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
     if (item.empty() || *end != '\0' || !def->accepts(v)) {
-      error = fmt::format("--param {}: '{}' is not a valid value", name, item);
-      return std::nullopt;
+      return bad_option(fmt::format("--param {}: '{}' is not a valid value", name, item));
     }
     axis.values.push_back(v);
   }
-  if (axis.values.empty()) {
-    error = fmt::format("--param {}: no values", name);
-    return std::nullopt;
-  }
+  if (axis.values.empty()) return bad_option(fmt::format("--param {}: no values", name));
   return axis;
 }
 
-std::optional<std::vector<ParamAxis>> parse_axes(const std::vector<std::string>& texts,
-                                                 std::string& error) {
+diag::Expected<std::vector<ParamAxis>> parse_axes(const std::vector<std::string>& texts) {
   std::vector<ParamAxis> axes;
   for (const auto& text : texts) {
-    auto axis = parse_axis(text, error);
-    if (!axis) return std::nullopt;
+    auto axis = parse_axis(text);
+    if (!axis) return std::move(axis).error();
     for (const auto& a : axes)
-      if (a.def == axis->def) {
-        error = fmt::format("--param {} is given twice", a.def->name);
-        return std::nullopt;
-      }
+      if (a.def == axis->def)
+        return bad_option(fmt::format("--param {} is given twice", a.def->name));
     axes.push_back(std::move(*axis));
   }
   return axes;
@@ -74,22 +79,20 @@ std::vector<std::pair<std::string, double>> RunConfig::params() const {
   return out;
 }
 
-std::vector<RunConfig> make_runs(const std::string& recognizer,
-                                 const recognize::EngineOptions& base,
-                                 const std::vector<ParamAxis>& axes, std::string& error) {
+diag::Expected<std::vector<RunConfig>> make_runs(const std::string& recognizer,
+                                                 const recognize::EngineOptions& base,
+                                                 const std::vector<ParamAxis>& axes) {
   const bool all = recognizer == "all";
   // A sweep is a product: three --param of 200 values are 8 million runs per trace. Counted
   // before anything is built, and refused past the budget with the count it would reach.
   std::uint64_t combinations = all ? std::size(recognize::kAllRecognizers) : 1;
   for (const auto& a : axes)
     combinations = std::min<std::uint64_t>(combinations * a.values.size(), kMaxRuns + 1);
-  if (combinations > kMaxRuns) {
-    error = fmt::format(
+  if (combinations > kMaxRuns)
+    return bad_option(fmt::format(
         "--param: the sweep has more than {} combinations (the product of the values of each "
         "--param{}); sweep fewer values",
-        kMaxRuns, all ? ", times 4 recognizers" : "");
-    return {};
-  }
+        kMaxRuns, all ? ", times 4 recognizers" : ""));
   std::vector<std::string> recognizers;
   if (all) {
     for (auto k : recognize::kAllRecognizers)
@@ -119,21 +122,19 @@ std::vector<RunConfig> make_runs(const std::string& recognizer,
 
 // ---------------------------------------------------------------- the report
 
-bool Report::recompute_totals(std::string& error) {
+diag::Status Report::recompute_totals() {
   totals.assign(runs.size(), Metrics{});
   for (std::size_t k = 0; k < runs.size(); ++k) {
     std::uint64_t counted = 0;
     for (const auto& t : traces) {
       const auto& m = t.metrics[k];
       counted += m.samples + m.null_samples + m.commits;  // each <= kMaxCount: cannot wrap
-      if (counted > kMaxCount) {
-        error = fmt::format("more than {} samples and commits in all", kMaxCount);
-        return false;
-      }
+      if (counted > kMaxCount)
+        return bad_report(fmt::format("more than {} samples and commits in all", kMaxCount));
       totals[k].merge(m);
     }
   }
-  return true;
+  return {};
 }
 
 Report make_report(const std::vector<RunConfig>& runs) {
@@ -407,13 +408,12 @@ Metrics read_metrics(const ordered_json& x) {
 
 }  // namespace
 
-std::optional<Report> read_report(std::istream& in, std::string& error) {
+diag::Expected<Report> read_report(std::istream& in) {
   ordered_json j;
   try {
     j = ordered_json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    error = fmt::format("not JSON: {}", e.what());
-    return std::nullopt;
+    return bad_report(fmt::format("not JSON: {}", e.what()));
   }
   std::string where;
   try {
@@ -451,8 +451,8 @@ std::optional<Report> read_report(std::istream& in, std::string& error) {
     if (r.runs.empty()) throw std::runtime_error("no runs");
     // The totals a shard states must be what its traces add up to: a hand-edited total
     // would otherwise vanish silently in the merge, which recomputes them.
-    std::string overflow;
-    if (!r.recompute_totals(overflow)) throw std::runtime_error(overflow);
+    if (auto totals = r.recompute_totals(); !totals)
+      throw std::runtime_error(totals.error().message);
     for (std::size_t k = 0; k < runs.size(); ++k) {
       where = fmt::format("/runs/{}/metrics", k);
       if (text(metrics_json(read_metrics(runs[k].at("metrics")))) !=
@@ -461,14 +461,13 @@ std::optional<Report> read_report(std::istream& in, std::string& error) {
     }
     return r;
   } catch (const std::exception& e) {
-    error = fmt::format("{}: not an eval --format json output ({})", where, e.what());
-    return std::nullopt;
+    return bad_report(fmt::format("{}: not an eval --format json output ({})", where, e.what()));
   }
 }
 
 // ---------------------------------------------------------------- merging
 
-std::string ReportMerge::add(Report report, const std::string& name) {
+diag::Status ReportMerge::add(Report report, const std::string& name) {
   if (!merged_) {
     for (const auto& t : report.traces) from_.emplace(t.trace, name);
     merged_ = std::move(report);
@@ -480,15 +479,15 @@ std::string ReportMerge::add(Report report, const std::string& name) {
     same = report.runs[k].label == merged_->runs[k].label &&
            text(params_json(report.runs[k].params)) == text(params_json(merged_->runs[k].params));
   if (!same)
-    return fmt::format(
+    return bad_report(fmt::format(
         "'{}' has other runs (recognizers or parameters) than '{}'; only outputs of the same "
         "eval command line merge",
-        name, first_);
+        name, first_));
   for (const auto& t : report.traces)
     if (auto it = from_.find(t.trace); it != from_.end())
-      return fmt::format(
+      return bad_report(fmt::format(
           "trace '{}' is in both '{}' and '{}'; merging it twice would count its samples twice",
-          t.trace, it->second, name);
+          t.trace, it->second, name));
   for (auto& t : report.traces) {
     from_.emplace(t.trace, name);
     merged_->traces.push_back(std::move(t));
@@ -496,9 +495,10 @@ std::string ReportMerge::add(Report report, const std::string& name) {
   return {};
 }
 
-std::optional<Report> ReportMerge::finish(std::string& error) && {
-  if (!merged_ || !merged_->recompute_totals(error)) return std::nullopt;
-  return std::move(merged_);
+diag::Expected<Report> ReportMerge::finish() && {
+  if (!merged_) return bad_report("no report to merge");
+  if (auto totals = merged_->recompute_totals(); !totals) return std::move(totals).error();
+  return std::move(*merged_);
 }
 
 // ---------------------------------------------------------------- tables

@@ -35,27 +35,26 @@ std::optional<std::string> below_min_accuracy(const Report& r, double min) {
                      r.runs.front().label, min);
 }
 
-std::optional<Report> merge_report_files(const std::vector<std::string>& paths,
-                                         std::string& error) {
+diag::Expected<Report> merge_report_files(const std::vector<std::string>& paths) {
   ReportMerge merge;
   for (const auto& path : paths) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      error = fmt::format("mdesc: error: cannot read '{}'", path);
-      return std::nullopt;
-    }
-    auto r = read_report(in, error);
+    if (!in)
+      return diag::failure(diag::DiagId::FileUnavailable, fmt::format("cannot read '{}'", path));
+    auto r = read_report(in);
     if (!r) {
-      error = fmt::format("{}: error: {}", path, error);
-      return std::nullopt;
+      diag::Diagnostic d = std::move(r).error();
+      d.message = fmt::format("{}: {}", path, d.message);
+      return d;
     }
-    if (error = merge.add(std::move(*r), path); !error.empty()) {
-      error = "mdesc: error: " + error;
-      return std::nullopt;
-    }
+    if (auto added = merge.add(std::move(*r), path); !added) return std::move(added).error();
   }
-  auto merged = std::move(merge).finish(error);
-  if (!merged) error = "mdesc: error: --merge: " + error;
+  auto merged = std::move(merge).finish();
+  if (!merged) {
+    diag::Diagnostic d = std::move(merged).error();
+    d.message = "--merge: " + d.message;
+    return d;
+  }
   return merged;
 }
 

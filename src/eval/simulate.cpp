@@ -467,6 +467,14 @@ Vector3d horizontal_toward(const Vector3d& from, const Vector3d& to) {
   return d.norm() > 1e-6 ? d.normalized() : Vector3d::UnitX();
 }
 
+diag::Diagnostic unsupported(std::string message) {
+  return diag::failure(diag::DiagId::UnsupportedConstruct, std::move(message));
+}
+
+diag::Diagnostic bad_option(std::string message) {
+  return diag::failure(diag::DiagId::BadOptionValue, std::move(message));
+}
+
 std::string action_text(const ground::Task& task, ground::ActionRef a) {
   std::string s = task.schemas[a.schema].name;
   for (ground::ObjectId o : a.args) s += " " + task.object_names[o];
@@ -489,32 +497,34 @@ class Planner {
     if (world.manipulator) manipulator_ = task.find_object(world.manipulator->name);
   }
 
-  void run() {
+  diag::Status run() {
     ground::Grounder grounder(task_);
     hand_.set_label(std::nullopt);
     hand_.run(hold(rng_.uniform(0.2, 0.5)));  // the operator gets ready
     for (std::size_t i = 0; i < spec_.actions.size(); ++i) {
       const SimulatedAction& a = spec_.actions[i];
       const std::string text = action_text(task_, a.action);
-      if (!grounder.is_applicable(a.action)) {
-        sim_.error = fmt::format("action {} '{}' is not applicable {}", i + 1, text,
-                                 i ? "after the actions before it" : "in the initial state");
-        return;
-      }
+      if (!grounder.is_applicable(a.action))
+        return diag::failure(
+            diag::DiagId::BadOptionValue,
+            fmt::format("action {} '{}' is not applicable {}", i + 1, text,
+                        i ? "after the actions before it" : "in the initial state"));
       hand_.set_label(text);
-      std::string e;
+      diag::Status played;
       try {
-        e = play(a);
+        played = play(a);
       } catch (const SampleBudgetSpent&) {
-        e = fmt::format(
-            "its motion did not end within {} samples ({:g} s of the trace); the operator model's "
-            "options "
-            "never let it finish (a --max-samples budget guards against that)",
-            spec_.max_samples, static_cast<double>(spec_.max_samples) / spec_.op.rate);
+        played = diag::failure(
+            diag::DiagId::BadOptionValue,
+            fmt::format("its motion did not end within {} samples ({:g} s of the trace); the "
+                        "operator model's options never let it finish (a --max-samples budget "
+                        "guards against that)",
+                        spec_.max_samples, static_cast<double>(spec_.max_samples) / spec_.op.rate));
       }
-      if (!e.empty()) {
-        sim_.error = fmt::format("action {} '{}': {}", i + 1, text, e);
-        return;
+      if (!played) {
+        diag::Diagnostic d = std::move(played).error();
+        d.message = fmt::format("action {} '{}': {}", i + 1, text, d.message);
+        return d;
       }
       const ground::StateChange change = grounder.apply(a.action);
       trace::TraceRecord c;
@@ -540,6 +550,7 @@ class Planner {
         hand_.run(hold(rng_.uniform(0.1, 0.3)));  // between actions: nothing intended
       }
     }
+    return {};
   }
 
  private:
@@ -554,18 +565,19 @@ class Planner {
     return nullptr;
   }
 
-  std::string play(const SimulatedAction& sa) {
+  /// Plays one action; MD0800 when its :motion gives the operator nothing to steer toward.
+  diag::Status play(const SimulatedAction& sa) {
     const ground::GroundAction& a = sa.action;
     const auto* dir = find_call(a.schema, descriptor::DescriptorId::kDirectionOf);
     const auto* rot = find_call(a.schema, descriptor::DescriptorId::kRotateAround);
     if (!dir && !rot)
-      return "its :motion has no direction-of or rotate-around target to steer toward";
+      return unsupported("its :motion has no direction-of or rotate-around target to steer toward");
     if (dir) {
       const ground::ObjectId o = a.args[dir->parameter];
       const AttributeValue* target = attribute(o, dir->attribute);
       if (!target)
-        return fmt::format("{} has no attribute {}", task_.object_names[o],
-                           task_.attribute_names[dir->attribute]);
+        return unsupported(fmt::format("{} has no attribute {}", task_.object_names[o],
+                                       task_.attribute_names[dir->attribute]));
       const auto* par = find_call(a.schema, descriptor::DescriptorId::kParallelTo);
       if (const auto* plane = std::get_if<descriptor::PlaneAttr>(target)) {
         if (par)
@@ -583,7 +595,7 @@ class Planner {
     if (rot) {
       const AttributeValue* around = attribute(a.args[rot->parameter], rot->attribute);
       const auto axis = around ? descriptor::axis_of(*around) : std::nullopt;
-      if (!axis) return "its rotate-around target has no axis";
+      if (!axis) return unsupported("its rotate-around target has no axis");
       circles(*axis);
     }
     // People stop before they close or open the gripper; the event comes after the stop.
@@ -771,21 +783,21 @@ class Planner {
 
 }  // namespace
 
-std::string validate(const OperatorModel& op) {
+diag::Status validate(const OperatorModel& op) {
   const bool valid = std::isfinite(op.rate) && op.rate > 0 && op.max_speed > 0 &&
                      op.reaim_min > 0 && op.reaim_max >= op.reaim_min && op.full_scale > 0 &&
                      op.full_scale_angular > 0 && op.levels > 0 && op.dead_zone >= 0 &&
                      op.dead_zone < 1 && op.noise >= 0;
-  if (!valid) return "the operator model's parameters are out of range";
+  if (!valid) return bad_option("the operator model's parameters are out of range");
   auto in = [](double x, double lo, double hi) { return std::isfinite(x) && x >= lo && x <= hi; };
-  if (!in(op.rest_fraction, 0, 0.99)) return "rest_fraction must be in [0, 0.99]";
-  if (!in(op.burst_median, 1e-3, 60)) return "burst_median must be in [0.001, 60] s";
+  if (!in(op.rest_fraction, 0, 0.99)) return bad_option("rest_fraction must be in [0, 0.99]");
+  if (!in(op.burst_median, 1e-3, 60)) return bad_option("burst_median must be in [0.001, 60] s");
   if (op.hesitate_switches < 0 || op.hesitate_switches > 20)
-    return "hesitate_switches must be in [0, 20]";
-  if (!in(op.autonomy, 0, 1)) return "autonomy must be in [0, 1]";
-  if (!in(op.assist_error, 0, 1)) return "assist_error must be in [0, 1]";
+    return bad_option("hesitate_switches must be in [0, 20]");
+  if (!in(op.autonomy, 0, 1)) return bad_option("autonomy must be in [0, 1]");
+  if (!in(op.assist_error, 0, 1)) return bad_option("assist_error must be in [0, 1]");
   if (!in(op.correction_rate, 1e-3, 100))
-    return "correction_rate must be in [0.001, 100] per second";
+    return bad_option("correction_rate must be in [0.001, 100] per second");
   return {};
 }
 
@@ -803,26 +815,20 @@ std::optional<trace::EventKind> binding_event(const ground::StateChange& change,
   return grasp ? trace::EventKind::kGrasp : trace::EventKind::kRelease;
 }
 
-Simulation simulate(const ground::Task& task, const recognize::MotionModel& model,
-                    const world::World& world, const SimulationSpec& spec) {
+diag::Expected<Simulation> simulate(const ground::Task& task, const recognize::MotionModel& model,
+                                    const world::World& world, const SimulationSpec& spec) {
+  if (auto valid = validate(spec.op); !valid) return std::move(valid).error();
+  if (spec.actions.empty()) return bad_option("no actions to simulate");
   Simulation sim;
   sim.header.period = 1.0 / spec.op.rate;
   if (!spec.world_name.empty()) sim.header.world = spec.world_name;
-  if (std::string e = validate(spec.op); !e.empty()) {
-    sim.error = std::move(e);
-    return sim;
-  }
-  if (spec.actions.empty()) {
-    sim.error = "no actions to simulate";
-    return sim;
-  }
   try {
-    Planner(task, model, world, spec, sim).run();
+    if (auto played = Planner(task, model, world, spec, sim).run(); !played)
+      return std::move(played).error();
   } catch (const SampleBudgetSpent&) {  // spent before the first action (its approach)
-    sim.error =
-        fmt::format("the trace would pass {} samples before its first action", spec.max_samples);
+    return bad_option(
+        fmt::format("the trace would pass {} samples before its first action", spec.max_samples));
   }
-  if (!sim.error.empty()) sim.records.clear();
   return sim;
 }
 

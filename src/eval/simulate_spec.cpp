@@ -9,12 +9,14 @@
 
 namespace mdesc::eval {
 
-std::string add_actions(SimulationSpec& spec, const ground::Task& task,
-                        const std::vector<std::string>& actions,
-                        const std::vector<std::string>& styles) {
+diag::Status add_actions(SimulationSpec& spec, const ground::Task& task,
+                         const std::vector<std::string>& actions,
+                         const std::vector<std::string>& styles) {
   for (std::size_t k = 0; k < actions.size(); ++k) {
     auto parsed = ground::parse_action(task, actions[k]);
-    if (!parsed.action) return fmt::format("--action '{}': {}", actions[k], parsed.error);
+    if (!parsed.action)
+      return diag::failure(diag::DiagId::BadOptionValue,
+                           fmt::format("--action '{}': {}", actions[k], parsed.error));
     SimulatedAction a{std::move(*parsed.action), ApproachStyle::kAuto};
     if (k < styles.size()) a.style = parse_approach_style(styles[k]).value_or(ApproachStyle::kAuto);
     spec.actions.push_back(std::move(a));

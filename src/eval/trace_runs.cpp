@@ -2,28 +2,36 @@
 
 #include <optional>
 
+#include "mdesc/diag/expected.hpp"
+#include "mdesc/diag/render.hpp"
 #include "mdesc/eval/jobs.hpp"
 #include "mdesc/eval/scorer.hpp"
 #include "mdesc/eval/timeline_recorder.hpp"
 
 namespace mdesc::eval {
 
-int replay_into(recognize::Engine& engine, const std::string& path,
-                const recognize::ReplayOptions& options, bool color,
-                recognize::TraceListener& listener, std::string& err) {
-  const recognize::ReplayOutcome out = recognize::replay_trace(engine, path, options, listener);
-  if (!out.error) return 0;
-  err += recognize::render_replay_error(*out.error, color);
-  return kTraceInputError;
-}
-
 namespace {
 
-/// What one trace left to hand on: its output not yet emitted, its errors and status.
+/// What one trace left to hand on: its output not yet emitted, its diagnostics (rendered for
+/// standard error) and its status.
 struct Pending {
   fmt::memory_buffer out;
-  std::string err;
+  std::string diagnostics;
   int code = 0;
+
+  /// A failure that ended the trace: its text, and the status kTraceInputError.
+  void failed(const std::string& text) {
+    diagnostics += text;
+    code = kTraceInputError;
+  }
+  /// Replays `path` into `engine` for `listener`; the trace problem that stopped it, if any,
+  /// rendered (coloured when `color`). `engine` is left as the trace ended (or stopped).
+  void replay(recognize::Engine& engine, const std::string& path,
+              const recognize::ReplayOptions& options, bool color,
+              recognize::TraceListener& listener) {
+    const recognize::ReplayOutcome r = recognize::replay_trace(engine, path, options, listener);
+    if (r.error) failed(recognize::render_replay_error(*r.error, color));
+  }
 };
 
 std::string_view view(const fmt::memory_buffer& b) { return {b.data(), b.size()}; }
@@ -55,11 +63,11 @@ void score_traces(const std::vector<TraceJob>& traces, const ScoreRunOptions& op
     recognize::Engine engine(*t.task, *t.model, options.engine);
     recognize::TraceListener& listener =
         options.timeline ? static_cast<recognize::TraceListener&>(plotter) : writer;
-    p.code = replay_into(engine, traces[index].path, ro, options.color, listener, p.err);
+    p.replay(engine, traces[index].path, ro, options.color, listener);
   };
   auto hand_on = [&](std::size_t index) {
     Pending& p = pending[index];
-    const bool go_on = emit(view(p.out), p.err, p.code);
+    const bool go_on = emit(view(p.out), p.diagnostics, p.code);
     p.out = fmt::memory_buffer();  // its memory, not only its size: many traces may be kept
     return go_on;
   };
@@ -68,29 +76,27 @@ void score_traces(const std::vector<TraceJob>& traces, const ScoreRunOptions& op
 
 namespace {
 
-/// Every run over one trace into `result`; the status, with the diagnostics in `errors`.
-int evaluate_trace(const TraceJob& trace, const std::vector<RunConfig>& runs, Timeline* timeline,
-                   bool color, TraceResult& result, std::string& errors) {
+/// Every run over one trace into `result`; its diagnostics and status into `p`.
+void evaluate_trace(const TraceJob& trace, const std::vector<RunConfig>& runs, Timeline* timeline,
+                    bool color, TraceResult& result, Pending& p) {
   result = {trace.path, std::vector<Metrics>(runs.size())};
-  int code = 0;
-  for (std::size_t k = 0; k < runs.size() && code == 0; ++k) {
+  for (std::size_t k = 0; k < runs.size() && p.code == 0; ++k) {
     recognize::Engine engine(*trace.task->task, *trace.task->model, runs[k].options);
     TraceScorer scorer(result.metrics[k]);
     std::optional<TimelineListener> plotter;
     if (timeline && k == 0) plotter.emplace(scorer, *timeline);
     recognize::ReplayOptions ro;
     ro.max_gap = runs[k].options.max_gap;
-    code = replay_into(engine, trace.path, ro, color,
-                       plotter ? static_cast<recognize::TraceListener&>(*plotter) : scorer, errors);
-    if (scorer.failed()) code = kTraceInputError;
+    p.replay(engine, trace.path, ro, color,
+             plotter ? static_cast<recognize::TraceListener&>(*plotter) : scorer);
+    if (scorer.failed()) p.code = kTraceInputError;
     if (trace.path == "-" && k + 1 < runs.size()) {
-      errors +=
-          "mdesc: error: standard input can be evaluated with one run only (not with all or "
-          "--param)\n";
-      code = kTraceInputError;
+      const diag::Diagnostic once = diag::failure(
+          diag::DiagId::BadOptionValue,
+          "standard input can be evaluated with one run only (not with all or --param)");
+      p.failed("mdesc: " + diag::render_text({}, once, {.color = color}));
     }
   }
-  return code;
 }
 
 }  // namespace
@@ -99,15 +105,13 @@ std::vector<TraceResult> evaluate_traces(const std::vector<TraceJob>& traces,
                                          const std::vector<RunConfig>& runs,
                                          const EvalRunOptions& options, const TraceEmit& emit) {
   std::vector<TraceResult> results(traces.size());
-  std::vector<std::string> errors(traces.size());
-  std::vector<int> codes(traces.size(), 0);
+  std::vector<Pending> pending(traces.size());
   auto evaluate = [&](std::size_t i) {
-    codes[i] =
-        evaluate_trace(traces[i], runs, options.timeline, options.color, results[i], errors[i]);
+    evaluate_trace(traces[i], runs, options.timeline, options.color, results[i], pending[i]);
   };
   run_ordered(traces.size(), options.jobs, evaluate, {}, options.progress);
   // Only now, so that the errors do not break into the progress bar.
-  for (std::size_t i = 0; i < traces.size(); ++i) emit({}, errors[i], codes[i]);
+  for (std::size_t i = 0; i < traces.size(); ++i) emit({}, pending[i].diagnostics, pending[i].code);
   return results;
 }
 

@@ -16,6 +16,16 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// MD0901 with `message` ("cannot write 'PATH': ...").
+diag::Diagnostic unavailable(std::string message) {
+  return diag::failure(diag::DiagId::FileUnavailable, std::move(message));
+}
+
+/// MD0901 "cannot write 'PATH': REASON".
+diag::Diagnostic cannot_write(const std::string& path, const std::string& reason) {
+  return unavailable(fmt::format("cannot write '{}': {}", path, reason));
+}
+
 /// Milliseconds left until `deadline`, at least 0.
 int ms_left(Clock::time_point deadline) {
   const auto left =
@@ -49,49 +59,49 @@ int write_all(int fd, const std::string& text, Clock::time_point deadline) {
 
 /// A device or a FIFO: written through, never replaced. A FIFO without a reader cannot be
 /// opened for writing without blocking (ENXIO with O_NONBLOCK): retried until `deadline`.
-std::string write_through(const std::string& path, const std::string& text,
-                          Clock::time_point deadline) {
+diag::Status write_through(const std::string& path, const std::string& text,
+                           Clock::time_point deadline) {
   int fd = -1;
   for (;;) {
     fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
     if (fd >= 0 || errno != ENXIO) break;
     if (ms_left(deadline) == 0) {
-      return fmt::format("cannot write '{}': no process reads it (waited {} s)", path,
-                         std::chrono::duration_cast<std::chrono::seconds>(kPeerWait).count());
+      return cannot_write(
+          path, fmt::format("no process reads it (waited {} s)",
+                            std::chrono::duration_cast<std::chrono::seconds>(kPeerWait).count()));
     }
     ::usleep(20'000);
   }
-  if (fd < 0) return fmt::format("cannot write '{}': {}", path, std::strerror(errno));
+  if (fd < 0) return cannot_write(path, std::strerror(errno));
   int error = write_all(fd, text, deadline);
   if (::close(fd) != 0 && error == 0 && errno != EINTR) error = errno;
-  if (error == ETIMEDOUT) return fmt::format("cannot write '{}': its reader stopped reading", path);
-  if (error != 0) return fmt::format("cannot write '{}': {}", path, std::strerror(error));
+  if (error == ETIMEDOUT) return cannot_write(path, "its reader stopped reading");
+  if (error != 0) return cannot_write(path, std::strerror(error));
   return {};
 }
 
 /// A regular file rewritten where it is: its inode, so its owner, mode and every hard link,
 /// stay. Not atomic: a reader may see the file half written.
-std::string write_in_place(const std::string& path, const std::string& text) {
+diag::Status write_in_place(const std::string& path, const std::string& text) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) return fmt::format("cannot write '{}': {}", path, std::strerror(errno));
+  if (fd < 0) return cannot_write(path, std::strerror(errno));
   // Truncated after the write, not before: a full disk then leaves the old tail, not nothing.
   int error = write_all(fd, text, Clock::now() + kPeerWait);
   if (error == 0 && ::ftruncate(fd, static_cast<off_t>(text.size())) != 0) error = errno;
   if (error == 0 && ::fsync(fd) != 0) error = errno;
   if (::close(fd) != 0 && error == 0 && errno != EINTR) error = errno;
-  if (error != 0) return fmt::format("cannot write '{}': {}", path, std::strerror(error));
+  if (error != 0) return cannot_write(path, std::strerror(error));
   return {};
 }
 
 }  // namespace
 
-std::string write_file_atomically(const std::string& path, const std::string& text) {
+diag::Status write_file_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const Clock::time_point deadline = Clock::now() + kPeerWait;
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
-  if (exists && S_ISDIR(st.st_mode))
-    return fmt::format("cannot write '{}': it is a directory", path);
+  if (exists && S_ISDIR(st.st_mode)) return cannot_write(path, "it is a directory");
   // Renaming over /dev/null or a FIFO would replace the node itself (as root, for everyone).
   if (exists && !S_ISREG(st.st_mode)) return write_through(path, text, deadline);
   // A rename would give one name a new inode and leave the other names with the old text.
@@ -99,7 +109,7 @@ std::string write_file_atomically(const std::string& path, const std::string& te
 
   std::error_code ec;
   const fs::path target = exists ? fs::canonical(path, ec) : fs::absolute(path, ec);
-  if (ec) return fmt::format("cannot resolve '{}': {}", path, ec.message());
+  if (ec) return unavailable(fmt::format("cannot resolve '{}': {}", path, ec.message()));
   mode_t mode = 0;
   if (exists) {
     mode = st.st_mode & 07777;
@@ -114,8 +124,8 @@ std::string write_file_atomically(const std::string& path, const std::string& te
   std::string temp = (target.parent_path() / name).string();
   const int fd = ::mkstemp(temp.data());
   if (fd < 0)
-    return fmt::format("cannot create a temporary file beside '{}': {}", path,
-                       std::strerror(errno));
+    return unavailable(
+        fmt::format("cannot create a temporary file beside '{}': {}", path, std::strerror(errno)));
   // The replacement belongs to the old file's owner and group (root running mdesc must not
   // take a user's file). When that is not allowed, the file is rewritten in place instead.
   if (exists && (st.st_uid != ::geteuid() || st.st_gid != ::getegid()) &&
@@ -132,7 +142,7 @@ std::string write_file_atomically(const std::string& path, const std::string& te
   if (!ok || ::rename(temp.c_str(), target.c_str()) != 0) {
     if (ok) saved = errno;
     ::unlink(temp.c_str());
-    return fmt::format("cannot write '{}': {}", path, std::strerror(saved));
+    return cannot_write(path, std::strerror(saved));
   }
   return {};
 }

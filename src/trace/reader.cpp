@@ -17,6 +17,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/diag/suggest.hpp"
 
 namespace mdesc::trace {
@@ -204,20 +205,17 @@ bool blank(std::string_view s) {
   return std::all_of(s.begin(), s.end(), [](char c) { return c == ' ' || c == '\t'; });
 }
 
-// A quaternion [x, y, z, w] that must be unit to kQuaternionTolerance; nullopt + message.
-std::optional<Eigen::Quaterniond> unit_quaternion(const double q[4], std::string& why) {
+// A quaternion [x, y, z, w] that must be unit to kQuaternionTolerance; MD0700 (the caller
+// places it on its line) when it is not.
+diag::Expected<Eigen::Quaterniond> unit_quaternion(const double q[4]) {
   const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (!(n > 0.0)) {
-    why = "the orientation quaternion is zero";
-    return std::nullopt;
-  }
-  if (std::abs(n - 1.0) > kQuaternionTolerance) {
-    why = fmt::format(
-        "the orientation quaternion has norm {:.6g}; it must be a unit quaternion "
-        "[x, y, z, w]",
-        n);
-    return std::nullopt;
-  }
+  if (!(n > 0.0))
+    return diag::failure(diag::DiagId::TraceBadRecord, "the orientation quaternion is zero");
+  if (std::abs(n - 1.0) > kQuaternionTolerance)
+    return diag::failure(diag::DiagId::TraceBadRecord,
+                         fmt::format("the orientation quaternion has norm {:.6g}; it must be a "
+                                     "unit quaternion [x, y, z, w]",
+                                     n));
   return Eigen::Quaterniond(q[3] / n, q[0] / n, q[1] / n, q[2] / n);
 }
 
@@ -471,9 +469,9 @@ class NdjsonReader final : public LineReader {
       if (j.contains("orientation")) {
         double q[4];
         if (!vector(j["orientation"], "orientation", 4, "x, y, z, w", q)) return false;
-        std::string why;
-        r.orientation_W = unit_quaternion(q, why);
-        if (!r.orientation_W) return bad("orientation", why);
+        const auto unit = unit_quaternion(q);
+        if (!unit) return bad("orientation", unit.error().message);
+        r.orientation_W = *unit;
       }
     } else {
       for (const char* k : {"angular", "orientation"})
@@ -761,12 +759,12 @@ class CsvReader final : public LineReader {
       r.linear_W = Eigen::Vector3d(vel[0], vel[1], vel[2]);
       if (has_w) r.angular_W = Eigen::Vector3d(w[0], w[1], w[2]);
       if (has_q) {
-        std::string why;
-        r.orientation_W = unit_quaternion(q, why);
-        if (!r.orientation_W) {
-          fail(TraceErrorKind::kBadValue, cells_[col_of_[kQx]].column, "qx", why);
+        const auto unit = unit_quaternion(q);
+        if (!unit) {
+          fail(TraceErrorKind::kBadValue, cells_[col_of_[kQx]].column, "qx", unit.error().message);
           return false;
         }
+        r.orientation_W = *unit;
       }
     }
     // Actions are text: the NDJSON writer (and every JSON output) needs them as UTF-8.

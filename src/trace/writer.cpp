@@ -101,20 +101,22 @@ bool TraceWriter::write(const TraceRecord& r) {
 }
 
 bool TraceWriter::emit() {
-  if (!error_.empty()) return false;
+  if (!status_) return false;
   line_ += '\n';
   if (file_) {
     // One write per line, pushed to the kernel at once.
     if (std::fwrite(line_.data(), 1, line_.size(), file_) != line_.size() ||
         std::fflush(file_) != 0) {
-      error_ = fmt::format("cannot write the trace: {}", std::strerror(errno));
+      status_ = diag::failure(diag::DiagId::FileUnavailable,
+                              fmt::format("cannot write the trace: {}", std::strerror(errno)));
       return false;
     }
   } else if (out_) {
     out_->write(line_.data(), static_cast<std::streamsize>(line_.size()));
     out_->flush();
     if (!*out_) {
-      error_ = "cannot write the trace: the output stream failed";
+      status_ = diag::failure(diag::DiagId::FileUnavailable,
+                              "cannot write the trace: the output stream failed");
       return false;
     }
   }

@@ -16,11 +16,10 @@ namespace fs = std::filesystem;
 
 /// A report of one default run over no traces.
 Report empty_report() {
-  std::string error;
-  const auto runs = make_runs("fused", {}, {}, error);
-  EXPECT_FALSE(runs.empty()) << error;
-  Report r = make_report(runs);
-  EXPECT_TRUE(r.recompute_totals(error)) << error;
+  const auto runs = make_runs("fused", {}, {});
+  EXPECT_TRUE(runs && !runs->empty());
+  Report r = make_report(*runs);
+  EXPECT_TRUE(r.recompute_totals());
   return r;
 }
 
@@ -55,22 +54,31 @@ TEST(EvalReportOutput, MinAccuracyNamesTheRunBelowIt) {
 }
 
 TEST(EvalReportOutput, MergeSaysWhichFileIsWrong) {
-  std::string error;
-  EXPECT_FALSE(merge_report_files({"/nonexistent.json"}, error));
-  EXPECT_EQ(error, "mdesc: error: cannot read '/nonexistent.json'");
+  const auto missing = merge_report_files({"/nonexistent.json"});
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error().id, diag::DiagId::FileUnavailable);
+  EXPECT_EQ(missing.error().message, "cannot read '/nonexistent.json'");
   const fs::path bad = fs::temp_directory_path() / ("mdesc-bad-" + std::to_string(::getpid()));
   testing::write_text(bad, "not json");
-  EXPECT_FALSE(merge_report_files({bad.string()}, error));
-  EXPECT_EQ(error.rfind(bad.string() + ": error: ", 0), 0u) << error;
+  const auto not_json = merge_report_files({bad.string()});
+  ASSERT_FALSE(not_json);
+  EXPECT_EQ(not_json.error().id, diag::DiagId::BadDataFile);
+  EXPECT_EQ(not_json.error().message.rfind(bad.string() + ": not JSON: ", 0), 0u)
+      << not_json.error().message;
+  // Two copies of one report hold the same traces: they do not merge.
+  const auto twice = merge_report_files({bad.string(), bad.string()});
+  testing::write_text(bad, render_json(empty_report()));
+  EXPECT_FALSE(twice);
+  const auto same = merge_report_files({bad.string(), bad.string()});
+  EXPECT_TRUE(same) << "a report of no traces shares none";
   fs::remove(bad);
 }
 
 TEST(EvalReportOutput, OneReportMergesIntoItself) {
   const fs::path a = fs::temp_directory_path() / ("mdesc-a-" + std::to_string(::getpid()));
   testing::write_text(a, render_json(empty_report()));
-  std::string error;
-  const auto merged = merge_report_files({a.string()}, error);
-  ASSERT_TRUE(merged) << error;
+  const auto merged = merge_report_files({a.string()});
+  ASSERT_TRUE(merged) << merged.error().message;
   EXPECT_EQ(render_json(*merged), render_json(empty_report()));
   fs::remove(a);
 }

@@ -13,36 +13,48 @@
 namespace mdesc::eval {
 namespace {
 
+/// The message of `result`'s failure, which must be of kind `id`; "" (and a test failure) when
+/// it succeeded.
+template <class Result>
+std::string failure_of(const Result& result, diag::DiagId id) {
+  if (result) {
+    ADD_FAILURE() << "expected a failure of kind " << diag::code_string(id);
+    return "";
+  }
+  EXPECT_EQ(result.error().id, id) << result.error().message;
+  return result.error().message;
+}
+
+constexpr diag::DiagId kOption = diag::DiagId::BadOptionValue;
+constexpr diag::DiagId kDataFile = diag::DiagId::BadDataFile;
+
 // ---------------------------------------------------------------- sweeps
 
 TEST(EvalSweep, AnAxisIsANameAndItsValues) {
-  std::string error;
-  auto axis = parse_axis("beta=4,8,16", error);
-  ASSERT_TRUE(axis) << error;
+  auto axis = parse_axis("beta=4,8,16");
+  ASSERT_TRUE(axis) << axis.error().message;
   EXPECT_EQ(axis->def->name, "beta");
   EXPECT_EQ(axis->values, (std::vector<double>{4, 8, 16}));
-  EXPECT_FALSE(parse_axis("betta=1", error));
-  EXPECT_NE(error.find("--param 'betta=1': expected NAME=V1,V2,... with NAME one of beta"),
+  const std::string unknown = failure_of(parse_axis("betta=1"), kOption);
+  EXPECT_NE(unknown.find("--param 'betta=1': expected NAME=V1,V2,... with NAME one of beta"),
             std::string::npos)
-      << error;
-  EXPECT_FALSE(parse_axis("beta", error));
-  EXPECT_FALSE(parse_axis("tau=0,1", error));
-  EXPECT_EQ(error, "--param tau: '0' is not a valid value");
-  EXPECT_FALSE(parse_axis("beta=4,,8", error));
-  EXPECT_EQ(error, "--param beta: '' is not a valid value");
-  EXPECT_FALSE(parse_axis("beta=", error));
-  EXPECT_EQ(error, "--param beta: no values");
-  EXPECT_FALSE(parse_axes({"beta=4", "tau=1", "beta=8"}, error));
-  EXPECT_EQ(error, "--param beta is given twice");
+      << unknown;
+  EXPECT_NE(failure_of(parse_axis("beta"), kOption), "");
+  EXPECT_EQ(failure_of(parse_axis("tau=0,1"), kOption), "--param tau: '0' is not a valid value");
+  EXPECT_EQ(failure_of(parse_axis("beta=4,,8"), kOption), "--param beta: '' is not a valid value");
+  EXPECT_EQ(failure_of(parse_axis("beta="), kOption), "--param beta: no values");
+  EXPECT_EQ(failure_of(parse_axes({"beta=4", "tau=1", "beta=8"}), kOption),
+            "--param beta is given twice");
 }
 
 TEST(EvalSweep, RunsAreEveryCombinationTheFirstAxisSlowest) {
-  std::string error;
-  auto axes = parse_axes({"beta=4,16", "tau=0.25,1"}, error);
-  ASSERT_TRUE(axes) << error;
+  auto axes = parse_axes({"beta=4,16", "tau=0.25,1"});
+  ASSERT_TRUE(axes) << axes.error().message;
   recognize::EngineOptions base;
-  const auto runs = make_runs("all", base, *axes, error);
-  ASSERT_EQ(runs.size(), 16u) << error;
+  const auto made = make_runs("all", base, *axes);
+  ASSERT_TRUE(made) << made.error().message;
+  const std::vector<RunConfig>& runs = *made;
+  ASSERT_EQ(runs.size(), 16u);
   std::vector<std::string> labels;
   for (const auto& r : runs) labels.push_back(r.label());
   EXPECT_EQ(labels[0], "fused beta=4 tau=0.25");
@@ -59,10 +71,11 @@ TEST(EvalSweep, RunsAreEveryCombinationTheFirstAxisSlowest) {
   ASSERT_EQ(params.size(), recognize::param_specs().size());
   EXPECT_EQ(params.front().first, recognize::param_specs().front().name);
 
-  const auto one = make_runs("bayes", base, {}, error);
-  ASSERT_EQ(one.size(), 1u);
-  EXPECT_EQ(one[0].label(), "bayes");
-  EXPECT_TRUE(make_report(one).swept.empty());
+  const auto one = make_runs("bayes", base, {});
+  ASSERT_TRUE(one);
+  ASSERT_EQ(one->size(), 1u);
+  EXPECT_EQ(one->front().label(), "bayes");
+  EXPECT_TRUE(make_report(*one).swept.empty());
   EXPECT_EQ(make_report(runs).swept, (std::vector<std::string>{"beta", "tau"}));
 }
 
@@ -74,16 +87,14 @@ std::string axis_of(const std::string& name, int n) {
 }
 
 TEST(EvalSweep, ASweepPastTheBudgetIsRefusedBeforeAnyRunIsMade) {
-  std::string error;
-  auto axes = parse_axes({axis_of("beta", 101), axis_of("tau", 100)}, error);
-  ASSERT_TRUE(axes) << error;
-  EXPECT_TRUE(make_runs("bayes", {}, *axes, error).empty());
-  EXPECT_EQ(error,
+  auto axes = parse_axes({axis_of("beta", 101), axis_of("tau", 100)});
+  ASSERT_TRUE(axes) << axes.error().message;
+  EXPECT_EQ(failure_of(make_runs("bayes", {}, *axes), kOption),
             "--param: the sweep has more than 10000 combinations (the product of the values of "
             "each --param); sweep fewer values");
   axes->pop_back();
-  EXPECT_EQ(make_runs("bayes", {}, *axes, error).size(), 101u);
-  EXPECT_EQ(make_runs("all", {}, *axes, error).size(), 404u);
+  EXPECT_EQ(make_runs("bayes", {}, *axes)->size(), 101u);
+  EXPECT_EQ(make_runs("all", {}, *axes)->size(), 404u);
 }
 
 // ---------------------------------------------------------------- reports
@@ -114,11 +125,11 @@ Metrics trace_metrics(const std::string& label, const std::string& top, int n) {
 }
 
 Report report_of(const std::vector<TraceResult>& traces) {
-  std::string error;
-  auto axes = parse_axes({"beta=4,8"}, error);
-  Report r = make_report(make_runs("bayes", {}, *axes, error));
+  auto axes = parse_axes({"beta=4,8"});
+  Report r = make_report(*make_runs("bayes", {}, *axes));
   r.traces = traces;
-  EXPECT_TRUE(r.recompute_totals(error)) << error;
+  const auto totals = r.recompute_totals();
+  EXPECT_TRUE(totals) << totals.error().message;
   return r;
 }
 
@@ -129,16 +140,15 @@ const TraceResult kB{"b.ndjson",
 const TraceResult kC{"c \"quoted\", too.ndjson",
                      {trace_metrics("pick a", "pick a", 2), trace_metrics("pick b", "pick b", 2)}};
 
-std::optional<Report> read(const std::string& text, std::string& error) {
+diag::Expected<Report> read(const std::string& text) {
   std::istringstream in(text);
-  return read_report(in, error);
+  return read_report(in);
 }
 
 TEST(EvalReport, TheJsonReadsBackToTheSameBytes) {
   const std::string json = render_json(report_of({kA, kB, kC}));
-  std::string error;
-  auto back = read(json, error);
-  ASSERT_TRUE(back) << error;
+  auto back = read(json);
+  ASSERT_TRUE(back) << back.error().message;
   EXPECT_EQ(render_json(*back), json);
   EXPECT_EQ(render_text(*back), render_text(report_of({kA, kB, kC})));
   EXPECT_EQ(render_csv(*back), render_csv(report_of({kA, kB, kC})));
@@ -197,9 +207,8 @@ TEST(EvalReport, NumbersReadTheSameWithOrWithoutAFraction) {
   const std::string edited = doc.dump();
   ASSERT_GT(changed, 10u);
   ASSERT_NE(edited.find("\"sum_p_truth\":7.0,"), std::string::npos) << edited;
-  std::string error;
-  auto back = read(edited, error);
-  ASSERT_TRUE(back) << error;
+  auto back = read(edited);
+  ASSERT_TRUE(back) << back.error().message;
   EXPECT_EQ(render_json(*back), json);
 }
 
@@ -208,9 +217,7 @@ std::string refusal(std::string json, const std::string& from, const std::string
   const auto at = json.find(from);
   EXPECT_NE(at, std::string::npos) << from << " not in " << json;
   if (at != std::string::npos) json.replace(at, from.size(), to);
-  std::string error;
-  EXPECT_FALSE(read(json, error)) << to;
-  return error;
+  return failure_of(read(json), kDataFile);
 }
 
 TEST(EvalReport, AHandEditedTotalADuplicateTraceAndAnImpossibleSumAreRefused) {
@@ -227,20 +234,18 @@ TEST(EvalReport, AHandEditedTotalADuplicateTraceAndAnImpossibleSumAreRefused) {
   EXPECT_NE(refusal(json, "\"samples\":5,", "\"samples\":-5,")
                 .find("samples: a non-negative integer expected"),
             std::string::npos);
-  std::string error;
-  EXPECT_FALSE(read("{\"mdesc_eval\":1,", error));
-  EXPECT_EQ(error.rfind("not JSON: ", 0), 0u) << error;
-  EXPECT_FALSE(read("{\"mdesc_eval\":2}", error));
-  EXPECT_EQ(error, "/mdesc_eval: not an eval --format json output (unsupported version)");
+  const std::string not_json = failure_of(read("{\"mdesc_eval\":1,"), kDataFile);
+  EXPECT_EQ(not_json.rfind("not JSON: ", 0), 0u) << not_json;
+  EXPECT_EQ(failure_of(read("{\"mdesc_eval\":2}"), kDataFile),
+            "/mdesc_eval: not an eval --format json output (unsupported version)");
 }
 
 TEST(EvalReport, AMergeOfTwoReportsIsTheReportOverBothTraces) {
   ReportMerge merge;
-  EXPECT_EQ(merge.add(report_of({kA}), "a.json"), "");
-  EXPECT_EQ(merge.add(report_of({kB, kC}), "bc.json"), "");
-  std::string error;
-  auto merged = std::move(merge).finish(error);
-  ASSERT_TRUE(merged) << error;
+  EXPECT_TRUE(merge.add(report_of({kA}), "a.json"));
+  EXPECT_TRUE(merge.add(report_of({kB, kC}), "bc.json"));
+  auto merged = std::move(merge).finish();
+  ASSERT_TRUE(merged) << merged.error().message;
   EXPECT_EQ(render_json(*merged), render_json(report_of({kA, kB, kC})));
   EXPECT_EQ(render_text(*merged), render_text(report_of({kA, kB, kC})));
   EXPECT_EQ(render_csv(*merged), render_csv(report_of({kA, kB, kC})));
@@ -248,29 +253,28 @@ TEST(EvalReport, AMergeOfTwoReportsIsTheReportOverBothTraces) {
   // Written and read back, the shards merge the same.
   ReportMerge files;
   for (const auto& r : {report_of({kA}), report_of({kB, kC})}) {
-    auto back = read(render_json(r), error);
-    ASSERT_TRUE(back) << error;
-    EXPECT_EQ(files.add(std::move(*back), "shard"), "");
+    auto back = read(render_json(r));
+    ASSERT_TRUE(back) << back.error().message;
+    EXPECT_TRUE(files.add(std::move(*back), "shard"));
   }
-  auto from_files = std::move(files).finish(error);
-  ASSERT_TRUE(from_files) << error;
+  auto from_files = std::move(files).finish();
+  ASSERT_TRUE(from_files) << from_files.error().message;
   EXPECT_EQ(render_json(*from_files), render_json(*merged));
 }
 
 TEST(EvalReport, AMergeRefusesOtherRunsAndATraceTwice) {
   ReportMerge merge;
-  EXPECT_EQ(merge.add(report_of({kA}), "a.json"), "");
-  EXPECT_EQ(merge.add(report_of({kB, kA}), "ba.json"),
+  EXPECT_TRUE(merge.add(report_of({kA}), "a.json"));
+  EXPECT_EQ(failure_of(merge.add(report_of({kB, kA}), "ba.json"), kDataFile),
             "trace 'a.ndjson' is in both 'a.json' and 'ba.json'; merging it twice would count its "
             "samples twice");
-  std::string error;
-  Report other = make_report(make_runs("argmax", {}, {}, error));
+  Report other = make_report(*make_runs("argmax", {}, {}));
   other.traces = {{"b.ndjson", {kB.metrics[0]}}};
-  EXPECT_EQ(merge.add(other, "other.json"),
+  EXPECT_EQ(failure_of(merge.add(other, "other.json"), kDataFile),
             "'other.json' has other runs (recognizers or parameters) than 'a.json'; only outputs "
             "of the same eval command line merge");
-  auto merged = std::move(merge).finish(error);
-  ASSERT_TRUE(merged) << error;
+  auto merged = std::move(merge).finish();
+  ASSERT_TRUE(merged) << merged.error().message;
   EXPECT_EQ(merged->traces.size(), 1u) << "nothing of a refused report is added";
 }
 
@@ -281,9 +285,8 @@ TEST(EvalReport, TotalsPastTwoToTheFiftyThirdAreRefused) {
   big2.trace = "big2.ndjson";
   Report r = report_of({});
   r.traces = {big, big2};
-  std::string error;
-  EXPECT_FALSE(r.recompute_totals(error));
-  EXPECT_EQ(error, "more than 9007199254740992 samples and commits in all");
+  EXPECT_EQ(failure_of(r.recompute_totals(), kDataFile),
+            "more than 9007199254740992 samples and commits in all");
 }
 
 TEST(EvalReport, TheTablesNameEveryRunAndTrace) {

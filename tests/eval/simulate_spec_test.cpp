@@ -16,9 +16,8 @@ using recognize::Kitchen;
 TEST(EvalSimulateSpec, ActionsTakeTheirStylesInOrder) {
   Kitchen k;
   SimulationSpec spec;
-  EXPECT_EQ(
-      add_actions(spec, *k.task, {"pick cup1 table1 jaco", "place cup1 table1 jaco"}, {"above"}),
-      "");
+  EXPECT_TRUE(
+      add_actions(spec, *k.task, {"pick cup1 table1 jaco", "place cup1 table1 jaco"}, {"above"}));
   ASSERT_EQ(spec.actions.size(), 2u);
   EXPECT_EQ(spec.actions[0].style, ApproachStyle::kAbove);
   EXPECT_EQ(spec.actions[1].style, ApproachStyle::kAuto);
@@ -27,8 +26,30 @@ TEST(EvalSimulateSpec, ActionsTakeTheirStylesInOrder) {
 TEST(EvalSimulateSpec, AnActionThatDoesNotParseIsNamed) {
   Kitchen k;
   SimulationSpec spec;
-  const std::string e = add_actions(spec, *k.task, {"pick nothing table1 jaco"}, {});
-  EXPECT_EQ(e.rfind("--action 'pick nothing table1 jaco': ", 0), 0u) << e;
+  const diag::Status added = add_actions(spec, *k.task, {"pick nothing table1 jaco"}, {});
+  ASSERT_FALSE(added);
+  EXPECT_EQ(added.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(added.error().message.rfind("--action 'pick nothing table1 jaco': ", 0), 0u)
+      << added.error().message;
+}
+
+TEST(EvalSimulateSpec, ASpecThatCannotBeSimulatedFailsNamingTheAction) {
+  Kitchen k;
+  SimulationSpec spec;
+  const auto none = simulate(*k.task, *k.model, *k.loaded->world, spec);
+  ASSERT_FALSE(none);
+  EXPECT_EQ(none.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(none.error().message, "no actions to simulate");
+  ASSERT_TRUE(add_actions(spec, *k.task, {"place cup1 table1 jaco"}, {}));
+  const auto early = simulate(*k.task, *k.model, *k.loaded->world, spec);
+  ASSERT_FALSE(early);
+  EXPECT_EQ(early.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(early.error().message,
+            "action 1 'place cup1 table1 jaco' is not applicable in the initial state");
+  spec.op.autonomy = 2;
+  const auto invalid = simulate(*k.task, *k.model, *k.loaded->world, spec);
+  ASSERT_FALSE(invalid);
+  EXPECT_EQ(invalid.error().message, "autonomy must be in [0, 1]");
 }
 
 TEST(EvalSimulateSpec, TheHeaderNamesTheWorldRelativeToTheTrace) {
@@ -44,10 +65,11 @@ TEST(EvalSimulateSpec, TheHeaderNamesTheWorldRelativeToTheTrace) {
 TEST(EvalSimulateSpec, TheTraceIsItsHeaderThenALinePerRecord) {
   Kitchen k;
   SimulationSpec spec;
-  ASSERT_EQ(add_actions(spec, *k.task, {"pick sponge1 table1 jaco"}, {}), "");
+  ASSERT_TRUE(add_actions(spec, *k.task, {"pick sponge1 table1 jaco"}, {}));
   spec.world_name = "kitchen.world.json";
-  const Simulation sim = simulate(*k.task, *k.model, *k.loaded->world, spec);
-  ASSERT_EQ(sim.error, "");
+  const auto simulated = simulate(*k.task, *k.model, *k.loaded->world, spec);
+  ASSERT_TRUE(simulated) << simulated.error().message;
+  const Simulation& sim = *simulated;
   const std::string text = trace_text(sim);
   EXPECT_EQ(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')),
             sim.records.size() + 1);

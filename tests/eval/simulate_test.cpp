@@ -290,12 +290,17 @@ TEST(SimulateRealism, BadValuesAreUsageErrorsNamingTheOption) {
 
 TEST(SimulateRealism, TheLibraryRefusesOutOfRangeParameters) {
   eval::OperatorModel op;
-  EXPECT_EQ(eval::validate(op), "");
+  EXPECT_TRUE(eval::validate(op));
   op.autonomy = 2;
-  EXPECT_NE(eval::validate(op).find("autonomy"), std::string::npos);
+  const diag::Status autonomy = eval::validate(op);
+  ASSERT_FALSE(autonomy);
+  EXPECT_EQ(autonomy.error().id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(autonomy.error().message, "autonomy must be in [0, 1]");
   op.autonomy = 0;
   op.rest_fraction = std::nan("");
-  EXPECT_NE(eval::validate(op).find("rest_fraction"), std::string::npos);
+  const diag::Status rest = eval::validate(op);
+  ASSERT_FALSE(rest);
+  EXPECT_EQ(rest.error().message, "rest_fraction must be in [0, 0.99]");
 }
 
 TEST(StudyScripts, TheRealisticStudyIsReproducible) {

@@ -110,9 +110,9 @@ TEST_F(EvalTraceRuns, ScoreHandsABadTracesErrorAndStatusInItsPlace) {
 }
 
 TEST_F(EvalTraceRuns, EvalMetricsDoNotDependOnTheThreads) {
-  std::string error;
-  const auto runs = make_runs("bayes", {}, {}, error);
-  ASSERT_EQ(runs.size(), 1u) << error;
+  const auto made = make_runs("bayes", {}, {});
+  ASSERT_TRUE(made && made->size() == 1u);
+  const std::vector<RunConfig>& runs = *made;
   Told one, four;
   EvalRunOptions options;
   const auto a = evaluate_traces(traces_, runs, options, into(one));
@@ -131,8 +131,7 @@ TEST_F(EvalTraceRuns, EvalMetricsDoNotDependOnTheThreads) {
 }
 
 TEST_F(EvalTraceRuns, EvalHandsEachTracesErrorAndStatusInOrder) {
-  std::string error;
-  const auto runs = make_runs("bayes", {}, {}, error);
+  const std::vector<RunConfig> runs = *make_runs("bayes", {}, {});
   Told told;
   EvalRunOptions options;
   options.jobs = 3;

@@ -153,8 +153,12 @@ TEST(TraceWriter, FlushesEachLineAndReportsFailure) {
   std::ostringstream bad;
   bad.setstate(std::ios::badbit);
   TraceWriter wb(bad);
+  EXPECT_TRUE(wb.status());
   EXPECT_FALSE(wb.write(r));
-  EXPECT_FALSE(wb.error().empty());
+  ASSERT_FALSE(wb.status());
+  EXPECT_EQ(wb.status().error().id, diag::DiagId::FileUnavailable);
+  EXPECT_EQ(wb.status().error().message, "cannot write the trace: the output stream failed");
+  EXPECT_EQ(wb.error(), wb.status().error().message);
   EXPECT_FALSE(wb.write(r));  // stays failed
 }
 

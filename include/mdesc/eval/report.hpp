@@ -2,17 +2,16 @@
 // The report of `mdesc eval` (docs/evaluation.md): recognition metrics per trace and in total
 // for each run (one recognizer with one combination of swept parameters); the parameter sweeps
 // that make the runs; the report's JSON file format, written and read back so that the shards
-// of a corpus merge exactly; and its text and CSV tables. Nothing here prints: errors are
-// returned as messages.
+// of a corpus merge exactly; and its text and CSV tables. Nothing here prints: a failure is
+// returned as a diag::Expected or diag::Status (MD0900 for an option, MD0902 for a report file).
 //
 // Example:
 // ```
-// std::string error;
-// auto axes = eval::parse_axes({"beta=4,8"}, error);            // nullopt: error says why
-// auto runs = eval::make_runs("all", recognize::EngineOptions{}, *axes, error);
-// eval::Report report = eval::make_report(runs);
+// auto axes = eval::parse_axes({"beta=4,8"});                   // or axes.error() says why
+// auto runs = eval::make_runs("all", recognize::EngineOptions{}, *axes);
+// eval::Report report = eval::make_report(*runs);
 // report.traces.push_back({"a.ndjson", metrics_of_each_run});   // eval::Metrics per run
-// if (!report.recompute_totals(error)) fail(error);
+// if (auto totals = report.recompute_totals(); !totals) fail(totals.error());
 // std::string json = eval::render_json(report);                 // read_report() reads it back
 // ```
 
@@ -24,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/eval/metrics.hpp"
 #include "mdesc/recognize/engine.hpp"
 #include "mdesc/recognize/params.hpp"
@@ -41,12 +41,11 @@ struct ParamAxis {
   std::vector<double> values;
 };
 
-/// Parses "beta=4,8,16"; an empty optional and `error` set when it is not well formed.
-std::optional<ParamAxis> parse_axis(const std::string& text, std::string& error);
+/// Parses "beta=4,8,16"; MD0900 (BadOptionValue) when it is not well formed.
+diag::Expected<ParamAxis> parse_axis(const std::string& text);
 
-/// Parses every `--param` text in order; a parameter swept twice is an error too.
-std::optional<std::vector<ParamAxis>> parse_axes(const std::vector<std::string>& texts,
-                                                 std::string& error);
+/// Parses every `--param` text in order; a parameter swept twice is an MD0900 too.
+diag::Expected<std::vector<ParamAxis>> parse_axes(const std::vector<std::string>& texts);
 
 /// One column of the comparison: a recognizer with one set of parameters.
 struct RunConfig {
@@ -60,11 +59,11 @@ struct RunConfig {
 };
 
 /// The runs of `recognizer` ("all": every one of recognize::kAllRecognizers) times every
-/// combination of the axes, the first axis varying slowest, each from `base`. Empty, with
-/// `error` set, when there would be more than kMaxRuns of them.
-std::vector<RunConfig> make_runs(const std::string& recognizer,
-                                 const recognize::EngineOptions& base,
-                                 const std::vector<ParamAxis>& axes, std::string& error);
+/// combination of the axes, the first axis varying slowest, each from `base`. MD0900 when
+/// there would be more than kMaxRuns of them.
+diag::Expected<std::vector<RunConfig>> make_runs(const std::string& recognizer,
+                                                 const recognize::EngineOptions& base,
+                                                 const std::vector<ParamAxis>& axes);
 
 // ---------------------------------------------------------------- the report
 
@@ -88,8 +87,9 @@ struct Report {
 
   /// Totals are always the per-trace metrics folded in trace order, so that a merge of
   /// several reports gives exactly the same numbers as one run over all their traces.
-  /// False, with `error` set, when a count would pass kMaxCount.
-  bool recompute_totals(std::string& error);
+  /// MD0902 (BadDataFile: the counts come from report files) when a count would pass
+  /// kMaxCount.
+  diag::Status recompute_totals();
 };
 
 /// A report of `runs` (not empty) without traces yet.
@@ -105,21 +105,21 @@ std::string render_json(const Report& report);
 /// Reads a render_json() output back with every check that it is one: counts that fit what
 /// they count, sums that many samples can give, no trace twice, no count above kMaxCount, and
 /// totals that are what the traces add up to (a hand-edited total would otherwise vanish in a
-/// merge). Numbers may be written "1" or "1.0". An empty optional and `error` set ("not JSON:
-/// ..." or "/runs/0: not an eval --format json output (...)") when it is not.
-std::optional<Report> read_report(std::istream& in, std::string& error);
+/// merge). Numbers may be written "1" or "1.0". MD0902 (BadDataFile: "not JSON: ..." or
+/// "/runs/0: not an eval --format json output (...)") when it is not.
+diag::Expected<Report> read_report(std::istream& in);
 
 /// Merges reports of the same runs (the outputs of one eval command line on separate traces)
 /// into one, equal to the report of one eval over all their traces.
 class ReportMerge {
  public:
-  /// Adds the traces of `report`, which came from `name` (named in messages). An error
-  /// message, and nothing added, when it has other runs than the first report or a trace
-  /// that one before it had; an empty string otherwise.
-  std::string add(Report report, const std::string& name);
-  /// The reports added (at least one), totals recomputed; an empty optional and `error` set
-  /// when a count of the totals would pass kMaxCount.
-  std::optional<Report> finish(std::string& error) &&;
+  /// Adds the traces of `report`, which came from `name` (named in messages). MD0902, and
+  /// nothing added, when it has other runs than the first report or a trace that one before
+  /// it had.
+  diag::Status add(Report report, const std::string& name);
+  /// The reports added (at least one), totals recomputed; MD0902 when a count of the totals
+  /// would pass kMaxCount.
+  diag::Expected<Report> finish() &&;
 
  private:
   std::optional<Report> merged_;

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/eval/plot.hpp"
 #include "mdesc/eval/report.hpp"
 
@@ -33,9 +34,9 @@ std::vector<std::pair<std::string, std::string>> plot_files(const Report& report
 /// Why the first run's evidence-backed top-1 accuracy is below `min`; nullopt when it is not.
 std::optional<std::string> below_min_accuracy(const Report& report, double min);
 
-/// The reports of `paths` (eval --format json outputs) merged; nullopt with `error` set, one
-/// line ready to print without its newline ("mdesc: error: ...", or "PATH: error: ..." for a
-/// file that is not a report).
-std::optional<Report> merge_report_files(const std::vector<std::string>& paths, std::string& error);
+/// The reports of `paths` (eval --format json outputs) merged; MD0901 (FileUnavailable) for a
+/// file that cannot be read, MD0902 (BadDataFile, "PATH: ...") for one that is not a report or
+/// does not merge with the others.
+diag::Expected<Report> merge_report_files(const std::vector<std::string>& paths);
 
 }  // namespace mdesc::eval

@@ -6,10 +6,9 @@
 // Example:
 // ```
 // eval::Metrics m;
-// std::string errors;
-// eval::TraceScorer scorer(m, "a.ndjson", errors);
-// recognize::replay_trace(engine, "a.ndjson", {}, scorer);
-// if (scorer.failed()) fail(errors);   // a label the domain cannot parse
+// eval::TraceScorer scorer(m);
+// auto replayed = recognize::replay_trace(engine, "a.ndjson", {}, scorer);
+// if (replayed.error) fail(*replayed.error);   // e.g. a label the domain cannot parse (MD0703)
 // ```
 
 #include <optional>

@@ -20,9 +20,9 @@
 // spec.actions.push_back({*engine.parse_action("pick cup1 table1 jaco").action,
 //                         eval::ApproachStyle::kAbove});
 // spec.seed = 7;
-// eval::Simulation sim = eval::simulate(task, model, world, spec);
-// if (!sim.error.empty()) fail(sim.error);
-// for (const auto& r : sim.records) writer.write(r);
+// diag::Expected<eval::Simulation> sim = eval::simulate(task, model, world, spec);
+// if (!sim) fail(sim.error());
+// for (const auto& r : sim->records) writer.write(r);
 // ```
 
 #include <cstdint>
@@ -31,6 +31,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/ground/grounder.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
@@ -101,9 +102,9 @@ struct OperatorModel {
   bool events = false;
 };
 
-/// Whether the operator model's parameters are in range (finite, within their bounds); the
-/// error names the first one that is not. Empty: valid.
-std::string validate(const OperatorModel& op);
+/// Whether the operator model's parameters are in range (finite, within their bounds); MD0900
+/// (BadOptionValue) naming the first one that is not.
+diag::Status validate(const OperatorModel& op);
 
 struct SimulatedAction {
   ground::GroundAction action;
@@ -128,7 +129,6 @@ struct Simulation {
   /// release event) after each action, and an `objects` record where a placed object moved,
   /// in time order.
   std::vector<trace::TraceRecord> records;
-  std::string error;  ///< non-empty: the spec cannot be simulated (which action and why)
 };
 
 /// The event an action's effect means to the hand: kGrasp when it adds an atom whose
@@ -138,8 +138,12 @@ std::optional<trace::EventKind> binding_event(const ground::StateChange& change,
                                               ground::ObjectId manipulator);
 
 /// Plays the actions in order from the world's initial state and manipulator pose. Each
-/// action must be applicable when its turn comes (its precondition is checked).
-Simulation simulate(const ground::Task& task, const recognize::MotionModel& model,
-                    const world::World& world, const SimulationSpec& spec);
+/// action must be applicable when its turn comes (its precondition is checked). A spec that
+/// cannot be simulated fails, naming the action and why: MD0900 (BadOptionValue) for an
+/// invalid operator model, no actions, an action not applicable or a motion past
+/// SimulationSpec::max_samples; MD0800 (UnsupportedConstruct) for an action whose :motion gives
+/// the operator nothing to steer toward.
+diag::Expected<Simulation> simulate(const ground::Task& task, const recognize::MotionModel& model,
+                                    const world::World& world, const SimulationSpec& spec);
 
 }  // namespace mdesc::eval

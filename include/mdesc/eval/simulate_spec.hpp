@@ -6,9 +6,10 @@
 // Example:
 // ```
 // eval::SimulationSpec spec;
-// std::string error = eval::add_actions(spec, task, {"pick cup1 table1 jaco"}, {"above"});
+// if (auto added = eval::add_actions(spec, task, {"pick cup1 table1 jaco"}, {"above"}); !added)
+//   fail(added.error());
 // spec.world_name = eval::header_world_name("kitchen.world.json", "out/cup.trace.ndjson");
-// std::cout << eval::trace_text(eval::simulate(task, model, world, spec));
+// if (auto sim = eval::simulate(task, model, world, spec)) std::cout << eval::trace_text(*sim);
 // ```
 
 #include <string>
@@ -21,10 +22,10 @@ namespace mdesc::eval {
 
 /// Parses `actions` ("pick cup1 table1 jaco") into spec.actions, in order; the k-th of
 /// `styles` ("auto", "above", "side") is the k-th action's approach, auto when missing or not
-/// a style. Returns an error naming the action that does not parse, empty on success.
-std::string add_actions(SimulationSpec& spec, const ground::Task& task,
-                        const std::vector<std::string>& actions,
-                        const std::vector<std::string>& styles);
+/// a style. MD0900 (BadOptionValue) naming the action that does not parse.
+diag::Status add_actions(SimulationSpec& spec, const ground::Task& task,
+                         const std::vector<std::string>& actions,
+                         const std::vector<std::string>& styles);
 
 /// The world as the header of a trace written to `trace_path` names it, so that
 /// `mdesc score DOMAIN TRACE` finds it: relative to the trace's directory, or as given when

@@ -42,13 +42,6 @@ struct TraceJob {
 /// pipe).
 using TraceEmit = std::function<bool(std::string_view out, std::string_view err, int code)>;
 
-/// Replays `path` into `engine` for `listener`: 0, or kTraceInputError with the error
-/// rendered (coloured when `color`) and appended to `err`. `engine` is left in the state the
-/// trace ended (or stopped) in.
-int replay_into(recognize::Engine& engine, const std::string& path,
-                const recognize::ReplayOptions& options, bool color,
-                recognize::TraceListener& listener, std::string& err);
-
 struct ScoreRunOptions {
   ScoreOutputOptions shown;
   std::size_t csv_columns = 0;  ///< score_csv_columns(), for --format csv
@@ -73,7 +66,8 @@ struct EvalRunOptions {
 
 /// `mdesc eval`: every run over every trace, a run after a failed one skipped. Once all have
 /// finished, each trace's errors and status go to `emit` in order (with no output text); the
-/// metrics are returned, one TraceResult per trace.
+/// metrics are returned, one TraceResult per trace. Standard input can be replayed once: as a
+/// trace of more than one run it fails after the first with MD0900 (BadOptionValue).
 std::vector<TraceResult> evaluate_traces(const std::vector<TraceJob>& traces,
                                          const std::vector<RunConfig>& runs,
                                          const EvalRunOptions& options, const TraceEmit& emit);

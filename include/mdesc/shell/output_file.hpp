@@ -5,6 +5,8 @@
 #include <chrono>
 #include <string>
 
+#include "mdesc/diag/expected.hpp"
+
 namespace mdesc::shell {
 
 /// How long a write waits for a FIFO's reader to appear or to read (then it fails).
@@ -15,8 +17,8 @@ inline constexpr std::chrono::milliseconds kPeerWait{10'000};
 /// an existing one keeps its mode, owner and group, and a symbolic link is followed (it stays
 /// a link). A file with several hard links, or whose owner cannot be given to the temporary,
 /// is rewritten in place (the links stay; not atomic). A character device (/dev/null) or a
-/// FIFO is written through, waiting at most kPeerWait for a reader. Returns an error message,
-/// empty on success.
-std::string write_file_atomically(const std::string& path, const std::string& text);
+/// FIFO is written through, waiting at most kPeerWait for a reader. MD0901 (FileUnavailable,
+/// "cannot write 'PATH': ...") when the file cannot be written.
+diag::Status write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace mdesc::shell

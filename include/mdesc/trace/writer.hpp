@@ -9,13 +9,14 @@
 // w.write_header({.world = "kitchen.world.json", .period = 0.01});
 // trace::TraceRecord r;
 // r.t = 0.0; r.has_sample = true; r.position_W = {0.2, 0, 0.4}; r.linear_W = {0, 0.05, -0.08};
-// if (!w.write(r)) fail(w.error());
+// if (!w.write(r)) fail(w.status().error());   // MD0901: the output failed
 // ```
 
 #include <cstdio>
 #include <ostream>
 #include <string>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/trace/record.hpp"
 
 namespace mdesc::trace {
@@ -34,9 +35,13 @@ class TraceWriter {
   explicit TraceWriter(std::ostream& out) : out_(&out) {}
 
   bool write_header(const TraceHeader& h);
-  /// One line; false (and error() set) when the output fails. Keeps failing after that.
+  /// One line; false (and status() failed) when the output fails. Keeps failing after that.
   bool write(const TraceRecord& r);
-  const std::string& error() const { return error_; }
+  /// Success, or the first failure of the output (MD0901, "cannot write the trace: ...").
+  const diag::Status& status() const { return status_; }
+  /// status()'s message, empty while it is a success: for live's TraceRecorder, whose error()
+  /// still says it as a text.
+  std::string error() const { return status_ ? std::string() : status_.error().message; }
   std::uint64_t lines() const { return lines_; }
 
  private:
@@ -44,7 +49,7 @@ class TraceWriter {
   std::FILE* file_ = nullptr;
   std::ostream* out_ = nullptr;
   std::string line_;
-  std::string error_;
+  diag::Status status_;
   std::uint64_t lines_ = 0;
 };
 
