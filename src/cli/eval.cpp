@@ -80,9 +80,8 @@ int run_eval(const EvalOptions& o, Io& io) {
   if (!trace_jobs(sessions, traces, jobs, io)) return kExitInput;
   RecognizerCli recognizer = o.recognizer;
   if (!resolve_recognizer(recognizer, io)) return kExitInput;
-  const auto made = eval::make_runs(recognizer.recognizer, recognizer.engine, *axes);
-  if (!made) return input_error(io, made.error());
-  const std::vector<eval::RunConfig>& runs = *made;
+  const auto runs = eval::make_runs(recognizer.recognizer, recognizer.engine, *axes);
+  if (!runs) return input_error(io, runs.error());
 
   const bool want_timeline = !o.plot.empty() && traces.size() == 1;
   eval::Timeline timeline;
@@ -96,15 +95,15 @@ int run_eval(const EvalOptions& o, Io& io) {
       draw_progress(io, done, total, fmt::format("{}/{} traces", done, total));
     };
   int code = kExitOk;
-  eval::Report report = eval::make_report(runs);
-  report.traces = eval::evaluate_traces(jobs, runs, run, [&](auto, std::string_view err, int c) {
+  eval::Report report = eval::make_report(*runs);
+  report.traces = eval::evaluate_traces(jobs, *runs, run, [&](auto, std::string_view err, int c) {
     io.err_raw(run.color) << err;  // in file order, whatever order they finished in
     code = std::max(code, c);
     return true;
   });
   if (code != kExitOk) return code;
   if (auto totals = report.recompute_totals(); !totals) return input_error(io, totals.error());
-  if (want_timeline) timeline.title = fmt::format("{} ({})", traces.front(), runs.front().label());
+  if (want_timeline) timeline.title = fmt::format("{} ({})", traces.front(), runs->front().label());
   return emit(o, report, want_timeline ? &timeline : nullptr, io);
 }
 

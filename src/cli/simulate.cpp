@@ -31,8 +31,6 @@ int run_simulate(const SimulateOptions& o, Io& io) {
         io, fmt::format("{} --style given for {} --action", o.styles.size(), o.actions.size()));
   if (o.op.reaim_max < o.op.reaim_min)
     return input_error(io, "--reaim-max is less than --reaim-min");
-  // The checks above cover it; API users too.
-  if (auto valid = eval::validate(o.op); !valid) return input_error(io, valid.error());
   auto session = load_session(o.paths, io, o.color);
   if (!session) return kExitInput;
   eval::SimulationSpec spec;

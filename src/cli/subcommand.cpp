@@ -1,6 +1,7 @@
 #include "subcommand.hpp"
 
 #include "mdesc/diag/render.hpp"
+#include "mdesc/shell/safe_text.hpp"
 #include "output_file.hpp"
 
 namespace mdesc::cli {
@@ -12,7 +13,7 @@ int input_error(Io& io, const std::string& message) {
 
 int input_error(Io& io, const diag::Diagnostic& failure) {
   const source::SourceManager no_sources;
-  io.err << "mdesc: " << diag::render_text(no_sources, failure);
+  io.err << "mdesc: " << diag::render_text(no_sources, shell::escape_unsafe(failure));
   return kExitInput;
 }
 

@@ -74,6 +74,12 @@ std::string escape_unsafe(std::string_view text) {
   return out;
 }
 
+diag::Diagnostic escape_unsafe(diag::Diagnostic failure) {
+  failure.message = escape_unsafe(failure.message);
+  for (diag::Note& n : failure.notes) n.message = escape_unsafe(n.message);
+  return failure;
+}
+
 SafeTextBuf::~SafeTextBuf() { flush_pending(); }
 
 bool SafeTextBuf::forward(std::string_view text) {

@@ -10,10 +10,6 @@ diag::Diagnostic& report(diag::DiagnosticEngine& engine, const source::SourceMan
   return engine.report(problem.id, range, problem.message);
 }
 
-TraceProblem problem_of(const TraceError& e) {
-  return {diag::DiagId::TraceBadRecord, e.line, e.column, e.message};
-}
-
 diag::Diagnostic& report_streamed(diag::DiagnosticEngine& engine, source::SourceManager& sm,
                                   const std::string& shown, const TraceProblem& problem,
                                   std::string line_text) {
@@ -23,8 +19,8 @@ diag::Diagnostic& report_streamed(diag::DiagnosticEngine& engine, source::Source
 }
 
 diag::Diagnostic& report_streamed(diag::DiagnosticEngine& engine, source::SourceManager& sm,
-                                  const std::string& shown, const TraceError& e) {
-  return report_streamed(engine, sm, shown, problem_of(e), e.text);
+                                  const std::string& shown, const TraceProblem& problem) {
+  return report_streamed(engine, sm, shown, problem, problem.text);
 }
 
 }  // namespace mdesc::trace

@@ -102,8 +102,8 @@ void lint_trace(const source::SourceManager& sm, source::FileId file, std::strin
     const ReadStatus status = reader->next(r);
     if (status == ReadStatus::kEnd) break;
     if (status == ReadStatus::kError) {
-      const TraceError& e = reader->error();
-      report(engine, sm, file, problem_of(e));
+      const TraceProblem& e = reader->error();
+      report(engine, sm, file, e);
       if (e.kind == TraceErrorKind::kIo) break;
       continue;
     }

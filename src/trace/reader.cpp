@@ -80,7 +80,7 @@ TraceFormat format_from_content(std::string_view first_bytes) {
   return TraceFormat::kNdjson;  // empty input: either reads as an empty trace
 }
 
-std::string to_string(const TraceError& e, std::string_view file) {
+std::string to_string(const TraceProblem& e, std::string_view file) {
   std::string out;
   if (!file.empty()) out = fmt::format("{}:", file);
   if (e.line) out += fmt::format("{}:", e.line);
@@ -98,7 +98,7 @@ namespace {
 class LineReader : public TraceReader {
  public:
   const std::optional<TraceHeader>& header() const final { return header_; }
-  const TraceError& error() const final { return error_; }
+  const TraceProblem& error() const final { return error_; }
   TraceFormat format() const final { return format_; }
   std::size_t line() const final { return line_no_; }
   std::string_view line_text() const final { return line_; }
@@ -124,7 +124,7 @@ class LineReader : public TraceReader {
   std::string read_error_;
   std::size_t line_no_ = 0;
   std::optional<TraceHeader> header_;
-  TraceError error_;
+  TraceProblem error_;
   std::optional<double> last_t_;         // last good record
   std::optional<double> last_sample_t_;  // last good sample
 };
@@ -177,7 +177,12 @@ bool LineReader::read_line() {
 
 ReadStatus LineReader::fail(TraceErrorKind kind, std::size_t column, std::string field,
                             std::string message) {
-  error_ = TraceError{kind, line_no_, column, std::move(field), std::move(message), line_};
+  error_ = TraceProblem{.line = line_no_,
+                        .column = column,
+                        .message = std::move(message),
+                        .kind = kind,
+                        .field = std::move(field),
+                        .text = line_};
   return ReadStatus::kError;
 }
 
@@ -837,20 +842,29 @@ std::unique_ptr<TraceReader> make_reader(std::istream& in, TraceFormat f, TraceR
   return std::make_unique<NdjsonReader>(in, std::move(opt));
 }
 
+namespace {
+
+/// The trace cannot be opened: a problem at no line, MD0901 (FileUnavailable).
+TraceProblem cannot_open(std::string message) {
+  return TraceProblem{.id = diag::DiagId::FileUnavailable,
+                      .message = std::move(message),
+                      .kind = TraceErrorKind::kIo};
+}
+
+}  // namespace
+
 OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
                        std::optional<TraceFormat> force) {
   OpenedTrace out;
   if (path == "-" && ::fcntl(0, F_GETFD) == -1) {
-    out.error =
-        TraceError{TraceErrorKind::kIo, 0, 0, "", "cannot read standard input: it is closed"};
+    out.error = cannot_open("cannot read standard input: it is closed");
     return out;
   }
   std::istream* in = &std::cin;
   if (path != "-") {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
-      out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
-                             fmt::format("cannot open {}: is a directory", path)};
+      out.error = cannot_open(fmt::format("cannot open {}: is a directory", path));
       return out;
     }
     // An ifstream on a FIFO without a writer waits in open() forever. Hold a non-blocking read
@@ -866,16 +880,14 @@ OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
       }
       if (rc <= 0) {
         if (fd >= 0) ::close(fd);
-        out.error = TraceError{
-            TraceErrorKind::kIo, 0, 0, "",
-            fmt::format("cannot read {}: a FIFO that no process writes (waited 10 s)", path)};
+        out.error = cannot_open(
+            fmt::format("cannot read {}: a FIFO that no process writes (waited 10 s)", path));
         return out;
       }
       auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
       ::close(fd);
       if (!*file) {
-        out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
-                               fmt::format("cannot open {}: {}", path, std::strerror(errno))};
+        out.error = cannot_open(fmt::format("cannot open {}: {}", path, std::strerror(errno)));
         return out;
       }
       in = file.get();
@@ -883,8 +895,7 @@ OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
     }
     auto file = out.owned ? nullptr : std::make_unique<std::ifstream>(path, std::ios::binary);
     if (file && !*file) {
-      out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
-                             fmt::format("cannot open {}: {}", path, std::strerror(errno))};
+      out.error = cannot_open(fmt::format("cannot open {}: {}", path, std::strerror(errno)));
       return out;
     }
     if (file) {

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "mdesc/diag/expected.hpp"
+
 namespace mdesc::shell {
 namespace {
 
@@ -47,6 +49,16 @@ TEST(ShellSafeText, ControlsBecomeJsonEscapes) {
                           "b\xff"),
             "a\\x9bb\\xff");                           // not UTF-8
   EXPECT_EQ(escape_unsafe("\xe2\x82"), "\\xe2\\x82");  // cut off at the end
+}
+
+TEST(ShellSafeText, AFailureHasItsMessageAndNotesEscapedAndKeepsItsCode) {
+  diag::Diagnostic d = diag::failure(diag::DiagId::BadOptionValue, "--action 'pick a\x1b[2J'");
+  d.note("b\x9b c");
+  const diag::Diagnostic shown = escape_unsafe(d);
+  EXPECT_EQ(shown.id, diag::DiagId::BadOptionValue);
+  EXPECT_EQ(shown.message, "--action 'pick a\\u001b[2J'");
+  ASSERT_EQ(shown.notes.size(), 1u);
+  EXPECT_EQ(shown.notes[0].message, "b\\x9b c");  // a byte that is not UTF-8
 }
 
 TEST(ShellSafeText, EscapedJsonStaysTheSameJsonValue) {

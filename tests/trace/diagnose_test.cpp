@@ -20,7 +20,7 @@ TEST(TraceDiagnose, StreamedErrorShowsItsLineAndCaretWithTheRealLineNumber) {
   while ((st = reader->next(r)) == ReadStatus::kRecord) {
   }
   ASSERT_EQ(st, ReadStatus::kError);
-  const TraceError& e = reader->error();
+  const TraceProblem& e = reader->error();
   EXPECT_EQ(e.line, 1002u);
   EXPECT_EQ(e.text, "{\"t\": 1000, \"lable\": null}");  // the line kept, not the trace
   source::SourceManager sm;

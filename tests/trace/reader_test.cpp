@@ -13,7 +13,7 @@ namespace {
 // Reads a whole trace; stops at the first error, which it returns.
 struct ReadAll {
   std::vector<TraceRecord> records;
-  std::optional<TraceError> error;
+  std::optional<TraceProblem> error;
   std::optional<TraceHeader> header;
 };
 
@@ -144,9 +144,9 @@ TEST(NdjsonReader, ObjectUpdates) {
   auto error_of = [&](const char* line) {
     const ReadAll r = read_all(line, TraceFormat::kNdjson, opt);
     EXPECT_TRUE(r.error) << line;
-    return r.error.value_or(TraceError{});
+    return r.error.value_or(TraceProblem{});
   };
-  TraceError e =
+  TraceProblem e =
       error_of(R"({"t": 2, "objects": {"cup9": {"axis": {"line": [[1,0,0],[1,0,1]]}}}})");
   EXPECT_EQ(e.kind, TraceErrorKind::kUnknownObject);
   EXPECT_EQ(e.field, "/objects/cup9/axis");
@@ -289,6 +289,7 @@ TEST(NdjsonReader, LongLinesAreErrorsNotMemory) {
   EXPECT_EQ(reader->error().kind, TraceErrorKind::kLineTooLong);
   EXPECT_EQ(reader->error().line, 2u);
   EXPECT_EQ(reader->error().message, "the line is longer than 64 bytes");
+  EXPECT_EQ(reader->error().id, diag::DiagId::TraceBadRecord);  // a problem at its line
   // The reader goes on after an error: the next line is read normally.
   ASSERT_EQ(reader->next(r), ReadStatus::kRecord);
   EXPECT_EQ(r.line, 3u);
@@ -478,6 +479,7 @@ TEST(OpenTrace, FilesByExtensionOrContentAndMissingFiles) {
   t = open_trace((dir / "missing.trace.csv").string());
   EXPECT_FALSE(t.reader);
   EXPECT_EQ(t.error.kind, TraceErrorKind::kIo);
+  EXPECT_EQ(t.error.id, diag::DiagId::FileUnavailable);
   EXPECT_TRUE(t.error.message.starts_with("cannot open ")) << t.error.message;
   std::filesystem::remove_all(dir);
 }
@@ -490,6 +492,7 @@ TEST(OpenTrace, ADirectoryIsAnIoErrorNotAnException) {
   std::filesystem::remove_all(dir);
   EXPECT_FALSE(t.reader);
   EXPECT_EQ(t.error.kind, TraceErrorKind::kIo);
+  EXPECT_EQ(t.error.id, diag::DiagId::FileUnavailable);
   EXPECT_NE(t.error.message.find("is a directory"), std::string::npos) << t.error.message;
 }
 
@@ -528,8 +531,12 @@ TEST(TraceReader, AFailingStreamIsAnIoErrorThenTheEnd) {
   }
 }
 
-TEST(TraceError, RendersFileLineColumn) {
-  TraceError e{TraceErrorKind::kBadValue, 12, 7, "y", "y: \"abc\" is not a number"};
+TEST(TraceProblem, RendersFileLineColumn) {
+  TraceProblem e{.line = 12,
+                 .column = 7,
+                 .message = "y: \"abc\" is not a number",
+                 .kind = TraceErrorKind::kBadValue,
+                 .field = "y"};
   EXPECT_EQ(to_string(e, "run.csv"), "run.csv:12:7: y: \"abc\" is not a number");
   e.column = 0;
   EXPECT_EQ(to_string(e), "12: y: \"abc\" is not a number");

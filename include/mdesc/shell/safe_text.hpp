@@ -24,10 +24,15 @@
 #include <string>
 #include <string_view>
 
+#include "mdesc/diag/diagnostic.hpp"
+
 namespace mdesc::shell {
 
 /// `text` with every unsafe character escaped as described above.
 std::string escape_unsafe(std::string_view text);
+/// `failure` with its message and notes escaped so: a failure printed as a plain message is
+/// (\u001b), where the diagnostic renderer would show <U+001B>.
+diag::Diagnostic escape_unsafe(diag::Diagnostic failure);
 
 /// A write-through filter in front of `target`: it keeps no text of its own (a UTF-8 sequence
 /// split between two writes waits for its end), so writes through it and writes straight to

@@ -25,29 +25,18 @@
 
 namespace mdesc::trace {
 
-/// Where a trace problem is and what it says, in terms of lines: a TraceError of the reader,
-/// or a record the replay cannot apply.
-struct TraceProblem {
-  diag::DiagId id = diag::DiagId::TraceBadRecord;
-  std::size_t line = 0;    ///< 1-based; 0 = about the whole trace
-  std::size_t column = 0;  ///< 1-based byte column; 0 = the whole line
-  std::string message;
-};
-
 /// Reports `problem` at its line (and column) of `file`: the whole trace, or an excerpt that
 /// holds the line (SourceManager::add_excerpt).
 diag::Diagnostic& report(diag::DiagnosticEngine& engine, const source::SourceManager& sm,
                          source::FileId file, const TraceProblem& problem);
-/// The reader's error as a problem (MD0700).
-TraceProblem problem_of(const TraceError& e);
-
 /// For a trace that is streamed: adds `line_text` (the text of the problem's line) to `sm` as
-/// an excerpt of `shown` (the path, or "<stdin>") and reports `problem` there.
+/// an excerpt of `shown` (the path, or "<stdin>") and reports `problem` there (a TraceProblem,
+/// reader.hpp).
 diag::Diagnostic& report_streamed(diag::DiagnosticEngine& engine, source::SourceManager& sm,
                                   const std::string& shown, const TraceProblem& problem,
                                   std::string line_text);
-/// The same for an error of the reader, which carries its line's text.
+/// The same for a problem of the reader, which carries its line's text.
 diag::Diagnostic& report_streamed(diag::DiagnosticEngine& engine, source::SourceManager& sm,
-                                  const std::string& shown, const TraceError& e);
+                                  const std::string& shown, const TraceProblem& problem);
 
 }  // namespace mdesc::trace

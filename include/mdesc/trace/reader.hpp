@@ -2,7 +2,7 @@
 // Streaming trace readers (docs/formats.md): NDJSON (`*.trace.ndjson`, `*.jsonl`) and CSV
 // (`*.trace.csv`). A pull API, one record per call, in memory bounded by the longest line
 // (max_line_bytes) whatever the trace's length. Validation is strict and every problem is a
-// TraceError value with its line (and column or field); nothing is printed.
+// TraceProblem value with its line (and column or field); nothing is printed.
 //
 // Example:
 // ```
@@ -40,6 +40,7 @@
 #include <string_view>
 
 #include "mdesc/descriptor/motion_table.hpp"
+#include "mdesc/diag/diagnostic.hpp"
 #include "mdesc/trace/record.hpp"
 
 namespace mdesc::trace {
@@ -70,19 +71,25 @@ enum class TraceErrorKind : std::uint8_t {
   kBadAttribute,    ///< "objects": an attribute value that parse_attribute_json rejects
 };
 
-struct TraceError {
-  TraceErrorKind kind = TraceErrorKind::kIo;
-  std::size_t line = 0;    ///< 1-based; 0 when not about a line (cannot open)
-  std::size_t column = 0;  ///< 1-based byte column of the offending key/cell; 0 if unknown
-  std::string field;       ///< key, column name or JSON pointer ("/objects/cup1/axis")
+/// A trace problem (MD07xx), in terms of lines: a line the reader rejects, or a record the
+/// replay cannot apply. trace::report (diagnose.hpp) makes it a diagnostic at its line.
+struct TraceProblem {
+  diag::DiagId id = diag::DiagId::TraceBadRecord;
+  std::size_t line = 0;    ///< 1-based; 0 = about the whole trace (it cannot be opened)
+  std::size_t column = 0;  ///< 1-based byte column of the offending key/cell; 0 = the whole line
   std::string message;     ///< plain words, without the location
+  /// What went wrong, in the reader's terms (kIo also for a problem that is not the reader's).
+  TraceErrorKind kind = TraceErrorKind::kIo;
+  std::string field = {};  ///< key, column name or JSON pointer ("/objects/cup1/axis")
   /// The offending line's text (without its terminator; empty when not about a line): a
   /// streamed trace is not kept, so this is what a diagnostic shows under its caret.
   std::string text = {};
 };
+/// The name callers of the reader knew it by.
+using TraceError = TraceProblem;
 
-/// "LINE:COLUMN: MESSAGE" style text for a TraceError, prefixed with `file` when given.
-std::string to_string(const TraceError& e, std::string_view file = {});
+/// "LINE:COLUMN: MESSAGE" style text for a TraceProblem, prefixed with `file` when given.
+std::string to_string(const TraceProblem& e, std::string_view file = {});
 
 enum class UnknownKeys : std::uint8_t { kError, kIgnore };
 
@@ -117,7 +124,7 @@ class TraceReader {
 
   /// The NDJSON header line, once read (the first next() reads it); CSV traces have none.
   virtual const std::optional<TraceHeader>& header() const = 0;
-  virtual const TraceError& error() const = 0;
+  virtual const TraceProblem& error() const = 0;
   virtual TraceFormat format() const = 0;
   /// Lines consumed so far.
   virtual std::size_t line() const = 0;
@@ -134,7 +141,7 @@ std::unique_ptr<TraceReader> make_reader(std::istream& in, TraceFormat f,
 struct OpenedTrace {
   std::unique_ptr<std::istream> owned;  ///< the file stream, when not stdin
   std::unique_ptr<TraceReader> reader;  ///< null on error
-  TraceError error;                     ///< kIo when the file cannot be opened
+  TraceProblem error;                   ///< kIo and MD0901 when the file cannot be opened
 };
 OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt = {},
                        std::optional<TraceFormat> force = std::nullopt);
