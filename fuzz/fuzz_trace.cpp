@@ -109,10 +109,12 @@ void mdesc::fuzz::one_trace_input(std::string_view text, trace::TraceFormat form
   if (size % 3 == 0) options.unknown_keys = trace::UnknownKeys::kIgnore;
   if (size % 5 == 0) options.max_line_bytes = 48;
   options.resolve = [](std::string_view object, std::string_view attribute,
-                       descriptor::AttributeKind) -> std::optional<std::string> {
-    if (object == "ghost") return std::string("unknown object \"ghost\"");
-    if (attribute.empty()) return std::string("an empty attribute name");
-    return std::nullopt;
+                       descriptor::AttributeKind) -> diag::Status {
+    if (object == "ghost")
+      return diag::failure(diag::DiagId::TraceBadRecord, "unknown object \"ghost\"");
+    if (attribute.empty())
+      return diag::failure(diag::DiagId::TraceBadRecord, "an empty attribute name");
+    return {};
   };
   const double max_gap = options.max_gap;
 

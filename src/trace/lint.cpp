@@ -72,16 +72,20 @@ bool is_trace(std::string_view path, std::string_view text) {
 
 AttributeResolver resolver_for_world(const world::World& w) {
   return [&w](std::string_view object, std::string_view attribute,
-              descriptor::AttributeKind kind) -> std::optional<std::string> {
+              descriptor::AttributeKind kind) -> diag::Status {
+    auto unknown = [](std::string message) {
+      return diag::failure(diag::DiagId::TraceBadRecord, std::move(message));
+    };
     const world::WorldObject* o = w.find_object(object);
-    if (!o) return fmt::format("the world has no object \"{}\"", object);
+    if (!o) return unknown(fmt::format("the world has no object \"{}\"", object));
     const world::WorldAttribute* a = o->find_attribute(attribute);
-    if (!a) return fmt::format("{} has no attribute \"{}\" in the world", o->name, attribute);
+    if (!a)
+      return unknown(fmt::format("{} has no attribute \"{}\" in the world", o->name, attribute));
     if (descriptor::kind_of(a->value) != kind)
-      return fmt::format("{}.{} is a {} in the world, not a {}", o->name, a->name,
-                         descriptor::kind_name(descriptor::kind_of(a->value)),
-                         descriptor::kind_name(kind));
-    return std::nullopt;
+      return unknown(fmt::format("{}.{} is a {} in the world, not a {}", o->name, a->name,
+                                 descriptor::kind_name(descriptor::kind_of(a->value)),
+                                 descriptor::kind_name(kind)));
+    return {};
   };
 }
 

@@ -438,8 +438,9 @@ class NdjsonReader final : public LineReader {
           return false;
         }
         if (opt_.resolve) {
-          if (auto err = opt_.resolve(object, attribute, descriptor::kind_of(v))) {
-            fail(TraceErrorKind::kUnknownObject, column_of(attribute), apath, apath + ": " + *err);
+          if (auto known = opt_.resolve(object, attribute, descriptor::kind_of(v)); !known) {
+            fail(TraceErrorKind::kUnknownObject, column_of(attribute), apath,
+                 apath + ": " + known.error().message);
             return false;
           }
         }
@@ -816,24 +817,27 @@ class CsvReader final : public LineReader {
   std::size_t n_cells_ = 0;
 };
 
+diag::Diagnostic unknown_attribute(std::string message) {
+  return diag::failure(diag::DiagId::TraceBadRecord, std::move(message));
+}
+
 }  // namespace
 
 AttributeResolver resolver_for(const descriptor::GeometryStore& geo) {
   return [&geo](std::string_view object, std::string_view attribute,
-                descriptor::AttributeKind kind) -> std::optional<std::string> {
+                descriptor::AttributeKind kind) -> diag::Status {
     const auto id = geo.find(object, attribute);
     if (!id) {
       if (!geo.has_object(object))
-        return fmt::format(
-            "unknown object \"{}\" (no object of the world has attributes by "
-            "that name)",
-            object);
-      return fmt::format("{} has no attribute \"{}\"", object, attribute);
+        return unknown_attribute(fmt::format(
+            "unknown object \"{}\" (no object of the world has attributes by that name)", object));
+      return unknown_attribute(fmt::format("{} has no attribute \"{}\"", object, attribute));
     }
     if (geo.kind(*id) != kind)
-      return fmt::format("{} {} is a {} in the world, not a {}", object, attribute,
-                         descriptor::kind_name(geo.kind(*id)), descriptor::kind_name(kind));
-    return std::nullopt;
+      return unknown_attribute(fmt::format("{} {} is a {} in the world, not a {}", object,
+                                           attribute, descriptor::kind_name(geo.kind(*id)),
+                                           descriptor::kind_name(kind)));
+    return {};
   };
 }
 

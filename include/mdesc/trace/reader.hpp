@@ -41,6 +41,7 @@
 
 #include "mdesc/descriptor/motion_table.hpp"
 #include "mdesc/diag/diagnostic.hpp"
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/trace/record.hpp"
 
 namespace mdesc::trace {
@@ -93,9 +94,10 @@ std::string to_string(const TraceProblem& e, std::string_view file = {});
 
 enum class UnknownKeys : std::uint8_t { kError, kIgnore };
 
-/// Checks one "objects" entry against the world: nullopt if object.attribute exists with that
-/// kind, else the message ("unknown object \"cup9\"", "cup1 has no attribute \"rim\"").
-using AttributeResolver = std::function<std::optional<std::string>(
+/// Checks one "objects" entry against the world: success if object.attribute exists with that
+/// kind, else MD0700 saying why ("unknown object \"cup9\"", "cup1 has no attribute \"rim\"");
+/// the reader places it on its line.
+using AttributeResolver = std::function<diag::Status(
     std::string_view object, std::string_view attribute, descriptor::AttributeKind kind)>;
 
 /// A resolver that accepts exactly the (object, attribute) pairs of `geo`, with their kinds.
