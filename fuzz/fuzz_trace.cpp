@@ -67,7 +67,7 @@ std::vector<trace::TraceRecord> read_all(std::string_view text, trace::TraceForm
     if (status == trace::ReadStatus::kEnd) break;
     if (status == trace::ReadStatus::kError) {
       ++errors;
-      const trace::TraceError& e = reader->error();
+      const trace::TraceProblem& e = reader->error();
       mdesc::fuzz::require(e.line <= lines, "an error names a line past the end");
       mdesc::fuzz::require(!e.message.empty(), "an error without a message");
       mdesc::fuzz::consume(trace::to_string(e, "t.trace"));
@@ -109,10 +109,12 @@ void mdesc::fuzz::one_trace_input(std::string_view text, trace::TraceFormat form
   if (size % 3 == 0) options.unknown_keys = trace::UnknownKeys::kIgnore;
   if (size % 5 == 0) options.max_line_bytes = 48;
   options.resolve = [](std::string_view object, std::string_view attribute,
-                       descriptor::AttributeKind) -> std::optional<std::string> {
-    if (object == "ghost") return std::string("unknown object \"ghost\"");
-    if (attribute.empty()) return std::string("an empty attribute name");
-    return std::nullopt;
+                       descriptor::AttributeKind) -> diag::Status {
+    if (object == "ghost")
+      return diag::failure(diag::DiagId::TraceBadRecord, "unknown object \"ghost\"");
+    if (attribute.empty())
+      return diag::failure(diag::DiagId::TraceBadRecord, "an empty attribute name");
+    return {};
   };
   const double max_gap = options.max_gap;
 
@@ -130,7 +132,7 @@ void mdesc::fuzz::one_trace_input(std::string_view text, trace::TraceFormat form
   trace::TraceWriter writer(written);
   if (header) writer.write_header(*header);
   for (const trace::TraceRecord& r : records) writer.write(r);
-  mdesc::fuzz::require(writer.error().empty(), "the writer failed on a string stream");
+  mdesc::fuzz::require(writer.status().has_value(), "the writer failed on a string stream");
 
   std::optional<trace::TraceHeader> header2;
   std::size_t errors2 = 0;

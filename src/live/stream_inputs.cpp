@@ -18,7 +18,7 @@ using std::chrono::duration;
 
 /// The trace reader's error, its message naming the file and the line: MD0901 when the file
 /// cannot be read, else MD0700 as `score` reports it.
-diag::Diagnostic trace_failure(const trace::TraceError& e, const std::string& path) {
+diag::Diagnostic trace_failure(const trace::TraceProblem& e, const std::string& path) {
   return diag::failure(e.kind == trace::TraceErrorKind::kIo ? diag::DiagId::FileUnavailable
                                                             : diag::DiagId::TraceBadRecord,
                        trace::to_string(e, path));

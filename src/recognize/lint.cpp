@@ -28,14 +28,6 @@ void add_failure(std::optional<diag::Diagnostic>& failed, diag::Diagnostic next)
     failed = std::move(next);
 }
 
-// shell::write_file_atomically's answer as a Status: one already, or the message of its
-// failure (empty on success) while shell still answers so.
-[[maybe_unused]] diag::Status as_status(diag::Status written) { return written; }
-diag::Status as_status(const std::string& message) {
-  if (message.empty()) return {};
-  return diag::failure(diag::DiagId::FileUnavailable, message);
-}
-
 /// A file that is not of the kind its place in the command line takes.
 diag::Diagnostic misplaced(std::string message) {
   return diag::failure(diag::DiagId::BadOptionValue, std::move(message));
@@ -172,7 +164,7 @@ diag::Expected<LintRun> lint_files(const std::vector<std::string>& paths,
 }
 
 diag::Status write_fixed_file(const std::string& path, const std::string& text) {
-  return as_status(shell::write_file_atomically(path, text));
+  return shell::write_file_atomically(path, text);
 }
 
 diag::Expected<bool> apply_fixes(const LintRun& run, const FixWriter& write, std::ostream& log,

@@ -12,7 +12,7 @@ std::string ReplayError::to_string() const {
   std::string where = file;
   if (line) where += fmt::format(":{}", line);
   if (line && column) where += fmt::format(":{}", column);
-  return fmt::format("{}: error: {}\n", where, message);
+  return fmt::format("{}: error: {} [{}]\n", where, message, diag::code_string(id));
 }
 
 bool ReplayError::report(diag::DiagnosticEngine& engine, source::SourceManager& sm) const {
@@ -72,7 +72,7 @@ ReplayOutcome replay_trace(Engine& engine, const std::string& path, const Replay
   };
   if (!opened.reader) {
     // open_trace's messages name the file already.
-    out.error = ReplayError{"mdesc", 0, 0, opened.error.message};
+    out.error = ReplayError{"mdesc", 0, 0, opened.error.message, opened.error.id};
     return out;
   }
   Replay replay(engine, listener);
@@ -84,7 +84,7 @@ ReplayOutcome replay_trace(Engine& engine, const std::string& path, const Replay
     if (records == 0) out.header = opened.reader->header();
     ++records;
     if (st == trace::ReadStatus::kError) {
-      const trace::TraceError& e = opened.reader->error();
+      const trace::TraceProblem& e = opened.reader->error();
       listener.on_end(engine);
       return error(e.line, e.column, e.message);
     }
@@ -116,13 +116,13 @@ std::optional<ReplayError> read_trace(const std::string& path,
   out.path = path;
   out.shown = path == "-" ? "<stdin>" : path;
   out.records.clear();
-  if (!opened.reader) return ReplayError{"mdesc", 0, 0, opened.error.message};
+  if (!opened.reader) return ReplayError{"mdesc", 0, 0, opened.error.message, opened.error.id};
   trace::TraceRecord r;
   for (;;) {
     const trace::ReadStatus st = opened.reader->next(r);
     if (st == trace::ReadStatus::kEnd) break;
     if (st == trace::ReadStatus::kError) {
-      const trace::TraceError& e = opened.reader->error();
+      const trace::TraceProblem& e = opened.reader->error();
       return ReplayError{out.shown, e.line, e.column, e.message, diag::DiagId::TraceBadRecord,
                          e.text};
     }

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/diag/suggest.hpp"
 
 namespace mdesc::trace {
@@ -79,7 +80,7 @@ TraceFormat format_from_content(std::string_view first_bytes) {
   return TraceFormat::kNdjson;  // empty input: either reads as an empty trace
 }
 
-std::string to_string(const TraceError& e, std::string_view file) {
+std::string to_string(const TraceProblem& e, std::string_view file) {
   std::string out;
   if (!file.empty()) out = fmt::format("{}:", file);
   if (e.line) out += fmt::format("{}:", e.line);
@@ -97,7 +98,7 @@ namespace {
 class LineReader : public TraceReader {
  public:
   const std::optional<TraceHeader>& header() const final { return header_; }
-  const TraceError& error() const final { return error_; }
+  const TraceProblem& error() const final { return error_; }
   TraceFormat format() const final { return format_; }
   std::size_t line() const final { return line_no_; }
   std::string_view line_text() const final { return line_; }
@@ -123,7 +124,7 @@ class LineReader : public TraceReader {
   std::string read_error_;
   std::size_t line_no_ = 0;
   std::optional<TraceHeader> header_;
-  TraceError error_;
+  TraceProblem error_;
   std::optional<double> last_t_;         // last good record
   std::optional<double> last_sample_t_;  // last good sample
 };
@@ -176,7 +177,12 @@ bool LineReader::read_line() {
 
 ReadStatus LineReader::fail(TraceErrorKind kind, std::size_t column, std::string field,
                             std::string message) {
-  error_ = TraceError{kind, line_no_, column, std::move(field), std::move(message), line_};
+  error_ = TraceProblem{.line = line_no_,
+                        .column = column,
+                        .message = std::move(message),
+                        .kind = kind,
+                        .field = std::move(field),
+                        .text = line_};
   return ReadStatus::kError;
 }
 
@@ -204,20 +210,17 @@ bool blank(std::string_view s) {
   return std::all_of(s.begin(), s.end(), [](char c) { return c == ' ' || c == '\t'; });
 }
 
-// A quaternion [x, y, z, w] that must be unit to kQuaternionTolerance; nullopt + message.
-std::optional<Eigen::Quaterniond> unit_quaternion(const double q[4], std::string& why) {
+// A quaternion [x, y, z, w] that must be unit to kQuaternionTolerance; MD0700 (the caller
+// places it on its line) when it is not.
+diag::Expected<Eigen::Quaterniond> unit_quaternion(const double q[4]) {
   const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (!(n > 0.0)) {
-    why = "the orientation quaternion is zero";
-    return std::nullopt;
-  }
-  if (std::abs(n - 1.0) > kQuaternionTolerance) {
-    why = fmt::format(
-        "the orientation quaternion has norm {:.6g}; it must be a unit quaternion "
-        "[x, y, z, w]",
-        n);
-    return std::nullopt;
-  }
+  if (!(n > 0.0))
+    return diag::failure(diag::DiagId::TraceBadRecord, "the orientation quaternion is zero");
+  if (std::abs(n - 1.0) > kQuaternionTolerance)
+    return diag::failure(diag::DiagId::TraceBadRecord,
+                         fmt::format("the orientation quaternion has norm {:.6g}; it must be a "
+                                     "unit quaternion [x, y, z, w]",
+                                     n));
   return Eigen::Quaterniond(q[3] / n, q[0] / n, q[1] / n, q[2] / n);
 }
 
@@ -435,8 +438,9 @@ class NdjsonReader final : public LineReader {
           return false;
         }
         if (opt_.resolve) {
-          if (auto err = opt_.resolve(object, attribute, descriptor::kind_of(v))) {
-            fail(TraceErrorKind::kUnknownObject, column_of(attribute), apath, apath + ": " + *err);
+          if (auto known = opt_.resolve(object, attribute, descriptor::kind_of(v)); !known) {
+            fail(TraceErrorKind::kUnknownObject, column_of(attribute), apath,
+                 apath + ": " + known.error().message);
             return false;
           }
         }
@@ -471,9 +475,9 @@ class NdjsonReader final : public LineReader {
       if (j.contains("orientation")) {
         double q[4];
         if (!vector(j["orientation"], "orientation", 4, "x, y, z, w", q)) return false;
-        std::string why;
-        r.orientation_W = unit_quaternion(q, why);
-        if (!r.orientation_W) return bad("orientation", why);
+        const auto unit = unit_quaternion(q);
+        if (!unit) return bad("orientation", unit.error().message);
+        r.orientation_W = *unit;
       }
     } else {
       for (const char* k : {"angular", "orientation"})
@@ -761,12 +765,12 @@ class CsvReader final : public LineReader {
       r.linear_W = Eigen::Vector3d(vel[0], vel[1], vel[2]);
       if (has_w) r.angular_W = Eigen::Vector3d(w[0], w[1], w[2]);
       if (has_q) {
-        std::string why;
-        r.orientation_W = unit_quaternion(q, why);
-        if (!r.orientation_W) {
-          fail(TraceErrorKind::kBadValue, cells_[col_of_[kQx]].column, "qx", why);
+        const auto unit = unit_quaternion(q);
+        if (!unit) {
+          fail(TraceErrorKind::kBadValue, cells_[col_of_[kQx]].column, "qx", unit.error().message);
           return false;
         }
+        r.orientation_W = *unit;
       }
     }
     // Actions are text: the NDJSON writer (and every JSON output) needs them as UTF-8.
@@ -813,24 +817,27 @@ class CsvReader final : public LineReader {
   std::size_t n_cells_ = 0;
 };
 
+diag::Diagnostic unknown_attribute(std::string message) {
+  return diag::failure(diag::DiagId::TraceBadRecord, std::move(message));
+}
+
 }  // namespace
 
 AttributeResolver resolver_for(const descriptor::GeometryStore& geo) {
   return [&geo](std::string_view object, std::string_view attribute,
-                descriptor::AttributeKind kind) -> std::optional<std::string> {
+                descriptor::AttributeKind kind) -> diag::Status {
     const auto id = geo.find(object, attribute);
     if (!id) {
       if (!geo.has_object(object))
-        return fmt::format(
-            "unknown object \"{}\" (no object of the world has attributes by "
-            "that name)",
-            object);
-      return fmt::format("{} has no attribute \"{}\"", object, attribute);
+        return unknown_attribute(fmt::format(
+            "unknown object \"{}\" (no object of the world has attributes by that name)", object));
+      return unknown_attribute(fmt::format("{} has no attribute \"{}\"", object, attribute));
     }
     if (geo.kind(*id) != kind)
-      return fmt::format("{} {} is a {} in the world, not a {}", object, attribute,
-                         descriptor::kind_name(geo.kind(*id)), descriptor::kind_name(kind));
-    return std::nullopt;
+      return unknown_attribute(fmt::format("{} {} is a {} in the world, not a {}", object,
+                                           attribute, descriptor::kind_name(geo.kind(*id)),
+                                           descriptor::kind_name(kind)));
+    return {};
   };
 }
 
@@ -839,20 +846,29 @@ std::unique_ptr<TraceReader> make_reader(std::istream& in, TraceFormat f, TraceR
   return std::make_unique<NdjsonReader>(in, std::move(opt));
 }
 
+namespace {
+
+/// The trace cannot be opened: a problem at no line, MD0901 (FileUnavailable).
+TraceProblem cannot_open(std::string message) {
+  return TraceProblem{.id = diag::DiagId::FileUnavailable,
+                      .message = std::move(message),
+                      .kind = TraceErrorKind::kIo};
+}
+
+}  // namespace
+
 OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
                        std::optional<TraceFormat> force) {
   OpenedTrace out;
   if (path == "-" && ::fcntl(0, F_GETFD) == -1) {
-    out.error =
-        TraceError{TraceErrorKind::kIo, 0, 0, "", "cannot read standard input: it is closed"};
+    out.error = cannot_open("cannot read standard input: it is closed");
     return out;
   }
   std::istream* in = &std::cin;
   if (path != "-") {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
-      out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
-                             fmt::format("cannot open {}: is a directory", path)};
+      out.error = cannot_open(fmt::format("cannot open {}: is a directory", path));
       return out;
     }
     // An ifstream on a FIFO without a writer waits in open() forever. Hold a non-blocking read
@@ -868,16 +884,14 @@ OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
       }
       if (rc <= 0) {
         if (fd >= 0) ::close(fd);
-        out.error = TraceError{
-            TraceErrorKind::kIo, 0, 0, "",
-            fmt::format("cannot read {}: a FIFO that no process writes (waited 10 s)", path)};
+        out.error = cannot_open(
+            fmt::format("cannot read {}: a FIFO that no process writes (waited 10 s)", path));
         return out;
       }
       auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
       ::close(fd);
       if (!*file) {
-        out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
-                               fmt::format("cannot open {}: {}", path, std::strerror(errno))};
+        out.error = cannot_open(fmt::format("cannot open {}: {}", path, std::strerror(errno)));
         return out;
       }
       in = file.get();
@@ -885,8 +899,7 @@ OpenedTrace open_trace(const std::string& path, TraceReaderOptions opt,
     }
     auto file = out.owned ? nullptr : std::make_unique<std::ifstream>(path, std::ios::binary);
     if (file && !*file) {
-      out.error = TraceError{TraceErrorKind::kIo, 0, 0, "",
-                             fmt::format("cannot open {}: {}", path, std::strerror(errno))};
+      out.error = cannot_open(fmt::format("cannot open {}: {}", path, std::strerror(errno)));
       return out;
     }
     if (file) {

@@ -28,7 +28,9 @@ class TraceRecorder : public CycleSink {
   TraceRecorder(std::FILE* file, const TraceHeader& header);
 
   bool on_cycle(const CycleRecord& cycle) override;
-  std::string error() const override { return writer_.error(); }
+  std::string error() const override {
+    return writer_.status() ? std::string() : writer_.status().error().message;
+  }
 
   /// Samples written so far.
   std::uint64_t samples() const { return samples_; }

@@ -66,9 +66,10 @@ struct ReplayError {
   std::size_t line = 0;    ///< 1-based; 0 when not about a line
   std::size_t column = 0;  ///< 1-based; 0 when unknown
   std::string message;
-  diag::DiagId id = diag::DiagId::TraceBadRecord;  ///< the MD07xx kind
+  diag::DiagId id =
+      diag::DiagId::TraceBadRecord;  ///< MD07xx; MD0901 for a trace that cannot be opened
   std::string text = {};  ///< the text of line `line` (empty when not about a line, or unknown)
-  /// "FILE:LINE:COL: error: MESSAGE" (GCC style; the parts that are known).
+  /// "FILE:LINE:COL: error: MESSAGE [MD0700]" (GCC style; the parts that are known).
   std::string to_string() const;
   /// Reports it through `engine` as a diagnostic at its line (trace::report_streamed);
   /// false, reporting nothing, when it is not about a line (the trace cannot be opened or
