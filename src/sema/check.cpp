@@ -24,10 +24,12 @@ Checker::Checker(const source::SourceManager& sm, const DomainModel& tables,
 
 void Checker::push_variables(std::span<const syntax::TypedName> vars, std::string_view owner,
                              std::string_view what) {
-  auto types =
-      resolve_typed_list(t_, vars, &diags_, &suggest_, DiagId::DuplicateParameter, {what, owner});
+  // Into a vector kept from list to list: one per action was a malloc per action.
+  list_types_.clear();
+  resolve_typed_list_into(list_types_, t_, vars, &diags_, &suggest_, DiagId::DuplicateParameter,
+                          {what, owner});
   for (std::size_t i = 0; i < vars.size(); ++i)
-    scope_.push_back(Binding{vars[i].name.key(), &vars[i], std::move(types[i]), -1});
+    scope_.push_back(Binding{vars[i].name.key(), &vars[i], std::move(list_types_[i]), -1});
 }
 
 const Binding* Checker::lookup(std::string_view key) const {

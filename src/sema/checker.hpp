@@ -4,6 +4,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -39,7 +40,7 @@ struct CallArg {
 };
 struct CallView {
   const syntax::Name* descriptor = nullptr;
-  std::vector<CallArg> args;
+  std::span<const CallArg> args;  ///< into Checker::call_args_ (calls do not nest)
   SourceRange range;
 };
 
@@ -141,6 +142,8 @@ class Checker {
   std::vector<std::vector<TypeId>> inferred_;  // per action parameter (capacity reused)
   // Scratch for conjunction walks, kept to reuse their capacity from action to action.
   std::vector<const syntax::Formula*> formula_stack_, positive_, negative_;
+  std::vector<CallArg> call_args_;   // the arguments of the call being checked (a CallView's)
+  std::vector<TypeSet> list_types_;  // push_variables' resolved list, capacity reused
   // The registry by lower-case name: looking a call up is then one hash, not eight
   // case-insensitive compares.
   std::unordered_map<std::string_view, const descriptor::DescriptorInfo*> descriptors_;

@@ -465,6 +465,11 @@ class DomainModel::Builder {
     table.reserve(decls.size());
     std::vector<std::size_t> first_type;  // per table entry: where its types start in `pool`
     first_type.reserve(decls.size());
+    // The pool's size is known: filled without growing, it is written once (growing a pool of
+    // 50k entries by doubling copied it and touched twice its pages).
+    std::size_t params = 0;
+    for (const auto& decl : decls) params += decl.params.size();
+    pool.reserve(pool.size() + params);
     for (const auto& decl : decls) {
       const std::size_t begin = pool.size();
       resolve_typed_list_into(pool, t_, decl.params, diags_, &suggest_,
@@ -609,6 +614,16 @@ DomainModel DomainModel::build_declarations(const syntax::Domain& domain,
 
 namespace {
 
+// A descriptor by lower-case name (a Name's key): the registry's names are lower-case, so an
+// exact compare does what descriptor::find_descriptor's case-insensitive one does, without
+// folding both sides byte by byte for each of the registry's entries (once per call and
+// precondition atom of a large domain).
+const descriptor::DescriptorInfo* find_descriptor_key(std::string_view key) {
+  for (const auto& d : descriptor::all_descriptors())
+    if (d.name == key) return &d;
+  return nullptr;
+}
+
 // The object of a call: `?x` names a parameter (the first of that name; sema reports
 // repeats), a bare name a constant.
 std::optional<CallObject> call_object(const DomainModel& model, const syntax::Action& action,
@@ -628,9 +643,10 @@ std::vector<DescriptorCallInfo> resolve_motion(const DomainModel& model,
                                                const syntax::Action& action) {
   std::vector<DescriptorCallInfo> out;
   if (!action.motion) return out;
+  out.reserve(action.motion->calls.size());  // one allocation per action, not one per doubling
   using Kind = syntax::MotionArg::Kind;
   for (const auto& call : action.motion->calls) {
-    const auto* d = descriptor::find_descriptor(call.descriptor.key());
+    const auto* d = find_descriptor_key(call.descriptor.key());
     if (!d || call.args.size() < 2 || call.args[0].kind == Kind::kNumber ||
         call.args[1].kind != Kind::kName)
       continue;
@@ -658,10 +674,13 @@ std::vector<DescriptorCallInfo> resolve_motion(const DomainModel& model,
 void resolve_gates(const DomainModel& model, const syntax::Action& action, const syntax::Formula& f,
                    std::vector<DescriptorCallInfo>& out) {
   using Kind = syntax::Term::Kind;
-  if (f.kind == syntax::FormulaKind::kAtom && !model.find_predicate(f.head.key()) &&
-      f.args.size() == 2 && f.args[1].kind == Kind::kName &&
-      (f.args[0].kind == Kind::kVariable || f.args[0].kind == Kind::kName)) {
-    const auto* d = descriptor::find_descriptor(f.head.key());
+  // The shape first, the predicate table last: most atoms are predicates with ?variable
+  // arguments, and a hash lookup per precondition atom was a sixth of a large domain's
+  // action index.
+  if (f.kind == syntax::FormulaKind::kAtom && f.args.size() == 2 && f.args[1].kind == Kind::kName &&
+      (f.args[0].kind == Kind::kVariable || f.args[0].kind == Kind::kName) &&
+      !model.find_predicate(f.head.key())) {
+    const auto* d = find_descriptor_key(f.head.key());
     auto object =
         d ? call_object(model, action, f.args[0].kind == Kind::kVariable, f.args[0].name.key())
           : std::nullopt;
@@ -696,8 +715,6 @@ void mark_changed(const syntax::Formula& f, const DomainModel& model,
 void DomainModel::index_actions(diag::DiagnosticEngine* diags) {
   const auto& actions = domain_->actions;
   action_index_.reserve(actions.size());
-  motion_calls_.assign(actions.size(), {});
-  gates_.assign(actions.size(), {});
   for (std::size_t k = 0; k < actions.size(); ++k) {
     const auto& a = actions[k];
     auto [first, inserted] = action_index_.emplace(a.name.key(), static_cast<std::uint32_t>(k));
@@ -706,11 +723,18 @@ void DomainModel::index_actions(diag::DiagnosticEngine* diags) {
           ->report(DiagId::DuplicateAction, a.name.range,
                    fmt::format("action '{}' is declared twice", a.name.text()))
           .note("first declared here", actions[first].name.range);
-    motion_calls_[k] = resolve_motion(*this, a);
-    if (a.precondition) resolve_gates(*this, a, *a.precondition, gates_[k]);
-    if (a.effect) mark_changed(*a.effect, *this, predicates_);
   }
+  motion_calls_.reserve(actions.size());
+  gates_.reserve(actions.size());
+  for (std::size_t k = motion_calls_.size(); k < actions.size(); ++k) resolve_action(actions[k]);
   for (auto& p : predicates_) p.fluent = p.fluent || p.derived;
+}
+
+void DomainModel::resolve_action(const syntax::Action& action) {
+  motion_calls_.push_back(resolve_motion(*this, action));
+  gates_.emplace_back();
+  if (action.precondition) resolve_gates(*this, action, *action.precondition, gates_.back());
+  if (action.effect) mark_changed(*action.effect, *this, predicates_);
 }
 
 }  // namespace mdesc::sema

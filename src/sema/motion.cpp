@@ -134,16 +134,15 @@ void Checker::check_motion(const syntax::Motion& motion) {
       diags_.report(
           DiagId::BadWeight, call.weight_range.valid() ? call.weight_range : call.range,
           fmt::format("the weight of a call must be a positive number, not {}", call.weight));
-    CallView view{&call.descriptor, {}, call.range};
-    view.args.reserve(call.args.size());
+    call_args_.clear();
     for (const auto& a : call.args)
-      view.args.push_back(CallArg{a.kind, &a.name, a.number, a.range});
-    check_call(view);
+      call_args_.push_back(CallArg{a.kind, &a.name, a.number, a.range});
+    check_call(CallView{&call.descriptor, call_args_, call.range});
   }
 }
 
 void Checker::check_geometric_precondition(const Formula& f) {
-  CallView view{&f.head, {}, f.range};
+  call_args_.clear();
   for (const auto& t : f.args) {
     using K = syntax::Term::Kind;
     if (t.kind == K::kNested || t.kind == K::kFunction) {
@@ -153,10 +152,10 @@ void Checker::check_geometric_precondition(const Formula& f) {
     const MotionArg::Kind kind = t.kind == K::kVariable ? MotionArg::Kind::kVariable
                                  : t.kind == K::kNumber ? MotionArg::Kind::kNumber
                                                         : MotionArg::Kind::kName;
-    view.args.push_back(CallArg{kind, &t.name, t.number, t.range});
+    call_args_.push_back(CallArg{kind, &t.name, t.number, t.range});
   }
   need(Feature::kMotionDescriptors, f.head.range);
-  check_call(view);
+  check_call(CallView{&f.head, call_args_, f.range});
 }
 
 void Checker::check_call(const CallView& call) {

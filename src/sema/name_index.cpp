@@ -1,5 +1,6 @@
 #include "mdesc/sema/name_index.hpp"
 
+#include <cstdint>
 #include <cstring>
 
 namespace mdesc::sema {
@@ -12,6 +13,20 @@ std::uint64_t NameIndex::hash_of(std::string_view key) {
     h *= 1099511628211ull;
   }
   return h;
+}
+
+std::uint64_t NameIndex::pack(std::string_view key) {
+  if (key.size() > kInlineKey) return reinterpret_cast<std::uintptr_t>(key.data());
+  std::uint64_t bytes = 0;
+  for (std::size_t i = 0; i < key.size(); ++i)
+    bytes |= std::uint64_t{static_cast<unsigned char>(key[i])} << (8 * i);
+  return bytes;
+}
+
+bool NameIndex::holds(const Slot& s, std::uint64_t hash, std::string_view key) {
+  if (s.hash != hash || s.size != key.size()) return false;
+  if (key.size() <= kInlineKey) return s.key == pack(key);
+  return std::memcmp(reinterpret_cast<const char*>(s.key), key.data(), key.size()) == 0;
 }
 
 void NameIndex::reserve(std::size_t count) {
@@ -41,12 +56,11 @@ std::pair<std::uint32_t, bool> NameIndex::emplace(std::string_view key, std::uin
   for (std::size_t i = h & mask;; i = (i + 1) & mask) {
     Slot& s = slots_[i];
     if (s.value == kEmpty) {
-      s = Slot{h, key.data(), static_cast<std::uint32_t>(key.size()), value};
+      s = Slot{h, pack(key), static_cast<std::uint32_t>(key.size()), value};
       ++count_;
       return {value, true};
     }
-    if (s.hash == h && s.size == key.size() && std::memcmp(s.data, key.data(), key.size()) == 0)
-      return {s.value, false};
+    if (holds(s, h, key)) return {s.value, false};
   }
 }
 
@@ -57,8 +71,7 @@ std::optional<std::uint32_t> NameIndex::find(std::string_view key) const {
   for (std::size_t i = h & mask;; i = (i + 1) & mask) {
     const Slot& s = slots_[i];
     if (s.value == kEmpty) return std::nullopt;
-    if (s.hash == h && s.size == key.size() && std::memcmp(s.data, key.data(), key.size()) == 0)
-      return s.value;
+    if (holds(s, h, key)) return s.value;
   }
 }
 

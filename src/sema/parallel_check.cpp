@@ -140,7 +140,12 @@ class ParallelCheck final : public syntax::DomainObserver {
           if (abandoned_ || (queue_.empty() && closed_)) return;
           taken.swap(queue_);
         }
-        for (const syntax::Action& action : taken) checker_->check_action(action);
+        // Each action is resolved for the model here too, in order (the checker does not
+        // read what that adds), so that finish() has only the action index left to build.
+        for (const syntax::Action& action : taken) {
+          checker_->check_action(action);
+          tables_->resolve_action(action);
+        }
         taken.clear();
       }
     } catch (...) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lint_support.hpp"
@@ -29,6 +30,24 @@ TEST(SemaNameIndex, InsertsFindsAndGrows) {
   EXPECT_FALSE(index.find("name-5000").has_value());
   EXPECT_FALSE(index.find("").has_value());
   EXPECT_FALSE(NameIndex().find("x").has_value());
+}
+
+// Keys of up to 8 bytes live in the slots themselves, longer ones are compared through their
+// address: keys on both sides of that length, and keys that differ only in their last byte
+// or only in their length, are told apart.
+TEST(SemaNameIndex, ShortAndLongKeysAreToldApart) {
+  const std::vector<std::string> names{
+      "", "a", "a-b-c-de", "a-b-c-df", "a-b-c-de-", "a-b-c-dg-", "holding-1", "holding-2", "on"};
+  NameIndex index;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    ASSERT_TRUE(index.emplace(names[i], static_cast<std::uint32_t>(i)).second) << names[i];
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string copy = names[i];  // found by value, not by the address it was stored from
+    EXPECT_EQ(index.find(copy), i) << names[i];
+  }
+  EXPECT_FALSE(index.find("a-b-c-d").has_value());
+  EXPECT_FALSE(index.find("holding-3").has_value());
+  EXPECT_FALSE(index.find(std::string_view("on\0", 3)).has_value());
 }
 
 TEST(SemaNameIndex, ReservedKeepsWhatItHoldsAndNeverShrinks) {
@@ -61,6 +80,38 @@ TEST(SemaTypeSet, InlineThenHeap) {
   TypeSet copy = s;
   EXPECT_EQ(copy[3], 6u);
   EXPECT_TRUE(TypeSet().empty());
+}
+
+// TypeSet keeps two ids inline and moves to the heap past that: copies, moves and
+// assignments between the two forms keep the ids (and free the heap copy: ASan's job).
+TEST(SemaTypeSet, CopiesAndMovesAcrossInlineAndHeap) {
+  EXPECT_EQ(sizeof(TypeSet), 16u);
+  TypeSet big{1, 2, 3, 4, 5};
+  TypeSet small{7};
+  TypeSet a = big;
+  a = small;  // heap to inline
+  EXPECT_EQ(std::vector<TypeId>(a.begin(), a.end()), (std::vector<TypeId>{7}));
+  a = big;  // inline to heap
+  EXPECT_EQ(std::vector<TypeId>(a.begin(), a.end()), (std::vector<TypeId>{1, 2, 3, 4, 5}));
+  TypeSet moved = std::move(a);
+  EXPECT_EQ(moved.size(), 5u);
+  EXPECT_TRUE(a.empty());  // NOLINT(bugprone-use-after-move): a moved-from set is empty
+  a.push_back(9);
+  EXPECT_EQ(a[0], 9u);
+  small = std::move(moved);
+  EXPECT_EQ(small[4], 5u);
+  std::vector<TypeSet> many(100, big);
+  many.push_back(small);  // grows the vector: every set is moved
+  EXPECT_EQ(many[50][2], 3u);
+  EXPECT_EQ(many.back()[4], 5u);
+}
+
+// The model looks a descriptor up by a Name's key with an exact compare, which does what the
+// registry's case-insensitive find_descriptor does only while the registry's names are
+// lower-case.
+TEST(SemaDomainModel, DescriptorNamesAreLowerCase) {
+  for (const auto& d : descriptor::all_descriptors())
+    EXPECT_EQ(std::string(d.name), source::lower(d.name)) << d.name;
 }
 
 struct Hierarchy {

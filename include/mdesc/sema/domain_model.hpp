@@ -38,23 +38,44 @@ inline constexpr TypeId kObjectType = 0;
 inline constexpr TypeId kUnresolvedType = 0xffffffffu;
 
 /// The alternatives of a typed name: one type, or several for `(either a b)`. Holds up to two
-/// inline, so that the common single type costs no allocation.
+/// inline, so that the common single type costs no allocation. 16 bytes (a 3 MB domain has
+/// about 60k of them in its tables): the inline ids share their room with the pointer to the
+/// heap copy that holds all of them once there are more than two.
 class TypeSet {
  public:
   TypeSet() = default;
   TypeSet(std::initializer_list<TypeId> ids) {
     for (TypeId t : ids) push_back(t);
   }
-  void push_back(TypeId t) {
-    if (size_ < kInline) {
-      inline_[size_++] = t;
-      return;
-    }
-    if (size_ == kInline) heap_.assign(inline_.begin(), inline_.end());
-    heap_.push_back(t);
-    ++size_;
+  TypeSet(const TypeSet& other) { *this = other; }
+  TypeSet(TypeSet&& other) noexcept
+      : room_(other.room_), size_(other.size_), capacity_(other.capacity_) {
+    other.size_ = 0;
+    other.capacity_ = kInline;
   }
-  const TypeId* begin() const { return size_ <= kInline ? inline_.data() : heap_.data(); }
+  TypeSet& operator=(const TypeSet& other) {
+    if (this == &other) return *this;
+    clear();
+    for (TypeId t : other) push_back(t);
+    return *this;
+  }
+  TypeSet& operator=(TypeSet&& other) noexcept {
+    if (this == &other) return *this;
+    release();
+    room_ = other.room_;
+    size_ = other.size_;
+    capacity_ = other.capacity_;
+    other.size_ = 0;
+    other.capacity_ = kInline;
+    return *this;
+  }
+  ~TypeSet() { release(); }
+
+  void push_back(TypeId t) {
+    if (size_ == capacity_) grow();
+    data()[size_++] = t;
+  }
+  const TypeId* begin() const { return on_heap() ? room_.heap : room_.inline_ids; }
   const TypeId* end() const { return begin() + size_; }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
@@ -63,10 +84,32 @@ class TypeSet {
 
  private:
   static constexpr std::uint32_t kInline = 2;
-  std::array<TypeId, kInline> inline_{};
+  bool on_heap() const { return capacity_ > kInline; }
+  TypeId* data() { return on_heap() ? room_.heap : room_.inline_ids; }
+  void grow() {
+    const std::uint32_t capacity = capacity_ * 2;
+    auto* heap = new TypeId[capacity];
+    std::copy(begin(), end(), heap);
+    release();
+    room_.heap = heap;
+    capacity_ = capacity;
+  }
+  void release() {
+    if (on_heap()) delete[] room_.heap;
+    capacity_ = kInline;
+  }
+  void clear() {
+    release();
+    size_ = 0;
+  }
+  union Room {
+    TypeId inline_ids[kInline];
+    TypeId* heap;
+  } room_{};
   std::uint32_t size_ = 0;
-  std::vector<TypeId> heap_;  // all elements once there are more than kInline
+  std::uint32_t capacity_ = kInline;  ///< more than kInline: the ids are on the heap
 };
+static_assert(sizeof(TypeSet) == 16);
 
 struct TypeInfo {
   std::string_view name;               ///< lower-case
@@ -145,6 +188,11 @@ class DomainModel {
   static DomainModel build_declarations(const syntax::Domain& domain,
                                         diag::DiagnosticEngine* diags);
   void index_actions(diag::DiagnosticEngine* diags);
+  /// What index_actions reads from one action (its calls, geometric preconditions and the
+  /// predicates its effect changes), for the actions in order: the check beside the parser
+  /// does it as it checks each one, as that was an eighth of a 3 MB domain's lint, all after
+  /// the parse; index_actions then resolves only the rest.
+  void resolve_action(const syntax::Action& action);
   /// How many models this process has built (build or build_declarations, on any thread):
   /// resolving a domain is the costly part of a check, and a pipeline resolves each domain
   /// once and hands the model on; tests hold the pipelines to that.

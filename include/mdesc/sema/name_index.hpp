@@ -23,14 +23,19 @@ class NameIndex {
   std::size_t size() const { return count_; }
 
  private:
+  // A key of up to 8 bytes (most PDDL names) is kept in the slot itself: a lookup then reads
+  // one cache line, not also the key's text wherever the AST holds it.
   struct Slot {
     std::uint64_t hash = 0;
-    const char* data = nullptr;
+    std::uint64_t key = 0;  ///< up to 8 bytes: the bytes themselves (see pack), else their address
     std::uint32_t size = 0;
     std::uint32_t value = kEmpty;
   };
   static constexpr std::uint32_t kEmpty = 0xffffffffu;
+  static constexpr std::size_t kInlineKey = 8;
   static std::uint64_t hash_of(std::string_view key);
+  static std::uint64_t pack(std::string_view key);  ///< what Slot::key holds for `key`
+  static bool holds(const Slot& s, std::uint64_t hash, std::string_view key);
   void grow();
   void rehash(std::size_t size);  // size: a power of two
 
