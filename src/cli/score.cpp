@@ -51,14 +51,11 @@ bool resolve_traces(const ScoreOptions& o, SessionSet& sessions,
 /// reason is printed.
 bool start_csv(const ScoreOptions& o, const std::vector<eval::TraceJob>& jobs, std::size_t& columns,
                Io& io) {
-  try {
-    std::vector<const ground::Task*> tasks;
-    for (const eval::TraceJob& j : jobs) tasks.push_back(&*j.task->task);
-    columns = eval::score_csv_columns(o.shown.top, o.shown.summary, tasks);
-  } catch (const ground::GroundingLimitExceeded& e) {
-    input_error(io, fmt::format("{}; give --top N for a CSV of N ranked actions", e.what()));
-    return false;
-  }
+  std::vector<const ground::Task*> tasks;
+  for (const eval::TraceJob& j : jobs) tasks.push_back(&*j.task->task);
+  const auto counted = eval::score_csv_columns(o.shown.top, o.shown.summary, tasks);
+  if (!counted) return input_error(io, counted.error()) == kExitOk;
+  columns = *counted;
   io.out << eval::score_csv_header(o.shown.summary, jobs.size() > 1, columns);
   return true;
 }

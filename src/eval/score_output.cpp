@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "mdesc/ground/grounder.hpp"
+#include "mdesc/ground/limits.hpp"
 #include "mdesc/trace/text_fields.hpp"
 
 namespace mdesc::eval {
@@ -27,15 +28,20 @@ std::string score_csv_header(bool summary, bool many, std::size_t csv_columns) {
   return s + "\n";
 }
 
-std::size_t score_csv_columns(std::size_t top, bool summary,
-                              std::vector<const ground::Task*> tasks) {
+diag::Expected<std::size_t> score_csv_columns(std::size_t top, bool summary,
+                                              std::vector<const ground::Task*> tasks) {
   if (top != 0 || summary) return top;
   // Traces of one world share its task: each world is grounded once.
   std::sort(tasks.begin(), tasks.end());
   tasks.erase(std::unique(tasks.begin(), tasks.end()), tasks.end());
   std::size_t columns = 0;
-  for (const ground::Task* t : tasks)
-    columns = std::max(columns, ground::Grounder(*t).reachable().size());
+  try {
+    for (const ground::Task* t : tasks)
+      columns = std::max(columns, ground::Grounder(*t).reachable().size());
+  } catch (const ground::GroundingLimitExceeded& e) {
+    return std::move(diag::failure(diag::DiagId::GroundingLimit, e.what())
+                         .note("give --top N for a CSV of N ranked actions"));
+  }
   return columns;
 }
 

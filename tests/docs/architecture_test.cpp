@@ -131,36 +131,51 @@ TEST(Architecture, CodeOnlyBlanksCommentsAndStrings) {
   EXPECT_EQ(code_only("c = '\"'; exit(2);"), "c =" + std::string(4, ' ') + "; exit(2);");
 }
 
-TEST(Architecture, OnlyTheCliPrintsOrExits) {
-  const std::vector<std::string> order = module_order();
-  ASSERT_GT(order.size(), 5u) << "MDESC_MODULE_ORDER not found in src/CMakeLists.txt";
-  // Writing to the process's standard streams, and ending the process.
-  static const std::regex forbidden(
-      R"((std::(cout|cerr|clog|printf|puts|exit|quick_exit|abort)\b)|(\bfmt::print\s*\()|)"
-      R"((\b(printf|puts|perror|exit|_Exit|abort)\s*\()|(\bstd(out|err)\b))");
-  std::size_t files = 0;
-  for (const std::string& module : order) {
+/// A match of a pattern in a library's code: "src/eval/report.cpp:19" and the matched text.
+struct Match {
+  std::string where;
+  std::string text;
+};
+
+/// Every match of `pattern` in the code of the library modules (src/<module> and
+/// include/mdesc/<module>, every module of MDESC_MODULE_ORDER), comments and strings blanked.
+/// `files` counts the files read.
+std::vector<Match> library_matches(const std::regex& pattern, std::size_t& files) {
+  std::vector<Match> matches;
+  for (const std::string& module : module_order()) {
     for (const fs::path& root :
          {source_dir() / "src" / module, source_dir() / "include" / "mdesc" / module}) {
       for (const fs::path& file : cpp_files_under(root)) {
         ++files;
         const std::string code = code_only(read_text(file).value_or(""));
-        for (std::sregex_iterator it(code.begin(), code.end(), forbidden), end; it != end; ++it)
-          ADD_FAILURE() << fs::relative(file, source_dir()).string() << ":"
-                        << line_of(code, static_cast<std::size_t>(it->position()))
-                        << ": the library writes to a standard stream or ends the process ('"
-                        << it->str() << "'): return the result and let src/cli print it";
+        for (std::sregex_iterator it(code.begin(), code.end(), pattern), end; it != end; ++it)
+          matches.push_back(
+              {fs::relative(file, source_dir()).string() + ":" +
+                   std::to_string(line_of(code, static_cast<std::size_t>(it->position()))),
+               it->str()});
       }
     }
   }
+  return matches;
+}
+
+TEST(Architecture, OnlyTheCliPrintsOrExits) {
+  ASSERT_GT(module_order().size(), 5u) << "MDESC_MODULE_ORDER not found in src/CMakeLists.txt";
+  // Writing to the process's standard streams, and ending the process.
+  static const std::regex forbidden(
+      R"((std::(cout|cerr|clog|printf|puts|exit|quick_exit|abort)\b)|(\bfmt::print\s*\()|)"
+      R"((\b(printf|puts|perror|exit|_Exit|abort)\s*\()|(\bstd(out|err)\b))");
+  std::size_t files = 0;
+  for (const Match& m : library_matches(forbidden, files))
+    ADD_FAILURE() << m.where << ": the library writes to a standard stream or ends the process ('"
+                  << m.text << "'): return the result and let src/cli print it";
   EXPECT_GT(files, 100u);
 }
 
-TEST(Architecture, TheLibrariesReportFailuresOneWay) {
-  const std::vector<std::string> order = module_order();
-  ASSERT_GT(order.size(), 5u) << "MDESC_MODULE_ORDER not found in src/CMakeLists.txt";
-  // The other styles: an error string filled in through a reference or pointer, an error text
-  // kept in a struct or class, and an error text handed back as the result.
+/// The error styles other than diag::Expected / diag::Status and the diagnostic engine: an
+/// error string filled in through a reference or pointer, an error text kept in a struct or
+/// class, and an error text handed back as the result.
+const std::vector<std::pair<std::regex, std::string>>& other_error_styles() {
   static const std::vector<std::pair<std::regex, std::string>> styles = {
       {std::regex(R"(std::string\s*[&*]\s*(error|err|errors|failure|why|problem)\b)"),
        "an error string passed by reference"},
@@ -170,21 +185,36 @@ TEST(Architecture, TheLibrariesReportFailuresOneWay) {
            R"((std::optional<std::string>|std::string)\s+(check|validate|update|verify|open|write|close(?!st)|connect|apply)\w*\s*\()"),
        "an error string returned (empty or nullopt for success)"},
   };
+  return styles;
+}
+
+TEST(Architecture, TheOtherErrorStylesAreRecognised) {
+  auto style_of = [](const std::string& code) -> std::string {
+    for (const auto& [style, what] : other_error_styles())
+      if (std::regex_search(code, style)) return what;
+    return "none";
+  };
+  EXPECT_EQ(style_of("bool parse_axis(const std::string& text, std::string& error);"),
+            "an error string passed by reference");
+  EXPECT_EQ(style_of("struct Simulation { std::string error; };"),
+            "an error string kept as a member or variable");
+  EXPECT_EQ(style_of("std::optional<std::string> update_attribute(std::string_view o);"),
+            "an error string returned (empty or nullopt for success)");
+  EXPECT_EQ(style_of("std::string open();"),
+            "an error string returned (empty or nullopt for success)");
+  EXPECT_EQ(style_of("diag::Status open(); diag::Expected<Report> read_report(std::istream& in);"),
+            "none");
+  EXPECT_EQ(style_of("std::optional<std::string> closest_match(std::string_view word);"), "none");
+}
+
+TEST(Architecture, TheLibrariesReportFailuresOneWay) {
+  ASSERT_GT(module_order().size(), 5u) << "MDESC_MODULE_ORDER not found in src/CMakeLists.txt";
   std::size_t files = 0;
-  for (const std::string& module : order) {
-    for (const fs::path& root :
-         {source_dir() / "src" / module, source_dir() / "include" / "mdesc" / module}) {
-      for (const fs::path& file : cpp_files_under(root)) {
-        ++files;
-        const std::string code = code_only(read_text(file).value_or(""));
-        for (const auto& [style, what] : styles)
-          for (std::sregex_iterator it(code.begin(), code.end(), style), end; it != end; ++it)
-            ADD_FAILURE() << fs::relative(file, source_dir()).string() << ":"
-                          << line_of(code, static_cast<std::size_t>(it->position())) << ": " << what
-                          << " ('" << it->str()
-                          << "'): return diag::Expected or diag::Status (diag/expected.hpp)";
-      }
-    }
+  for (const auto& [style, what] : other_error_styles()) {
+    files = 0;
+    for (const Match& m : library_matches(style, files))
+      ADD_FAILURE() << m.where << ": " << what << " ('" << m.text
+                    << "'): return diag::Expected or diag::Status (diag/expected.hpp)";
   }
   EXPECT_GT(files, 100u);
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "mdesc/ground/limits.hpp"
 #include "recognize/kitchen.hpp"
 
 namespace mdesc::eval {
@@ -47,11 +48,23 @@ TEST(EvalScoreOutput, CsvHeaderHasATraceColumnOnlyForSeveralTraces) {
 
 TEST(EvalScoreOutput, CsvColumnsAreTopOrEveryReachableAction) {
   Kitchen k;
-  EXPECT_EQ(score_csv_columns(2, false, {&*k.task}), 2u);
-  EXPECT_EQ(score_csv_columns(0, true, {&*k.task}), 0u);  // the summary has no ranking
-  const std::size_t all = score_csv_columns(0, false, {&*k.task, &*k.task});
+  EXPECT_EQ(*score_csv_columns(2, false, {&*k.task}), 2u);
+  EXPECT_EQ(*score_csv_columns(0, true, {&*k.task}), 0u);  // the summary has no ranking
+  const std::size_t all = *score_csv_columns(0, false, {&*k.task, &*k.task});
   EXPECT_EQ(all, ground::Grounder(*k.task).reachable().size());
   EXPECT_GT(all, 3u);  // more than the three feasible now
+}
+
+TEST(EvalScoreOutput, CsvColumnsPastTheGroundingLimitAreAFailureWithAHint) {
+  Kitchen k;
+  ground::set_max_work(1);
+  const auto columns = score_csv_columns(0, false, {&*k.task});
+  ground::set_max_work(0);
+  ASSERT_FALSE(columns);
+  EXPECT_EQ(columns.error().id, diag::DiagId::GroundingLimit);
+  ASSERT_EQ(columns.error().notes.size(), 1u);
+  EXPECT_EQ(columns.error().notes[0].message, "give --top N for a CSV of N ranked actions");
+  EXPECT_TRUE(*score_csv_columns(4, false, {&*k.task}) == 4u);  // --top N grounds nothing
 }
 
 TEST(EvalScoreOutput, NdjsonRanksTheTopActionsOfEachSample) {

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "mdesc/diag/expected.hpp"
 #include "mdesc/ground/task.hpp"
 #include "mdesc/recognize/engine.hpp"
 #include "mdesc/recognize/replay.hpp"
@@ -43,9 +44,9 @@ std::string score_csv_header(bool summary, bool many, std::size_t csv_columns);
 /// The ranked triples per CSV row: `top`, or with top 0 (all) the most actions any of
 /// `tasks` can have feasible, those reachable in its world (relaxed reachability bounds the
 /// feasible set of every state a trace's commits can lead to). Each task is grounded once.
-/// Throws ground::GroundingLimitExceeded when grounding one is too big.
-std::size_t score_csv_columns(std::size_t top, bool summary,
-                              std::vector<const ground::Task*> tasks);
+/// MD0803 when grounding one is too big.
+diag::Expected<std::size_t> score_csv_columns(std::size_t top, bool summary,
+                                              std::vector<const ground::Task*> tasks);
 
 /// Formats one trace's scores into `out` as the replay tells of its records.
 class ScoreWriter final : public recognize::TraceListener {
