@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include "mdesc/eval/metrics.hpp"
@@ -40,7 +42,8 @@ diag::Expected<Report> merge_report_files(const std::vector<std::string>& paths)
   for (const auto& path : paths) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
-      return diag::failure(diag::DiagId::FileUnavailable, fmt::format("cannot read '{}'", path));
+      return diag::failure(diag::DiagId::FileUnavailable,
+                           fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
     auto r = read_report(in);
     if (!r) {
       diag::Diagnostic d = std::move(r).error();

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -92,7 +94,8 @@ std::vector<const ParamSpec*> fitted_params(RecognizerKind kind) {
 diag::Expected<ParamsFile> read_params_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    return diag::failure(diag::DiagId::FileUnavailable, fmt::format("cannot read '{}'", path));
+    return diag::failure(diag::DiagId::FileUnavailable,
+                         fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
   auto fail = [&](std::string_view where, std::string_view what) {
     return diag::failure(diag::DiagId::BadDataFile, fmt::format("{}: {}: {}", path, where, what));
   };

@@ -57,7 +57,7 @@ TEST(EvalReportOutput, MergeSaysWhichFileIsWrong) {
   const auto missing = merge_report_files({"/nonexistent.json"});
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.error().id, diag::DiagId::FileUnavailable);
-  EXPECT_EQ(missing.error().message, "cannot read '/nonexistent.json'");
+  EXPECT_EQ(missing.error().message, "cannot read '/nonexistent.json': No such file or directory");
   const fs::path bad = fs::temp_directory_path() / ("mdesc-bad-" + std::to_string(::getpid()));
   testing::write_text(bad, "not json");
   const auto not_json = merge_report_files({bad.string()});
