@@ -51,18 +51,22 @@ void DomainSymbols::present() {
           info.owner.push_back(t);
     attributes_.push_back(std::move(info));
   }
+}
+
+std::vector<AttributeNeed> DomainSymbols::attribute_needs() const {
   // What each action needs comes from the calls the model resolved; a constant's attributes
   // are the world's to check against the constant itself, not an action's.
+  std::vector<AttributeNeed> needs;
   const auto& actions = domain().actions;
   for (std::uint32_t a = 0; a < actions.size(); ++a) {
     auto add = [&](const sema::DescriptorCallInfo& call) {
       if (call.object.kind != sema::CallObject::Kind::kParameter) return;
-      needs_.push_back(
-          {a, call.object.index, std::string(call.attribute), call.descriptor->name, call.range});
+      needs.push_back({a, call.object.index, call.attribute, call.descriptor->name, call.range});
     };
-    for (const auto& call : m.geometric_preconditions(a)) add(call);
-    for (const auto& call : m.motion_calls(a)) add(call);
+    for (const auto& call : model_->geometric_preconditions(a)) add(call);
+    for (const auto& call : model_->motion_calls(a)) add(call);
   }
+  return needs;
 }
 
 TypeUnion DomainSymbols::to_union(const sema::TypeSet& types) const {

@@ -59,7 +59,7 @@ struct AttributeInfo {
 struct AttributeNeed {
   std::uint32_t action = 0;     ///< index into Domain::actions
   std::uint32_t parameter = 0;  ///< index into the action's parameters
-  std::string attribute;        ///< lower-cased attribute name
+  std::string_view attribute;   ///< lower-cased attribute name (held by the model)
   std::string_view descriptor;  ///< e.g. "perpendicular-to"
   source::SourceRange range;    ///< the call
 };
@@ -112,8 +112,9 @@ class DomainSymbols {
   bool is_function(std::string_view name) const;
 
   /// Every attribute each action needs, in action order; within an action its geometric
-  /// preconditions, then its :motion calls.
-  const std::vector<AttributeNeed>& attribute_needs() const { return needs_; }
+  /// preconditions, then its :motion calls. Read from the model's resolved calls on each call,
+  /// not kept: only a world's check asks, once, and lint of a domain alone never does.
+  std::vector<AttributeNeed> attribute_needs() const;
 
  private:
   void present();
@@ -127,7 +128,6 @@ class DomainSymbols {
   std::vector<ConstantInfo> constants_;
   std::vector<AttributeInfo> attributes_;       // one per name, in first-declaration order
   std::vector<std::uint32_t> attribute_entry_;  // per model attribute: its entry here
-  std::vector<AttributeNeed> needs_;
 };
 
 }  // namespace mdesc::world
