@@ -219,6 +219,61 @@ TEST(Architecture, TheLibrariesReportFailuresOneWay) {
   EXPECT_GT(files, 100u);
 }
 
+/// The lines of `code` that carry logic, trimmed: without blank lines, lone braces and
+/// preprocessor lines, each with the number of the line it stands on.
+std::vector<std::pair<std::string, std::size_t>> logic_lines(const std::string& code) {
+  std::vector<std::pair<std::string, std::size_t>> lines;
+  std::istringstream in(code);
+  std::size_t number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    const auto b = line.find_first_not_of(" \t"), e = line.find_last_not_of(" \t");
+    if (b == std::string::npos) continue;
+    line = line.substr(b, e - b + 1);
+    if (line[0] == '#' || line.find_first_not_of("{}();,") == std::string::npos) continue;
+    lines.emplace_back(line, number);
+  }
+  return lines;
+}
+
+TEST(Architecture, NoSixLinesOfLogicAreWrittenTwice) {
+  // Runs of six logic lines that read the same (comments and strings blanked) in two places
+  // of src/ or include/: one of them should call the other.
+  constexpr std::size_t kRun = 6;
+  struct Seen {
+    std::string file;
+    std::size_t first = 0, last = 0;  // the lines the run spans
+  };
+  std::map<std::string, Seen> first_seen;  // the run's text -> where it stood first
+  std::size_t files = 0, repeats = 0;
+  for (const fs::path& root : {source_dir() / "src", source_dir() / "include"}) {
+    for (const fs::path& file : cpp_files_under(root)) {
+      ++files;
+      const auto lines = logic_lines(code_only(read_text(file).value_or("")));
+      const std::string name = fs::relative(file, source_dir()).string();
+      std::size_t skip_until = 0;  // a repeat longer than a run is reported once
+      for (std::size_t i = 0; i + kRun <= lines.size(); ++i) {
+        std::string run;
+        for (std::size_t k = i; k < i + kRun; ++k) run += lines[k].first + "\n";
+        const Seen seen{name, lines[i].second, lines[i + kRun - 1].second};
+        auto [it, fresh] = first_seen.emplace(run, seen);
+        // A pattern that repeats right after itself (the cases of a switch whose strings are
+        // blanked) is one table, not two places.
+        const Seen& was = it->second;
+        const bool overlaps = was.file == name && seen.first <= 2 * was.last - was.first + 1;
+        if (fresh || overlaps || i < skip_until) continue;
+        ++repeats;
+        skip_until = i + kRun;
+        ADD_FAILURE() << name << ":" << seen.first << " repeats the " << kRun << " lines at "
+                      << it->second.file << ":" << it->second.first << ":\n"
+                      << run;
+      }
+    }
+  }
+  EXPECT_GT(files, 200u);
+  EXPECT_EQ(repeats, 0u);
+}
+
 TEST(Architecture, EachModuleIncludesOnlyTheModulesBeforeIt) {
   const std::vector<std::string> order = module_order();
   ASSERT_GT(order.size(), 5u);
