@@ -54,7 +54,10 @@ bool start_csv(const ScoreOptions& o, const std::vector<eval::TraceJob>& jobs, s
   std::vector<const ground::Task*> tasks;
   for (const eval::TraceJob& j : jobs) tasks.push_back(&*j.task->task);
   const auto counted = eval::score_csv_columns(o.shown.top, o.shown.summary, tasks);
-  if (!counted) return input_error(io, counted.error()) == kExitOk;
+  if (!counted) {
+    input_error(io, counted.error());
+    return false;
+  }
   columns = *counted;
   io.out << eval::score_csv_header(o.shown.summary, jobs.size() > 1, columns);
   return true;
